@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.25)
+project(gfxlab LANGUAGES C CXX)
+
+# ---- options -----------------------------------------------------------------
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(GFXLAB_IMPL "solutions" CACHE STRING
+    "Student code to build: 'solutions', 'assignments', or a path to a directory laid out like them")
+option(GFXLAB_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(GFXLAB_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(GFXLAB_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(GFXLAB_IMPL STREQUAL "solutions" OR GFXLAB_IMPL STREQUAL "assignments")
+  set(GFXLAB_IMPL_DIR "${CMAKE_SOURCE_DIR}/${GFXLAB_IMPL}")
+else()
+  get_filename_component(GFXLAB_IMPL_DIR "${GFXLAB_IMPL}" ABSOLUTE)
+endif()
+if(NOT IS_DIRECTORY "${GFXLAB_IMPL_DIR}")
+  message(FATAL_ERROR "GFXLAB_IMPL: '${GFXLAB_IMPL}' is not a directory (looked for ${GFXLAB_IMPL_DIR})")
+endif()
+message(STATUS "gfxlab: student code from ${GFXLAB_IMPL_DIR}")
+
+include(cmake/Warnings.cmake)
+include(cmake/Sanitizers.cmake)
+include(cmake/Glad.cmake)
+
+# ---- dependencies (Debian 12 packages; see scripts/install-deps.sh) ----------
+find_package(PkgConfig REQUIRED)
+find_package(glm REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+add_subdirectory(framework)
+
+# The command-line tool lives at the build directory's root: build/gfxlab.
+add_executable(gfxlab framework/cli/main.cpp)
+target_link_libraries(gfxlab PRIVATE gfxlab_cli)
+gfxlab_warnings(gfxlab)
+set_target_properties(gfxlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+
+if(GFXLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GFXLAB_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,21 @@
+# Generates the GL loader (GL 3.3 core + KHR_debug) at configure time with glad 2
+# (Debian package python3-glad). Nothing generated is committed.
+find_program(GLAD_EXECUTABLE glad REQUIRED)
+set(GLAD_OUT "${CMAKE_BINARY_DIR}/generated/glad")
+set(GLAD_ARGS --api "gl:core=3.3" --extensions "GL_KHR_debug" --out-path "${GLAD_OUT}" --reproducible --quiet c --loader)
+set(GLAD_STAMP "${GLAD_OUT}/args.txt")
+if(EXISTS "${GLAD_STAMP}")
+  file(READ "${GLAD_STAMP}" GLAD_OLD_ARGS)
+endif()
+if(NOT EXISTS "${GLAD_OUT}/src/gl.c" OR NOT GLAD_OLD_ARGS STREQUAL "${GLAD_ARGS}")
+  execute_process(COMMAND "${GLAD_EXECUTABLE}" ${GLAD_ARGS}
+                  RESULT_VARIABLE GLAD_RESULT OUTPUT_VARIABLE GLAD_LOG ERROR_VARIABLE GLAD_LOG)
+  if(NOT GLAD_RESULT EQUAL 0)
+    message(FATAL_ERROR "glad failed to generate the GL loader:\n${GLAD_LOG}")
+  endif()
+  file(WRITE "${GLAD_STAMP}" "${GLAD_ARGS}")
+endif()
+add_library(glad STATIC "${GLAD_OUT}/src/gl.c")
+target_include_directories(glad SYSTEM PUBLIC "${GLAD_OUT}/include")
+set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(glad PUBLIC ${CMAKE_DL_LIBS})

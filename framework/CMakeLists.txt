@@ -1,0 +1,51 @@
+# gfxlab is layered; each layer is one library, and each only uses the ones above it:
+#   gfxlab_core     core/ image/ scene/ geometry/   (no GL)
+#   gfxlab_gl       gl/                             (OSMesa + GLFW contexts, FBOs, shaders)
+#   gfxlab_student  the student code chosen by GFXLAB_IMPL (assignments/, solutions/ or a submission)
+#   gfxlab_modules  module/ modules/                (module interface, registry, per-module wiring)
+#   gfxlab_cli      cli/                            (the `gfxlab` command's subcommands)
+set(GFXLAB_FRAMEWORK_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+
+function(gfxlab_glob out)
+  set(files)
+  foreach(dir ${ARGN})
+    file(GLOB found CONFIGURE_DEPENDS "${dir}/*.cpp")
+    list(APPEND files ${found})
+  endforeach()
+  set(${out} ${files} PARENT_SCOPE)
+endfunction()
+
+gfxlab_glob(CORE_SOURCES core image scene geometry)
+add_library(gfxlab_core STATIC ${CORE_SOURCES})
+target_include_directories(gfxlab_core PUBLIC "${GFXLAB_FRAMEWORK_DIR}")
+target_compile_definitions(gfxlab_core PUBLIC GLM_FORCE_CXX17
+                           PRIVATE GFXLAB_SOURCE_ROOT="${CMAKE_SOURCE_DIR}")
+target_link_libraries(gfxlab_core PUBLIC glm::glm nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader
+                      PkgConfig::STB)
+gfxlab_warnings(gfxlab_core)
+
+gfxlab_glob(GL_SOURCES gl)
+add_library(gfxlab_gl STATIC ${GL_SOURCES})
+target_link_libraries(gfxlab_gl PUBLIC gfxlab_core glad PRIVATE PkgConfig::OSMESA glfw)
+target_compile_definitions(gfxlab_gl PUBLIC $<$<CONFIG:Debug>:GFXLAB_GL_DEBUG=1>)
+gfxlab_warnings(gfxlab_gl)
+
+file(GLOB STUDENT_SOURCES CONFIGURE_DEPENDS "${GFXLAB_IMPL_DIR}/*/*.cpp")
+if(NOT STUDENT_SOURCES)
+  message(FATAL_ERROR "GFXLAB_IMPL: no student sources (*/*.cpp) under ${GFXLAB_IMPL_DIR}")
+endif()
+add_library(gfxlab_student STATIC ${STUDENT_SOURCES})
+target_link_libraries(gfxlab_student PUBLIC gfxlab_gl)
+gfxlab_warnings(gfxlab_student)
+
+gfxlab_glob(MODULE_SOURCES module modules)
+add_library(gfxlab_modules STATIC ${MODULE_SOURCES})
+target_link_libraries(gfxlab_modules PUBLIC gfxlab_student gfxlab_gl)
+target_compile_definitions(gfxlab_modules PUBLIC GFXLAB_IMPL_NAME="${GFXLAB_IMPL}")
+gfxlab_warnings(gfxlab_modules)
+
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS "cli/*.cpp")
+list(FILTER CLI_SOURCES EXCLUDE REGEX "/main\\.cpp$")
+add_library(gfxlab_cli STATIC ${CLI_SOURCES})
+target_link_libraries(gfxlab_cli PUBLIC gfxlab_modules CLI11::CLI11)
+gfxlab_warnings(gfxlab_cli)

@@ -1,0 +1,49 @@
+#include "core/paths.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "core/errors.h"
+
+namespace gfxlab {
+
+namespace fs = std::filesystem;
+
+fs::path project_root() {
+  if (const char* env = std::getenv("GFXLAB_ROOT"); env != nullptr && *env != '\0') return fs::path(env);
+  return fs::path(GFXLAB_SOURCE_ROOT);
+}
+
+fs::path resolve_path(const fs::path& relative) {
+  if (relative.is_absolute()) {
+    if (!fs::exists(relative)) throw InputError(relative.string() + ": file not found");
+    return relative;
+  }
+  const fs::path candidate = project_root() / relative;
+  if (fs::exists(candidate)) return candidate;
+  throw InputError(relative.string() + ": file not found (looked in " + candidate.string() +
+                   "; set GFXLAB_ROOT to the gfxlab tree to look elsewhere)");
+}
+
+fs::path resolve_user_path(const fs::path& path) {
+  if (path.is_relative() && fs::exists(path)) return path;
+  if (path.is_absolute()) {
+    if (!fs::exists(path)) throw InputError(path.string() + ": file not found");
+    return path;
+  }
+  const fs::path candidate = project_root() / path;
+  if (fs::exists(candidate)) return candidate;
+  throw InputError(path.string() + ": file not found (looked in " + fs::absolute(path).string() + " and " +
+                   candidate.string() + ")");
+}
+
+std::string read_text_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot open file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace gfxlab

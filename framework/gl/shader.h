@@ -1,0 +1,54 @@
+#pragma once
+// GLSL programs loaded from files, with compile and link errors reported as `file:line: message`.
+
+#include <glad/gl.h>
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace gfxlab {
+
+/// A shader compile or link failure. what() is one `file:line: message` line per error.
+class ShaderError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Turns a GL info log (Mesa's `0:12(5): error: ...`, or the NVIDIA/AMD `0(12) : error ...`
+/// forms) into `file:line: message` lines, naming `file`. Lines it cannot parse are kept as `file: line`.
+std::string format_shader_log(const std::string& file, const std::string& info_log);
+
+/// A linked GL program. Owns the program object; needs a current context.
+class ShaderProgram {
+ public:
+  ShaderProgram() = default;
+  /// Compiles and links a vertex and a fragment shader from files (resolved through resolve_path).
+  /// `defines` are inserted after the #version line as `#define NAME VALUE` (shader variants).
+  /// Throws ShaderError (`file:line: message`) or InputError (missing file).
+  static ShaderProgram from_files(const std::filesystem::path& vertex, const std::filesystem::path& fragment,
+                                  const std::map<std::string, std::string>& defines = {});
+  /// The same from source strings; `vertex_name` and `fragment_name` are used in messages.
+  static ShaderProgram from_sources(const std::string& vertex_name, const std::string& vertex_source,
+                                    const std::string& fragment_name, const std::string& fragment_source,
+                                    const std::map<std::string, std::string>& defines = {});
+  ~ShaderProgram();
+  ShaderProgram(ShaderProgram&& other) noexcept;
+  ShaderProgram& operator=(ShaderProgram&& other) noexcept;
+  ShaderProgram(const ShaderProgram&) = delete;
+  ShaderProgram& operator=(const ShaderProgram&) = delete;
+
+  GLuint id() const { return program_; }
+  bool valid() const { return program_ != 0; }
+  void use() const;
+  /// The uniform's location, or -1 when the program has no such active uniform.
+  GLint uniform(const char* name) const;
+  /// The vertex attribute's location, or -1 when the program has no such active attribute.
+  GLint attribute(const char* name) const;
+
+ private:
+  GLuint program_ = 0;
+};
+
+}  // namespace gfxlab

@@ -1,0 +1,114 @@
+#include "image/image.h"
+
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.h"
+
+namespace gfxlab {
+
+namespace {
+constexpr int kMaxImageSide = 16384;
+
+float channel_from_8bit(std::uint8_t q) { return static_cast<float>(q) / 255.0f; }
+}  // namespace
+
+std::uint8_t quantize_channel(float c) {
+  if (!(c > 0.0f)) return 0;  // also catches NaN
+  if (c >= 1.0f) return 255;
+  return static_cast<std::uint8_t>(std::floor(c * 255.0f + 0.5f));
+}
+
+Image::Image(int width, int height, Color fill) : width_(width), height_(height) {
+  if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide) {
+    throw InputError("image size " + std::to_string(width) + "x" + std::to_string(height) +
+                     " is out of range (1.." + std::to_string(kMaxImageSide) + " per side)");
+  }
+  pixels_.assign(static_cast<std::size_t>(width) * height, fill);
+}
+
+void Image::fill(Color c) { std::fill(pixels_.begin(), pixels_.end(), c); }
+
+std::vector<std::uint8_t> Image::to_rgba8_top_down() const {
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(width_) * height_ * 4);
+  std::size_t i = 0;
+  for (int y = height_ - 1; y >= 0; --y) {
+    for (int x = 0; x < width_; ++x) {
+      const Color& c = at(x, y);
+      for (int k = 0; k < 4; ++k) out[i++] = quantize_channel(c[k]);
+    }
+  }
+  return out;
+}
+
+Image Image::from_rgba8_top_down(int width, int height, const std::uint8_t* rgba) {
+  Image image(width, height);
+  for (int row = 0; row < height; ++row) {
+    const std::uint8_t* src = rgba + static_cast<std::size_t>(row) * width * 4;
+    for (int x = 0; x < width; ++x, src += 4) {
+      image.at(x, height - 1 - row) = Color(channel_from_8bit(src[0]), channel_from_8bit(src[1]),
+                                            channel_from_8bit(src[2]), channel_from_8bit(src[3]));
+    }
+  }
+  return image;
+}
+
+Image Image::from_rgba8_bottom_up(int width, int height, const std::uint8_t* rgba) {
+  Image image(width, height);
+  for (int y = 0; y < height; ++y) {
+    const std::uint8_t* src = rgba + static_cast<std::size_t>(y) * width * 4;
+    for (int x = 0; x < width; ++x, src += 4) {
+      image.at(x, y) = Color(channel_from_8bit(src[0]), channel_from_8bit(src[1]), channel_from_8bit(src[2]),
+                             channel_from_8bit(src[3]));
+    }
+  }
+  return image;
+}
+
+DepthBuffer::DepthBuffer(int width, int height, float clear_depth)
+    : width_(width), height_(height), depth_(static_cast<std::size_t>(width) * height, clear_depth) {}
+
+void DepthBuffer::clear(float depth) { std::fill(depth_.begin(), depth_.end(), depth); }
+
+Framebuffer::Framebuffer(int width, int height, bool with_depth, Color clear_color)
+    : color(width, height, clear_color) {
+  if (with_depth) depth.emplace(width, height);
+}
+
+bool Framebuffer::set_pixel(int x, int y, Color c) {
+  if (!color.contains(x, y)) {
+    if (out_of_bounds_writes_++ == 0) first_out_of_bounds_ = std::make_pair(x, y);
+    return false;
+  }
+  color.at(x, y) = c;
+  return true;
+}
+
+void write_png(const std::filesystem::path& path, const Image& image) {
+  if (image.empty()) throw InputError(path.string() + ": cannot write an empty image");
+  if (path.has_parent_path()) {
+    std::error_code ec;
+    std::filesystem::create_directories(path.parent_path(), ec);
+  }
+  const std::vector<std::uint8_t> rgba = image.to_rgba8_top_down();
+  if (stbi_write_png(path.string().c_str(), image.width(), image.height(), 4, rgba.data(), image.width() * 4) ==
+      0) {
+    throw InputError(path.string() + ": cannot write PNG");
+  }
+}
+
+Image read_png(const std::filesystem::path& path) {
+  int width = 0, height = 0, channels = 0;
+  stbi_uc* data = stbi_load(path.string().c_str(), &width, &height, &channels, 4);
+  if (data == nullptr) {
+    throw InputError(path.string() + ": cannot read image (" + std::string(stbi_failure_reason()) + ")");
+  }
+  Image image = Image::from_rgba8_top_down(width, height, data);
+  stbi_image_free(data);
+  return image;
+}
+
+}  // namespace gfxlab
