@@ -1,1 +1,28 @@
-// placeholder
+// 01.1 — DDA lines. Your code goes here; see framework/modules/dda_lines.h for the contract.
+#include <cmath>
+
+#include "geometry/clip.h"
+#include "modules/dda_lines.h"
+
+namespace gfxlab::dda_lines {
+
+namespace {
+// Put helper functions here, inside this anonymous namespace, so their names never clash
+// with another file's ("duplicate symbol" errors).
+
+/// Placeholder: marks the pixel that holds `v`, so the stub draws something visible.
+void plot_endpoint(const LineVertex& v, Framebuffer& framebuffer) {
+  const int x = static_cast<int>(std::floor(v.position.x)), y = static_cast<int>(std::floor(v.position.y));
+  if (framebuffer.color.contains(x, y)) framebuffer.set_pixel(x, y, v.color);
+}
+}  // namespace
+
+void draw_line_dda(const Line& line, Framebuffer& framebuffer) {
+  // TODO(01.1): the DDA loop of the notes, for every octant (swap x/y for steep lines, swap the
+  // endpoints for right-to-left lines), colours interpolated along the major axis. Clip first:
+  // clip_line(line, guard_band(width, height)). Replace the two placeholder calls below.
+  plot_endpoint(line.start, framebuffer);
+  plot_endpoint(line.end, framebuffer);
+}
+
+}  // namespace gfxlab::dda_lines

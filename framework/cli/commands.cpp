@@ -1,1 +1,296 @@
-// placeholder
+#include "cli/commands.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/errors.h"
+#include "core/paths.h"
+#include "core/timing.h"
+#include "image/compare.h"
+#include "module/render.h"
+#include "modules/registry.h"
+
+namespace gfxlab {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Options shared by render and compare.
+struct SceneOptions {
+  std::string module;
+  std::string scene;  ///< empty: the module's default scene
+  std::string size;   ///< "WxH"; empty: the scene's size
+  std::vector<std::string> sets;
+  bool verbose = false;
+};
+
+/// A module, a scene and parameters, resolved from SceneOptions.
+struct Job {
+  std::unique_ptr<Module> module;
+  Scene scene;
+  int width = 0, height = 0;
+  std::unique_ptr<ParameterValues> params;
+};
+
+void add_scene_options(CLI::App* cmd, SceneOptions& o) {
+  cmd->add_option("module", o.module, "module number (01) or slug (dda_lines)")->required();
+  cmd->add_option("scene", o.scene, "scene file (default: the module's first bundled scene)");
+  cmd->add_option("--size", o.size, "image size WxH (default: the scene's)");
+  cmd->add_option("--set", o.sets, "parameter value name=value (repeatable)");
+  cmd->add_flag("--verbose,-v", o.verbose, "list the buffers and stages that were set up");
+}
+
+std::pair<int, int> parse_size(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0;
+  std::istringstream in(text);
+  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || !in.eof() || w < 1 || h < 1 || w > 16384 || h > 16384)
+    throw UsageError("--size: expected WxH with 1..16384 per side, got '" + text + "'");
+  return {w, h};
+}
+
+Job make_job(const SceneOptions& o) {
+  Job job;
+  job.module = find_module(o.module);
+  const ModuleInfo& info = job.module->info();
+  const std::string scene_name = o.scene.empty() ? info.scenes.front() : o.scene;
+  job.scene = load_scene(resolve_user_path(scene_name));
+  job.width = job.scene.width;
+  job.height = job.scene.height;
+  if (!o.size.empty()) std::tie(job.width, job.height) = parse_size(o.size);
+  job.params = std::make_unique<ParameterValues>(info.parameters);
+  for (const std::string& s : o.sets) job.params->set_assignment(s);
+  return job;
+}
+
+std::string describe_job(const Job& job) {
+  const ModuleInfo& info = job.module->info();
+  return info.number + " " + info.slug + " / " + job.scene.name + " (" + std::to_string(job.width) + "x" +
+         std::to_string(job.height) + ", " + job.params->summary() + ")";
+}
+
+void print_log(const std::string& title, const StageLog& log, std::ostream& out) {
+  out << title << ":\n";
+  for (const StageEntry& e : log.entries()) out << "  " << std::left << std::setw(8) << e.kind << e.detail << "\n";
+}
+
+void print_warnings(const StageLog& log, std::ostream& err) {
+  for (const StageEntry& e : log.entries())
+    if (e.kind == "warning") err << "warning: " << e.detail << "\n";
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+// ---- list ----------------------------------------------------------------------------------------
+
+int run_list(std::ostream& out) {
+  for (const auto& module : all_modules()) {
+    const ModuleInfo& info = module->info();
+    int points = 0;
+    for (const Task& t : info.tasks) points += t.points;
+    out << info.number << "  " << info.slug << "  " << info.title << "  (" << points << " points)\n";
+    out << "  tasks:\n";
+    for (const Task& t : info.tasks)
+      out << "    " << t.id << "  " << std::setw(3) << t.points << " pts  " << t.description << "\n";
+    out << "  parameters:\n";
+    for (const Parameter& p : info.parameters) {
+      out << "    " << p.name << " (" << type_name(p.type);
+      if (p.type == Parameter::Type::Choice) {
+        out << ":";
+        for (const std::string& c : p.choices) out << " " << c;
+      } else if (p.type != Parameter::Type::Bool) {
+        out << " " << p.min << ".." << p.max;
+      }
+      out << "; default " << p.default_value << ")" << (p.name == info.quality_knob ? " [quality knob]" : "")
+          << "  " << p.description << "\n";
+    }
+    out << "  scenes:\n";
+    for (const std::string& s : info.scenes) out << "    " << s << "\n";
+  }
+  return 0;
+}
+
+// ---- render --------------------------------------------------------------------------------------
+
+struct RenderOptions {
+  SceneOptions scene;
+  std::string backend = "cpu";
+  std::string out;
+};
+
+int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
+  Job job = make_job(o.scene);
+  RenderOutput result;
+  if (o.backend == "cpu") {
+    result = render_cpu(*job.module, job.scene, job.width, job.height, *job.params);
+  } else {
+    GlSession gl;
+    result = render_gl(*job.module, job.scene, job.width, job.height, *job.params, gl);
+  }
+  write_png(o.out, result.image);
+  print_warnings(result.log, err);
+  out << "rendered " << describe_job(job) << " with " << o.backend << " in " << fixed(result.milliseconds, 3)
+      << " ms -> " << o.out << "\n";
+  if (o.scene.verbose) print_log(o.backend + " set-up and stages", result.log, out);
+  return 0;
+}
+
+// ---- compare -------------------------------------------------------------------------------------
+
+struct CompareOptions {
+  SceneOptions scene;
+  std::string out_dir = "gfxlab-out";
+  int runs = 5;
+  int tolerance = 0;
+  bool json = false;
+};
+
+/// Renders `runs` times and keeps the last output with the median time.
+template <typename RenderOnce>
+RenderOutput timed_runs(int runs, RenderOnce render_once) {
+  std::vector<double> times;
+  RenderOutput last;
+  for (int i = 0; i < runs; ++i) {
+    last = render_once();
+    times.push_back(last.milliseconds);
+  }
+  last.milliseconds = median(times);
+  return last;
+}
+
+int run_compare(const CompareOptions& o, std::ostream& out, std::ostream& err) {
+  Job job = make_job(o.scene);
+  GlSession gl;
+  const RenderOutput cpu =
+      timed_runs(o.runs, [&] { return render_cpu(*job.module, job.scene, job.width, job.height, *job.params); });
+  const RenderOutput glr =
+      timed_runs(o.runs, [&] { return render_gl(*job.module, job.scene, job.width, job.height, *job.params, gl); });
+  const ImageDiff diff = compare_images(cpu.image, glr.image, o.tolerance);
+  StageLog quiet;
+  const RenderRequest request{job.scene, job.width, job.height, *job.params, quiet};
+  const std::vector<Metric> metrics = job.module->metrics(request, cpu.image, glr.image);
+
+  const fs::path dir = o.out_dir;
+  write_png(dir / "cpu.png", cpu.image);
+  write_png(dir / "gl.png", glr.image);
+  write_png(dir / "diff.png", difference_heat_map(cpu.image, glr.image));
+  print_warnings(cpu.log, err);
+
+  if (o.json) {
+    nlohmann::json j;
+    j["module"] = job.module->info().number;
+    j["slug"] = job.module->info().slug;
+    j["scene"] = job.scene.file;
+    j["width"] = job.width;
+    j["height"] = job.height;
+    j["parameters"] = job.params->summary();
+    j["runs"] = o.runs;
+    j["cpu_ms"] = cpu.milliseconds;
+    j["gl_ms"] = glr.milliseconds;
+    j["max_abs"] = diff.max_abs_any();
+    j["max_abs_rgba"] = {diff.max_abs[0], diff.max_abs[1], diff.max_abs[2], diff.max_abs[3]};
+    j["mean_abs"] = diff.mean_abs_rgb();
+    j["mean_abs_rgba"] = {diff.mean_abs[0], diff.mean_abs[1], diff.mean_abs[2], diff.mean_abs[3]};
+    j["tolerance"] = o.tolerance;
+    j["differing_pixels"] = diff.differing_pixels;
+    j["psnr"] = std::isfinite(diff.psnr) ? nlohmann::json(diff.psnr) : nlohmann::json(nullptr);
+    j["identical"] = !std::isfinite(diff.psnr);
+    nlohmann::json m = nlohmann::json::object();
+    for (const Metric& metric : metrics) m[metric.name] = metric.value;
+    j["metrics"] = m;
+    j["images"] = {{"cpu", (dir / "cpu.png").string()}, {"gl", (dir / "gl.png").string()},
+                   {"diff", (dir / "diff.png").string()}};
+    out << j.dump(2) << "\n";
+    return 0;
+  }
+  out << "compare " << describe_job(job) << ", median of " << o.runs << " runs\n";
+  out << "  cpu  " << std::setw(10) << fixed(cpu.milliseconds, 3) << " ms\n";
+  out << "  gl   " << std::setw(10) << fixed(glr.milliseconds, 3) << " ms\n";
+  out << "  error cpu vs gl: max abs " << diff.max_abs_any() << " (rgba " << diff.max_abs[0] << " " << diff.max_abs[1]
+      << " " << diff.max_abs[2] << " " << diff.max_abs[3] << "), mean abs " << fixed(diff.mean_abs_rgb(), 4)
+      << ", differing pixels " << diff.differing_pixels << " (tolerance " << o.tolerance << "), PSNR "
+      << (std::isfinite(diff.psnr) ? fixed(diff.psnr, 2) + " dB" : std::string("inf (identical)")) << "\n";
+  for (const Metric& metric : metrics)
+    out << "  " << metric.name << " " << fixed(metric.value, 4) << " " << metric.unit << "\n";
+  out << "  wrote " << (dir / "cpu.png").string() << ", " << (dir / "gl.png").string() << ", "
+      << (dir / "diff.png").string() << "\n";
+  if (o.scene.verbose) {
+    print_log("cpu set-up and stages", cpu.log, out);
+    print_log("gl set-up and stages", glr.log, out);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  CLI::App app{"gfxlab: every lecture algorithm twice, in software and on the GL pipeline"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("gfxlab (student code: ") + GFXLAB_IMPL_NAME + ")");
+
+  CLI::App* list = app.add_subcommand("list", "list the modules, their tasks, parameters and scenes");
+
+  RenderOptions render_opts;
+  CLI::App* render = app.add_subcommand("render", "render a scene with one version and print its run time");
+  add_scene_options(render, render_opts.scene);
+  render->add_option("--backend", render_opts.backend, "cpu or gl")->check(CLI::IsMember({"cpu", "gl"}));
+  render->add_option("--out,-o", render_opts.out, "output PNG")->required();
+
+  CompareOptions compare_opts;
+  CLI::App* compare = app.add_subcommand("compare", "render both versions; print run times and the error between them");
+  add_scene_options(compare, compare_opts.scene);
+  compare->add_option("--out,-o", compare_opts.out_dir, "directory for cpu.png, gl.png, diff.png")
+      ->capture_default_str();
+  compare->add_option("--runs", compare_opts.runs, "runs per version; the median time is reported")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  compare->add_option("--tolerance", compare_opts.tolerance, "8-bit steps a channel may differ by")
+      ->check(CLI::Range(0, 255))
+      ->capture_default_str();
+  compare->add_flag("--json", compare_opts.json, "print one JSON object");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    out << app.help();
+    return 0;
+  } catch (const CLI::CallForAllHelp& e) {
+    out << app.help("", CLI::AppFormatMode::All);
+    return 0;
+  } catch (const CLI::CallForVersion& e) {
+    out << app.version() << "\n";
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    err << "gfxlab: " << e.what() << "\n" << "run 'gfxlab --help' for usage\n";
+    return 2;
+  }
+
+  try {
+    if (list->parsed()) return run_list(out);
+    if (render->parsed()) return run_render(render_opts, out, err);
+    if (compare->parsed()) return run_compare(compare_opts, out, err);
+  } catch (const UsageError& e) {
+    err << "gfxlab: " << e.what() << "\n";
+    return 2;
+  } catch (const InputError& e) {
+    err << "gfxlab: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    err << "gfxlab: " << e.what() << "\n";
+    return 1;
+  }
+  return 2;
+}
+
+}  // namespace gfxlab

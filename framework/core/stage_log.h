@@ -11,7 +11,7 @@ namespace gfxlab {
 
 /// One entry: a buffer or a pipeline stage that was set up or run.
 struct StageEntry {
-  std::string kind;    ///< "buffer", "stage", "state" or "skip"
+  std::string kind;    ///< "buffer", "stage", "state", "skip" or "warning"
   std::string detail;  ///< e.g. "colour RGBA8 256x256", "depth test: off (scene has no 3D objects)"
 };
 
@@ -23,6 +23,8 @@ class StageLog {
   void state(std::string detail) { entries_.push_back({"state", std::move(detail)}); }
   /// Something the framework deliberately did not set up, with the reason.
   void skip(std::string detail) { entries_.push_back({"skip", std::move(detail)}); }
+  /// Something the user should know about the input (a dropped line, a clamped value).
+  void warn(std::string detail) { entries_.push_back({"warning", std::move(detail)}); }
 
   const std::vector<StageEntry>& entries() const { return entries_; }
   /// True when some entry's detail contains `text`.

@@ -17,7 +17,8 @@ class GlContext {
   virtual void make_current() = 0;
   /// "OSMesa" or "GLFW".
   virtual std::string kind() const = 0;
-  /// GL_VERSION and GL_RENDERER, e.g. "4.5 (Core Profile) Mesa 22.3.6 / llvmpipe (LLVM 15.0.6, 256 bits)".
+  /// GL_VERSION and GL_RENDERER of the current context (make this one current first), e.g. "4.5 (Core
+  /// Profile) Mesa 22.3.6 / llvmpipe (LLVM 15.0.6, 256 bits)".
   std::string description() const;
 };
 
@@ -37,11 +38,14 @@ struct WindowOptions {
 /// A GLFW window with a GL 3.3 core context; the window is closed when the object is destroyed.
 class WindowContext : public GlContext {
  public:
+  /// The GLFW window, for input callbacks, buffer swaps and the ImGui backend.
   virtual GLFWwindow* window() const = 0;
 };
 
-/// Creates a GLFW window with a GL 3.3 core context and loads GL through glad. Throws
-/// std::runtime_error when there is no display (the message points to the headless commands).
+/// Creates a GLFW window with a GL 3.3 core context, makes it current and loads GL through glad. Throws
+/// std::runtime_error when there is no display (the message points to the headless commands and to
+/// xvfb-run) or no such context can be made (with GLFW's reason). GLFW is terminated when the last
+/// window closes. GLFW must be used from the main thread only.
 std::unique_ptr<WindowContext> create_window_context(const WindowOptions& options);
 
 }  // namespace gfxlab

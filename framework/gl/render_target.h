@@ -19,8 +19,11 @@ struct RenderTargetSpec {
 /// Needs a current GL context for its whole life.
 class RenderTarget {
  public:
-  /// Creates the FBO; throws std::runtime_error if it is incomplete (the status is named).
+  /// Creates the FBO; throws std::runtime_error if it is incomplete (the status is named), and InputError
+  /// for a size <= 0 or over GL_MAX_RENDERBUFFER_SIZE, or a sample count < 1 or over GL_MAX_SAMPLES.
+  /// Leaves the caller's framebuffer and renderbuffer bindings as they were.
   explicit RenderTarget(const RenderTargetSpec& spec);
+  /// Deletes the FBO and its buffers; needs the context it was made in to be current.
   ~RenderTarget();
   RenderTarget(const RenderTarget&) = delete;
   RenderTarget& operator=(const RenderTarget&) = delete;
@@ -28,12 +31,17 @@ class RenderTarget {
   /// Binds the FBO for drawing and sets the viewport to the whole target.
   void bind() const;
   /// Reads the colour buffer back (resolving multisampling first) into an image, bottom-left origin.
+  /// Leaves the caller's framebuffer bindings and pack alignment as they were.
   Image read_color() const;
-  /// Reads the depth buffer back; only valid when the target has depth.
+  /// Reads the depth buffer back (a multisampled one is resolved to one sample per pixel first).
+  /// Throws std::logic_error when the target has no depth.
   DepthBuffer read_depth() const;
 
+  /// The spec the target was made with.
   const RenderTargetSpec& spec() const { return spec_; }
+  /// True when the target has a depth attachment.
   bool has_depth() const { return spec_.depth; }
+  /// The FBO to draw into (multisampled when spec().samples > 1).
   GLuint framebuffer() const { return fbo_; }
 
  private:

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -25,22 +26,31 @@ class ShaderProgram {
  public:
   ShaderProgram() = default;
   /// Compiles and links a vertex and a fragment shader from files (resolved through resolve_path).
-  /// `defines` are inserted after the #version line as `#define NAME VALUE` (shader variants).
-  /// Throws ShaderError (`file:line: message`) or InputError (missing file).
+  /// `defines` are inserted after the #version line as `#define NAME VALUE` (shader variants), followed by
+  /// a `#line` directive so messages keep the file's own line numbers. Files are named in messages by the
+  /// path as passed. Both stages are compiled before an error is thrown, so what() lists every error.
+  /// Throws ShaderError (`file:line: message`; link errors `vertex + fragment: link: message`) or
+  /// InputError (missing file).
   static ShaderProgram from_files(const std::filesystem::path& vertex, const std::filesystem::path& fragment,
                                   const std::map<std::string, std::string>& defines = {});
   /// The same from source strings; `vertex_name` and `fragment_name` are used in messages.
   static ShaderProgram from_sources(const std::string& vertex_name, const std::string& vertex_source,
                                     const std::string& fragment_name, const std::string& fragment_source,
                                     const std::map<std::string, std::string>& defines = {});
+  /// Deletes the program (if any); needs the context it was made in to be current.
   ~ShaderProgram();
+  /// Takes over `other`'s program; `other` is left empty (not valid()).
   ShaderProgram(ShaderProgram&& other) noexcept;
+  /// Deletes this program, then takes over `other`'s; `other` is left empty.
   ShaderProgram& operator=(ShaderProgram&& other) noexcept;
   ShaderProgram(const ShaderProgram&) = delete;
   ShaderProgram& operator=(const ShaderProgram&) = delete;
 
+  /// The GL program name (0 when empty).
   GLuint id() const { return program_; }
+  /// True when this object holds a linked program.
   bool valid() const { return program_ != 0; }
+  /// Makes this the current program (glUseProgram).
   void use() const;
   /// The uniform's location, or -1 when the program has no such active uniform.
   GLint uniform(const char* name) const;

@@ -1,0 +1,23 @@
+#include "module/gl_session.h"
+
+namespace gfxlab {
+
+GlSession::GlSession() : owned_(create_headless_context()), context_(owned_.get()) {}
+
+GlSession::GlSession(GlContext& context) : context_(&context) {}
+
+GlSession::~GlSession() {
+  context_->make_current();
+  programs_.clear();
+}
+
+ShaderProgram& GlSession::program(const std::string& vertex, const std::string& fragment,
+                                  const std::map<std::string, std::string>& defines) {
+  std::string key = vertex + "|" + fragment;
+  for (const auto& [name, value] : defines) key += "|" + name + "=" + value;
+  auto it = programs_.find(key);
+  if (it == programs_.end()) it = programs_.emplace(key, ShaderProgram::from_files(vertex, fragment, defines)).first;
+  return it->second;
+}
+
+}  // namespace gfxlab

@@ -1,0 +1,22 @@
+#pragma once
+// The list of modules. A new module adds its factory here and nowhere else: the CLI, the grader
+// and the viewer find it through this list.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "module/module.h"
+
+namespace gfxlab {
+
+std::unique_ptr<Module> make_dda_lines_module();
+
+/// Every module, in number order.
+std::vector<std::unique_ptr<Module>> all_modules();
+
+/// The module named by number ("01", "1") or slug ("dda_lines"); throws UsageError listing the
+/// known modules when there is none.
+std::unique_ptr<Module> find_module(const std::string& name);
+
+}  // namespace gfxlab

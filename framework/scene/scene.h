@@ -1,0 +1,70 @@
+#pragma once
+// Scenes: what a module renders, read from a JSON file (format: data/scenes/README.md).
+//
+// A scene asks only for what it uses. SceneNeeds is derived from its contents, and the framework
+// sets up only those buffers and stages (no depth buffer for a 2D line scene, and so on).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <nlohmann/json.hpp>
+
+#include "image/image.h"
+
+namespace gfxlab {
+
+/// A line endpoint in window coordinates (pixels, bottom-left origin) with its colour.
+struct LineVertex {
+  glm::vec2 position;
+  Color color;
+};
+
+/// A 2D line segment from `start` to `end`; colours are interpolated along it.
+struct Line {
+  LineVertex start;
+  LineVertex end;
+};
+
+/// What a scene uses, derived from its contents; the framework sets up only these.
+struct SceneNeeds {
+  bool lines = false;      ///< 2D line primitives
+  bool depth = false;      ///< 3D objects: a depth buffer and the depth test
+  bool normals = false;    ///< lit 3D objects: vertex normals
+  bool uvs = false;        ///< textured objects: texture coordinates
+  bool textures = false;   ///< texture images to decode and upload
+  bool lights = false;     ///< light sources
+  bool animation = false;  ///< keyframed animation
+
+  /// "lines" / "depth, normals, lights" ..., or "nothing" — for --verbose.
+  std::string describe() const;
+};
+
+/// A loaded scene.
+struct Scene {
+  std::string name;         ///< file stem, e.g. "star"
+  std::string file;         ///< the path it was loaded from (for messages)
+  std::string description;  ///< one line from the file
+  int width = 256;          ///< default image size; `--size` overrides
+  int height = 256;
+  Color background = Color(0, 0, 0, 1);
+  std::vector<Line> lines;
+  // Sections used by the 3D modules; kept as validated JSON until the module that reads them parses them.
+  nlohmann::json objects = nlohmann::json::array();
+  nlohmann::json lights = nlohmann::json::array();
+  nlohmann::json textures = nlohmann::json::array();
+  nlohmann::json camera;
+  nlohmann::json animation;
+
+  /// What this scene uses.
+  SceneNeeds needs() const;
+};
+
+/// Loads a scene file. Throws InputError naming the file and the JSON path of the first bad value.
+Scene load_scene(const std::filesystem::path& file);
+
+/// Parses a scene from JSON; `file` is used in messages.
+Scene parse_scene(const nlohmann::json& document, const std::string& file);
+
+}  // namespace gfxlab
