@@ -11,6 +11,7 @@
 #include "gl/render_target.h"
 #include "module/gl_session.h"
 #include "modules/dda_lines.h"
+#include "modules/dda_lines_viewport.h"
 #include "modules/registry.h"
 
 namespace gfxlab {
@@ -38,9 +39,9 @@ std::vector<Line> prepared_lines(const Scene& scene, StageLog& log) {
   return lines;
 }
 
-int next_power_of_two(int n) {
+int power_of_two_at_least(int n, int cap) {
   int p = 1;
-  while (p < n) p *= 2;
+  while (p < n && p < cap) p *= 2;
   return p;
 }
 
@@ -120,10 +121,13 @@ class DdaLinesModule final : public Module {
     const std::vector<Line> lines = gl_lines(request);
     ShaderProgram& program = gl.program("shaders/01_dda_lines/lines.vert", "shaders/01_dda_lines/lines.frag");
     program.use();
-    // A power-of-two viewport makes the round trip window -> NDC -> window exact (see lines.vert).
-    const int vw = next_power_of_two(target.spec().width), vh = next_power_of_two(target.spec().height);
-    glViewport(0, 0, vw, vh);
-    glUniform2f(program.uniform("u_two_over_viewport"), 2.0f / static_cast<float>(vw), 2.0f / static_cast<float>(vh));
+    // A viewport in which GL sees exactly the CPU's endpoints (see dda_lines_viewport.h).
+    GLint max_dims[2] = {0, 0};
+    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, max_dims);
+    const LineViewport vp = line_viewport(target.spec().width, target.spec().height, std::min(max_dims[0], max_dims[1]));
+    glViewport(vp.x, vp.y, vp.width, vp.height);
+    glUniform2f(program.uniform("u_window_to_ndc_scale"), vp.scale[0], vp.scale[1]);
+    glUniform2f(program.uniform("u_window_to_ndc_offset"), vp.offset[0], vp.offset[1]);
     request.log.stage("gl GL_LINES: " + std::to_string(lines.size()) + " lines, program lines.vert + lines.frag");
     dda_lines::draw_lines_gl(lines);
     glUseProgram(0);
@@ -161,6 +165,19 @@ class DdaLinesModule final : public Module {
 };
 
 }  // namespace
+
+LineViewport line_viewport(int width, int height, int max_size) {
+  LineViewport vp;
+  vp.width = power_of_two_at_least(4 * width, max_size);
+  vp.height = power_of_two_at_least(4 * height, max_size);
+  vp.x = -vp.width / 4;
+  vp.y = -vp.height / 4;
+  vp.scale[0] = 2.0f / static_cast<float>(vp.width);
+  vp.scale[1] = 2.0f / static_cast<float>(vp.height);
+  vp.offset[0] = -2.0f * static_cast<float>(vp.x) / static_cast<float>(vp.width) - 1.0f;
+  vp.offset[1] = -2.0f * static_cast<float>(vp.y) / static_cast<float>(vp.height) - 1.0f;
+  return vp;
+}
 
 std::unique_ptr<Module> make_dda_lines_module() { return std::make_unique<DdaLinesModule>(); }
 

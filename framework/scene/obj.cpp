@@ -29,13 +29,13 @@ namespace fs = std::filesystem;
 // most a warning that names the file's last line. So before handing the text to tinyobjloader we check
 // the statements it would accept silently, line by line: v / vt / vn coordinates and f corners.
 
-// The words of one OBJ statement, without a trailing # comment.
+// The words of one OBJ statement (comments are already cut off).
 std::vector<std::string_view> words_of(std::string_view line) {
   std::vector<std::string_view> words;
   std::size_t i = 0;
   while (i < line.size()) {
     while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
-    if (i >= line.size() || line[i] == '#') break;
+    if (i >= line.size()) break;
     const std::size_t start = i;
     while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
     words.push_back(line.substr(start, i - start));
@@ -61,6 +61,11 @@ std::string quoted(std::string_view word) {
   return "'" + std::string(word) + "'";
 }
 
+// "3 vertices", "1 uvs": an element count for messages.
+std::string count_of(long long count, std::string_view what) {
+  return std::to_string(count) + " " + (what == "vertex" ? std::string("vertices") : std::string(what) + "s");
+}
+
 // A line of the file, spelled "file:line" in messages (built only when one is thrown).
 struct Where {
   const std::string& file;
@@ -68,22 +73,23 @@ struct Where {
   std::string str() const { return file + ":" + std::to_string(line); }
 };
 
-// Parses a whole word as a number, as strtod would but without hex floats or "nan"/"inf" words passing.
+// Checks that a whole word is a finite number in float range, as strtod reads it but without hex floats.
 void parse_coordinate(std::string_view word, Where where, std::string_view keyword) {
   std::string_view digits = word;
   if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
   double value = 0.0;
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  if (error == std::errc::result_out_of_range) {
-    throw InputError(where.str() + ": coordinate " + quoted(word) + " is out of range (in a " +
-                     std::string(keyword) + " line)");
-  }
-  if (error != std::errc() || end != digits.data() + digits.size() || digits.empty()) {
+  if (error == std::errc::invalid_argument || end != digits.data() + digits.size() || digits.empty()) {
     throw InputError(where.str() + ": " + quoted(word) + " is not a number (in a " + std::string(keyword) +
                      " line)");
   }
-  if (!std::isfinite(value)) {
+  if (error == std::errc() && !std::isfinite(value)) {
     throw InputError(where.str() + ": coordinate " + quoted(word) + " is not finite (in a " +
+                     std::string(keyword) + " line)");
+  }
+  // Mesh positions are floats: a number beyond float's range would become inf.
+  if (error == std::errc::result_out_of_range || std::abs(value) > std::numeric_limits<float>::max()) {
+    throw InputError(where.str() + ": coordinate " + quoted(word) + " is out of range (in a " +
                      std::string(keyword) + " line)");
   }
 }
@@ -123,7 +129,7 @@ void check_face_index(std::string_view text, const char* what, long long defined
   if (index == 0 || absolute < 1 || absolute > defined_in_file) {
     throw InputError(
         where.str() + ": face corner " + quoted(corner) + " names " + what + " " + std::to_string(index) +
-        ", but the file has " + std::to_string(defined_in_file) + " " + what + "s" +
+        ", but the file has " + count_of(defined_in_file, what) +
         (index < 0 ? " (" + std::to_string(defined_so_far) + " before this line)" : std::string()) +
         (index == 0 ? " (OBJ indices start at 1)" : std::string()));
   }
@@ -142,8 +148,9 @@ void check_face(const std::vector<std::string_view>& words, const AttributeCount
     std::size_t part = 0, start = 0;
     for (std::size_t k = 0; k <= corner.size(); ++k) {
       if (k < corner.size() && corner[k] != '/') continue;
-      if (part > 2)
+      if (part > 2) {
         throw InputError(where.str() + ": face corner " + quoted(corner) + " has more than three indices");
+      }
       parts[part++] = corner.substr(start, k - start);
       start = k + 1;
     }
@@ -159,7 +166,7 @@ long long check_obj_text(std::string_view text, const std::string& file) {
   for_each_statement(text, [&](int line, const std::vector<std::string_view>& words) {
     const Where where{file, line};
     if (words[0] == "v") {
-      check_coordinates(words, 3, 7, where);  // x y z [w] or x y z r g b [a]
+      check_coordinates(words, 3, 6, where);  // x y z [w], or x y z r g b with a vertex colour
       ++in_file.positions;
     } else if (words[0] == "vt") {
       check_coordinates(words, 1, 3, where);
@@ -180,6 +187,20 @@ long long check_obj_text(std::string_view text, const std::string& file) {
     ++faces;
   });
   return faces;
+}
+
+// The text with every '#' comment cut off its line (lines stay where they are). tinyobjloader skips only
+// whole-line comments and would read "f 1 2 3 # note" as a fourth, invalid corner.
+std::string without_comments(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  bool in_comment = false;
+  for (char c : text) {
+    if (c == '\n') in_comment = false;
+    if (c == '#') in_comment = true;
+    if (!in_comment) out.push_back(c);
+  }
+  return out;
 }
 
 // tinyobjloader's warnings about geometry mean a broken mesh; those about materials (which gfxlab does not
@@ -205,7 +226,7 @@ std::string trimmed(std::string text) {
 int checked_index(int index, std::size_t count, const char* what, const std::string& file) {
   if (index < 0 || static_cast<std::size_t>(index) >= count) {
     throw InputError(file + ": a face names " + what + " " + std::to_string(index + 1) +
-                     ", but the file has " + std::to_string(count) + " " + what + "s");
+                     ", but the file has " + count_of(static_cast<long long>(count), what));
   }
   return index;
 }
@@ -271,7 +292,7 @@ Mesh load_obj(const std::filesystem::path& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(file + ": OBJ file not found");
   if (!fs::is_regular_file(path, ec)) throw InputError(file + ": not a regular file");
-  const std::string text = read_text_file(path);
+  const std::string text = without_comments(read_text_file(path));
 
   if (check_obj_text(text, file) == 0) throw InputError(file + ": no faces (an OBJ mesh needs f lines)");
 

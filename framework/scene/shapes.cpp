@@ -197,8 +197,9 @@ Geodesic base_icosahedron() {
   const float ring_latitude = std::atan(0.5f);
   const float step = kTwoPi / 5.0f;
   g.directions = {glm::vec3(0, 1, 0), glm::vec3(0, -1, 0)};
-  for (int k = 0; k < 5; ++k)
+  for (int k = 0; k < 5; ++k) {
     g.directions.push_back(direction_at(ring_latitude, step * static_cast<float>(k)));
+  }
   for (int k = 0; k < 5; ++k) {
     g.directions.push_back(direction_at(-ring_latitude, step * (static_cast<float>(k) + 0.5f)));
   }

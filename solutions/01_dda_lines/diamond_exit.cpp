@@ -19,8 +19,11 @@ constexpr int kFixedOne = 1 << kSubpixelBits;    // one pixel in fixed point
 constexpr float kPixelOffset = 0.5f;             // pixel centres sit at +0.5
 constexpr bool kBottomEdgeRule = false;          // llvmpipe's fill convention for a GL framebuffer object
 
-/// Snaps a window coordinate to fixed point: round to nearest, ties to even (as the SSE conversion does).
-int subpixel_snap(float a) { return static_cast<int>(std::lrint(static_cast<float>(kFixedOne) * a)); }
+/// Snaps a window coordinate to fixed point: round to nearest, ties away from zero (Mesa's util_iround).
+int subpixel_snap(float a) {
+  const float f = static_cast<float>(kFixedOne) * a;
+  return f >= 0.0f ? static_cast<int>(f + 0.5f) : static_cast<int>(f - 0.5f);
+}
 
 float fraction(float f) { return f - std::floor(f); }
 
@@ -131,25 +134,28 @@ void draw_line_diamond_exit(const Line& input, Framebuffer& framebuffer) {
       draw_end = y_intersect < 1.0f && y_intersect > 0.0f;
     }
 
-    // Step 2: the parallelogram; move an end by up to half a pixel where its decision needs it.
+    // Step 2: the parallelogram. Would its plain ends already give those decisions? If not, move
+    // an end by up to half a pixel along the major axis.
+    const bool will_draw_start = sign(-x1diff) != sign(dx);
+    const bool will_draw_end = sign(x2diff) == sign(-dx) || x2diff == 0;
     float ax = v1x, ay = v1y, bx = v2x, by = v2y;
     if (dx < 0.0f) {  // left to right: draw from the right end (llvmpipe swaps the ends)
       std::swap(ax, bx);
       std::swap(ay, by);
-      if ((x1diff <= 0.f) != draw_start) {
+      if (will_draw_start != draw_start) {
         shift.end_major = -x1diff - 0.5f;
         shift.end_minor = shift.end_major * dydx;
       }
-      if ((x2diff > 0.f) != draw_end) {
+      if (will_draw_end != draw_end) {
         shift.start_major = -x2diff - 0.5f;
         shift.start_minor = shift.start_major * dydx;
       }
     } else {
-      if ((x1diff > 0.f) != draw_start) {
+      if (will_draw_start != draw_start) {
         shift.start_major = -x1diff + 0.5f;
         shift.start_minor = shift.start_major * dydx;
       }
-      if ((x2diff <= 0.f) != draw_end) {
+      if (will_draw_end != draw_end) {
         shift.end_major = -x2diff + 0.5f;
         shift.end_minor = shift.end_major * dydx;
       }
@@ -187,12 +193,12 @@ void draw_line_diamond_exit(const Line& input, Framebuffer& framebuffer) {
       draw_end = x_intersect < 1.0f && x_intersect >= 0.0f;
     }
 
+    const bool will_draw_start = sign(y1diff) == sign(dy);
+    const bool will_draw_end = sign(-y2diff) == sign(dy) || y2diff == 0;
     float ax = v1x, ay = v1y, bx = v2x, by = v2y;
     if (dy > 0.0f) {  // top to bottom: llvmpipe swaps the ends
       std::swap(ax, bx);
       std::swap(ay, by);
-      const bool will_draw_start = kBottomEdgeRule ? y1diff >= 0.f : y1diff > 0.f;
-      const bool will_draw_end = kBottomEdgeRule ? y2diff < 0.f : y2diff <= 0.f;
       if (will_draw_start != draw_start) {
         shift.end_major = -y1diff + 0.5f;
         shift.end_minor = shift.end_major * dxdy;
@@ -202,8 +208,6 @@ void draw_line_diamond_exit(const Line& input, Framebuffer& framebuffer) {
         shift.start_minor = shift.start_major * dxdy;
       }
     } else {
-      const bool will_draw_start = kBottomEdgeRule ? y1diff < 0.f : y1diff <= 0.f;
-      const bool will_draw_end = kBottomEdgeRule ? y2diff >= 0.f : y2diff > 0.f;
       if (will_draw_start != draw_start) {
         shift.start_major = -y1diff - 0.5f;
         shift.start_minor = shift.start_major * dxdy;

@@ -147,7 +147,8 @@ TEST(Mesh, TransformedByAMirrorKeepsFrontFacesCcwAndNormalsOutward) {
   const Mesh mirrored = transformed(cube, glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 2.0f, 1.0f)));
   expect_flat_normals_fit_faces(mirrored);
   for (std::size_t i = 0; i < mirrored.positions.size(); ++i) {
-    EXPECT_GT(glm::dot(mirrored.normals[i], mirrored.positions[i]), 0.0f) << "normal " << i << " points inward";
+    EXPECT_GT(glm::dot(mirrored.normals[i], mirrored.positions[i]), 0.0f)
+        << "normal " << i << " points inward";
   }
 }
 

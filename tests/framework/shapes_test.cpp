@@ -11,6 +11,7 @@
 #include <string>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
 
 #include "core/errors.h"
 
@@ -20,9 +21,10 @@ namespace {
 using ::testing::HasSubstr;
 
 // The properties every procedural shape promises (shapes.h): valid indices, unit normals, uvs in [0, 1],
-// triangles CCW seen from the normals' side in 3D and CCW in uv space, no triangle stretched across the
-// texture seam.
-void expect_well_formed_shape(const Mesh& mesh, const std::string& name) {
+// triangles CCW seen from the normals' side in 3D and CCW in uv space; for a shape that wraps around in u,
+// no triangle stretched back across the texture seam.
+enum class Wrap { None, AroundU };
+void expect_well_formed_shape(const Mesh& mesh, const std::string& name, Wrap wrap) {
   SCOPED_TRACE(name);
   ASSERT_NO_THROW(validate_mesh(mesh, name));
   ASSERT_TRUE(mesh.has_normals());
@@ -36,17 +38,21 @@ void expect_well_formed_shape(const Mesh& mesh, const std::string& name) {
     ASSERT_LE(mesh.uvs[i].y, 1.0f) << "vertex " << i;
   }
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
-    const std::array<std::uint32_t, 3> i{mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
-    const glm::vec3 face = glm::cross(mesh.positions[i[1]] - mesh.positions[i[0]],
-                                      mesh.positions[i[2]] - mesh.positions[i[0]]);
+    const std::array<std::uint32_t, 3> i{mesh.indices[3 * t], mesh.indices[3 * t + 1],
+                                         mesh.indices[3 * t + 2]};
+    const glm::vec3 face =
+        glm::cross(mesh.positions[i[1]] - mesh.positions[i[0]], mesh.positions[i[2]] - mesh.positions[i[0]]);
     ASSERT_GT(glm::length(face), 0.0f) << "triangle " << t << " is degenerate";
     for (std::uint32_t k : i) {
-      ASSERT_GT(glm::dot(glm::normalize(face), mesh.normals[k]), 0.0f) << "triangle " << t << " is not CCW outward";
+      ASSERT_GT(glm::dot(glm::normalize(face), mesh.normals[k]), 0.0f)
+          << "triangle " << t << " is not CCW outward";
     }
     const glm::vec2 d1 = mesh.uvs[i[1]] - mesh.uvs[i[0]], d2 = mesh.uvs[i[2]] - mesh.uvs[i[0]];
     ASSERT_GT(d1.x * d2.y - d1.y * d2.x, 0.0f) << "triangle " << t << " is not CCW in uv space";
     const auto [u_min, u_max] = std::minmax({mesh.uvs[i[0]].x, mesh.uvs[i[1]].x, mesh.uvs[i[2]].x});
-    ASSERT_LE(u_max - u_min, 0.5f) << "triangle " << t << " spans the u seam";
+    if (wrap == Wrap::AroundU) {
+      ASSERT_LE(u_max - u_min, 0.5f) << "triangle " << t << " spans the u seam";
+    }
   }
 }
 
@@ -89,7 +95,7 @@ std::string error_of(Make make) {
 TEST(Shapes, PlaneCountsNormalsAndWinding) {
   for (int n : {1, 2, 5}) {
     const Mesh plane = make_plane(3.0f, n);
-    expect_well_formed_shape(plane, "plane " + std::to_string(n));
+    expect_well_formed_shape(plane, "plane " + std::to_string(n), Wrap::None);
     EXPECT_EQ(plane.positions.size(), static_cast<std::size_t>((n + 1) * (n + 1)));
     EXPECT_EQ(plane.triangle_count(), static_cast<std::size_t>(2 * n * n));
     for (std::size_t i = 0; i < plane.positions.size(); ++i) {
@@ -104,7 +110,7 @@ TEST(Shapes, PlaneCountsNormalsAndWinding) {
 
 TEST(Shapes, CubeHasFlatFacesAndIsClosed) {
   const Mesh cube = make_cube(2.0f);
-  expect_well_formed_shape(cube, "cube");
+  expect_well_formed_shape(cube, "cube", Wrap::None);
   expect_closed_surface(cube, "cube");
   EXPECT_EQ(cube.positions.size(), 24u);
   EXPECT_EQ(cube.triangle_count(), 12u);
@@ -120,7 +126,7 @@ TEST(Shapes, UvSphereNormalsAreRadialAndCountsMatch) {
   for (auto [slices, stacks] : {std::pair{3, 2}, std::pair{8, 4}, std::pair{32, 16}}) {
     const std::string name = "uv sphere " + std::to_string(slices) + "x" + std::to_string(stacks);
     const Mesh sphere = make_uv_sphere(2.0f, slices, stacks);
-    expect_well_formed_shape(sphere, name);
+    expect_well_formed_shape(sphere, name, Wrap::AroundU);
     expect_closed_surface(sphere, name);
     EXPECT_EQ(sphere.positions.size(), static_cast<std::size_t>((stacks - 1) * (slices + 1) + 2 * slices));
     EXPECT_EQ(sphere.triangle_count(), static_cast<std::size_t>(2 * slices * (stacks - 1)));
@@ -135,7 +141,7 @@ TEST(Shapes, IcosphereNormalsAreRadialAndCountsMatch) {
   for (int s = 0; s <= 4; ++s) {
     const std::string name = "icosphere " + std::to_string(s);
     const Mesh sphere = make_icosphere(0.5f, s);
-    expect_well_formed_shape(sphere, name);
+    expect_well_formed_shape(sphere, name, Wrap::AroundU);
     expect_closed_surface(sphere, name);
     const std::size_t four_to_s = std::size_t{1} << (2 * s), two_to_s = std::size_t{1} << s;
     EXPECT_EQ(sphere.triangle_count(), 22 * four_to_s);
@@ -154,7 +160,7 @@ TEST(Shapes, TorusNormalsPointAwayFromTheTubeCentre) {
   for (auto [around, tube] : {std::pair{3, 3}, std::pair{24, 12}}) {
     const std::string name = "torus " + std::to_string(around) + "x" + std::to_string(tube);
     const Mesh torus = make_torus(major, minor, around, tube);
-    expect_well_formed_shape(torus, name);
+    expect_well_formed_shape(torus, name, Wrap::AroundU);
     expect_closed_surface(torus, name);
     EXPECT_EQ(torus.positions.size(), static_cast<std::size_t>((around + 1) * (tube + 1)));
     EXPECT_EQ(torus.triangle_count(), static_cast<std::size_t>(2 * around * tube));
@@ -174,10 +180,13 @@ TEST(Shapes, BadArgumentsNameTheShapeAndArgument) {
   EXPECT_THAT(error_of([] { make_plane(1.0f, 0); }), HasSubstr("plane: subdivisions must be at least 1"));
   EXPECT_THAT(error_of([] { make_cube(-1.0f); }), HasSubstr("cube: size"));
   EXPECT_THAT(error_of([] { make_cube(std::numeric_limits<float>::infinity()); }), HasSubstr("cube: size"));
-  EXPECT_THAT(error_of([] { make_uv_sphere(1.0f, 2, 4); }), HasSubstr("uv sphere: slices must be at least 3"));
-  EXPECT_THAT(error_of([] { make_uv_sphere(1.0f, 8, 1); }), HasSubstr("uv sphere: stacks must be at least 2"));
+  EXPECT_THAT(error_of([] { make_uv_sphere(1.0f, 2, 4); }),
+              HasSubstr("uv sphere: slices must be at least 3"));
+  EXPECT_THAT(error_of([] { make_uv_sphere(1.0f, 8, 1); }),
+              HasSubstr("uv sphere: stacks must be at least 2"));
   EXPECT_THAT(error_of([] { make_uv_sphere(0.0f, 8, 4); }), HasSubstr("uv sphere: radius"));
-  EXPECT_THAT(error_of([] { make_icosphere(1.0f, -1); }), HasSubstr("icosphere: subdivisions must be at least 0"));
+  EXPECT_THAT(error_of([] { make_icosphere(1.0f, -1); }),
+              HasSubstr("icosphere: subdivisions must be at least 0"));
   EXPECT_THAT(error_of([] { make_icosphere(-2.0f, 1); }), HasSubstr("icosphere: radius"));
   EXPECT_THAT(error_of([] { make_torus(1.0f, 1.5f, 8, 8); }), HasSubstr("less than major_radius"));
   EXPECT_THAT(error_of([] { make_torus(1.0f, 0.0f, 8, 8); }), HasSubstr("torus: minor_radius"));
