@@ -14,7 +14,11 @@ function(gfxlab_test_binary name)
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(${name} PRIVATE GFXLAB_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
   gfxlab_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  if(GFXLAB_SANITIZE)
+    set(sanitizer_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0"
+                      "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 ENVIRONMENT "${sanitizer_env}")
 endfunction()
 
 gfxlab_test_binary(gfxlab_framework_tests ${FRAMEWORK_TEST_SOURCES})

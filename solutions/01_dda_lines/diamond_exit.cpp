@@ -65,14 +65,27 @@ void fill_quad(const Quad& q, const Color& a0, const Color& da, bool x_major, Fr
   const int y_hi = std::min(framebuffer.height() - 1,
                             ((std::max({q.y[0], q.y[1], q.y[2], q.y[3]}) + kFixedOne - 1 + adj) >> kSubpixelBits) - 1);
 
-  for (int py = y_lo; py <= y_hi; ++py) {
-    for (int px = x_lo; px <= x_hi; ++px) {
-      const std::int64_t X = static_cast<std::int64_t>(px) * kFixedOne;
-      const std::int64_t Y = static_cast<std::int64_t>(py) * kFixedOne;
-      bool inside = true;
-      for (int i = 0; i < 4 && inside; ++i) inside = c[i] - dcdx[i] * X + dcdy[i] * Y > 0;
-      if (!inside) continue;
-      framebuffer.set_pixel(px, py, a0 + da * static_cast<float>(x_major ? px : py));
+  auto inside = [&](int px, int py) {
+    const std::int64_t X = static_cast<std::int64_t>(px) * kFixedOne;
+    const std::int64_t Y = static_cast<std::int64_t>(py) * kFixedOne;
+    for (int i = 0; i < 4; ++i)
+      if (c[i] - dcdx[i] * X + dcdy[i] * Y <= 0) return false;
+    return true;
+  };
+  // Step along the major axis; across it the quad is one pixel thick, so only the pixels within a
+  // pixel of its centre line can pass the edge test (a speed-up: the test itself decides).
+  const double ax = q.x[0], ay = q.y[0], bx = q.x[1], by = q.y[1];  // one long edge, fixed point
+  const int major_lo = x_major ? x_lo : y_lo, major_hi = x_major ? x_hi : y_hi;
+  const int minor_lo = x_major ? y_lo : x_lo, minor_hi = x_major ? y_hi : x_hi;
+  for (int major = major_lo; major <= major_hi; ++major) {
+    const double m = static_cast<double>(major) * kFixedOne;
+    const double t = x_major ? (bx != ax ? (m - ax) / (bx - ax) : 0.0) : (by != ay ? (m - ay) / (by - ay) : 0.0);
+    const double edge = (x_major ? ay + t * (by - ay) : ax + t * (bx - ax)) / kFixedOne;  // in pixels
+    const int first = std::max(minor_lo, static_cast<int>(std::floor(edge)) - 1);
+    const int last = std::min(minor_hi, static_cast<int>(std::floor(edge)) + 2);
+    for (int minor = first; minor <= last; ++minor) {
+      const int px = x_major ? major : minor, py = x_major ? minor : major;
+      if (inside(px, py)) framebuffer.set_pixel(px, py, a0 + da * static_cast<float>(major));
     }
   }
 }
