@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config git
+  build-essential cmake pkg-config git clang-format
   libglfw3-dev          # window + GL context for `gfxlab view`
   libglm-dev            # vector / matrix maths
   libosmesa6-dev        # headless GL (Mesa llvmpipe) for grading and tests

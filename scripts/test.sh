@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# README command 2: the whole test suite. Installs what is missing, then
+# README command 2: the whole test suite. Installs what is missing, checks formatting, then
 #   1. builds the student stubs (GFXLAB_IMPL=assignments) and runs their module checks, which must
 #      fail cleanly: failures, but no crash, hang or sanitizer report;
 #   2. builds with AddressSanitizer + UndefinedBehaviorSanitizer and runs every test;
@@ -13,6 +13,10 @@ jobs="$(nproc)"
 bash scripts/install-deps.sh
 
 step() { printf '\n==== %s ====\n' "$*"; }
+
+step "format: every C++ file as .clang-format says"
+git ls-files '*.cpp' '*.h' | xargs clang-format --dry-run --Werror
+echo "ok: formatted"
 
 step "student stubs (assignments): build, checks must fail cleanly"
 cmake -S . -B build-assignments -DCMAKE_BUILD_TYPE=Release -DGFXLAB_IMPL=assignments -DGFXLAB_BUILD_BENCHMARKS=OFF >/dev/null

@@ -16,7 +16,8 @@ void draw_lines_gl(const std::vector<Line>& lines) {
   glEnable(GL_SCISSOR_TEST);
   for (const Line& line : lines) {
     for (const LineVertex& v : {line.start, line.end}) {
-      glScissor(static_cast<GLint>(std::floor(v.position.x)), static_cast<GLint>(std::floor(v.position.y)), 1, 1);
+      glScissor(static_cast<GLint>(std::floor(v.position.x)), static_cast<GLint>(std::floor(v.position.y)), 1,
+                1);
       glClearColor(v.color.r, v.color.g, v.color.b, v.color.a);
       glClear(GL_COLOR_BUFFER_BIT);
     }

@@ -58,15 +58,16 @@ std::pair<int, int> parse_size(const std::string& text) {
 
 Job make_job(const SceneOptions& o) {
   Job job;
+  // Usage is checked before any file is read, so a usage error is reported as one (exit 2).
   job.module = find_module(o.module);
   const ModuleInfo& info = job.module->info();
-  const std::string scene_name = o.scene.empty() ? info.scenes.front() : o.scene;
-  job.scene = load_scene(resolve_user_path(scene_name));
-  job.width = job.scene.width;
-  job.height = job.scene.height;
-  if (!o.size.empty()) std::tie(job.width, job.height) = parse_size(o.size);
   job.params = std::make_unique<ParameterValues>(info.parameters);
   for (const std::string& s : o.sets) job.params->set_assignment(s);
+  std::optional<std::pair<int, int>> size;
+  if (!o.size.empty()) size = parse_size(o.size);
+  const std::string scene_name = o.scene.empty() ? info.scenes.front() : o.scene;
+  job.scene = load_scene(resolve_user_path(scene_name));
+  std::tie(job.width, job.height) = size.value_or(std::pair{job.scene.width, job.scene.height});
   return job;
 }
 
@@ -78,7 +79,8 @@ std::string describe_job(const Job& job) {
 
 void print_log(const std::string& title, const StageLog& log, std::ostream& out) {
   out << title << ":\n";
-  for (const StageEntry& e : log.entries()) out << "  " << std::left << std::setw(8) << e.kind << e.detail << "\n";
+  for (const StageEntry& e : log.entries())
+    out << "  " << std::left << std::setw(8) << e.kind << e.detail << "\n";
 }
 
 void print_warnings(const StageLog& log, std::ostream& err) {
@@ -172,10 +174,10 @@ RenderOutput timed_runs(int runs, RenderOnce render_once) {
 int run_compare(const CompareOptions& o, std::ostream& out, std::ostream& err) {
   Job job = make_job(o.scene);
   GlSession gl;
-  const RenderOutput cpu =
-      timed_runs(o.runs, [&] { return render_cpu(*job.module, job.scene, job.width, job.height, *job.params); });
-  const RenderOutput glr =
-      timed_runs(o.runs, [&] { return render_gl(*job.module, job.scene, job.width, job.height, *job.params, gl); });
+  const RenderOutput cpu = timed_runs(
+      o.runs, [&] { return render_cpu(*job.module, job.scene, job.width, job.height, *job.params); });
+  const RenderOutput glr = timed_runs(
+      o.runs, [&] { return render_gl(*job.module, job.scene, job.width, job.height, *job.params, gl); });
   const ImageDiff diff = compare_images(cpu.image, glr.image, o.tolerance);
   StageLog quiet;
   const RenderRequest request{job.scene, job.width, job.height, *job.params, quiet};
@@ -209,7 +211,8 @@ int run_compare(const CompareOptions& o, std::ostream& out, std::ostream& err) {
     nlohmann::json m = nlohmann::json::object();
     for (const Metric& metric : metrics) m[metric.name] = metric.value;
     j["metrics"] = m;
-    j["images"] = {{"cpu", (dir / "cpu.png").string()}, {"gl", (dir / "gl.png").string()},
+    j["images"] = {{"cpu", (dir / "cpu.png").string()},
+                   {"gl", (dir / "gl.png").string()},
                    {"diff", (dir / "diff.png").string()}};
     out << j.dump(2) << "\n";
     return 0;
@@ -217,9 +220,10 @@ int run_compare(const CompareOptions& o, std::ostream& out, std::ostream& err) {
   out << "compare " << describe_job(job) << ", median of " << o.runs << " runs\n";
   out << "  cpu  " << std::setw(10) << fixed(cpu.milliseconds, 3) << " ms\n";
   out << "  gl   " << std::setw(10) << fixed(glr.milliseconds, 3) << " ms\n";
-  out << "  error cpu vs gl: max abs " << diff.max_abs_any() << " (rgba " << diff.max_abs[0] << " " << diff.max_abs[1]
-      << " " << diff.max_abs[2] << " " << diff.max_abs[3] << "), mean abs " << fixed(diff.mean_abs_rgb(), 4)
-      << ", differing pixels " << diff.differing_pixels << " (tolerance " << o.tolerance << "), PSNR "
+  out << "  error cpu vs gl: max abs " << diff.max_abs_any() << " (rgba " << diff.max_abs[0] << " "
+      << diff.max_abs[1] << " " << diff.max_abs[2] << " " << diff.max_abs[3] << "), mean abs "
+      << fixed(diff.mean_abs_rgb(), 4) << ", differing pixels " << diff.differing_pixels << " (tolerance "
+      << o.tolerance << "), PSNR "
       << (std::isfinite(diff.psnr) ? fixed(diff.psnr, 2) + " dB" : std::string("inf (identical)")) << "\n";
   for (const Metric& metric : metrics)
     out << "  " << metric.name << " " << fixed(metric.value, 4) << " " << metric.unit << "\n";
@@ -248,7 +252,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   render->add_option("--out,-o", render_opts.out, "output PNG")->required();
 
   CompareOptions compare_opts;
-  CLI::App* compare = app.add_subcommand("compare", "render both versions; print run times and the error between them");
+  CLI::App* compare =
+      app.add_subcommand("compare", "render both versions; print run times and the error between them");
   add_scene_options(compare, compare_opts.scene);
   compare->add_option("--out,-o", compare_opts.out_dir, "directory for cpu.png, gl.png, diff.png")
       ->capture_default_str();
@@ -272,7 +277,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     out << app.version() << "\n";
     return 0;
   } catch (const CLI::ParseError& e) {
-    err << "gfxlab: " << e.what() << "\n" << "run 'gfxlab --help' for usage\n";
+    err << "gfxlab: " << e.what() << "\n"
+        << "run 'gfxlab --help' for usage\n";
     return 2;
   }
 

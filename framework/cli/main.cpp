@@ -3,4 +3,6 @@
 
 #include "cli/commands.h"
 
-int main(int argc, char** argv) { return gfxlab::run_cli(argc, argv, std::cout, std::cerr); }
+int main(int argc, char** argv) {
+  return gfxlab::run_cli(argc, argv, std::cout, std::cerr);
+}

@@ -13,7 +13,9 @@ class Stopwatch {
   Stopwatch() : start_(Clock::now()) {}
   void restart() { start_ = Clock::now(); }
   /// Milliseconds since construction or the last restart().
-  double elapsed_ms() const { return std::chrono::duration<double, std::milli>(Clock::now() - start_).count(); }
+  double elapsed_ms() const {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start_).count();
+  }
 
  private:
   using Clock = std::chrono::steady_clock;

@@ -13,7 +13,8 @@ namespace {
 void require_same_size(const Image& a, const Image& b) {
   if (a.width() != b.width() || a.height() != b.height()) {
     throw InputError("cannot compare a " + std::to_string(a.width()) + "x" + std::to_string(a.height()) +
-                     " image with a " + std::to_string(b.width()) + "x" + std::to_string(b.height()) + " one");
+                     " image with a " + std::to_string(b.width()) + "x" + std::to_string(b.height()) +
+                     " one");
   }
 }
 
@@ -34,9 +35,13 @@ Color heat(float t) {
 
 }  // namespace
 
-int ImageDiff::max_abs_any() const { return *std::max_element(max_abs, max_abs + 4); }
+int ImageDiff::max_abs_any() const {
+  return *std::max_element(max_abs, max_abs + 4);
+}
 
-double ImageDiff::mean_abs_rgb() const { return (mean_abs[0] + mean_abs[1] + mean_abs[2]) / 3.0; }
+double ImageDiff::mean_abs_rgb() const {
+  return (mean_abs[0] + mean_abs[1] + mean_abs[2]) / 3.0;
+}
 
 ImageDiff compare_images(const Image& a, const Image& b, int tolerance) {
   require_same_size(a, b);

@@ -7,12 +7,12 @@ namespace gfxlab {
 
 /// Error between two images of the same size, measured on the 8-bit values (what a PNG holds).
 struct ImageDiff {
-  int max_abs[4] = {0, 0, 0, 0};       ///< largest absolute difference per channel, in 8-bit steps
-  double mean_abs[4] = {0, 0, 0, 0};   ///< mean absolute difference per channel, in 8-bit steps
-  std::size_t differing_pixels = 0;    ///< pixels where some channel differs by more than the tolerance
-  double psnr = 0;                     ///< peak signal-to-noise ratio over RGB in dB; +inf when equal
-  int max_abs_any() const;             ///< the largest of max_abs
-  double mean_abs_rgb() const;         ///< mean of mean_abs over R, G, B
+  int max_abs[4] = {0, 0, 0, 0};      ///< largest absolute difference per channel, in 8-bit steps
+  double mean_abs[4] = {0, 0, 0, 0};  ///< mean absolute difference per channel, in 8-bit steps
+  std::size_t differing_pixels = 0;   ///< pixels where some channel differs by more than the tolerance
+  double psnr = 0;                    ///< peak signal-to-noise ratio over RGB in dB; +inf when equal
+  int max_abs_any() const;            ///< the largest of max_abs
+  double mean_abs_rgb() const;        ///< mean of mean_abs over R, G, B
 };
 
 /// Compares `a` and `b` (same size, else InputError). `tolerance` is in 8-bit steps: a pixel counts as

@@ -13,7 +13,9 @@ namespace gfxlab {
 namespace {
 constexpr int kMaxImageSide = 16384;
 
-float channel_from_8bit(std::uint8_t q) { return static_cast<float>(q) / 255.0f; }
+float channel_from_8bit(std::uint8_t q) {
+  return static_cast<float>(q) / 255.0f;
+}
 }  // namespace
 
 std::uint8_t quantize_channel(float c) {
@@ -30,7 +32,9 @@ Image::Image(int width, int height, Color fill) : width_(width), height_(height)
   pixels_.assign(static_cast<std::size_t>(width) * height, fill);
 }
 
-void Image::fill(Color c) { std::fill(pixels_.begin(), pixels_.end(), c); }
+void Image::fill(Color c) {
+  std::fill(pixels_.begin(), pixels_.end(), c);
+}
 
 std::vector<std::uint8_t> Image::to_rgba8_top_down() const {
   std::vector<std::uint8_t> out(static_cast<std::size_t>(width_) * height_ * 4);
@@ -71,7 +75,9 @@ Image Image::from_rgba8_bottom_up(int width, int height, const std::uint8_t* rgb
 DepthBuffer::DepthBuffer(int width, int height, float clear_depth)
     : width_(width), height_(height), depth_(static_cast<std::size_t>(width) * height, clear_depth) {}
 
-void DepthBuffer::clear(float depth) { std::fill(depth_.begin(), depth_.end(), depth); }
+void DepthBuffer::clear(float depth) {
+  std::fill(depth_.begin(), depth_.end(), depth);
+}
 
 Framebuffer::Framebuffer(int width, int height, bool with_depth, Color clear_color)
     : color(width, height, clear_color) {
@@ -94,8 +100,8 @@ void write_png(const std::filesystem::path& path, const Image& image) {
     std::filesystem::create_directories(path.parent_path(), ec);
   }
   const std::vector<std::uint8_t> rgba = image.to_rgba8_top_down();
-  if (stbi_write_png(path.string().c_str(), image.width(), image.height(), 4, rgba.data(), image.width() * 4) ==
-      0) {
+  if (stbi_write_png(path.string().c_str(), image.width(), image.height(), 4, rgba.data(),
+                     image.width() * 4) == 0) {
     throw InputError(path.string() + ": cannot write PNG");
   }
 }

@@ -16,7 +16,8 @@ ShaderProgram& GlSession::program(const std::string& vertex, const std::string& 
   std::string key = vertex + "|" + fragment;
   for (const auto& [name, value] : defines) key += "|" + name + "=" + value;
   auto it = programs_.find(key);
-  if (it == programs_.end()) it = programs_.emplace(key, ShaderProgram::from_files(vertex, fragment, defines)).first;
+  if (it == programs_.end())
+    it = programs_.emplace(key, ShaderProgram::from_files(vertex, fragment, defines)).first;
   return it->second;
 }
 

@@ -26,13 +26,14 @@ struct Task {
 
 /// Everything the framework, the CLI, the grader and the viewer need to know about a module.
 struct ModuleInfo {
-  std::string number;                ///< "01"
-  std::string slug;                  ///< "dda_lines"
-  std::string title;                 ///< "DDA lines"
-  std::vector<Task> tasks;           ///< the student tasks, in order
+  std::string number;                 ///< "01"
+  std::string slug;                   ///< "dda_lines"
+  std::string title;                  ///< "DDA lines"
+  std::vector<Task> tasks;            ///< the student tasks, in order
   std::vector<Parameter> parameters;  ///< the module's knobs
-  std::string quality_knob;          ///< the parameter `gfxlab sweep` turns
-  std::vector<std::string> scenes;   ///< bundled scenes, relative to the project root; the first is the default
+  std::string quality_knob;           ///< the parameter `gfxlab sweep` turns
+  std::vector<std::string>
+      scenes;  ///< bundled scenes, relative to the project root; the first is the default
 
   /// "01_dda_lines", the folder name used under assignments/, solutions/, data/scenes/.
   std::string folder() const { return number + "_" + slug; }

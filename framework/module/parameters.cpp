@@ -28,10 +28,14 @@ std::string join(const std::vector<std::string>& items) {
 
 std::string type_name(Parameter::Type type) {
   switch (type) {
-    case Parameter::Type::Choice: return "choice";
-    case Parameter::Type::Int: return "int";
-    case Parameter::Type::Float: return "float";
-    case Parameter::Type::Bool: return "bool";
+    case Parameter::Type::Choice:
+      return "choice";
+    case Parameter::Type::Int:
+      return "int";
+    case Parameter::Type::Float:
+      return "float";
+    case Parameter::Type::Bool:
+      return "bool";
   }
   return "?";
 }
@@ -45,7 +49,8 @@ const Parameter& ParameterValues::find(const std::string& name) const {
     if (p.name == name) return p;
   std::string known;
   for (const Parameter& p : declared_) known += (known.empty() ? "" : ", ") + p.name;
-  throw UsageError("unknown parameter '" + name + "' (this module has: " + (known.empty() ? "none" : known) + ")");
+  throw UsageError("unknown parameter '" + name + "' (this module has: " + (known.empty() ? "none" : known) +
+                   ")");
 }
 
 void ParameterValues::set(const std::string& name, const std::string& value) {
@@ -63,7 +68,8 @@ void ParameterValues::set(const std::string& name, const std::string& value) {
       if (p.type == Parameter::Type::Int && v != std::floor(v))
         throw UsageError(where + "'" + value + "' is not an integer");
       if (v < p.min || v > p.max)
-        throw UsageError(where + value + " is outside [" + std::to_string(p.min) + ", " + std::to_string(p.max) + "]");
+        throw UsageError(where + value + " is outside [" + std::to_string(p.min) + ", " +
+                         std::to_string(p.max) + "]");
       break;
     }
     case Parameter::Type::Bool:
@@ -76,7 +82,8 @@ void ParameterValues::set(const std::string& name, const std::string& value) {
 
 void ParameterValues::set_assignment(const std::string& assignment) {
   const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0) throw UsageError("--set expects name=value, got '" + assignment + "'");
+  if (eq == std::string::npos || eq == 0)
+    throw UsageError("--set expects name=value, got '" + assignment + "'");
   set(assignment.substr(0, eq), assignment.substr(eq + 1));
 }
 
@@ -85,9 +92,13 @@ const std::string& ParameterValues::text(const std::string& name) const {
   return values_.at(name);
 }
 
-int ParameterValues::integer(const std::string& name) const { return static_cast<int>(number(name)); }
+int ParameterValues::integer(const std::string& name) const {
+  return static_cast<int>(number(name));
+}
 
-double ParameterValues::number(const std::string& name) const { return std::strtod(text(name).c_str(), nullptr); }
+double ParameterValues::number(const std::string& name) const {
+  return std::strtod(text(name).c_str(), nullptr);
+}
 
 bool ParameterValues::flag(const std::string& name) const {
   const std::string& v = text(name);

@@ -7,7 +7,9 @@ namespace gfxlab {
 
 namespace {
 
-std::string size_text(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
+std::string size_text(int width, int height) {
+  return std::to_string(width) + "x" + std::to_string(height);
+}
 
 void log_needs(const Scene& scene, StageLog& log) {
   log.state("scene needs: " + scene.needs().describe());
@@ -15,7 +17,8 @@ void log_needs(const Scene& scene, StageLog& log) {
 
 }  // namespace
 
-RenderOutput render_cpu(Module& module, const Scene& scene, int width, int height, const ParameterValues& params) {
+RenderOutput render_cpu(Module& module, const Scene& scene, int width, int height,
+                        const ParameterValues& params) {
   RenderOutput out;
   const SceneNeeds needs = scene.needs();
   log_needs(scene, out.log);
@@ -33,16 +36,17 @@ RenderOutput render_cpu(Module& module, const Scene& scene, int width, int heigh
 
   out.out_of_bounds_writes = framebuffer.out_of_bounds_writes();
   if (const auto first = framebuffer.first_out_of_bounds()) {
-    out.log.warn(std::to_string(out.out_of_bounds_writes) + " write(s) outside the framebuffer, the first at (" +
-                 std::to_string(first->first) + ", " + std::to_string(first->second) + ")");
+    out.log.warn(std::to_string(out.out_of_bounds_writes) +
+                 " write(s) outside the framebuffer, the first at (" + std::to_string(first->first) + ", " +
+                 std::to_string(first->second) + ")");
   }
   out.image = std::move(framebuffer.color);
   out.depth = std::move(framebuffer.depth);
   return out;
 }
 
-RenderOutput render_gl(Module& module, const Scene& scene, int width, int height, const ParameterValues& params,
-                       GlSession& gl) {
+RenderOutput render_gl(Module& module, const Scene& scene, int width, int height,
+                       const ParameterValues& params, GlSession& gl) {
   RenderOutput out;
   gl.context().make_current();
   const SceneNeeds needs = scene.needs();

@@ -20,11 +20,12 @@ struct RenderOutput {
 
 /// Renders with the module's CPU version into a framebuffer cleared to the scene's background.
 /// A depth buffer is allocated only when the scene needs one.
-RenderOutput render_cpu(Module& module, const Scene& scene, int width, int height, const ParameterValues& params);
+RenderOutput render_cpu(Module& module, const Scene& scene, int width, int height,
+                        const ParameterValues& params);
 
 /// Renders with the module's GL version into an FBO of the given size in `gl`'s context. The depth
 /// attachment and the depth test are set up only when the scene needs them.
-RenderOutput render_gl(Module& module, const Scene& scene, int width, int height, const ParameterValues& params,
-                       GlSession& gl);
+RenderOutput render_gl(Module& module, const Scene& scene, int width, int height,
+                       const ParameterValues& params, GlSession& gl);
 
 }  // namespace gfxlab

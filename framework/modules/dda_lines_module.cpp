@@ -19,7 +19,9 @@ namespace gfxlab {
 namespace {
 
 /// Snaps a window coordinate to 1/256 of a pixel (GL's 8 sub-pixel bits), ties to even.
-float snap_to_subpixel(float v) { return std::nearbyint(v * 256.0f) / 256.0f; }
+float snap_to_subpixel(float v) {
+  return std::nearbyint(v * 256.0f) / 256.0f;
+}
 
 /// The scene's lines as both versions draw them: non-finite lines dropped with a warning that
 /// names them, endpoints snapped to the sub-pixel grid.
@@ -113,7 +115,8 @@ class DdaLinesModule final : public Module {
     auto draw = algorithm == "dda"         ? &dda_lines::draw_line_dda
                 : algorithm == "bresenham" ? &dda_lines::draw_line_bresenham
                                            : &dda_lines::draw_line_diamond_exit;
-    request.log.stage("cpu line rasterization: " + algorithm + " (" + std::to_string(lines.size()) + " lines)");
+    request.log.stage("cpu line rasterization: " + algorithm + " (" + std::to_string(lines.size()) +
+                      " lines)");
     for (const Line& line : lines) draw(line, framebuffer);
   }
 
@@ -124,17 +127,20 @@ class DdaLinesModule final : public Module {
     // A viewport in which GL sees exactly the CPU's endpoints (see dda_lines_viewport.h).
     GLint max_dims[2] = {0, 0};
     glGetIntegerv(GL_MAX_VIEWPORT_DIMS, max_dims);
-    const LineViewport vp = line_viewport(target.spec().width, target.spec().height, std::min(max_dims[0], max_dims[1]));
+    const LineViewport vp =
+        line_viewport(target.spec().width, target.spec().height, std::min(max_dims[0], max_dims[1]));
     glViewport(vp.x, vp.y, vp.width, vp.height);
     glUniform2f(program.uniform("u_window_to_ndc_scale"), vp.scale[0], vp.scale[1]);
     glUniform2f(program.uniform("u_window_to_ndc_offset"), vp.offset[0], vp.offset[1]);
-    request.log.stage("gl GL_LINES: " + std::to_string(lines.size()) + " lines, program lines.vert + lines.frag");
+    request.log.stage("gl GL_LINES: " + std::to_string(lines.size()) +
+                      " lines, program lines.vert + lines.frag");
     dda_lines::draw_lines_gl(lines);
     glUseProgram(0);
     glViewport(0, 0, target.spec().width, target.spec().height);
   }
 
-  std::vector<Metric> metrics(const RenderRequest& request, const Image& cpu, const Image& gl) const override {
+  std::vector<Metric> metrics(const RenderRequest& request, const Image& cpu,
+                              const Image& gl) const override {
     StageLog quiet;
     const std::vector<Line> lines = prepared_lines(request.scene, quiet);
     const Color& bg = request.scene.background;
@@ -142,7 +148,8 @@ class DdaLinesModule final : public Module {
     const auto [gl_max, gl_mean] = distance_from_ideal(gl, bg, lines);
     double mismatch = 0;
     for (int y = 0; y < cpu.height(); ++y)
-      for (int x = 0; x < cpu.width(); ++x) mismatch += is_drawn(cpu, x, y, bg) != is_drawn(gl, x, y, bg) ? 1 : 0;
+      for (int x = 0; x < cpu.width(); ++x)
+        mismatch += is_drawn(cpu, x, y, bg) != is_drawn(gl, x, y, bg) ? 1 : 0;
     return {{"cpu_max_distance", cpu_max, "px"},
             {"cpu_mean_distance", cpu_mean, "px"},
             {"gl_max_distance", gl_max, "px"},
@@ -179,6 +186,8 @@ LineViewport line_viewport(int width, int height, int max_size) {
   return vp;
 }
 
-std::unique_ptr<Module> make_dda_lines_module() { return std::make_unique<DdaLinesModule>(); }
+std::unique_ptr<Module> make_dda_lines_module() {
+  return std::make_unique<DdaLinesModule>();
+}
 
 }  // namespace gfxlab

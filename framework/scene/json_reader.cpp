@@ -30,7 +30,9 @@ nlohmann::json JsonNode::parse_file(const std::filesystem::path& file) {
   }
 }
 
-bool JsonNode::has(const char* key) const { return value_.is_object() && value_.contains(key); }
+bool JsonNode::has(const char* key) const {
+  return value_.is_object() && value_.contains(key);
+}
 
 void JsonNode::fail(const std::string& message) const {
   throw InputError(file_ + ": " + (path_.empty() ? std::string("(top level)") : path_) + ": " + message);
@@ -66,8 +68,9 @@ double JsonNode::number() const {
 int JsonNode::integer(int lo, int hi) const {
   const double v = number();
   if (v != std::floor(v)) fail("expected an integer, got " + describe(value_));
-  if (v < lo || v > hi) fail("expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                             describe(value_));
+  if (v < lo || v > hi)
+    fail("expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+         describe(value_));
   return static_cast<int>(v);
 }
 
@@ -102,7 +105,8 @@ void JsonNode::check_keys(std::initializer_list<const char*> allowed) const {
     if (!known) {
       std::string list;
       for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      JsonNode(unused, file_, path_.empty() ? key : path_ + "." + key).fail("unknown key (expected one of: " + list + ")");
+      JsonNode(unused, file_, path_.empty() ? key : path_ + "." + key)
+          .fail("unknown key (expected one of: " + list + ")");
     }
   }
 }

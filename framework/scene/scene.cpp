@@ -26,7 +26,9 @@ Line parse_line(const JsonNode& node) {
   return line;
 }
 
-void expect_array(const JsonNode& node) { node.array_size(); }
+void expect_array(const JsonNode& node) {
+  node.array_size();
+}
 
 }  // namespace
 
@@ -59,8 +61,8 @@ SceneNeeds Scene::needs() const {
 
 Scene parse_scene(const nlohmann::json& document, const std::string& file) {
   const JsonNode root(document, file, "");
-  root.check_keys({"description", "size", "background", "lines", "objects", "lights", "textures", "camera",
-                   "animation"});
+  root.check_keys(
+      {"description", "size", "background", "lines", "objects", "lights", "textures", "camera", "animation"});
   Scene scene;
   scene.file = file;
   scene.name = std::filesystem::path(file).stem().string();

@@ -10,7 +10,9 @@ namespace gfxlab::dda_lines {
 
 namespace {
 
-std::int64_t round_half_up(double a) { return static_cast<std::int64_t>(std::floor(a + 0.5)); }
+std::int64_t round_half_up(double a) {
+  return static_cast<std::int64_t>(std::floor(a + 0.5));
+}
 
 Color lerp(const Color& a, const Color& b, double t) {
   return a + (b - a) * static_cast<float>(std::clamp(t, 0.0, 1.0));

@@ -10,7 +10,9 @@ namespace gfxlab::dda_lines {
 namespace {
 
 /// round(a) = floor(a + 0.5), the rounding rule of the notes.
-long round_half_up(double a) { return static_cast<long>(std::floor(a + 0.5)); }
+long round_half_up(double a) {
+  return static_cast<long>(std::floor(a + 0.5));
+}
 
 Color lerp(const Color& a, const Color& b, double t) {
   return a + (b - a) * static_cast<float>(std::clamp(t, 0.0, 1.0));

@@ -14,10 +14,10 @@ namespace gfxlab::dda_lines {
 
 namespace {
 
-constexpr int kSubpixelBits = 8;                 // GL's (and llvmpipe's) 8 sub-pixel bits
-constexpr int kFixedOne = 1 << kSubpixelBits;    // one pixel in fixed point
-constexpr float kPixelOffset = 0.5f;             // pixel centres sit at +0.5
-constexpr bool kBottomEdgeRule = false;          // llvmpipe's fill convention for a GL framebuffer object
+constexpr int kSubpixelBits = 8;               // GL's (and llvmpipe's) 8 sub-pixel bits
+constexpr int kFixedOne = 1 << kSubpixelBits;  // one pixel in fixed point
+constexpr float kPixelOffset = 0.5f;           // pixel centres sit at +0.5
+constexpr bool kBottomEdgeRule = false;        // llvmpipe's fill convention for a GL framebuffer object
 
 /// Snaps a window coordinate to fixed point: round to nearest, ties away from zero (Mesa's util_iround).
 int subpixel_snap(float a) {
@@ -25,7 +25,9 @@ int subpixel_snap(float a) {
   return f >= 0.0f ? static_cast<int>(f + 0.5f) : static_cast<int>(f - 0.5f);
 }
 
-float fraction(float f) { return f - std::floor(f); }
+float fraction(float f) {
+  return f - std::floor(f);
+}
 
 /// The end decisions of step 1 and the resulting shift of the two ends along the major axis.
 struct EndAdjustment {
@@ -58,12 +60,14 @@ void fill_quad(const Quad& q, const Color& a0, const Color& da, bool x_major, Fr
   // Bounding box in pixels, clipped to the framebuffer.
   const int adj = kBottomEdgeRule ? 1 : 0;
   const int x_lo = std::max(0, (std::min({q.x[0], q.x[1], q.x[2], q.x[3]}) + kFixedOne - 1) >> kSubpixelBits);
-  const int x_hi = std::min(framebuffer.width() - 1,
-                            ((std::max({q.x[0], q.x[1], q.x[2], q.x[3]}) + kFixedOne - 1) >> kSubpixelBits) - 1);
+  const int x_hi =
+      std::min(framebuffer.width() - 1,
+               ((std::max({q.x[0], q.x[1], q.x[2], q.x[3]}) + kFixedOne - 1) >> kSubpixelBits) - 1);
   const int y_lo =
       std::max(0, (std::min({q.y[0], q.y[1], q.y[2], q.y[3]}) + kFixedOne - 1 + adj) >> kSubpixelBits);
-  const int y_hi = std::min(framebuffer.height() - 1,
-                            ((std::max({q.y[0], q.y[1], q.y[2], q.y[3]}) + kFixedOne - 1 + adj) >> kSubpixelBits) - 1);
+  const int y_hi =
+      std::min(framebuffer.height() - 1,
+               ((std::max({q.y[0], q.y[1], q.y[2], q.y[3]}) + kFixedOne - 1 + adj) >> kSubpixelBits) - 1);
 
   auto inside = [&](int px, int py) {
     const std::int64_t X = static_cast<std::int64_t>(px) * kFixedOne;
@@ -79,7 +83,8 @@ void fill_quad(const Quad& q, const Color& a0, const Color& da, bool x_major, Fr
   const int minor_lo = x_major ? y_lo : x_lo, minor_hi = x_major ? y_hi : x_hi;
   for (int major = major_lo; major <= major_hi; ++major) {
     const double m = static_cast<double>(major) * kFixedOne;
-    const double t = x_major ? (bx != ax ? (m - ax) / (bx - ax) : 0.0) : (by != ay ? (m - ay) / (by - ay) : 0.0);
+    const double t =
+        x_major ? (bx != ax ? (m - ax) / (bx - ax) : 0.0) : (by != ay ? (m - ay) / (by - ay) : 0.0);
     const double edge = (x_major ? ay + t * (by - ay) : ax + t * (bx - ax)) / kFixedOne;  // in pixels
     const int first = std::max(minor_lo, static_cast<int>(std::floor(edge)) - 1);
     const int last = std::min(minor_hi, static_cast<int>(std::floor(edge)) + 2);

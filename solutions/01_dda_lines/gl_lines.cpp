@@ -40,9 +40,11 @@ void draw_lines_gl(const std::vector<Line>& lines) {
 
   const auto stride = static_cast<GLsizei>(sizeof(GpuVertex));
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(GpuVertex, position)));
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(offsetof(GpuVertex, position)));
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(GpuVertex, color)));
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(offsetof(GpuVertex, color)));
 
   glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(vertices.size()));
 

@@ -15,7 +15,7 @@ TEST(Image, QuantizeRoundsToNearestAndClamps) {
   EXPECT_EQ(quantize_channel(-3.0f), 0);
   EXPECT_EQ(quantize_channel(7.0f), 255);
   EXPECT_EQ(quantize_channel(std::numeric_limits<float>::quiet_NaN()), 0);
-  EXPECT_EQ(quantize_channel(0.5f), 128);           // 127.5 rounds up
+  EXPECT_EQ(quantize_channel(0.5f), 128);  // 127.5 rounds up
   EXPECT_EQ(quantize_channel(127.4f / 255.0f), 127);
 }
 

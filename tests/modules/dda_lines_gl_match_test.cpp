@@ -18,10 +18,12 @@
 namespace gfxlab {
 namespace {
 
-constexpr int kTile = 64;          // each random line is drawn alone in a 64x64 framebuffer
+constexpr int kTile = 64;  // each random line is drawn alone in a 64x64 framebuffer
 constexpr int kLineCount = 10240;
 
-float on_subpixel_grid(float v) { return std::round(v * 256.0f) / 256.0f; }
+float on_subpixel_grid(float v) {
+  return std::round(v * 256.0f) / 256.0f;
+}
 
 /// Random lines: sub-pixel endpoints, every direction, lengths from 0 to beyond the framebuffer,
 /// with exact zero-length, horizontal, vertical and 45-degree lines and endpoints on pixel centres mixed in.
@@ -38,12 +40,14 @@ std::vector<Line> random_lines(int count, unsigned seed) {
     float theta = angle(rng);
     if (i % 11 == 0) theta = static_cast<float>(i % 8) * 0.78539816f;  // axis-aligned and 45 degrees
     glm::vec2 b = a + length * glm::vec2(std::cos(theta), std::sin(theta));
-    if (i % 11 == 0 && i % 2 == 0) b = a + glm::vec2(static_cast<float>(i % 4) - 1.5f, 0.0f) * std::round(length);
+    if (i % 11 == 0 && i % 2 == 0)
+      b = a + glm::vec2(static_cast<float>(i % 4) - 1.5f, 0.0f) * std::round(length);
     line.start = {a, Color(unit(rng), unit(rng), unit(rng), 1)};
     // Keep the end inside the guard band [-64, 128]^2 (one framebuffer beyond each side): lines
     // reaching further are cut by both versions, at float-rounded points that may differ.
     b = glm::clamp(b, glm::vec2(-static_cast<float>(kTile)), glm::vec2(2.0f * kTile));
-    line.end = {glm::vec2(on_subpixel_grid(b.x), on_subpixel_grid(b.y)), Color(unit(rng), unit(rng), unit(rng), 1)};
+    line.end = {glm::vec2(on_subpixel_grid(b.x), on_subpixel_grid(b.y)),
+                Color(unit(rng), unit(rng), unit(rng), 1)};
     lines.push_back(line);
   }
   return lines;
@@ -85,7 +89,8 @@ TEST(DdaLinesGlMatch, DiamondExitMatchesLlvmpipeOnTenThousandRandomLines) {
   const std::size_t per_frame = 512;
   std::size_t coverage_mismatches = 0, colour_mismatches = 0, pixels_compared = 0, reported = 0;
   for (std::size_t first = 0; first < lines.size(); first += per_frame) {
-    const std::vector<Line> batch(lines.begin() + first, lines.begin() + std::min(lines.size(), first + per_frame));
+    const std::vector<Line> batch(lines.begin() + first,
+                                  lines.begin() + std::min(lines.size(), first + per_frame));
     const std::vector<Image> gl_tiles = draw_each_gl(gl, batch);
     for (std::size_t i = 0; i < batch.size(); ++i) {
       Framebuffer cpu(kTile, kTile, false);
@@ -116,23 +121,23 @@ TEST(DdaLinesGlMatch, DiamondExitMatchesLlvmpipeOnAdversarialLines) {
   const Color w(1, 1, 1, 1);
   auto add = [&](float x0, float y0, float x1, float y1) { lines.push_back({{{x0, y0}, w}, {{x1, y1}, w}}); };
   for (float d : {0.0f, 0.25f, 0.5f, 0.75f}) {
-    add(10 + d, 10 + d, 40 + d, 10 + d);     // horizontal, on and off centres
-    add(10 + d, 10 + d, 10 + d, 40 + d);     // vertical
-    add(40 + d, 10 + d, 10 + d, 10 + d);     // horizontal, right to left
-    add(10 + d, 40 + d, 10 + d, 10 + d);     // vertical, downwards
-    add(10 + d, 10 + d, 40 + d, 40 + d);     // 45 degrees
-    add(40 + d, 10 + d, 10 + d, 40 + d);     // -45 degrees
-    add(10 + d, 10.5f, 40 + d, 25.5f);       // slope exactly 1/2
-    add(10.5f, 10 + d, 25.5f, 40 + d);       // slope exactly 2
-    add(20 + d, 20.0f, 21 + d, 20.0f);       // one pixel long along an edge between rows
-    add(20.0f, 20 + d, 20.0f, 21 + d);       // one pixel long along an edge between columns
+    add(10 + d, 10 + d, 40 + d, 10 + d);  // horizontal, on and off centres
+    add(10 + d, 10 + d, 10 + d, 40 + d);  // vertical
+    add(40 + d, 10 + d, 10 + d, 10 + d);  // horizontal, right to left
+    add(10 + d, 40 + d, 10 + d, 10 + d);  // vertical, downwards
+    add(10 + d, 10 + d, 40 + d, 40 + d);  // 45 degrees
+    add(40 + d, 10 + d, 10 + d, 40 + d);  // -45 degrees
+    add(10 + d, 10.5f, 40 + d, 25.5f);    // slope exactly 1/2
+    add(10.5f, 10 + d, 25.5f, 40 + d);    // slope exactly 2
+    add(20 + d, 20.0f, 21 + d, 20.0f);    // one pixel long along an edge between rows
+    add(20.0f, 20 + d, 20.0f, 21 + d);    // one pixel long along an edge between columns
   }
-  add(0, 0, 64, 64);        // pixel corners, corner to corner
-  add(0.5f, 0.0f, 0.5f, 64.0f);  // along the left border
-  add(63.5f, 64.0f, 63.5f, 0.0f);  // along the right border
-  add(0, 0.5f, 64, 0.5f);   // along the bottom border
-  add(-10, 63.5f, 80, 63.5f);  // along the top border, from outside to outside
-  add(32, 32, 32.00390625f, 32);  // 1/256 of a pixel long
+  add(0, 0, 64, 64);                // pixel corners, corner to corner
+  add(0.5f, 0.0f, 0.5f, 64.0f);     // along the left border
+  add(63.5f, 64.0f, 63.5f, 0.0f);   // along the right border
+  add(0, 0.5f, 64, 0.5f);           // along the bottom border
+  add(-10, 63.5f, 80, 63.5f);       // along the top border, from outside to outside
+  add(32, 32, 32.00390625f, 32);    // 1/256 of a pixel long
   add(32.5f, 32.0f, 33.0f, 32.5f);  // diamond tip to diamond tip
   GlSession gl;
   const std::vector<Image> tiles = draw_each_gl(gl, lines);
@@ -155,9 +160,10 @@ TEST(DdaLinesGlMatch, DiamondExitMatchesGlOnEveryBundledScene) {
     const RenderOutput cpu = render_cpu(*module, scene, scene.width, scene.height, params);
     const RenderOutput glr = render_gl(*module, scene, scene.width, scene.height, params, gl);
     const ImageDiff diff = compare_images(cpu.image, glr.image, 1);
-    EXPECT_EQ(diff.differing_pixels, 0u) << path << "\n"
-                                         << testing::side_by_side(testing::drawn_rows(glr.image, scene.background),
-                                                                  testing::drawn_rows(cpu.image, scene.background));
+    EXPECT_EQ(diff.differing_pixels, 0u)
+        << path << "\n"
+        << testing::side_by_side(testing::drawn_rows(glr.image, scene.background),
+                                 testing::drawn_rows(cpu.image, scene.background));
   }
 }
 

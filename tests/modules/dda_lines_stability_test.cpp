@@ -29,8 +29,9 @@ class DdaLinesStability : public ::testing::TestWithParam<Algorithm> {
   Framebuffer draw(float x0, float y0, float x1, float y1) {
     Framebuffer fb(64, 64, false);
     GetParam().draw({{{x0, y0}, Color(1, 0.5f, 0.25f, 1)}, {{x1, y1}, Color(0, 0.5f, 1, 1)}}, fb);
-    EXPECT_EQ(fb.out_of_bounds_writes(), 0u) << "first at (" << fb.first_out_of_bounds().value_or(std::pair{0, 0}).first
-                                             << ", " << fb.first_out_of_bounds().value_or(std::pair{0, 0}).second << ")";
+    EXPECT_EQ(fb.out_of_bounds_writes(), 0u)
+        << "first at (" << fb.first_out_of_bounds().value_or(std::pair{0, 0}).first << ", "
+        << fb.first_out_of_bounds().value_or(std::pair{0, 0}).second << ")";
     EXPECT_FALSE(has_non_finite(fb.color));
     return fb;
   }
@@ -163,9 +164,10 @@ TEST(DdaLinesErrorBounds, DrawnPixelsStayNearTheIdealLine) {
     double line_bound, segment_bound;
   };
   const double eps = 1e-6, snap = 1.0 / 256;
-  const Case cases[] = {{"dda", dda_lines::draw_line_dda, 0.5 + eps, 1.1181 + eps},
-                        {"bresenham", dda_lines::draw_line_bresenham, 1.2072 + eps, 1.8253 + eps},
-                        {"diamond", dda_lines::draw_line_diamond_exit, 0.5 + snap + eps, 0.7072 + snap + eps}};
+  const Case cases[] = {
+      {"dda", dda_lines::draw_line_dda, 0.5 + eps, 1.1181 + eps},
+      {"bresenham", dda_lines::draw_line_bresenham, 1.2072 + eps, 1.8253 + eps},
+      {"diamond", dda_lines::draw_line_diamond_exit, 0.5 + snap + eps, 0.7072 + snap + eps}};
   std::mt19937 rng(99);
   std::uniform_real_distribution<float> pos(1.0f, 63.0f);
   auto grid = [&] { return std::round(pos(rng) * 256) / 256; };
@@ -192,6 +194,25 @@ TEST(DdaLinesErrorBounds, DrawnPixelsStayNearTheIdealLine) {
     EXPECT_LE(to_line, c.line_bound) << c.name;
     EXPECT_LE(to_segment, c.segment_bound) << c.name;
     EXPECT_GT(to_line, 0.3) << c.name << ": suspiciously exact; is anything drawn?";
+  }
+}
+
+}  // namespace
+}  // namespace gfxlab
+
+namespace gfxlab {
+namespace {
+
+/// Endpoints far beyond a billion pixels: the cut points land exactly on the guard band, so the
+/// visible part keeps its sub-pixel position (computing p0 + t d would cancel every digit).
+TEST(DdaLinesClipping, EndpointsAtTenToTheTwentyStillDrawTheVisibleRow) {
+  for (auto draw :
+       {dda_lines::draw_line_dda, dda_lines::draw_line_bresenham, dda_lines::draw_line_diamond_exit}) {
+    Framebuffer fb(32, 32, false);
+    draw({{{-1e20f, 5.0f}, Color(1)}, {{1e20f, 20.0f}, Color(1)}}, fb);
+    int drawn = 0;
+    for (int x = 0; x < 32; ++x) drawn += fb.color.at(x, 12) != Color(0, 0, 0, 1) ? 1 : 0;
+    EXPECT_EQ(drawn, 32);
   }
 }
 

@@ -22,8 +22,8 @@ void expect_raster(DrawLine draw, const Line& line, const std::string& expected_
   draw(line, fb);
   const std::vector<std::string> actual = testing::drawn_rows(fb.color);
   EXPECT_EQ(fb.out_of_bounds_writes(), 0u);
-  EXPECT_EQ(actual, expected) << "line (" << line.start.position.x << ", " << line.start.position.y << ") -> ("
-                              << line.end.position.x << ", " << line.end.position.y << ")\n"
+  EXPECT_EQ(actual, expected) << "line (" << line.start.position.x << ", " << line.start.position.y
+                              << ") -> (" << line.end.position.x << ", " << line.end.position.y << ")\n"
                               << testing::side_by_side(expected, actual);
 }
 
@@ -150,7 +150,8 @@ TEST(DdaLines, BresenhamAllEightOctantsFromTheCentre) {
   const float c = 4.5f;
   // Slopes 1/2 and 2 in every octant, so each octant's symmetry case is exercised.
   for (auto [dx, dy] : {std::pair{4, 2}, {2, 4}, {-2, 4}, {-4, 2}, {-4, -2}, {-2, -4}, {2, -4}, {4, -2}})
-    dda_lines::draw_line_bresenham(white_line(c, c, c + static_cast<float>(dx), c + static_cast<float>(dy)), fb);
+    dda_lines::draw_line_bresenham(white_line(c, c, c + static_cast<float>(dx), c + static_cast<float>(dy)),
+                                   fb);
   // Worked by hand: (4,2) gives (4,4) (5,4) (6,5) (7,5) (8,6), since D = 0 at the first step does not
   // advance. Lines drawn right to left are stepped from their far end after the swap, so (-4,2)
   // gives (0,6) (1,6) (2,5) (3,5) (4,4): not the mirror image of (4,2). The star is not symmetric.

@@ -17,7 +17,8 @@ inline std::vector<std::string> drawn_rows(const Image& image, Color background 
     std::string row;
     for (int x = 0; x < image.width(); ++x) {
       bool drawn = false;
-      for (int k = 0; k < 4; ++k) drawn = drawn || quantize_channel(image.at(x, y)[k]) != quantize_channel(background[k]);
+      for (int k = 0; k < 4; ++k)
+        drawn = drawn || quantize_channel(image.at(x, y)[k]) != quantize_channel(background[k]);
       row += drawn ? '#' : '.';
     }
     rows.push_back(row);
@@ -39,9 +40,14 @@ inline std::vector<std::string> art(const std::string& block) {
 }
 
 /// Expected and actual side by side, marking rows that differ.
-inline std::string side_by_side(const std::vector<std::string>& expected, const std::vector<std::string>& actual) {
+inline std::string side_by_side(const std::vector<std::string>& expected,
+                                const std::vector<std::string>& actual) {
   std::ostringstream out;
-  out << "expected" << std::string(expected.empty() ? 0 : expected[0].size() > 8 ? expected[0].size() - 8 : 0, ' ')
+  out << "expected"
+      << std::string(expected.empty()         ? 0
+                     : expected[0].size() > 8 ? expected[0].size() - 8
+                                              : 0,
+                     ' ')
       << "   actual\n";
   const std::size_t n = std::max(expected.size(), actual.size());
   for (std::size_t i = 0; i < n; ++i) {

@@ -1,0 +1,379 @@
+// The `gfxlab` command, run as a separate process: output, exit status, files written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/paths.h"
+#include "image/image.h"
+#include "modules/registry.h"
+#include "scene/scene.h"
+#include "support/run_command.h"
+
+namespace gfxlab {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::CommandOptions;
+using testing::CommandResult;
+
+const std::string kStar = "data/scenes/01_dda_lines/star.json";
+
+/// A fresh, empty directory for one test.
+fs::path test_dir(const std::string& name) {
+  const fs::path dir = fs::path(GFXLAB_TEST_TMP) / "cli" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+/// Runs `gfxlab args...`.
+CommandResult gfxlab(std::vector<std::string> args, const CommandOptions& options = {}) {
+  args.insert(args.begin(), GFXLAB_BINARY);
+  return testing::run_command(args, options);
+}
+
+std::string show(const CommandResult& r) {
+  return "exit " + std::to_string(r.exit_code) + "\n--- stdout\n" + r.out + "--- stderr\n" + r.err;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+/// The default scene of module 01 (its first bundled scene), loaded in the test.
+Scene default_scene() {
+  return load_scene(resolve_path(find_module("01")->info().scenes.front()));
+}
+
+int drawn_pixels(const Image& image) {
+  int count = 0;
+  for (const Color& c : image.pixels())
+    count += (quantize_channel(c.r) | quantize_channel(c.g) | quantize_channel(c.b)) != 0;
+  return count;
+}
+
+// ---- list ---------------------------------------------------------------------------------------
+
+TEST(CliList, ListsModuleTasksParametersAndScenes) {
+  const CommandResult r = gfxlab({"list"});
+  ASSERT_EQ(r.exit_code, 0) << show(r);
+  EXPECT_TRUE(r.err.empty()) << show(r);
+  EXPECT_TRUE(contains(r.out, "01  dda_lines  DDA lines  (100 points)")) << show(r);
+  EXPECT_TRUE(contains(r.out, "01.1   25 pts")) << show(r);
+  EXPECT_TRUE(contains(r.out, "01.2   25 pts")) << show(r);
+  EXPECT_TRUE(contains(r.out, "01.3   30 pts")) << show(r);
+  EXPECT_TRUE(contains(r.out, "01.4   20 pts")) << show(r);
+  EXPECT_TRUE(contains(r.out, "algorithm (choice: dda bresenham diamond; default dda) [quality knob]"))
+      << show(r);
+  for (const char* scene : {"octants", "solid", "interpolated", "star", "clipped", "subpixel"})
+    EXPECT_TRUE(contains(r.out, "    data/scenes/01_dda_lines/" + std::string(scene) + ".json\n")) << scene;
+  // And everything the module declares.
+  const auto module = find_module("01");
+  const ModuleInfo& info = module->info();
+  for (const Task& t : info.tasks) EXPECT_TRUE(contains(r.out, t.id + "  ")) << t.id;
+  for (const std::string& s : info.scenes) EXPECT_TRUE(contains(r.out, s)) << s;
+}
+
+// ---- render -------------------------------------------------------------------------------------
+
+void expect_render(const std::string& backend) {
+  const fs::path png = test_dir("render_" + backend) / "out.png";
+  const CommandResult r = gfxlab({"render", "01", "--backend", backend, "--out", png.string()});
+  ASSERT_EQ(r.exit_code, 0) << show(r);
+  EXPECT_TRUE(contains(r.out, " ms")) << show(r);
+  EXPECT_TRUE(contains(r.out, "with " + backend)) << show(r);
+  EXPECT_TRUE(contains(r.out, png.string())) << show(r);
+  ASSERT_TRUE(fs::exists(png)) << show(r);
+  const Image image = read_png(png);
+  const Scene scene = default_scene();
+  EXPECT_EQ(image.width(), scene.width);
+  EXPECT_EQ(image.height(), scene.height);
+  EXPECT_GT(drawn_pixels(image), 100);
+}
+
+TEST(CliRender, CpuWritesThePngAtTheSceneSize) {
+  expect_render("cpu");
+}
+TEST(CliRender, GlWritesThePngAtTheSceneSize) {
+  expect_render("gl");
+}
+
+TEST(CliRender, SizeIsHonoured) {
+  for (const char* backend : {"cpu", "gl"}) {
+    const fs::path png = test_dir(std::string("size_") + backend) / "small.png";
+    const CommandResult r =
+        gfxlab({"render", "01", kStar, "--backend", backend, "--size", "64x32", "--out", png.string()});
+    ASSERT_EQ(r.exit_code, 0) << show(r);
+    EXPECT_TRUE(contains(r.out, "(64x32,")) << show(r);
+    const Image image = read_png(png);
+    EXPECT_EQ(image.width(), 64) << backend;
+    EXPECT_EQ(image.height(), 32) << backend;
+  }
+}
+
+TEST(CliRender, SetSelectsTheAlgorithm) {
+  const fs::path png = test_dir("set") / "b.png";
+  const CommandResult r =
+      gfxlab({"render", "dda_lines", kStar, "--set", "algorithm=bresenham", "--out", png.string()});
+  ASSERT_EQ(r.exit_code, 0) << show(r);
+  EXPECT_TRUE(contains(r.out, "algorithm=bresenham")) << show(r);
+  EXPECT_TRUE(contains(r.out, "with cpu")) << show(r);  // cpu is the default backend
+}
+
+TEST(CliRender, VerboseCpuListsStagesAndNoDepthBuffer) {
+  const fs::path png = test_dir("verbose_cpu") / "v.png";
+  const CommandResult r =
+      gfxlab({"render", "01", kStar, "--backend", "cpu", "--out", png.string(), "--verbose"});
+  ASSERT_EQ(r.exit_code, 0) << show(r);
+  EXPECT_TRUE(contains(r.out, "cpu set-up and stages:")) << show(r);
+  EXPECT_TRUE(contains(r.out, "scene needs: lines")) << show(r);
+  EXPECT_TRUE(contains(r.out, "cpu colour buffer RGBA32F 320x240")) << show(r);
+  EXPECT_TRUE(contains(r.out, "skip    cpu depth buffer: not allocated")) << show(r);
+  EXPECT_TRUE(contains(r.out, "stage   cpu line rasterization: dda (64 lines)")) << show(r);
+  EXPECT_FALSE(contains(r.out, "depth buffer F32")) << show(r);
+}
+
+TEST(CliRender, VerboseGlListsStagesAndNoDepthAttachment) {
+  const fs::path png = test_dir("verbose_gl") / "v.png";
+  const CommandResult r = gfxlab({"render", "01", kStar, "--backend", "gl", "--out", png.string(), "-v"});
+  ASSERT_EQ(r.exit_code, 0) << show(r);
+  EXPECT_TRUE(contains(r.out, "gl set-up and stages:")) << show(r);
+  EXPECT_TRUE(contains(r.out, "gl depth attachment: not allocated")) << show(r);
+  EXPECT_TRUE(contains(r.out, "gl depth test: off")) << show(r);
+  EXPECT_TRUE(contains(r.out, "gl GL_LINES: 64 lines")) << show(r);
+  EXPECT_FALSE(contains(r.out, "DEPTH24")) << show(r);
+}
+
+TEST(CliRender, WithoutVerboseNoStageList) {
+  const fs::path png = test_dir("quiet") / "q.png";
+  const CommandResult r = gfxlab({"render", "01", kStar, "--out", png.string()});
+  ASSERT_EQ(r.exit_code, 0) << show(r);
+  EXPECT_FALSE(contains(r.out, "set-up and stages")) << show(r);
+}
+
+// ---- compare ------------------------------------------------------------------------------------
+
+TEST(CliCompare, DiamondMatchesGlAsJson) {
+  const fs::path dir = test_dir("compare_json");
+  const CommandResult r = gfxlab({"compare", "01", kStar, "--set", "algorithm=diamond", "--tolerance", "1",
+                                  "--json", "--out", dir.string()});
+  ASSERT_EQ(r.exit_code, 0) << show(r);
+  nlohmann::json j;
+  ASSERT_NO_THROW(j = nlohmann::json::parse(r.out)) << show(r);
+  EXPECT_EQ(j.at("module"), "01");
+  EXPECT_EQ(j.at("slug"), "dda_lines");
+  EXPECT_EQ(j.at("width"), 320);
+  EXPECT_EQ(j.at("height"), 240);
+  EXPECT_EQ(j.at("tolerance"), 1);
+  EXPECT_EQ(j.at("runs"), 5);
+  EXPECT_TRUE(contains(j.at("parameters").get<std::string>(), "algorithm=diamond")) << j.dump(2);
+  EXPECT_TRUE(contains(j.at("scene").get<std::string>(), "star.json")) << j.dump(2);
+  ASSERT_TRUE(j.at("cpu_ms").is_number());
+  ASSERT_TRUE(j.at("gl_ms").is_number());
+  EXPECT_GT(j["cpu_ms"].get<double>(), 0.0);
+  EXPECT_GT(j["gl_ms"].get<double>(), 0.0);
+  ASSERT_TRUE(j.at("max_abs").is_number_integer());
+  EXPECT_LE(j["max_abs"].get<int>(), 1) << j.dump(2);
+  ASSERT_TRUE(j.at("mean_abs").is_number());
+  EXPECT_GE(j["mean_abs"].get<double>(), 0.0);
+  EXPECT_LT(j["mean_abs"].get<double>(), 0.05);
+  EXPECT_EQ(j.at("max_abs_rgba").size(), 4u);
+  EXPECT_EQ(j.at("mean_abs_rgba").size(), 4u);
+  EXPECT_EQ(j.at("differing_pixels"), 0) << j.dump(2);
+  // PSNR is a number, or null when the images are identical.
+  ASSERT_TRUE(j.contains("psnr"));
+  EXPECT_TRUE(j["psnr"].is_number() || (j["psnr"].is_null() && j.at("identical") == true)) << j.dump(2);
+  if (j["psnr"].is_number()) {
+    EXPECT_GT(j["psnr"].get<double>(), 40.0);
+  }
+  const nlohmann::json& metrics = j.at("metrics");
+  for (const char* name : {"cpu_max_distance", "cpu_mean_distance", "gl_max_distance", "gl_mean_distance",
+                           "coverage_mismatch_vs_gl"})
+    ASSERT_TRUE(metrics.contains(name) && metrics[name].is_number()) << name << "\n" << j.dump(2);
+  EXPECT_GT(metrics["cpu_max_distance"].get<double>(), 0.0);
+  EXPECT_LT(metrics["cpu_max_distance"].get<double>(), 1.0);  // every drawn pixel within a pixel of its line
+  EXPECT_EQ(metrics["coverage_mismatch_vs_gl"].get<double>(), 0.0);
+  for (const char* file : {"cpu.png", "gl.png", "diff.png"}) {
+    ASSERT_TRUE(fs::exists(dir / file)) << file;
+    const Image image = read_png(dir / file);
+    EXPECT_EQ(image.width(), 320) << file;
+    EXPECT_EQ(image.height(), 240) << file;
+  }
+  EXPECT_EQ(j.at("images").at("cpu"), (dir / "cpu.png").string());
+}
+
+TEST(CliCompare, DdaTextReport) {
+  const fs::path dir = test_dir("compare_text");
+  const CommandResult r =
+      gfxlab({"compare", "01", kStar, "--set", "algorithm=dda", "--runs", "2", "--out", dir.string()});
+  ASSERT_EQ(r.exit_code, 0) << show(r);
+  EXPECT_TRUE(contains(r.out, "median of 2 runs")) << show(r);
+  EXPECT_TRUE(contains(r.out, "differing pixels")) << show(r);
+  EXPECT_TRUE(contains(r.out, "PSNR")) << show(r);
+  EXPECT_TRUE(contains(r.out, "  cpu ")) << show(r);
+  EXPECT_TRUE(contains(r.out, "  gl ")) << show(r);
+  EXPECT_TRUE(contains(r.out, " ms\n")) << show(r);
+  EXPECT_TRUE(contains(r.out, "cpu_max_distance")) << show(r);
+  EXPECT_TRUE(fs::exists(dir / "diff.png"));
+}
+
+// ---- bad input ----------------------------------------------------------------------------------
+
+/// Expects exit status `code` and a message on stderr containing each of `parts`, nothing on stdout.
+void expect_failure(const std::vector<std::string>& args, int code, const std::vector<std::string>& parts,
+                    const CommandOptions& options = {}) {
+  const CommandResult r = gfxlab(args, options);
+  EXPECT_EQ(r.exit_code, code) << show(r);
+  for (const std::string& part : parts)
+    EXPECT_TRUE(contains(r.err, part)) << "missing '" << part << "'\n" << show(r);
+  EXPECT_TRUE(r.out.empty()) << show(r);
+}
+
+std::string scratch_png(const std::string& name) {
+  return (test_dir(name) / "never.png").string();
+}
+
+TEST(CliErrors, UnknownModule) {
+  expect_failure({"render", "99", "--out", scratch_png("unknown_module")}, 2,
+                 {"unknown module '99'", "dda_lines"});
+  expect_failure({"compare", "bogus_module"}, 2, {"unknown module 'bogus_module'"});
+}
+
+TEST(CliErrors, UnknownParameter) {
+  expect_failure({"render", "01", "--set", "colour=red", "--out", scratch_png("unknown_param")}, 2,
+                 {"colour"});
+}
+
+TEST(CliErrors, BadChoiceValue) {
+  expect_failure({"render", "01", "--set", "algorithm=wu", "--out", scratch_png("bad_choice")}, 2,
+                 {"algorithm", "wu"});
+}
+
+TEST(CliErrors, AssignmentWithoutEquals) {
+  expect_failure({"render", "01", "--set", "algorithm", "--out", scratch_png("no_equals")}, 2, {"algorithm"});
+}
+
+TEST(CliErrors, BadSize) {
+  expect_failure({"render", "01", "--size", "0x5", "--out", scratch_png("size0")}, 2, {"--size", "0x5"});
+  expect_failure({"render", "01", "--size", "64", "--out", scratch_png("size1")}, 2, {"--size", "'64'"});
+  expect_failure({"render", "01", "--size", "64x32x2", "--out", scratch_png("size2")}, 2, {"--size"});
+  expect_failure({"render", "01", "--size", "20000x5", "--out", scratch_png("size3")}, 2, {"--size"});
+}
+
+TEST(CliErrors, MissingSceneFileIsNamed) {
+  const std::string png = scratch_png("missing_scene");
+  expect_failure({"render", "01", "no/such/scene.json", "--out", png}, 1,
+                 {"no/such/scene.json", "not found"});
+  EXPECT_FALSE(fs::exists(png));
+}
+
+TEST(CliErrors, MalformedSceneNamesTheJsonPath) {
+  const fs::path scene = test_dir("malformed") / "broken.json";
+  std::ofstream(scene) << R"({"size": [20, 10], "lines": [{"from": [1, 1], "to": [5, 5]},
+                              {"from": [2, "abc"], "to": [3, 3]}]})";
+  expect_failure({"render", "01", scene.string(), "--out", (scene.parent_path() / "x.png").string()}, 1,
+                 {scene.string() + ": lines[1].from[1]: expected a number, got \"abc\""});
+  expect_failure({"compare", "01", scene.string(), "--out", scene.parent_path().string()}, 1,
+                 {"lines[1].from[1]"});
+}
+
+TEST(CliErrors, InvalidJsonSyntaxNamesFileAndLine) {
+  const fs::path scene = test_dir("syntax") / "syntax.json";
+  std::ofstream(scene) << "{\n  \"size\": [20, 10],\n  \"lines\": [,]\n}\n";
+  expect_failure({"render", "01", scene.string(), "--out", (scene.parent_path() / "x.png").string()}, 1,
+                 {scene.string(), "line 3"});
+}
+
+TEST(CliErrors, NoSubcommand) {
+  const CommandResult r = gfxlab({});
+  EXPECT_EQ(r.exit_code, 2) << show(r);
+  EXPECT_FALSE(r.err.empty()) << show(r);
+}
+
+TEST(CliErrors, UnknownSubcommand) {
+  const CommandResult r = gfxlab({"paint", "01"});
+  EXPECT_EQ(r.exit_code, 2) << show(r);
+}
+
+TEST(CliErrors, UnknownBackend) {
+  expect_failure({"render", "01", "--backend", "vulkan", "--out", scratch_png("vulkan")}, 2, {"vulkan"});
+}
+
+TEST(CliErrors, RenderWithoutOut) {
+  expect_failure({"render", "01"}, 2, {"--out"});
+}
+
+TEST(CliErrors, ToleranceOutOfRange) {
+  expect_failure({"compare", "01", "--tolerance", "300", "--out", test_dir("tol").string()}, 2,
+                 {"--tolerance"});
+}
+
+// ---- paths resolve from the project root, not the working directory ------------------------------
+
+TEST(CliPaths, BundledSceneAndShadersFoundFromAnotherDirectory) {
+  const fs::path cwd = test_dir("elsewhere");
+  ASSERT_FALSE(fs::exists(cwd / "data"));
+  ASSERT_FALSE(fs::exists(cwd / "shaders"));
+  CommandOptions options;
+  options.cwd = cwd.string();
+  const CommandResult gl = gfxlab({"render", "01", kStar, "--backend", "gl", "--out", "gl.png"}, options);
+  ASSERT_EQ(gl.exit_code, 0) << show(gl);
+  ASSERT_TRUE(fs::exists(cwd / "gl.png")) << show(gl);  // --out is relative to the working directory
+  const Image image = read_png(cwd / "gl.png");
+  EXPECT_EQ(image.width(), 320);
+  EXPECT_EQ(image.height(), 240);
+  EXPECT_GT(drawn_pixels(image), 100);
+
+  const CommandResult cmp = gfxlab({"compare", "01", "--runs", "1", "--out", "cmp"}, options);
+  ASSERT_EQ(cmp.exit_code, 0) << show(cmp);
+  EXPECT_TRUE(fs::exists(cwd / "cmp" / "diff.png")) << show(cmp);
+}
+
+TEST(CliPaths, ASceneInTheWorkingDirectoryWins) {
+  const fs::path cwd = test_dir("local_scene");
+  fs::create_directories(cwd / "data/scenes/01_dda_lines");
+  std::ofstream(cwd / "data/scenes/01_dda_lines/star.json")
+      << R"({"size": [30, 20], "lines": [{"from": [1, 1], "to": [20, 10]}]})";
+  CommandOptions options;
+  options.cwd = cwd.string();
+  const CommandResult r = gfxlab({"render", "01", kStar, "--out", "local.png"}, options);
+  ASSERT_EQ(r.exit_code, 0) << show(r);
+  EXPECT_EQ(read_png(cwd / "local.png").width(), 30);
+}
+
+TEST(CliPaths, MissingRootNamesTheFileAndWhereItLooked) {
+  const fs::path cwd = test_dir("no_root");
+  CommandOptions options;
+  options.cwd = cwd.string();
+  options.env = {{"GFXLAB_ROOT", "/nonexistent"}};
+  // The default scene, a project path: not in the working directory, not under the root.
+  const std::string scene = find_module("01")->info().scenes.front();
+  const CommandResult r = gfxlab({"render", "01", "--backend", "cpu", "--out", "x.png"}, options);
+  EXPECT_EQ(r.exit_code, 1) << show(r);
+  EXPECT_TRUE(contains(r.err, scene)) << show(r);
+  EXPECT_TRUE(contains(r.err, "not found")) << show(r);
+  EXPECT_TRUE(contains(r.err, "/nonexistent/" + scene)) << show(r);
+  EXPECT_FALSE(fs::exists(cwd / "x.png"));
+}
+
+TEST(CliPaths, MissingRootNamesTheMissingShader) {
+  // The scene given by absolute path is found; the GL version's shaders are not.
+  const fs::path cwd = test_dir("no_root_gl");
+  CommandOptions options;
+  options.cwd = cwd.string();
+  options.env = {{"GFXLAB_ROOT", "/nonexistent"}};
+  const std::string scene = (fs::absolute(project_root()) / kStar).string();
+  const CommandResult r = gfxlab({"render", "01", scene, "--backend", "gl", "--out", "x.png"}, options);
+  EXPECT_EQ(r.exit_code, 1) << show(r);
+  EXPECT_TRUE(contains(r.err, "shaders/01_dda_lines/lines.vert")) << show(r);
+  EXPECT_TRUE(contains(r.err, "/nonexistent/shaders/01_dda_lines/lines.vert")) << show(r);
+  EXPECT_FALSE(fs::exists(cwd / "x.png"));
+}
+
+}  // namespace
+}  // namespace gfxlab
