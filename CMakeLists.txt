@@ -5,7 +5,12 @@ project(gfxlab LANGUAGES C CXX)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-set(GFXLAB_IMPL "solutions" CACHE STRING
+# The student handout has no solutions/: there the default is the stubs.
+set(GFXLAB_DEFAULT_IMPL "solutions")
+if(NOT IS_DIRECTORY "${CMAKE_SOURCE_DIR}/solutions")
+  set(GFXLAB_DEFAULT_IMPL "assignments")
+endif()
+set(GFXLAB_IMPL "${GFXLAB_DEFAULT_IMPL}" CACHE STRING
     "Student code to build: 'solutions', 'assignments', or a path to a directory laid out like them")
 option(GFXLAB_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(GFXLAB_BUILD_TESTS "Build the GoogleTest suites" ON)
@@ -45,7 +50,7 @@ add_subdirectory(framework)
 
 # The command-line tool lives at the build directory's root: build/gfxlab.
 add_executable(gfxlab framework/cli/main.cpp)
-target_link_libraries(gfxlab PRIVATE gfxlab_cli)
+target_link_libraries(gfxlab PRIVATE gfxlab_cli gfxlab_student)
 gfxlab_warnings(gfxlab)
 set_target_properties(gfxlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
 

@@ -3,6 +3,6 @@ file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_bench.c
 foreach(src ${BENCH_SOURCES})
   get_filename_component(name "${src}" NAME_WE)
   add_executable(${name} "${src}")
-  target_link_libraries(${name} PRIVATE gfxlab_modules benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE gfxlab_modules gfxlab_student benchmark::benchmark)
   gfxlab_warnings(${name})
 endforeach()

@@ -1,8 +1,9 @@
 # gfxlab is layered; each layer is one library, and each only uses the ones above it:
 #   gfxlab_core     core/ image/ scene/ geometry/   (no GL)
 #   gfxlab_gl       gl/                             (OSMesa + GLFW contexts, FBOs, shaders)
-#   gfxlab_student  the student code chosen by GFXLAB_IMPL (assignments/, solutions/ or a submission)
-#   gfxlab_modules  module/ modules/                (module interface, registry, per-module wiring)
+#   gfxlab_modules  module/ modules/ grade/         (module interface, registry, wiring, grader)
+#   gfxlab_student  the student code chosen by GFXLAB_IMPL (assignments/, solutions/ or a submission),
+#                   an object library linked into each executable
 #   gfxlab_cli      cli/                            (the `gfxlab` command's subcommands)
 set(GFXLAB_FRAMEWORK_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
@@ -30,17 +31,25 @@ target_link_libraries(gfxlab_gl PUBLIC gfxlab_core glad PRIVATE PkgConfig::OSMES
 target_compile_definitions(gfxlab_gl PUBLIC $<$<CONFIG:Debug>:GFXLAB_GL_DEBUG=1>)
 gfxlab_warnings(gfxlab_gl)
 
+# Student code is an object library: every executable links (and so contains) exactly one student
+# implementation (gfxlab_student here; the grader's fixture submissions bring their own), so the
+# framework libraries below never pull one in themselves.
 file(GLOB STUDENT_SOURCES CONFIGURE_DEPENDS "${GFXLAB_IMPL_DIR}/*/*.cpp")
 if(NOT STUDENT_SOURCES)
   message(FATAL_ERROR "GFXLAB_IMPL: no student sources (*/*.cpp) under ${GFXLAB_IMPL_DIR}")
 endif()
-add_library(gfxlab_student STATIC ${STUDENT_SOURCES})
-target_link_libraries(gfxlab_student PUBLIC gfxlab_gl)
-gfxlab_warnings(gfxlab_student)
 
-gfxlab_glob(MODULE_SOURCES module modules)
+# gfxlab_add_student(<name> <sources>...): an object library of student code.
+function(gfxlab_add_student name)
+  add_library(${name} OBJECT ${ARGN})
+  target_link_libraries(${name} PUBLIC gfxlab_gl)
+  gfxlab_warnings(${name})
+endfunction()
+gfxlab_add_student(gfxlab_student ${STUDENT_SOURCES})
+
+gfxlab_glob(MODULE_SOURCES module modules grade)
 add_library(gfxlab_modules STATIC ${MODULE_SOURCES})
-target_link_libraries(gfxlab_modules PUBLIC gfxlab_student gfxlab_gl)
+target_link_libraries(gfxlab_modules PUBLIC gfxlab_gl)
 target_compile_definitions(gfxlab_modules PUBLIC GFXLAB_IMPL_NAME="${GFXLAB_IMPL}")
 gfxlab_warnings(gfxlab_modules)
 

@@ -12,6 +12,8 @@
 #include "core/errors.h"
 #include "core/paths.h"
 #include "core/timing.h"
+#include "grade/grader.h"
+#include "grade/report.h"
 #include "image/compare.h"
 #include "module/render.h"
 #include "modules/registry.h"
@@ -236,6 +238,51 @@ int run_compare(const CompareOptions& o, std::ostream& out, std::ostream& err) {
   return 0;
 }
 
+// ---- grade ---------------------------------------------------------------------------------------
+
+struct GradeCliOptions {
+  std::string modules;
+  std::string backend = "both";
+  std::string out_dir = "gfxlab-out/grade";
+  double timeout = 10;
+  int jobs = 1;
+  bool update_golden = false;
+  bool no_sandbox = false;
+};
+
+GradeOptions to_grade_options(const GradeCliOptions& o) {
+  GradeOptions g;
+  std::stringstream list(o.modules);
+  for (std::string item; std::getline(list, item, ',');) {
+    if (item.empty()) continue;
+    g.modules.push_back(find_module(item)->info().number);  // validates and normalises ("1" -> "01")
+  }
+  g.backend = o.backend;
+  g.timeout_seconds = o.timeout;
+  g.jobs = o.jobs;
+  g.allow_sandbox = !o.no_sandbox;
+  return g;
+}
+
+int run_grade(const GradeCliOptions& o, std::ostream& out) {
+  const GradeOptions options = to_grade_options(o);
+  if (o.update_golden) {
+    for (const fs::path& path : update_goldens(options)) out << "wrote " << path.string() << "\n";
+    return 0;
+  }
+  const std::vector<Check> checks = select_checks(options);
+  out << "grading " << checks.size() << " checks (" << GFXLAB_IMPL_NAME << " build, backend " << o.backend
+      << ", " << o.jobs << " job" << (o.jobs == 1 ? "" : "s") << ", " << o.timeout << " s per check)\n";
+  const GradeRun run = grade(checks, options, out);
+  out << "\n";
+  print_summary(run, out);
+  const fs::path dir = o.out_dir;
+  write_results_json(dir / "results.json", run);
+  write_report_html(dir / "report.html", run);
+  out << "wrote " << (dir / "results.json").string() << " and " << (dir / "report.html").string() << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
@@ -265,6 +312,32 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
       ->capture_default_str();
   compare->add_flag("--json", compare_opts.json, "print one JSON object");
 
+  GradeCliOptions grade_opts;
+  CLI::App* grade_cmd =
+      app.add_subcommand("grade", "grade the student code: every check in its own child process");
+  grade_cmd->add_option("--modules", grade_opts.modules, "comma-separated modules (default: all)");
+  grade_cmd->add_option("--backend", grade_opts.backend, "cpu, gl or both")
+      ->check(CLI::IsMember({"cpu", "gl", "both"}))
+      ->capture_default_str();
+  grade_cmd->add_option("--out,-o", grade_opts.out_dir, "directory for results.json and report.html")
+      ->capture_default_str();
+  grade_cmd->add_option("--timeout", grade_opts.timeout, "seconds per check (a check may set its own)")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+  grade_cmd->add_option("--jobs,-j", grade_opts.jobs, "checks run at once")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  grade_cmd->add_flag("--update-golden", grade_opts.update_golden,
+                      "write every golden image from this build (reference solutions only)");
+  grade_cmd->add_flag("--no-sandbox", grade_opts.no_sandbox,
+                      "plain child processes even where bubblewrap works");
+
+  std::string produce_name, produce_dir;
+  CLI::App* produce = app.add_subcommand("__produce", "internal: run one check's code under test");
+  produce->group("");  // hidden from --help
+  produce->add_option("check", produce_name)->required();
+  produce->add_option("dir", produce_dir)->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -286,6 +359,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (list->parsed()) return run_list(out);
     if (render->parsed()) return run_render(render_opts, out, err);
     if (compare->parsed()) return run_compare(compare_opts, out, err);
+    if (grade_cmd->parsed()) return run_grade(grade_opts, out);
+    if (produce->parsed()) return produce_check(produce_name, produce_dir);
   } catch (const UsageError& e) {
     err << "gfxlab: " << e.what() << "\n";
     return 2;

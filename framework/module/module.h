@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/stage_log.h"
+#include "module/check.h"
 #include "image/image.h"
 #include "module/parameters.h"
 #include "scene/scene.h"
@@ -66,6 +67,8 @@ class Module {
   /// GL version: draws into `target` (bound, viewport set, cleared to the background). `gl` holds the
   /// current context and its shader cache.
   virtual void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) = 0;
+  /// The module's graded checks (see module/check.h), in task order.
+  virtual std::vector<Check> checks() const { return {}; }
   /// Module-specific error measures of a CPU image against the GL image of the same request.
   virtual std::vector<Metric> metrics(const RenderRequest& request, const Image& cpu, const Image& gl) const {
     (void)request, (void)cpu, (void)gl;

@@ -11,6 +11,8 @@
 namespace gfxlab {
 
 std::unique_ptr<Module> make_dda_lines_module();
+/// Module 01's graded checks (framework/modules/dda_lines_checks.cpp).
+std::vector<Check> dda_lines_checks();
 
 /// Every module, in number order.
 std::vector<std::unique_ptr<Module>> all_modules();

@@ -1,0 +1,206 @@
+#include "grade/check_kinds.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/errors.h"
+#include "core/paths.h"
+#include "core/timing.h"
+#include "image/compare.h"
+#include "module/render.h"
+#include "modules/registry.h"
+
+namespace gfxlab {
+
+namespace {
+
+std::vector<std::string> parse_art(const std::string& block) {
+  std::vector<std::string> rows;
+  std::istringstream in(block);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto first = line.find_first_not_of(" \t");
+    if (first != std::string::npos)
+      rows.push_back(line.substr(first, line.find_last_not_of(" \t") - first + 1));
+  }
+  return rows;
+}
+
+/// The checks every artifact image must pass before it is compared: finite, and no stray writes.
+std::string sanity_problem(const Artifact& a) {
+  for (const auto& [name, image] : a.images)
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x)
+        for (int k = 0; k < 4; ++k)
+          if (!std::isfinite(image.at(x, y)[k]))
+            return "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") of the " + name +
+                   " image is " + (std::isnan(image.at(x, y)[k]) ? "NaN" : "infinite");
+  if (const auto it = a.values.find("out_of_bounds_writes"); it != a.values.end() && it->second > 0) {
+    std::ostringstream s;
+    s << static_cast<long long>(it->second) << " write(s) outside the framebuffer, the first at pixel ("
+      << static_cast<long long>(a.values.at("first_out_of_bounds_x")) << ", "
+      << static_cast<long long>(a.values.at("first_out_of_bounds_y")) << ")";
+    return s.str();
+  }
+  return "";
+}
+
+void record_framebuffer(const Framebuffer& fb, Artifact& a) {
+  a.values["out_of_bounds_writes"] = static_cast<double>(fb.out_of_bounds_writes());
+  const auto first = fb.first_out_of_bounds().value_or(std::pair{0, 0});
+  a.values["first_out_of_bounds_x"] = first.first;
+  a.values["first_out_of_bounds_y"] = first.second;
+}
+
+const Image& artifact_image(const Artifact& a, const std::string& name) {
+  const auto it = a.images.find(name);
+  if (it == a.images.end()) throw InputError("the check's result has no '" + name + "' image");
+  return it->second;
+}
+
+}  // namespace
+
+std::vector<std::string> raster_rows(const Image& image, const Color& background) {
+  std::vector<std::string> rows;
+  for (int y = image.height() - 1; y >= 0; --y) {
+    std::string row;
+    for (int x = 0; x < image.width(); ++x) {
+      bool drawn = false;
+      for (int k = 0; k < 4; ++k)
+        drawn = drawn || quantize_channel(image.at(x, y)[k]) != quantize_channel(background[k]);
+      row += drawn ? '#' : '.';
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string side_by_side(const std::vector<std::string>& expected, const std::vector<std::string>& actual) {
+  std::ostringstream out;
+  const std::size_t width = expected.empty() ? 8 : std::max<std::size_t>(8, expected[0].size());
+  out << "expected" << std::string(width - 8, ' ') << "   actual\n";
+  for (std::size_t i = 0; i < std::max(expected.size(), actual.size()); ++i) {
+    const std::string e = i < expected.size() ? expected[i] : "";
+    const std::string a = i < actual.size() ? actual[i] : "";
+    out << e << std::string(width > e.size() ? width - e.size() : 0, ' ') << "   " << a
+        << (e != a ? "   <-" : "") << "\n";
+  }
+  return out.str();
+}
+
+Check raster_check(const CheckHeader& header, const std::string& art,
+                   std::function<void(Framebuffer&)> draw) {
+  const std::vector<std::string> expected = parse_art(art);
+  const int width = static_cast<int>(expected.at(0).size()), height = static_cast<int>(expected.size());
+  Check check;
+  check.name = header.name;
+  check.task = header.task;
+  check.module = header.module;
+  check.points = header.points;
+  check.visibility = header.visibility;
+  check.backend = "cpu";
+  check.produce = [=](ProduceContext&) {
+    Framebuffer fb(width, height, false);
+    Stopwatch watch;
+    draw(fb);
+    Artifact a;
+    a.values["ms"] = watch.elapsed_ms();
+    record_framebuffer(fb, a);
+    a.images["actual"] = fb.color;
+    return a;
+  };
+  check.judge = [=](const Artifact& a, const JudgeContext&) {
+    Verdict v;
+    v.error_unit = "fraction of pixels wrong";
+    const Image& actual = artifact_image(a, "actual");
+    if (actual.width() != width || actual.height() != height)
+      throw InputError("the result has the wrong size");
+    const std::vector<std::string> got = raster_rows(actual, Color(0, 0, 0, 1));
+    std::size_t wrong = 0;
+    for (int r = 0; r < height; ++r)
+      for (int c = 0; c < width; ++c) wrong += got[r][c] != expected[r][c] ? 1 : 0;
+    v.error = static_cast<double>(wrong) / (width * height);
+    v.images.push_back({"actual", actual});
+    if (const std::string problem = sanity_problem(a); !problem.empty()) {
+      v.output = "failed: " + problem;
+      v.error = 1;
+    } else if (wrong == 0) {
+      v.score = header.points;
+      v.output = "passed: every pixel as expected\n" + side_by_side(expected, got);
+    } else {
+      v.output = "failed: " + std::to_string(wrong) +
+                 " pixel(s) differ ('#' drawn, '.' not; top row first)\n" + side_by_side(expected, got);
+    }
+    return v;
+  };
+  return check;
+}
+
+Check image_check(const CheckHeader& header, const std::string& backend, const std::string& scene_path,
+                  const std::vector<std::string>& settings, const ImageTolerance& tolerance,
+                  const std::string& golden_name) {
+  Check check;
+  check.name = header.name;
+  check.task = header.task;
+  check.module = header.module;
+  check.points = header.points;
+  check.visibility = header.visibility;
+  check.backend = backend;
+  const std::string module_number = header.module;
+  const std::string folder = find_module(module_number)->info().folder();
+  const std::string golden = "data/golden/" + folder + "/" + golden_name + ".png";
+  check.goldens = {golden};
+  check.produce = [=](ProduceContext& context) {
+    auto module = find_module(module_number);
+    const Scene scene = load_scene(resolve_path(scene_path));
+    ParameterValues params(module->info().parameters);
+    for (const std::string& s : settings) params.set_assignment(s);
+    RenderOutput out = backend == "gl"
+                           ? render_gl(*module, scene, scene.width, scene.height, params, context.gl())
+                           : render_cpu(*module, scene, scene.width, scene.height, params);
+    Artifact a;
+    a.values["ms"] = out.milliseconds;
+    a.values["out_of_bounds_writes"] = static_cast<double>(out.out_of_bounds_writes);
+    a.values["first_out_of_bounds_x"] = 0;
+    a.values["first_out_of_bounds_y"] = 0;
+    a.images["actual"] = std::move(out.image);
+    return a;
+  };
+  check.judge = [=](const Artifact& a, const JudgeContext& context) {
+    Verdict v;
+    v.error_unit = "fraction of pixels over tolerance";
+    const Image& actual = artifact_image(a, "actual");
+    const Image& expected = context.golden(golden);
+    v.images = {{"expected (golden)", expected}, {"actual", actual}};
+    if (actual.width() != expected.width() || actual.height() != expected.height()) {
+      v.error = 1;
+      v.output = "failed: the image is " + std::to_string(actual.width()) + "x" +
+                 std::to_string(actual.height()) + ", the golden " + std::to_string(expected.width()) + "x" +
+                 std::to_string(expected.height());
+      return v;
+    }
+    if (const std::string problem = sanity_problem(a); !problem.empty()) {
+      v.error = 1;
+      v.output = "failed: " + problem;
+      return v;
+    }
+    const ImageDiff diff = compare_images(actual, expected, tolerance.max_channel);
+    const double fraction = static_cast<double>(diff.differing_pixels) / (actual.width() * actual.height());
+    v.error = fraction;
+    v.images.push_back({"difference", difference_heat_map(actual, expected)});
+    std::ostringstream s;
+    s << scene_path << " (" << backend << (settings.empty() ? "" : ", ");
+    for (std::size_t i = 0; i < settings.size(); ++i) s << (i ? ", " : "") << settings[i];
+    s << "): " << diff.differing_pixels << " pixel(s) differ from the golden by more than "
+      << tolerance.max_channel << " step(s) (" << fraction * 100 << "%, allowed "
+      << tolerance.max_fraction_over * 100 << "%); max abs " << diff.max_abs_any() << ", mean abs "
+      << diff.mean_abs_rgb();
+    const bool ok = fraction <= tolerance.max_fraction_over;
+    v.score = ok ? header.points : 0;
+    v.output = (ok ? "passed: " : "failed: ") + s.str();
+    return v;
+  };
+  return check;
+}
+
+}  // namespace gfxlab

@@ -1,0 +1,51 @@
+#pragma once
+// The kinds of graded check every module builds its checks from.
+//
+//  - raster_check: function level. Runs a drawing function on a small framebuffer and expects an
+//    exact pixel set, written as ASCII art ('#' drawn, '.' not, top row first); on failure the
+//    output shows the expected and the actual raster side by side.
+//  - image_check: image level. Renders a scene with the CPU or the GL version and compares it with
+//    a golden image under a tolerance; the report shows expected, actual and a difference heat map.
+// Both fail, naming what happened, on a non-finite pixel or a write outside the framebuffer.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "module/check.h"
+
+namespace gfxlab {
+
+/// The common fields of a check.
+struct CheckHeader {
+  std::string name;
+  std::string task;
+  std::string module;
+  double points = 0;
+  Visibility visibility = Visibility::Visible;
+};
+
+/// A function-level check: `draw` fills a framebuffer of the art's size (cleared to black, no depth);
+/// the drawn pixels must be exactly the art's '#'s.
+Check raster_check(const CheckHeader& header, const std::string& art, std::function<void(Framebuffer&)> draw);
+
+/// How close an image must be to its golden: a pixel is "over" when some channel differs by more
+/// than `max_channel` 8-bit steps; the check passes when at most `max_fraction_over` of pixels are over.
+struct ImageTolerance {
+  int max_channel = 0;
+  double max_fraction_over = 0.0;
+};
+
+/// An image-level check: renders `scene` (a project path) with `backend` and `settings`
+/// ("name=value"), compares with the golden at data/golden/<folder>/<golden_name>.png.
+Check image_check(const CheckHeader& header, const std::string& backend, const std::string& scene,
+                  const std::vector<std::string>& settings, const ImageTolerance& tolerance,
+                  const std::string& golden_name);
+
+/// The drawn pixels of an image as ASCII-art rows (top row first): '#' where it differs from `background`.
+std::vector<std::string> raster_rows(const Image& image, const Color& background);
+
+/// Expected and actual rows side by side, marking rows that differ with "<-".
+std::string side_by_side(const std::vector<std::string>& expected, const std::vector<std::string>& actual);
+
+}  // namespace gfxlab

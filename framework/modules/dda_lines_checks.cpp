@@ -1,0 +1,195 @@
+// Module 01's graded checks: which task each tests, its points and its expectation.
+#include <cmath>
+#include <limits>
+
+#include "grade/check_kinds.h"
+#include "modules/dda_lines.h"
+#include "modules/registry.h"
+
+namespace gfxlab {
+
+namespace {
+
+using DrawLine = void (*)(const Line&, Framebuffer&);
+
+Line white(float x0, float y0, float x1, float y1) {
+  return {{{x0, y0}, Color(1, 1, 1, 1)}, {{x1, y1}, Color(1, 1, 1, 1)}};
+}
+
+CheckHeader header(const std::string& task, double points, const std::string& what,
+                   Visibility visibility = Visibility::Visible) {
+  return {task + " " + what, task, "01", points, visibility};
+}
+
+/// Draws `lines` with `draw`, one after another.
+std::function<void(Framebuffer&)> drawing(DrawLine draw, std::vector<Line> lines) {
+  return [=](Framebuffer& fb) {
+    for (const Line& line : lines) draw(line, fb);
+  };
+}
+
+/// Extreme lines on a 16x12 framebuffer: a row from -1e9 to 1e9, a NaN line, a zero-length line,
+/// a vertical line along the left border, a slope of 1e-6 and one of 1e6.
+std::vector<Line> extreme_lines() {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  return {white(-1e9f, 10.5f, 1e9f, 10.5f),        white(nan, 3.0f, 8.0f, nan),
+          white(7.5f, 5.5f, 7.5f, 5.5f),           white(0.5f, 1.5f, 0.5f, 8.5f),
+          white(2.5f, 1.5f, 14.5f, 1.5f + 12e-6f), white(12.5f, 3.5f, 12.5f + 5e-6f, 8.5f)};
+}
+
+void add_cpu_checks(std::vector<Check>& checks, const std::string& task, const std::string& algorithm,
+                    DrawLine draw, const char* shallow, const char* steep, const char* tie,
+                    const char* extremes) {
+  checks.push_back(raster_check(header(task, 4, algorithm + ": shallow line, pixel centre to centre"),
+                                shallow, drawing(draw, {white(1.5f, 1.5f, 6.5f, 3.5f)})));
+  checks.push_back(raster_check(header(task, 4, algorithm + ": steep line drawn right to left, downwards"),
+                                steep, drawing(draw, {white(5.5f, 5.5f, 2.5f, 0.5f)})));
+  checks.push_back(
+      raster_check(header(task, 4, algorithm + ": slope 1/2 through a tie"), tie,
+                   drawing(draw, {white(0.5f, 0.5f, 2.5f, 1.5f), white(0.5f, 3.5f, 4.5f, 5.5f)})));
+  checks.push_back(
+      raster_check(header(task, 5, algorithm + ": extreme lines (1e9 off screen, NaN, slopes 1e-6, 1e6)"),
+                   extremes, drawing(draw, extreme_lines())));
+}
+
+}  // namespace
+
+std::vector<Check> dda_lines_checks() {
+  std::vector<Check> checks;
+  const std::string dir = "data/scenes/01_dda_lines/";
+  const ImageTolerance exact{0, 0.0};
+  // GL against its own golden: the same llvmpipe draws the same pixels; colours may round one step apart.
+  const ImageTolerance gl_tolerance{1, 0.0};
+
+  // 01.1 DDA: v = 1, 1.4, 1.8, 2.2, 2.6, 3.0 rounded; steep lines swap x and y; ties round up.
+  add_cpu_checks(checks, "01.1", "dda", dda_lines::draw_line_dda, R"(
+      ........
+      .....##.
+      ...##...
+      .##.....
+      ........)",
+                 R"(
+      .....#.
+      ....#..
+      ....#..
+      ...#...
+      ...#...
+      ..#....)",
+                 R"(
+      ...##
+      .##..
+      #....
+      .....
+      .##..
+      #....)",
+                 R"(
+      ................
+      ################
+      ................
+      #...........#...
+      #...........#...
+      #...........#...
+      #......#....#...
+      #...........#...
+      #...........#...
+      #...............
+      #.#############.
+      ................)");
+  checks.push_back(image_check(header("01.1", 4, "dda: star scene (cpu)"), "cpu", dir + "star.json",
+                               {"algorithm=dda"}, exact, "star-cpu-dda"));
+  checks.push_back(image_check(header("01.1", 4, "dda: clipped scene (cpu)", Visibility::AfterDueDate), "cpu",
+                               dir + "clipped.json", {"algorithm=dda"}, exact, "clipped-cpu-dda"));
+
+  // 01.2 Bresenham: the same as DDA except at ties (D == 0 does not advance).
+  add_cpu_checks(checks, "01.2", "bresenham", dda_lines::draw_line_bresenham, R"(
+      ........
+      .....##.
+      ...##...
+      .##.....
+      ........)",
+                 R"(
+      .....#.
+      ....#..
+      ....#..
+      ...#...
+      ...#...
+      ..#....)",
+                 R"(
+      ....#
+      ..##.
+      ##...
+      .....
+      ..#..
+      ##...)",
+                 R"(
+      ................
+      ################
+      ................
+      #...........#...
+      #...........#...
+      #...........#...
+      #......#....#...
+      #...........#...
+      #...........#...
+      #...............
+      #.#############.
+      ................)");
+  checks.push_back(image_check(header("01.2", 4, "bresenham: star scene (cpu)"), "cpu", dir + "star.json",
+                               {"algorithm=bresenham"}, exact, "star-cpu-bresenham"));
+  checks.push_back(image_check(header("01.2", 4, "bresenham: clipped scene (cpu)", Visibility::AfterDueDate),
+                               "cpu", dir + "clipped.json", {"algorithm=bresenham"}, exact,
+                               "clipped-cpu-bresenham"));
+
+  // 01.3 diamond exit: half-open at the end; a zero-length line draws nothing; llvmpipe's quirks.
+  checks.push_back(raster_check(header("01.3", 3, "diamond: half-open at the end, zero length draws nothing"),
+                                R"(
+      .......
+      .####..
+      .......
+      .......)",
+                                drawing(dda_lines::draw_line_diamond_exit,
+                                        {white(1.5f, 2.5f, 5.5f, 2.5f), white(3.5f, 0.5f, 3.5f, 0.5f)})));
+  checks.push_back(raster_check(header("01.3", 3, "diamond: vertical downwards, row boundary (llvmpipe)"), R"(
+      ........
+      ........
+      .#......
+      .#......
+      .#......
+      ..######
+      ........)",
+                                drawing(dda_lines::draw_line_diamond_exit,
+                                        {white(1.5f, 5.5f, 1.5f, 1.5f), white(2.0f, 2.0f, 8.0f, 2.0f)})));
+  checks.push_back(
+      raster_check(header("01.3", 3, "diamond: extreme lines (1e9 off screen, NaN, slopes 1e-6, 1e6)"),
+                   R"(
+      ................
+      ################
+      ................
+      ................
+      #...........#...
+      #...........#...
+      #...........#...
+      #...........#...
+      #...........#...
+      #...............
+      #.############..
+      ................)",
+                   drawing(dda_lines::draw_line_diamond_exit, extreme_lines())));
+  for (const char* scene : {"octants", "solid", "interpolated", "star", "clipped", "subpixel"}) {
+    const Visibility visibility = std::string(scene) == "subpixel" ? Visibility::Hidden : Visibility::Visible;
+    checks.push_back(image_check(
+        header("01.3", 3.5, std::string("diamond: ") + scene + " scene (cpu)", visibility), "cpu",
+        dir + scene + ".json", {"algorithm=diamond"}, exact, std::string(scene) + "-cpu-diamond"));
+  }
+
+  // 01.4 GL: every bundled scene, against GL's golden.
+  for (const char* scene : {"octants", "solid", "interpolated", "star", "clipped", "subpixel"}) {
+    const Visibility visibility = std::string(scene) == "subpixel" ? Visibility::Hidden : Visibility::Visible;
+    checks.push_back(image_check(header("01.4", std::string(scene) == "star" ? 5 : 3,
+                                        std::string("gl: ") + scene + " scene (gl)", visibility),
+                                 "gl", dir + scene + ".json", {}, gl_tolerance, std::string(scene) + "-gl"));
+  }
+  return checks;
+}
+
+}  // namespace gfxlab
