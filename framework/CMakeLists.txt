@@ -39,18 +39,19 @@ if(NOT STUDENT_SOURCES)
   message(FATAL_ERROR "GFXLAB_IMPL: no student sources (*/*.cpp) under ${GFXLAB_IMPL_DIR}")
 endif()
 
-# gfxlab_add_student(<name> <sources>...): an object library of student code.
-function(gfxlab_add_student name)
-  add_library(${name} OBJECT ${ARGN})
+# gfxlab_add_student(<name> <implementation name> <sources>...): an object library of student code,
+# which also records the implementation's name (module/implementation.h).
+function(gfxlab_add_student name implementation)
+  add_library(${name} OBJECT ${ARGN} "${CMAKE_SOURCE_DIR}/framework/student/implementation_name.cpp")
   target_link_libraries(${name} PUBLIC gfxlab_gl)
+  target_compile_definitions(${name} PRIVATE GFXLAB_STUDENT_IMPL="${implementation}")
   gfxlab_warnings(${name})
 endfunction()
-gfxlab_add_student(gfxlab_student ${STUDENT_SOURCES})
+gfxlab_add_student(gfxlab_student "${GFXLAB_IMPL}" ${STUDENT_SOURCES})
 
 gfxlab_glob(MODULE_SOURCES module modules grade)
 add_library(gfxlab_modules STATIC ${MODULE_SOURCES})
 target_link_libraries(gfxlab_modules PUBLIC gfxlab_gl)
-target_compile_definitions(gfxlab_modules PUBLIC GFXLAB_IMPL_NAME="${GFXLAB_IMPL}")
 gfxlab_warnings(gfxlab_modules)
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS "cli/*.cpp")

@@ -15,6 +15,7 @@
 #include "grade/grader.h"
 #include "grade/report.h"
 #include "image/compare.h"
+#include "module/implementation.h"
 #include "module/render.h"
 #include "modules/registry.h"
 
@@ -271,7 +272,7 @@ int run_grade(const GradeCliOptions& o, std::ostream& out) {
     return 0;
   }
   const std::vector<Check> checks = select_checks(options);
-  out << "grading " << checks.size() << " checks (" << GFXLAB_IMPL_NAME << " build, backend " << o.backend
+  out << "grading " << checks.size() << " checks (" << student_implementation() << " build, backend " << o.backend
       << ", " << o.jobs << " job" << (o.jobs == 1 ? "" : "s") << ", " << o.timeout << " s per check)\n";
   const GradeRun run = grade(checks, options, out);
   out << "\n";
@@ -288,7 +289,7 @@ int run_grade(const GradeCliOptions& o, std::ostream& out) {
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   CLI::App app{"gfxlab: every lecture algorithm twice, in software and on the GL pipeline"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("gfxlab (student code: ") + GFXLAB_IMPL_NAME + ")");
+  app.set_version_flag("--version", std::string("gfxlab (student code: ") + student_implementation() + ")");
 
   CLI::App* list = app.add_subcommand("list", "list the modules, their tasks, parameters and scenes");
 

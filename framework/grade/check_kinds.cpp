@@ -161,8 +161,8 @@ Check image_check(const CheckHeader& header, const std::string& backend, const s
     Artifact a;
     a.values["ms"] = out.milliseconds;
     a.values["out_of_bounds_writes"] = static_cast<double>(out.out_of_bounds_writes);
-    a.values["first_out_of_bounds_x"] = 0;
-    a.values["first_out_of_bounds_y"] = 0;
+    a.values["first_out_of_bounds_x"] = out.first_out_of_bounds.first;
+    a.values["first_out_of_bounds_y"] = out.first_out_of_bounds.second;
     a.images["actual"] = std::move(out.image);
     return a;
   };

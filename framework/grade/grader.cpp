@@ -15,6 +15,7 @@
 #include "grade/artifact_io.h"
 #include "grade/sandbox.h"
 #include "module/gl_session.h"
+#include "module/implementation.h"
 #include "modules/registry.h"
 
 namespace gfxlab {
@@ -176,6 +177,14 @@ std::vector<Check> select_checks(const GradeOptions& options) {
 GradeRun grade(const std::vector<Check>& checks, const GradeOptions& options, std::ostream& progress) {
   GradeRun run;
   const auto start = std::chrono::steady_clock::now();
+#if defined(__SANITIZE_ADDRESS__)
+  // No RLIMIT_AS under AddressSanitizer (it reserves terabytes of shadow): cap allocations instead,
+  // so a runaway allocation still fails as std::bad_alloc in the child.
+  const std::string asan = "allocator_may_return_null=1:max_allocation_size_mb=" +
+                           std::to_string(options.address_space_bytes >> 20);
+  const char* old = std::getenv("ASAN_OPTIONS");
+  setenv("ASAN_OPTIONS", (old && *old ? std::string(old) + ":" + asan : asan).c_str(), 1);
+#endif
   run.sandboxed = options.allow_sandbox && sandbox_available();
   if (!run.sandboxed) {
     run.notes.push_back(
@@ -252,11 +261,11 @@ CheckResult run_check_in_process(const Check& check) {
 }
 
 std::vector<fs::path> update_goldens(const GradeOptions& options) {
-  if (std::string(GFXLAB_IMPL_NAME) != "solutions")
+  if (!is_reference_build())
     throw UsageError(
         std::string("--update-golden needs a build of the reference solutions (this one is built with "
                     "GFXLAB_IMPL=") +
-        GFXLAB_IMPL_NAME + ")");
+        student_implementation() + ")");
   std::vector<fs::path> written;
   GradeOptions all = options;
   for (const auto& module : all_modules()) {

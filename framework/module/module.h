@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "core/stage_log.h"
-#include "module/check.h"
 #include "image/image.h"
+#include "module/check.h"
 #include "module/parameters.h"
 #include "scene/scene.h"
 

@@ -36,6 +36,7 @@ RenderOutput render_cpu(Module& module, const Scene& scene, int width, int heigh
 
   out.out_of_bounds_writes = framebuffer.out_of_bounds_writes();
   if (const auto first = framebuffer.first_out_of_bounds()) {
+    out.first_out_of_bounds = *first;
     out.log.warn(std::to_string(out.out_of_bounds_writes) +
                  " write(s) outside the framebuffer, the first at (" + std::to_string(first->first) + ", " +
                  std::to_string(first->second) + ")");

@@ -15,7 +15,8 @@ struct RenderOutput {
   std::optional<DepthBuffer> depth;  ///< only for scenes that need depth
   double milliseconds = 0;           ///< the module's render call (GL: up to glFinish; no read-back)
   StageLog log;
-  std::size_t out_of_bounds_writes = 0;  ///< CPU only: writes that fell outside the framebuffer
+  std::size_t out_of_bounds_writes = 0;           ///< CPU only: writes that fell outside the framebuffer
+  std::pair<int, int> first_out_of_bounds{0, 0};  ///< CPU only: the first such pixel
 };
 
 /// Renders with the module's CPU version into a framebuffer cleared to the scene's background.
