@@ -27,7 +27,7 @@ target_link_libraries(gfxlab_framework_tests PRIVATE gfxlab_gl glfw GTest::gtest
 if(MODULE_TEST_SOURCES)
   gfxlab_test_binary(gfxlab_tests ${MODULE_TEST_SOURCES})
   target_link_libraries(gfxlab_tests PRIVATE gfxlab_cli gfxlab_student GTest::gtest GTest::gmock GTest::gtest_main)
-  target_compile_definitions(gfxlab_tests PRIVATE GFXLAB_BINARY="$<TARGET_FILE:gfxlab>")
+  target_compile_definitions(gfxlab_tests PRIVATE GFXLAB_BINARY="$<TARGET_FILE:gfxlab>" GFXLAB_CMAKE="${CMAKE_COMMAND}")
   add_dependencies(gfxlab_tests gfxlab)
 endif()
 

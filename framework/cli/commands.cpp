@@ -13,6 +13,7 @@
 #include "core/paths.h"
 #include "core/timing.h"
 #include "grade/grader.h"
+#include "grade/handout.h"
 #include "grade/report.h"
 #include "image/compare.h"
 #include "module/implementation.h"
@@ -272,8 +273,9 @@ int run_grade(const GradeCliOptions& o, std::ostream& out) {
     return 0;
   }
   const std::vector<Check> checks = select_checks(options);
-  out << "grading " << checks.size() << " checks (" << student_implementation() << " build, backend " << o.backend
-      << ", " << o.jobs << " job" << (o.jobs == 1 ? "" : "s") << ", " << o.timeout << " s per check)\n";
+  out << "grading " << checks.size() << " checks (" << student_implementation() << " build, backend "
+      << o.backend << ", " << o.jobs << " job" << (o.jobs == 1 ? "" : "s") << ", " << o.timeout
+      << " s per check)\n";
   const GradeRun run = grade(checks, options, out);
   out << "\n";
   print_summary(run, out);
@@ -333,6 +335,11 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   grade_cmd->add_flag("--no-sandbox", grade_opts.no_sandbox,
                       "plain child processes even where bubblewrap works");
 
+  std::string handout_dir;
+  CLI::App* handout = app.add_subcommand(
+      "handout", "write the student tree: no solutions/, no hidden checks' goldens, no grader tests");
+  handout->add_option("--out,-o", handout_dir, "directory to create")->required();
+
   std::string produce_name, produce_dir;
   CLI::App* produce = app.add_subcommand("__produce", "internal: run one check's code under test");
   produce->group("");  // hidden from --help
@@ -361,6 +368,11 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (render->parsed()) return run_render(render_opts, out, err);
     if (compare->parsed()) return run_compare(compare_opts, out, err);
     if (grade_cmd->parsed()) return run_grade(grade_opts, out);
+    if (handout->parsed()) {
+      const auto files = write_handout(handout_dir);
+      out << "wrote the student tree to " << handout_dir << " (" << files.size() << " files)\n";
+      return 0;
+    }
     if (produce->parsed()) return produce_check(produce_name, produce_dir);
   } catch (const UsageError& e) {
     err << "gfxlab: " << e.what() << "\n";
