@@ -14,18 +14,6 @@ namespace gfxlab {
 
 namespace {
 
-std::vector<std::string> parse_art(const std::string& block) {
-  std::vector<std::string> rows;
-  std::istringstream in(block);
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto first = line.find_first_not_of(" \t");
-    if (first != std::string::npos)
-      rows.push_back(line.substr(first, line.find_last_not_of(" \t") - first + 1));
-  }
-  return rows;
-}
-
 /// The checks every artifact image must pass before it is compared: finite, and no stray writes.
 std::string sanity_problem(const Artifact& a) {
   for (const auto& [name, image] : a.images)
@@ -60,6 +48,18 @@ const Image& artifact_image(const Artifact& a, const std::string& name) {
 
 }  // namespace
 
+std::vector<std::string> art_rows(const std::string& block) {
+  std::vector<std::string> rows;
+  std::istringstream in(block);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto first = line.find_first_not_of(" \t");
+    if (first != std::string::npos)
+      rows.push_back(line.substr(first, line.find_last_not_of(" \t") - first + 1));
+  }
+  return rows;
+}
+
 std::vector<std::string> raster_rows(const Image& image, const Color& background) {
   std::vector<std::string> rows;
   for (int y = image.height() - 1; y >= 0; --y) {
@@ -90,7 +90,7 @@ std::string side_by_side(const std::vector<std::string>& expected, const std::ve
 
 Check raster_check(const CheckHeader& header, const std::string& art,
                    std::function<void(Framebuffer&)> draw) {
-  const std::vector<std::string> expected = parse_art(art);
+  const std::vector<std::string> expected = art_rows(art);
   const int width = static_cast<int>(expected.at(0).size()), height = static_cast<int>(expected.size());
   Check check;
   check.name = header.name;

@@ -42,6 +42,9 @@ Check image_check(const CheckHeader& header, const std::string& backend, const s
                   const std::vector<std::string>& settings, const ImageTolerance& tolerance,
                   const std::string& golden_name);
 
+/// Splits an ASCII-art block into rows (blank lines and indentation ignored).
+std::vector<std::string> art_rows(const std::string& block);
+
 /// The drawn pixels of an image as ASCII-art rows (top row first): '#' where it differs from `background`.
 std::vector<std::string> raster_rows(const Image& image, const Color& background);
 

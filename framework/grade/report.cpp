@@ -247,6 +247,11 @@ void write_report_html(const fs::path& file, const GradeRun& run) {
     }
     html << "</section>\n";
   }
+  // Counts for the browser test (tests/grade/report_browser_test.cpp), set once everything has loaded.
+  html << "<script>window.addEventListener('load',function(){var b=document.body,i=document.images,n=0;"
+       << "for(var k=0;k<i.length;++k)if(i[k].complete&&i[k].naturalWidth>0)++n;"
+       << "b.dataset.imagesTotal=i.length;b.dataset.imagesLoaded=n;"
+       << "b.dataset.plotPoints=document.querySelectorAll('svg.plot .point').length;});</script>\n";
   html << "</body></html>\n";
   if (file.has_parent_path()) fs::create_directories(file.parent_path());
   std::ofstream out(file);
