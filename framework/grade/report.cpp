@@ -86,7 +86,7 @@ std::string plot_svg(const std::vector<const CheckResult*>& results) {
     const double x = px(std::pow(10.0, e));
     svg << "<line x1=\"" << x << "\" y1=\"" << h - bottom << "\" x2=\"" << x << "\" y2=\"" << h - bottom + 5
         << "\" stroke=\"#333\"/><text x=\"" << x << "\" y=\"" << h - bottom + 18
-        << "\" font-size=\"11\" text-anchor=\"middle\">" << number(std::pow(10.0, e)) << "</text>\n";
+        << "\" font-size=\"11\" text-anchor=\"middle\">" << number(std::pow(10.0, e), 6) << "</text>\n";
   }
   for (double f : {0.0, 0.25, 0.5, 0.75, 1.0})
     svg << "<text x=\"" << left - 6 << "\" y=\"" << py(f) + 4 << "\" font-size=\"11\" text-anchor=\"end\">"
@@ -209,6 +209,7 @@ void write_report_html(const fs::path& file, const GradeRun& run) {
        << "<style>body{font-family:sans-serif;margin:2em;max-width:1100px}table{border-collapse:collapse}"
        << "td,th{border:1px solid #ccc;padding:3px "
           "8px;text-align:left}.pass{color:#1e8449}.fail{color:#c0392b}"
+       << "td:not(:first-child){white-space:nowrap}"
        << "pre{background:#f6f6f6;padding:6px;overflow-x:auto}figure{display:inline-block;margin:4px}"
        << "img{image-rendering:pixelated;border:1px solid #999;max-width:320px}"
        << "figcaption{font-size:12px;text-align:center}</style></head><body>\n";
