@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/errors.h"
 
@@ -30,6 +31,11 @@ Image::Image(int width, int height, Color fill) : width_(width), height_(height)
                      " is out of range (1.." + std::to_string(kMaxImageSide) + " per side)");
   }
   pixels_.assign(static_cast<std::size_t>(width) * height, fill);
+}
+
+void Image::throw_outside(int x, int y) const {
+  throw std::out_of_range("pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
+                          std::to_string(width_) + "x" + std::to_string(height_) + " image");
 }
 
 void Image::fill(Color c) {

@@ -36,9 +36,11 @@ class Image {
   bool empty() const { return pixels_.empty(); }
   bool contains(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
 
-  /// Unchecked access to pixel (x, y); (0, 0) is bottom-left.
-  Color& at(int x, int y) { return pixels_[static_cast<std::size_t>(y) * width_ + x]; }
-  const Color& at(int x, int y) const { return pixels_[static_cast<std::size_t>(y) * width_ + x]; }
+  /// Pixel (x, y); (0, 0) is bottom-left. Checked: a pixel outside the image throws
+  /// std::out_of_range naming it, so a stray write fails a check with its coordinates instead of
+  /// corrupting memory.
+  Color& at(int x, int y) { return pixels_[index(x, y)]; }
+  const Color& at(int x, int y) const { return pixels_[index(x, y)]; }
 
   /// Sets every pixel to `c`.
   void fill(Color c);
@@ -54,6 +56,12 @@ class Image {
   static Image from_rgba8_bottom_up(int width, int height, const std::uint8_t* rgba);
 
  private:
+  std::size_t index(int x, int y) const {
+    if (!contains(x, y)) throw_outside(x, y);
+    return static_cast<std::size_t>(y) * width_ + x;
+  }
+  [[noreturn]] void throw_outside(int x, int y) const;
+
   int width_ = 0;
   int height_ = 0;
   std::vector<Color> pixels_;

@@ -72,3 +72,21 @@ TEST(Framebuffer, OutOfBoundsWritesAreDroppedAndTheFirstIsNamed) {
 
 }  // namespace
 }  // namespace gfxlab
+
+namespace gfxlab {
+namespace {
+
+TEST(Image, AccessOutsideTheImageThrowsNamingThePixel) {
+  Image image(4, 3);
+  try {
+    image.at(4, 1) = Color(1);
+    FAIL() << "expected std::out_of_range";
+  } catch (const std::out_of_range& e) {
+    EXPECT_STREQ(e.what(), "pixel (4, 1) is outside the 4x3 image");
+  }
+  EXPECT_THROW(static_cast<const Image&>(image).at(0, -1), std::out_of_range);
+  EXPECT_NO_THROW(image.at(3, 2));
+}
+
+}  // namespace
+}  // namespace gfxlab

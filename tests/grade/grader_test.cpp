@@ -125,6 +125,7 @@ INSTANTIATE_TEST_SUITE_P(Fixtures, BrokenSubmission,
                                            Broken{"nan_colour", "01.2", "is NaN"},
                                            Broken{"out_of_bounds", "01.3",
                                                   "outside the framebuffer, the first at pixel ("},
+                                           Broken{"raw_write", "01.2", "is outside the"},
                                            Broken{"huge_alloc", "01.4", "std::bad_alloc"},
                                            Broken{"cheater", "01.1", "pixel(s) differ"}),
                          [](const auto& param_info) { return std::string(param_info.param.fixture); });
