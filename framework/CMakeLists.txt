@@ -4,6 +4,7 @@
 #   gfxlab_modules  module/ modules/ grade/         (module interface, registry, wiring, grader)
 #   gfxlab_student  the student code chosen by GFXLAB_IMPL (assignments/, solutions/ or a submission),
 #                   an object library linked into each executable
+#   gfxlab_viewer   viewer/                         (`gfxlab view`: GLFW window, Dear ImGui)
 #   gfxlab_cli      cli/                            (the `gfxlab` command's subcommands)
 set(GFXLAB_FRAMEWORK_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
@@ -54,8 +55,15 @@ add_library(gfxlab_modules STATIC ${MODULE_SOURCES})
 target_link_libraries(gfxlab_modules PUBLIC gfxlab_gl)
 gfxlab_warnings(gfxlab_modules)
 
+# Dear ImGui's headers come from the pkg-config target's include directory, which CMake passes as -isystem
+# (imported targets' include directories are system ones), so they are exempt from our warnings.
+gfxlab_glob(VIEWER_SOURCES viewer)
+add_library(gfxlab_viewer STATIC ${VIEWER_SOURCES})
+target_link_libraries(gfxlab_viewer PUBLIC gfxlab_modules PRIVATE glfw PkgConfig::IMGUI)
+gfxlab_warnings(gfxlab_viewer)
+
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS "cli/*.cpp")
 list(FILTER CLI_SOURCES EXCLUDE REGEX "/main\\.cpp$")
 add_library(gfxlab_cli STATIC ${CLI_SOURCES})
-target_link_libraries(gfxlab_cli PUBLIC gfxlab_modules CLI11::CLI11)
+target_link_libraries(gfxlab_cli PUBLIC gfxlab_modules gfxlab_viewer CLI11::CLI11)
 gfxlab_warnings(gfxlab_cli)

@@ -41,6 +41,7 @@ step "window tests under xvfb-run"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DGFXLAB_IMPL=solutions >/dev/null
 cmake --build build -j"$jobs"
 xvfb-run -a -s "-screen 0 1280x1024x24" ./build/tests/gfxlab_framework_tests --gtest_filter='*Window*'
+xvfb-run -a -s "-screen 0 1920x1080x24" ./build/tests/gfxlab_tests --gtest_filter='Viewer*'
 
 step "reference solutions: every test"
 cd build

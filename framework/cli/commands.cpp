@@ -19,6 +19,7 @@
 #include "module/implementation.h"
 #include "module/render.h"
 #include "modules/registry.h"
+#include "viewer/viewer.h"
 
 namespace gfxlab {
 
@@ -286,6 +287,36 @@ int run_grade(const GradeCliOptions& o, std::ostream& out) {
   return 0;
 }
 
+// ---- view ----------------------------------------------------------------------------------------
+
+struct ViewCliOptions {
+  ViewerOptions viewer;
+  std::string size;     ///< "WxH" render size
+  std::string window;   ///< "WxH" window size
+  std::string inspect;  ///< "X,Y" image pixel
+  bool no_grid = false;
+};
+
+int run_view(ViewCliOptions o, std::ostream& out, std::ostream& err) {
+  if (!o.size.empty()) std::tie(o.viewer.width, o.viewer.height) = parse_size(o.size);
+  if (!o.window.empty()) {
+    try {
+      std::tie(o.viewer.window_width, o.viewer.window_height) = parse_size(o.window);
+    } catch (const UsageError&) {
+      throw UsageError("--window: expected WxH, got '" + o.window + "'");
+    }
+  }
+  if (!o.inspect.empty()) {
+    char comma = 0;
+    std::istringstream in(o.inspect);
+    if (!(in >> o.viewer.inspect_x >> comma >> o.viewer.inspect_y) || comma != ',' || !in.eof() ||
+        o.viewer.inspect_x < 0 || o.viewer.inspect_y < 0)
+      throw UsageError("--inspect: expected X,Y (an image pixel), got '" + o.inspect + "'");
+  }
+  o.viewer.grid = !o.no_grid;
+  return run_viewer(o.viewer, out, err);
+}
+
 }  // namespace
 
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
@@ -335,6 +366,37 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   grade_cmd->add_flag("--no-sandbox", grade_opts.no_sandbox,
                       "plain child processes even where bubblewrap works");
 
+  ViewCliOptions view_opts;
+  CLI::App* view = app.add_subcommand("view",
+                                      "the live viewer: CPU / GL / side by side / difference / wipe, pixel "
+                                      "grid, hot reload (needs a display)");
+  view->add_option("--module,-m", view_opts.viewer.module, "module number (01) or slug")
+      ->capture_default_str();
+  view->add_option("--scene", view_opts.viewer.scene,
+                   "scene file (default: the module's first bundled scene)");
+  view->add_option("--set", view_opts.viewer.sets, "parameter value name=value (repeatable)");
+  view->add_option("--mode", view_opts.viewer.mode, "cpu, gl, split, diff or wipe")
+      ->check(CLI::IsMember({"cpu", "gl", "split", "diff", "wipe"}))
+      ->capture_default_str();
+  view->add_option("--size", view_opts.size, "render size WxH (default: the scene's)");
+  view->add_option("--pixel-scale", view_opts.viewer.pixel_scale,
+                   "render at 1/N of the viewport and show each pixel N x N (1, 2, 4 ... 32)");
+  view->add_option("--zoom", view_opts.viewer.zoom, "screen pixels per image pixel at a fixed size (0: fit)")
+      ->check(CLI::Range(0, 32));
+  view->add_flag("--no-grid", view_opts.no_grid, "no grid lines or pixel centres");
+  view->add_flag("--overlay", view_opts.viewer.overlay, "draw the scene's ideal lines over the pixels");
+  view->add_option("--window", view_opts.window, "window size WxH (default 1280x720)");
+  view->add_option("--ui-scale", view_opts.viewer.ui_scale, "UI scale for projectors")
+      ->check(CLI::Range(0.5, 4.0));
+  view->add_option("--inspect", view_opts.inspect, "screenshots: show the inspector for image pixel X,Y");
+  view->add_option("--screenshot", view_opts.viewer.screenshot, "write the window to this PNG and exit");
+  view->add_option("--frames", view_opts.viewer.frames, "frames drawn before --screenshot")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  view->add_option("--benchmark-frames", view_opts.viewer.benchmark_frames,
+                   "render the shown versions every frame for N frames; print median frame and render times")
+      ->check(CLI::Range(1, 100000));
+
   std::string handout_dir;
   CLI::App* handout = app.add_subcommand(
       "handout", "write the student tree: no solutions/, no hidden checks' goldens, no grader tests");
@@ -368,6 +430,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (render->parsed()) return run_render(render_opts, out, err);
     if (compare->parsed()) return run_compare(compare_opts, out, err);
     if (grade_cmd->parsed()) return run_grade(grade_opts, out);
+    if (view->parsed()) return run_view(view_opts, out, err);
     if (handout->parsed()) {
       const auto files = write_handout(handout_dir);
       out << "wrote the student tree to " << handout_dir << " (" << files.size() << " files)\n";

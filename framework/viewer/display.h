@@ -1,0 +1,60 @@
+#pragma once
+// Showing the images: GL textures of the CPU, GL and difference images, drawn into the viewport's panes
+// for each display mode (one version, side by side, difference heat map, A/B wipe).
+
+#include <glad/gl.h>
+
+#include <cstdint>
+
+#include "image/image.h"
+#include "viewer/layout.h"
+
+struct ImDrawList;
+
+namespace gfxlab::viewer {
+
+/// An RGBA8 texture holding one image, sampled nearest so enlarged pixels stay square. Needs the window's
+/// GL context for its whole life.
+class ImageTexture {
+ public:
+  ImageTexture() = default;
+  ~ImageTexture();
+  ImageTexture(const ImageTexture&) = delete;
+  ImageTexture& operator=(const ImageTexture&) = delete;
+
+  /// Uploads `image` (alpha shown as opaque) when `generation` differs from the last upload's.
+  void update(const Image& image, std::uint64_t generation);
+  /// True once an image has been uploaded.
+  bool ready() const { return texture_ != 0 && width_ > 0; }
+  /// The GL texture name, for ImGui draw lists.
+  GLuint id() const { return texture_; }
+  /// Size of the uploaded image.
+  int width() const { return width_; }
+  /// See width().
+  int height() const { return height_; }
+
+ private:
+  GLuint texture_ = 0;
+  int width_ = 0, height_ = 0;
+  std::uint64_t generation_ = 0;
+};
+
+/// The three textures a frame draws from.
+struct DisplayTextures {
+  ImageTexture cpu;
+  ImageTexture gl;
+  ImageTexture difference;
+};
+
+/// Draws the images `settings.mode` shows into `layout`'s panes, with a caption per pane: the CPU or the
+/// GL image, both side by side, the heat map, or the CPU image left of the wipe line and the GL image
+/// right of it.
+void draw_images(ImDrawList& draw_list, const ViewLayout& layout, const ViewSettings& settings,
+                 const DisplayTextures& textures);
+
+/// Which texture pane `index` of `layout` shows in `mode` (0 CPU, 1 GL, 2 difference); in wipe mode the
+/// side of the wipe line under screen x `sx` decides.
+int shown_version(DisplayMode mode, std::size_t pane_index, const ImagePlacement& placement, float wipe,
+                  float sx);
+
+}  // namespace gfxlab::viewer

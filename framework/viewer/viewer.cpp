@@ -1,0 +1,75 @@
+#include "viewer/viewer.h"
+
+#include <stdexcept>
+
+#include "core/errors.h"
+#include "gl/context.h"
+#include "modules/registry.h"
+#include "viewer/viewer_app.h"
+#include "viewer/viewer_session.h"
+
+namespace gfxlab {
+
+namespace {
+
+viewer::ViewSettings settings_from(const ViewerOptions& o) {
+  viewer::ViewSettings s;
+  const auto mode = viewer::parse_mode(o.mode);
+  if (!mode) throw UsageError("--mode: expected cpu, gl, split, diff or wipe, got '" + o.mode + "'");
+  s.mode = *mode;
+  bool power_of_two = false;
+  for (int n : {0, 1, 2, 4, 8, 16, 32}) power_of_two = power_of_two || o.pixel_scale == n;
+  if (!power_of_two) throw UsageError("--pixel-scale: expected 1, 2, 4, 8, 16 or 32");
+  if (o.pixel_scale > 0 && o.width > 0)
+    throw UsageError("--pixel-scale and --size both set the render size; give one of them");
+  if (o.zoom < 0 || o.zoom > 32) throw UsageError("--zoom: expected 0 (fit) to 32");
+  if (o.ui_scale < 0.5f || o.ui_scale > 4.0f) throw UsageError("--ui-scale: expected 0.5 to 4");
+  if (o.window_width < 320 || o.window_height < 240 || o.window_width > 16384 || o.window_height > 16384)
+    throw UsageError("--window: expected at least 320x240");
+  s.pixel_scale = o.pixel_scale;
+  s.fixed_width = o.width;
+  s.fixed_height = o.height;
+  s.zoom = o.zoom;
+  s.grid = o.grid;
+  s.overlay = o.overlay;
+  s.ui_scale = o.ui_scale;
+  return s;
+}
+
+}  // namespace
+
+int run_viewer(const ViewerOptions& options, std::ostream& out, std::ostream& err) {
+  // Everything the command line names is checked before a window opens, so usage and input errors are
+  // reported the same way with or without a display.
+  const std::string number = find_module(options.module)->info().number;
+  const viewer::ViewSettings settings = settings_from(options);
+  viewer::ViewerSession session(all_modules());
+  session.select_module(session.index_of(number).value());
+  for (const std::string& s : options.sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos) throw UsageError("--set: expected name=value, got '" + s + "'");
+    session.set_parameter(s.substr(0, eq), s.substr(eq + 1));
+  }
+  if (!options.scene.empty()) session.open_scene(options.scene);
+
+  std::unique_ptr<WindowContext> window;
+  try {
+    window = create_window_context({options.window_width, options.window_height, "gfxlab view", true});
+  } catch (const std::runtime_error& e) {
+    err << "gfxlab view: " << e.what() << "\n"
+        << "gfxlab view needs a display. Without one, use the headless commands: `gfxlab render`, "
+           "`gfxlab compare` or `gfxlab grade`; or give the viewer a virtual display with xvfb-run, e.g. "
+           "`xvfb-run -a -s \"-screen 0 1920x1080x24\" gfxlab view --screenshot view.png`.\n";
+    return 1;
+  }
+  viewer::AppOptions app_options;
+  app_options.screenshot = options.screenshot;
+  app_options.frames = options.frames;
+  app_options.benchmark_frames = options.benchmark_frames;
+  app_options.inspect_x = options.inspect_x;
+  app_options.inspect_y = options.inspect_y;
+  viewer::ViewerApp app(*window, session, settings, app_options);
+  return app.run(out, err);
+}
+
+}  // namespace gfxlab

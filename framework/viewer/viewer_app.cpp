@@ -1,0 +1,322 @@
+#include "viewer/viewer_app.h"
+
+#include <glad/gl.h>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <ctime>
+#include <exception>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "core/errors.h"
+#include "core/timing.h"
+#include "image/image.h"
+#include "viewer/pixel_grid.h"
+
+namespace gfxlab::viewer {
+
+namespace {
+
+constexpr float kPanelWidth = 340;  // at UI scale 1
+constexpr std::size_t kRecentFrames = 60;
+constexpr double kIdleWaitSeconds = 0.25;  // also the hot-reload polling period when nothing happens
+
+std::string fixed3(double v) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(3) << v;
+  return s.str();
+}
+
+/// The default framebuffer's back buffer (what this frame drew) as an opaque image.
+Image read_back_buffer(int width, int height) {
+  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadBuffer(GL_BACK);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  for (std::size_t i = 3; i < rgba.size(); i += 4) rgba[i] = 255;
+  return Image::from_rgba8_bottom_up(width, height, rgba.data());
+}
+
+std::string timestamp() {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  std::ostringstream s;
+  s << std::put_time(&local, "%Y%m%d-%H%M%S");
+  return s.str();
+}
+
+}  // namespace
+
+ViewerApp::ViewerApp(WindowContext& window, ViewerSession& session, const ViewSettings& settings,
+                     const AppOptions& options)
+    : window_(window),
+      session_(session),
+      settings_(settings),
+      options_(options),
+      gl_(window),
+      textures_(std::make_unique<DisplayTextures>()),
+      watcher_(ShaderWatcher::project_shader_directories()) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini in the working directory
+  ImGui_ImplGlfw_InitForOpenGL(window_.window(), true);
+  ImGui_ImplOpenGL3_Init("#version 330");
+  applied_ui_scale_ = 0;  // forces the first apply_ui_scale()
+  apply_ui_scale();
+  automated_ = !options_.screenshot.empty() || options_.benchmark_frames > 0;
+  glfwSwapInterval(automated_ ? 0 : 1);
+  status_.watched_shaders = watcher_.file_count();
+}
+
+ViewerApp::~ViewerApp() {
+  window_.make_current();
+  textures_.reset();
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+}
+
+int ViewerApp::run(std::ostream& out, std::ostream& err) {
+  const bool benchmark = options_.benchmark_frames > 0;
+  const bool automated = benchmark || !options_.screenshot.empty();
+  const int total =
+      benchmark ? std::max(options_.benchmark_frames, options_.screenshot.empty() ? 1 : options_.frames)
+                : options_.frames;
+  out << "gfxlab view: " << session_.info().number << " " << session_.info().slug << " / "
+      << session_.scene().name << ", " << window_.description() << "\n";
+  for (int i = 0; !glfwWindowShouldClose(window_.window()); ++i) {
+    if (automated && i >= total) break;
+    // The last frame is read back before its buffers are swapped.
+    if (automated && i + 1 == total && !options_.screenshot.empty()) screenshot_path_ = options_.screenshot;
+    frame(automated, benchmark);
+  }
+  if (!options_.screenshot.empty()) out << "wrote " << options_.screenshot << " (" << total << " frames)\n";
+  for (std::size_t i = 0; i < last_layout_.panes.size() && automated; ++i) {
+    const ImagePlacement& p = last_layout_.panes[i];
+    out << "layout: render " << last_layout_.render_width << "x" << last_layout_.render_height << " pane "
+        << i << " image at " << p.image.x << "," << p.image.y << " zoom " << p.zoom << "\n";
+  }
+  if (benchmark) {
+    out << "benchmark: " << frame_ms_.size() << " frames, mode " << mode_name(settings_.mode) << ", render "
+        << session_.width() << "x" << session_.height() << ", window " << ImGui::GetIO().DisplaySize.x << "x"
+        << ImGui::GetIO().DisplaySize.y << ": median frame " << fixed3(median(frame_ms_)) << " ms";
+    if (!gl_ms_.empty()) out << ", median GL render " << fixed3(median(gl_ms_)) << " ms";
+    if (!cpu_ms_.empty()) out << ", median CPU render " << fixed3(median(cpu_ms_)) << " ms";
+    out << "\n";
+  }
+  if (!session_.gl().error.empty()) err << "gfxlab view: " << session_.gl().error << "\n";
+  if (!session_.cpu().error.empty()) err << "gfxlab view: " << session_.cpu().error << "\n";
+  return 0;
+}
+
+void ViewerApp::frame(bool automated, bool benchmark) {
+  Stopwatch watch;
+  if (automated) {
+    glfwPollEvents();
+  } else {
+    glfwWaitEventsTimeout(kIdleWaitSeconds);
+    watch.restart();  // waiting for input is not frame time
+  }
+  if (const auto changed = watcher_.poll(); !changed.empty()) {
+    std::string names;
+    for (const auto& path : changed) names += (names.empty() ? "" : ", ") + path.filename().string();
+    reload_shaders("saved: " + names);
+  }
+
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  handle_shortcuts();
+  const PanelRequests requests = draw_control_panel(session_, settings_, status_, panel_width());
+  handle_requests(requests);
+
+  const ViewLayout layout =
+      compute_layout(viewport(), settings_, session_.scene().width, session_.scene().height);
+  session_.set_render_size(layout.render_width, layout.render_height);
+  const bool force_cpu = benchmark && shows_cpu(settings_.mode);
+  const bool force_gl = benchmark && shows_gl(settings_.mode);
+  session_.render(gl_, force_cpu, force_gl);
+  window_.make_current();
+  textures_->cpu.update(session_.cpu().image, session_.cpu().generation);
+  textures_->gl.update(session_.gl().image, session_.gl().generation);
+  textures_->difference.update(session_.difference(), session_.difference_generation());
+  draw_viewport(layout);
+  draw_error_overlay(session_, viewport());
+  last_layout_ = layout;
+
+  ImGui::Render();
+  int fb_width = 0, fb_height = 0;
+  glfwGetFramebufferSize(window_.window(), &fb_width, &fb_height);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, fb_width, fb_height);
+  glClearColor(0.16f, 0.16f, 0.18f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (screenshot_requested_) {
+    screenshot_requested_ = false;
+    const std::string path =
+        "gfxlab-out/view/screenshot-" + timestamp() + "-" + std::to_string(++screenshot_count_) + ".png";
+    try {
+      save_window(path);
+      set_status("saved " + path, false);
+    } catch (const std::exception& e) {
+      set_status(e.what(), true);
+    }
+  }
+  if (!screenshot_path_.empty()) {
+    save_window(screenshot_path_);  // --screenshot: a failure to write is the command's failure
+    screenshot_path_.clear();
+  }
+  glfwSwapBuffers(window_.window());
+  glFinish();
+
+  const double ms = watch.elapsed_ms();
+  recent_frames_.push_back(ms);
+  if (recent_frames_.size() > kRecentFrames) recent_frames_.pop_front();
+  status_.frame_ms = median(std::vector<double>(recent_frames_.begin(), recent_frames_.end()));
+  if (benchmark) {
+    frame_ms_.push_back(ms);
+    if (force_cpu) cpu_ms_.push_back(session_.cpu().milliseconds);
+    if (force_gl) gl_ms_.push_back(session_.gl().milliseconds);
+  }
+}
+
+void ViewerApp::handle_shortcuts() {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantCaptureKeyboard || io.WantTextInput) return;
+  for (int k = 0; k < 9; ++k) {
+    if (!ImGui::IsKeyPressed(GLFW_KEY_1 + k, false)) continue;
+    if (static_cast<std::size_t>(k) < session_.module_count()) {
+      PanelRequests r;
+      r.module = static_cast<std::size_t>(k);
+      handle_requests(r);
+    } else {
+      set_status("no module " + std::to_string(k + 1) + " yet", true);
+    }
+  }
+  if (ImGui::IsKeyPressed(GLFW_KEY_TAB, false)) settings_.mode = next_mode(settings_.mode);
+  if (ImGui::IsKeyPressed(GLFW_KEY_G, false)) settings_.grid = !settings_.grid;
+  if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) reload_shaders("R pressed");
+  if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false))
+    settings_.playing = !settings_.playing;  // animated scenes only
+  if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) screenshot_requested_ = true;
+}
+
+void ViewerApp::handle_requests(const PanelRequests& requests) {
+  try {
+    if (requests.module) {
+      session_.select_module(*requests.module);
+      set_status("module " + session_.info().number + " " + session_.info().title, false);
+    }
+    if (requests.scene) {
+      session_.open_scene(*requests.scene);
+      set_status("scene " + session_.scene().name, false);
+    }
+  } catch (const std::exception& e) {
+    set_status(e.what(), true);
+  }
+  if (!requests.error.empty()) set_status(requests.error, true);
+  if (requests.reload_shaders) reload_shaders("reload button");
+  if (requests.screenshot) screenshot_requested_ = true;
+  apply_ui_scale();
+}
+
+void ViewerApp::apply_ui_scale() {
+  if (settings_.ui_scale == applied_ui_scale_) return;
+  // From the default style each time, so repeated changes do not compound.
+  ImGuiStyle& style = ImGui::GetStyle();
+  style = ImGuiStyle();
+  ImGui::StyleColorsDark(&style);
+  style.ScaleAllSizes(settings_.ui_scale);
+  ImGui::GetIO().FontGlobalScale = settings_.ui_scale;
+  applied_ui_scale_ = settings_.ui_scale;
+}
+
+void ViewerApp::reload_shaders(const std::string& why) {
+  session_.reload_shaders(gl_);
+  status_.watched_shaders = watcher_.file_count();
+  set_status("reloaded shaders (" + why + ")", false);
+}
+
+void ViewerApp::draw_viewport(const ViewLayout& layout) {
+  ImDrawList& background = *ImGui::GetBackgroundDrawList();
+  ImDrawList& front = *ImGui::GetForegroundDrawList();
+  draw_images(background, layout, settings_, *textures_);
+  const int w = session_.width(), h = session_.height();
+  for (const ImagePlacement& p : layout.panes) {
+    if (settings_.grid) draw_pixel_grid(background, p, w, h);
+    if (settings_.overlay) draw_ideal_primitives(background, p, h, session_.scene());
+  }
+  if (automated_) {
+    if (options_.inspect_x >= 0 && options_.inspect_y >= 0 && !layout.panes.empty()) {
+      const auto [sx, sy] =
+          image_to_screen(layout.panes.front(), h, static_cast<float>(options_.inspect_x) + 0.5f,
+                          static_cast<float>(options_.inspect_y) + 0.5f);
+      draw_inspector(front, layout, session_, sx, sy, true);
+    }
+    return;
+  }
+  mouse_navigation(layout);
+  const ImGuiIO& io = ImGui::GetIO();
+  if (!io.WantCaptureMouse) draw_inspector(front, layout, session_, io.MousePos.x, io.MousePos.y, false);
+}
+
+void ViewerApp::mouse_navigation(const ViewLayout& layout) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantCaptureMouse || layout.panes.empty()) return;
+  const ScreenRect area = viewport();
+  if (!area.contains(io.MousePos.x, io.MousePos.y)) return;
+  const ImagePlacement& p = layout.panes.front();
+  // Wipe: drag with the left button to move the line.
+  if (settings_.mode == DisplayMode::Wipe && ImGui::IsMouseDown(ImGuiMouseButton_Left) && p.image.width > 0)
+    settings_.wipe = std::clamp((io.MousePos.x - p.image.x) / p.image.width, 0.0f, 1.0f);
+  // Pan with the right or middle button.
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0) ||
+      ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0)) {
+    settings_.pan_x += io.MouseDelta.x;
+    settings_.pan_y += io.MouseDelta.y;
+  }
+  // Wheel: zoom a fixed-size image, or change the pixel scale of a window-sized one.
+  if (io.MouseWheel != 0) {
+    const int step = io.MouseWheel > 0 ? 1 : -1;
+    if (settings_.pixel_scale > 0) {
+      settings_.pixel_scale =
+          std::clamp(step > 0 ? settings_.pixel_scale * 2 : settings_.pixel_scale / 2, 1, 32);
+    } else {
+      const int current = std::max(1, static_cast<int>(std::floor(p.zoom)));
+      settings_.zoom = std::clamp(current + step, 1, 32);
+    }
+  }
+}
+
+ScreenRect ViewerApp::viewport() const {
+  const ImVec2 size = ImGui::GetIO().DisplaySize;
+  const float left = panel_width();
+  return {left, 0, std::max(1.0f, size.x - left), std::max(1.0f, size.y)};
+}
+
+float ViewerApp::panel_width() const {
+  return std::min(std::floor(kPanelWidth * settings_.ui_scale), std::floor(ImGui::GetIO().DisplaySize.x / 2));
+}
+
+void ViewerApp::set_status(std::string message, bool is_error) {
+  status_.message = std::move(message);
+  status_.message_is_error = is_error;
+}
+
+void ViewerApp::save_window(const std::string& path) {
+  int fb_width = 0, fb_height = 0;
+  glfwGetFramebufferSize(window_.window(), &fb_width, &fb_height);
+  write_png(path, read_back_buffer(fb_width, fb_height));
+}
+
+}  // namespace gfxlab::viewer

@@ -1,0 +1,125 @@
+#include "viewer/viewer_session.h"
+
+#include <glad/gl.h>
+
+#include <exception>
+#include <stdexcept>
+
+#include "core/errors.h"
+#include "core/paths.h"
+#include "module/render.h"
+
+namespace gfxlab::viewer {
+
+ViewerSession::ViewerSession(std::vector<std::unique_ptr<Module>> modules) : modules_(std::move(modules)) {
+  if (modules_.empty()) throw std::logic_error("ViewerSession: no modules");
+  select_module(0);
+}
+
+std::optional<std::size_t> ViewerSession::index_of(const std::string& number) const {
+  for (std::size_t i = 0; i < modules_.size(); ++i)
+    if (modules_[i]->info().number == number) return i;
+  return std::nullopt;
+}
+
+void ViewerSession::select_module(std::size_t index) {
+  const ModuleInfo& chosen = modules_.at(index)->info();
+  const std::string path = chosen.scenes.empty() ? std::string() : chosen.scenes.front();
+  Scene scene = path.empty() ? Scene() : load_scene(resolve_user_path(path));
+  module_index_ = index;
+  scene_ = std::move(scene);
+  scene_path_ = path;
+  parameters_ = std::make_unique<ParameterValues>(chosen.parameters);
+  cpu_ = RenderedVersion();
+  gl_ = RenderedVersion();
+  error_.reset();
+  difference_ = Image();
+  metrics_.clear();
+  invalidate();
+}
+
+void ViewerSession::open_scene(const std::string& path) {
+  scene_ = load_scene(resolve_user_path(path));
+  scene_path_ = path;
+  invalidate();
+}
+
+void ViewerSession::set_parameter(const std::string& name, const std::string& value) {
+  if (parameters_->text(name) == value) return;
+  parameters_->set(name, value);
+  invalidate();
+}
+
+void ViewerSession::set_render_size(int width, int height) {
+  if (width == width_ && height == height_) return;
+  width_ = width;
+  height_ = height;
+  invalidate();
+}
+
+void ViewerSession::reload_shaders(GlSession& gl) {
+  gl.context().make_current();
+  gl.clear_programs();
+  gl_stale_ = true;
+}
+
+void ViewerSession::render(GlSession& gl, bool force_cpu, bool force_gl) {
+  if (width_ < 1 || height_ < 1) return;
+  const bool due = pending();
+  if (cpu_stale_ || force_cpu) render_cpu_version();
+  if (gl_stale_ || force_gl) render_gl_version(gl);
+  cpu_stale_ = gl_stale_ = false;
+  if (due) update_comparison();
+}
+
+void ViewerSession::render_cpu_version() {
+  try {
+    RenderOutput out = gfxlab::render_cpu(module(), scene_, width_, height_, *parameters_);
+    cpu_.image = std::move(out.image);
+    cpu_.depth = std::move(out.depth);
+    cpu_.milliseconds = out.milliseconds;
+    cpu_.log = std::move(out.log);
+    cpu_.error.clear();
+    ++cpu_.generation;
+  } catch (const std::exception& e) {
+    cpu_.error = std::string("CPU version: ") + e.what();
+  }
+}
+
+void ViewerSession::render_gl_version(GlSession& gl) {
+  try {
+    RenderOutput out = gfxlab::render_gl(module(), scene_, width_, height_, *parameters_, gl);
+    gl_.image = std::move(out.image);
+    gl_.depth = std::move(out.depth);
+    gl_.milliseconds = out.milliseconds;
+    gl_.log = std::move(out.log);
+    gl_.error.clear();
+    ++gl_.generation;
+  } catch (const std::exception& e) {
+    // A failed render can leave its FBO or program bound; the window draws into the default framebuffer.
+    gl_.error = e.what();
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glUseProgram(0);
+}
+
+void ViewerSession::update_comparison() {
+  error_.reset();
+  metrics_.clear();
+  difference_ = Image();
+  const Image& a = cpu_.image;
+  const Image& b = gl_.image;
+  if (a.empty() || b.empty() || a.width() != b.width() || a.height() != b.height()) return;
+  error_ = compare_images(a, b);
+  difference_ = difference_heat_map(a, b);
+  ++difference_generation_;
+  try {
+    StageLog quiet;
+    const RenderRequest request{scene_, a.width(), a.height(), *parameters_, quiet};
+    metrics_ = module().metrics(request, a, b);
+  } catch (const std::exception&) {
+    metrics_.clear();  // a module's extra measures are optional; the image comparison stands
+  }
+}
+
+}  // namespace gfxlab::viewer
