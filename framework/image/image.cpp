@@ -4,6 +4,7 @@
 #include <stb_image_write.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -22,7 +23,7 @@ float channel_from_8bit(std::uint8_t q) {
 std::uint8_t quantize_channel(float c) {
   if (!(c > 0.0f)) return 0;  // also catches NaN
   if (c >= 1.0f) return 255;
-  return static_cast<std::uint8_t>(std::floor(c * 255.0f + 0.5f));
+  return static_cast<std::uint8_t>(c * 255.0f + 0.5f);  // positive: truncation is floor
 }
 
 Image::Image(int width, int height, Color fill) : width_(width), height_(height) {
@@ -44,12 +45,11 @@ void Image::fill(Color c) {
 
 std::vector<std::uint8_t> Image::to_rgba8_top_down() const {
   std::vector<std::uint8_t> out(static_cast<std::size_t>(width_) * height_ * 4);
-  std::size_t i = 0;
+  std::uint8_t* dst = out.data();
   for (int y = height_ - 1; y >= 0; --y) {
-    for (int x = 0; x < width_; ++x) {
-      const Color& c = at(x, y);
-      for (int k = 0; k < 4; ++k) out[i++] = quantize_channel(c[k]);
-    }
+    const Color* row = pixels_.data() + static_cast<std::size_t>(y) * width_;
+    for (int x = 0; x < width_; ++x)
+      for (int k = 0; k < 4; ++k) *dst++ = quantize_channel(row[x][k]);
   }
   return out;
 }
@@ -68,12 +68,11 @@ Image Image::from_rgba8_top_down(int width, int height, const std::uint8_t* rgba
 
 Image Image::from_rgba8_bottom_up(int width, int height, const std::uint8_t* rgba) {
   Image image(width, height);
-  for (int y = 0; y < height; ++y) {
-    const std::uint8_t* src = rgba + static_cast<std::size_t>(y) * width * 4;
-    for (int x = 0; x < width; ++x, src += 4) {
-      image.at(x, y) = Color(channel_from_8bit(src[0]), channel_from_8bit(src[1]), channel_from_8bit(src[2]),
-                             channel_from_8bit(src[3]));
-    }
+  const std::uint8_t* src = rgba;
+  for (Color& c : image.pixels_) {
+    c = Color(channel_from_8bit(src[0]), channel_from_8bit(src[1]), channel_from_8bit(src[2]),
+              channel_from_8bit(src[3]));
+    src += 4;
   }
   return image;
 }

@@ -8,7 +8,18 @@ GlSession::GlSession(GlContext& context) : context_(&context) {}
 
 GlSession::~GlSession() {
   context_->make_current();
+  target_.reset();
   programs_.clear();
+}
+
+RenderTarget& GlSession::render_target(const RenderTargetSpec& spec) {
+  const bool same = target_ && target_->spec().width == spec.width && target_->spec().height == spec.height &&
+                    target_->spec().depth == spec.depth && target_->spec().samples == spec.samples;
+  if (!same) {
+    target_.reset();
+    target_ = std::make_unique<RenderTarget>(spec);
+  }
+  return *target_;
 }
 
 ShaderProgram& GlSession::program(const std::string& vertex, const std::string& fragment,

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "gl/context.h"
+#include "gl/render_target.h"
 #include "gl/shader.h"
 
 namespace gfxlab {
@@ -31,10 +32,15 @@ class GlSession {
   /// Drops every cached program (shader hot reload).
   void clear_programs() { programs_.clear(); }
 
+  /// An off-screen target of this spec, reused while the spec stays the same (a viewer re-renders
+  /// every frame; allocating an FBO each time costs more than the draw).
+  RenderTarget& render_target(const RenderTargetSpec& spec);
+
  private:
   std::unique_ptr<GlContext> owned_;
   GlContext* context_ = nullptr;
   std::map<std::string, ShaderProgram> programs_;
+  std::unique_ptr<RenderTarget> target_;
 };
 
 }  // namespace gfxlab

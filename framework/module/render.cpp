@@ -52,7 +52,7 @@ RenderOutput render_gl(Module& module, const Scene& scene, int width, int height
   gl.context().make_current();
   const SceneNeeds needs = scene.needs();
   log_needs(scene, out.log);
-  RenderTarget target(RenderTargetSpec{width, height, needs.depth, 1});
+  RenderTarget& target = gl.render_target(RenderTargetSpec{width, height, needs.depth, 1});
   out.log.buffer("gl colour attachment RGBA8 " + size_text(width, height));
   if (needs.depth)
     out.log.buffer("gl depth attachment DEPTH24 " + size_text(width, height));
