@@ -12,6 +12,8 @@
 #include <mutex>
 #include <thread>
 
+#include "core/paths.h"
+
 namespace gfxlab {
 
 namespace {
@@ -35,24 +37,18 @@ std::string signal_name(int sig) {
 }
 
 std::vector<std::string> sandbox_prefix(const fs::path& private_dir) {
-  return {"bwrap",
-          "--ro-bind",
-          "/",
-          "/",
-          "--dev",
-          "/dev",
-          "--proc",
-          "/proc",
-          "--tmpfs",
-          "/tmp",
-          "--bind",
-          private_dir.string(),
-          private_dir.string(),
-          "--unshare-net",
-          "--unshare-pid",
-          "--die-with-parent",
-          "--new-session",
-          "--"};
+  std::vector<std::string> args = {"bwrap", "--ro-bind", "/",     "/",       "--dev",
+                                   "/dev",  "--proc",    "/proc", "--tmpfs", "/tmp"};
+  // The private /tmp hides anything under the real one: bring back, read-only, the executable's
+  // folder and the project tree, wherever they are (a build or a checkout may live under /tmp).
+  for (const fs::path& keep : {current_executable().parent_path(), project_root()}) {
+    std::error_code ec;
+    const fs::path dir = fs::canonical(keep, ec);
+    if (!ec) args.insert(args.end(), {"--ro-bind-try", dir.string(), dir.string()});
+  }
+  args.insert(args.end(), {"--bind", private_dir.string(), private_dir.string(), "--unshare-net",
+                           "--unshare-pid", "--die-with-parent", "--new-session", "--"});
+  return args;
 }
 
 /// In the forked child: limits, output files, then exec. Only async-signal-safe calls after fork.

@@ -1,0 +1,153 @@
+// The Gradescope autograder (gradescope/run_autograder) end to end, in a temporary directory laid
+// out like /autograder: the reference solutions, handed in as loose files, score full marks; a
+// submission that does not compile scores 0 with the compiler's errors. Each case builds gfxlab
+// (the first one from scratch, a few minutes), so there are only these two; they share one build
+// directory, so the second only recompiles the student's files.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/paths.h"
+#include "support/run_command.h"
+
+namespace gfxlab {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::CommandOptions;
+using testing::CommandResult;
+using testing::run_command;
+
+/// Holds an exclusive lock on a file while it lives: the cases share a build directory, and ctest
+/// may run them at the same time.
+class FileLock {
+ public:
+  explicit FileLock(const fs::path& path) : fd_(::open(path.c_str(), O_RDWR | O_CREAT, 0644)) {
+    if (fd_ >= 0) ::flock(fd_, LOCK_EX);
+  }
+  ~FileLock() {
+    if (fd_ >= 0) ::close(fd_);  // closing releases the lock
+  }
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+
+ private:
+  int fd_;
+};
+
+/// A fresh /autograder look-alike named `name`: source -> the project root, build -> the shared
+/// build directory, an empty submission/.
+fs::path make_autograder_root(const std::string& name) {
+  const fs::path tmp = fs::path(GFXLAB_TEST_TMP);
+  const fs::path root = tmp / ("gradescope-" + name);
+  fs::remove_all(root);
+  fs::create_directories(root / "submission");
+  fs::create_directories(tmp / "gradescope-build");
+  fs::create_directory_symlink(fs::absolute(project_root()), root / "source");
+  fs::create_directory_symlink(tmp / "gradescope-build", root / "build");
+  return root;
+}
+
+/// The reference solutions' files, copied loose into the submission (as a student uploads them).
+void submit_reference_solutions(const fs::path& root) {
+  for (const auto& entry : fs::directory_iterator(project_root() / "solutions" / "01_dda_lines"))
+    if (entry.path().extension() == ".cpp")
+      fs::copy_file(entry.path(), root / "submission" / entry.path().filename());
+}
+
+CommandResult run_autograder(const fs::path& root) {
+  const FileLock lock(fs::path(GFXLAB_TEST_TMP) / "gradescope-build.lock");
+  const auto start = std::chrono::steady_clock::now();
+  CommandResult result =
+      run_command({(project_root() / "gradescope" / "run_autograder").string()},
+                  CommandOptions{root.string(), {{"GFXLAB_AUTOGRADER_ROOT", root.string()}}});
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "run_autograder took " << seconds << " s\n";
+  return result;
+}
+
+nlohmann::json read_results(const fs::path& root) {
+  std::ifstream in(root / "results" / "results.json");
+  if (!in) {
+    ADD_FAILURE() << "no results/results.json under " << root;
+    return nlohmann::json();
+  }
+  return nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+}
+
+bool skip_reason(std::string& reason) {
+#if defined(__SANITIZE_ADDRESS__)
+  reason = "each case builds gfxlab; not under AddressSanitizer";
+  return true;
+#else
+  if (!fs::is_directory(project_root() / "solutions")) {
+    reason = "no reference solutions in this tree";
+    return true;
+  }
+  return false;
+#endif
+}
+
+TEST(Gradescope, ReferenceSolutionsAsLooseFilesScoreFullMarks) {
+  if (std::string reason; skip_reason(reason)) GTEST_SKIP() << reason;
+  const fs::path root = make_autograder_root("reference");
+  submit_reference_solutions(root);
+  std::ofstream(root / "submission" / "notes.txt") << "not a source file; ignored\n";
+
+  const CommandResult run = run_autograder(root);
+  ASSERT_EQ(run.exit_code, 0) << run.all();
+  const nlohmann::json results = read_results(root);
+  ASSERT_TRUE(results.is_object()) << run.all();
+  EXPECT_EQ(results.value("score", -1.0), 100.0) << results.dump(2);
+  ASSERT_TRUE(results.contains("tests") && results["tests"].is_array());
+  EXPECT_FALSE(results["tests"].empty());
+  for (const nlohmann::json& test : results["tests"]) {
+    for (const char* key : {"name", "number", "score", "max_score", "output", "visibility"})
+      EXPECT_TRUE(test.contains(key)) << key << " missing in " << test.dump();
+    EXPECT_EQ(test.value("score", -1.0), test.value("max_score", -2.0)) << test.dump();
+  }
+  const std::string output = results.value("output", "");
+  EXPECT_NE(output.find("01_dda_lines/dda.cpp (from dda.cpp)"), std::string::npos) << output;
+  EXPECT_NE(output.find("Not used (not named like a stub, a link, or another copy was taken):\n  notes.txt"),
+            std::string::npos)
+      << output;
+  EXPECT_TRUE(fs::exists(root / "results" / "report.html"));
+}
+
+TEST(Gradescope, SubmissionThatDoesNotCompileScoresZeroWithTheCompilerErrors) {
+  if (std::string reason; skip_reason(reason)) GTEST_SKIP() << reason;
+  const fs::path root = make_autograder_root("broken");
+  submit_reference_solutions(root);
+  fs::remove(root / "submission" / "dda.cpp");
+  fs::create_directories(root / "submission" / "01_dda_lines");
+  std::ofstream(root / "submission" / "01_dda_lines" / "dda.cpp")
+      << "#include \"modules/dda_lines.h\"\n"
+         "namespace gfxlab::dda_lines {\n"
+         "void draw_line_dda(const Line& line, Framebuffer& framebuffer) {\n"
+         "  this_function_does_not_exist(line, framebuffer);\n"
+         "}\n"
+         "}  // namespace gfxlab::dda_lines\n";
+
+  const CommandResult run = run_autograder(root);
+  ASSERT_EQ(run.exit_code, 0) << run.all();
+  const nlohmann::json results = read_results(root);
+  ASSERT_TRUE(results.is_object()) << run.all();
+  EXPECT_EQ(results.value("score", -1.0), 0.0) << results.dump(2);
+  const std::string output = results.value("output", "");
+  EXPECT_NE(output.find("did not compile"), std::string::npos) << output;
+  EXPECT_NE(output.find("error:"), std::string::npos) << output;
+  EXPECT_NE(output.find("this_function_does_not_exist"), std::string::npos) << output;
+  EXPECT_NE(output.find("01_dda_lines/dda.cpp"), std::string::npos) << output;
+}
+
+}  // namespace
+}  // namespace gfxlab
