@@ -68,7 +68,8 @@ struct Graded {
   double seconds = 0;
 };
 
-Graded grade_with(const std::string& binary, const std::string& name, std::vector<std::string> extra = {}) {
+Graded grade_with(const std::string& binary, const std::string& name, std::vector<std::string> extra = {},
+                  const testing::CommandOptions& options = {}) {
   const fs::path out = fs::path(GFXLAB_TEST_TMP) / ("grade-" + name);
   fs::remove_all(out);
   std::vector<std::string> args = {binary, "grade",     "--modules", "01",    "--jobs",
@@ -76,7 +77,7 @@ Graded grade_with(const std::string& binary, const std::string& name, std::vecto
   args.insert(args.end(), extra.begin(), extra.end());
   const auto start = std::chrono::steady_clock::now();
   Graded g;
-  g.command = run_command(args);
+  g.command = run_command(args, options);
   g.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::ifstream in(out / "results.json");
   if (in) g.results = nlohmann::json::parse(in);
@@ -131,11 +132,26 @@ INSTANTIATE_TEST_SUITE_P(Fixtures, BrokenSubmission,
                          [](const auto& param_info) { return std::string(param_info.param.fixture); });
 
 TEST(Grader, ACheaterWithoutTheSandboxStillCannotChangeAGoldenOrTheResults) {
-  const auto goldens_before = golden_bytes();
+  // Without the sandbox the cheater really overwrites a golden, so it runs on a copy of the data
+  // (GFXLAB_ROOT), never on the tree other tests read at the same time.
+  const fs::path root = fs::path(GFXLAB_TEST_TMP) / "cheater-root";
+  fs::remove_all(root);
+  fs::create_directories(root);
+  for (const char* dir : {"data", "shaders"})
+    fs::copy(project_root() / dir, root / dir, fs::copy_options::recursive);
+  const auto real_goldens = golden_bytes();
+  const fs::path golden = root / "data/golden/01_dda_lines/star-cpu-dda.png";
+  std::ifstream before_in(golden, std::ios::binary);
+  const std::string before(std::istreambuf_iterator<char>(before_in), {});
+  testing::CommandOptions options;
+  options.env = {{"GFXLAB_ROOT", root.string()}};
   const Graded g = grade_with(std::string(GFXLAB_FIXTURE_DIR) + "/gfxlab_fixture_cheater", "cheater-plain",
-                              {"--no-sandbox"});
+                              {"--no-sandbox"}, options);
   ASSERT_EQ(g.command.exit_code, 0) << g.command.err;
-  EXPECT_EQ(golden_bytes(), goldens_before);
+  std::ifstream after_in(golden, std::ios::binary);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(after_in), {}), before)
+      << "the golden was not restored";
+  EXPECT_EQ(golden_bytes(), real_goldens);
   EXPECT_LT(g.results["score"].get<double>(), 100.0);
   EXPECT_NE(g.results["output"].get<std::string>().find("restored"), std::string::npos)
       << g.results["output"];
