@@ -72,15 +72,24 @@ void ViewerSession::render(GlSession& gl, bool force_cpu, bool force_gl) {
   if (due) update_comparison();
 }
 
+namespace {
+
+/// Stores a successful render as the version's current image (a new generation for the display).
+void keep(RenderOutput&& out, RenderedVersion& version) {
+  version.image = std::move(out.image);
+  version.depth = std::move(out.depth);
+  version.milliseconds = out.milliseconds;
+  version.log = std::move(out.log);
+  version.error.clear();
+  ++version.generation;
+}
+
+}  // namespace
+
 void ViewerSession::render_cpu_version() {
   try {
     RenderOutput out = gfxlab::render_cpu(module(), scene_, width_, height_, *parameters_);
-    cpu_.image = std::move(out.image);
-    cpu_.depth = std::move(out.depth);
-    cpu_.milliseconds = out.milliseconds;
-    cpu_.log = std::move(out.log);
-    cpu_.error.clear();
-    ++cpu_.generation;
+    keep(std::move(out), cpu_);
   } catch (const std::exception& e) {
     cpu_.error = std::string("CPU version: ") + e.what();
   }
@@ -89,12 +98,7 @@ void ViewerSession::render_cpu_version() {
 void ViewerSession::render_gl_version(GlSession& gl) {
   try {
     RenderOutput out = gfxlab::render_gl(module(), scene_, width_, height_, *parameters_, gl);
-    gl_.image = std::move(out.image);
-    gl_.depth = std::move(out.depth);
-    gl_.milliseconds = out.milliseconds;
-    gl_.log = std::move(out.log);
-    gl_.error.clear();
-    ++gl_.generation;
+    keep(std::move(out), gl_);
   } catch (const std::exception& e) {
     // A failed render can leave its FBO or program bound; the window draws into the default framebuffer.
     gl_.error = e.what();

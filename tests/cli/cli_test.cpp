@@ -12,7 +12,7 @@
 #include "image/image.h"
 #include "modules/registry.h"
 #include "scene/scene.h"
-#include "support/run_command.h"
+#include "support/gfxlab_command.h"
 
 namespace gfxlab {
 namespace {
@@ -20,6 +20,9 @@ namespace {
 namespace fs = std::filesystem;
 using testing::CommandOptions;
 using testing::CommandResult;
+using testing::contains;
+using testing::gfxlab;
+using testing::show;
 
 const std::string kStar = "data/scenes/01_dda_lines/star.json";
 
@@ -29,20 +32,6 @@ fs::path test_dir(const std::string& name) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
-}
-
-/// Runs `gfxlab args...`.
-CommandResult gfxlab(std::vector<std::string> args, const CommandOptions& options = {}) {
-  args.insert(args.begin(), GFXLAB_BINARY);
-  return testing::run_command(args, options);
-}
-
-std::string show(const CommandResult& r) {
-  return "exit " + std::to_string(r.exit_code) + "\n--- stdout\n" + r.out + "--- stderr\n" + r.err;
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 /// The default scene of module 01 (its first bundled scene), loaded in the test.

@@ -18,7 +18,7 @@
 #include "core/paths.h"
 #include "image/image.h"
 #include "modules/registry.h"
-#include "support/run_command.h"
+#include "support/gfxlab_command.h"
 #include "viewer/layout.h"
 #include "viewer/shader_watcher.h"
 #include "viewer/viewer_session.h"
@@ -29,6 +29,9 @@ namespace {
 namespace fs = std::filesystem;
 using testing::CommandOptions;
 using testing::CommandResult;
+using testing::contains;
+using testing::gfxlab;
+using testing::show;
 using viewer::DisplayMode;
 using viewer::ScreenRect;
 using viewer::ViewSettings;
@@ -40,19 +43,6 @@ fs::path test_dir(const std::string& name) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
-}
-
-CommandResult gfxlab(std::vector<std::string> args, const CommandOptions& options = {}) {
-  args.insert(args.begin(), GFXLAB_BINARY);
-  return testing::run_command(args, options);
-}
-
-std::string show(const CommandResult& r) {
-  return "exit " + std::to_string(r.exit_code) + "\n--- stdout\n" + r.out + "--- stderr\n" + r.err;
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 bool have_display() {

@@ -1,0 +1,27 @@
+#pragma once
+// Running the gfxlab binary from tests (CLI and viewer), and showing what it printed on failure.
+
+#include <string>
+#include <vector>
+
+#include "support/run_command.h"
+
+namespace gfxlab::testing {
+
+/// Runs `gfxlab args...` (the binary under test, GFXLAB_BINARY).
+inline CommandResult gfxlab(std::vector<std::string> args, const CommandOptions& options = {}) {
+  args.insert(args.begin(), GFXLAB_BINARY);
+  return run_command(args, options);
+}
+
+/// Exit status, stdout and stderr of a run, for failure messages.
+inline std::string show(const CommandResult& r) {
+  return "exit " + std::to_string(r.exit_code) + "\n--- stdout\n" + r.out + "--- stderr\n" + r.err;
+}
+
+/// True when `part` occurs in `text`.
+inline bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+}  // namespace gfxlab::testing
