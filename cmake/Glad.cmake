@@ -1,8 +1,8 @@
-# Generates the GL loader (GL 3.3 core + KHR_debug) at configure time with glad 2
+# Generates the GL loader (GL 3.3 core + KHR_debug + ARB_clip_control) at configure time with glad 2
 # (Debian package python3-glad). Nothing generated is committed.
 find_program(GLAD_EXECUTABLE glad REQUIRED)
 set(GLAD_OUT "${CMAKE_BINARY_DIR}/generated/glad")
-set(GLAD_ARGS --api "gl:core=3.3" --extensions "GL_KHR_debug" --out-path "${GLAD_OUT}" --reproducible --quiet c --loader)
+set(GLAD_ARGS --api "gl:core=3.3" --extensions "GL_KHR_debug,GL_ARB_clip_control" --out-path "${GLAD_OUT}" --reproducible --quiet c --loader)
 set(GLAD_STAMP "${GLAD_OUT}/args.txt")
 if(EXISTS "${GLAD_STAMP}")
   file(READ "${GLAD_STAMP}" GLAD_OLD_ARGS)

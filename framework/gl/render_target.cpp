@@ -115,6 +115,16 @@ void delete_objects(GLuint& fbo, GLuint& resolve_fbo, GLuint& color, GLuint& dep
 
 }  // namespace
 
+GLenum gl_depth_format(DepthFormat format) {
+  switch (format) {
+    case DepthFormat::Unorm16: return GL_DEPTH_COMPONENT16;
+    case DepthFormat::Unorm24: return GL_DEPTH_COMPONENT24;
+    case DepthFormat::Float32:
+    case DepthFormat::ReversedFloat32: return GL_DEPTH_COMPONENT32F;
+  }
+  return GL_DEPTH_COMPONENT24;
+}
+
 RenderTarget::RenderTarget(const RenderTargetSpec& spec) : spec_(spec) {
   validate(spec_);
   const BindingGuard guard;
@@ -124,7 +134,7 @@ RenderTarget::RenderTarget(const RenderTargetSpec& spec) : spec_(spec) {
     color_ = make_renderbuffer(GL_RGBA8, spec_.samples, spec_.width, spec_.height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
     if (spec_.depth) {
-      depth_ = make_renderbuffer(GL_DEPTH_COMPONENT24, spec_.samples, spec_.width, spec_.height);
+      depth_ = make_renderbuffer(gl_depth_format(spec_.depth_format), spec_.samples, spec_.width, spec_.height);
       glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
     }
     require_complete("the framebuffer");
@@ -179,7 +189,7 @@ DepthBuffer RenderTarget::read_depth() const {
   if (spec_.samples > 1) {
     glGenFramebuffers(1, &resolve_fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
-    resolve_depth = make_renderbuffer(GL_DEPTH_COMPONENT24, 1, spec_.width, spec_.height);
+    resolve_depth = make_renderbuffer(gl_depth_format(spec_.depth_format), 1, spec_.width, spec_.height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, resolve_depth);
     glDrawBuffer(GL_NONE);
     glReadBuffer(GL_NONE);

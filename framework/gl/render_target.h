@@ -11,9 +11,15 @@ namespace gfxlab {
 struct RenderTargetSpec {
   int width = 0;
   int height = 0;
-  bool depth = false;  ///< attach a 24-bit depth buffer (3D scenes only)
+  bool depth = false;  ///< attach a depth buffer (3D scenes only)
   int samples = 1;     ///< multisample count; > 1 renders into an MSAA buffer resolved on read-back
+  DepthFormat depth_format = DepthFormat::Unorm24;  ///< the depth attachment's format
+
+  bool operator==(const RenderTargetSpec&) const = default;
 };
+
+/// The GL internal format of a depth format: GL_DEPTH_COMPONENT16, 24 or 32F (reversed Z is 32F too).
+GLenum gl_depth_format(DepthFormat format);
 
 /// An FBO with an RGBA8 colour attachment and, when asked for, a depth attachment.
 /// Needs a current GL context for its whole life.

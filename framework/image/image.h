@@ -67,6 +67,17 @@ class Image {
   std::vector<Color> pixels_;
 };
 
+/// How a depth buffer stores depth (module 04's quality knob; GL: the depth attachment's format).
+enum class DepthFormat {
+  Unorm16,          ///< 16-bit fixed point (GL_DEPTH_COMPONENT16)
+  Unorm24,          ///< 24-bit fixed point (GL_DEPTH_COMPONENT24), GL's usual default
+  Float32,          ///< 32-bit float (GL_DEPTH_COMPONENT32F)
+  ReversedFloat32,  ///< 32-bit float with reversed Z: near at 1, far at 0 (GL_DEPTH_COMPONENT32F)
+};
+
+/// "unorm16", "unorm24", "float32" or "reversed_float32".
+const char* depth_format_name(DepthFormat format);
+
 /// A depth buffer: one float per pixel, bottom-left origin, cleared to `clear_depth` (1 = far).
 class DepthBuffer {
  public:

@@ -13,8 +13,7 @@ GlSession::~GlSession() {
 }
 
 RenderTarget& GlSession::render_target(const RenderTargetSpec& spec) {
-  const bool same = target_ && target_->spec().width == spec.width && target_->spec().height == spec.height &&
-                    target_->spec().depth == spec.depth && target_->spec().samples == spec.samples;
+  const bool same = target_ && target_->spec() == spec;
   if (!same) {
     target_.reset();
     target_ = std::make_unique<RenderTarget>(spec);

@@ -4,6 +4,7 @@
 // scene with the same parameters into images of the same size.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,15 @@ struct Metric {
   std::string unit;  ///< "px", "pixels", ...
 };
 
+/// How a request's GL render target is laid out beyond what the scene needs.
+struct TargetLayout {
+  int samples = 1;  ///< MSAA samples per pixel (llvmpipe offers 1 and 4)
+  /// Render at this many times the size and box-filter down by scale x scale on read-back (16
+  /// samples per pixel = 4x MSAA at scale 2, since llvmpipe has no 16x MSAA).
+  int scale = 1;
+  DepthFormat depth_format = DepthFormat::Unorm24;  ///< the depth attachment (3D scenes only)
+};
+
 /// What to render: the scene, the image size, the parameter values, and where to log what ran.
 struct RenderRequest {
   const Scene& scene;
@@ -69,6 +79,20 @@ class Module {
   virtual void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) = 0;
   /// The module's graded checks (see module/check.h), in task order.
   virtual std::vector<Check> checks() const { return {}; }
+  /// The GL render target this request needs (sample count, supersampling scale, depth format).
+  virtual TargetLayout gl_target(const RenderRequest& request) const {
+    (void)request;
+    return {};
+  }
+  /// The module's ground truth for this request, for `gfxlab sweep` (analytic coverage, the exact
+  /// attribute, the true visible surface), or nothing when the module has none.
+  virtual std::optional<Image> ground_truth(const RenderRequest& request) const {
+    (void)request;
+    return std::nullopt;
+  }
+  /// The error of one version's `image` against `truth` (from ground_truth). The default is the mean
+  /// absolute difference over all pixels and channels, in 8-bit steps.
+  virtual Metric truth_error(const RenderRequest& request, const Image& image, const Image& truth) const;
   /// Module-specific error measures of a CPU image against the GL image of the same request.
   virtual std::vector<Metric> metrics(const RenderRequest& request, const Image& cpu, const Image& gl) const {
     (void)request, (void)cpu, (void)gl;

@@ -1,5 +1,7 @@
 #include "module/render.h"
 
+#include <algorithm>
+
 #include "core/timing.h"
 #include "gl/render_target.h"
 
@@ -13,6 +15,21 @@ std::string size_text(int width, int height) {
 
 void log_needs(const Scene& scene, StageLog& log) {
   log.state("scene needs: " + scene.needs().describe());
+}
+
+/// Averages each scale x scale block of `image` into one pixel (scale 1: the image itself).
+Image box_downsample(Image image, int scale) {
+  if (scale <= 1) return image;
+  Image out(image.width() / scale, image.height() / scale);
+  const float weight = 1.0f / static_cast<float>(scale * scale);
+  for (int y = 0; y < out.height(); ++y)
+    for (int x = 0; x < out.width(); ++x) {
+      Color sum(0);
+      for (int j = 0; j < scale; ++j)
+        for (int i = 0; i < scale; ++i) sum += image.at(x * scale + i, y * scale + j);
+      out.at(x, y) = sum * weight;
+    }
+  return out;
 }
 
 }  // namespace
@@ -52,10 +69,19 @@ RenderOutput render_gl(Module& module, const Scene& scene, int width, int height
   gl.context().make_current();
   const SceneNeeds needs = scene.needs();
   log_needs(scene, out.log);
-  RenderTarget& target = gl.render_target(RenderTargetSpec{width, height, needs.depth, 1});
-  out.log.buffer("gl colour attachment RGBA8 " + size_text(width, height));
+  const RenderRequest request{scene, width, height, params, out.log};
+  const TargetLayout layout = module.gl_target(request);
+  const int scale = std::max(1, layout.scale);
+  RenderTarget& target = gl.render_target(
+      RenderTargetSpec{width * scale, height * scale, needs.depth, layout.samples, layout.depth_format});
+  std::string colour = "gl colour attachment RGBA8 " + size_text(width * scale, height * scale);
+  if (layout.samples > 1) colour += ", " + std::to_string(layout.samples) + "x MSAA";
+  if (scale > 1) colour += ", box-filtered " + std::to_string(scale) + "x" + std::to_string(scale) + " down to " +
+                           size_text(width, height);
+  out.log.buffer(colour);
   if (needs.depth)
-    out.log.buffer("gl depth attachment DEPTH24 " + size_text(width, height));
+    out.log.buffer(std::string("gl depth attachment ") + depth_format_name(layout.depth_format) + " " +
+                   size_text(width * scale, height * scale));
   else
     out.log.skip("gl depth attachment: not allocated (scene has no 3D objects)");
 
@@ -74,14 +100,13 @@ RenderOutput render_gl(Module& module, const Scene& scene, int width, int height
   }
   glClear(clear_bits);
 
-  const RenderRequest request{scene, width, height, params, out.log};
   Stopwatch watch;
   module.render_gl(request, gl, target);
   glFinish();
   out.milliseconds = watch.elapsed_ms();
 
-  out.image = target.read_color();
-  if (needs.depth) out.depth = target.read_depth();
+  out.image = box_downsample(target.read_color(), scale);
+  if (needs.depth && scale == 1) out.depth = target.read_depth();
   glDisable(GL_DEPTH_TEST);
   return out;
 }

@@ -7,6 +7,9 @@ namespace gfxlab {
 std::vector<std::unique_ptr<Module>> all_modules() {
   std::vector<std::unique_ptr<Module>> modules;
   modules.push_back(make_dda_lines_module());
+  modules.push_back(make_triangles_module());
+  modules.push_back(make_barycentrics_module());
+  modules.push_back(make_zbuffer_module());
   return modules;
 }
 

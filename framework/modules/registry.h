@@ -14,6 +14,16 @@ std::unique_ptr<Module> make_dda_lines_module();
 /// Module 01's graded checks (framework/modules/dda_lines_checks.cpp).
 std::vector<Check> dda_lines_checks();
 
+std::unique_ptr<Module> make_triangles_module();
+/// Module 02's graded checks (framework/modules/triangles_checks.cpp).
+std::vector<Check> triangles_checks();
+std::unique_ptr<Module> make_barycentrics_module();
+/// Module 03's graded checks (framework/modules/barycentrics_checks.cpp).
+std::vector<Check> barycentrics_checks();
+std::unique_ptr<Module> make_zbuffer_module();
+/// Module 04's graded checks (framework/modules/zbuffer_checks.cpp).
+std::vector<Check> zbuffer_checks();
+
 /// Every module, in number order.
 std::vector<std::unique_ptr<Module>> all_modules();
 

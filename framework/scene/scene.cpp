@@ -1,5 +1,7 @@
 #include "scene/scene.h"
 
+#include <cmath>
+
 #include "core/errors.h"
 #include "scene/json_reader.h"
 
@@ -26,6 +28,92 @@ Line parse_line(const JsonNode& node) {
   return line;
 }
 
+/// The colours that fans and grids cycle through when a triangle gives none.
+const std::array<Color, 8> kPalette = {Color(0.90f, 0.30f, 0.25f, 1), Color(0.25f, 0.65f, 0.35f, 1),
+                                       Color(0.25f, 0.45f, 0.90f, 1), Color(0.95f, 0.80f, 0.25f, 1),
+                                       Color(0.70f, 0.35f, 0.80f, 1), Color(0.25f, 0.80f, 0.85f, 1),
+                                       Color(0.95f, 0.55f, 0.20f, 1), Color(0.85f, 0.85f, 0.85f, 1)};
+
+std::vector<Color> parse_palette(const JsonNode& node) {
+  std::vector<Color> palette;
+  if (!node.has("palette")) return {kPalette.begin(), kPalette.end()};
+  const JsonNode list = node["palette"];
+  for (std::size_t i = 0; i < list.array_size(); ++i) palette.push_back(list.at(i).color());
+  if (palette.empty()) list.fail("expected at least one colour");
+  return palette;
+}
+
+Triangle2D flat_triangle(glm::vec2 a, glm::vec2 b, glm::vec2 c, Color color) {
+  return {{{{a, color}, {b, color}, {c, color}}}};
+}
+
+/// `{"fan": {"center": [x, y], "radius": r, "count": n, "start_degrees": a}}`: n triangles around
+/// the centre, neighbours sharing an edge and all sharing the centre.
+void parse_fan(const JsonNode& node, std::vector<Triangle2D>& out) {
+  node.check_keys({"fan", "palette"});
+  const JsonNode fan = node["fan"];
+  fan.check_keys({"center", "radius", "count", "start_degrees"});
+  const glm::vec2 centre = fan["center"].vec2();
+  const double radius = fan["radius"].number();
+  const int count = fan["count"].integer(1, 100000);
+  const double start = fan.has("start_degrees") ? fan["start_degrees"].number() : 0.0;
+  const std::vector<Color> palette = parse_palette(node);
+  auto corner = [&](int k) {
+    const double a = (start + 360.0 * k / count) * 3.14159265358979323846 / 180.0;
+    return glm::vec2(static_cast<float>(centre.x + radius * std::cos(a)),
+                     static_cast<float>(centre.y + radius * std::sin(a)));
+  };
+  for (int k = 0; k < count; ++k)
+    out.push_back(flat_triangle(centre, corner(k), corner(k + 1), palette[k % palette.size()]));
+}
+
+/// `{"grid": {"origin": [x, y], "size": [w, h], "cells": [nx, ny]}}`: nx x ny cells of two triangles
+/// each, every inner edge shared by two triangles.
+void parse_grid(const JsonNode& node, std::vector<Triangle2D>& out) {
+  node.check_keys({"grid", "palette"});
+  const JsonNode grid = node["grid"];
+  grid.check_keys({"origin", "size", "cells"});
+  const glm::vec2 origin = grid["origin"].vec2();
+  const glm::vec2 size = grid["size"].vec2();
+  const JsonNode cells = grid["cells"];
+  if (cells.array_size() != 2) cells.fail("expected [columns, rows]");
+  const int nx = cells.at(0).integer(1, 4096), ny = cells.at(1).integer(1, 4096);
+  const std::vector<Color> palette = parse_palette(node);
+  auto corner = [&](int i, int j) {
+    return origin + glm::vec2(size.x * static_cast<float>(i) / static_cast<float>(nx),
+                              size.y * static_cast<float>(j) / static_cast<float>(ny));
+  };
+  std::size_t k = 0;
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const glm::vec2 a = corner(i, j), b = corner(i + 1, j), c = corner(i + 1, j + 1), d = corner(i, j + 1);
+      out.push_back(flat_triangle(a, b, c, palette[k++ % palette.size()]));
+      out.push_back(flat_triangle(a, c, d, palette[k++ % palette.size()]));
+    }
+  }
+}
+
+/// `{"corners": [[x, y], [x, y], [x, y]], "color": c}` or `"colors": [c0, c1, c2]`; or a fan or a grid.
+void parse_triangle(const JsonNode& node, std::vector<Triangle2D>& out) {
+  if (node.has("fan")) return parse_fan(node, out);
+  if (node.has("grid")) return parse_grid(node, out);
+  node.check_keys({"corners", "color", "colors"});
+  const JsonNode corners = node["corners"];
+  if (corners.array_size() != 3) corners.fail("expected three corners [[x, y], [x, y], [x, y]]");
+  if (node.has("color") && node.has("colors")) node.fail("give either \"color\" or \"colors\", not both");
+  Triangle2D triangle;
+  for (std::size_t i = 0; i < 3; ++i) {
+    triangle.corners[i].position = corners.at(i).vec2();
+    triangle.corners[i].color = node.has("color") ? node["color"].color() : Color(1, 1, 1, 1);
+  }
+  if (node.has("colors")) {
+    const JsonNode colors = node["colors"];
+    if (colors.array_size() != 3) colors.fail("expected three colours, one per corner");
+    for (std::size_t i = 0; i < 3; ++i) triangle.corners[i].color = colors.at(i).color();
+  }
+  out.push_back(triangle);
+}
+
 void expect_array(const JsonNode& node) {
   node.array_size();
 }
@@ -38,6 +126,7 @@ std::string SceneNeeds::describe() const {
     if (on) out += (out.empty() ? "" : ", ") + std::string(name);
   };
   add(lines, "lines");
+  add(triangles, "triangles");
   add(depth, "depth");
   add(normals, "normals");
   add(uvs, "uvs");
@@ -50,6 +139,7 @@ std::string SceneNeeds::describe() const {
 SceneNeeds Scene::needs() const {
   SceneNeeds n;
   n.lines = !lines.empty();
+  n.triangles = !triangles.empty();
   n.depth = !objects.empty();
   n.lights = !lights.empty();
   n.normals = n.depth && n.lights;
@@ -62,7 +152,7 @@ SceneNeeds Scene::needs() const {
 Scene parse_scene(const nlohmann::json& document, const std::string& file) {
   const JsonNode root(document, file, "");
   root.check_keys(
-      {"description", "size", "background", "lines", "objects", "lights", "textures", "camera", "animation"});
+      {"description", "size", "background", "lines", "triangles", "objects", "lights", "textures", "camera", "animation"});
   Scene scene;
   scene.file = file;
   scene.name = std::filesystem::path(file).stem().string();
@@ -77,6 +167,10 @@ Scene parse_scene(const nlohmann::json& document, const std::string& file) {
   if (root.has("lines")) {
     const JsonNode lines = root["lines"];
     for (std::size_t i = 0; i < lines.array_size(); ++i) scene.lines.push_back(parse_line(lines.at(i)));
+  }
+  if (root.has("triangles")) {
+    const JsonNode triangles = root["triangles"];
+    for (std::size_t i = 0; i < triangles.array_size(); ++i) parse_triangle(triangles.at(i), scene.triangles);
   }
   for (const char* section : {"objects", "lights", "textures"}) {
     if (!root.has(section)) continue;

@@ -4,6 +4,7 @@
 // A scene asks only for what it uses. SceneNeeds is derived from its contents, and the framework
 // sets up only those buffers and stages (no depth buffer for a 2D line scene, and so on).
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -27,9 +28,21 @@ struct Line {
   LineVertex end;
 };
 
+/// A corner of a 2D triangle: window coordinates (pixels, bottom-left origin) and a colour.
+struct Vertex2D {
+  glm::vec2 position;
+  Color color;
+};
+
+/// A triangle given in window coordinates (modules 02-04's 2D scenes), corners in either winding.
+struct Triangle2D {
+  std::array<Vertex2D, 3> corners;
+};
+
 /// What a scene uses, derived from its contents; the framework sets up only these.
 struct SceneNeeds {
   bool lines = false;      ///< 2D line primitives
+  bool triangles = false;  ///< 2D triangles (window coordinates)
   bool depth = false;      ///< 3D objects: a depth buffer and the depth test
   bool normals = false;    ///< lit 3D objects: vertex normals
   bool uvs = false;        ///< textured objects: texture coordinates
@@ -50,6 +63,7 @@ struct Scene {
   int height = 256;
   Color background = Color(0, 0, 0, 1);
   std::vector<Line> lines;
+  std::vector<Triangle2D> triangles;  ///< the `triangles` section, fans and grids expanded
   // Sections used by the 3D modules; kept as validated JSON until the module that reads them parses them.
   nlohmann::json objects = nlohmann::json::array();
   nlohmann::json lights = nlohmann::json::array();

@@ -1,0 +1,163 @@
+#include "scene/objects.h"
+
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/errors.h"
+#include "core/paths.h"
+#include "scene/json_reader.h"
+#include "scene/obj.h"
+#include "scene/shapes.h"
+
+namespace gfxlab {
+
+namespace {
+
+glm::vec3 vec3(const JsonNode& node) {
+  if (node.array_size() != 3) node.fail("expected [x, y, z]");
+  return {static_cast<float>(node.at(0).number()), static_cast<float>(node.at(1).number()),
+          static_cast<float>(node.at(2).number())};
+}
+
+float number_or(const JsonNode& node, const char* key, float fallback) {
+  return node.has(key) ? static_cast<float>(node[key].number()) : fallback;
+}
+
+int integer_or(const JsonNode& node, const char* key, int fallback) {
+  return node.has(key) ? node[key].integer(0, 1 << 20) : fallback;
+}
+
+/// `"shape": "triangles"` with inline `positions` and `indices`.
+Mesh inline_mesh(const JsonNode& node) {
+  Mesh mesh;
+  const JsonNode positions = node["positions"];
+  for (std::size_t i = 0; i < positions.array_size(); ++i) mesh.positions.push_back(vec3(positions.at(i)));
+  if (node.has("indices")) {
+    const JsonNode indices = node["indices"];
+    for (std::size_t i = 0; i < indices.array_size(); ++i)
+      mesh.indices.push_back(static_cast<std::uint32_t>(indices.at(i).integer(0, 1 << 30)));
+  } else {
+    for (std::uint32_t i = 0; i < mesh.positions.size(); ++i) mesh.indices.push_back(i);
+  }
+  return mesh;
+}
+
+Mesh object_mesh(const JsonNode& node, const Scene& scene) {
+  if (node.has("mesh")) {
+    const std::filesystem::path relative = node["mesh"].string();
+    std::filesystem::path path = std::filesystem::path(scene.file).parent_path() / relative;
+    if (!std::filesystem::exists(path)) path = resolve_path(relative);
+    return load_obj(path);
+  }
+  const std::string shape = node["shape"].string();
+  try {
+    if (shape == "plane") return make_plane(number_or(node, "size", 2), integer_or(node, "subdivisions", 1));
+    if (shape == "cube") return make_cube(number_or(node, "size", 1));
+    if (shape == "uv_sphere")
+      return make_uv_sphere(number_or(node, "radius", 1), integer_or(node, "slices", 32), integer_or(node, "stacks", 16));
+    if (shape == "icosphere") return make_icosphere(number_or(node, "radius", 1), integer_or(node, "subdivisions", 2));
+    if (shape == "torus")
+      return make_torus(number_or(node, "major_radius", 1), number_or(node, "minor_radius", 0.35f),
+                        integer_or(node, "major_segments", 48), integer_or(node, "minor_segments", 24));
+  } catch (const InputError& e) {
+    node.fail(e.what());
+  }
+  if (shape == "triangles") return inline_mesh(node);
+  node["shape"].fail("unknown shape \"" + shape + "\" (known: plane, cube, uv_sphere, icosphere, torus, triangles)");
+}
+
+/// Per-vertex colours: `color` (one for all), `colors` (one per vertex) or `color_by` ("position": the
+/// object-space position mapped from the bounding box to [0, 1]^3; "normal": n / 2 + 1/2; "uv": (u, v, 0.5)).
+std::vector<Color> object_colors(const JsonNode& node, const Mesh& mesh) {
+  const std::size_t n = mesh.positions.size();
+  if (node.has("colors")) {
+    const JsonNode list = node["colors"];
+    if (list.array_size() != n)
+      list.fail("expected one colour per vertex (" + std::to_string(n) + "), got " + std::to_string(list.array_size()));
+    std::vector<Color> colors;
+    for (std::size_t i = 0; i < n; ++i) colors.push_back(list.at(i).color());
+    return colors;
+  }
+  if (node.has("color_by")) {
+    const std::string by = node["color_by"].string();
+    std::vector<Color> colors(n);
+    const Aabb box = bounds(mesh);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (by == "position") {
+        const glm::vec3 extent = glm::max(box.size(), glm::vec3(1e-20f));
+        colors[i] = Color((mesh.positions[i] - box.min) / extent, 1.0f);
+      } else if (by == "normal" && mesh.has_normals()) {
+        colors[i] = Color(mesh.normals[i] * 0.5f + 0.5f, 1.0f);
+      } else if (by == "uv" && mesh.has_uvs()) {
+        colors[i] = Color(mesh.uvs[i], 0.5f, 1.0f);
+      } else {
+        node["color_by"].fail("expected \"position\", \"normal\" (meshes with normals) or \"uv\" (meshes with uvs)");
+      }
+    }
+    return colors;
+  }
+  return std::vector<Color>(n, node.has("color") ? node["color"].color() : Color(1, 1, 1, 1));
+}
+
+glm::mat4 object_model(const JsonNode& node) {
+  glm::mat4 model(1.0f);
+  if (node.has("translate")) model = glm::translate(model, vec3(node["translate"]));
+  if (node.has("rotate_degrees")) {
+    const glm::vec3 r = glm::radians(vec3(node["rotate_degrees"]));
+    model = glm::rotate(model, r.z, {0, 0, 1});
+    model = glm::rotate(model, r.y, {0, 1, 0});
+    model = glm::rotate(model, r.x, {1, 0, 0});
+  }
+  if (node.has("scale")) {
+    const JsonNode scale = node["scale"];
+    const glm::vec3 s = scale.value().is_array() ? vec3(scale) : glm::vec3(static_cast<float>(scale.number()));
+    model = glm::scale(model, s);
+  }
+  return model;
+}
+
+}  // namespace
+
+std::vector<SceneObject> scene_objects(const Scene& scene) {
+  std::vector<SceneObject> objects;
+  const JsonNode list(scene.objects, scene.file, "objects");
+  for (std::size_t i = 0; i < list.array_size(); ++i) {
+    const JsonNode node = list.at(i);
+    node.check_keys({"name", "shape", "mesh", "size", "radius", "slices", "stacks", "subdivisions", "major_radius",
+                     "minor_radius", "major_segments", "minor_segments", "positions", "indices", "color", "colors",
+                     "color_by", "translate", "rotate_degrees", "scale"});
+    SceneObject object;
+    object.name = node.has("name") ? node["name"].string() : "objects[" + std::to_string(i) + "]";
+    object.mesh = object_mesh(node, scene);
+    validate_mesh(object.mesh, scene.file + ": " + node.path());
+    object.colors = object_colors(node, object.mesh);
+    object.model = object_model(node);
+    objects.push_back(std::move(object));
+  }
+  return objects;
+}
+
+Camera scene_camera(const Scene& scene) {
+  Camera camera;
+  if (scene.camera.is_null()) return camera;
+  const JsonNode node(scene.camera, scene.file, "camera");
+  node.check_keys({"eye", "target", "up", "projection", "fov_y_degrees", "ortho_height", "near", "far"});
+  if (node.has("eye")) camera.eye = vec3(node["eye"]);
+  if (node.has("target")) camera.target = vec3(node["target"]);
+  if (node.has("up")) camera.up = vec3(node["up"]);
+  if (node.has("projection")) {
+    const std::string p = node["projection"].string();
+    if (p == "perspective") camera.projection = Camera::Projection::Perspective;
+    else if (p == "orthographic") camera.projection = Camera::Projection::Orthographic;
+    else node["projection"].fail("expected \"perspective\" or \"orthographic\"");
+  }
+  camera.fov_y_degrees = number_or(node, "fov_y_degrees", camera.fov_y_degrees);
+  camera.ortho_height = number_or(node, "ortho_height", camera.ortho_height);
+  camera.near_plane = number_or(node, "near", camera.near_plane);
+  camera.far_plane = number_or(node, "far", camera.far_plane);
+  validate_camera(camera, scene.file + ": camera");
+  return camera;
+}
+
+}  // namespace gfxlab

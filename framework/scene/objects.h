@@ -1,0 +1,34 @@
+#pragma once
+// The 3D sections of a scene: `objects` (meshes with a model transform and vertex colours) and
+// `camera`, parsed for the modules that draw them (format: data/scenes/README.md).
+
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "image/image.h"
+#include "scene/camera.h"
+#include "scene/mesh.h"
+#include "scene/scene.h"
+
+namespace gfxlab {
+
+/// One object of a scene: a mesh in object space, one colour per vertex, and its model matrix.
+struct SceneObject {
+  std::string name;           ///< from the file, or "objects[i]"
+  Mesh mesh;                  ///< validated
+  std::vector<Color> colors;  ///< one per mesh vertex
+  glm::mat4 model{1.0f};      ///< object -> world: translate * rotate (X, then Y, then Z) * scale
+};
+
+/// Parses the scene's `objects`. Throws InputError naming the scene file, the JSON path and the bad
+/// value (an unknown shape, a missing OBJ file, a bad index, a colour count that differs from the
+/// vertex count, ...).
+std::vector<SceneObject> scene_objects(const Scene& scene);
+
+/// Parses the scene's `camera` (defaults: Camera{}'s, aimed at the origin); validated with
+/// validate_camera. Throws InputError naming the scene file and the JSON path.
+Camera scene_camera(const Scene& scene);
+
+}  // namespace gfxlab
