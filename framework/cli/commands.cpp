@@ -2,8 +2,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 
@@ -18,6 +20,7 @@
 #include "image/compare.h"
 #include "module/implementation.h"
 #include "module/render.h"
+#include "module/sweep.h"
 #include "modules/registry.h"
 #include "viewer/viewer.h"
 
@@ -241,6 +244,136 @@ int run_compare(const CompareOptions& o, std::ostream& out, std::ostream& err) {
   return 0;
 }
 
+// ---- sweep ---------------------------------------------------------------------------------------
+
+struct SweepCliOptions {
+  SceneOptions scene;
+  std::string out_dir = "gfxlab-out/sweep";
+  std::string values;  ///< comma-separated; empty: every value of the knob
+  int runs = 3;
+  bool json = false;
+  bool cpu_only = false;
+};
+
+nlohmann::json sweep_json(const SweepResult& r, const fs::path& dir) {
+  nlohmann::json j;
+  j["module"] = r.module;
+  j["slug"] = r.slug;
+  j["scene"] = r.scene;
+  j["width"] = r.width;
+  j["height"] = r.height;
+  j["knob"] = r.knob;
+  j["runs"] = r.runs;
+  j["ground_truth"] = r.truth.has_value();
+  j["truth_ms"] = r.truth_ms;
+  j["error"] = r.error_name;
+  j["error_unit"] = r.error_unit;
+  j["plot"] = (dir / "sweep.svg").string();
+  auto optional_number = [](const std::optional<double>& v) {
+    return v ? nlohmann::json(*v) : nlohmann::json();
+  };
+  nlohmann::json points = nlohmann::json::array();
+  for (const SweepPoint& p : r.points) {
+    nlohmann::json q;
+    q["value"] = p.value;
+    q["cpu_ms"] = p.cpu_ms;
+    q["cpu_error"] = optional_number(p.cpu_error);
+    if (r.gl) {
+      q["gl_ms"] = p.gl_ms;
+      q["gl_error"] = optional_number(p.gl_error);
+      q["cpu_vs_gl_mean_abs"] = p.cpu_vs_gl_mean_abs;
+      q["cpu_vs_gl_differing_pixels"] = p.cpu_vs_gl_differing;
+    }
+    points.push_back(q);
+  }
+  j["points"] = points;
+  return j;
+}
+
+std::string sweep_csv(const SweepResult& r) {
+  std::ostringstream csv;
+  csv << r.knob << ",cpu_ms,cpu_error,gl_ms,gl_error,cpu_vs_gl_mean_abs,cpu_vs_gl_differing_pixels\n";
+  auto cell = [](const std::optional<double>& v) { return v ? fixed(*v, 6) : std::string(); };
+  for (const SweepPoint& p : r.points) {
+    csv << p.value << "," << fixed(p.cpu_ms, 4) << "," << cell(p.cpu_error) << ",";
+    if (r.gl)
+      csv << fixed(p.gl_ms, 4) << "," << cell(p.gl_error) << "," << fixed(p.cpu_vs_gl_mean_abs, 4) << ","
+          << p.cpu_vs_gl_differing;
+    else
+      csv << ",,,";
+    csv << "\n";
+  }
+  return csv.str();
+}
+
+/// A knob value as a file-name part ("reversed_float32", "4").
+std::string file_part(const std::string& value) {
+  std::string out;
+  for (char c : value) out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_';
+  return out;
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream file(path);
+  file << text;
+  if (!file) throw InputError("cannot write " + path.string());
+}
+
+int run_sweep_command(const SweepCliOptions& o, std::ostream& out, std::ostream& err) {
+  Job job = make_job(o.scene);
+  SweepOptions options;
+  options.sets = o.scene.sets;
+  options.runs = o.runs;
+  options.gl = !o.cpu_only;
+  std::stringstream list(o.values);
+  for (std::string item; std::getline(list, item, ',');)
+    if (!item.empty()) options.values.push_back(item);
+  std::unique_ptr<GlSession> gl;
+  if (options.gl) gl = std::make_unique<GlSession>();
+  const SweepResult r = run_sweep(*job.module, job.scene, job.width, job.height, options, gl.get());
+
+  const fs::path dir = o.out_dir;
+  fs::create_directories(dir);
+  write_text(dir / "sweep.svg", sweep_svg(r));
+  write_text(dir / "sweep.csv", sweep_csv(r));
+  const nlohmann::json j = sweep_json(r, dir);
+  write_text(dir / "sweep.json", j.dump(2) + "\n");
+  if (r.truth) write_png(dir / "truth.png", *r.truth);
+  for (const SweepPoint& p : r.points) {
+    write_png(dir / ("cpu-" + file_part(p.value) + ".png"), p.cpu_image);
+    if (r.gl) write_png(dir / ("gl-" + file_part(p.value) + ".png"), p.gl_image);
+  }
+  (void)err;
+  if (o.json) {
+    out << j.dump(2) << "\n";
+    return 0;
+  }
+  out << "sweep " << r.module << " " << r.slug << " / " << job.scene.name << " (" << r.width << "x"
+      << r.height << "), knob " << r.knob << ", median of " << r.runs << " runs\n";
+  if (r.truth)
+    out << "  error: " << r.error_name << " against the ground truth, in " << r.error_unit << " (truth took "
+        << fixed(r.truth_ms, 1) << " ms)\n";
+  else
+    out << "  error: this module has no ground truth; only CPU vs GL is reported\n";
+  auto cell = [](const std::optional<double>& v) { return v ? fixed(*v, 4) : std::string("-"); };
+  out << "  " << std::left << std::setw(18) << r.knob << std::right << std::setw(11) << "cpu ms"
+      << std::setw(12) << "cpu error";
+  if (r.gl) out << std::setw(11) << "gl ms" << std::setw(12) << "gl error" << std::setw(14) << "cpu vs gl";
+  out << "\n";
+  for (const SweepPoint& p : r.points) {
+    out << "  " << std::left << std::setw(18) << p.value << std::right << std::setw(11) << fixed(p.cpu_ms, 3)
+        << std::setw(12) << cell(p.cpu_error);
+    if (r.gl)
+      out << std::setw(11) << fixed(p.gl_ms, 3) << std::setw(12) << cell(p.gl_error) << std::setw(14)
+          << fixed(p.cpu_vs_gl_mean_abs, 4);
+    out << "\n";
+  }
+  out << "  (cpu vs gl: mean abs difference in 8-bit steps)\n";
+  out << "  wrote " << (dir / "sweep.svg").string() << ", sweep.csv, sweep.json and the images to "
+      << dir.string() << "\n";
+  return 0;
+}
+
 // ---- grade ---------------------------------------------------------------------------------------
 
 struct GradeCliOptions {
@@ -346,6 +479,21 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
       ->capture_default_str();
   compare->add_flag("--json", compare_opts.json, "print one JSON object");
 
+  SweepCliOptions sweep_opts;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "turn the module's quality knob: error against ground truth beside run time, both versions");
+  add_scene_options(sweep, sweep_opts.scene);
+  sweep
+      ->add_option("--out,-o", sweep_opts.out_dir,
+                   "directory for sweep.svg, sweep.csv, sweep.json and images")
+      ->capture_default_str();
+  sweep->add_option("--values", sweep_opts.values, "comma-separated knob values (default: all)");
+  sweep->add_option("--runs", sweep_opts.runs, "runs per version and value; the median time is reported")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  sweep->add_flag("--json", sweep_opts.json, "print the sweep as one JSON object");
+  sweep->add_flag("--cpu-only", sweep_opts.cpu_only, "sweep the CPU version only (no GL context)");
+
   GradeCliOptions grade_opts;
   CLI::App* grade_cmd =
       app.add_subcommand("grade", "grade the student code: every check in its own child process");
@@ -429,6 +577,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (list->parsed()) return run_list(out);
     if (render->parsed()) return run_render(render_opts, out, err);
     if (compare->parsed()) return run_compare(compare_opts, out, err);
+    if (sweep->parsed()) return run_sweep_command(sweep_opts, out, err);
     if (grade_cmd->parsed()) return run_grade(grade_opts, out);
     if (view->parsed()) return run_view(view_opts, out, err);
     if (handout->parsed()) {

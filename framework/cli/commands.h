@@ -1,5 +1,5 @@
 #pragma once
-// The `gfxlab` command line: list, render, compare.
+// The `gfxlab` command line: list, render, compare, sweep, grade, view, handout.
 //
 // Exit status: 0 on success, 1 for bad input (a scene, mesh or shader file; the message names it),
 // 2 for a usage error (unknown module, option or parameter).

@@ -1,6 +1,8 @@
 #include "scene/objects.h"
 
 #include <cmath>
+#include <deque>
+#include <mutex>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -55,8 +57,10 @@ Mesh object_mesh(const JsonNode& node, const Scene& scene) {
     if (shape == "plane") return make_plane(number_or(node, "size", 2), integer_or(node, "subdivisions", 1));
     if (shape == "cube") return make_cube(number_or(node, "size", 1));
     if (shape == "uv_sphere")
-      return make_uv_sphere(number_or(node, "radius", 1), integer_or(node, "slices", 32), integer_or(node, "stacks", 16));
-    if (shape == "icosphere") return make_icosphere(number_or(node, "radius", 1), integer_or(node, "subdivisions", 2));
+      return make_uv_sphere(number_or(node, "radius", 1), integer_or(node, "slices", 32),
+                            integer_or(node, "stacks", 16));
+    if (shape == "icosphere")
+      return make_icosphere(number_or(node, "radius", 1), integer_or(node, "subdivisions", 2));
     if (shape == "torus")
       return make_torus(number_or(node, "major_radius", 1), number_or(node, "minor_radius", 0.35f),
                         integer_or(node, "major_segments", 48), integer_or(node, "minor_segments", 24));
@@ -64,7 +68,8 @@ Mesh object_mesh(const JsonNode& node, const Scene& scene) {
     node.fail(e.what());
   }
   if (shape == "triangles") return inline_mesh(node);
-  node["shape"].fail("unknown shape \"" + shape + "\" (known: plane, cube, uv_sphere, icosphere, torus, triangles)");
+  node["shape"].fail("unknown shape \"" + shape +
+                     "\" (known: plane, cube, uv_sphere, icosphere, torus, triangles)");
 }
 
 /// Per-vertex colours: `color` (one for all), `colors` (one per vertex) or `color_by` ("position": the
@@ -74,7 +79,8 @@ std::vector<Color> object_colors(const JsonNode& node, const Mesh& mesh) {
   if (node.has("colors")) {
     const JsonNode list = node["colors"];
     if (list.array_size() != n)
-      list.fail("expected one colour per vertex (" + std::to_string(n) + "), got " + std::to_string(list.array_size()));
+      list.fail("expected one colour per vertex (" + std::to_string(n) + "), got " +
+                std::to_string(list.array_size()));
     std::vector<Color> colors;
     for (std::size_t i = 0; i < n; ++i) colors.push_back(list.at(i).color());
     return colors;
@@ -92,7 +98,8 @@ std::vector<Color> object_colors(const JsonNode& node, const Mesh& mesh) {
       } else if (by == "uv" && mesh.has_uvs()) {
         colors[i] = Color(mesh.uvs[i], 0.5f, 1.0f);
       } else {
-        node["color_by"].fail("expected \"position\", \"normal\" (meshes with normals) or \"uv\" (meshes with uvs)");
+        node["color_by"].fail(
+            "expected \"position\", \"normal\" (meshes with normals) or \"uv\" (meshes with uvs)");
       }
     }
     return colors;
@@ -111,7 +118,8 @@ glm::mat4 object_model(const JsonNode& node) {
   }
   if (node.has("scale")) {
     const JsonNode scale = node["scale"];
-    const glm::vec3 s = scale.value().is_array() ? vec3(scale) : glm::vec3(static_cast<float>(scale.number()));
+    const glm::vec3 s =
+        scale.value().is_array() ? vec3(scale) : glm::vec3(static_cast<float>(scale.number()));
     model = glm::scale(model, s);
   }
   return model;
@@ -124,9 +132,10 @@ std::vector<SceneObject> scene_objects(const Scene& scene) {
   const JsonNode list(scene.objects, scene.file, "objects");
   for (std::size_t i = 0; i < list.array_size(); ++i) {
     const JsonNode node = list.at(i);
-    node.check_keys({"name", "shape", "mesh", "size", "radius", "slices", "stacks", "subdivisions", "major_radius",
-                     "minor_radius", "major_segments", "minor_segments", "positions", "indices", "color", "colors",
-                     "color_by", "translate", "rotate_degrees", "scale"});
+    node.check_keys({"name",           "shape",          "mesh",         "size",           "radius",
+                     "slices",         "stacks",         "subdivisions", "major_radius",   "minor_radius",
+                     "major_segments", "minor_segments", "positions",    "indices",        "color",
+                     "colors",         "color_by",       "translate",    "rotate_degrees", "scale"});
     SceneObject object;
     object.name = node.has("name") ? node["name"].string() : "objects[" + std::to_string(i) + "]";
     object.mesh = object_mesh(node, scene);
@@ -135,6 +144,27 @@ std::vector<SceneObject> scene_objects(const Scene& scene) {
     object.model = object_model(node);
     objects.push_back(std::move(object));
   }
+  return objects;
+}
+
+std::shared_ptr<const std::vector<SceneObject>> cached_scene_objects(const Scene& scene) {
+  struct Entry {
+    std::string key;
+    std::shared_ptr<const std::vector<SceneObject>> objects;
+  };
+  static std::mutex mutex;
+  static std::deque<Entry> cache;  // most recent first
+  constexpr std::size_t kCapacity = 4;
+  const std::string key = scene.file + "\n" + scene.objects.dump();
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    for (const Entry& e : cache)
+      if (e.key == key) return e.objects;
+  }
+  auto objects = std::make_shared<const std::vector<SceneObject>>(scene_objects(scene));
+  const std::lock_guard<std::mutex> lock(mutex);
+  cache.push_front({key, objects});
+  if (cache.size() > kCapacity) cache.pop_back();
   return objects;
 }
 
@@ -148,9 +178,12 @@ Camera scene_camera(const Scene& scene) {
   if (node.has("up")) camera.up = vec3(node["up"]);
   if (node.has("projection")) {
     const std::string p = node["projection"].string();
-    if (p == "perspective") camera.projection = Camera::Projection::Perspective;
-    else if (p == "orthographic") camera.projection = Camera::Projection::Orthographic;
-    else node["projection"].fail("expected \"perspective\" or \"orthographic\"");
+    if (p == "perspective")
+      camera.projection = Camera::Projection::Perspective;
+    else if (p == "orthographic")
+      camera.projection = Camera::Projection::Orthographic;
+    else
+      node["projection"].fail("expected \"perspective\" or \"orthographic\"");
   }
   camera.fov_y_degrees = number_or(node, "fov_y_degrees", camera.fov_y_degrees);
   camera.ortho_height = number_or(node, "ortho_height", camera.ortho_height);

@@ -2,6 +2,7 @@
 // The 3D sections of a scene: `objects` (meshes with a model transform and vertex colours) and
 // `camera`, parsed for the modules that draw them (format: data/scenes/README.md).
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,11 @@ struct SceneObject {
 /// value (an unknown shape, a missing OBJ file, a bad index, a colour count that differs from the
 /// vertex count, ...).
 std::vector<SceneObject> scene_objects(const Scene& scene);
+
+/// scene_objects(scene), remembered for the last few scenes (keyed by the file name and the
+/// `objects` JSON), so renders that repeat (the viewer's frames, benchmarks, sweeps) do not rebuild a
+/// million-triangle mesh each time. Safe to call from several threads.
+std::shared_ptr<const std::vector<SceneObject>> cached_scene_objects(const Scene& scene);
 
 /// Parses the scene's `camera` (defaults: Camera{}'s, aimed at the origin); validated with
 /// validate_camera. Throws InputError naming the scene file and the JSON path.
