@@ -26,11 +26,12 @@ std::string number_text(double v) {
   return s.str();
 }
 
-/// Renders `runs` times; keeps the last output with the median time.
+/// Renders once to warm up (GL: program compile, llvmpipe's shader variants), then `runs` times;
+/// keeps the last output with the median time.
 template <typename RenderOnce>
 RenderOutput median_of(int runs, RenderOnce render_once) {
   std::vector<double> times;
-  RenderOutput last;
+  RenderOutput last = render_once();
   for (int i = 0; i < std::max(1, runs); ++i) {
     last = render_once();
     times.push_back(last.milliseconds);
