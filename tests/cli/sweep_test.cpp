@@ -1,0 +1,114 @@
+// gfxlab sweep: the quality knob turned, error against ground truth beside run time, both versions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/errors.h"
+#include "core/paths.h"
+#include "module/sweep.h"
+#include "modules/registry.h"
+#include "support/gfxlab_command.h"
+
+namespace gfxlab {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::contains;
+using testing::gfxlab;
+using testing::show;
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int count(const std::string& text, const std::string& part) {
+  int n = 0;
+  for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
+}
+
+TEST(SweepKnob, ValuesForEveryParameterType) {
+  Parameter choice{"m", Parameter::Type::Choice, "a", {"a", "b", "c"}, 0, 0, ""};
+  EXPECT_EQ(knob_values(choice), (std::vector<std::string>{"a", "b", "c"}));
+  Parameter integer{"n", Parameter::Type::Int, "1", {}, 1, 12, ""};
+  EXPECT_EQ(knob_values(integer), (std::vector<std::string>{"1", "2", "4", "8", "12"}));
+  Parameter zero{"n", Parameter::Type::Int, "0", {}, 0, 2, ""};
+  EXPECT_EQ(knob_values(zero), (std::vector<std::string>{"0", "1", "2"}));
+  Parameter flag{"b", Parameter::Type::Bool, "false", {}, 0, 0, ""};
+  EXPECT_EQ(knob_values(flag), (std::vector<std::string>{"false", "true"}));
+  Parameter real{"r", Parameter::Type::Float, "0", {}, 0, 1, ""};
+  EXPECT_EQ(knob_values(real), (std::vector<std::string>{"0", "0.25", "0.5", "0.75", "1"}));
+}
+
+TEST(SweepCli, AValueTheKnobDoesNotAllowIsAUsageError) {
+  const auto r = gfxlab({"sweep", "01", "--values", "dda,nope", "--out", GFXLAB_TEST_TMP "/sweep-bad"});
+  EXPECT_EQ(r.exit_code, 2) << show(r);
+  EXPECT_TRUE(contains(r.err, "nope")) << show(r);
+}
+
+TEST(SweepCli, WritesTableCsvJsonPlotAndImages) {
+  const fs::path dir = GFXLAB_TEST_TMP "/sweep-01";
+  fs::remove_all(dir);
+  const auto r = gfxlab({"sweep", "01", "--runs", "1", "--out", dir.string()});
+  ASSERT_EQ(r.exit_code, 0) << show(r);
+  for (const char* value : {"dda", "bresenham", "diamond"}) {
+    EXPECT_TRUE(contains(r.out, value)) << show(r);
+    EXPECT_TRUE(fs::exists(dir / (std::string("cpu-") + value + ".png"))) << value;
+    EXPECT_TRUE(fs::exists(dir / (std::string("gl-") + value + ".png"))) << value;
+  }
+  const nlohmann::json j = nlohmann::json::parse(read_file(dir / "sweep.json"));
+  EXPECT_EQ(j["knob"], "algorithm");
+  ASSERT_EQ(j["points"].size(), 3u);
+  EXPECT_GE(j["points"][0]["cpu_ms"].get<double>(), 0.0);
+  EXPECT_EQ(count(read_file(dir / "sweep.csv"), "\n"), 4);  // header + three values
+  EXPECT_TRUE(contains(read_file(dir / "sweep.svg"), "<svg"));
+}
+
+TEST(SweepCli, JsonIsOneObject) {
+  const auto r =
+      gfxlab({"sweep", "01", "--runs", "1", "--cpu-only", "--json", "--out", GFXLAB_TEST_TMP "/sweep-json"});
+  ASSERT_EQ(r.exit_code, 0) << show(r);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["module"], "01");
+  EXPECT_FALSE(j["points"][0].contains("gl_ms"));
+}
+
+/// Every module with a ground truth: one point per knob value, finite non-negative errors for both
+/// versions, and one plotted point per version and value.
+TEST(SweepModules, EveryModuleWithAGroundTruthGivesFiniteErrorsForBothVersions) {
+  GlSession gl;
+  int swept = 0;
+  for (const auto& module : all_modules()) {
+    const ModuleInfo& info = module->info();
+    if (info.scenes.empty() || info.quality_knob.empty()) continue;
+    const Scene scene = load_scene(resolve_path(info.scenes.front()));
+    const int w = std::min(scene.width, 96), h = std::min(scene.height, 96);
+    SweepOptions options;
+    options.runs = 1;
+    const SweepResult r = run_sweep(*module, scene, w, h, options, &gl);
+    if (!r.truth) continue;
+    ++swept;
+    ASSERT_FALSE(r.points.empty()) << info.number;
+    for (const SweepPoint& p : r.points) {
+      ASSERT_TRUE(p.cpu_error && p.gl_error) << info.number << " " << p.value;
+      EXPECT_TRUE(std::isfinite(*p.cpu_error) && *p.cpu_error >= 0) << info.number << " " << p.value;
+      EXPECT_TRUE(std::isfinite(*p.gl_error) && *p.gl_error >= 0) << info.number << " " << p.value;
+    }
+    const std::string svg = sweep_svg(r);
+    EXPECT_EQ(count(svg, "class=\"point cpu\""), static_cast<int>(r.points.size())) << info.number;
+    EXPECT_EQ(count(svg, "class=\"point gl\""), static_cast<int>(r.points.size())) << info.number;
+  }
+  std::cout << swept << " module(s) with a ground truth swept\n";
+}
+
+}  // namespace
+}  // namespace gfxlab
