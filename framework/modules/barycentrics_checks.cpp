@@ -1,4 +1,4 @@
-// Module 03's graded checks. PLACEHOLDER until the module is built.
+// Module 03's graded checks. (Being written.)
 #include "modules/registry.h"
 
 namespace gfxlab {
