@@ -1,10 +1,353 @@
-// Module 02's graded checks. PLACEHOLDER until the module is built.
+// Module 02's graded checks: which task each tests, its points and its expectation.
+#include <cmath>
+#include <sstream>
+
+#include "core/errors.h"
+#include "core/timing.h"
+#include "grade/check_kinds.h"
 #include "modules/registry.h"
+#include "modules/triangles.h"
 
 namespace gfxlab {
 
+namespace {
+
+using triangles::FixedTriangle;
+
+const Color kWhite(1, 1, 1, 1);
+
+CheckHeader header(const std::string& task, double points, const std::string& what,
+                   Visibility visibility = Visibility::Visible) {
+  return {task + " " + what, task, "02", points, visibility};
+}
+
+/// A triangle from window corners (pixels; pixel centres at .5), snapped to fixed point.
+FixedTriangle window(float ax, float ay, float bx, float by, float cx, float cy) {
+  return {{to_fixed({ax, ay}), to_fixed({bx, by}), to_fixed({cx, cy})}};
+}
+
+/// Marks every pixel whose centre `covers` puts inside one of the triangles.
+std::function<void(Framebuffer&)> covered_centres(std::vector<FixedTriangle> list) {
+  return [=](Framebuffer& fb) {
+    for (const FixedTriangle& t : list)
+      for (int y = 0; y < fb.height(); ++y)
+        for (int x = 0; x < fb.width(); ++x)
+          if (triangles::covers(t, pixel_centre(x, y))) fb.set_pixel(x, y, kWhite);
+  };
+}
+
+/// How many of `list` draw_triangle puts on each pixel's centre (one sample per pixel).
+std::vector<int> coverage_counts(const std::vector<FixedTriangle>& list, int width, int height) {
+  std::vector<int> counts(static_cast<std::size_t>(width) * height, 0);
+  const SamplePattern centre = sample_pattern(1);
+  for (const FixedTriangle& t : list) {
+    SampleBuffer samples(width, height, 1, Color(0, 0, 0, 1));
+    triangles::draw_triangle(triangles::setup_triangle(t, width, height), centre, kWhite, samples);
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x)
+        counts[static_cast<std::size_t>(y) * width + x] += samples.at(x, y, 0) == kWhite;
+  }
+  return counts;
+}
+
+/// Marks the pixels drawn by at least one of the triangles (draw_triangle, one sample per pixel).
+std::function<void(Framebuffer&)> drawn(std::vector<FixedTriangle> list) {
+  return [=](Framebuffer& fb) {
+    const std::vector<int> counts = coverage_counts(list, fb.width(), fb.height());
+    for (int y = 0; y < fb.height(); ++y)
+      for (int x = 0; x < fb.width(); ++x)
+        if (counts[static_cast<std::size_t>(y) * fb.width() + x] > 0) fb.set_pixel(x, y, kWhite);
+  };
+}
+
+/// Marks the pixels drawn by exactly one of the triangles: a gap or a double-drawn pixel both show as '.'.
+std::function<void(Framebuffer&)> drawn_exactly_once(std::vector<FixedTriangle> list) {
+  return [=](Framebuffer& fb) {
+    const std::vector<int> counts = coverage_counts(list, fb.width(), fb.height());
+    for (int y = 0; y < fb.height(); ++y)
+      for (int x = 0; x < fb.width(); ++x)
+        if (counts[static_cast<std::size_t>(y) * fb.width() + x] == 1) fb.set_pixel(x, y, kWhite);
+  };
+}
+
+/// 02.4: resolve of a 4 x 1 buffer with 4 samples per pixel against the averages the grader computes.
+Check resolve_value_check(const CheckHeader& h) {
+  // Sample s of pixel x.
+  static const Color kSamples[4][4] = {
+      {{1, 0, 0, 1}, {1, 0, 0, 1}, {1, 0, 0, 1}, {1, 0, 0, 1}},
+      {{0, 0, 0, 1}, {1, 1, 1, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}},
+      {{0, 0, 0, 1}, {0, 1, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}},
+      {{1, 1, 1, 0}, {1, 1, 1, 1}, {1, 1, 1, 1}, {0.2f, 0.6f, 1, 1}},
+  };
+  Check check;
+  check.name = h.name;
+  check.task = h.task;
+  check.module = h.module;
+  check.points = h.points;
+  check.visibility = h.visibility;
+  check.backend = "cpu";
+  check.produce = [](ProduceContext&) {
+    SampleBuffer samples(4, 1, 4);
+    for (int x = 0; x < 4; ++x)
+      for (int s = 0; s < 4; ++s) samples.at(x, 0, s) = kSamples[x][s];
+    Framebuffer fb(4, 1, false);
+    Stopwatch watch;
+    triangles::resolve(samples, fb);
+    Artifact a;
+    a.values["ms"] = watch.elapsed_ms();
+    a.values["out_of_bounds_writes"] = static_cast<double>(fb.out_of_bounds_writes());
+    a.values["first_out_of_bounds_x"] = fb.first_out_of_bounds().value_or(std::pair{0, 0}).first;
+    a.values["first_out_of_bounds_y"] = fb.first_out_of_bounds().value_or(std::pair{0, 0}).second;
+    a.images["actual"] = fb.color;
+    return a;
+  };
+  const double points = h.points;
+  check.judge = [points](const Artifact& a, const JudgeContext&) {
+    Verdict v;
+    v.error_unit = "largest channel error";
+    const auto it = a.images.find("actual");
+    if (it == a.images.end() || it->second.width() != 4 || it->second.height() != 1)
+      throw InputError("the result is not a 4x1 image");
+    const Image& actual = it->second;
+    v.images.push_back({"actual", actual});
+    std::ostringstream out;
+    double worst = 0;
+    for (int x = 0; x < 4; ++x) {
+      Color want(0);
+      for (int s = 0; s < 4; ++s) want += kSamples[x][s];
+      want /= 4.0f;
+      const Color got = actual.at(x, 0);
+      double err = 0;
+      for (int k = 0; k < 4; ++k)
+        err = std::isfinite(got[k]) ? std::max(err, static_cast<double>(std::abs(got[k] - want[k]))) : 1e9;
+      worst = std::max(worst, err);
+      out << "pixel " << x << ": expected (" << want.r << ", " << want.g << ", " << want.b << ", " << want.a
+          << "), got (" << got.r << ", " << got.g << ", " << got.b << ", " << got.a << ")"
+          << (err > 1e-4 ? "   <-" : "") << "\n";
+    }
+    const bool ok =
+        worst <= 1e-4 && a.values.count("out_of_bounds_writes") && a.values.at("out_of_bounds_writes") == 0;
+    v.error = worst;
+    v.score = ok ? points : 0;
+    v.output = std::string(ok ? "passed" : "failed") +
+               ": each pixel must be the average of its 4 samples, every channel (alpha too)\n" + out.str();
+    return v;
+  };
+  return check;
+}
+
+}  // namespace
+
 std::vector<Check> triangles_checks() {
-  return {};
+  std::vector<Check> checks;
+  const std::string dir = "data/scenes/02_triangles/";
+  const ImageTolerance exact{0, 0.0};
+  // GL against its own golden: the same llvmpipe draws the same samples; colours may round one step apart.
+  const ImageTolerance gl_tolerance{1, 0.0};
+  auto cpu_scene = [&](const std::string& task, double points, const std::string& scene, int samples,
+                       Visibility visibility = Visibility::Visible) {
+    const std::string spp = std::to_string(samples) + "spp";
+    checks.push_back(image_check(header(task, points, scene + " scene, " + spp + " (cpu)", visibility), "cpu",
+                                 dir + scene + ".json", {"samples=" + std::to_string(samples)}, exact,
+                                 scene + "-cpu-" + spp));
+  };
+  auto gl_scene = [&](double points, const std::string& scene, int samples,
+                      Visibility visibility = Visibility::Visible) {
+    const std::string spp = std::to_string(samples) + "spp";
+    checks.push_back(image_check(header("02.5", points, scene + " scene, " + spp + " (gl)", visibility), "gl",
+                                 dir + scene + ".json", {"samples=" + std::to_string(samples)}, gl_tolerance,
+                                 scene + "-gl-" + spp));
+  };
+
+  // 02.1 edge functions and the inside test (pixel centres only, no traversal).
+  checks.push_back(raster_check(header("02.1", 5, "edge function: positive left of a -> b"), R"(
+      ############
+      ###########.
+      #########...
+      ########....
+      ######......
+      ####........
+      ##..........
+      #...........)",
+                                [](Framebuffer& fb) {
+                                  const FixedPoint a = to_fixed({2.5f, 1.5f}), b = to_fixed({9.5f, 5.5f});
+                                  for (int y = 0; y < fb.height(); ++y)
+                                    for (int x = 0; x < fb.width(); ++x)
+                                      if (triangles::edge_function(a, b, pixel_centre(x, y)) > 0)
+                                        fb.set_pixel(x, y, kWhite);
+                                }));
+  checks.push_back(raster_check(header("02.1", 5, "covers: counter-clockwise triangle"), R"(
+      ............
+      ............
+      ....##......
+      ...####.....
+      ...######...
+      ..########..
+      ............
+      ............)",
+                                covered_centres({window(1.5f, 1.5f, 10.5f, 2.5f, 4.5f, 6.5f)})));
+  checks.push_back(raster_check(header("02.1", 5, "covers: clockwise triangles"), R"(
+      ###.........
+      ##..........
+      ##..##......
+      #..####.....
+      ...######...
+      ..########..
+      ............
+      ............)",
+                                covered_centres({window(4.5f, 6.5f, 10.5f, 2.5f, 1.5f, 1.5f),
+                                                 window(0.2f, 7.8f, 3.7f, 7.9f, 0.3f, 4.1f)})));
+  checks.push_back(raster_check(
+      header("02.1", 5, "covers: zero area draws nothing, a thin triangle beside it does"),
+      R"(
+      ............
+      .######.....
+      ............
+      ............
+      ............
+      ............
+      ............
+      ............)",
+      covered_centres({window(1.5f, 1.5f, 5.5f, 3.5f, 9.5f, 5.5f), window(3.0f, 3.0f, 3.0f, 3.0f, 3.0f, 3.0f),
+                       window(7.5f, 0.5f, 7.5f, 7.5f, 7.5f, 4.5f),
+                       window(1.5f, 6.2f, 10.5f, 6.2f, 1.5f, 6.9f)})));
+
+  // 02.2 bounding-box traversal.
+  checks.push_back(raster_check(
+      header("02.2", 5, "bounding box: clipped to the framebuffer, empty when off it"),
+      R"(
+      ##########..
+      ##########..
+      ##########..
+      ##########..
+      ##########..
+      ##########..
+      ##########..
+      ##########..)",
+      [](Framebuffer& fb) {
+        for (const FixedTriangle& t :
+             {window(-3.2f, 1.7f, 9.9f, -2.0f, 5.3f, 14.0f), window(20.0f, 1.0f, 30.0f, 2.0f, 25.0f, 7.0f),
+              window(-9.0f, -9.0f, -1.0f, -8.0f, -5.0f, -0.6f)}) {
+          const triangles::PixelBox box = triangles::bounding_box(t, fb.width(), fb.height());
+          for (int y = box.y0; y <= box.y1; ++y)
+            for (int x = box.x0; x <= box.x1; ++x) fb.set_pixel(x, y, kWhite);
+        }
+      }));
+  checks.push_back(raster_check(header("02.2", 5, "traversal: a triangle reaching beyond the framebuffer"),
+                                R"(
+      .##########.
+      ############
+      ############
+      ############
+      ############
+      ############
+      ############
+      ############)",
+                                drawn({window(-5.0f, -3.0f, 20.0f, 2.0f, 3.0f, 12.0f)})));
+  checks.push_back(raster_check(
+      header("02.2", 5, "traversal: both windings"), R"(
+      ............
+      ..#......##.
+      ..#....####.
+      .###...####.
+      .####...###.
+      .####....##.
+      .#####....#.
+      ............)",
+      drawn({window(0.6f, 0.4f, 6.3f, 1.2f, 2.1f, 7.3f), window(11.4f, 7.6f, 10.9f, 0.3f, 6.8f, 5.2f)})));
+  cpu_scene("02.2", 4, "basic", 1);
+  cpu_scene("02.2", 3, "big", 1);
+  cpu_scene("02.2", 3, "slivers", 1, Visibility::AfterDueDate);
+
+  // 02.3 the tie rule: left and bottom edges own the samples on them.
+  checks.push_back(raster_check(
+      header("02.3", 4, "tie rule: horizontal and vertical edges on pixel centres"), R"(
+      ..............
+      ..............
+      .##......####.
+      .###......###.
+      .####......##.
+      .#####......#.
+      .######.......
+      ..............)",
+      drawn({window(1.5f, 1.5f, 7.5f, 1.5f, 1.5f, 6.5f), window(13.5f, 6.5f, 8.5f, 6.5f, 13.5f, 1.5f)})));
+  checks.push_back(raster_check(header("02.3", 4, "tie rule: a rectangle of two triangles, each pixel once"),
+                                R"(
+      ...........
+      ...........
+      .#######...
+      .#######...
+      .#######...
+      .#######...
+      ...........)",
+                                drawn_exactly_once({window(1.5f, 1.5f, 8.5f, 1.5f, 8.5f, 5.5f),
+                                                    window(1.5f, 1.5f, 8.5f, 5.5f, 1.5f, 5.5f)})));
+  checks.push_back(
+      raster_check(header("02.3", 4, "tie rule: a diagonal through pixel centres, each pixel once"), R"(
+      ...........
+      ...........
+      .########..
+      .########..
+      .########..
+      .########..
+      .########..
+      .########..
+      .########..
+      .########..
+      ...........)",
+                   drawn_exactly_once({window(1.5f, 1.5f, 9.5f, 1.5f, 9.5f, 9.5f),
+                                       window(9.5f, 9.5f, 1.5f, 9.5f, 1.5f, 1.5f)})));
+  {
+    std::vector<FixedTriangle> fan;
+    const float corner[8][2] = {{5, 0}, {3, 3}, {0, 5}, {-3, 3}, {-5, 0}, {-3, -3}, {0, -5}, {3, -3}};
+    for (int k = 0; k < 8; ++k) {
+      const auto& a = corner[k];
+      const auto& b = corner[(k + 1) % 8];
+      // Alternate the windings: the rule must not depend on the order the corners come in.
+      if (k % 2 == 0)
+        fan.push_back(window(6.5f, 6.5f, 6.5f + a[0], 6.5f + a[1], 6.5f + b[0], 6.5f + b[1]));
+      else
+        fan.push_back(window(6.5f + b[0], 6.5f + b[1], 6.5f + a[0], 6.5f + a[1], 6.5f, 6.5f));
+    }
+    checks.push_back(raster_check(header("02.3", 4, "tie rule: a fan around a pixel centre, each pixel once"),
+                                  R"(
+      .............
+      .............
+      .....###.....
+      ...######....
+      ...#######...
+      ..#########..
+      .##########..
+      ..#########..
+      ...#######...
+      ...######....
+      .....###.....
+      .............
+      .............)",
+                                  drawn_exactly_once(fan)));
+  }
+  cpu_scene("02.3", 3, "grid", 1);
+  cpu_scene("02.3", 3, "fan", 1);
+  cpu_scene("02.3", 3, "axis_aligned", 1, Visibility::Hidden);
+
+  // 02.4 supersampling and the box resolve.
+  checks.push_back(
+      resolve_value_check(header("02.4", 3, "resolve: the average of 4 samples, alpha included")));
+  cpu_scene("02.4", 3, "basic", 4);
+  cpu_scene("02.4", 3, "slivers", 4);
+  cpu_scene("02.4", 3, "basic", 16);
+  cpu_scene("02.4", 3, "fan", 16, Visibility::AfterDueDate);
+
+  // 02.5 GL: every bundled scene at one sample, and the supersampled rates, against GL's golden.
+  gl_scene(2, "basic", 1);
+  gl_scene(2, "fan", 1);
+  gl_scene(2, "grid", 1);
+  gl_scene(2, "axis_aligned", 1);
+  gl_scene(1.5, "slivers", 1);
+  gl_scene(1.5, "big", 1, Visibility::Hidden);
+  gl_scene(2, "basic", 4);
+  gl_scene(2, "basic", 16);
+  return checks;
 }
 
 }  // namespace gfxlab

@@ -58,7 +58,8 @@ TriangleSetup setup_triangle(const FixedTriangle& triangle, int width, int heigh
   return setup;
 }
 
-void draw_triangle(const TriangleSetup& setup, const SamplePattern& pattern, Color color, SampleBuffer& samples) {
+void draw_triangle(const TriangleSetup& setup, const SamplePattern& pattern, Color color,
+                   SampleBuffer& samples) {
   if (setup.twice_area == 0 || setup.box.empty()) return;
   // Each sample's offset from the pixel centre moves every edge value by a constant.
   const int count = pattern.count();
@@ -72,7 +73,8 @@ void draw_triangle(const TriangleSetup& setup, const SamplePattern& pattern, Col
     std::array<std::int64_t, 3> e = row;
     for (int x = setup.box.x0; x <= setup.box.x1; ++x) {
       for (int s = 0; s < count; ++s) {
-        if (e[0] + sample_offset[s][0] >= setup.inside_from[0] && e[1] + sample_offset[s][1] >= setup.inside_from[1] &&
+        if (e[0] + sample_offset[s][0] >= setup.inside_from[0] &&
+            e[1] + sample_offset[s][1] >= setup.inside_from[1] &&
             e[2] + sample_offset[s][2] >= setup.inside_from[2])
           samples.at(x, y, s) = color;
       }
