@@ -60,6 +60,24 @@ glm::mat4 Camera::view_projection(float aspect) const {
   return projection_matrix(aspect) * view();
 }
 
+glm::mat4 Camera::reversed_projection_matrix(float aspect) const {
+  if (!(aspect > 0.0f) || !std::isfinite(aspect)) {
+    throw InputError("camera: aspect ratio " + describe(aspect) + " must be positive and finite");
+  }
+  // The ZO variants map their "near" argument to clip z = 0 and "far" to z = w; swapping the two
+  // puts the near plane at depth 1 and the far plane at 0.
+  if (projection == Projection::Perspective) {
+    return glm::perspectiveRH_ZO(glm::radians(fov_y_degrees), aspect, far_plane, near_plane);
+  }
+  const float half_height = 0.5f * ortho_height;
+  const float half_width = half_height * aspect;
+  return glm::orthoRH_ZO(-half_width, half_width, -half_height, half_height, far_plane, near_plane);
+}
+
+glm::mat4 Camera::reversed_view_projection(float aspect) const {
+  return reversed_projection_matrix(aspect) * view();
+}
+
 void validate_camera(const Camera& camera, const std::string& name) {
   require_finite(camera.eye, name, "eye");
   require_finite(camera.target, name, "target");

@@ -36,6 +36,16 @@ struct Camera {
 
   /// projection_matrix(aspect) * view(): world to clip space.
   glm::mat4 view_projection(float aspect) const;
+
+  /// Reversed Z (module 04): eye to a zero-to-one clip space with the near plane at depth 1 and the
+  /// far plane at 0 (glm::perspectiveRH_ZO / orthoRH_ZO with near and far swapped). Use it with
+  /// glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE) and the depth test GL_GREATER: inside the view volume
+  /// 0 <= z <= w, so the near plane is (0, 0, -1, 1) and the far plane (0, 0, 1, 0). Float depth then
+  /// keeps about the same relative precision at every distance. Throws as projection_matrix does.
+  glm::mat4 reversed_projection_matrix(float aspect) const;
+
+  /// reversed_projection_matrix(aspect) * view(): world to reversed-Z clip space.
+  glm::mat4 reversed_view_projection(float aspect) const;
 };
 
 /// Throws InputError, naming the camera by `name` and the bad value, for non-finite values, eye equal to
