@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <set>
 
 #include "geometry/clip.h"
 #include "modules/triangles.h"
@@ -98,8 +99,8 @@ TEST(TrianglesTraversal, SetupOrientsCounterClockwiseWithConsistentEdges) {
   const triangles::TriangleSetup s = triangles::setup_triangle(cw, 12, 8);
   EXPECT_TRUE(s.was_clockwise);
   EXPECT_GT(s.twice_area, 0);
-  EXPECT_EQ(s.twice_area, triangles::edge_function(s.triangle.corners[0], s.triangle.corners[1],
-                                                   s.triangle.corners[2]));
+  EXPECT_EQ(s.twice_area,
+            triangles::edge_function(s.triangle.corners[0], s.triangle.corners[1], s.triangle.corners[2]));
   for (int i = 0; i < 3; ++i) {
     const FixedPoint a = s.triangle.corners[(i + 1) % 3], b = s.triangle.corners[(i + 2) % 3];
     const FixedPoint o = pixel_centre(s.box.x0, s.box.y0);
@@ -125,7 +126,8 @@ TEST(TrianglesTraversal, DrawTriangleAgreesWithCoversAtEverySample) {
       for (int y = 0; y < 12; ++y)
         for (int x = 0; x < 16; ++x)
           for (int s = 0; s < samples; ++s) {
-            const FixedPoint p{pixel_centre(x, y).x + pattern.offsets[s].x, pixel_centre(x, y).y + pattern.offsets[s].y};
+            const FixedPoint p{pixel_centre(x, y).x + pattern.offsets[s].x,
+                               pixel_centre(x, y).y + pattern.offsets[s].y};
             ASSERT_EQ(buffer.at(x, y, s) == Color(1, 1, 1, 1), triangles::covers(t, p))
                 << samples << " spp, triangle " << n << ", pixel (" << x << ", " << y << ") sample " << s;
           }
@@ -171,8 +173,19 @@ TEST(TrianglesScene, ClipToBandKeepsSharedCutsIdentical) {
         EXPECT_GE(v.position.y, band.min.y);
         EXPECT_LE(v.position.y, band.max.y);
       }
+  // Both cut the shared diagonal at the same points: where it enters and leaves the band.
+  auto on_diagonal = [](const std::vector<Triangle2D>& list) {
+    std::set<std::pair<float, float>> points;
+    for (const Triangle2D& t : list)
+      for (const Vertex2D& v : t.corners)
+        if (v.position.x == v.position.y) points.insert({v.position.x, v.position.y});
+    return points;
+  };
+  EXPECT_EQ(on_diagonal(pa), on_diagonal(pb));
+  EXPECT_EQ(on_diagonal(pa), (std::set<std::pair<float, float>>{{-48.0f, -48.0f}, {96.0f, 96.0f}}));
   // A triangle wholly outside gives nothing.
-  EXPECT_TRUE(triangles::clip_to_band({{Vertex2D{{1e6f, 0}, c}, Vertex2D{{2e6f, 0}, c}, Vertex2D{{1e6f, 9}, c}}}, band)
+  EXPECT_TRUE(triangles::clip_to_band(
+                  {{Vertex2D{{1e6f, 0}, c}, Vertex2D{{2e6f, 0}, c}, Vertex2D{{1e6f, 9}, c}}}, band)
                   .empty());
 }
 
