@@ -8,16 +8,17 @@ namespace gfxlab {
 
 namespace {
 
-/// Round to nearest, ties away from zero (Mesa's util_iround).
-std::int64_t round_half_away(float f) {
-  return f >= 0.0f ? static_cast<std::int64_t>(f + 0.5f) : static_cast<std::int64_t>(f - 0.5f);
+/// Round to nearest, ties to even: llvmpipe snaps with SSE's cvtps2dq (_mm_cvtps_epi32) in the
+/// default rounding mode, not with util_iround (checked: TrianglesGlMatch.OffGridCornersSnapAsLlvmpipe).
+std::int64_t round_half_even(float f) {
+  return static_cast<std::int64_t>(std::nearbyint(f));
 }
 
 }  // namespace
 
 FixedPoint to_fixed(glm::vec2 window) {
   const float scale = static_cast<float>(kFixedOne);
-  return {round_half_away((window.x - 0.5f) * scale), round_half_away((window.y - 0.5f) * scale)};
+  return {round_half_even((window.x - 0.5f) * scale), round_half_even((window.y - 0.5f) * scale)};
 }
 
 glm::dvec2 to_window(FixedPoint p) {

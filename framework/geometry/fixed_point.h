@@ -5,8 +5,8 @@
 //
 // The fixed-point origin is the centre of pixel (0, 0): pixel (i, j) has its centre at
 // (256 i, 256 j). A window position (x, y) (pixels, bottom-left origin) maps to
-// (round(256 (x - 0.5)), round(256 (y - 0.5))), rounding to nearest with ties away from zero, in
-// single precision, exactly as llvmpipe's triangle setup computes it.
+// (round(256 (x - 0.5)), round(256 (y - 0.5))), rounding to nearest with ties to even, in single
+// precision, exactly as llvmpipe's triangle setup computes it (SSE cvtps2dq).
 
 #include <cstdint>
 

@@ -48,7 +48,15 @@ float on_grid(float v) {
 /// Per pixel, how many of its samples the CPU rasterizer (the reference solution) covers.
 std::vector<int> cpu_counts(const WindowTri& t, int samples) {
   SampleBuffer buffer(kTile, kTile, samples, Color(0, 0, 0, 1));
-  const triangles::FixedTriangle f{{to_fixed(t.c[0]), to_fixed(t.c[1]), to_fixed(t.c[2])}};
+  // As the module does: the clip coordinates GL gets, back through the viewport in llvmpipe's order.
+  const PipelineViewport vp = pipeline_viewport(kTile, kTile);
+  triangles::FixedTriangle f;
+  for (int k = 0; k < 3; ++k) {
+    ClipVertex v;
+    v.position = window_to_pipeline_clip(t.c[k], 0.0f, vp);
+    const WindowVertex w = to_window(v, vp);
+    f.corners[k] = to_fixed(glm::vec2(w.position.x, w.position.y));
+  }
   triangles::draw_triangle(triangles::setup_triangle(f, kTile, kTile), sample_pattern(samples),
                            Color(1, 1, 1, 1), buffer);
   std::vector<int> counts(kTile * kTile, 0);
@@ -179,6 +187,29 @@ TEST(TrianglesGlMatch, TenThousandRandomTrianglesAtFourAndSixteenSamples) {
     const std::size_t differ = mismatches(gl, list, samples);
     std::printf("random triangles, %d spp: %zu of %zu differ from llvmpipe\n", samples, differ, list.size());
     EXPECT_EQ(differ, 0u) << samples << " spp, of " << list.size();
+  }
+}
+
+/// Corners off the 1/256 grid (as modules 03 and 04 produce them), many exactly half-way between two
+/// grid points: the CPU's snapping (to_fixed) must round them as llvmpipe does.
+TEST(TrianglesGlMatch, OffGridCornersSnapAsLlvmpipe) {
+  std::vector<WindowTri> list = random_triangles(2048, 99);
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> nudge(0, 3);
+  for (WindowTri& t : list)
+    for (glm::vec2& c : t.c) {
+      // 1/512 puts the corner exactly half-way; 1/1024 and 3/1024 a quarter off either way.
+      const float offsets[4] = {1.0f / 512.0f, 1.0f / 1024.0f, 3.0f / 1024.0f, -1.0f / 512.0f};
+      c += glm::vec2(offsets[nudge(rng)], offsets[nudge(rng)]);
+      // Stay inside the guard band: beyond it GL clips the triangle itself.
+      c = glm::clamp(c, glm::vec2(-static_cast<float>(kTile)), glm::vec2(2.0f * kTile));
+    }
+  GlSession gl;
+  for (int samples : {1, 4}) {
+    const std::size_t differ = mismatches(gl, list, samples);
+    std::printf("off-grid corners, %d spp: %zu of %zu triangles differ from llvmpipe\n", samples, differ,
+                list.size());
+    EXPECT_EQ(differ, 0u) << samples << " spp";
   }
 }
 
