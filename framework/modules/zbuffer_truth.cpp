@@ -49,8 +49,9 @@ std::vector<glm::dvec4> double_clip_vertices(const Scene& scene, const PreparedS
 /// What the truth remembers of the front two candidates at a pixel.
 struct Candidates {
   double key[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
-  double depth[2] = {0, 0};  ///< the rasterizers' (screen-space interpolated) depth
-  double error[2] = {0, 0};  ///< its interpolation error bound
+  double depth[2] = {0, 0};        ///< the CPU's depth: screen-space, from the snapped corners
+  double float_depth[2] = {0, 0};  ///< GL's: the plane through the unsnapped float corners
+  double error[2] = {0, 0};        ///< its interpolation error bound
   std::int64_t source = -1;
   Color color{0};
 };
@@ -122,6 +123,14 @@ TrueVisibility true_visibility(const Scene& scene, int width, int height, const 
     const double det = (q1.x - q0.x) * (q2.y - q0.y) - (q2.x - q0.x) * (q1.y - q0.y);
     const double dzdx = ((z[1] - z[0]) * (q2.y - q0.y) - (z[2] - z[0]) * (q1.y - q0.y)) / det;
     const double dzdy = ((z[2] - z[0]) * (q1.x - q0.x) - (z[1] - z[0]) * (q2.x - q0.x)) / det;
+    // llvmpipe sets up its attribute planes from the float corners, not the snapped ones.
+    const glm::dvec2 f0(v[0]->position.x, v[0]->position.y), f1(v[1]->position.x, v[1]->position.y),
+        f2(v[2]->position.x, v[2]->position.y);
+    const double det_f = (f1.x - f0.x) * (f2.y - f0.y) - (f2.x - f0.x) * (f1.y - f0.y);
+    const double dzdx_f =
+        det_f != 0 ? ((z[1] - z[0]) * (f2.y - f0.y) - (z[2] - z[0]) * (f1.y - f0.y)) / det_f : 0;
+    const double dzdy_f =
+        det_f != 0 ? ((z[2] - z[0]) * (f1.x - f0.x) - (z[1] - z[0]) * (f2.x - f0.x)) / det_f : 0;
     const double error = std::ldexp(std::max({std::fabs(z[0]), std::fabs(z[1]), std::fabs(z[2])}) +
                                         std::fabs(dzdx) * width + std::fabs(dzdy) * height,
                                     -23);
@@ -143,17 +152,19 @@ TrueVisibility true_visibility(const Scene& scene, int width, int height, const 
             glm::dvec3(static_cast<double>(e[0]), static_cast<double>(e[1]), static_cast<double>(e[2])) /
             static_cast<double>(area);
         const double depth = glm::dot(l, z);
+        const double float_depth = z[0] + dzdx_f * (x + 0.5 - f0.x) + dzdy_f * (y + 0.5 - f0.y);
         Candidates& px = pixels[static_cast<std::size_t>(y) * width + x];
         if (key < px.key[0]) {
           px.key[1] = px.key[0], px.depth[1] = px.depth[0], px.error[1] = px.error[0];
-          px.key[0] = key, px.depth[0] = depth, px.error[0] = error;
+          px.float_depth[1] = px.float_depth[0];
+          px.key[0] = key, px.depth[0] = depth, px.error[0] = error, px.float_depth[0] = float_depth;
           px.source = static_cast<std::int64_t>(s);
           glm::dvec3 w = l * glm::dvec3(v[0]->inv_w, v[1]->inv_w, v[2]->inv_w);
           w /= w.x + w.y + w.z;
           px.color = Color(w.x * glm::dvec4(v[0]->color) + w.y * glm::dvec4(v[1]->color) +
                            w.z * glm::dvec4(v[2]->color));
         } else if (key < px.key[1]) {
-          px.key[1] = key, px.depth[1] = depth, px.error[1] = error;
+          px.key[1] = key, px.depth[1] = depth, px.error[1] = error, px.float_depth[1] = float_depth;
         }
       }
     }
@@ -164,6 +175,7 @@ TrueVisibility true_visibility(const Scene& scene, int width, int height, const 
   out.color = Image(width, height, scene.background);
   out.front.assign(pixels.size(), -1);
   out.tie.assign(pixels.size(), 0);
+  out.deviation.assign(pixels.size(), 0.0);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * width + x;
@@ -172,10 +184,13 @@ TrueVisibility true_visibility(const Scene& scene, int width, int height, const 
       ++out.covered;
       out.front[i] = px.source;
       out.color.at(x, y) = px.color;
+      out.deviation[i] = std::fabs(px.depth[0] - px.float_depth[0]) + px.error[0];
       if (std::isfinite(px.key[1])) {
-        const double gap = std::fabs(px.depth[0] - px.depth[1]);
-        const double step = depth_step(setup.state.format, std::max(px.depth[0], px.depth[1]));
-        if (gap < step + px.error[0] + px.error[1]) {
+        const double gap = px.depth[0] - px.depth[1], float_gap = px.float_depth[0] - px.float_depth[1];
+        const double resolution =
+            depth_step(setup.state.format, std::max(px.depth[0], px.depth[1])) + px.error[0] + px.error[1];
+        if (std::fabs(gap) < resolution || std::fabs(float_gap) < resolution ||
+            (gap > 0) != (float_gap > 0)) {
           out.tie[i] = 1;
           ++out.ties;
         }

@@ -11,16 +11,17 @@
 // NDC (x, y), exact for every triangle not seen edge-on, whatever was clipped. Nearer is smaller
 // z_ndc (larger for reversed Z); of equal depths the first drawn wins (as with DepthCompare::Less).
 //
-// The tie rule. At a pixel the two front-most surfaces (by true depth) tie when the depths the
-// rasterizers interpolate for them (screen-space, from the float window depths of the corners),
-// z_a and z_b, differ by less than
-//     step(format, max(z_a, z_b)) + e_a + e_b,
-// where step is the format's resolution there (1 / (2^n - 1) for n-bit fixed point; the spacing of
-// floats at z for the float formats) and e is a bound on one triangle's interpolation error:
-//     e = 2^-23 (max_i |z_i| + |dz/dx| W + |dz/dy| H)
-// (float rounding, a couple of units in the last place, in GL's plane evaluation over a W x H
-// framebuffer; the CPU interpolates in double). Outside ties the order is decided by more than
-// the format can round away, so the CPU and GL z-buffers must show the same surface.
+// The tie rule. At a pixel take the two front-most surfaces (by true depth), a and b, and the depths
+// each rasterizer interpolates for them: the CPU's z (screen-space weights from the corners snapped
+// to 1/256 pixel, as 03.1 computes them) and GL's z' (llvmpipe sets up its depth plane from the
+// unsnapped float corners). They tie when
+//     |z_a - z_b| < r   or   |z'_a - z'_b| < r   or   the two differences have opposite signs,
+// with r = step(format, max(z_a, z_b)) + e_a + e_b, where step is the format's resolution there
+// (1 / (2^n - 1) for n-bit fixed point; the spacing of floats at z for the float formats) and e
+// bounds one triangle's float rounding in GL's plane evaluation over a W x H framebuffer:
+//     e = 2^-23 (max_i |z_i| + |dz/dx| W + |dz/dy| H).
+// Outside ties both orders are decided by more than the format can round away, and agree, so the
+// CPU and GL z-buffers must show the same surface.
 
 #include <cstddef>
 #include <cstdint>
@@ -39,8 +40,11 @@ struct TrueVisibility {
   std::vector<std::int64_t>
       front;  ///< per pixel (row by row from the bottom) the scene triangle in front, or -1
   std::vector<std::uint8_t> tie;  ///< per pixel 1 when the front two surfaces tie (see above)
-  std::size_t covered = 0;        ///< pixels with a surface
-  std::size_t ties = 0;           ///< pixels that tie
+  /// per pixel |z - z'| + e of the front surface: how far the CPU's depth may lie from GL's before
+  /// either stores it (the snapped against the unsnapped plane, and GL's float rounding)
+  std::vector<double> deviation;
+  std::size_t covered = 0;  ///< pixels with a surface
+  std::size_t ties = 0;     ///< pixels that tie
 };
 
 /// Computes the true visibility (see the file comment). Throws InputError as the scene's parsing does.

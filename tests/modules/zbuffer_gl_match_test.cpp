@@ -3,6 +3,10 @@
 // (zbuffer_truth.h states the rule); colours agree within one 8-bit step.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 #include "core/paths.h"
 #include "module/gl_session.h"
 #include "module/render.h"
@@ -42,6 +46,22 @@ TEST_P(ZbufferGlMatch, SameSurfaceExceptAtTies) {
   std::printf("[ zbuffer ] %-22s %-17s covered %5zu  ties %5zu  differing at ties %5zu  elsewhere %zu\n",
               c.scene, c.format, truth.covered, a.ties, a.differing_at_ties, a.differing_elsewhere);
   EXPECT_GT(truth.covered, 0u);
+
+  // The stored depths agree too: apart from the snapped against unsnapped depth plane (deviation),
+  // GL's float rounding, within two of the format's steps.
+  ASSERT_TRUE(cpu.depth && gl.depth);
+  const DepthFormat format = depth_setup(params).state.format;
+  double worst = 0;  // the largest excess, in steps of the format
+  for (int y = 0; y < scene.height; ++y)
+    for (int x = 0; x < scene.width; ++x) {
+      const double dc = cpu.depth->at(x, y), dg = gl.depth->at(x, y);
+      const double step = depth_step(format, std::max(dc, dg));
+      const double allowed = truth.deviation[static_cast<std::size_t>(y) * scene.width + x];
+      worst = std::max(worst, (std::fabs(dc - dg) - allowed) / step);
+    }
+  std::printf("[ zbuffer ] %-22s %-17s CPU vs GL depth beyond the snap deviation: %.1f steps\n", c.scene,
+              c.format, worst);
+  EXPECT_LE(worst, 2.0);
 }
 
 std::vector<Case> cases() {
