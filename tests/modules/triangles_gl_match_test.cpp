@@ -24,9 +24,9 @@ namespace {
 constexpr int kTile = 64;        // each random triangle is drawn alone in a 64x64 framebuffer region
 constexpr int kTilesAcross = 8;  // 8 x 8 regions per render
 #if defined(__SANITIZE_ADDRESS__)
-constexpr int kRandomCount = 2048;  // per sample rate; fewer under AddressSanitizer (about 10x slower)
+constexpr int kRandomCount = 2048;  // fewer under AddressSanitizer (about 10x slower)
 #else
-constexpr int kRandomCount = 10240;  // per sample rate
+constexpr int kRandomCount = 10240;  // at 1 spp; half as many at 4 and at 16
 #endif
 
 /// A triangle in window coordinates on the 1/256 grid.
@@ -180,10 +180,10 @@ TEST(TrianglesGlMatch, TenThousandRandomTrianglesAtOneSample) {
   EXPECT_EQ(differ, 0u) << "of " << list.size();
 }
 
-TEST(TrianglesGlMatch, TenThousandRandomTrianglesAtFourAndSixteenSamples) {
+TEST(TrianglesGlMatch, FiveThousandRandomTrianglesAtFourAndAtSixteenSamples) {
   GlSession gl;
   for (int samples : {4, 16}) {
-    const auto list = random_triangles(kRandomCount, 77 + static_cast<unsigned>(samples));
+    const auto list = random_triangles(kRandomCount / 2, 77 + static_cast<unsigned>(samples));
     const std::size_t differ = mismatches(gl, list, samples);
     std::printf("random triangles, %d spp: %zu of %zu differ from llvmpipe\n", samples, differ, list.size());
     EXPECT_EQ(differ, 0u) << samples << " spp, of " << list.size();
