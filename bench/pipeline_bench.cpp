@@ -69,11 +69,12 @@ void render(benchmark::State& state, bool gl, const MeshCase* mesh, int width, i
   std::unique_ptr<Module> module = find_module("04");
   const Scene scene = mesh_scene(*mesh, width, height);
   const ParameterValues params(module->info().parameters);
-  for (auto _ : state) {
-    const RenderOutput out = gl ? render_gl(*module, scene, width, height, params, session())
-                                : render_cpu(*module, scene, width, height, params);
-    state.SetIterationTime(out.milliseconds / 1000.0);
-  }
+  auto render_once = [&] {
+    return gl ? render_gl(*module, scene, width, height, params, session())
+              : render_cpu(*module, scene, width, height, params);
+  };
+  render_once();  // warm-up: builds (and caches) the mesh, compiles GL programs and llvmpipe's variants
+  for (auto _ : state) state.SetIterationTime(render_once().milliseconds / 1000.0);
   state.counters["pixels"] = static_cast<double>(width) * height;
 }
 
@@ -100,12 +101,21 @@ void register_all(bool gl_only, const char* gl_prefix) {
   }
 }
 
+/// "cpu/torus100k/1280x720/manual_time" -> "cpu/torus100k/1280x720".
+std::string without_suffix(std::string name) {
+  const std::string suffix = "/manual_time";
+  if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+    name.resize(name.size() - suffix.size());
+  return name;
+}
+
 /// Keeps each benchmark's real time (ms) while printing as usual.
 class Recorder : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& run : runs)
-      if (run.run_type == Run::RT_Iteration) times[run.benchmark_name()] = run.GetAdjustedRealTime();
+      if (run.run_type == Run::RT_Iteration)
+        times[without_suffix(run.benchmark_name())] = run.GetAdjustedRealTime();
     ConsoleReporter::ReportRuns(runs);
   }
   std::map<std::string, double> times;
@@ -148,7 +158,7 @@ std::map<std::string, double> single_thread_gl_times(const char* self, const std
   }
   for (const auto& b : doc["benchmarks"])
     if (b.value("run_type", "") == "iteration")
-      times[b["name"].get<std::string>()] = b["real_time"].get<double>();
+      times[without_suffix(b["name"].get<std::string>())] = b["real_time"].get<double>();
   return times;
 }
 
