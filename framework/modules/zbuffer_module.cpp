@@ -77,6 +77,12 @@ std::string compare_name(DepthCompare compare) {
   return names[static_cast<int>(compare)];
 }
 
+void log_geometry(const RenderRequest& request, const PreparedScene& prepared, std::size_t window_triangles) {
+  request.log.stage("cpu vertex stage: " + std::to_string(prepared.mesh.triangle_count()) +
+                    " triangles; near/far clipping (03.4 clip_polygon): " + std::to_string(window_triangles) +
+                    " window triangles");
+}
+
 class ZbufferModule final : public Module {
  public:
   ZbufferModule() {
@@ -118,12 +124,10 @@ class ZbufferModule final : public Module {
 
   void render_cpu(const RenderRequest& request, Framebuffer& framebuffer) override {
     const DepthSetup setup = depth_setup(request.parameters);
-    const PreparedScene prepared = prepare_scene(request.scene, request.width, request.height, setup,
-                                                 &barycentrics::clip_polygon, request.log);
-    request.log.stage("cpu vertex stage: " + std::to_string(prepared.mesh.triangle_count()) +
-                      " triangles; near/far clipping (03.4 clip_polygon): " +
-                      std::to_string(prepared.triangles.size()) + " window triangles");
     if (setup.painter) {
+      const PreparedScene prepared = prepare_scene(request.scene, request.width, request.height, setup,
+                                                   &barycentrics::clip_polygon, request.log);
+      log_geometry(request, prepared, prepared.triangles.size());
       request.log.stage("cpu painter's algorithm (04.3): back to front, no depth test");
       for (std::size_t i : painters_order(prepared.triangles, setup.reversed))
         if (i < prepared.triangles.size())
@@ -133,11 +137,18 @@ class ZbufferModule final : public Module {
     }
     if (!framebuffer.depth) framebuffer.depth.emplace(framebuffer.width(), framebuffer.height());
     DepthBuffer& depth = *framebuffer.depth;
+    clear_depth(depth, setup.state.format);
+    // Each window triangle is drawn as soon as the pipeline makes it: nothing is stored per triangle.
+    std::size_t drawn = 0;
+    const PreparedScene prepared =
+        prepare_scene(request.scene, request.width, request.height, setup, &barycentrics::clip_polygon,
+                      request.log, [&](const WindowTriangle& triangle) {
+                        draw_triangle(triangle, setup.state, framebuffer, depth);
+                        ++drawn;
+                      });
+    log_geometry(request, prepared, drawn);
     request.log.stage(std::string("cpu z-buffer (04.1): ") + depth_format_name(setup.state.format) + ", " +
                       compare_name(setup.state.compare) + (setup.state.write ? "" : ", no depth writes"));
-    clear_depth(depth, setup.state.format);
-    for (const WindowTriangle& triangle : prepared.triangles)
-      draw_triangle(triangle, setup.state, framebuffer, depth);
   }
 
   void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) override {

@@ -111,7 +111,8 @@ ClipPolygon reference_clip_polygon(const ClipPolygon& polygon, glm::vec4 plane) 
 }
 
 PreparedScene prepare_scene(const Scene& scene, int width, int height, const DepthSetup& setup,
-                            ClipFunction clip, StageLog& log) {
+                            ClipFunction clip, StageLog& log,
+                            const std::function<void(const WindowTriangle&)>& sink) {
   PreparedScene out;
   out.viewport = pipeline_viewport(width, height, setup.range);
   const Camera camera = scene_camera(scene);
@@ -126,8 +127,17 @@ PreparedScene prepare_scene(const Scene& scene, int width, int height, const Dep
   const std::vector<glm::vec4> planes = {setup.near_plane, setup.far_plane, {1, 0, 0, gx},
                                          {-1, 0, 0, gx},   {0, 1, 0, gy},   {0, -1, 0, gy}};
   const std::size_t count = out.mesh.triangle_count();
-  out.drawable.reserve(out.mesh.indices.size());
-  out.triangles.reserve(count);
+  const bool streaming = static_cast<bool>(sink);
+  if (!streaming) {
+    out.drawable.reserve(out.mesh.indices.size());
+    if (clip != nullptr) out.triangles.reserve(count);
+  }
+  const auto emit = [&](const WindowTriangle& window) {
+    if (streaming)
+      sink(window);
+    else
+      out.triangles.push_back(window);
+  };
   ClipPolygon polygon(3);
   for (std::size_t t = 0; t < count; ++t) {
     bool finite = true;
@@ -142,13 +152,14 @@ PreparedScene prepare_scene(const Scene& scene, int width, int height, const Dep
       ++out.dropped;
       continue;
     }
-    for (int k = 0; k < 3; ++k) out.drawable.push_back(out.mesh.indices[3 * t + k]);
+    if (!streaming)
+      for (int k = 0; k < 3; ++k) out.drawable.push_back(out.mesh.indices[3 * t + k]);
     if (clip == nullptr) continue;
     WindowTriangle window;
     window.source = t;
     if (inside_all(polygon, planes)) {  // the common case: no clipping, no allocation
       for (int k = 0; k < 3; ++k) window.corners[k] = to_window(polygon[k], out.viewport);
-      out.triangles.push_back(window);
+      emit(window);
       continue;
     }
     ClipPolygon clipped = polygon;
@@ -159,7 +170,7 @@ PreparedScene prepare_scene(const Scene& scene, int width, int height, const Dep
     for (std::size_t k = 1; k + 1 < clipped.size(); ++k) {  // a fan around the first corner
       window.corners = {to_window(clipped[0], out.viewport), to_window(clipped[k], out.viewport),
                         to_window(clipped[k + 1], out.viewport)};
-      out.triangles.push_back(window);
+      emit(window);
     }
   }
   if (out.dropped > 5)

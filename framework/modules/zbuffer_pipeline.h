@@ -10,6 +10,7 @@
 //     --fan, to_window--> window triangles, each remembering its scene triangle (`source`)
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -67,8 +68,11 @@ struct PreparedScene {
 
 /// Runs the pipeline above for a width x height image. The warnings for dropped triangles go to `log`
 /// (at most a few named, then a count). With `clip` null only the vertex stage and the finite filter
-/// run (`triangles` stays empty): what the GL version needs, since GL clips itself.
+/// run (`triangles` stays empty): what the GL version needs, since GL clips itself. With a `sink`
+/// each window triangle goes to it as soon as it is made, instead of into `triangles` (and
+/// `drawable` stays empty): the z-buffer draws a million-triangle mesh without storing it twice.
 PreparedScene prepare_scene(const Scene& scene, int width, int height, const DepthSetup& setup,
-                            ClipFunction clip, StageLog& log);
+                            ClipFunction clip, StageLog& log,
+                            const std::function<void(const WindowTriangle&)>& sink = {});
 
 }  // namespace gfxlab::zbuffer
