@@ -16,8 +16,8 @@
 // To each the vertex positions themselves add about 2^-24 d (a float position at distance d), so
 //     resolution(format, n, f, d) = Δd(format) + 2^-24 d.
 // Prediction: a separation well above the resolution orders every pixel right; one well below
-// leaves the two quads at the same stored depth nearly everywhere, so the farther (drawn first)
-// wins and most pixels are wrong.
+// leaves the two quads at the same stored depth (the farther, drawn first, then wins) or ordered
+// by the rounding of their corners' float depths (a coin flip), so many pixels are wrong.
 
 #include <optional>
 #include <string>
@@ -36,7 +36,7 @@ double depth_resolution(DepthFormat format, double near_plane, double far_plane,
 /// A coplanar-pair scene: camera at the origin looking down -Z (45 degrees, near/far as given), a
 /// red quad at `distance` + `separation` drawn first and a green one at `distance`, both tilted
 /// (depth changes by a quarter of x) and filling a size x size image. The bundled
-/// data/scenes/04_zbuffer/coplanar_*.json were made by this function.
+/// data/scenes/04_zbuffer/coplanar_*.json are such scenes (64 x 64).
 nlohmann::json coplanar_scene_json(double near_plane, double far_plane, double distance, double separation,
                                    int size);
 

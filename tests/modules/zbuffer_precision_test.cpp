@@ -1,6 +1,7 @@
 // Module 04: the depth-precision study agrees with theory (zbuffer_precision.h): separations well
-// above a format's resolution order every pixel right, separations well below leave most wrong,
-// on the CPU and on GL alike.
+// above a format's resolution (8x) order every pixel right; separations well below it (1/8) leave the
+// order to rounding of the corners' float depths, at best a coin flip, so many pixels are wrong
+// (at least 30% in every such cell, 80% on average), on the CPU and on GL alike.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -35,6 +36,7 @@ TEST(ZbufferPrecision, TableAgreesWithTheory) {
   const std::vector<PrecisionEntry> table = zbuffer_precision_table(&gl, 32);
   std::printf("%s", precision_table_markdown(table).c_str());
   int resolved = 0, unresolved = 0;
+  double cpu_sum = 0, gl_sum = 0;
   for (const PrecisionEntry& e : table) {
     const std::string where = std::string(depth_format_name(e.format)) + " f/n " +
                               std::to_string(e.near_far_ratio) + " separation/d " +
@@ -45,12 +47,16 @@ TEST(ZbufferPrecision, TableAgreesWithTheory) {
       EXPECT_EQ(e.gl_wrong_percent.value_or(-1), 0.0) << where;
     } else if (e.separation_over_resolution <= 1.0 / 8) {
       ++unresolved;
-      EXPECT_GE(e.cpu_wrong_percent, 40.0) << where;
-      EXPECT_GE(e.gl_wrong_percent.value_or(-1), 40.0) << where;
+      EXPECT_GE(e.cpu_wrong_percent, 30.0) << where;
+      EXPECT_GE(e.gl_wrong_percent.value_or(-1), 30.0) << where;
+      cpu_sum += e.cpu_wrong_percent;
+      gl_sum += e.gl_wrong_percent.value_or(0);
     }
   }
   EXPECT_GT(resolved, 20);  // the study covers both sides of the prediction
   EXPECT_GT(unresolved, 20);
+  EXPECT_GE(cpu_sum / unresolved, 80.0);
+  EXPECT_GE(gl_sum / unresolved, 80.0);
 }
 
 }  // namespace
