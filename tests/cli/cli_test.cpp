@@ -135,7 +135,7 @@ TEST(CliRender, VerboseGlListsStagesAndNoDepthAttachment) {
   EXPECT_TRUE(contains(r.out, "gl depth attachment: not allocated")) << show(r);
   EXPECT_TRUE(contains(r.out, "gl depth test: off")) << show(r);
   EXPECT_TRUE(contains(r.out, "gl GL_LINES: 64 lines")) << show(r);
-  EXPECT_FALSE(contains(r.out, "DEPTH24")) << show(r);
+  EXPECT_FALSE(contains(r.out, "depth attachment unorm")) << show(r);
 }
 
 TEST(CliRender, WithoutVerboseNoStageList) {

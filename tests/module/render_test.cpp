@@ -98,7 +98,7 @@ TEST_F(RenderRunner, GlLineSceneHasNoDepthAttachmentAndNoDepthTest) {
   EXPECT_FALSE(out.depth.has_value());
   EXPECT_TRUE(out.log.mentions("gl depth attachment: not allocated")) << log;
   EXPECT_TRUE(out.log.mentions("gl depth test: off")) << log;
-  EXPECT_FALSE(out.log.mentions("depth attachment DEPTH24")) << log;
+  EXPECT_FALSE(out.log.mentions("depth attachment")) << log;
   EXPECT_FALSE(out.log.mentions("gl depth test: on")) << log;
   EXPECT_TRUE(out.log.mentions("gl colour attachment RGBA8 32x16")) << log;
   EXPECT_TRUE(out.log.mentions("gl GL_LINES: 3 lines")) << log;
@@ -135,7 +135,7 @@ TEST_F(RenderRunner, GlObjectSceneGetsADepthAttachmentAndTheDepthTest) {
   EXPECT_EQ(out.depth->height(), 6);
   EXPECT_NEAR(out.depth->at(0, 0), 1.0f, 1e-6f);  // cleared to far
   EXPECT_NEAR(out.depth->at(7, 5), 1.0f, 1e-6f);
-  EXPECT_TRUE(out.log.mentions("gl depth attachment DEPTH24 8x6")) << log;
+  EXPECT_TRUE(out.log.mentions("gl depth attachment unorm24 8x6")) << log;
   EXPECT_TRUE(out.log.mentions("gl depth test: on")) << log;
   EXPECT_FALSE(out.log.mentions("gl depth test: off")) << log;
   EXPECT_FALSE(out.log.mentions("not allocated")) << log;
