@@ -98,7 +98,7 @@ TEST_F(RenderRunner, GlLineSceneHasNoDepthAttachmentAndNoDepthTest) {
   EXPECT_FALSE(out.depth.has_value());
   EXPECT_TRUE(out.log.mentions("gl depth attachment: not allocated")) << log;
   EXPECT_TRUE(out.log.mentions("gl depth test: off")) << log;
-  EXPECT_FALSE(out.log.mentions("depth attachment")) << log;
+  EXPECT_FALSE(out.log.mentions("depth attachment unorm")) << log;
   EXPECT_FALSE(out.log.mentions("gl depth test: on")) << log;
   EXPECT_TRUE(out.log.mentions("gl colour attachment RGBA8 32x16")) << log;
   EXPECT_TRUE(out.log.mentions("gl GL_LINES: 3 lines")) << log;
