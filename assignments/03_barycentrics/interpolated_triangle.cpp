@@ -14,8 +14,8 @@ namespace {
 void plot_corner(const WindowVertex& v, Framebuffer& framebuffer) {
   if (!std::isfinite(v.position.x) || !std::isfinite(v.position.y)) return;
   if (std::fabs(v.position.x) > 1e6f || std::fabs(v.position.y) > 1e6f) return;
-  framebuffer.set_pixel(static_cast<int>(std::floor(v.position.x)),
-                        static_cast<int>(std::floor(v.position.y)), v.color);
+  const int x = static_cast<int>(std::floor(v.position.x)), y = static_cast<int>(std::floor(v.position.y));
+  if (framebuffer.color.contains(x, y)) framebuffer.set_pixel(x, y, v.color);
 }
 }  // namespace
 

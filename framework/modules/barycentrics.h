@@ -55,8 +55,11 @@ glm::vec4 interpolate(glm::dvec3 weights, glm::vec4 a0, glm::vec4 a1, glm::vec4 
 /// space: keeps the part with dot(plane, position) >= 0. Walk the edges (v, next); keep inside
 /// corners; where an edge crosses the plane add the crossing point, at t = d_v / (d_v - d_next)
 /// from v (d = dot(plane, position)), interpolating position, colour and uv linearly in t (clip
-/// space is where linear interpolation is correct). Returns an empty polygon when nothing is
-/// inside, the polygon unchanged when all of it is. Corners on the plane (d == 0) are inside.
+/// space is where linear interpolation is correct). (GL's clipper, Mesa's draw_pipe_clip.c, measures
+/// t from the corner nearer the plane instead, the inside one on a tie: the same point up to float
+/// rounding; the reference does so to match GL's pixels, the checks accept either.) Returns an empty
+/// polygon when nothing is inside, the polygon unchanged when all of it is. Corners on the plane
+/// (d == 0) are inside.
 ClipPolygon clip_polygon(const ClipPolygon& polygon, glm::vec4 plane);
 
 /// 03.2 + 03.3 — Draws one window-space triangle (either winding) with its colour interpolated by

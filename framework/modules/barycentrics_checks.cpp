@@ -77,13 +77,14 @@ Check value_check(const CheckHeader& h, std::function<Values()> produce, std::fu
         if (error > tolerance) ++mismatches;
       }
     }
+    std::ostringstream limit;
+    limit << tolerance;
     if (mismatches == 0) {
       v.score = h.points;
-      v.output = "passed: every value within " + std::to_string(tolerance) + "\n" + right.str();
+      v.output = "passed: every value within " + limit.str() + "\n" + right.str();
     } else {
-      v.output = "failed: " + std::to_string(mismatches) + " value(s) off by more than " +
-                 std::to_string(tolerance) + "\n" + wrong.str() +
-                 (right.str().empty() ? "" : "correct:\n" + right.str());
+      v.output = "failed: " + std::to_string(mismatches) + " value(s) off by more than " + limit.str() +
+                 "\n" + wrong.str() + (right.str().empty() ? "" : "correct:\n" + right.str());
     }
     return v;
   };

@@ -203,7 +203,7 @@ void noperspective_corners(const ClipPolygon& before, glm::vec4 plane, ClipPolyg
       if (in.position[k] != out.position[k]) {
         const float in_coord = in.position[k] / in.position.w, out_coord = out.position[k] / out.position.w;
         const float dst_coord = corner.position[k] / corner.position.w;
-        t = (dst_coord - out_coord) / (in_coord - out_coord);
+        t = (dst_coord - out_coord) / (in_coord - out_coord);  // may be NaN, as in GL (see window_triangles)
         break;
       }
     }
@@ -237,6 +237,14 @@ void window_triangles(const std::array<ClipVertex, 3>& triangle, std::size_t sou
   for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {  // a fan around the first corner
     window.corners = {to_window(polygon[0], viewport), to_window(polygon[k], viewport),
                       to_window(polygon[k + 1], viewport)};
+    // The noperspective rule can give a corner NaN attributes (a window fraction 0 / 0 for an edge
+    // through w = 0); GL then writes 0 in every channel of every fragment of that triangle. Do the
+    // same with finite numbers, so no pixel is NaN.
+    const bool nan = std::any_of(window.corners.begin(), window.corners.end(), [](const WindowVertex& v) {
+      return !std::isfinite(v.color.r + v.color.g + v.color.b + v.color.a + v.uv.x + v.uv.y);
+    });
+    if (nan)
+      for (WindowVertex& v : window.corners) v.color = Color(0), v.uv = glm::vec2(0);
     out.push_back(window);
   }
 }
