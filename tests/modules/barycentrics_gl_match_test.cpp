@@ -4,7 +4,6 @@
 
 #include <glad/gl.h>
 
-#include <cstdlib>
 #include <random>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -174,13 +173,6 @@ TEST(BarycentricsGlMatch, RandomTrianglesAcrossTheNearPlaneAndTheEyePlane) {
       first_corner_rule.coverage += f.coverage, first_corner_rule.over_one += f.over_one;
       tiles_over_one += d.over_one > 0 ? 1 : 0;
       tiles_over_two += d.over_two > 0 ? 1 : 0;
-      if (d.over_two > 0 && std::getenv("GFXLAB_DEBUG_TILES")) {
-        std::cout << "tile " << t << " over two " << d.over_two << ":";
-        for (const ClipVertex& v : triangle)
-          std::cout << " (" << v.position.x << ", " << v.position.y << ", " << v.position.z << ", "
-                    << v.position.w << ")";
-        std::cout << "\n";
-      }
       drawn += testing::drawn_rows(gl_tiles[t], Color(0, 0, 0, 1)) != testing::drawn_rows(Image(kTile, kTile))
                    ? 1
                    : 0;
