@@ -12,6 +12,7 @@
 #include "core/paths.h"
 #include "grade/grader.h"
 #include "grade/sandbox.h"
+#include "modules/registry.h"
 #include "support/run_command.h"
 
 namespace gfxlab {
@@ -24,16 +25,17 @@ using testing::run_command;
 TEST(Grader, ReferenceSolutionsReproduceEveryGoldenAndScoreFullMarks) {
   const std::vector<Check> checks = select_checks(GradeOptions{});
   ASSERT_GE(checks.size(), 20u);
-  double points = 0;
+  std::map<std::string, double> points;  // per module
   for (const Check& check : checks) {
     const CheckResult result = run_check_in_process(check);
     EXPECT_EQ(result.verdict.score, check.points) << check.name << "\n" << result.verdict.output;
-    points += check.points;
+    points[check.module] += check.points;
     if (!check.goldens.empty() && check.backend == "cpu") {  // CPU: bit for bit
       EXPECT_EQ(result.verdict.error, 0.0) << check.name;
     }
   }
-  EXPECT_DOUBLE_EQ(points, 100.0);
+  EXPECT_EQ(points.size(), all_modules().size());
+  for (const auto& [module, total] : points) EXPECT_DOUBLE_EQ(total, 100.0) << "module " << module;
 }
 
 TEST(Grader, EveryTaskHasChecksAndEveryCheckHasAValidHeader) {

@@ -57,11 +57,18 @@ fs::path make_autograder_root(const std::string& name) {
   return root;
 }
 
-/// The reference solutions' files, copied loose into the submission (as a student uploads them).
-void submit_reference_solutions(const fs::path& root) {
-  for (const auto& entry : fs::directory_iterator(project_root() / "solutions" / "01_dda_lines"))
-    if (entry.path().extension() == ".cpp")
-      fs::copy_file(entry.path(), root / "submission" / entry.path().filename());
+/// The reference solutions' files of every module, copied loose into the submission (as a student
+/// uploads them; file names are unique across modules). Returns the number of modules.
+int submit_reference_solutions(const fs::path& root) {
+  int modules = 0;
+  for (const auto& module : fs::directory_iterator(project_root() / "solutions")) {
+    if (!module.is_directory()) continue;
+    ++modules;
+    for (const auto& entry : fs::directory_iterator(module.path()))
+      if (entry.path().extension() == ".cpp")
+        fs::copy_file(entry.path(), root / "submission" / entry.path().filename());
+  }
+  return modules;
 }
 
 CommandResult run_autograder(const fs::path& root) {
@@ -100,14 +107,14 @@ bool skip_reason(std::string& reason) {
 TEST(Gradescope, ReferenceSolutionsAsLooseFilesScoreFullMarks) {
   if (std::string reason; skip_reason(reason)) GTEST_SKIP() << reason;
   const fs::path root = make_autograder_root("reference");
-  submit_reference_solutions(root);
+  const int modules = submit_reference_solutions(root);
   std::ofstream(root / "submission" / "notes.txt") << "not a source file; ignored\n";
 
   const CommandResult run = run_autograder(root);
   ASSERT_EQ(run.exit_code, 0) << run.all();
   const nlohmann::json results = read_results(root);
   ASSERT_TRUE(results.is_object()) << run.all();
-  EXPECT_EQ(results.value("score", -1.0), 100.0) << results.dump(2);
+  EXPECT_EQ(results.value("score", -1.0), 100.0 * modules) << results.dump(2);
   ASSERT_TRUE(results.contains("tests") && results["tests"].is_array());
   EXPECT_FALSE(results["tests"].empty());
   for (const nlohmann::json& test : results["tests"]) {
