@@ -27,7 +27,8 @@ PipelineViewport pipeline_viewport(int width, int height, DepthRange range, int 
   const float half_w = static_cast<float>(vp.width) / 2, half_h = static_cast<float>(vp.height) / 2;
   const bool zero_to_one = range == DepthRange::ZeroToOne;
   vp.scale = {half_w, half_h, zero_to_one ? 1.0f : 0.5f};
-  vp.translate = {static_cast<float>(vp.x) + half_w, static_cast<float>(vp.y) + half_h, zero_to_one ? 0.0f : 0.5f};
+  vp.translate = {static_cast<float>(vp.x) + half_w, static_cast<float>(vp.y) + half_h,
+                  zero_to_one ? 0.0f : 0.5f};
   // x_window = (x/w + 1) width / 2 must equal (x'/w) half_w + translate.x, so
   // x' = x (width / vp.width) + w (width / vp.width - translate.x / half_w).
   vp.clip_scale = {static_cast<float>(width) / static_cast<float>(vp.width),
@@ -42,14 +43,15 @@ glm::vec4 to_pipeline_clip(glm::vec4 clip, const PipelineViewport& viewport) {
 }
 
 glm::vec4 window_to_pipeline_clip(glm::vec2 window, float z_ndc, const PipelineViewport& viewport) {
-  return {(window.x - viewport.translate.x) / viewport.scale.x, (window.y - viewport.translate.y) / viewport.scale.y,
-          z_ndc, 1.0f};
+  return {(window.x - viewport.translate.x) / viewport.scale.x,
+          (window.y - viewport.translate.y) / viewport.scale.y, z_ndc, 1.0f};
 }
 
 WindowVertex to_window(const ClipVertex& v, const PipelineViewport& viewport) {
   WindowVertex out;
   out.inv_w = 1.0f / v.position.w;
-  for (int i = 0; i < 3; ++i) out.position[i] = (v.position[i] * out.inv_w) * viewport.scale[i] + viewport.translate[i];
+  for (int i = 0; i < 3; ++i)
+    out.position[i] = (v.position[i] * out.inv_w) * viewport.scale[i] + viewport.translate[i];
   out.color = v.color;
   out.uv = v.uv;
   return out;

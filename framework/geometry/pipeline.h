@@ -58,8 +58,8 @@ struct PipelineViewport {
   int x = 0, y = 0;           ///< GL viewport origin (negative: left of / below the framebuffer)
   int width = 0, height = 0;  ///< GL viewport size, powers of two
   glm::vec3 scale{0};         ///< llvmpipe's viewport scale: (width / 2, height / 2, depth scale)
-  glm::vec3 translate{0};     ///< llvmpipe's viewport translate: (x + width / 2, y + height / 2, depth offset)
-  glm::vec2 clip_scale{1};    ///< framebuffer clip space -> pipeline clip space: x' = x * s + w * o
+  glm::vec3 translate{0};   ///< llvmpipe's viewport translate: (x + width / 2, y + height / 2, depth offset)
+  glm::vec2 clip_scale{1};  ///< framebuffer clip space -> pipeline clip space: x' = x * s + w * o
   glm::vec2 clip_offset{0};
 };
 

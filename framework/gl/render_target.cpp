@@ -117,10 +117,13 @@ void delete_objects(GLuint& fbo, GLuint& resolve_fbo, GLuint& color, GLuint& dep
 
 GLenum gl_depth_format(DepthFormat format) {
   switch (format) {
-    case DepthFormat::Unorm16: return GL_DEPTH_COMPONENT16;
-    case DepthFormat::Unorm24: return GL_DEPTH_COMPONENT24;
+    case DepthFormat::Unorm16:
+      return GL_DEPTH_COMPONENT16;
+    case DepthFormat::Unorm24:
+      return GL_DEPTH_COMPONENT24;
     case DepthFormat::Float32:
-    case DepthFormat::ReversedFloat32: return GL_DEPTH_COMPONENT32F;
+    case DepthFormat::ReversedFloat32:
+      return GL_DEPTH_COMPONENT32F;
   }
   return GL_DEPTH_COMPONENT24;
 }
@@ -134,7 +137,8 @@ RenderTarget::RenderTarget(const RenderTargetSpec& spec) : spec_(spec) {
     color_ = make_renderbuffer(GL_RGBA8, spec_.samples, spec_.width, spec_.height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
     if (spec_.depth) {
-      depth_ = make_renderbuffer(gl_depth_format(spec_.depth_format), spec_.samples, spec_.width, spec_.height);
+      depth_ =
+          make_renderbuffer(gl_depth_format(spec_.depth_format), spec_.samples, spec_.width, spec_.height);
       glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
     }
     require_complete("the framebuffer");

@@ -76,8 +76,9 @@ RenderOutput render_gl(Module& module, const Scene& scene, int width, int height
       RenderTargetSpec{width * scale, height * scale, needs.depth, layout.samples, layout.depth_format});
   std::string colour = "gl colour attachment RGBA8 " + size_text(width * scale, height * scale);
   if (layout.samples > 1) colour += ", " + std::to_string(layout.samples) + "x MSAA";
-  if (scale > 1) colour += ", box-filtered " + std::to_string(scale) + "x" + std::to_string(scale) + " down to " +
-                           size_text(width, height);
+  if (scale > 1)
+    colour += ", box-filtered " + std::to_string(scale) + "x" + std::to_string(scale) + " down to " +
+              size_text(width, height);
   out.log.buffer(colour);
   if (needs.depth)
     out.log.buffer(std::string("gl depth attachment ") + depth_format_name(layout.depth_format) + " " +

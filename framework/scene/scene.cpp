@@ -151,8 +151,8 @@ SceneNeeds Scene::needs() const {
 
 Scene parse_scene(const nlohmann::json& document, const std::string& file) {
   const JsonNode root(document, file, "");
-  root.check_keys(
-      {"description", "size", "background", "lines", "triangles", "objects", "lights", "textures", "camera", "animation"});
+  root.check_keys({"description", "size", "background", "lines", "triangles", "objects", "lights", "textures",
+                   "camera", "animation"});
   Scene scene;
   scene.file = file;
   scene.name = std::filesystem::path(file).stem().string();

@@ -26,7 +26,8 @@ WindowTriangle flat(glm::vec3 a, glm::vec3 b, glm::vec3 c, Color color) {
   return t;
 }
 
-RenderOutput render(const std::string& scene_name, const std::string& method, const std::string& format = "unorm24") {
+RenderOutput render(const std::string& scene_name, const std::string& method,
+                    const std::string& format = "unorm24") {
   const Scene scene = load_scene(resolve_path("data/scenes/04_zbuffer/" + scene_name));
   auto module = find_module("04");
   ParameterValues params(module->info().parameters);
@@ -40,7 +41,8 @@ TEST(ZbufferDepthFormats, FixedPointRoundsToNearestStep) {
   EXPECT_EQ(quantize_depth(1.0f, DepthFormat::Unorm16), 1.0f);
   EXPECT_FLOAT_EQ(quantize_depth(0.4f / 65535.0f, DepthFormat::Unorm16), 0.0f);
   EXPECT_FLOAT_EQ(quantize_depth(0.6f / 65535.0f, DepthFormat::Unorm16), static_cast<float>(1.0 / 65535.0));
-  EXPECT_FLOAT_EQ(quantize_depth(0.6f / 16777215.0f, DepthFormat::Unorm24), static_cast<float>(1.0 / 16777215.0));
+  EXPECT_FLOAT_EQ(quantize_depth(0.6f / 16777215.0f, DepthFormat::Unorm24),
+                  static_cast<float>(1.0 / 16777215.0));
   EXPECT_EQ(quantize_depth(1.0f / 3.0f, DepthFormat::Unorm24), static_cast<float>(5592405.0 / 16777215.0));
   // Two depths 1e-6 apart: distinct in 24 bits, the same in 16.
   EXPECT_NE(quantize_depth(0.5f, DepthFormat::Unorm24), quantize_depth(0.500001f, DepthFormat::Unorm24));
@@ -64,10 +66,11 @@ TEST(ZbufferDepthTest, EveryComparison) {
     DepthCompare compare;
     bool less, equal, greater;
   };
-  const Case cases[] = {{DepthCompare::Never, false, false, false},  {DepthCompare::Less, true, false, false},
-                        {DepthCompare::Equal, false, true, false},   {DepthCompare::LessEqual, true, true, false},
-                        {DepthCompare::Greater, false, false, true}, {DepthCompare::NotEqual, true, false, true},
-                        {DepthCompare::GreaterEqual, false, true, true}, {DepthCompare::Always, true, true, true}};
+  const Case cases[] = {
+      {DepthCompare::Never, false, false, false},      {DepthCompare::Less, true, false, false},
+      {DepthCompare::Equal, false, true, false},       {DepthCompare::LessEqual, true, true, false},
+      {DepthCompare::Greater, false, false, true},     {DepthCompare::NotEqual, true, false, true},
+      {DepthCompare::GreaterEqual, false, true, true}, {DepthCompare::Always, true, true, true}};
   for (const Case& c : cases) {
     EXPECT_EQ(depth_test(0.25f, 0.5f, c.compare), c.less);
     EXPECT_EQ(depth_test(0.5f, 0.5f, c.compare), c.equal);
@@ -94,8 +97,10 @@ TEST(ZbufferPainter, BackToFrontStableAndReversed) {
 }
 
 TEST(ZbufferDrawTriangle, NearerWinsWhateverTheOrderAndDepthIsStored) {
-  const WindowTriangle far = flat({0.5f, 0.5f, 0.8f}, {9.5f, 0.5f, 0.8f}, {0.5f, 7.5f, 0.8f}, Color(1, 0, 0, 1));
-  const WindowTriangle near = flat({3.0f, 1.5f, 0.2f}, {9.0f, 7.0f, 0.2f}, {9.0f, 1.5f, 0.2f}, Color(0, 1, 0, 1));
+  const WindowTriangle far =
+      flat({0.5f, 0.5f, 0.8f}, {9.5f, 0.5f, 0.8f}, {0.5f, 7.5f, 0.8f}, Color(1, 0, 0, 1));
+  const WindowTriangle near =
+      flat({3.0f, 1.5f, 0.2f}, {9.0f, 7.0f, 0.2f}, {9.0f, 1.5f, 0.2f}, Color(0, 1, 0, 1));
   const DepthState state{DepthFormat::Unorm24, DepthCompare::Less, true};
   Framebuffer a(10, 8, true), b(10, 8, true);
   clear_depth(*a.depth, state.format);
@@ -157,8 +162,9 @@ TEST(ZbufferModule, InfoAndGroundTruthUnit) {
   EXPECT_GT(wrong.value, 40.0);
   params.set("depth_format", "reversed_float32");
   const RenderRequest reversed{scene, scene.width, scene.height, params, log};
-  EXPECT_EQ(module->truth_error(reversed, render("coplanar_1e6.json", "zbuffer", "reversed_float32").image,
-                                *module->ground_truth(reversed))
+  EXPECT_EQ(module
+                ->truth_error(reversed, render("coplanar_1e6.json", "zbuffer", "reversed_float32").image,
+                              *module->ground_truth(reversed))
                 .value,
             0.0);
 }
