@@ -8,6 +8,8 @@
 #include <glm/geometric.hpp>
 
 #include "geometry/clip.h"
+#include "geometry/fixed_point.h"
+#include "geometry/pipeline.h"
 #include "gl/render_target.h"
 #include "module/gl_session.h"
 #include "modules/dda_lines.h"
@@ -17,11 +19,6 @@
 namespace gfxlab {
 
 namespace {
-
-/// Snaps a window coordinate to 1/256 of a pixel (GL's 8 sub-pixel bits), ties to even.
-float snap_to_subpixel(float v) {
-  return std::nearbyint(v * 256.0f) / 256.0f;
-}
 
 /// The scene's lines as both versions draw them: non-finite lines dropped with a warning that
 /// names them, endpoints snapped to the sub-pixel grid.
@@ -35,16 +32,10 @@ std::vector<Line> prepared_lines(const Scene& scene, StageLog& log) {
       continue;
     }
     for (LineVertex* v : {&line.start, &line.end})
-      v->position = glm::vec2(snap_to_subpixel(v->position.x), snap_to_subpixel(v->position.y));
+      v->position = glm::vec2(snap_to_subpixel_grid(v->position.x), snap_to_subpixel_grid(v->position.y));
     lines.push_back(line);
   }
   return lines;
-}
-
-int power_of_two_at_least(int n, int cap) {
-  int p = 1;
-  while (p < n && p < cap) p *= 2;
-  return p;
 }
 
 /// Distance from point p to the segment ab.
@@ -176,11 +167,14 @@ class DdaLinesModule final : public Module {
 }  // namespace
 
 LineViewport line_viewport(int width, int height, int max_size) {
+  // The same viewport the triangle modules use (geometry/pipeline.h), with the shader's window -> NDC
+  // constants.
+  const PipelineViewport pipeline = pipeline_viewport(width, height, DepthRange::MinusOneToOne, max_size);
   LineViewport vp;
-  vp.width = power_of_two_at_least(4 * width, max_size);
-  vp.height = power_of_two_at_least(4 * height, max_size);
-  vp.x = -vp.width / 4;
-  vp.y = -vp.height / 4;
+  vp.width = pipeline.width;
+  vp.height = pipeline.height;
+  vp.x = pipeline.x;
+  vp.y = pipeline.y;
   vp.scale[0] = 2.0f / static_cast<float>(vp.width);
   vp.scale[1] = 2.0f / static_cast<float>(vp.height);
   vp.offset[0] = -2.0f * static_cast<float>(vp.x) / static_cast<float>(vp.width) - 1.0f;
