@@ -40,15 +40,17 @@ if(NOT STUDENT_SOURCES)
   message(FATAL_ERROR "GFXLAB_IMPL: no student sources (*/*.cpp) under ${GFXLAB_IMPL_DIR}")
 endif()
 
-# gfxlab_add_student(<name> <implementation name> <sources>...): an object library of student code,
-# which also records the implementation's name (module/implementation.h).
-function(gfxlab_add_student name implementation)
+# gfxlab_add_student(<name> <implementation name> <directory> <sources>...): an object library of
+# student code, which also records the implementation's name and the directory its GLSL files are
+# read from at run time (module/implementation.h).
+function(gfxlab_add_student name implementation directory)
   add_library(${name} OBJECT ${ARGN} "${CMAKE_SOURCE_DIR}/framework/student/implementation_name.cpp")
   target_link_libraries(${name} PUBLIC gfxlab_gl)
-  target_compile_definitions(${name} PRIVATE GFXLAB_STUDENT_IMPL="${implementation}")
+  target_compile_definitions(${name} PRIVATE GFXLAB_STUDENT_IMPL="${implementation}"
+                                             GFXLAB_STUDENT_DIR="${directory}")
   gfxlab_warnings(${name})
 endfunction()
-gfxlab_add_student(gfxlab_student "${GFXLAB_IMPL}" ${STUDENT_SOURCES})
+gfxlab_add_student(gfxlab_student "${GFXLAB_IMPL}" "${GFXLAB_IMPL_DIR}" ${STUDENT_SOURCES})
 
 gfxlab_glob(MODULE_SOURCES module modules grade)
 add_library(gfxlab_modules STATIC ${MODULE_SOURCES})

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "core/paths.h"
+#include "module/implementation.h"
 
 namespace gfxlab {
 
@@ -40,8 +41,9 @@ std::vector<std::string> sandbox_prefix(const fs::path& private_dir) {
   std::vector<std::string> args = {"bwrap", "--ro-bind", "/",     "/",       "--dev",
                                    "/dev",  "--proc",    "/proc", "--tmpfs", "/tmp"};
   // The private /tmp hides anything under the real one: bring back, read-only, the executable's
-  // folder and the project tree, wherever they are (a build or a checkout may live under /tmp).
-  for (const fs::path& keep : {current_executable().parent_path(), project_root()}) {
+  // folder, the project tree and the student's directory (its GLSL is read at run time), wherever
+  // they are (a build, a checkout or a submission may live under /tmp).
+  for (const fs::path& keep : {current_executable().parent_path(), project_root(), student_directory()}) {
     std::error_code ec;
     const fs::path dir = fs::canonical(keep, ec);
     if (!ec) args.insert(args.end(), {"--ro-bind-try", dir.string(), dir.string()});

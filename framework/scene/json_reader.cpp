@@ -89,6 +89,12 @@ glm::vec2 JsonNode::vec2() const {
   return {static_cast<float>(at(0).number()), static_cast<float>(at(1).number())};
 }
 
+glm::vec3 JsonNode::vec3() const {
+  if (array_size() != 3) fail("expected [x, y, z], got " + describe(value_));
+  return {static_cast<float>(at(0).number()), static_cast<float>(at(1).number()),
+          static_cast<float>(at(2).number())};
+}
+
 glm::vec4 JsonNode::color() const {
   const std::size_t n = array_size();
   if (n != 3 && n != 4) fail("expected a colour [r, g, b] or [r, g, b, a], got " + describe(value_));

@@ -6,6 +6,7 @@
 #include <string>
 
 #include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <nlohmann/json.hpp>
 
@@ -38,6 +39,8 @@ class JsonNode {
   bool boolean() const;
   /// A 2-vector of finite numbers, [x, y].
   glm::vec2 vec2() const;
+  /// A 3-vector of finite numbers, [x, y, z].
+  glm::vec3 vec3() const;
   /// A colour [r, g, b] (alpha 1) or [r, g, b, a]; components finite.
   glm::vec4 color() const;
 

@@ -135,13 +135,16 @@ std::vector<SceneObject> scene_objects(const Scene& scene) {
     node.check_keys({"name",           "shape",          "mesh",         "size",           "radius",
                      "slices",         "stacks",         "subdivisions", "major_radius",   "minor_radius",
                      "major_segments", "minor_segments", "positions",    "indices",        "color",
-                     "colors",         "color_by",       "translate",    "rotate_degrees", "scale"});
+                     "colors",         "color_by",       "translate",    "rotate_degrees", "scale",
+                     "material"});
     SceneObject object;
     object.name = node.has("name") ? node["name"].string() : "objects[" + std::to_string(i) + "]";
     object.mesh = object_mesh(node, scene);
     validate_mesh(object.mesh, scene.file + ": " + node.path());
     object.colors = object_colors(node, object.mesh);
     object.model = object_model(node);
+    if (node.has("material"))
+      object.material = parse_material(node["material"].value(), scene.file, node.path() + ".material");
     objects.push_back(std::move(object));
   }
   return objects;

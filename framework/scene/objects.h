@@ -10,6 +10,7 @@
 
 #include "image/image.h"
 #include "scene/camera.h"
+#include "scene/lights.h"
 #include "scene/mesh.h"
 #include "scene/scene.h"
 
@@ -21,6 +22,7 @@ struct SceneObject {
   Mesh mesh;                  ///< validated
   std::vector<Color> colors;  ///< one per mesh vertex
   glm::mat4 model{1.0f};      ///< object -> world: translate * rotate (X, then Y, then Z) * scale
+  Material material;          ///< `material` (modules 05-07); defaults when absent
 };
 
 /// Parses the scene's `objects`. Throws InputError naming the scene file, the JSON path and the bad

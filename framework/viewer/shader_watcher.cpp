@@ -3,6 +3,7 @@
 #include <system_error>
 
 #include "core/paths.h"
+#include "module/implementation.h"
 
 namespace gfxlab::viewer {
 
@@ -22,7 +23,14 @@ ShaderWatcher::ShaderWatcher(std::vector<fs::path> directories, std::chrono::mil
 
 std::vector<fs::path> ShaderWatcher::project_shader_directories() {
   const fs::path root = project_root();
-  return {root / "shaders", root / "assignments", root / "solutions"};
+  std::vector<fs::path> dirs = {root / "shaders", root / "assignments", root / "solutions"};
+  // A submission built with -DGFXLAB_IMPL=<dir> keeps its GLSL outside the tree.
+  std::error_code ec;
+  const fs::path student = fs::weakly_canonical(student_directory(), ec);
+  bool inside = false;
+  for (const fs::path& dir : dirs) inside = inside || fs::weakly_canonical(dir, ec) == student;
+  if (!inside) dirs.push_back(student_directory());
+  return dirs;
 }
 
 std::map<fs::path, ShaderWatcher::Stamp> ShaderWatcher::read_stamps() const {

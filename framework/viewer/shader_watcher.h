@@ -18,7 +18,8 @@ class ShaderWatcher {
   explicit ShaderWatcher(std::vector<std::filesystem::path> directories,
                          std::chrono::milliseconds interval = std::chrono::milliseconds(250));
 
-  /// The shader directories of the project: shaders/, assignments/ and solutions/ under project_root().
+  /// The shader directories of the project: shaders/, assignments/ and solutions/ under project_root(),
+  /// and the student directory this binary reads GLSL from when it lies elsewhere (a submission).
   static std::vector<std::filesystem::path> project_shader_directories();
 
   /// Scans when `interval` has passed since the last scan; returns the files that changed (modification

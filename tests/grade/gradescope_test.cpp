@@ -65,7 +65,7 @@ int submit_reference_solutions(const fs::path& root) {
     if (!module.is_directory()) continue;
     ++modules;
     for (const auto& entry : fs::directory_iterator(module.path()))
-      if (entry.path().extension() == ".cpp")
+      if (const fs::path ext = entry.path().extension(); ext == ".cpp" || ext == ".vert" || ext == ".frag")
         fs::copy_file(entry.path(), root / "submission" / entry.path().filename());
   }
   return modules;
