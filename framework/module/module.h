@@ -34,6 +34,9 @@ struct ModuleInfo {
   std::vector<Task> tasks;            ///< the student tasks, in order
   std::vector<Parameter> parameters;  ///< the module's knobs
   std::string quality_knob;           ///< the parameter `gfxlab sweep` turns
+  /// A second parameter `gfxlab sweep` also turns (empty: none): each of its values is one series of
+  /// the sweep (one line per version in the plot), e.g. the tessellation beside the shading mode.
+  std::string sweep_series;
   std::vector<std::string>
       scenes;  ///< bundled scenes, relative to the project root; the first is the default
 
