@@ -10,6 +10,7 @@ std::vector<std::unique_ptr<Module>> all_modules() {
   modules.push_back(make_triangles_module());
   modules.push_back(make_barycentrics_module());
   modules.push_back(make_zbuffer_module());
+  modules.push_back(make_shading_module());
   return modules;
 }
 
