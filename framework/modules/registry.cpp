@@ -11,6 +11,7 @@ std::vector<std::unique_ptr<Module>> all_modules() {
   modules.push_back(make_barycentrics_module());
   modules.push_back(make_zbuffer_module());
   modules.push_back(make_shading_module());
+  modules.push_back(make_texturing_module());
   return modules;
 }
 
