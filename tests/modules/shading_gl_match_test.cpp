@@ -1,0 +1,87 @@
+// Module 05: the CPU version (software pipeline, the student's C++) and the GL version (the
+// student's GLSL) agree on every bundled scene in every shading mode and both specular models:
+// the same covered pixels, and every channel within kTolerance 8-bit steps, silhouette pixels
+// included (both rasterize the same clip positions with the same rules).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/paths.h"
+#include "module/gl_session.h"
+#include "module/render.h"
+#include "modules/registry.h"
+
+namespace gfxlab {
+namespace {
+
+/// The stated bound (shading.h, the README): at most 2/255 per channel.
+constexpr int kTolerance = 2;
+
+struct Case {
+  const char* scene;
+  const char* mode;
+  const char* specular;
+};
+
+class ShadingGlMatch : public ::testing::TestWithParam<Case> {};
+
+GlSession& session() {
+  static GlSession gl;
+  return gl;
+}
+
+TEST_P(ShadingGlMatch, WithinTwoStepsPerChannel) {
+  const Case c = GetParam();
+  const Scene scene = load_scene(resolve_path(std::string("data/scenes/05_shading/") + c.scene + ".json"));
+  auto module = find_module("05");
+  ParameterValues params(module->info().parameters);
+  params.set("shading", c.mode);
+  params.set("specular", c.specular);
+  const RenderOutput cpu = render_cpu(*module, scene, scene.width, scene.height, params);
+  const RenderOutput gl = render_gl(*module, scene, scene.width, scene.height, params, session());
+  int worst = 0;
+  std::size_t over = 0, covered = 0;
+  const auto background = [&scene](const Color& p) {
+    for (int k = 0; k < 3; ++k)
+      if (quantize_channel(p[k]) != quantize_channel(scene.background[k])) return false;
+    return true;
+  };
+  for (int y = 0; y < scene.height; ++y)
+    for (int x = 0; x < scene.width; ++x) {
+      const Color a = cpu.image.at(x, y), b = gl.image.at(x, y);
+      if (!background(a) || !background(b)) ++covered;
+      int d = 0;
+      for (int k = 0; k < 3; ++k)
+        d = std::max(d, std::abs(int{quantize_channel(a[k])} - int{quantize_channel(b[k])}));
+      worst = std::max(worst, d);
+      if (d > kTolerance) ++over;
+    }
+  std::printf("[ shading ] %-20s %-8s %-12s covered %5zu  max CPU-GL difference %d steps\n", c.scene, c.mode,
+              c.specular, covered, worst);
+  EXPECT_EQ(over, 0u) << c.scene << " " << c.mode << " " << c.specular << ": " << over
+                      << " pixels differ by more than " << kTolerance << " steps (worst " << worst << ")";
+  EXPECT_GT(covered, 500u);
+}
+
+std::vector<Case> cases() {
+  std::vector<Case> out;
+  for (const char* scene : {"sphere_point", "lights_all_types", "non_uniform_scale", "torus_specular",
+                            "stability_shininess", "stability_lights"})
+    for (const char* mode : {"flat", "gouraud", "phong"})
+      for (const char* specular : {"phong", "blinn_phong"}) out.push_back({scene, mode, specular});
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(ShadingScenes, ShadingGlMatch, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           std::string name = std::string(info.param.scene) + "_" + info.param.mode + "_" +
+                                              info.param.specular;
+                           for (char& ch : name)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace gfxlab
