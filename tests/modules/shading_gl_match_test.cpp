@@ -41,7 +41,7 @@ TEST_P(ShadingGlMatch, WithinTwoStepsPerChannel) {
   params.set("specular", c.specular);
   const RenderOutput cpu = render_cpu(*module, scene, scene.width, scene.height, params);
   const RenderOutput gl = render_gl(*module, scene, scene.width, scene.height, params, session());
-  int worst = 0;
+  int worst = 0, brightest_cpu = 0, brightest_gl = 0;
   std::size_t over = 0, covered = 0;
   const auto background = [&scene](const Color& p) {
     for (int k = 0; k < 3; ++k)
@@ -53,6 +53,10 @@ TEST_P(ShadingGlMatch, WithinTwoStepsPerChannel) {
       const Color a = cpu.image.at(x, y), b = gl.image.at(x, y);
       if (!background(a) || !background(b)) ++covered;
       int d = 0;
+      for (int k = 0; k < 3; ++k) {
+        brightest_cpu = std::max(brightest_cpu, int{quantize_channel(a[k])});
+        brightest_gl = std::max(brightest_gl, int{quantize_channel(b[k])});
+      }
       for (int k = 0; k < 3; ++k)
         d = std::max(d, std::abs(int{quantize_channel(a[k])} - int{quantize_channel(b[k])}));
       worst = std::max(worst, d);
@@ -63,6 +67,10 @@ TEST_P(ShadingGlMatch, WithinTwoStepsPerChannel) {
   EXPECT_EQ(over, 0u) << c.scene << " " << c.mode << " " << c.specular << ": " << over
                       << " pixels differ by more than " << kTolerance << " steps (worst " << worst << ")";
   EXPECT_GT(covered, 500u);
+  // Every scene has a saturated highlight (no vertex colour is brighter than 0.9): two unlit
+  // placeholders agree with each other, but not with this.
+  EXPECT_GE(brightest_cpu, 250) << "cpu: no highlight, the lighting model is missing";
+  EXPECT_GE(brightest_gl, 250) << "gl: no highlight, the lighting model is missing";
 }
 
 std::vector<Case> cases() {

@@ -3,6 +3,7 @@
 // overflow, back faces, too many lights. No crash, no NaN pixel, no write outside, the stated rule.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -61,6 +62,14 @@ std::size_t lit(const Image& image) {
   return n;
 }
 
+/// The brightest 8-bit channel.
+int brightest(const Image& image) {
+  int b = 0;
+  for (const Color& c : image.pixels())
+    for (int k = 0; k < 3; ++k) b = std::max(b, int{quantize_channel(c[k])});
+  return b;
+}
+
 TEST(ShadingStability, BundledStabilityScenesHaveNoNanInAnyMode) {
   for (const char* name : {"stability_shininess", "stability_lights"}) {
     const Scene scene = load_scene(resolve_path(std::string("data/scenes/05_shading/") + name + ".json"));
@@ -70,6 +79,8 @@ TEST(ShadingStability, BundledStabilityScenesHaveNoNanInAnyMode) {
       expect_finite_in_range(out.gl.image, std::string(name) + " gl " + mode);
       EXPECT_EQ(out.cpu.out_of_bounds_writes, 0u);
       EXPECT_GT(lit(out.cpu.image), 1000u) << name << " " << mode;
+      EXPECT_GE(brightest(out.cpu.image), 250) << name << " " << mode << ": no saturated highlight (cpu)";
+      EXPECT_GE(brightest(out.gl.image), 250) << name << " " << mode << ": no saturated highlight (gl)";
     }
   }
 }
