@@ -249,7 +249,8 @@ int run_compare(const CompareOptions& o, std::ostream& out, std::ostream& err) {
 struct SweepCliOptions {
   SceneOptions scene;
   std::string out_dir = "gfxlab-out/sweep";
-  std::string values;  ///< comma-separated; empty: every value of the knob
+  std::string values;         ///< comma-separated; empty: every value of the knob
+  std::string series_values;  ///< comma-separated values of the module's series parameter
   int runs = 3;
   bool json = false;
   bool cpu_only = false;
@@ -263,6 +264,7 @@ nlohmann::json sweep_json(const SweepResult& r, const fs::path& dir) {
   j["width"] = r.width;
   j["height"] = r.height;
   j["knob"] = r.knob;
+  j["series"] = r.series;
   j["runs"] = r.runs;
   j["ground_truth"] = r.truth.has_value();
   j["truth_ms"] = r.truth_ms;
@@ -275,6 +277,7 @@ nlohmann::json sweep_json(const SweepResult& r, const fs::path& dir) {
   nlohmann::json points = nlohmann::json::array();
   for (const SweepPoint& p : r.points) {
     nlohmann::json q;
+    if (!r.series.empty()) q["series"] = p.series;
     q["value"] = p.value;
     q["cpu_ms"] = p.cpu_ms;
     q["cpu_error"] = optional_number(p.cpu_error);
@@ -292,9 +295,11 @@ nlohmann::json sweep_json(const SweepResult& r, const fs::path& dir) {
 
 std::string sweep_csv(const SweepResult& r) {
   std::ostringstream csv;
+  if (!r.series.empty()) csv << r.series << ",";
   csv << r.knob << ",cpu_ms,cpu_error,gl_ms,gl_error,cpu_vs_gl_mean_abs,cpu_vs_gl_differing_pixels\n";
   auto cell = [](const std::optional<double>& v) { return v ? fixed(*v, 6) : std::string(); };
   for (const SweepPoint& p : r.points) {
+    if (!r.series.empty()) csv << p.series << ",";
     csv << p.value << "," << fixed(p.cpu_ms, 4) << "," << cell(p.cpu_error) << ",";
     if (r.gl)
       csv << fixed(p.gl_ms, 4) << "," << cell(p.gl_error) << "," << fixed(p.cpu_vs_gl_mean_abs, 4) << ","
@@ -328,6 +333,9 @@ int run_sweep_command(const SweepCliOptions& o, std::ostream& out, std::ostream&
   std::stringstream list(o.values);
   for (std::string item; std::getline(list, item, ',');)
     if (!item.empty()) options.values.push_back(item);
+  std::stringstream series_list(o.series_values);
+  for (std::string item; std::getline(series_list, item, ',');)
+    if (!item.empty()) options.series_values.push_back(item);
   std::unique_ptr<GlSession> gl;
   if (options.gl) gl = std::make_unique<GlSession>();
   const SweepResult r = run_sweep(*job.module, job.scene, job.width, job.height, options, gl.get());
@@ -340,8 +348,10 @@ int run_sweep_command(const SweepCliOptions& o, std::ostream& out, std::ostream&
   write_text(dir / "sweep.json", j.dump(2) + "\n");
   if (r.truth) write_png(dir / "truth.png", *r.truth);
   for (const SweepPoint& p : r.points) {
-    write_png(dir / ("cpu-" + file_part(p.value) + ".png"), p.cpu_image);
-    if (r.gl) write_png(dir / ("gl-" + file_part(p.value) + ".png"), p.gl_image);
+    const std::string name =
+        (p.series.empty() ? "" : file_part(p.series) + "-") + file_part(p.value) + ".png";
+    write_png(dir / ("cpu-" + name), p.cpu_image);
+    if (r.gl) write_png(dir / ("gl-" + name), p.gl_image);
   }
   (void)err;
   if (o.json) {
@@ -349,19 +359,24 @@ int run_sweep_command(const SweepCliOptions& o, std::ostream& out, std::ostream&
     return 0;
   }
   out << "sweep " << r.module << " " << r.slug << " / " << job.scene.name << " (" << r.width << "x"
-      << r.height << "), knob " << r.knob << ", median of " << r.runs << " runs\n";
+      << r.height << "), knob " << r.knob << (r.series.empty() ? "" : " in each series of " + r.series)
+      << ", median of " << r.runs << " runs\n";
   if (r.truth)
     out << "  error: " << r.error_name << " against the ground truth, in " << r.error_unit << " (truth took "
         << fixed(r.truth_ms, 1) << " ms)\n";
   else
     out << "  error: this module has no ground truth; only CPU vs GL is reported\n";
   auto cell = [](const std::optional<double>& v) { return v ? fixed(*v, 4) : std::string("-"); };
-  out << "  " << std::left << std::setw(18) << r.knob << std::right << std::setw(11) << "cpu ms"
-      << std::setw(12) << "cpu error";
+  out << "  ";
+  if (!r.series.empty()) out << std::left << std::setw(14) << r.series;
+  out << std::left << std::setw(18) << r.knob << std::right << std::setw(11) << "cpu ms" << std::setw(12)
+      << "cpu error";
   if (r.gl) out << std::setw(11) << "gl ms" << std::setw(12) << "gl error" << std::setw(14) << "cpu vs gl";
   out << "\n";
   for (const SweepPoint& p : r.points) {
-    out << "  " << std::left << std::setw(18) << p.value << std::right << std::setw(11) << fixed(p.cpu_ms, 3)
+    out << "  ";
+    if (!r.series.empty()) out << std::left << std::setw(14) << p.series;
+    out << std::left << std::setw(18) << p.value << std::right << std::setw(11) << fixed(p.cpu_ms, 3)
         << std::setw(12) << cell(p.cpu_error);
     if (r.gl)
       out << std::setw(11) << fixed(p.gl_ms, 3) << std::setw(12) << cell(p.gl_error) << std::setw(14)
@@ -488,6 +503,9 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
                    "directory for sweep.svg, sweep.csv, sweep.json and images")
       ->capture_default_str();
   sweep->add_option("--values", sweep_opts.values, "comma-separated knob values (default: all)");
+  sweep->add_option("--series-values", sweep_opts.series_values,
+                    "comma-separated values of the module's second knob, one series each (default: all; "
+                    "--set NAME=VALUE fixes it instead)");
   sweep->add_option("--runs", sweep_opts.runs, "runs per version and value; the median time is reported")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();

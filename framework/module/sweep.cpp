@@ -14,6 +14,17 @@ namespace gfxlab {
 
 namespace {
 
+/// The series parameter's values to sweep: {""} when there is no series (or `sets` fixes it).
+std::vector<std::string> series_of(const ModuleInfo& info, const SweepOptions& options) {
+  if (info.sweep_series.empty()) return {""};
+  for (const std::string& s : options.sets)
+    if (s.rfind(info.sweep_series + "=", 0) == 0) return {""};
+  for (const Parameter& p : info.parameters)
+    if (p.name == info.sweep_series)
+      return options.series_values.empty() ? knob_values(p) : options.series_values;
+  throw UsageError("module " + info.number + ": sweep_series names no parameter: " + info.sweep_series);
+}
+
 const Parameter& knob_of(const ModuleInfo& info) {
   for (const Parameter& p : info.parameters)
     if (p.name == info.quality_knob) return p;
@@ -99,8 +110,12 @@ SweepResult run_sweep(Module& module, const Scene& scene, int width, int height,
   ParameterValues base(info.parameters);
   for (const std::string& s : options.sets) base.set_assignment(s);
   const std::vector<std::string> values = options.values.empty() ? knob_values(knob) : options.values;
+  const std::vector<std::string> series = series_of(info, options);
+  if (series.size() > 1 || !series.front().empty()) result.series = info.sweep_series;
   for (const std::string& v : values)
     ParameterValues(base).set(knob.name, v);  // usage errors before any work
+  for (const std::string& s : series)
+    if (!s.empty()) ParameterValues(base).set(info.sweep_series, s);
 
   {
     StageLog quiet;
@@ -110,35 +125,38 @@ SweepResult run_sweep(Module& module, const Scene& scene, int width, int height,
     result.truth_ms = watch.elapsed_ms();
   }
 
-  for (const std::string& value : values) {
-    ParameterValues params(base);
-    params.set(knob.name, value);
-    SweepPoint point;
-    point.value = value;
-    const RenderOutput cpu =
-        median_of(options.runs, [&] { return render_cpu(module, scene, width, height, params); });
-    point.cpu_ms = cpu.milliseconds;
-    point.cpu_image = cpu.image;
-    StageLog quiet;
-    const RenderRequest request{scene, width, height, params, quiet};
-    if (result.truth) {
-      const Metric m = module.truth_error(request, cpu.image, *result.truth);
-      point.cpu_error = m.value;
-      result.error_name = m.name;
-      result.error_unit = m.unit;
+  for (const std::string& series_value : series)
+    for (const std::string& value : values) {
+      ParameterValues params(base);
+      if (!series_value.empty()) params.set(info.sweep_series, series_value);
+      params.set(knob.name, value);
+      SweepPoint point;
+      point.series = series_value;
+      point.value = value;
+      const RenderOutput cpu =
+          median_of(options.runs, [&] { return render_cpu(module, scene, width, height, params); });
+      point.cpu_ms = cpu.milliseconds;
+      point.cpu_image = cpu.image;
+      StageLog quiet;
+      const RenderRequest request{scene, width, height, params, quiet};
+      if (result.truth) {
+        const Metric m = module.truth_error(request, cpu.image, *result.truth);
+        point.cpu_error = m.value;
+        result.error_name = m.name;
+        result.error_unit = m.unit;
+      }
+      if (result.gl) {
+        const RenderOutput glr =
+            median_of(options.runs, [&] { return render_gl(module, scene, width, height, params, *gl); });
+        point.gl_ms = glr.milliseconds;
+        point.gl_image = glr.image;
+        if (result.truth) point.gl_error = module.truth_error(request, glr.image, *result.truth).value;
+        const ImageDiff diff = compare_images(cpu.image, glr.image, 1);
+        point.cpu_vs_gl_mean_abs = diff.mean_abs_rgb();
+        point.cpu_vs_gl_differing = diff.differing_pixels;
+      }
+      result.points.push_back(std::move(point));
     }
-    if (result.gl) {
-      const RenderOutput glr =
-          median_of(options.runs, [&] { return render_gl(module, scene, width, height, params, *gl); });
-      point.gl_ms = glr.milliseconds;
-      point.gl_image = glr.image;
-      if (result.truth) point.gl_error = module.truth_error(request, glr.image, *result.truth).value;
-      const ImageDiff diff = compare_images(cpu.image, glr.image, 1);
-      point.cpu_vs_gl_mean_abs = diff.mean_abs_rgb();
-      point.cpu_vs_gl_differing = diff.differing_pixels;
-    }
-    result.points.push_back(std::move(point));
-  }
   return result;
 }
 
@@ -170,7 +188,8 @@ std::string sweep_svg(const SweepResult& result) {
       << "\" font-family=\"sans-serif\">\n";
   svg << "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n";
   svg << "<text x=\"" << left << "\" y=\"22\" font-size=\"14\">"
-      << escape(result.module + " " + result.slug + ": " + result.scene + ", knob " + result.knob)
+      << escape(result.module + " " + result.slug + ": " + result.scene + ", knob " + result.knob +
+                (result.series.empty() ? "" : " x " + result.series))
       << "</text>\n";
   svg << "<line x1=\"" << left << "\" y1=\"" << h - bottom << "\" x2=\"" << w - right << "\" y2=\""
       << h - bottom << "\" stroke=\"#000\"/>\n<line x1=\"" << left << "\" y1=\"" << top << "\" x2=\"" << left
@@ -192,24 +211,41 @@ std::string sweep_svg(const SweepResult& result) {
       << "\" font-size=\"12\" text-anchor=\"middle\" transform=\"rotate(-90 16 " << (top + h - bottom) / 2
       << ")\">" << escape(result.truth ? "error vs truth (" + result.error_unit + ")" : "no ground truth")
       << "</text>\n";
-  auto series = [&](bool cpu, const char* colour, const char* name, double legend_y) {
+  auto series = [&](bool cpu, const std::string& series_value, const char* colour, const std::string& name,
+                    double legend_y) {
     std::ostringstream line;
     for (const SweepPoint& p : result.points) {
+      if (p.series != series_value) continue;
       const std::optional<double> e = cpu ? p.cpu_error : p.gl_error;
       if (!e) continue;
       const double x = px(cpu ? p.cpu_ms : p.gl_ms), y = py(*e);
       line << x << "," << y << " ";
-      svg << "<circle class=\"point " << name << "\" cx=\"" << x << "\" cy=\"" << y << "\" r=\"4\" fill=\""
-          << colour << "\"/><text x=\"" << x + 6 << "\" y=\"" << y - 6 << "\" font-size=\"10\" fill=\""
-          << colour << "\">" << escape(p.value) << "</text>\n";
+      svg << "<circle class=\"point " << (cpu ? "cpu" : "gl") << "\" cx=\"" << x << "\" cy=\"" << y
+          << "\" r=\"4\" fill=\"" << colour << "\"/><text x=\"" << x + 6 << "\" y=\"" << y - 6
+          << "\" font-size=\"10\" fill=\"" << colour << "\">" << escape(p.value) << "</text>\n";
     }
     svg << "<polyline points=\"" << line.str() << "\" fill=\"none\" stroke=\"" << colour << "\"/>\n";
     svg << "<circle cx=\"" << w - right + 20 << "\" cy=\"" << legend_y << "\" r=\"5\" fill=\"" << colour
-        << "\"/><text x=\"" << w - right + 30 << "\" y=\"" << legend_y + 4 << "\" font-size=\"12\">" << name
-        << "</text>\n";
+        << "\"/><text x=\"" << w - right + 30 << "\" y=\"" << legend_y + 4 << "\" font-size=\"12\">"
+        << escape(name) << "</text>\n";
   };
-  series(true, "#e67e22", "cpu", top + 10);
-  if (result.gl) series(false, "#2e86de", "gl", top + 30);
+  // One line per version and series; the series of one version share its hue.
+  static const char* const cpu_colours[] = {"#e67e22", "#c0392b", "#f1c40f", "#8e5b2a", "#d35400", "#e84393"};
+  static const char* const gl_colours[] = {"#2e86de", "#16a085", "#6c5ce7", "#00cec9", "#2d3436", "#0984e3"};
+  std::vector<std::string> series_values;
+  for (const SweepPoint& p : result.points)
+    if (std::find(series_values.begin(), series_values.end(), p.series) == series_values.end())
+      series_values.push_back(p.series);
+  double legend_y = top + 10;
+  for (std::size_t i = 0; i < series_values.size(); ++i) {
+    const std::string suffix = result.series.empty() ? "" : " " + result.series + "=" + series_values[i];
+    series(true, series_values[i], cpu_colours[i % 6], "cpu" + suffix, legend_y);
+    legend_y += 20;
+    if (result.gl) {
+      series(false, series_values[i], gl_colours[i % 6], "gl" + suffix, legend_y);
+      legend_y += 20;
+    }
+  }
   svg << "</svg>\n";
   return svg.str();
 }

@@ -16,12 +16,16 @@ namespace gfxlab {
 struct SweepOptions {
   std::vector<std::string> values;  ///< knob values to try; empty: every choice / a range (knob_values)
   std::vector<std::string> sets;    ///< other parameters, "name=value"
-  int runs = 3;                     ///< renders per version and value; the median time is reported
-  bool gl = true;                   ///< also sweep the GL version
+  /// Values of the module's sweep_series parameter, one series each; empty: every value (knob_values).
+  /// Ignored when the module has no series or `sets` fixes that parameter (then there is one series).
+  std::vector<std::string> series_values;
+  int runs = 3;    ///< renders per version and value; the median time is reported
+  bool gl = true;  ///< also sweep the GL version
 };
 
 /// One knob value's measurements.
 struct SweepPoint {
+  std::string series;  ///< the sweep_series parameter's value; empty when the sweep has no series
   std::string value;
   double cpu_ms = 0;
   double gl_ms = 0;
@@ -40,6 +44,7 @@ struct SweepResult {
   std::string scene;  ///< the scene file
   int width = 0, height = 0;
   std::string knob;
+  std::string series;  ///< the series parameter's name; empty when the sweep has none
   std::string
       error_name;  ///< the truth metric's name ("mean_abs_error", "wrong_pixels" ...), empty without truth
   std::string error_unit;
@@ -54,13 +59,14 @@ struct SweepResult {
 /// max; for a float, five evenly spaced values from min to max; for a bool, false and true.
 std::vector<std::string> knob_values(const Parameter& parameter);
 
-/// Runs the sweep of `module`'s quality knob on `scene` at width x height. `gl` is used when
-/// options.gl. Throws UsageError when the module has no quality knob or a value is not allowed.
+/// Runs the sweep of `module`'s quality knob on `scene` at width x height, once for each value of its
+/// sweep_series parameter (if it has one), series by series. `gl` is used when options.gl. Throws
+/// UsageError when the module has no quality knob or a value is not allowed.
 SweepResult run_sweep(Module& module, const Scene& scene, int width, int height, const SweepOptions& options,
                       GlSession* gl);
 
 /// The error-against-run-time plot as an SVG document: x = run time (ms, log scale), y = error,
-/// one polyline for the CPU and one for GL, each point labelled with its knob value.
+/// one polyline for the CPU and one for GL in each series, each point labelled with its knob value.
 std::string sweep_svg(const SweepResult& result);
 
 }  // namespace gfxlab

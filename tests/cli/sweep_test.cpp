@@ -82,6 +82,51 @@ TEST(SweepCli, JsonIsOneObject) {
   EXPECT_FALSE(j["points"][0].contains("gl_ms"));
 }
 
+std::vector<std::string> series_values(const ModuleInfo& info) {
+  for (const Parameter& p : info.parameters)
+    if (p.name == info.sweep_series) return knob_values(p);
+  return {};
+}
+
+/// A module with a second knob: the sweep runs knob x series, labels each point with its series, and
+/// plots one line per version and series; fixing the series parameter with --set leaves one series.
+TEST(SweepModules, ASecondKnobMakesOneSeriesPerValue) {
+  int modules = 0;
+  for (const auto& module : all_modules()) {
+    const ModuleInfo& info = module->info();
+    if (info.sweep_series.empty()) continue;
+    ++modules;
+    SCOPED_TRACE(info.number);
+    const Scene scene = load_scene(resolve_path(info.scenes.front()));
+    const std::vector<std::string> series = series_values(info);
+    ASSERT_GE(series.size(), 2u);
+    std::vector<std::string> knob;
+    for (const Parameter& p : info.parameters)
+      if (p.name == info.quality_knob) knob = knob_values(p);
+    ASSERT_GE(knob.size(), 2u);
+    SweepOptions options;
+    options.runs = 1;
+    options.gl = false;
+    options.values = {knob[0], knob[1]};
+    options.series_values = {series[0], series[1]};
+    const SweepResult r = run_sweep(*module, scene, 48, 48, options, nullptr);
+    EXPECT_EQ(r.series, info.sweep_series);
+    ASSERT_EQ(r.points.size(), 4u);
+    EXPECT_EQ(r.points[0].series, series[0]);
+    EXPECT_EQ(r.points[1].value, knob[1]);
+    EXPECT_EQ(r.points[2].series, series[1]);
+    const std::string svg = sweep_svg(r);
+    EXPECT_EQ(count(svg, "<polyline"), 2);
+    EXPECT_TRUE(contains(svg, "cpu " + info.sweep_series + "=" + series[1]));
+
+    options.sets = {info.sweep_series + "=" + series[1]};
+    const SweepResult fixed = run_sweep(*module, scene, 48, 48, options, nullptr);
+    EXPECT_TRUE(fixed.series.empty());
+    EXPECT_EQ(fixed.points.size(), 2u);
+  }
+  EXPECT_GT(modules, 0) << "no module declares a sweep_series (05 shading and 06 texturing should)";
+}
+
 /// Every module with a ground truth: one point per knob value, finite non-negative errors for both
 /// versions, and one plotted point per version and value.
 TEST(SweepModules, EveryModuleWithAGroundTruthGivesFiniteErrorsForBothVersions) {
@@ -94,6 +139,7 @@ TEST(SweepModules, EveryModuleWithAGroundTruthGivesFiniteErrorsForBothVersions) 
     const int w = std::min(scene.width, 96), h = std::min(scene.height, 96);
     SweepOptions options;
     options.runs = 1;
+    if (!info.sweep_series.empty()) options.sets = {info.sweep_series + "=" + series_values(info).front()};
     const SweepResult r = run_sweep(*module, scene, w, h, options, &gl);
     if (!r.truth) continue;
     ++swept;
