@@ -165,7 +165,9 @@ class ShadingModule final : public Module {
     std::vector<bool> covered;
     exact_sphere_image(request.scene, request.width, request.height,
                        shading_setup(request.parameters).specular, &covered);
-    const CoveredDifference d = covered_difference(request.scene.background, image, truth, &covered);
+    const bool sphere = covered.size() == static_cast<std::size_t>(image.width()) * image.height();
+    const CoveredDifference d =
+        covered_difference(request.scene.background, image, truth, sphere ? &covered : nullptr);
     return {"mean_abs_error_covered", d.mean, "8-bit steps"};
   }
 

@@ -27,7 +27,7 @@ GlSession& session() {
 
 Scene inline_scene(const std::string& lights, const std::string& objects) {
   return parse_scene(nlohmann::json::parse(R"({"size": [48, 48], "background": [0, 0, 0],
-      "camera": {"eye": [0, 3, 0.01], "target": [0, 0, 0], "fov_y_degrees": 50, "near": 0.5, "far": 10},
+      "camera": {"eye": [0, 3, 0.01], "target": [0, 0, 0], "up": [0, 0, -1], "fov_y_degrees": 50, "near": 0.5, "far": 10},
       "lights": )" + lights + R"(, "objects": )" +
                                            objects + "}"),
                      "stability.json");
@@ -133,9 +133,13 @@ TEST(ShadingStability, ZeroNormalsAndSingularModelAreAmbientOnly) {
         }
       EXPECT_GT(ambient_only, 500u) << mode;
     }
-  // Flat mode uses the face normal: the triangle is lit by the directional light too.
-  const Color flat = render(no_normals, "flat").cpu.image.at(20, 28);
-  EXPECT_GT(flat.r, 0.9f);
+  // Flat mode uses the face normal: the triangle is lit by the directional light too,
+  // 0.5 ka + kd = (1.2 -> 1, 0.6, 0.3).
+  std::size_t lit_flat = 0;
+  const Both flat = render(no_normals, "flat");
+  for (const Color& c : flat.cpu.image.pixels())
+    if (quantize_channel(c.r) == 255 && quantize_channel(c.g) == quantize_channel(0.6f)) ++lit_flat;
+  EXPECT_GT(lit_flat, 500u);
 }
 
 TEST(ShadingStability, PointLightOnTheSurfaceAndLightsBehind) {

@@ -134,7 +134,7 @@ TEST(ShadingModel, ShadePointSumsAndClamps) {
                                      light(LightType::Directional, 1, {}, {0, -1, 0})};
   // ka * 0.5 + kd * 1 + ks * (R.V)^10 with R = V = up.
   expect_near3(shade_point(p, {0, 5, 0}, lights, SpecularModel::Phong),
-               glm::dvec3(0.1 + 0.5 + 0.25, 0.2 + 0.75, 0.3 + 0.75), 1e-6, "sum");
+               glm::dvec3(0.1 + 0.5 + 0.25, 0.2 + 0.75, 1.0 /* 1.05 clamped */), 1e-6, "sum");
   const std::vector<Light> blinding = {light(LightType::Directional, 3e38f, {}, {0, -1, 0})};
   expect_near3(shade_point(p, {0, 5, 0}, blinding, SpecularModel::BlinnPhong), glm::dvec3(1), 0, "clamped");
   p.normal = {std::numeric_limits<float>::quiet_NaN(), 0, 0};
