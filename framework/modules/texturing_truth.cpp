@@ -20,10 +20,14 @@ int reference_wrap(double texel, int size, WrapMode wrap) {
   if (!std::isfinite(texel)) return 0;
   const double n = size;
   if (wrap == WrapMode::ClampToEdge) return static_cast<int>(std::clamp(texel, 0.0, n - 1));
-  if (wrap == WrapMode::Repeat)
-    return std::clamp(static_cast<int>(texel - n * std::floor(texel / n)), 0, size - 1);
-  const double a = texel - 2 * n * std::floor(texel / (2 * n)) - n;
-  return std::clamp(static_cast<int>(n - 1 - (a >= 0 ? a : -(1 + a))), 0, size - 1);
+  // fmod is exact, so the remainder is in [0, period) however large the texel (no overflowing cast).
+  const auto remainder = [](double a, double period) {
+    const double r = std::fmod(a, period);
+    return r < 0 ? r + period : r;
+  };
+  if (wrap == WrapMode::Repeat) return static_cast<int>(std::clamp(remainder(texel, n), 0.0, n - 1));
+  const double a = remainder(texel, 2 * n) - n;
+  return static_cast<int>(std::clamp(n - 1 - (a >= 0 ? a : -(1 + a)), 0.0, n - 1));
 }
 
 double longitude_u(const glm::dvec3& p) {
