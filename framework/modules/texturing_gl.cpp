@@ -64,6 +64,7 @@ void upload_texture_2d(const GlTexture& texture, const std::vector<Image>& level
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter == Filter::Nearest ? GL_NEAREST : GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, gl_wrap(wrap));
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, gl_wrap(wrap));
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);  // GL's default, for whatever uploads next
 }
 
 void upload_cube_map(const GlTexture& texture, const std::array<Image, 6>& faces) {
@@ -79,6 +80,7 @@ void upload_cube_map(const GlTexture& texture, const std::array<Image, 6>& faces
   glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
 }
 
 MipmapDifference generated_mipmap_difference(const std::vector<Image>& pyramid) {
@@ -117,6 +119,8 @@ MipmapDifference generated_mipmap_difference(const std::vector<Image>& pyramid) 
     ++out.levels_compared;
   }
   glBindTexture(GL_TEXTURE_2D, 0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
   out.mean_steps = texels > 0 ? sum / (3 * texels) : 0;
   out.over_one = texels > 0 ? over / texels : 0;
   return out;
