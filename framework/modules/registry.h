@@ -23,12 +23,12 @@ std::vector<Check> barycentrics_checks();
 std::unique_ptr<Module> make_zbuffer_module();
 /// Module 04's graded checks (framework/modules/zbuffer_checks.cpp).
 std::vector<Check> zbuffer_checks();
-std::unique_ptr<Module> make_texturing_module();
-/// Module 06's graded checks (framework/modules/texturing_checks.cpp).
-std::vector<Check> texturing_checks();
 std::unique_ptr<Module> make_shading_module();
 /// Module 05's graded checks (framework/modules/shading_checks.cpp).
 std::vector<Check> shading_checks();
+std::unique_ptr<Module> make_texturing_module();
+/// Module 06's graded checks (framework/modules/texturing_checks.cpp).
+std::vector<Check> texturing_checks();
 
 /// Every module, in number order.
 std::vector<std::unique_ptr<Module>> all_modules();
