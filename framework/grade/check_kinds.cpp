@@ -46,6 +46,20 @@ const Image& artifact_image(const Artifact& a, const std::string& name) {
   return it->second;
 }
 
+bool within(double value, double expected, const ValueTolerance& t) {
+  return value != kNotFiniteValue &&
+         std::abs(value - expected) <= t.absolute + t.relative * std::abs(expected);
+}
+
+std::string tolerance_text(const ValueTolerance& t) {
+  if (t.absolute == 0 && t.relative == 0) return "";
+  std::ostringstream s;
+  s << " (tolerance " << t.absolute;
+  if (t.relative != 0) s << " + " << t.relative << " |expected|";
+  s << ")";
+  return s.str();
+}
+
 }  // namespace
 
 std::vector<std::string> art_rows(const std::string& block) {
@@ -198,6 +212,57 @@ Check image_check(const CheckHeader& header, const std::string& backend, const s
     const bool ok = fraction <= tolerance.max_fraction_over;
     v.score = ok ? header.points : 0;
     v.output = (ok ? "passed: " : "failed: ") + s.str();
+    return v;
+  };
+  return check;
+}
+
+Check named_values_check(const CheckHeader& h, std::function<NamedValues()> compute, NamedValues expected,
+                         ValueTolerance tolerance) {
+  Check check;
+  check.name = h.name;
+  check.task = h.task;
+  check.module = h.module;
+  check.points = h.points;
+  check.visibility = h.visibility;
+  check.backend = "cpu";
+  check.produce = [compute](ProduceContext&) {
+    Artifact a;
+    Stopwatch watch;
+    for (const auto& [name, value] : compute())
+      a.values[name] = std::isfinite(value) ? value : kNotFiniteValue;
+    a.values["ms"] = watch.elapsed_ms();
+    return a;
+  };
+  check.judge = [h, expected, tolerance](const Artifact& a, const JudgeContext&) {
+    Verdict v;
+    v.error_unit = "wrong values";
+    std::ostringstream wrong;
+    wrong.precision(9);
+    std::size_t count = 0;
+    for (const auto& [name, value] : expected) {
+      const auto it = a.values.find(name);
+      if (it != a.values.end() && within(it->second, value, tolerance)) continue;
+      if (++count <= 12) {
+        wrong << "  " << name << " = ";
+        if (it == a.values.end())
+          wrong << "(missing)";
+        else if (it->second == kNotFiniteValue)
+          wrong << "NaN or infinite";
+        else
+          wrong << it->second;
+        wrong << ", expected " << value << "\n";
+      }
+    }
+    v.error = static_cast<double>(count);
+    const std::string limit = tolerance_text(tolerance);
+    if (count == 0) {
+      v.score = h.points;
+      v.output = "passed: all " + std::to_string(expected.size()) + " values as expected" + limit;
+    } else {
+      v.output = "failed: " + std::to_string(count) + " of " + std::to_string(expected.size()) +
+                 " values differ" + limit + "\n" + wrong.str();
+    }
     return v;
   };
   return check;

@@ -6,7 +6,9 @@
 //    output shows the expected and the actual raster side by side.
 //  - image_check: image level. Renders a scene with the CPU or the GL version and compares it with
 //    a golden image under a tolerance; the report shows expected, actual and a difference heat map.
-// Both fail, naming what happened, on a non-finite pixel or a write outside the framebuffer.
+//  - named_values_check: function level. Runs the student's functions on chosen inputs and expects
+//    named numbers within a tolerance; the output lists the wrong ones beside what was expected.
+// The first two fail, naming what happened, on a non-finite pixel or a write outside the framebuffer.
 
 #include <functional>
 #include <string>
@@ -41,6 +43,27 @@ struct ImageTolerance {
 Check image_check(const CheckHeader& header, const std::string& backend, const std::string& scene,
                   const std::vector<std::string>& settings, const ImageTolerance& tolerance,
                   const std::string& golden_name);
+
+/// Named numbers, in the order they are reported.
+using NamedValues = std::vector<std::pair<std::string, double>>;
+
+/// How a produced NaN or infinity travels from the child to the grader (JSON has neither); it is
+/// never within any tolerance of an expected value.
+inline constexpr double kNotFiniteValue = 1e300;
+
+/// How close a value must be to the expected one: |value - expected| <= absolute + relative |expected|.
+/// The default, zero, asks for exact equality.
+struct ValueTolerance {
+  double absolute = 0;
+  double relative = 0;
+};
+
+/// A function-level check of numbers: `compute` runs in the child and returns named results (a NaN or
+/// an infinity becomes kNotFiniteValue; the child's run time is added as "ms"); each name of
+/// `expected` (computed by the framework, in the grader) must be there and within `tolerance`.
+/// The output names up to 12 wrong values with what was expected; the error is their count.
+Check named_values_check(const CheckHeader& header, std::function<NamedValues()> compute,
+                         NamedValues expected, ValueTolerance tolerance);
 
 /// Splits an ASCII-art block into rows (blank lines and indentation ignored).
 std::vector<std::string> art_rows(const std::string& block);

@@ -17,7 +17,7 @@ namespace {
 
 using namespace shading;
 
-constexpr double kNotFinite = 1e300;  // how a produced NaN or infinity travels (JSON has neither)
+constexpr double kNotFinite = kNotFiniteValue;        // how a produced NaN or infinity travels
 constexpr double kAbsolute = 1e-5, kRelative = 1e-3;  // float results against the double reference
 
 CheckHeader header(const std::string& task, double points, const std::string& what,
@@ -25,62 +25,12 @@ CheckHeader header(const std::string& task, double points, const std::string& wh
   return {task + " " + what, task, "05", points, visibility};
 }
 
-using Values = std::vector<std::pair<std::string, double>>;
+using Values = NamedValues;
 
-bool close(double value, double expected) {
-  return value != kNotFinite && std::abs(value - expected) <= kAbsolute + kRelative * std::abs(expected);
-}
-
-/// A function-level check of values: `compute` (the child) returns named results, which must be
-/// within kAbsolute + kRelative |expected| of `expected` (the framework's double-precision reference).
+/// A function-level check of values within kAbsolute + kRelative |expected| of the framework's
+/// double-precision reference (grade/check_kinds.h).
 Check values_check(const CheckHeader& h, std::function<Values()> compute, Values expected) {
-  Check check;
-  check.name = h.name;
-  check.task = h.task;
-  check.module = h.module;
-  check.points = h.points;
-  check.visibility = h.visibility;
-  check.backend = "cpu";
-  check.produce = [compute](ProduceContext&) {
-    Artifact a;
-    Stopwatch watch;
-    for (const auto& [name, value] : compute()) a.values[name] = std::isfinite(value) ? value : kNotFinite;
-    a.values["ms"] = watch.elapsed_ms();
-    return a;
-  };
-  check.judge = [h, expected](const Artifact& a, const JudgeContext&) {
-    Verdict v;
-    v.error_unit = "wrong values";
-    std::ostringstream wrong;
-    wrong.precision(9);
-    std::size_t count = 0;
-    for (const auto& [name, value] : expected) {
-      const auto it = a.values.find(name);
-      if (it != a.values.end() && close(it->second, value)) continue;
-      if (++count <= 12) {
-        wrong << "  " << name << " = ";
-        if (it == a.values.end())
-          wrong << "(missing)";
-        else if (it->second == kNotFinite)
-          wrong << "NaN or infinite";
-        else
-          wrong << it->second;
-        wrong << ", expected " << value << "\n";
-      }
-    }
-    v.error = static_cast<double>(count);
-    std::ostringstream tolerance;
-    tolerance << " (tolerance " << kAbsolute << " + " << kRelative << " |expected|)";
-    if (count == 0) {
-      v.score = h.points;
-      v.output = "passed: all " + std::to_string(expected.size()) + " values as expected" + tolerance.str();
-    } else {
-      v.output = "failed: " + std::to_string(count) + " of " + std::to_string(expected.size()) +
-                 " values differ" + tolerance.str() + "\n" + wrong.str();
-    }
-    return v;
-  };
-  return check;
+  return named_values_check(h, std::move(compute), std::move(expected), ValueTolerance{kAbsolute, kRelative});
 }
 
 void put(Values& out, const std::string& name, glm::dvec3 v) {

@@ -15,67 +15,19 @@ namespace {
 
 using namespace texturing;
 
-constexpr double kNotFinite = 1e300;  // how a produced NaN or infinity travels (JSON has neither)
+constexpr double kNotFinite = kNotFiniteValue;  // how a produced NaN or infinity travels
 
 CheckHeader header(const std::string& task, double points, const std::string& what,
                    Visibility visibility = Visibility::Visible) {
   return {task + " " + what, task, "06", points, visibility};
 }
 
-using Values = std::vector<std::pair<std::string, double>>;
+using Values = NamedValues;
 
-/// A function-level check: `compute` (the child) returns named results, each of which must be within
-/// `tolerance` of `expected` (computed here by the framework). A throw in the child (an out-of-bounds
-/// texel read through Image::at) fails the check with its message.
+/// A function-level check of values within `tolerance` of `expected` (grade/check_kinds.h). A throw
+/// in the child (an out-of-bounds texel read through Image::at) fails the check with its message.
 Check values_check(const CheckHeader& h, std::function<Values()> compute, Values expected, double tolerance) {
-  Check check;
-  check.name = h.name;
-  check.task = h.task;
-  check.module = h.module;
-  check.points = h.points;
-  check.visibility = h.visibility;
-  check.backend = "cpu";
-  check.produce = [compute](ProduceContext&) {
-    Artifact a;
-    Stopwatch watch;
-    for (const auto& [name, value] : compute()) a.values[name] = std::isfinite(value) ? value : kNotFinite;
-    a.values["ms"] = watch.elapsed_ms();
-    return a;
-  };
-  check.judge = [h, expected, tolerance](const Artifact& a, const JudgeContext&) {
-    Verdict v;
-    v.error_unit = "wrong values";
-    std::ostringstream wrong;
-    wrong.precision(9);
-    std::size_t count = 0;
-    for (const auto& [name, value] : expected) {
-      const auto it = a.values.find(name);
-      if (it != a.values.end() && std::abs(it->second - value) <= tolerance) continue;
-      if (++count <= 12) {
-        wrong << "  " << name << " = ";
-        if (it == a.values.end())
-          wrong << "(missing)";
-        else if (it->second == kNotFinite)
-          wrong << "NaN or infinite";
-        else
-          wrong << it->second;
-        wrong << ", expected " << value << "\n";
-      }
-    }
-    v.error = static_cast<double>(count);
-    std::ostringstream tol;
-    tol << tolerance;
-    if (count == 0) {
-      v.score = h.points;
-      v.output =
-          "passed: all " + std::to_string(expected.size()) + " values as expected (within " + tol.str() + ")";
-    } else {
-      v.output = "failed: " + std::to_string(count) + " of " + std::to_string(expected.size()) +
-                 " values differ by more than " + tol.str() + "\n" + wrong.str();
-    }
-    return v;
-  };
-  return check;
+  return named_values_check(h, std::move(compute), std::move(expected), ValueTolerance{tolerance, 0});
 }
 
 std::string text(double x) {
