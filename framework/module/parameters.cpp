@@ -26,6 +26,17 @@ std::string join(const std::vector<std::string>& items) {
 
 }  // namespace
 
+Parameter choice_parameter(const std::string& name, std::vector<std::string> choices,
+                           const std::string& default_value, const std::string& description) {
+  Parameter p;
+  p.name = name;
+  p.type = Parameter::Type::Choice;
+  p.choices = std::move(choices);
+  p.default_value = default_value;
+  p.description = description;
+  return p;
+}
+
 std::string type_name(Parameter::Type type) {
   switch (type) {
     case Parameter::Type::Choice:

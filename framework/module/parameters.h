@@ -19,6 +19,10 @@ struct Parameter {
   std::string description;
 };
 
+/// A Choice parameter: `name`, its `choices`, the default (one of them) and a one-line description.
+Parameter choice_parameter(const std::string& name, std::vector<std::string> choices,
+                           const std::string& default_value, const std::string& description);
+
 /// "choice", "int", "float" or "bool".
 std::string type_name(Parameter::Type type);
 

@@ -45,23 +45,6 @@ unsigned outside_mask(const ClipVertex& v) {
   return mask;
 }
 
-/// World -> clip space for glViewport(0, 0, W, H), in double precision (as Camera::view_projection).
-glm::dmat4 exact_view_projection(const Camera& camera, double aspect) {
-  const glm::dmat4 view =
-      glm::lookAtRH(glm::dvec3(camera.eye), glm::dvec3(camera.target), glm::dvec3(camera.up));
-  glm::dmat4 projection;
-  if (camera.projection == Camera::Projection::Perspective) {
-    projection =
-        glm::perspectiveRH_NO(glm::radians(static_cast<double>(camera.fov_y_degrees)), aspect,
-                              static_cast<double>(camera.near_plane), static_cast<double>(camera.far_plane));
-  } else {
-    const double h = 0.5 * static_cast<double>(camera.ortho_height), w = h * aspect;
-    projection = glm::orthoRH_NO(-w, w, -h, h, static_cast<double>(camera.near_plane),
-                                 static_cast<double>(camera.far_plane));
-  }
-  return projection * view;
-}
-
 /// to_pipeline_clip in double precision.
 glm::dvec4 exact_pipeline_clip(glm::dvec4 clip, const PipelineViewport& vp, int width, int height) {
   const double half_w = vp.width / 2.0, half_h = vp.height / 2.0;
@@ -131,7 +114,7 @@ ClipScene clip_scene(const Scene& scene, int width, int height, StageLog& log, i
     const Camera camera = scene_camera(scene);
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
     const ClipMesh mesh = vertex_stage(*objects, camera.view_projection(aspect), vp);
-    const glm::dmat4 view_projection = exact_view_projection(camera, static_cast<double>(aspect));
+    const glm::dmat4 view_projection = camera.exact_view_projection(static_cast<double>(aspect));
     vertices.reserve(mesh.indices.size());
     exact.reserve(mesh.indices.size());
     for (std::uint32_t index : mesh.indices) vertices.push_back(mesh.vertices[index]);

@@ -19,17 +19,6 @@ namespace {
 
 using namespace shading;
 
-Parameter choice(const std::string& name, std::vector<std::string> choices, const std::string& default_value,
-                 const std::string& description) {
-  Parameter p;
-  p.name = name;
-  p.type = Parameter::Type::Choice;
-  p.choices = std::move(choices);
-  p.default_value = default_value;
-  p.description = description;
-  return p;
-}
-
 /// The light uniforms of shading.h.
 void set_light_uniforms(const ShaderProgram& program, const std::vector<Light>& lights) {
   const auto count = static_cast<GLsizei>(lights.size());
@@ -87,12 +76,13 @@ class ShadingModule final : public Module {
         {"05.6", 25, "GL version: the model, the light types and the three modes in GLSL"},
     };
     info_.parameters = {
-        choice("shading", {"flat", "gouraud", "phong"}, "phong",
-               "where the model is evaluated: per triangle (flat), per vertex (Gouraud), per pixel (Phong)"),
-        choice("specular", {"phong", "blinn_phong"}, "phong",
-               "the specular term: R.V (Phong) or N.H (Blinn-Phong)"),
-        choice("tessellation", {"scene", "8", "16", "32", "64", "128"}, "scene",
-               "slices of every uv_sphere (stacks = slices / 2); scene: as the scene says"),
+        choice_parameter(
+            "shading", {"flat", "gouraud", "phong"}, "phong",
+            "where the model is evaluated: per triangle (flat), per vertex (Gouraud), per pixel (Phong)"),
+        choice_parameter("specular", {"phong", "blinn_phong"}, "phong",
+                         "the specular term: R.V (Phong) or N.H (Blinn-Phong)"),
+        choice_parameter("tessellation", {"scene", "8", "16", "32", "64", "128"}, "scene",
+                         "slices of every uv_sphere (stacks = slices / 2); scene: as the scene says"),
     };
     info_.quality_knob = "shading";
     info_.sweep_series = "tessellation";

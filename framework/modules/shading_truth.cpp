@@ -144,19 +144,7 @@ std::optional<Image> exact_sphere_image(const Scene& scene, int width, int heigh
   const Camera camera = scene_camera(scene);
   const std::vector<Light> lights = scene_lights(scene);
   const double aspect = static_cast<double>(width) / height;
-  const glm::dmat4 view =
-      glm::lookAtRH(glm::dvec3(camera.eye), glm::dvec3(camera.target), glm::dvec3(camera.up));
-  glm::dmat4 projection;
-  if (camera.projection == Camera::Projection::Perspective)
-    projection =
-        glm::perspectiveRH_NO(glm::radians(static_cast<double>(camera.fov_y_degrees)), aspect,
-                              static_cast<double>(camera.near_plane), static_cast<double>(camera.far_plane));
-  else {
-    const double h = 0.5 * camera.ortho_height, w = h * aspect;
-    projection = glm::orthoRH_NO(-w, w, -h, h, static_cast<double>(camera.near_plane),
-                                 static_cast<double>(camera.far_plane));
-  }
-  const glm::dmat4 inverse = glm::inverse(projection * view);
+  const glm::dmat4 inverse = glm::inverse(camera.exact_view_projection(aspect));
   Image image(width, height, scene.background);
   if (covered) covered->assign(static_cast<std::size_t>(width) * height, false);
   SurfacePoint surface;  // the material; position and normal per pixel

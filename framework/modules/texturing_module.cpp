@@ -23,17 +23,6 @@ namespace {
 
 using namespace texturing;
 
-Parameter choice(const std::string& name, std::vector<std::string> choices, const std::string& default_value,
-                 const std::string& description) {
-  Parameter p;
-  p.name = name;
-  p.type = Parameter::Type::Choice;
-  p.choices = std::move(choices);
-  p.default_value = default_value;
-  p.description = description;
-  return p;
-}
-
 /// Each texture's levels for this render: the base level, or the student's pyramid (06.4) for
 /// trilinear, stored in 8 bits as GL_RGBA8 holds them.
 std::map<std::string, std::vector<Image>> texture_levels(const PreparedScene& prepared, Filter filter) {
@@ -186,15 +175,16 @@ class TexturingModule final : public Module {
         {"06.6", 15, "environment mapping: reflection vector, cube map face, lookup (CPU and GL)"},
     };
     info_.parameters = {
-        choice("filter", {"nearest", "bilinear", "trilinear"}, "trilinear",
-               "GL_NEAREST, GL_LINEAR (base level) or GL_LINEAR_MIPMAP_LINEAR (your pyramid and level of "
-               "detail)"),
-        choice("wrap", {"repeat", "clamp_to_edge", "mirrored_repeat"}, "repeat",
-               "the wrap mode along s and t"),
-        choice("interpolation", {"perspective", "screen"}, "perspective",
-               "uv and object position perspective-correct or linear in the window (06.2)"),
-        choice("supersampling", {"1", "4", "16"}, "1",
-               "samples per pixel: render at 1, 2 or 4 times the size and box-filter down"),
+        choice_parameter(
+            "filter", {"nearest", "bilinear", "trilinear"}, "trilinear",
+            "GL_NEAREST, GL_LINEAR (base level) or GL_LINEAR_MIPMAP_LINEAR (your pyramid and level of "
+            "detail)"),
+        choice_parameter("wrap", {"repeat", "clamp_to_edge", "mirrored_repeat"}, "repeat",
+                         "the wrap mode along s and t"),
+        choice_parameter("interpolation", {"perspective", "screen"}, "perspective",
+                         "uv and object position perspective-correct or linear in the window (06.2)"),
+        choice_parameter("supersampling", {"1", "4", "16"}, "1",
+                         "samples per pixel: render at 1, 2 or 4 times the size and box-filter down"),
     };
     info_.quality_knob = "filter";
     info_.sweep_series = "supersampling";

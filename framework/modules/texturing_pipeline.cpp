@@ -29,22 +29,6 @@ bool finite(const glm::vec4& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
 }
 
-glm::dmat4 double_view_projection(const Camera& camera, double aspect) {
-  const glm::dmat4 view =
-      glm::lookAtRH(glm::dvec3(camera.eye), glm::dvec3(camera.target), glm::dvec3(camera.up));
-  glm::dmat4 projection;
-  if (camera.projection == Camera::Projection::Perspective)
-    projection =
-        glm::perspectiveRH_NO(glm::radians(static_cast<double>(camera.fov_y_degrees)), aspect,
-                              static_cast<double>(camera.near_plane), static_cast<double>(camera.far_plane));
-  else {
-    const double h = 0.5 * camera.ortho_height, w = h * aspect;
-    projection = glm::orthoRH_NO(-w, w, -h, h, static_cast<double>(camera.near_plane),
-                                 static_cast<double>(camera.far_plane));
-  }
-  return projection * view;
-}
-
 PreparedObject prepare_object(const SceneObject& object, const glm::mat4& view_projection,
                               const PipelineViewport& viewport, std::size_t& dropped) {
   PreparedObject out;
@@ -92,7 +76,7 @@ PreparedScene prepare_texturing(const Scene& scene, int width, int height, Stage
   out.eye = camera.eye;
   const float aspect = static_cast<float>(width) / static_cast<float>(height);
   const glm::mat4 view_projection = camera.view_projection(aspect);
-  out.view_projection = double_view_projection(camera, static_cast<double>(aspect));
+  out.view_projection = camera.exact_view_projection(static_cast<double>(aspect));
   out.scene_objects = cached_scene_objects(scene);
   out.textures = scene_textures(scene);
   for (const SceneObject& object : *out.scene_objects) {

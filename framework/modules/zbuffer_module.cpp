@@ -18,17 +18,6 @@ namespace {
 
 using namespace zbuffer;
 
-Parameter choice(const std::string& name, std::vector<std::string> choices, const std::string& default_value,
-                 const std::string& description) {
-  Parameter p;
-  p.name = name;
-  p.type = Parameter::Type::Choice;
-  p.choices = std::move(choices);
-  p.default_value = default_value;
-  p.description = description;
-  return p;
-}
-
 /// The scene triangles in the painter's order: the order of each one's first clipped piece in
 /// painters_order (triangles wholly clipped away are left out; GL would clip them anyway).
 std::vector<std::uint32_t> painter_indices(const PreparedScene& prepared, bool reversed) {
@@ -102,16 +91,17 @@ class ZbufferModule final : public Module {
     write.default_value = "true";
     write.description = "store passing fragments' depth (glDepthMask)";
     info_.parameters = {
-        choice("depth_format", {"unorm16", "unorm24", "float32", "reversed_float32"}, "unorm24",
-               "how the depth buffer stores depth (GL: the depth attachment's format; reversed_float32 also "
-               "reverses the projection and uses zero-to-one clip space)"),
-        choice(
+        choice_parameter(
+            "depth_format", {"unorm16", "unorm24", "float32", "reversed_float32"}, "unorm24",
+            "how the depth buffer stores depth (GL: the depth attachment's format; reversed_float32 also "
+            "reverses the projection and uses zero-to-one clip space)"),
+        choice_parameter(
             "method", {"zbuffer", "painter"}, "zbuffer",
             "hidden surfaces by the z-buffer, or by the painter's algorithm (back to front, no depth test)"),
-        choice("compare",
-               {"nearer", "nearer_or_equal", "less", "less_equal", "greater", "greater_equal", "equal",
-                "not_equal", "always", "never"},
-               "nearer", "the depth test (nearer: less, or greater for reversed Z)"),
+        choice_parameter("compare",
+                         {"nearer", "nearer_or_equal", "less", "less_equal", "greater", "greater_equal",
+                          "equal", "not_equal", "always", "never"},
+                         "nearer", "the depth test (nearer: less, or greater for reversed Z)"),
         write,
     };
     info_.quality_knob = "depth_format";

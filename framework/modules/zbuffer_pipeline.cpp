@@ -16,22 +16,6 @@ namespace {
 /// edge functions of 02 could overflow, so triangles reaching further are cut by the guard band.
 constexpr float kGuardBandPixels = 2097152.0f;
 
-glm::dmat4 double_view_projection(const Camera& camera, double aspect, bool reversed) {
-  const glm::dmat4 view =
-      glm::lookAtRH(glm::dvec3(camera.eye), glm::dvec3(camera.target), glm::dvec3(camera.up));
-  const double n = camera.near_plane, f = camera.far_plane;
-  glm::dmat4 projection;
-  if (camera.projection == Camera::Projection::Perspective) {
-    const double fov = glm::radians(static_cast<double>(camera.fov_y_degrees));
-    projection =
-        reversed ? glm::perspectiveRH_ZO(fov, aspect, f, n) : glm::perspectiveRH_NO(fov, aspect, n, f);
-  } else {
-    const double h = 0.5 * camera.ortho_height, w = h * aspect;
-    projection = reversed ? glm::orthoRH_ZO(-w, w, -h, h, f, n) : glm::orthoRH_NO(-w, w, -h, h, n, f);
-  }
-  return projection * view;
-}
-
 float distance(const ClipVertex& v, glm::vec4 plane) {
   return v.position.x * plane.x + v.position.y * plane.y + v.position.z * plane.z + v.position.w * plane.w;
 }
@@ -119,7 +103,7 @@ PreparedScene prepare_scene(const Scene& scene, int width, int height, const Dep
   const float aspect = static_cast<float>(width) / static_cast<float>(height);
   const glm::mat4 view_projection =
       setup.reversed ? camera.reversed_view_projection(aspect) : camera.view_projection(aspect);
-  out.view_projection = double_view_projection(camera, static_cast<double>(aspect), setup.reversed);
+  out.view_projection = camera.exact_view_projection(static_cast<double>(aspect), setup.reversed);
   out.mesh = vertex_stage(*cached_scene_objects(scene), view_projection, out.viewport);
 
   // The guard band in pipeline clip space: |x| <= g w, |y| <= g w.

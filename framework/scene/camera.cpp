@@ -129,4 +129,19 @@ glm::vec3 project_to_window(const glm::mat4& view_projection, glm::vec3 p, int w
                    (ndc.y + 1.0f) * 0.5f * static_cast<float>(height), (ndc.z + 1.0f) * 0.5f);
 }
 
+glm::dmat4 Camera::exact_view_projection(double aspect, bool reversed) const {
+  const glm::dmat4 view_matrix = glm::lookAtRH(glm::dvec3(eye), glm::dvec3(target), glm::dvec3(up));
+  const double n = near_plane, f = far_plane;
+  glm::dmat4 clip_from_eye;
+  if (projection == Projection::Perspective) {
+    const double fov = glm::radians(static_cast<double>(fov_y_degrees));
+    clip_from_eye =
+        reversed ? glm::perspectiveRH_ZO(fov, aspect, f, n) : glm::perspectiveRH_NO(fov, aspect, n, f);
+  } else {
+    const double h = 0.5 * static_cast<double>(ortho_height), w = h * aspect;
+    clip_from_eye = reversed ? glm::orthoRH_ZO(-w, w, -h, h, f, n) : glm::orthoRH_NO(-w, w, -h, h, n, f);
+  }
+  return clip_from_eye * view_matrix;
+}
+
 }  // namespace gfxlab

@@ -46,6 +46,10 @@ struct Camera {
 
   /// reversed_projection_matrix(aspect) * view(): world to reversed-Z clip space.
   glm::mat4 reversed_view_projection(float aspect) const;
+
+  /// view_projection(aspect), or reversed_view_projection(aspect) when `reversed`, computed in double
+  /// precision: for ground truths and error measures, which must not inherit float rounding.
+  glm::dmat4 exact_view_projection(double aspect, bool reversed = false) const;
 };
 
 /// Throws InputError, naming the camera by `name` and the bad value, for non-finite values, eye equal to

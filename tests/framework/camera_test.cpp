@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <functional>
 #include <limits>
 #include <string>
@@ -167,6 +169,22 @@ TEST(Camera, ValidateRejectsBadCamerasNamingTheValue) {
               HasSubstr("far_plane"));
   EXPECT_THROW(test_camera().projection_matrix(0.0f), InputError);
   EXPECT_THROW(test_camera().projection_matrix(nan), InputError);
+}
+
+TEST(Camera, ExactViewProjectionIsTheFloatOneInDouble) {
+  for (bool reversed : {false, true})
+    for (Camera::Projection projection :
+         {Camera::Projection::Perspective, Camera::Projection::Orthographic}) {
+      Camera camera = test_camera();
+      camera.projection = projection;
+      const glm::mat4 single =
+          reversed ? camera.reversed_view_projection(1.5f) : camera.view_projection(1.5f);
+      const glm::dmat4 exact = camera.exact_view_projection(1.5, reversed);
+      for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+          EXPECT_NEAR(exact[c][r], single[c][r], 1e-5 * (1 + std::abs(exact[c][r])))
+              << "reversed " << reversed << " column " << c << " row " << r;
+    }
 }
 
 }  // namespace
