@@ -98,6 +98,20 @@ bool Framebuffer::set_pixel(int x, int y, Color c) {
   return true;
 }
 
+Image box_downsample(const Image& image, int scale) {
+  if (scale <= 1) return image;
+  Image out(image.width() / scale, image.height() / scale);
+  const float weight = 1.0f / static_cast<float>(scale * scale);
+  for (int y = 0; y < out.height(); ++y)
+    for (int x = 0; x < out.width(); ++x) {
+      Color sum(0);
+      for (int j = 0; j < scale; ++j)
+        for (int i = 0; i < scale; ++i) sum += image.at(x * scale + i, y * scale + j);
+      out.at(x, y) = sum * weight;
+    }
+  return out;
+}
+
 void write_png(const std::filesystem::path& path, const Image& image) {
   if (image.empty()) throw InputError(path.string() + ": cannot write an empty image");
   if (path.has_parent_path()) {

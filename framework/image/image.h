@@ -121,6 +121,10 @@ class Framebuffer {
   std::optional<std::pair<int, int>> first_out_of_bounds_;
 };
 
+/// Averages each scale x scale block of `image` into one pixel, every channel (the box resolve of
+/// supersampling); scale 1 gives the image itself. The size is divided by scale, rounding down.
+Image box_downsample(const Image& image, int scale);
+
 /// Writes `image` as an 8-bit RGBA PNG (top row first). Throws InputError naming the file on failure.
 void write_png(const std::filesystem::path& path, const Image& image);
 

@@ -17,21 +17,6 @@ void log_needs(const Scene& scene, StageLog& log) {
   log.state("scene needs: " + scene.needs().describe());
 }
 
-/// Averages each scale x scale block of `image` into one pixel (scale 1: the image itself).
-Image box_downsample(Image image, int scale) {
-  if (scale <= 1) return image;
-  Image out(image.width() / scale, image.height() / scale);
-  const float weight = 1.0f / static_cast<float>(scale * scale);
-  for (int y = 0; y < out.height(); ++y)
-    for (int x = 0; x < out.width(); ++x) {
-      Color sum(0);
-      for (int j = 0; j < scale; ++j)
-        for (int i = 0; i < scale; ++i) sum += image.at(x * scale + i, y * scale + j);
-      out.at(x, y) = sum * weight;
-    }
-  return out;
-}
-
 }  // namespace
 
 RenderOutput render_cpu(Module& module, const Scene& scene, int width, int height,

@@ -120,20 +120,6 @@ class CpuShader {
   glm::vec3 eye_;
 };
 
-Image box_down(const Image& image, int scale) {
-  if (scale <= 1) return image;
-  Image out(image.width() / scale, image.height() / scale);
-  const float weight = 1.0f / static_cast<float>(scale * scale);
-  for (int y = 0; y < out.height(); ++y)
-    for (int x = 0; x < out.width(); ++x) {
-      Color sum(0);
-      for (int j = 0; j < scale; ++j)
-        for (int i = 0; i < scale; ++i) sum += image.at(x * scale + i, y * scale + j);
-      out.at(x, y) = sum * weight;
-    }
-  return out;
-}
-
 std::string setup_text(const TexturingSetup& setup) {
   return std::string(filter_name(setup.filter)) + ", " + wrap_name(setup.wrap) + ", " +
          (setup.interpolation == barycentrics::Interpolation::Perspective ? "perspective" : "screen-space") +
@@ -213,7 +199,7 @@ class TexturingModule final : public Module {
                      &stats);
     }
     request.log.stage("cpu texturing: " + setup_text(setup) + "; " + stats.describe());
-    framebuffer.color = box_down(target.color, scale);
+    framebuffer.color = box_downsample(target.color, scale);
   }
 
   void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) override {
