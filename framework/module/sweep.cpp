@@ -161,7 +161,12 @@ SweepResult run_sweep(Module& module, const Scene& scene, int width, int height,
 }
 
 std::string sweep_svg(const SweepResult& result) {
-  const double w = 720, h = 420, left = 80, right = 150, top = 40, bottom = 56;
+  // The legend's width grows with its longest label ("cpu tessellation=128").
+  std::size_t longest = 3;
+  for (const SweepPoint& p : result.points)
+    longest = std::max(longest, 4 + (result.series.empty() ? 0 : result.series.size() + 2 + p.series.size()));
+  const double right = std::max(150.0, 40.0 + 7.0 * static_cast<double>(longest));
+  const double w = 570 + right, h = 420, left = 80, top = 40, bottom = 56;
   double t_lo = 1e300, t_hi = 0, e_hi = 0;
   auto consider = [&](double t, std::optional<double> e) {
     t = std::max(t, 1e-3);
