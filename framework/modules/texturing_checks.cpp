@@ -295,47 +295,38 @@ Image pattern(int w, int h) {
   return image;
 }
 
+/// A pyramid as named values: its level count, each level's size and, with `texels`, every texel's
+/// RGB. At most 20 levels are listed (a runaway pyramid from the child stays bounded).
+void add_pyramid_values(const std::string& prefix, const std::vector<Image>& pyramid, bool texels,
+                        Values& out) {
+  out.push_back({prefix + " levels", static_cast<double>(pyramid.size())});
+  for (std::size_t k = 0; k < pyramid.size() && k < 20; ++k) {
+    const std::string level = prefix + " level " + std::to_string(k);
+    out.push_back({level + " width", pyramid[k].width()});
+    out.push_back({level + " height", pyramid[k].height()});
+    if (texels)
+      for (int y = 0; y < pyramid[k].height(); ++y)
+        for (int x = 0; x < pyramid[k].width(); ++x)
+          for (int c = 0; c < 3; ++c)
+            out.push_back({level + " texel (" + std::to_string(x) + ", " + std::to_string(y) + ")[" +
+                               std::to_string(c) + "]",
+                           pyramid[k].at(x, y)[c]});
+  }
+}
+
 Check pyramid_check(double points, const std::string& what, std::vector<glm::ivec2> sizes, bool texels) {
-  Values expected;
   auto prefix = [](glm::ivec2 s) {
     return "build_pyramid(" + std::to_string(s.x) + "x" + std::to_string(s.y) + ")";
   };
-  for (glm::ivec2 s : sizes) {
-    const std::vector<Image> p = expected_pyramid(pattern(s.x, s.y));
-    expected.push_back({prefix(s) + " levels", static_cast<double>(p.size())});
-    for (std::size_t k = 0; k < p.size(); ++k) {
-      const std::string level = prefix(s) + " level " + std::to_string(k);
-      expected.push_back({level + " width", p[k].width()});
-      expected.push_back({level + " height", p[k].height()});
-      if (texels)
-        for (int y = 0; y < p[k].height(); ++y)
-          for (int x = 0; x < p[k].width(); ++x)
-            for (int c = 0; c < 3; ++c)
-              expected.push_back({level + " texel (" + std::to_string(x) + ", " + std::to_string(y) + ")[" +
-                                      std::to_string(c) + "]",
-                                  p[k].at(x, y)[c]});
-    }
-  }
+  Values expected;
+  for (glm::ivec2 s : sizes)
+    add_pyramid_values(prefix(s), expected_pyramid(pattern(s.x, s.y)), texels, expected);
   return values_check(
       header("06.4", points, what),
       [=] {
         Values out;
-        for (glm::ivec2 s : sizes) {
-          const std::vector<Image> p = build_pyramid(pattern(s.x, s.y));
-          out.push_back({prefix(s) + " levels", static_cast<double>(p.size())});
-          for (std::size_t k = 0; k < p.size() && k < 20; ++k) {
-            const std::string level = prefix(s) + " level " + std::to_string(k);
-            out.push_back({level + " width", p[k].width()});
-            out.push_back({level + " height", p[k].height()});
-            if (texels)
-              for (int y = 0; y < p[k].height(); ++y)
-                for (int x = 0; x < p[k].width(); ++x)
-                  for (int c = 0; c < 3; ++c)
-                    out.push_back({level + " texel (" + std::to_string(x) + ", " + std::to_string(y) + ")[" +
-                                       std::to_string(c) + "]",
-                                   p[k].at(x, y)[c]});
-          }
-        }
+        for (glm::ivec2 s : sizes)
+          add_pyramid_values(prefix(s), build_pyramid(pattern(s.x, s.y)), texels, out);
         return out;
       },
       expected, 1e-5);
