@@ -22,12 +22,12 @@ step "student stubs (assignments): build, checks must fail cleanly"
 cmake -S . -B build-assignments -DCMAKE_BUILD_TYPE=Release -DGFXLAB_IMPL=assignments -DGFXLAB_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-assignments -j"$jobs"
 set +e
-./build-assignments/tests/gfxlab_tests --gtest_filter='DdaLines*:Triangles*:Barycentrics*:Zbuffer*:Shading*:Texturing*' --gtest_brief=1 >build-assignments/stub-checks.log 2>&1
+./build-assignments/tests/gfxlab_tests --gtest_filter='DdaLines*:Triangles*:Barycentrics*:Zbuffer*:Shading*:Texturing*:ShadowMaps*:Keyframing*' --gtest_brief=1 >build-assignments/stub-checks.log 2>&1
 status=$?
 set -e
 tail -n 3 build-assignments/stub-checks.log
 if [ "$status" -ne 1 ]; then
-  echo "FAIL: the stub build's module checks (01-06) should fail cleanly (exit 1), got exit $status" >&2
+  echo "FAIL: the stub build's module checks (01-08) should fail cleanly (exit 1), got exit $status" >&2
   exit 1
 fi
 echo "ok: stub checks failed cleanly, as they should before the student's work"

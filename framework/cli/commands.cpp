@@ -281,9 +281,11 @@ nlohmann::json sweep_json(const SweepResult& r, const fs::path& dir) {
     q["value"] = p.value;
     q["cpu_ms"] = p.cpu_ms;
     q["cpu_error"] = optional_number(p.cpu_error);
+    for (const Metric& m : p.cpu_details) q["cpu_details"][m.name] = m.value;
     if (r.gl) {
       q["gl_ms"] = p.gl_ms;
       q["gl_error"] = optional_number(p.gl_error);
+      for (const Metric& m : p.gl_details) q["gl_details"][m.name] = m.value;
       q["cpu_vs_gl_mean_abs"] = p.cpu_vs_gl_mean_abs;
       q["cpu_vs_gl_differing_pixels"] = p.cpu_vs_gl_differing;
     }
@@ -296,8 +298,18 @@ nlohmann::json sweep_json(const SweepResult& r, const fs::path& dir) {
 std::string sweep_csv(const SweepResult& r) {
   std::ostringstream csv;
   if (!r.series.empty()) csv << r.series << ",";
-  csv << r.knob << ",cpu_ms,cpu_error,gl_ms,gl_error,cpu_vs_gl_mean_abs,cpu_vs_gl_differing_pixels\n";
+  csv << r.knob << ",cpu_ms,cpu_error,gl_ms,gl_error,cpu_vs_gl_mean_abs,cpu_vs_gl_differing_pixels";
+  // The module's truth details (the same names at every point) follow, CPU's then GL's.
+  const std::vector<Metric> details = r.points.empty() ? std::vector<Metric>{} : r.points.front().cpu_details;
+  for (const Metric& m : details) csv << ",cpu_" << m.name;
+  if (r.gl)
+    for (const Metric& m : details) csv << ",gl_" << m.name;
+  csv << "\n";
   auto cell = [](const std::optional<double>& v) { return v ? fixed(*v, 6) : std::string(); };
+  auto detail_cells = [&](const std::vector<Metric>& values) {
+    for (std::size_t k = 0; k < details.size(); ++k)
+      csv << "," << (k < values.size() ? fixed(values[k].value, 6) : std::string());
+  };
   for (const SweepPoint& p : r.points) {
     if (!r.series.empty()) csv << p.series << ",";
     csv << p.value << "," << fixed(p.cpu_ms, 4) << "," << cell(p.cpu_error) << ",";
@@ -306,6 +318,8 @@ std::string sweep_csv(const SweepResult& r) {
           << p.cpu_vs_gl_differing;
     else
       csv << ",,,";
+    detail_cells(p.cpu_details);
+    if (r.gl) detail_cells(p.gl_details);
     csv << "\n";
   }
   return csv.str();
@@ -322,6 +336,15 @@ void write_text(const fs::path& path, const std::string& text) {
   std::ofstream file(path);
   file << text;
   if (!file) throw InputError("cannot write " + path.string());
+}
+
+/// One version's truth details under its sweep row: "      cpu: wrongly_lit 12 pixels, ...".
+void print_details(std::ostream& out, const char* version, const std::vector<Metric>& details) {
+  if (details.empty()) return;
+  out << "      " << version << ":";
+  for (std::size_t k = 0; k < details.size(); ++k)
+    out << (k ? ", " : " ") << details[k].name << " " << fixed(details[k].value, 4) << " " << details[k].unit;
+  out << "\n";
 }
 
 int run_sweep_command(const SweepCliOptions& o, std::ostream& out, std::ostream& err) {
@@ -382,6 +405,8 @@ int run_sweep_command(const SweepCliOptions& o, std::ostream& out, std::ostream&
       out << std::setw(11) << fixed(p.gl_ms, 3) << std::setw(12) << cell(p.gl_error) << std::setw(14)
           << fixed(p.cpu_vs_gl_mean_abs, 4);
     out << "\n";
+    print_details(out, "cpu", p.cpu_details);
+    if (r.gl) print_details(out, "gl", p.gl_details);
   }
   out << "  (cpu vs gl: mean abs difference in 8-bit steps)\n";
   out << "  wrote " << (dir / "sweep.svg").string() << ", sweep.csv, sweep.json and the images to "

@@ -96,6 +96,13 @@ class Module {
   /// The error of one version's `image` against `truth` (from ground_truth). The default is the mean
   /// absolute difference over all pixels and channels, in 8-bit steps.
   virtual Metric truth_error(const RenderRequest& request, const Image& image, const Image& truth) const;
+  /// Further error measures of one version's `image` against `truth`, reported by `gfxlab sweep`
+  /// beside truth_error's (e.g. wrongly lit and wrongly shadowed pixels counted apart). Default: none.
+  virtual std::vector<Metric> truth_details(const RenderRequest& request, const Image& image,
+                                            const Image& truth) const {
+    (void)request, (void)image, (void)truth;
+    return {};
+  }
   /// Module-specific error measures of a CPU image against the GL image of the same request.
   virtual std::vector<Metric> metrics(const RenderRequest& request, const Image& cpu, const Image& gl) const {
     (void)request, (void)cpu, (void)gl;

@@ -142,6 +142,7 @@ SweepResult run_sweep(Module& module, const Scene& scene, int width, int height,
       if (result.truth) {
         const Metric m = module.truth_error(request, cpu.image, *result.truth);
         point.cpu_error = m.value;
+        point.cpu_details = module.truth_details(request, cpu.image, *result.truth);
         result.error_name = m.name;
         result.error_unit = m.unit;
       }
@@ -150,7 +151,10 @@ SweepResult run_sweep(Module& module, const Scene& scene, int width, int height,
             median_of(options.runs, [&] { return render_gl(module, scene, width, height, params, *gl); });
         point.gl_ms = glr.milliseconds;
         point.gl_image = glr.image;
-        if (result.truth) point.gl_error = module.truth_error(request, glr.image, *result.truth).value;
+        if (result.truth) {
+          point.gl_error = module.truth_error(request, glr.image, *result.truth).value;
+          point.gl_details = module.truth_details(request, glr.image, *result.truth);
+        }
         const ImageDiff diff = compare_images(cpu.image, glr.image, 1);
         point.cpu_vs_gl_mean_abs = diff.mean_abs_rgb();
         point.cpu_vs_gl_differing = diff.differing_pixels;

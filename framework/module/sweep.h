@@ -31,6 +31,8 @@ struct SweepPoint {
   double gl_ms = 0;
   std::optional<double> cpu_error;  ///< against the ground truth (when the module has one)
   std::optional<double> gl_error;
+  std::vector<Metric> cpu_details;      ///< Module::truth_details of the CPU image (when there is a truth)
+  std::vector<Metric> gl_details;       ///< ... and of the GL image
   double cpu_vs_gl_mean_abs = 0;        ///< mean abs difference CPU vs GL, 8-bit steps (RGB)
   std::size_t cpu_vs_gl_differing = 0;  ///< pixels differing by more than one step
   Image cpu_image;

@@ -132,6 +132,7 @@ std::string SceneNeeds::describe() const {
   add(uvs, "uvs");
   add(textures, "textures");
   add(lights, "lights");
+  add(shadows, "shadows");
   add(animation, "animation");
   return out.empty() ? "nothing" : out;
 }
@@ -143,6 +144,11 @@ SceneNeeds Scene::needs() const {
   n.depth = !objects.empty();
   n.lights = !lights.empty();
   n.normals = n.depth && n.lights;
+  for (const auto& light : lights) {
+    if (!light.is_object()) continue;
+    const auto casts = light.find("casts_shadows");
+    if (casts != light.end() && casts->is_boolean() && casts->get<bool>()) n.shadows = true;
+  }
   n.textures = !textures.empty();
   n.uvs = n.depth && n.textures;
   n.animation = !animation.is_null();

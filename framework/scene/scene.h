@@ -48,6 +48,7 @@ struct SceneNeeds {
   bool uvs = false;        ///< textured objects: texture coordinates
   bool textures = false;   ///< texture images to decode and upload
   bool lights = false;     ///< light sources
+  bool shadows = false;    ///< a light with `casts_shadows`: a shadow map per such light (module 07)
   bool animation = false;  ///< keyframed animation
 
   /// "lines" / "depth, normals, lights" ..., or "nothing" — for --verbose.
