@@ -1,0 +1,166 @@
+// Module 08 — Keyframing: the wiring between the framework and the student's functions and shaders.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "gl/render_target.h"
+#include "module/gl_session.h"
+#include "modules/keyframing.h"
+#include "modules/keyframing_checks.h"
+#include "modules/keyframing_pipeline.h"
+#include "modules/keyframing_truth.h"
+#include "modules/registry.h"
+
+namespace gfxlab {
+
+namespace {
+
+using namespace keyframing;
+
+std::string time_text(float t) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", static_cast<double>(t));
+  return text;
+}
+
+std::string method_text(const KeyframingSetup& setup) {
+  return setup.method ? std::string("every track ") + interpolation_name(*setup.method) : "as authored";
+}
+
+class KeyframingModule final : public Module {
+ public:
+  KeyframingModule() {
+    info_.number = "08";
+    info_.slug = "keyframing";
+    info_.title = "Keyframing";
+    info_.tasks = {
+        {"08.1", 10, "find the key interval of time t by binary search; clamping; exact key times"},
+        {"08.2", 10, "step and linear interpolation"},
+        {"08.3", 20,
+         "cubic Hermite (glTF CUBICSPLINE, tangents scaled by the interval), Catmull-Rom uniform and "
+         "centripetal"},
+        {"08.4", 15, "quaternion slerp along the shortest path, nlerp for nearly parallel keys, normalised"},
+        {"08.5", 5, "ease-in/out remapping of the interval parameter"},
+        {"08.6", 15,
+         "sampling tracks and evaluating the scene graph: T R S, world from the root, normal matrix"},
+        {"08.7", 25, "GL version: the tracks and the world matrix in the vertex shader, pose for pose"},
+    };
+    info_.parameters = {
+        {"time", Parameter::Type::Float, "1.3", {}, 0, 10, "scrub animation time (seconds)"},
+        choice_parameter(
+            "interpolation", {"as_authored", "step", "linear", "catmull_rom", "centripetal", "cubic"},
+            "as_authored", "every track's interpolation: as the scene says, or one method for all"),
+        {"keys_per_second",
+         Parameter::Type::Int,
+         "4",
+         {},
+         1,
+         32,
+         "keys a second the sweep scenes' analytic motions are sampled at"},
+    };
+    info_.quality_knob = "keys_per_second";
+    info_.sweep_series = "interpolation";
+    const std::string dir = "data/scenes/08_keyframing/";
+    info_.scenes = {dir + "analytic_motions.json",      dir + "robot_arm.json",
+                    dir + "interpolation_test.json",    dir + "uneven_keys.json",
+                    dir + "stability_quaternions.json", dir + "stability_scale.json"};
+  }
+
+  const ModuleInfo& info() const override { return info_; }
+
+  void render_cpu(const RenderRequest& request, Framebuffer& framebuffer) override {
+    const KeyframingSetup setup = keyframing_setup(request.parameters);
+    const PreparedAnimation prepared = prepare_animation(request.scene, setup.keys_per_second);
+    const Animation& animation = prepared.animation.animation;
+    if (animation.nodes.empty())
+      request.log.skip("pose evaluation: the scene has no animation nodes (objects drawn as placed)");
+    const Pose pose = evaluate_pose(animation, setup.time, setup.method);  // 08.6
+    request.log.stage("cpu pose: evaluate_pose (08.1-08.6) at t = " + time_text(setup.time) + ", " +
+                      std::to_string(animation.nodes.size()) + " node(s), " +
+                      std::to_string(animation.tracks.size()) + " track(s), " + method_text(setup));
+    draw_pose_cpu(prepared, pose, framebuffer, request.log);
+  }
+
+  void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) override {
+    const KeyframingSetup setup = keyframing_setup(request.parameters);
+    const PreparedAnimation prepared = prepare_animation(request.scene, setup.keys_per_second);
+    draw_gl(prepared, setup.time, setup.method, target.spec().width, target.spec().height, gl, info_.folder(),
+            request.log);
+  }
+
+  std::vector<Check> checks() const override { return keyframing_checks(); }
+
+  /// The analytic motions' exact pose at `time`, drawn by the framework (scenes with `motions` only).
+  std::optional<Image> ground_truth(const RenderRequest& request) const override {
+    const KeyframingSetup setup = keyframing_setup(request.parameters);
+    const PreparedAnimation prepared = prepare_animation(request.scene, setup.keys_per_second);
+    if (prepared.animation.motions.empty()) return std::nullopt;
+    Framebuffer framebuffer(request.width, request.height, true, request.scene.background);
+    StageLog log;
+    draw_pose_cpu(prepared, to_pose(analytic_pose(prepared.animation, setup.time)), framebuffer, log, false);
+    return framebuffer.color;
+  }
+
+  /// The CPU evaluation's pose error over the whole animation (97 evenly spaced times) against the
+  /// analytic motions, and evaluate_pose's time per pose. Both versions evaluate the same tracks, so the
+  /// GL rows repeat the CPU's pose numbers (the GL pose differs from the CPU's by the pose-for-pose bound
+  /// of the README, 5e-6); each version's own error is the image error of the frame at `time`.
+  std::vector<Metric> truth_details(const RenderRequest& request, const Image& image,
+                                    const Image& truth) const override {
+    (void)image, (void)truth;
+    const KeyframingSetup setup = keyframing_setup(request.parameters);
+    const PreparedAnimation prepared = prepare_animation(request.scene, setup.keys_per_second);
+    if (prepared.animation.motions.empty()) return {};
+    const Animation& animation = prepared.animation.animation;
+    constexpr int kSamples = 97;
+    std::vector<Pose> poses;
+    poses.reserve(kSamples);
+    const auto start = std::chrono::steady_clock::now();
+    for (int s = 0; s < kSamples; ++s)
+      poses.push_back(evaluate_pose(
+          animation, static_cast<float>(static_cast<double>(animation.duration) * s / (kSamples - 1)),
+          setup.method));
+    const double us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+    std::size_t next = 0;
+    const MotionError e = motion_error(
+        prepared.animation, [&](float) { return poses[std::min(next++, poses.size() - 1)]; }, kSamples);
+    return {{"max_position_error", e.max_position, "world units"},
+            {"mean_position_error", e.mean_position, "world units"},
+            {"max_rotation_error", e.max_rotation_degrees, "degrees"},
+            {"cpu_eval_time", us / kSamples, "us per pose"}};
+  }
+
+  /// CPU against GL: the largest channel difference and the share of pixels more than one step apart.
+  std::vector<Metric> metrics(const RenderRequest& request, const Image& cpu,
+                              const Image& gl) const override {
+    (void)request;
+    int max_steps = 0;
+    std::size_t over = 0;
+    for (int y = 0; y < cpu.height(); ++y)
+      for (int x = 0; x < cpu.width(); ++x) {
+        int pixel = 0;
+        for (int k = 0; k < 3; ++k)
+          pixel = std::max(pixel, std::abs(int{quantize_channel(cpu.at(x, y)[k])} -
+                                           int{quantize_channel(gl.at(x, y)[k])}));
+        max_steps = std::max(max_steps, pixel);
+        over += pixel > 1 ? 1 : 0;
+      }
+    const double pixels = static_cast<double>(cpu.width()) * cpu.height();
+    return {
+        {"cpu_gl_max_channel", static_cast<double>(max_steps), "8-bit steps"},
+        {"cpu_gl_over_1_step", pixels > 0 ? 100.0 * static_cast<double>(over) / pixels : 0, "% of pixels"}};
+  }
+
+ private:
+  ModuleInfo info_;
+};
+
+}  // namespace
+
+std::unique_ptr<Module> make_keyframing_module() {
+  return std::make_unique<KeyframingModule>();
+}
+
+}  // namespace gfxlab
