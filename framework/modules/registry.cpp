@@ -12,6 +12,7 @@ std::vector<std::unique_ptr<Module>> all_modules() {
   modules.push_back(make_zbuffer_module());
   modules.push_back(make_shading_module());
   modules.push_back(make_texturing_module());
+  modules.push_back(make_shadow_maps_module());
   modules.push_back(make_keyframing_module());
   return modules;
 }

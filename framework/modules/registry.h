@@ -29,6 +29,9 @@ std::vector<Check> shading_checks();
 std::unique_ptr<Module> make_texturing_module();
 /// Module 06's graded checks (framework/modules/texturing_checks.cpp).
 std::vector<Check> texturing_checks();
+std::unique_ptr<Module> make_shadow_maps_module();
+/// Module 07's graded checks (framework/modules/shadow_maps_checks.cpp).
+std::vector<Check> shadow_maps_checks();
 std::unique_ptr<Module> make_keyframing_module();  ///< module 08 (checks: modules/keyframing_checks.h)
 
 /// Every module, in number order.

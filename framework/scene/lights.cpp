@@ -38,7 +38,7 @@ LightType light_type(const JsonNode& node) {
 
 Light parse_light(const JsonNode& node, std::size_t index) {
   node.check_keys({"name", "type", "color", "intensity", "position", "direction", "inner_degrees",
-                   "outer_degrees", "casts_shadows"});
+                   "outer_degrees", "casts_shadows", "shadow_near", "shadow_far"});
   Light light;
   light.name = node.has("name") ? node["name"].string() : "lights[" + std::to_string(index) + "]";
   if (!node.has("type")) node.fail("a light needs a \"type\" (ambient, directional, point or spot)");
@@ -68,6 +68,17 @@ Light parse_light(const JsonNode& node, std::size_t index) {
     if (light.casts_shadows && light.type != LightType::Directional && light.type != LightType::Spot)
       node["casts_shadows"].fail("only directional and spot lights cast shadows (module 07)");
   }
+  for (const char* key : {"shadow_near", "shadow_far"})
+    if (node.has(key) && light.type != LightType::Spot)
+      node[key].fail(
+          "only spot lights have a shadow near and far plane (a directional light's frustum "
+          "fits the scene)");
+  if (node.has("shadow_near")) light.shadow_near = static_cast<float>(node["shadow_near"].number());
+  if (node.has("shadow_far")) light.shadow_far = static_cast<float>(node["shadow_far"].number());
+  if (!(light.shadow_near > 0)) node["shadow_near"].fail("shadow_near must be > 0");
+  if (!(light.shadow_far > light.shadow_near) || !std::isfinite(light.shadow_far))
+    node.fail("shadow_far (" + std::to_string(light.shadow_far) +
+              ") must be finite and greater than shadow_near (" + std::to_string(light.shadow_near) + ")");
   return light;
 }
 

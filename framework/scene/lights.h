@@ -38,6 +38,8 @@ struct Light {
   float inner_degrees = 20;       ///< spot: full strength inside this angle from the axis
   float outer_degrees = 30;       ///< spot: no light outside this angle (inner <= outer <= 90)
   bool casts_shadows = false;     ///< module 07: this light gets a shadow map
+  float shadow_near = 0.1f;       ///< module 07, spot: the near plane of its shadow frustum (> 0)
+  float shadow_far = 100.0f;      ///< module 07, spot: the far plane of its shadow frustum (> shadow_near)
 };
 
 /// Parses the scene's `lights`. Throws InputError naming the scene file, the JSON path and the bad
