@@ -128,7 +128,10 @@ void draw_gl(const PreparedAnimation& prepared, float time, std::optional<Interp
   program.use();
   const GlName keys(false);
   glActiveTexture(GL_TEXTURE0);
-  upload_keys(keys, animation);
+  if (!animation.tracks.empty())
+    upload_keys(keys, animation);
+  else
+    log.skip("gl key texture: not created (the scene has no tracks)");
   set_animation_uniforms(program, animation, time, method);
   const PipelineViewport viewport = pipeline_viewport(width, height);
   const glm::mat4 to_clip = clip_from_world(prepared.camera, width, height, viewport);
