@@ -112,7 +112,9 @@ std::vector<float> key_times(const JsonNode& node, const std::string& track) {
   if (n > kMaxKeys) node.fail("track \"" + track + "\" has more than " + std::to_string(kMaxKeys) + " keys");
   std::vector<float> times;
   for (std::size_t i = 0; i < n; ++i) {
-    const float t = static_cast<float>(node.at(i).number());
+    const double seconds = node.at(i).number();
+    if (std::abs(seconds) > 1e30) node.at(i).fail("track \"" + track + "\": key time outside +-1e30 seconds");
+    const float t = static_cast<float>(seconds);
     if (i > 0 && t == times.back())
       node.at(i).fail("track \"" + track + "\": key " + std::to_string(i) + " has the same time as key " +
                       std::to_string(i - 1) + " (duplicate key time)");
@@ -269,8 +271,9 @@ SceneAnimation parse_animation(const Scene& scene, const std::vector<SceneObject
   root.check_keys({"duration", "nodes", "tracks", "motions"});
   Animation& animation = out.animation;
   if (root.has("duration")) {
-    animation.duration = static_cast<float>(root["duration"].number());
-    if (!(animation.duration >= 0)) root["duration"].fail("expected a duration >= 0");
+    const double duration = root["duration"].number();
+    if (!(duration >= 0) || duration > 1e6) root["duration"].fail("expected a duration in [0, 1e6] seconds");
+    animation.duration = static_cast<float>(duration);
   }
   std::map<std::string, int> names;
   const JsonNode nodes = root["nodes"];
@@ -299,6 +302,9 @@ SceneAnimation parse_animation(const Scene& scene, const std::vector<SceneObject
     const JsonNode motions = root["motions"];
     for (std::size_t i = 0; i < motions.array_size(); ++i) {
       out.motions.push_back(parse_motion(motions.at(i), names));
+      if (static_cast<double>(animation.duration) * keys_per_second >= static_cast<double>(kMaxKeys))
+        motions.at(i).fail("duration * keys_per_second gives more than " + std::to_string(kMaxKeys) +
+                           " keys");
       add(motion_track(out.motions.back(), animation, keys_per_second), motions.at(i));
     }
   }

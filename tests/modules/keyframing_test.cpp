@@ -90,7 +90,8 @@ glm::dvec4 spec_sample(const Track& track, double t) {
     }
   } else {
     const double dt = static_cast<double>(track.times[k + 1]) - track.times[k];
-    const glm::dvec4 m0 = dt * glm::dvec4(track.out_tangents[k]), m1 = dt * glm::dvec4(track.in_tangents[k + 1]);
+    const glm::dvec4 m0 = dt * glm::dvec4(track.out_tangents[k]),
+                     m1 = dt * glm::dvec4(track.in_tangents[k + 1]);
     const double t2 = u * u, t3 = t2 * u;
     out = (2 * t3 - 3 * t2 + 1) * v0 + (t3 - 2 * t2 + u) * m0 + (-2 * t3 + 3 * t2) * v1 + (t3 - t2) * m1;
     if (track.path == Path::Rotation) out = glm::normalize(out);
@@ -102,7 +103,8 @@ TEST(KeyframingGltf, InterpolationTestSceneHasNineTracksStepLinearCubicTimesTran
   const Animation animation = load("interpolation_test").animation;
   ASSERT_EQ(animation.tracks.size(), 9u);
   int seen[5][3] = {};
-  for (const Track& track : animation.tracks) ++seen[static_cast<int>(track.interpolation)][static_cast<int>(track.path)];
+  for (const Track& track : animation.tracks)
+    ++seen[static_cast<int>(track.interpolation)][static_cast<int>(track.path)];
   for (Interpolation m : {Interpolation::Step, Interpolation::Linear, Interpolation::CubicSpline})
     for (Path p : {Path::Translation, Path::Rotation, Path::Scale})
       EXPECT_EQ(seen[static_cast<int>(m)][static_cast<int>(p)], 1) << interpolation_name(m);
@@ -224,9 +226,9 @@ TEST(KeyframingEvaluation, PosesMatchTheDoubleReferenceOnEveryBundledScene) {
     const Scene scene = load_scene(resolve_path(path));
     const Animation animation = parse_animation(scene, *cached_scene_objects(scene), 8).animation;
     for (std::optional<Interpolation> method :
-         {std::optional<Interpolation>(), std::optional(Interpolation::Step), std::optional(Interpolation::Linear),
-          std::optional(Interpolation::CatmullRom), std::optional(Interpolation::Centripetal),
-          std::optional(Interpolation::CubicSpline)})
+         {std::optional<Interpolation>(), std::optional(Interpolation::Step),
+          std::optional(Interpolation::Linear), std::optional(Interpolation::CatmullRom),
+          std::optional(Interpolation::Centripetal), std::optional(Interpolation::CubicSpline)})
       for (float t : {-1.0f, 0.0f, 0.35f, 1.3f, 2.0f, 2.6f, 3.99f, 4.0f, 6.0f}) {
         const Pose pose = evaluate_pose(animation, t, method);
         const std::vector<ReferenceNodePose> ref = reference_pose(animation, t, method);
@@ -241,14 +243,16 @@ TEST(KeyframingEvaluation, PosesMatchTheDoubleReferenceOnEveryBundledScene) {
             }
       }
   }
-  std::cout << "CPU float pose vs double reference, every bundled scene and method: max abs " << worst << "\n";
+  std::cout << "CPU float pose vs double reference, every bundled scene and method: max abs " << worst
+            << "\n";
 }
 
 TEST(KeyframingEvaluation, NormalsUseTheInverseTransposeAndZeroScaleGivesZero) {
   const glm::mat4 m = local_matrix({1, 2, 3}, {0, 0, 0.3826834f, 0.9238795f}, {2, 0.5f, 1});
   const glm::mat3 n = normal_matrix(m);
   const glm::vec3 tangent = glm::mat3(m) * glm::vec3(1, 1, 0), normal = n * glm::vec3(1, -1, 0);
-  EXPECT_NEAR(glm::dot(tangent, normal), 0.0f, 1e-5f) << "the normal stays perpendicular under non-uniform scale";
+  EXPECT_NEAR(glm::dot(tangent, normal), 0.0f, 1e-5f)
+      << "the normal stays perpendicular under non-uniform scale";
   const glm::mat3 zero = normal_matrix(local_matrix({0, 0, 0}, {0, 0, 0, 1}, {0, 0, 0}));
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) EXPECT_EQ(zero[c][r], 0.0f);
