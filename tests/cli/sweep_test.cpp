@@ -82,6 +82,32 @@ TEST(SweepCli, JsonIsOneObject) {
   EXPECT_FALSE(j["points"][0].contains("gl_ms"));
 }
 
+/// A module's truth details (07: wrongly lit and wrongly shadowed pixels apart) reach every output:
+/// a line under the table row for each version, CSV columns and a JSON object per point.
+TEST(SweepCli, TruthDetailsReachTheTableCsvAndJson) {
+  const fs::path dir = GFXLAB_TEST_TMP "/sweep-details";
+  fs::remove_all(dir);
+  const auto r = gfxlab({"sweep", "07", "--values", "256", "--series-values", "1", "--set", "view=visibility",
+                         "--runs", "1", "--size", "48x48", "--out", dir.string()});
+  ASSERT_EQ(r.exit_code, 0) << show(r);
+  EXPECT_TRUE(contains(r.out, "cpu: wrongly_lit")) << show(r);
+  EXPECT_TRUE(contains(r.out, "gl: wrongly_lit")) << show(r);
+  const std::string csv = read_file(dir / "sweep.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  for (const char* column :
+       {"cpu_wrongly_lit", "cpu_wrongly_shadowed", "gl_wrongly_lit", "gl_wrongly_shadowed"})
+    EXPECT_TRUE(contains(header, column)) << header;
+  EXPECT_EQ(count(header, ","), count(csv.substr(header.size() + 1), ",")) << csv;  // one row, all cells
+  const nlohmann::json j = nlohmann::json::parse(read_file(dir / "sweep.json"));
+  ASSERT_EQ(j["points"].size(), 1u);
+  const nlohmann::json& point = j["points"][0];
+  for (const char* version : {"cpu_details", "gl_details"}) {
+    ASSERT_TRUE(point.contains(version)) << point.dump();
+    EXPECT_TRUE(point[version]["wrongly_lit"].is_number()) << point.dump();
+    EXPECT_GE(point[version]["counted"].get<double>(), point[version]["wrongly_lit"].get<double>());
+  }
+}
+
 std::vector<std::string> series_values(const ModuleInfo& info) {
   for (const Parameter& p : info.parameters)
     if (p.name == info.sweep_series) return knob_values(p);
