@@ -384,6 +384,8 @@ int run_sweep_command(const SweepCliOptions& o, std::ostream& out, std::ostream&
   out << "sweep " << r.module << " " << r.slug << " / " << job.scene.name << " (" << r.width << "x"
       << r.height << "), knob " << r.knob << (r.series.empty() ? "" : " in each series of " + r.series)
       << ", median of " << r.runs << " runs\n";
+  for (const std::string& s : job.module->info().sweep_sets)
+    out << "  starting from " << s << " (the module's sweep setting; --set overrides it)\n";
   if (r.truth)
     out << "  error: " << r.error_name << " against the ground truth, in " << r.error_unit << " (truth took "
         << fixed(r.truth_ms, 1) << " ms)\n";

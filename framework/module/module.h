@@ -37,6 +37,9 @@ struct ModuleInfo {
   /// A second parameter `gfxlab sweep` also turns (empty: none): each of its values is one series of
   /// the sweep (one line per version in the plot), e.g. the tessellation beside the shading mode.
   std::string sweep_series;
+  /// Parameter values `gfxlab sweep` starts from ("name=value"; `--set` overrides them), e.g. the view
+  /// in which the module's ground truth can be compared.
+  std::vector<std::string> sweep_sets;
   std::vector<std::string>
       scenes;  ///< bundled scenes, relative to the project root; the first is the default
 
@@ -97,10 +100,12 @@ class Module {
   /// absolute difference over all pixels and channels, in 8-bit steps.
   virtual Metric truth_error(const RenderRequest& request, const Image& image, const Image& truth) const;
   /// Further error measures of one version's `image` against `truth`, reported by `gfxlab sweep`
-  /// beside truth_error's (e.g. wrongly lit and wrongly shadowed pixels counted apart). Default: none.
+  /// beside truth_error's (e.g. wrongly lit and wrongly shadowed pixels counted apart). `gl` is the
+  /// GL session when `image` is the GL version's (a module may measure more with it, e.g. the pose
+  /// its shaders evaluate), null for the CPU version's. Default: none.
   virtual std::vector<Metric> truth_details(const RenderRequest& request, const Image& image,
-                                            const Image& truth) const {
-    (void)request, (void)image, (void)truth;
+                                            const Image& truth, GlSession* gl) const {
+    (void)request, (void)image, (void)truth, (void)gl;
     return {};
   }
   /// Module-specific error measures of a CPU image against the GL image of the same request.

@@ -108,6 +108,7 @@ SweepResult run_sweep(Module& module, const Scene& scene, int width, int height,
   result.gl = options.gl && gl != nullptr;
 
   ParameterValues base(info.parameters);
+  for (const std::string& s : info.sweep_sets) base.set_assignment(s);
   for (const std::string& s : options.sets) base.set_assignment(s);
   const std::vector<std::string> values = options.values.empty() ? knob_values(knob) : options.values;
   const std::vector<std::string> series = series_of(info, options);
@@ -142,7 +143,7 @@ SweepResult run_sweep(Module& module, const Scene& scene, int width, int height,
       if (result.truth) {
         const Metric m = module.truth_error(request, cpu.image, *result.truth);
         point.cpu_error = m.value;
-        point.cpu_details = module.truth_details(request, cpu.image, *result.truth);
+        point.cpu_details = module.truth_details(request, cpu.image, *result.truth, nullptr);
         result.error_name = m.name;
         result.error_unit = m.unit;
       }
@@ -153,7 +154,7 @@ SweepResult run_sweep(Module& module, const Scene& scene, int width, int height,
         point.gl_image = glr.image;
         if (result.truth) {
           point.gl_error = module.truth_error(request, glr.image, *result.truth).value;
-          point.gl_details = module.truth_details(request, glr.image, *result.truth);
+          point.gl_details = module.truth_details(request, glr.image, *result.truth, gl);
         }
         const ImageDiff diff = compare_images(cpu.image, glr.image, 1);
         point.cpu_vs_gl_mean_abs = diff.mean_abs_rgb();

@@ -141,6 +141,7 @@ class ShadowMapsModule final : public Module {
     };
     info_.quality_knob = "map_size";
     info_.sweep_series = "pcf_radius";
+    info_.sweep_sets = {"view=visibility"};  // the truth is a visibility mask
     const std::string dir = "data/scenes/07_shadow_maps/";
     info_.scenes = {dir + "box_sphere_sun.json", dir + "spot_columns.json",     dir + "grazing_light.json",
                     dir + "parallel_light.json", dir + "light_inside_box.json", dir + "extreme_near_far.json",
@@ -231,8 +232,9 @@ class ShadowMapsModule final : public Module {
   }
 
   /// The two kinds of wrong pixel apart, and how many pixels were counted.
-  std::vector<Metric> truth_details(const RenderRequest& request, const Image& image,
-                                    const Image& truth) const override {
+  std::vector<Metric> truth_details(const RenderRequest& request, const Image& image, const Image& truth,
+                                    GlSession* gl) const override {
+    (void)gl;
     const ShadowErrors e = shadow_errors(image, truth, request.scene.background);
     return {{"wrongly_lit", static_cast<double>(e.wrongly_lit), "pixels"},
             {"wrongly_shadowed", static_cast<double>(e.wrongly_shadowed), "pixels"},
