@@ -268,4 +268,13 @@ Check named_values_check(const CheckHeader& h, std::function<NamedValues()> comp
   return check;
 }
 
+Check SceneImageChecks::operator()(const std::string& task, double points, const std::string& what,
+                                   const std::string& backend, const std::string& scene,
+                                   const std::vector<std::string>& settings, const std::string& golden,
+                                   Visibility visibility) const {
+  const CheckHeader header{task + " " + what + " (" + backend + ")", task, module, points, visibility};
+  return image_check(header, backend, scene_dir + scene + ".json", settings, backend == "cpu" ? cpu : gl,
+                     golden);
+}
+
 }  // namespace gfxlab

@@ -44,6 +44,22 @@ Check image_check(const CheckHeader& header, const std::string& backend, const s
                   const std::vector<std::string>& settings, const ImageTolerance& tolerance,
                   const std::string& golden_name);
 
+/// The image checks of one module's bundled scenes (modules 05, 07, 08): each renders
+/// `<scene_dir><scene>.json` with one version and compares it with a golden, a CPU image within `cpu`
+/// and a GL image within `gl`.
+struct SceneImageChecks {
+  std::string module;     ///< "07"
+  std::string scene_dir;  ///< "data/scenes/07_shadow_maps/"
+  ImageTolerance cpu{2, 0.002};
+  ImageTolerance gl{2, 0.005};
+
+  /// The check "<task> <what> (<backend>)" of `scene` (a file stem) rendered with `settings`.
+  Check operator()(const std::string& task, double points, const std::string& what,
+                   const std::string& backend, const std::string& scene,
+                   const std::vector<std::string>& settings, const std::string& golden,
+                   Visibility visibility = Visibility::Visible) const;
+};
+
 /// Named numbers, in the order they are reported.
 using NamedValues = std::vector<std::pair<std::string, double>>;
 

@@ -534,16 +534,7 @@ Check gl_pose_check(double points, const std::string& what, const std::vector<Po
 
 std::vector<Check> keyframing_checks() {
   std::vector<Check> checks;
-  const ImageTolerance cpu_tolerance{2, 0.002};
-  const ImageTolerance gl_tolerance{2, 0.005};
-  auto image = [&](const std::string& task, double points, const std::string& what,
-                   const std::string& backend, const std::string& scene,
-                   const std::vector<std::string>& settings, const std::string& golden,
-                   Visibility visibility = Visibility::Visible) {
-    checks.push_back(image_check(header(task, points, what + " (" + backend + ")", visibility), backend,
-                                 kScenes + scene + ".json", settings,
-                                 backend == "cpu" ? cpu_tolerance : gl_tolerance, golden));
-  };
+  const SceneImageChecks scene_image{"08", kScenes};
 
   // 08.1 The key interval.
   checks.push_back(interval_check(6, "find_key_interval: clamping, exact key times, one key, t = +-1e9, NaN",
@@ -575,9 +566,10 @@ std::vector<Check> keyframing_checks() {
   checks.push_back(matrices_check(4));
   checks.push_back(sample_track_check(4));
   checks.push_back(evaluate_pose_check(3));
-  image("08.6", 2, "robot arm at t = 1.7", "cpu", "robot_arm", {"time=1.7"}, "robot_arm-cpu-t1.7");
-  image("08.6", 2, "interpolation test at t = 2.6", "cpu", "interpolation_test", {"time=2.6"},
-        "interpolation_test-cpu-t2.6", Visibility::AfterDueDate);
+  checks.push_back(
+      scene_image("08.6", 2, "robot arm at t = 1.7", "cpu", "robot_arm", {"time=1.7"}, "robot_arm-cpu-t1.7"));
+  checks.push_back(scene_image("08.6", 2, "interpolation test at t = 2.6", "cpu", "interpolation_test",
+                               {"time=2.6"}, "interpolation_test-cpu-t2.6", Visibility::AfterDueDate));
 
   // 08.7 The GL version (the student's keyframing.vert / keyframing.frag).
   checks.push_back(gl_pose_check(8, "GLSL pose pass: robot arm and interpolation test, authored methods",
@@ -589,12 +581,13 @@ std::vector<Check> keyframing_checks() {
                                   {"interpolation_test", {0.7f, 2.6f}, Interpolation::CubicSpline},
                                   {"interpolation_test", {0.7f, 2.6f}, Interpolation::Step},
                                   {"stability_quaternions", {0.3f, 1.0f, 2.9f}, std::nullopt}}));
-  image("08.7", 4, "GLSL robot arm at t = 1.7", "gl", "robot_arm", {"time=1.7"}, "robot_arm-gl-t1.7");
-  image("08.7", 4, "GLSL interpolation test at t = 2.6", "gl", "interpolation_test", {"time=2.6"},
-        "interpolation_test-gl-t2.6");
-  image("08.7", 4, "GLSL analytic motions, cubic, 4 keys/s, t = 1.3", "gl", "analytic_motions",
-        {"time=1.3", "interpolation=cubic", "keys_per_second=4"}, "analytic_motions-gl-cubic-k4",
-        Visibility::Hidden);
+  checks.push_back(scene_image("08.7", 4, "GLSL robot arm at t = 1.7", "gl", "robot_arm", {"time=1.7"},
+                               "robot_arm-gl-t1.7"));
+  checks.push_back(scene_image("08.7", 4, "GLSL interpolation test at t = 2.6", "gl", "interpolation_test",
+                               {"time=2.6"}, "interpolation_test-gl-t2.6"));
+  checks.push_back(scene_image("08.7", 4, "GLSL analytic motions, cubic, 4 keys/s, t = 1.3", "gl",
+                               "analytic_motions", {"time=1.3", "interpolation=cubic", "keys_per_second=4"},
+                               "analytic_motions-gl-cubic-k4", Visibility::Hidden));
   return checks;
 }
 

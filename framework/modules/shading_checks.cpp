@@ -303,16 +303,7 @@ Check normal_matrix_check(double points) {
 std::vector<Check> shading_checks() {
   std::vector<Check> checks;
   const std::string dir = "data/scenes/05_shading/";
-  const ImageTolerance cpu_tolerance{2, 0.002};
-  const ImageTolerance gl_tolerance{2, 0.005};
-  auto image = [&](const std::string& task, double points, const std::string& what,
-                   const std::string& backend, const std::string& scene,
-                   const std::vector<std::string>& settings, const std::string& golden,
-                   Visibility visibility = Visibility::Visible) {
-    checks.push_back(image_check(header(task, points, what + " (" + backend + ")", visibility), backend,
-                                 dir + scene + ".json", settings,
-                                 backend == "cpu" ? cpu_tolerance : gl_tolerance, golden));
-  };
+  const SceneImageChecks scene_image{"05", dir};
 
   // 05.1-05.3 The reflection model.
   checks.push_back(
@@ -330,29 +321,31 @@ std::vector<Check> shading_checks() {
 
   // 05.5 Normals and the three modes (CPU).
   checks.push_back(normal_matrix_check(8));
-  image("05.5", 4, "flat shading: sphere, point light", "cpu", "sphere_point", {"shading=flat"},
-        "sphere_point-cpu-flat");
-  image("05.5", 4, "Gouraud shading: sphere, point light", "cpu", "sphere_point", {"shading=gouraud"},
-        "sphere_point-cpu-gouraud");
-  image("05.5", 4, "Phong shading: sphere, point light", "cpu", "sphere_point", {"shading=phong"},
-        "sphere_point-cpu-phong");
-  image("05.5", 3, "normal matrix: non-uniform scale, Phong shading", "cpu", "non_uniform_scale",
-        {"shading=phong"}, "non_uniform_scale-cpu-phong");
-  image("05.5", 2, "all light types, Blinn-Phong, Phong shading", "cpu", "lights_all_types",
-        {"shading=phong", "specular=blinn_phong"}, "lights_all_types-cpu-phong-blinn_phong",
-        Visibility::AfterDueDate);
+  checks.push_back(scene_image("05.5", 4, "flat shading: sphere, point light", "cpu", "sphere_point",
+                               {"shading=flat"}, "sphere_point-cpu-flat"));
+  checks.push_back(scene_image("05.5", 4, "Gouraud shading: sphere, point light", "cpu", "sphere_point",
+                               {"shading=gouraud"}, "sphere_point-cpu-gouraud"));
+  checks.push_back(scene_image("05.5", 4, "Phong shading: sphere, point light", "cpu", "sphere_point",
+                               {"shading=phong"}, "sphere_point-cpu-phong"));
+  checks.push_back(scene_image("05.5", 3, "normal matrix: non-uniform scale, Phong shading", "cpu",
+                               "non_uniform_scale", {"shading=phong"}, "non_uniform_scale-cpu-phong"));
+  checks.push_back(scene_image("05.5", 2, "all light types, Blinn-Phong, Phong shading", "cpu",
+                               "lights_all_types", {"shading=phong", "specular=blinn_phong"},
+                               "lights_all_types-cpu-phong-blinn_phong", Visibility::AfterDueDate));
 
   // 05.6 The GL version (the student's shading.vert / shading.frag).
-  image("05.6", 5, "GLSL flat shading: sphere, point light", "gl", "sphere_point", {"shading=flat"},
-        "sphere_point-gl-flat");
-  image("05.6", 5, "GLSL Gouraud shading: sphere, point light", "gl", "sphere_point", {"shading=gouraud"},
-        "sphere_point-gl-gouraud");
-  image("05.6", 5, "GLSL Phong shading: sphere, point light", "gl", "sphere_point", {"shading=phong"},
-        "sphere_point-gl-phong");
-  image("05.6", 5, "GLSL all light types, Blinn-Phong, Phong shading", "gl", "lights_all_types",
-        {"shading=phong", "specular=blinn_phong"}, "lights_all_types-gl-phong-blinn_phong");
-  image("05.6", 5, "GLSL normal matrix: non-uniform scale, Gouraud shading", "gl", "non_uniform_scale",
-        {"shading=gouraud"}, "non_uniform_scale-gl-gouraud", Visibility::Hidden);
+  checks.push_back(scene_image("05.6", 5, "GLSL flat shading: sphere, point light", "gl", "sphere_point",
+                               {"shading=flat"}, "sphere_point-gl-flat"));
+  checks.push_back(scene_image("05.6", 5, "GLSL Gouraud shading: sphere, point light", "gl", "sphere_point",
+                               {"shading=gouraud"}, "sphere_point-gl-gouraud"));
+  checks.push_back(scene_image("05.6", 5, "GLSL Phong shading: sphere, point light", "gl", "sphere_point",
+                               {"shading=phong"}, "sphere_point-gl-phong"));
+  checks.push_back(scene_image("05.6", 5, "GLSL all light types, Blinn-Phong, Phong shading", "gl",
+                               "lights_all_types", {"shading=phong", "specular=blinn_phong"},
+                               "lights_all_types-gl-phong-blinn_phong"));
+  checks.push_back(scene_image("05.6", 5, "GLSL normal matrix: non-uniform scale, Gouraud shading", "gl",
+                               "non_uniform_scale", {"shading=gouraud"}, "non_uniform_scale-gl-gouraud",
+                               Visibility::Hidden));
   return checks;
 }
 

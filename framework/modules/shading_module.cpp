@@ -19,33 +19,6 @@ namespace {
 
 using namespace shading;
 
-/// The light uniforms of shading.h.
-void set_light_uniforms(const ShaderProgram& program, const std::vector<Light>& lights) {
-  const auto count = static_cast<GLsizei>(lights.size());
-  std::vector<GLint> types;
-  std::vector<float> colors, intensities, positions, directions, inner, outer;
-  for (const Light& light : lights) {
-    types.push_back(static_cast<GLint>(light.type));
-    for (int k = 0; k < 3; ++k) {
-      colors.push_back(light.color[k]);
-      positions.push_back(light.position[k]);
-      directions.push_back(light.direction[k]);
-    }
-    intensities.push_back(light.intensity);
-    inner.push_back(light.inner_degrees);
-    outer.push_back(light.outer_degrees);
-  }
-  glUniform1i(program.uniform("u_light_count"), count);
-  if (count == 0) return;
-  glUniform1iv(program.uniform("u_light_type"), count, types.data());
-  glUniform3fv(program.uniform("u_light_color"), count, colors.data());
-  glUniform1fv(program.uniform("u_light_intensity"), count, intensities.data());
-  glUniform3fv(program.uniform("u_light_position"), count, positions.data());
-  glUniform3fv(program.uniform("u_light_direction"), count, directions.data());
-  glUniform1fv(program.uniform("u_light_inner_degrees"), count, inner.data());
-  glUniform1fv(program.uniform("u_light_outer_degrees"), count, outer.data());
-}
-
 void set_object_uniforms(const ShaderProgram& program, const PreparedObject& part) {
   glUniformMatrix4fv(program.uniform("u_model"), 1, GL_FALSE, &part.object->model[0][0]);
   glUniform3fv(program.uniform("u_ka"), 1, &part.ka[0]);

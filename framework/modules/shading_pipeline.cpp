@@ -1,12 +1,15 @@
 // Module 05's framework side of the pipeline (see shading_pipeline.h).
 #include "modules/shading_pipeline.h"
 
+#include <glad/gl.h>
+
 #include <cmath>
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
 #include "core/errors.h"
+#include "gl/shader.h"
 #include "modules/software_pipeline.h"
 
 namespace gfxlab::shading {
@@ -227,6 +230,32 @@ std::vector<float> gl_vertex_data(const PreparedScene& prepared, const PreparedO
     }
   }
   return data;
+}
+
+void set_light_uniforms(const ShaderProgram& program, const std::vector<Light>& lights) {
+  const auto count = static_cast<GLsizei>(lights.size());
+  std::vector<GLint> types;
+  std::vector<float> colors, intensities, positions, directions, inner, outer;
+  for (const Light& light : lights) {
+    types.push_back(static_cast<GLint>(light.type));
+    for (int k = 0; k < 3; ++k) {
+      colors.push_back(light.color[k]);
+      positions.push_back(light.position[k]);
+      directions.push_back(light.direction[k]);
+    }
+    intensities.push_back(light.intensity);
+    inner.push_back(light.inner_degrees);
+    outer.push_back(light.outer_degrees);
+  }
+  glUniform1i(program.uniform("u_light_count"), count);
+  if (count == 0) return;
+  glUniform1iv(program.uniform("u_light_type"), count, types.data());
+  glUniform3fv(program.uniform("u_light_color"), count, colors.data());
+  glUniform1fv(program.uniform("u_light_intensity"), count, intensities.data());
+  glUniform3fv(program.uniform("u_light_position"), count, positions.data());
+  glUniform3fv(program.uniform("u_light_direction"), count, directions.data());
+  glUniform1fv(program.uniform("u_light_inner_degrees"), count, inner.data());
+  glUniform1fv(program.uniform("u_light_outer_degrees"), count, outer.data());
 }
 
 }  // namespace gfxlab::shading

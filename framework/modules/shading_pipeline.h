@@ -26,6 +26,10 @@
 #include "scene/objects.h"
 #include "scene/scene.h"
 
+namespace gfxlab {
+class ShaderProgram;
+}  // namespace gfxlab
+
 namespace gfxlab::shading {
 
 /// What the module's parameters ask for.
@@ -97,5 +101,9 @@ void render_shaded_cpu(const PreparedScene& prepared, const ShadingSetup& setup,
 /// The GL vertex data of one part: un-indexed, 16 floats a vertex (clip 4, object position 3, object
 /// normal 3, object face normal 3, kd 3), the attributes of shading.h.
 std::vector<float> gl_vertex_data(const PreparedScene& prepared, const PreparedObject& part);
+
+/// Sets the light uniforms of shading.h (u_light_count, u_light_type[] ... u_light_outer_degrees[])
+/// on `program`, which is in use. Module 07's shaders take the same ones.
+void set_light_uniforms(const ShaderProgram& program, const std::vector<Light>& lights);
 
 }  // namespace gfxlab::shading

@@ -507,16 +507,7 @@ Check visibility_check(double points) {
 std::vector<Check> shadow_maps_checks() {
   std::vector<Check> checks;
   const std::string dir = "data/scenes/07_shadow_maps/";
-  const ImageTolerance cpu_tolerance{2, 0.002};
-  const ImageTolerance gl_tolerance{2, 0.005};
-  auto image = [&](const std::string& task, double points, const std::string& what,
-                   const std::string& backend, const std::string& scene,
-                   const std::vector<std::string>& settings, const std::string& golden,
-                   Visibility visibility = Visibility::Visible) {
-    checks.push_back(image_check(header(task, points, what + " (" + backend + ")", visibility), backend,
-                                 dir + scene + ".json", settings,
-                                 backend == "cpu" ? cpu_tolerance : gl_tolerance, golden));
-  };
+  const SceneImageChecks scene_image{"07", dir};
 
   // 07.1 The light's frustum and the depth pass.
   checks.push_back(matrix_check(6));
@@ -531,29 +522,30 @@ std::vector<Check> shadow_maps_checks() {
   // 07.3 Biases.
   checks.push_back(bias_check(6));
   checks.push_back(offset_check(4));
-  image("07.3", 5, "slope-scaled bias at a grazing light, visibility", "cpu", "grazing_light",
-        {"view=visibility", "bias=slope_scaled", "pcf_radius=0"},
-        "grazing_light-cpu-visibility-slope_scaled");
+  checks.push_back(scene_image("07.3", 5, "slope-scaled bias at a grazing light, visibility", "cpu",
+                               "grazing_light", {"view=visibility", "bias=slope_scaled", "pcf_radius=0"},
+                               "grazing_light-cpu-visibility-slope_scaled"));
 
   // 07.4 PCF.
   checks.push_back(pcf_check(10));
-  image("07.4", 5, "PCF radius 2: box and sphere in the sun", "cpu", "box_sphere_sun", {"pcf_radius=2"},
-        "box_sphere_sun-cpu-pcf2");
+  checks.push_back(scene_image("07.4", 5, "PCF radius 2: box and sphere in the sun", "cpu", "box_sphere_sun",
+                               {"pcf_radius=2"}, "box_sphere_sun-cpu-pcf2"));
 
   // 07.5 The border rule and the whole visibility.
   checks.push_back(border_check(4));
   checks.push_back(visibility_check(6));
 
   // 07.6 The GL version (the student's shadow_maps.vert / shadow_maps.frag).
-  image("07.6", 8, "GLSL shadows: box and sphere in the sun, PCF 1", "gl", "box_sphere_sun", {},
-        "box_sphere_sun-gl-pcf1");
-  image("07.6", 8, "GLSL spot light shadows, visibility, PCF 2, constant bias", "gl", "spot_columns",
-        {"view=visibility", "pcf_radius=2", "bias=constant"}, "spot_columns-gl-visibility-pcf2-constant");
-  image("07.6", 7, "GLSL normal offset at a grazing light, visibility", "gl", "grazing_light",
-        {"view=visibility", "bias=normal_offset", "pcf_radius=0"},
-        "grazing_light-gl-visibility-normal_offset");
-  image("07.6", 7, "GLSL shaded spot light, slope-scaled bias, PCF 1", "gl", "spot_columns", {},
-        "spot_columns-gl-pcf1", Visibility::Hidden);
+  checks.push_back(scene_image("07.6", 8, "GLSL shadows: box and sphere in the sun, PCF 1", "gl",
+                               "box_sphere_sun", {}, "box_sphere_sun-gl-pcf1"));
+  checks.push_back(scene_image("07.6", 8, "GLSL spot light shadows, visibility, PCF 2, constant bias", "gl",
+                               "spot_columns", {"view=visibility", "pcf_radius=2", "bias=constant"},
+                               "spot_columns-gl-visibility-pcf2-constant"));
+  checks.push_back(scene_image("07.6", 7, "GLSL normal offset at a grazing light, visibility", "gl",
+                               "grazing_light", {"view=visibility", "bias=normal_offset", "pcf_radius=0"},
+                               "grazing_light-gl-visibility-normal_offset"));
+  checks.push_back(scene_image("07.6", 7, "GLSL shaded spot light, slope-scaled bias, PCF 1", "gl",
+                               "spot_columns", {}, "spot_columns-gl-pcf1", Visibility::Hidden));
   return checks;
 }
 

@@ -36,38 +36,15 @@ Parameter number_parameter(const std::string& name, Parameter::Type type, double
   return p;
 }
 
-/// The light uniforms of shading.h, plus u_light_shadow (shadow_maps.h).
+/// The light uniforms of shading.h, plus u_light_shadow (shadow_maps.h): the shadow map of each light,
+/// -1 for none.
 void set_light_uniforms(const ShaderProgram& program, const std::vector<Light>& lights,
                         const std::vector<std::size_t>& shadow_lights) {
-  const auto count = static_cast<GLsizei>(lights.size());
-  std::vector<GLint> types, shadow;
-  std::vector<float> colors, intensities, positions, directions, inner, outer;
-  for (std::size_t i = 0; i < lights.size(); ++i) {
-    const Light& light = lights[i];
-    types.push_back(static_cast<GLint>(light.type));
-    GLint map = -1;
-    for (std::size_t j = 0; j < shadow_lights.size(); ++j)
-      if (shadow_lights[j] == i) map = static_cast<GLint>(j);
-    shadow.push_back(map);
-    for (int k = 0; k < 3; ++k) {
-      colors.push_back(light.color[k]);
-      positions.push_back(light.position[k]);
-      directions.push_back(light.direction[k]);
-    }
-    intensities.push_back(light.intensity);
-    inner.push_back(light.inner_degrees);
-    outer.push_back(light.outer_degrees);
-  }
-  glUniform1i(program.uniform("u_light_count"), count);
-  if (count == 0) return;
-  glUniform1iv(program.uniform("u_light_type"), count, types.data());
-  glUniform1iv(program.uniform("u_light_shadow"), count, shadow.data());
-  glUniform3fv(program.uniform("u_light_color"), count, colors.data());
-  glUniform1fv(program.uniform("u_light_intensity"), count, intensities.data());
-  glUniform3fv(program.uniform("u_light_position"), count, positions.data());
-  glUniform3fv(program.uniform("u_light_direction"), count, directions.data());
-  glUniform1fv(program.uniform("u_light_inner_degrees"), count, inner.data());
-  glUniform1fv(program.uniform("u_light_outer_degrees"), count, outer.data());
+  shading::set_light_uniforms(program, lights);
+  if (lights.empty()) return;
+  std::vector<GLint> shadow(lights.size(), -1);
+  for (std::size_t j = 0; j < shadow_lights.size(); ++j) shadow[shadow_lights[j]] = static_cast<GLint>(j);
+  glUniform1iv(program.uniform("u_light_shadow"), static_cast<GLsizei>(shadow.size()), shadow.data());
 }
 
 /// "name[j]" (built by appending: GCC 12 warns falsely about operator+ here).
