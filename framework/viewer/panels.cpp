@@ -176,6 +176,7 @@ PanelRequests draw_control_panel(ViewerSession& session, ViewSettings& settings,
   ImGui::Separator();
   ImGui::Text("parameters");
   parameter_widgets(session, requests);
+  if (session.animated()) ImGui::Checkbox("play (Space)", &settings.playing);
   ImGui::Separator();
   display_controls(settings, session);
   ImGui::Separator();

@@ -120,7 +120,7 @@ int ViewerApp::run(std::ostream& out, std::ostream& err) {
 
 void ViewerApp::frame(bool automated, bool benchmark) {
   Stopwatch watch;
-  if (automated) {
+  if (automated || settings_.playing) {
     glfwPollEvents();
   } else {
     glfwWaitEventsTimeout(kIdleWaitSeconds);
@@ -138,6 +138,7 @@ void ViewerApp::frame(bool automated, bool benchmark) {
   handle_shortcuts();
   const PanelRequests requests = draw_control_panel(session_, settings_, status_, panel_width());
   handle_requests(requests);
+  play_animation();
 
   const ViewLayout layout =
       compute_layout(viewport(), settings_, session_.scene().width, session_.scene().height);
@@ -209,6 +210,18 @@ void ViewerApp::handle_shortcuts() {
   if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false))
     settings_.playing = !settings_.playing;  // animated scenes only
   if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) screenshot_requested_ = true;
+}
+
+void ViewerApp::play_animation() {
+  const double now = glfwGetTime();
+  const double elapsed = now - last_play_tick_;
+  last_play_tick_ = now;
+  if (!settings_.playing) return;
+  // The first frame after pressing play (or a stall) moves by at most a tenth of a second.
+  if (!session_.advance_time(std::clamp(elapsed, 0.0, 0.1))) {
+    settings_.playing = false;
+    set_status("nothing to play: module " + session_.info().number + " has no time parameter", true);
+  }
 }
 
 void ViewerApp::handle_requests(const PanelRequests& requests) {

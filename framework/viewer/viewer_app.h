@@ -44,6 +44,8 @@ class ViewerApp {
 
  private:
   void frame(bool automated, bool benchmark);
+  /// While playing (Space), advances the module's `time` parameter by the real time since the last frame.
+  void play_animation();
   void handle_shortcuts();
   void handle_requests(const PanelRequests& requests);
   void apply_ui_scale();
@@ -69,6 +71,7 @@ class ViewerApp {
   int screenshot_count_ = 0;
   std::string screenshot_path_;  ///< --screenshot: read back this frame before the swap
   std::deque<double> recent_frames_;
+  double last_play_tick_ = 0;                      ///< glfwGetTime() at the last frame (play_animation)
   std::vector<double> frame_ms_, cpu_ms_, gl_ms_;  ///< benchmark samples
   ViewLayout last_layout_;
   bool automated_ = false;  ///< screenshot or benchmark: no waiting for input, the mouse is ignored

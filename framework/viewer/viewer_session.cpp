@@ -2,7 +2,10 @@
 
 #include <glad/gl.h>
 
+#include <algorithm>
+#include <cmath>
 #include <exception>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/errors.h"
@@ -48,6 +51,35 @@ void ViewerSession::set_parameter(const std::string& name, const std::string& va
   if (parameters_->text(name) == value) return;
   parameters_->set(name, value);
   invalidate();
+}
+
+namespace {
+
+/// The module's Float parameter `time`, or null.
+const Parameter* time_parameter(const std::vector<Parameter>& declared) {
+  for (const Parameter& p : declared)
+    if (p.name == "time" && p.type == Parameter::Type::Float) return &p;
+  return nullptr;
+}
+
+}  // namespace
+
+bool ViewerSession::animated() const {
+  return time_parameter(parameters_->declared()) != nullptr;
+}
+
+bool ViewerSession::advance_time(double seconds) {
+  const Parameter* time = time_parameter(parameters_->declared());
+  if (!time || !std::isfinite(seconds)) return false;
+  const double span = time->max - time->min;
+  double t = parameters_->number("time") + seconds;
+  if (span > 0 && t > time->max) t = time->min + std::fmod(t - time->min, span);
+  t = std::clamp(t, time->min, time->max);
+  std::ostringstream text;
+  text.precision(6);
+  text << std::fixed << t;
+  set_parameter("time", text.str());
+  return true;
 }
 
 void ViewerSession::set_render_size(int width, int height) {

@@ -61,6 +61,13 @@ class ViewerSession {
   /// out of date when the value changed.
   void set_parameter(const std::string& name, const std::string& value);
 
+  /// True when the module has a Float parameter named `time` (an animated module, e.g. 08): the one the
+  /// viewer's play button (Space) advances.
+  bool animated() const;
+  /// Advances the `time` parameter by `seconds`, wrapping from its max back to its min, and marks both
+  /// versions out of date. Returns false, changing nothing, when the module is not animated().
+  bool advance_time(double seconds);
+
   /// Sets the render size; marks both versions out of date when it changed.
   void set_render_size(int width, int height);
   /// The render size.

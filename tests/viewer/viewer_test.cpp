@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -202,6 +203,32 @@ TEST(ViewerSession, RendersOnlyWhenSomethingChanged) {
   session.render(gl, false, true);  // the benchmark's forced GL render
   EXPECT_EQ(session.cpu().generation, 2u);
   EXPECT_EQ(session.gl().generation, 3u);
+}
+
+/// Play (Space) advances an animated module's `time` parameter and wraps it at its max; a module
+/// without one has nothing to play.
+TEST(ViewerSession, PlayAdvancesTheTimeParameterAndWrapsAtItsEnd) {
+  viewer::ViewerSession session(all_modules());
+  EXPECT_FALSE(session.animated());  // 01 DDA lines
+  EXPECT_FALSE(session.advance_time(0.5));
+  std::size_t keyframing = session.module_count();
+  for (std::size_t i = 0; i < session.module_count(); ++i)
+    if (session.info(i).slug == "keyframing") keyframing = i;
+  ASSERT_LT(keyframing, session.module_count()) << "module 08 keyframing is not registered";
+  session.select_module(keyframing);
+  ASSERT_TRUE(session.animated());
+  const Parameter* time = nullptr;
+  for (const Parameter& p : session.parameters().declared())
+    if (p.name == "time") time = &p;
+  ASSERT_NE(time, nullptr);
+  const double start = session.parameters().number("time");
+  ASSERT_TRUE(session.advance_time(0.25));
+  EXPECT_NEAR(session.parameters().number("time"), start + 0.25, 1e-6);
+  EXPECT_TRUE(session.pending());
+  ASSERT_TRUE(session.advance_time(time->max - time->min));  // one whole period later: the same time
+  EXPECT_NEAR(session.parameters().number("time"), start + 0.25, 1e-5);
+  EXPECT_FALSE(session.advance_time(std::nan("")));
+  EXPECT_NEAR(session.parameters().number("time"), start + 0.25, 1e-5);
 }
 
 TEST(ViewerSession, ABrokenShaderKeepsTheLastGoodImageAndNamesFileAndLine) {
