@@ -372,13 +372,17 @@ std::vector<Track> sample_tracks() {
   base.in_tangents = {{0, 0, 0, 0}, {1, 0, 0, 0}, {0, -1, 2, 0}, {0.5f, 0.5f, 0, 0}};
   base.out_tangents = {{2, 1, 0, 0}, {0, 1, 0, 0}, {1, 0, -1, 0}, {0, 0, 0, 0}};
   std::vector<Track> tracks;
-  for (Interpolation m : {Interpolation::Step, Interpolation::Linear, Interpolation::CatmullRom,
-                          Interpolation::Centripetal, Interpolation::CubicSpline}) {
-    Track t = base;
-    t.interpolation = m;
-    t.name = std::string("translation ") + interpolation_name(m);
-    tracks.push_back(t);
-  }
+  // `track` once with every interpolation method, named "<path> <METHOD>".
+  auto with_every_method = [&tracks](const Track& track, const std::string& path) {
+    for (Interpolation m : {Interpolation::Step, Interpolation::Linear, Interpolation::CatmullRom,
+                            Interpolation::Centripetal, Interpolation::CubicSpline}) {
+      Track t = track;
+      t.interpolation = m;
+      t.name = path + " " + interpolation_name(m);
+      tracks.push_back(t);
+    }
+  };
+  with_every_method(base, "translation");
   Track eased = base;
   eased.easing = Easing::EaseInOut;
   eased.name = "translation LINEAR eased";
@@ -388,13 +392,7 @@ std::vector<Track> sample_tracks() {
   rotation.times = {0.0f, 1.0f, 2.0f, 3.0f};
   rotation.values = {about({0, 0, 1}, 0), -about({0, 0, 1}, 60), about({0, 0, 1}, 130),
                      -about({0, 1, 1}, 200)};
-  for (Interpolation m : {Interpolation::Step, Interpolation::Linear, Interpolation::CatmullRom,
-                          Interpolation::Centripetal, Interpolation::CubicSpline}) {
-    Track t = rotation;
-    t.interpolation = m;
-    t.name = std::string("rotation ") + interpolation_name(m);
-    tracks.push_back(t);
-  }
+  with_every_method(rotation, "rotation");
   Track single = base;
   single.times = {2.0f};
   single.values = {{4, 5, 6, 1}};

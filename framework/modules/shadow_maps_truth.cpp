@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
 
+#include "geometry/ray.h"
 #include "modules/shading_pipeline.h"
 #include "modules/shading_truth.h"
 #include "modules/shadow_maps_pipeline.h"
@@ -142,20 +144,10 @@ struct WorldTriangle {
   glm::dvec3 normal;  ///< unit, CCW front
 };
 
-/// Möller-Trumbore: the ray parameter of the hit, or a negative number for a miss.
+/// The ray parameter of the hit on `t` (geometry/ray.h), or -1 for a miss.
 double intersect(const WorldTriangle& t, glm::dvec3 origin, glm::dvec3 direction) {
-  const glm::dvec3 e1 = t.b - t.a, e2 = t.c - t.a;
-  const glm::dvec3 pv = glm::cross(direction, e2);
-  const double det = glm::dot(e1, pv);
-  if (std::abs(det) < 1e-300) return -1;
-  const double inv = 1.0 / det;
-  const glm::dvec3 tv = origin - t.a;
-  const double u = glm::dot(tv, pv) * inv;
-  if (u < 0 || u > 1) return -1;
-  const glm::dvec3 qv = glm::cross(tv, e1);
-  const double v = glm::dot(direction, qv) * inv;
-  if (v < 0 || u + v > 1) return -1;
-  return glm::dot(e2, qv) * inv;
+  const std::optional<RayHit> hit = intersect_triangle(origin, direction, t.a, t.b, t.c);
+  return hit ? hit->t : -1.0;
 }
 
 std::vector<WorldTriangle> world_triangles(const Scene& scene) {

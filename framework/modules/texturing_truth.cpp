@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 
 #include "core/stage_log.h"
+#include "geometry/ray.h"
 #include "modules/texturing_pipeline.h"
 
 namespace gfxlab::texturing {
@@ -62,23 +64,6 @@ struct TruthTriangle {
   int cell = 0;
 };
 
-/// Moeller-Trumbore: the ray parameter and barycentrics (b1, b2) of the hit, or false.
-bool intersect(const glm::dvec3& o, const glm::dvec3& d, const TruthTriangle& t, double& hit_t, double& b1,
-               double& b2) {
-  const glm::dvec3 e1 = t.world[1] - t.world[0], e2 = t.world[2] - t.world[0];
-  const glm::dvec3 p = glm::cross(d, e2);
-  const double det = glm::dot(e1, p);
-  if (std::abs(det) < 1e-300) return false;
-  const glm::dvec3 s = o - t.world[0];
-  b1 = glm::dot(s, p) / det;
-  if (b1 < 0 || b1 > 1) return false;
-  const glm::dvec3 q = glm::cross(s, e1);
-  b2 = glm::dot(d, q) / det;
-  if (b2 < 0 || b1 + b2 > 1) return false;
-  hit_t = glm::dot(e2, q) / det;
-  return hit_t > 0;
-}
-
 }  // namespace
 
 Color reference_nearest(const Image& texture, double u, double v, WrapMode wrap) {
@@ -131,9 +116,8 @@ std::optional<Image> true_texture_image(const Scene& scene, int width, int heigh
           const TruthTriangle* hit = nullptr;
           double hb1 = 0, hb2 = 0;
           for (const TruthTriangle& t : triangles) {
-            double ht = 0, b1 = 0, b2 = 0;
-            if (intersect(a, d, t, ht, b1, b2) && ht < best && ht <= 1.0)
-              best = ht, hit = &t, hb1 = b1, hb2 = b2;
+            const std::optional<RayHit> h = intersect_triangle(a, d, t.world[0], t.world[1], t.world[2]);
+            if (h && h->t > 0 && h->t < best && h->t <= 1.0) best = h->t, hit = &t, hb1 = h->b1, hb2 = h->b2;
           }
           if (!hit) {
             sum += glm::dvec4(scene.background);
