@@ -21,6 +21,13 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# ccache, where installed (scripts/install-deps.sh installs it): a rebuild reuses what was compiled.
+find_program(GFXLAB_CCACHE ccache)
+if(GFXLAB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${GFXLAB_CCACHE}")
+  set(CMAKE_C_COMPILER_LAUNCHER "${GFXLAB_CCACHE}")
+endif()
+
 if(GFXLAB_IMPL STREQUAL "solutions" OR GFXLAB_IMPL STREQUAL "assignments")
   set(GFXLAB_IMPL_DIR "${CMAKE_SOURCE_DIR}/${GFXLAB_IMPL}")
 else()
@@ -48,11 +55,26 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_subdirectory(framework)
 
-# The command-line tool lives at the build directory's root: build/gfxlab.
+# The executables live at the build directory's root:
+#   build/gfxlab        the student's tools (render, compare, sweep, view, ...): links the student code;
+#                       `gfxlab grade` hands over to gfxlab-grade beside it
+#   build/gfxlab-check  the check runner: the student code and each check's produce(), nothing else;
+#                       only ever started by the grader, in the sandbox
+#   build/gfxlab-grade  the grader: judges, goldens, results.json and the report; links no student code
 add_executable(gfxlab framework/cli/main.cpp)
 target_link_libraries(gfxlab PRIVATE gfxlab_cli gfxlab_student)
-gfxlab_warnings(gfxlab)
-set_target_properties(gfxlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+add_executable(gfxlab-check framework/cli/check_main.cpp)
+target_link_libraries(gfxlab-check PRIVATE gfxlab_check_runs gfxlab_student)
+add_executable(gfxlab-grade framework/cli/grade_main.cpp)
+target_link_libraries(gfxlab-grade PRIVATE gfxlab_grade CLI11::CLI11)
+# The student directory the grader binds into the sandbox by default (--student-dir overrides it):
+# configuration, not student code.
+target_compile_definitions(gfxlab-grade PRIVATE GFXLAB_DEFAULT_STUDENT_DIR="${GFXLAB_IMPL_DIR}")
+add_dependencies(gfxlab gfxlab-grade gfxlab-check)
+foreach(exe gfxlab gfxlab-check gfxlab-grade)
+  gfxlab_warnings(${exe})
+  set_target_properties(${exe} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+endforeach()
 
 if(GFXLAB_BUILD_TESTS)
   enable_testing()

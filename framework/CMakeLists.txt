@@ -1,11 +1,20 @@
 # gfxlab is layered; each layer is one library, and each only uses the ones above it:
-#   gfxlab_core     core/ image/ scene/ geometry/   (no GL)
-#   gfxlab_gl       gl/                             (OSMesa + GLFW contexts, FBOs, shaders)
-#   gfxlab_modules  module/ modules/ grade/         (module interface, registry, wiring, grader)
-#   gfxlab_student  the student code chosen by GFXLAB_IMPL (assignments/, solutions/ or a submission),
-#                   an object library linked into each executable
-#   gfxlab_viewer   viewer/                         (`gfxlab view`: GLFW window, Dear ImGui)
-#   gfxlab_cli      cli/                            (the `gfxlab` command's subcommands)
+#   gfxlab_core         core/ image/ scene/ geometry/   (no GL)
+#   gfxlab_gl           gl/                             (OSMesa + GLFW contexts, FBOs, shaders)
+#   gfxlab_modules      module/ modules/ (no checks)    (module interface, registry, wiring, pipelines, truths)
+#   gfxlab_student      the student code chosen by GFXLAB_IMPL (assignments/, solutions/ or a submission),
+#                       an object library linked into each executable that runs student code
+#   gfxlab_check_runs   the checks' runner side: every *_checks.cpp compiled with GFXLAB_CHECK_RUNNER
+#                       (produce() only, no expectation; module/check.h), and the check runner
+#   gfxlab_check_judges the checks' grader side: the same files compiled without it (judge() only,
+#                       no student function referenced)
+#   gfxlab_sandbox      grade/sandbox.cpp                (a child process in bubblewrap, with limits)
+#   gfxlab_grade        grade/ grader, report           (the grading parent: links no student code)
+#   gfxlab_viewer       viewer/                         (`gfxlab view`: GLFW window, Dear ImGui)
+#   gfxlab_cli          cli/ and grade/handout.cpp      (the `gfxlab` command's subcommands)
+# Executables (top-level CMakeLists.txt): gfxlab (the student's tools: cli + student code),
+# gfxlab-check (the check runner: check_runs + student code, started by the grader in the sandbox) and
+# gfxlab-grade (the grader: grade + check_judges, no student code).
 set(GFXLAB_FRAMEWORK_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 function(gfxlab_glob out)
@@ -52,10 +61,31 @@ function(gfxlab_add_student name implementation directory)
 endfunction()
 gfxlab_add_student(gfxlab_student "${GFXLAB_IMPL}" "${GFXLAB_IMPL_DIR}" ${STUDENT_SOURCES})
 
-gfxlab_glob(MODULE_SOURCES module modules grade)
+gfxlab_glob(MODULE_SOURCES module modules)
+list(FILTER MODULE_SOURCES EXCLUDE REGEX "/modules/(.*_checks|check_lists)\\.cpp$")
 add_library(gfxlab_modules STATIC ${MODULE_SOURCES})
 target_link_libraries(gfxlab_modules PUBLIC gfxlab_gl)
 gfxlab_warnings(gfxlab_modules)
+
+# Every check is written once and compiled twice (module/check.h): GFXLAB_RUNS(...) survives only in
+# the runner's compilation, GFXLAB_EXPECTS(...) only in the grader's.
+file(GLOB CHECK_SOURCES CONFIGURE_DEPENDS "modules/*_checks.cpp")
+list(APPEND CHECK_SOURCES modules/check_lists.cpp grade/check_kinds.cpp grade/artifact_io.cpp)
+add_library(gfxlab_check_runs STATIC ${CHECK_SOURCES} grade/check_runner.cpp)
+target_compile_definitions(gfxlab_check_runs PUBLIC GFXLAB_CHECK_RUNNER)
+target_link_libraries(gfxlab_check_runs PUBLIC gfxlab_modules)
+gfxlab_warnings(gfxlab_check_runs)
+add_library(gfxlab_check_judges STATIC ${CHECK_SOURCES})
+target_link_libraries(gfxlab_check_judges PUBLIC gfxlab_modules)
+gfxlab_warnings(gfxlab_check_judges)
+
+add_library(gfxlab_sandbox STATIC grade/sandbox.cpp)
+target_link_libraries(gfxlab_sandbox PUBLIC gfxlab_core)
+gfxlab_warnings(gfxlab_sandbox)
+
+add_library(gfxlab_grade STATIC grade/grader.cpp grade/report.cpp)
+target_link_libraries(gfxlab_grade PUBLIC gfxlab_check_judges gfxlab_sandbox)
+gfxlab_warnings(gfxlab_grade)
 
 # Dear ImGui's headers come from the pkg-config target's include directory, which CMake passes as -isystem
 # (imported targets' include directories are system ones), so they are exempt from our warnings.
@@ -64,8 +94,6 @@ add_library(gfxlab_viewer STATIC ${VIEWER_SOURCES})
 target_link_libraries(gfxlab_viewer PUBLIC gfxlab_modules PRIVATE glfw PkgConfig::IMGUI)
 gfxlab_warnings(gfxlab_viewer)
 
-file(GLOB CLI_SOURCES CONFIGURE_DEPENDS "cli/*.cpp")
-list(FILTER CLI_SOURCES EXCLUDE REGEX "/main\\.cpp$")
-add_library(gfxlab_cli STATIC ${CLI_SOURCES})
-target_link_libraries(gfxlab_cli PUBLIC gfxlab_modules gfxlab_viewer CLI11::CLI11)
+add_library(gfxlab_cli STATIC cli/commands.cpp grade/handout.cpp)
+target_link_libraries(gfxlab_cli PUBLIC gfxlab_check_runs gfxlab_viewer CLI11::CLI11)
 gfxlab_warnings(gfxlab_cli)

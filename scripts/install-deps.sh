@@ -19,6 +19,7 @@ packages=(
   libbenchmark-dev      # benchmarks
   xvfb xauth            # viewer tests under a virtual X server
   bubblewrap            # grader sandbox
+  ccache                # compiler cache: rebuilds reuse what was compiled
   chromium              # headless browser for the report test
 )
 

@@ -1,9 +1,13 @@
 #include "cli/commands.h"
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -14,13 +18,13 @@
 #include "core/errors.h"
 #include "core/paths.h"
 #include "core/timing.h"
-#include "grade/grader.h"
+#include "grade/check_runner.h"
 #include "grade/handout.h"
-#include "grade/report.h"
 #include "image/compare.h"
 #include "module/implementation.h"
 #include "module/render.h"
 #include "module/sweep.h"
+#include "modules/check_lists.h"
 #include "modules/registry.h"
 #include "viewer/viewer.h"
 
@@ -416,50 +420,71 @@ int run_sweep_command(const SweepCliOptions& o, std::ostream& out, std::ostream&
   return 0;
 }
 
-// ---- grade ---------------------------------------------------------------------------------------
+// ---- grade ----------------------------------------------------------------------------------------
 
-struct GradeCliOptions {
-  std::string modules;
-  std::string backend = "both";
-  std::string out_dir = "gfxlab-out/grade";
-  double timeout = 10;
-  int jobs = 1;
-  bool update_golden = false;
-  bool no_sandbox = false;
-};
-
-GradeOptions to_grade_options(const GradeCliOptions& o) {
-  GradeOptions g;
-  std::stringstream list(o.modules);
-  for (std::string item; std::getline(list, item, ',');) {
-    if (item.empty()) continue;
-    g.modules.push_back(find_module(item)->info().number);  // validates and normalises ("1" -> "01")
-  }
-  g.backend = o.backend;
-  g.timeout_seconds = o.timeout;
-  g.jobs = o.jobs;
-  g.allow_sandbox = !o.no_sandbox;
-  return g;
+/// `gfxlab grade --update-golden [--modules ..] [--backend ..]`: the one grading job that stays in this
+/// binary, since it renders with the linked reference solutions.
+int run_update_golden(const std::string& modules, const std::string& backend, std::ostream& out) {
+  std::vector<std::string> numbers;
+  std::stringstream list(modules);
+  for (std::string item; std::getline(list, item, ',');)
+    if (!item.empty()) numbers.push_back(module_number(item));
+  for (const fs::path& path : update_goldens(numbers, backend)) out << "wrote " << path.string() << "\n";
+  return 0;
 }
 
-int run_grade(const GradeCliOptions& o, std::ostream& out) {
-  const GradeOptions options = to_grade_options(o);
-  if (o.update_golden) {
-    for (const fs::path& path : update_goldens(options)) out << "wrote " << path.string() << "\n";
-    return 0;
+fs::path current_executable_dir() {
+  return fs::read_symlink("/proc/self/exe").parent_path();
+}
+
+/// `gfxlab grade ...`: hands over to the grader beside this binary (gfxlab-grade, which links no
+/// student code), naming this build's check runner and student directory. Returns only on failure.
+int hand_over_to_grader(int argc, const char* const* argv, std::ostream& err) {
+  const fs::path dir = current_executable_dir();
+  const std::string grader = (dir / "gfxlab-grade").string();
+  std::vector<std::string> args = {grader};
+  bool runner_given = false, student_given = false;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    runner_given = runner_given || a.rfind("--runner", 0) == 0;
+    student_given = student_given || a.rfind("--student-dir", 0) == 0;
+    args.push_back(a);
   }
-  const std::vector<Check> checks = select_checks(options);
-  out << "grading " << checks.size() << " checks (" << student_implementation() << " build, backend "
-      << o.backend << ", " << o.jobs << " job" << (o.jobs == 1 ? "" : "s") << ", " << o.timeout
-      << " s per check)\n";
-  const GradeRun run = grade(checks, options, out);
-  out << "\n";
-  print_summary(run, out);
-  const fs::path dir = o.out_dir;
-  write_results_json(dir / "results.json", run);
-  write_report_html(dir / "report.html", run);
-  out << "wrote " << (dir / "results.json").string() << " and " << (dir / "report.html").string() << "\n";
-  return 0;
+  if (!runner_given) args.insert(args.end(), {"--runner", (dir / "gfxlab-check").string()});
+  if (!student_given) args.insert(args.end(), {"--student-dir", student_directory().string()});
+  std::vector<char*> c_args;
+  for (std::string& a : args) c_args.push_back(a.data());
+  c_args.push_back(nullptr);
+  std::fflush(nullptr);
+  execv(grader.c_str(), c_args.data());
+  err << "gfxlab: cannot start the grader " << grader << ": " << std::strerror(errno)
+      << " (build the gfxlab-grade target)\n";
+  return 1;
+}
+
+/// `gfxlab grade`: --update-golden here, everything else in the grader.
+int run_grade_command(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  bool update = false;
+  std::string modules, backend = "both";
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    const std::string next = i + 1 < argc ? argv[i + 1] : "";
+    update = update || a == "--update-golden";
+    if (a == "--modules") modules = next;
+    if (a.rfind("--modules=", 0) == 0) modules = a.substr(10);
+    if (a == "--backend") backend = next;
+    if (a.rfind("--backend=", 0) == 0) backend = a.substr(10);
+  }
+  if (!update) return hand_over_to_grader(argc, argv, err);
+  try {
+    return run_update_golden(modules, backend, out);
+  } catch (const UsageError& e) {
+    err << "gfxlab: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    err << "gfxlab: " << e.what() << "\n";
+    return 1;
+  }
 }
 
 // ---- view ----------------------------------------------------------------------------------------
@@ -495,6 +520,7 @@ int run_view(ViewCliOptions o, std::ostream& out, std::ostream& err) {
 }  // namespace
 
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  if (argc >= 2 && std::string(argv[1]) == "grade") return run_grade_command(argc, argv, out, err);
   CLI::App app{"gfxlab: every lecture algorithm twice, in software and on the GL pipeline"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("gfxlab (student code: ") + student_implementation() + ")");
@@ -539,26 +565,6 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   sweep->add_flag("--json", sweep_opts.json, "print the sweep as one JSON object");
   sweep->add_flag("--cpu-only", sweep_opts.cpu_only, "sweep the CPU version only (no GL context)");
 
-  GradeCliOptions grade_opts;
-  CLI::App* grade_cmd =
-      app.add_subcommand("grade", "grade the student code: every check in its own child process");
-  grade_cmd->add_option("--modules", grade_opts.modules, "comma-separated modules (default: all)");
-  grade_cmd->add_option("--backend", grade_opts.backend, "cpu, gl or both")
-      ->check(CLI::IsMember({"cpu", "gl", "both"}))
-      ->capture_default_str();
-  grade_cmd->add_option("--out,-o", grade_opts.out_dir, "directory for results.json and report.html")
-      ->capture_default_str();
-  grade_cmd->add_option("--timeout", grade_opts.timeout, "seconds per check (a check may set its own)")
-      ->check(CLI::Range(0.1, 3600.0))
-      ->capture_default_str();
-  grade_cmd->add_option("--jobs,-j", grade_opts.jobs, "checks run at once")
-      ->check(CLI::Range(1, 64))
-      ->capture_default_str();
-  grade_cmd->add_flag("--update-golden", grade_opts.update_golden,
-                      "write every golden image from this build (reference solutions only)");
-  grade_cmd->add_flag("--no-sandbox", grade_opts.no_sandbox,
-                      "plain child processes even where bubblewrap works");
-
   ViewCliOptions view_opts;
   CLI::App* view = app.add_subcommand("view",
                                       "the live viewer: CPU / GL / side by side / difference / wipe, pixel "
@@ -595,12 +601,6 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
       "handout", "write the student tree: no solutions/, no hidden checks' goldens, no grader tests");
   handout->add_option("--out,-o", handout_dir, "directory to create")->required();
 
-  std::string produce_name, produce_dir;
-  CLI::App* produce = app.add_subcommand("__produce", "internal: run one check's code under test");
-  produce->group("");  // hidden from --help
-  produce->add_option("check", produce_name)->required();
-  produce->add_option("dir", produce_dir)->required();
-
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -623,14 +623,12 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (render->parsed()) return run_render(render_opts, out, err);
     if (compare->parsed()) return run_compare(compare_opts, out, err);
     if (sweep->parsed()) return run_sweep_command(sweep_opts, out, err);
-    if (grade_cmd->parsed()) return run_grade(grade_opts, out);
     if (view->parsed()) return run_view(view_opts, out, err);
     if (handout->parsed()) {
       const auto files = write_handout(handout_dir);
       out << "wrote the student tree to " << handout_dir << " (" << files.size() << " files)\n";
       return 0;
     }
-    if (produce->parsed()) return produce_check(produce_name, produce_dir);
   } catch (const UsageError& e) {
     err << "gfxlab: " << e.what() << "\n";
     return 2;

@@ -1,5 +1,6 @@
 #pragma once
-// The `gfxlab` command line: list, render, compare, sweep, grade, view, handout.
+// The `gfxlab` command line: list, render, compare, sweep, grade (handed over to gfxlab-grade, which links
+// no student code; --update-golden stays here), view, handout.
 //
 // Exit status: 0 on success, 1 for bad input (a scene, mesh or shader file; the message names it),
 // 2 for a usage error (unknown module, option or parameter).

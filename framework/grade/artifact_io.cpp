@@ -1,7 +1,7 @@
 #include "grade/artifact_io.h"
 
+#include <cmath>
 #include <cstring>
-#include <fstream>
 
 #include <nlohmann/json.hpp>
 
@@ -11,88 +11,111 @@ namespace gfxlab {
 
 namespace {
 
-namespace fs = std::filesystem;
-
-constexpr char kImageMagic[8] = {'G', 'F', 'X', 'I', 'M', 'G', '1', '\n'};
-constexpr int kMaxSide = 4096;
+const std::string kArtifactMagic = "GFXLAB-ARTIFACT 1\n";
+const std::string kErrorMagic = "GFXLAB-ERROR 1\n";
+constexpr int kMaxSide = 2048;
 constexpr std::size_t kMaxImages = 16;
+constexpr std::size_t kMaxValues = 4096;
+constexpr std::size_t kMaxHeaderBytes = 1 << 20;
 
-bool is_plain_name(const std::string& name) {
-  if (name.empty() || name.size() > 64) return false;
+/// An image name: letters, digits, '_' and '-'.
+bool is_plain_name(const std::string& name, std::size_t max_size) {
+  if (name.empty() || name.size() > max_size) return false;
   for (char c : name)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') return false;
   return true;
 }
 
-void write_image(const fs::path& file, const Image& image) {
-  std::ofstream out(file, std::ios::binary);
-  const std::int32_t size[2] = {image.width(), image.height()};
-  out.write(kImageMagic, sizeof kImageMagic);
-  out.write(reinterpret_cast<const char*>(size), sizeof size);
-  out.write(reinterpret_cast<const char*>(image.pixels().data()),
-            static_cast<std::streamsize>(image.pixels().size() * sizeof(Color)));
-  if (!out) throw InputError(file.string() + ": cannot write artifact image");
+/// A value name: printable ASCII (the checks name values like "shade_point(N.L < 0).r").
+bool is_printable_name(const std::string& name, std::size_t max_size) {
+  if (name.empty() || name.size() > max_size) return false;
+  for (char c : name)
+    if (c < 0x20 || c > 0x7e) return false;
+  return true;
 }
 
-Image read_image(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  char magic[sizeof kImageMagic];
-  std::int32_t size[2] = {0, 0};
-  in.read(magic, sizeof magic);
-  in.read(reinterpret_cast<char*>(size), sizeof size);
-  if (!in || std::memcmp(magic, kImageMagic, sizeof magic) != 0)
-    throw InputError(file.string() + ": not an artifact image");
-  if (size[0] < 1 || size[1] < 1 || size[0] > kMaxSide || size[1] > kMaxSide)
-    throw InputError(file.string() + ": artifact image size out of range");
-  Image image(size[0], size[1]);
-  std::vector<Color> pixels(static_cast<std::size_t>(size[0]) * size[1]);
-  in.read(reinterpret_cast<char*>(pixels.data()),
-          static_cast<std::streamsize>(pixels.size() * sizeof(Color)));
-  if (!in) throw InputError(file.string() + ": artifact image is truncated");
-  for (int y = 0; y < size[1]; ++y)
-    for (int x = 0; x < size[0]; ++x) image.at(x, y) = pixels[static_cast<std::size_t>(y) * size[0] + x];
-  return image;
+[[noreturn]] void malformed(const std::string& what) {
+  throw InputError("the check's result is malformed: " + what);
 }
 
 }  // namespace
 
-void write_artifact(const fs::path& dir, const Artifact& artifact) {
+std::string encode_artifact(const std::string& check, const Artifact& artifact) {
   nlohmann::json j;
+  j["check"] = check;
   j["values"] = nlohmann::json::object();
   for (const auto& [name, value] : artifact.values) j["values"][name] = value;
   j["images"] = nlohmann::json::array();
-  for (const auto& [name, image] : artifact.images) {
-    if (!is_plain_name(name)) throw InputError("artifact image name '" + name + "' is not a plain name");
-    write_image(dir / (name + ".f32"), image);
-    j["images"].push_back(name);
-  }
-  std::ofstream(dir / "values.json") << j.dump();
+  for (const auto& [name, image] : artifact.images)
+    j["images"].push_back({{"name", name}, {"width", image.width()}, {"height", image.height()}});
+  std::string out = kArtifactMagic + j.dump() + "\n";
+  for (const auto& [name, image] : artifact.images)
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x)
+        out.append(reinterpret_cast<const char*>(&image.at(x, y)), sizeof(Color));
+  return out;
 }
 
-Artifact read_artifact(const fs::path& dir) {
-  const fs::path file = dir / "values.json";
-  std::ifstream in(file);
-  if (!in) throw InputError("the check wrote no result (" + file.string() + " is missing)");
+std::string encode_error(const std::string& message) {
+  return kErrorMagic + message.substr(0, 2000);
+}
+
+ChildResult decode_result(const std::string& bytes, const std::string& check) {
+  ChildResult result;
+  if (bytes.empty()) throw InputError("the check sent no result");
+  if (bytes.compare(0, kErrorMagic.size(), kErrorMagic) == 0) {
+    result.is_error = true;
+    result.error = bytes.substr(kErrorMagic.size(), 2000);
+    return result;
+  }
+  if (bytes.compare(0, kArtifactMagic.size(), kArtifactMagic) != 0) malformed("it does not start as a result");
+  const std::size_t line_end = bytes.find('\n', kArtifactMagic.size());
+  if (line_end == std::string::npos || line_end - kArtifactMagic.size() > kMaxHeaderBytes)
+    malformed("its header is missing or too long");
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    j = nlohmann::json::parse(bytes.begin() + static_cast<std::ptrdiff_t>(kArtifactMagic.size()),
+                              bytes.begin() + static_cast<std::ptrdiff_t>(line_end));
   } catch (const nlohmann::json::exception& e) {
-    throw InputError("the check's result is malformed: " + std::string(e.what()));
+    malformed(e.what());
   }
-  Artifact artifact;
-  if (!j.is_object() || !j["values"].is_object() || !j["images"].is_array() ||
-      j["images"].size() > kMaxImages)
-    throw InputError("the check's result is malformed");
+  if (!j.is_object() || !j.contains("check") || !j["check"].is_string() || !j.contains("values") ||
+      !j["values"].is_object() || !j.contains("images") || !j["images"].is_array())
+    malformed("its header lacks check, values or images");
+  if (j["check"].get<std::string>() != check)
+    throw InputError("the check's result is for another check ('" + j["check"].get<std::string>().substr(0, 80) +
+                     "', not '" + check + "')");
+  if (j["values"].size() > kMaxValues || j["images"].size() > kMaxImages) malformed("too many values or images");
+  Artifact& artifact = result.artifact;
   for (const auto& [name, value] : j["values"].items()) {
-    if (!value.is_number()) throw InputError("the check's value '" + name + "' is not a number");
+    if (!is_printable_name(name, 200)) malformed("a value has a bad name");
+    if (!value.is_number() || !std::isfinite(value.get<double>()))
+      malformed("the value '" + name + "' is not a finite number");
     artifact.values[name] = value.get<double>();
   }
-  for (const auto& name : j["images"]) {
-    if (!name.is_string() || !is_plain_name(name.get<std::string>()))
-      throw InputError("the check's result names a bad image");
-    artifact.images[name.get<std::string>()] = read_image(dir / (name.get<std::string>() + ".f32"));
+  std::size_t offset = line_end + 1;
+  for (const auto& entry : j["images"]) {
+    if (!entry.is_object() || !entry.contains("name") || !entry["name"].is_string() || !entry.contains("width") ||
+        !entry["width"].is_number_integer() || !entry.contains("height") || !entry["height"].is_number_integer())
+      malformed("an image entry lacks name, width or height");
+    const std::string name = entry["name"];
+    const long long width = entry["width"], height = entry["height"];
+    if (!is_plain_name(name, 64) || artifact.images.count(name)) malformed("an image has a bad or repeated name");
+    if (width < 1 || height < 1 || width > kMaxSide || height > kMaxSide)
+      malformed("the image '" + name + "' has a size out of range");
+    const std::size_t size = static_cast<std::size_t>(width * height) * sizeof(Color);
+    if (bytes.size() - offset < size) malformed("the image '" + name + "' is truncated");
+    Image image(static_cast<int>(width), static_cast<int>(height));
+    const char* pixels = bytes.data() + offset;
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x)
+        std::memcpy(&image.at(x, y), pixels + (static_cast<std::size_t>(y) * image.width() + x) * sizeof(Color),
+                    sizeof(Color));
+    offset += size;
+    artifact.images.emplace(name, std::move(image));
   }
-  return artifact;
+  if (offset != bytes.size()) malformed("it has bytes after its last image");
+  return result;
 }
 
 }  // namespace gfxlab

@@ -1,3 +1,5 @@
+// Compiled twice, like every *_checks.cpp (module/check.h): the runner's builders set produce(),
+// the grader's set judge().
 #include "grade/check_kinds.h"
 
 #include <cmath>
@@ -7,12 +9,17 @@
 #include "core/paths.h"
 #include "core/timing.h"
 #include "image/compare.h"
+#include "modules/check_lists.h"
+#if defined(GFXLAB_CHECK_RUNNER)
 #include "module/render.h"
 #include "modules/registry.h"
+#endif
 
 namespace gfxlab {
 
 namespace {
+
+#if !defined(GFXLAB_CHECK_RUNNER)
 
 /// The checks every artifact image must pass before it is compared: finite, and no stray writes.
 std::string sanity_problem(const Artifact& a) {
@@ -33,13 +40,18 @@ std::string sanity_problem(const Artifact& a) {
   return "";
 }
 
+#endif
+
+#if defined(GFXLAB_CHECK_RUNNER)
 void record_framebuffer(const Framebuffer& fb, Artifact& a) {
   a.values["out_of_bounds_writes"] = static_cast<double>(fb.out_of_bounds_writes());
   const auto first = fb.first_out_of_bounds().value_or(std::pair{0, 0});
   a.values["first_out_of_bounds_x"] = first.first;
   a.values["first_out_of_bounds_y"] = first.second;
 }
+#endif
 
+#if !defined(GFXLAB_CHECK_RUNNER)
 const Image& artifact_image(const Artifact& a, const std::string& name) {
   const auto it = a.images.find(name);
   if (it == a.images.end()) throw InputError("the check's result has no '" + name + "' image");
@@ -58,6 +70,18 @@ std::string tolerance_text(const ValueTolerance& t) {
   if (t.relative != 0) s << " + " << t.relative << " |expected|";
   s << ")";
   return s.str();
+}
+#endif
+
+Check check_with_header(const CheckHeader& header, const std::string& backend) {
+  Check check;
+  check.name = header.name;
+  check.task = header.task;
+  check.module = header.module;
+  check.points = header.points;
+  check.visibility = header.visibility;
+  check.backend = backend;
+  return check;
 }
 
 }  // namespace
@@ -104,17 +128,12 @@ std::string side_by_side(const std::vector<std::string>& expected, const std::ve
 
 Check raster_check(const CheckHeader& header, const std::string& art,
                    std::function<void(Framebuffer&)> draw) {
-  const std::vector<std::string> expected = art_rows(art);
-  const int width = static_cast<int>(expected.at(0).size()), height = static_cast<int>(expected.size());
-  Check check;
-  check.name = header.name;
-  check.task = header.task;
-  check.module = header.module;
-  check.points = header.points;
-  check.visibility = header.visibility;
-  check.backend = "cpu";
-  check.produce = [=](ProduceContext&) {
-    Framebuffer fb(width, height, false);
+  Check check = check_with_header(header, "cpu");
+#if defined(GFXLAB_CHECK_RUNNER)
+  (void)art;
+  check.produce = [=](ProduceContext& context) {
+    Framebuffer fb(static_cast<int>(context.input("width")), static_cast<int>(context.input("height")),
+                   false);
     Stopwatch watch;
     draw(fb);
     Artifact a;
@@ -123,6 +142,11 @@ Check raster_check(const CheckHeader& header, const std::string& art,
     a.images["actual"] = fb.color;
     return a;
   };
+#else
+  (void)draw;
+  const std::vector<std::string> expected = art_rows(art);
+  const int width = static_cast<int>(expected.at(0).size()), height = static_cast<int>(expected.size());
+  check.inputs = {{"width", width}, {"height", height}};
   check.judge = [=](const Artifact& a, const JudgeContext&) {
     Verdict v;
     v.error_unit = "fraction of pixels wrong";
@@ -147,23 +171,20 @@ Check raster_check(const CheckHeader& header, const std::string& art,
     }
     return v;
   };
+#endif
   return check;
 }
 
 Check image_check(const CheckHeader& header, const std::string& backend, const std::string& scene_path,
                   const std::vector<std::string>& settings, const ImageTolerance& tolerance,
                   const std::string& golden_name) {
-  Check check;
-  check.name = header.name;
-  check.task = header.task;
-  check.module = header.module;
-  check.points = header.points;
-  check.visibility = header.visibility;
-  check.backend = backend;
-  const std::string module_number = header.module;
-  const std::string folder = find_module(module_number)->info().folder();
-  const std::string golden = "data/golden/" + folder + "/" + golden_name + ".png";
+  Check check = check_with_header(header, backend);
+  const std::string golden = "data/golden/" + module_folder(header.module) + "/" + golden_name + ".png";
   check.goldens = {golden};
+  check.files = {scene_path};
+#if defined(GFXLAB_CHECK_RUNNER)
+  (void)tolerance;
+  const std::string module_number = header.module;
   check.produce = [=](ProduceContext& context) {
     auto module = find_module(module_number);
     const Scene scene = load_scene(resolve_path(scene_path));
@@ -180,6 +201,7 @@ Check image_check(const CheckHeader& header, const std::string& backend, const s
     a.images["actual"] = std::move(out.image);
     return a;
   };
+#else
   check.judge = [=](const Artifact& a, const JudgeContext& context) {
     Verdict v;
     v.error_unit = "fraction of pixels over tolerance";
@@ -214,18 +236,15 @@ Check image_check(const CheckHeader& header, const std::string& backend, const s
     v.output = (ok ? "passed: " : "failed: ") + s.str();
     return v;
   };
+#endif
   return check;
 }
 
 Check named_values_check(const CheckHeader& h, std::function<NamedValues()> compute, NamedValues expected,
                          ValueTolerance tolerance) {
-  Check check;
-  check.name = h.name;
-  check.task = h.task;
-  check.module = h.module;
-  check.points = h.points;
-  check.visibility = h.visibility;
-  check.backend = "cpu";
+  Check check = check_with_header(h, "cpu");
+#if defined(GFXLAB_CHECK_RUNNER)
+  (void)expected, (void)tolerance;
   check.produce = [compute](ProduceContext&) {
     Artifact a;
     Stopwatch watch;
@@ -234,6 +253,8 @@ Check named_values_check(const CheckHeader& h, std::function<NamedValues()> comp
     a.values["ms"] = watch.elapsed_ms();
     return a;
   };
+#else
+  (void)compute;
   check.judge = [h, expected, tolerance](const Artifact& a, const JudgeContext&) {
     Verdict v;
     v.error_unit = "wrong values";
@@ -265,6 +286,7 @@ Check named_values_check(const CheckHeader& h, std::function<NamedValues()> comp
     }
     return v;
   };
+#endif
   return check;
 }
 

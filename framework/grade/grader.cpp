@@ -14,27 +14,13 @@
 #include "core/paths.h"
 #include "grade/artifact_io.h"
 #include "grade/sandbox.h"
-#include "module/gl_session.h"
-#include "module/implementation.h"
-#include "modules/registry.h"
+#include "modules/check_lists.h"
 
 namespace gfxlab {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-/// A GL session created only when a check's produce() asks for one.
-class LazyProduceContext final : public ProduceContext {
- public:
-  GlSession& gl() override {
-    if (!session_) session_ = std::make_unique<GlSession>();
-    return *session_;
-  }
-
- private:
-  std::unique_ptr<GlSession> session_;
-};
 
 /// Goldens read once, before any child runs, so a child cannot change what it is judged against.
 class GoldenStore final : public JudgeContext {
@@ -74,13 +60,10 @@ class GoldenStore final : public JudgeContext {
   std::map<std::string, std::string> bytes_;
 };
 
-std::string read_small_file(const fs::path& path, std::size_t limit) {
-  std::ifstream in(path, std::ios::binary);
-  std::string text(limit, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(limit));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
-  return text;
+std::string format_seconds(double seconds) {
+  std::ostringstream s;
+  s << std::setprecision(3) << seconds;
+  return s.str();
 }
 
 Verdict failed(const std::string& message) {
@@ -91,47 +74,86 @@ Verdict failed(const std::string& message) {
   return v;
 }
 
-/// Runs one check in a child and judges what it handed back.
+/// What every child may see: the check runner, the framework's shaders and the student's directory
+/// (its GLSL); each check adds its own files. The child resolves them from the same project root.
+SandboxView base_view(const GradeOptions& options) {
+  SandboxView view;
+  view.read_only = {options.runner, project_root() / "shaders"};
+  if (!options.student_dir.empty()) view.read_only.push_back(options.student_dir);
+  view.environment["GFXLAB_ROOT"] = project_root().string();
+  for (const char* name : {"ASAN_OPTIONS", "UBSAN_OPTIONS", "LSAN_OPTIONS", "LP_NUM_THREADS"})
+    if (const char* value = std::getenv(name)) view.environment[name] = value;
+  return view;
+}
+
+/// The child's command line: the runner, the check's name and its inputs.
+std::vector<std::string> runner_command(const GradeOptions& options, const Check& check) {
+  std::vector<std::string> argv = {options.runner.string(), check.name};
+  for (const auto& [name, value] : check.inputs) {
+    std::ostringstream s;
+    s.precision(17);
+    s << name << "=" << value;
+    argv.push_back(s.str());
+  }
+  return argv;
+}
+
+/// Runs one check in a child (slot `slot` of the running jobs) and judges what it sent.
 CheckResult run_isolated(const Check& check, const GradeOptions& options, const GoldenStore& goldens,
-                         bool sandboxed, int index) {
+                         const SandboxView* base, int slot) {
   CheckResult result;
   result.check = check;
-  const fs::path dir =
-      fs::temp_directory_path() / ("gfxlab-check-" + std::to_string(getpid()) + "-" + std::to_string(index));
-  std::error_code ec;
-  fs::remove_all(dir, ec);
-  fs::create_directories(dir);
   ChildLimits limits;
   limits.timeout_seconds = check.timeout_seconds > 0 ? check.timeout_seconds : options.timeout_seconds;
   limits.address_space_bytes = options.address_space_bytes;
-  const ChildOutcome outcome = run_child(
-      {current_executable().string(), "__produce", check.name, dir.string()}, dir, limits, sandboxed);
+  result.limit_seconds = limits.timeout_seconds;
+  SandboxView view;
+  if (base) {
+    view = *base;
+    for (const std::string& file : check.files) view.read_only.push_back(project_root() / file);
+  }
+  // Plain children (no sandbox) work in a scratch folder of their own.
+  const fs::path scratch =
+      fs::temp_directory_path() / ("gfxlab-check-" + std::to_string(getpid()) + "-" + std::to_string(slot));
+  std::error_code ec;
+  if (!base) fs::create_directories(scratch, ec);
+  const ChildOutcome outcome =
+      run_child(runner_command(options, check), base ? &view : nullptr, limits, slot, base ? "" : scratch.string());
+  if (!base) fs::remove_all(scratch, ec);
   result.seconds = outcome.seconds;
 
-  if (outcome.status == ChildOutcome::Status::Exited && outcome.exit_code == 0) {
+  const bool exited = outcome.status == ChildOutcome::Status::Exited;
+  if (exited && (outcome.exit_code == 0 || outcome.exit_code == 3)) {
     try {
-      const Artifact artifact = read_artifact(dir);
-      if (auto it = artifact.values.find("ms"); it != artifact.values.end()) result.render_ms = it->second;
-      result.verdict = check.judge(artifact, goldens);
-      result.verdict.score = std::clamp(result.verdict.score, 0.0, check.points);
-      result.outcome = "ok";
+      const ChildResult sent = decode_result(outcome.result, check.name);
+      if (sent.is_error) {
+        result.outcome = "threw an exception";
+        result.verdict = failed("the code under test threw an exception: " + sent.error);
+      } else if (outcome.exit_code != 0) {
+        throw InputError("the check runner sent a result but exited with status 3");
+      } else {
+        const Artifact& artifact = sent.artifact;
+        if (auto it = artifact.values.find("ms"); it != artifact.values.end()) result.render_ms = it->second;
+        result.verdict = check.judge(artifact, goldens);
+        result.verdict.score = std::clamp(result.verdict.score, 0.0, check.points);
+        result.outcome = "ok";
+      }
     } catch (const std::exception& e) {
       result.verdict = failed(std::string("could not judge the result: ") + e.what());
       result.outcome = "bad result";
     }
-  } else if (outcome.status == ChildOutcome::Status::Exited && outcome.exit_code == 3) {
-    const std::string message = read_small_file(dir / "error.txt", 2000);
-    result.outcome = "threw an exception";
-    result.verdict = failed("the code under test threw an exception: " + message);
   } else {
     result.outcome = outcome.describe();
     std::string message = "the code under test " + outcome.describe();
     if (outcome.status == ChildOutcome::Status::TimedOut)
-      message += " (an endless loop? the limit is " +
-                 std::to_string(static_cast<int>(limits.timeout_seconds)) + " s)";
+      message += " (an endless loop? the limit is " + format_seconds(limits.timeout_seconds) + " s)";
+    if (outcome.status == ChildOutcome::Status::FailedToStart)
+      message += ": the check runner " + options.runner.string() + " could not be run";
     result.verdict = failed(message);
   }
-  fs::remove_all(dir, ec);
+  if (result.near_limit())
+    result.verdict.output += "\nnote: this check took " + format_seconds(result.seconds) + " s of its " +
+                             format_seconds(limits.timeout_seconds) + " s limit";
   return result;
 }
 
@@ -155,14 +177,17 @@ double GradeRun::max_score() const {
   return total;
 }
 
+bool CheckResult::near_limit() const {
+  return limit_seconds > 0 && seconds >= 0.8 * limit_seconds;
+}
+
 std::vector<Check> select_checks(const GradeOptions& options) {
   std::vector<Check> selected;
-  for (const auto& module : all_modules()) {
-    const ModuleInfo& info = module->info();
+  for (const ModuleChecks& module : all_module_checks()) {
     if (!options.modules.empty() &&
-        std::find(options.modules.begin(), options.modules.end(), info.number) == options.modules.end())
+        std::find(options.modules.begin(), options.modules.end(), module.number) == options.modules.end())
       continue;
-    for (Check& check : module->checks()) {
+    for (Check& check : module.checks()) {
       if (options.backend != "both" && check.backend != options.backend) continue;
       const bool goldens_present =
           std::all_of(check.goldens.begin(), check.goldens.end(),
@@ -185,13 +210,24 @@ GradeRun grade(const std::vector<Check>& checks, const GradeOptions& options, st
   const char* old = std::getenv("ASAN_OPTIONS");
   setenv("ASAN_OPTIONS", (old && *old ? std::string(old) + ":" + asan : asan).c_str(), 1);
 #endif
-  run.sandboxed = options.allow_sandbox && sandbox_available();
+  const SandboxView base = base_view(options);
+  std::string why;
+  run.sandboxed = options.sandbox != SandboxMode::Off &&
+                  sandbox_works(base, {options.runner.string(), "--probe"}, why);
+  if (!run.sandboxed && options.sandbox == SandboxMode::Required)
+    throw SandboxUnavailable("cannot grade in a sandbox here: " + why +
+                             ".\nWithout it a submission could read the expected results and change the "
+                             "scores; rerun with --allow-unsandboxed only on a machine you trust the "
+                             "submission with, and the results will say it ran unsandboxed.");
   if (!run.sandboxed) {
-    run.notes.push_back(
-        options.allow_sandbox
-            ? "bubblewrap is not available here: checks run as plain child processes (limits still apply)"
-            : "sandbox switched off: checks run as plain child processes (limits still apply)");
-    progress << "note: " << run.notes.back() << "\n";
+    run.notes.push_back(options.sandbox == SandboxMode::Off
+                            ? "UNSANDBOXED: the sandbox was switched off (--no-sandbox): checks ran as plain "
+                              "child processes (limits still applied; files, network and lingering processes "
+                              "not contained)"
+                            : "UNSANDBOXED: " + why +
+                                  "; checks ran as plain child processes (--allow-unsandboxed; limits still "
+                                  "applied; files, network and lingering processes not contained)");
+    progress << "WARNING: " << run.notes.back() << "\n";
   }
   GoldenStore goldens;
   for (const Check& check : checks)
@@ -201,9 +237,9 @@ GradeRun grade(const std::vector<Check>& checks, const GradeOptions& options, st
   std::atomic<std::size_t> next{0};
   std::mutex print;
   std::size_t finished = 0;
-  auto worker = [&] {
+  auto worker = [&](int slot) {
     for (std::size_t i = next++; i < checks.size(); i = next++) {
-      CheckResult result = run_isolated(checks[i], options, goldens, run.sandboxed, static_cast<int>(i));
+      CheckResult result = run_isolated(checks[i], options, goldens, run.sandboxed ? &base : nullptr, slot);
       std::lock_guard<std::mutex> lock(print);
       ++finished;
       const bool passed = result.verdict.score >= checks[i].points && checks[i].points > 0;
@@ -212,80 +248,19 @@ GradeRun grade(const std::vector<Check>& checks, const GradeOptions& options, st
                << format_points(result.verdict.score) << "/" << format_points(checks[i].points) << "  ("
                << std::fixed << std::setprecision(2) << result.seconds << " s)" << std::defaultfloat;
       if (result.outcome != "ok") progress << "  " << result.outcome;
+      if (result.near_limit()) progress << "  NEAR THE TIME LIMIT";
       progress << std::endl;
       run.results[i] = std::move(result);
     }
   };
   std::vector<std::thread> threads;
-  for (int j = 0; j < std::max(1, options.jobs); ++j) threads.emplace_back(worker);
+  for (int j = 0; j < std::max(1, options.jobs); ++j) threads.emplace_back(worker, j);
   for (std::thread& t : threads) t.join();
 
   for (const std::string& g : goldens.restore_changed())
     run.notes.push_back("a check changed the golden " + g + "; it was restored and scores used the original");
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
-}
-
-int produce_check(const std::string& name, const fs::path& dir) {
-  try {
-    for (const auto& module : all_modules()) {
-      for (const Check& check : module->checks()) {
-        if (check.name != name) continue;
-        LazyProduceContext context;
-        write_artifact(dir, check.produce(context));
-        return 0;
-      }
-    }
-    throw UsageError("no check named '" + name + "'");
-  } catch (const std::bad_alloc&) {
-    std::ofstream(dir / "error.txt") << "std::bad_alloc: out of memory (the address-space limit is 2 GiB)";
-  } catch (const std::exception& e) {
-    std::ofstream(dir / "error.txt") << e.what();
-  } catch (...) {
-    std::ofstream(dir / "error.txt") << "an exception that is not a std::exception";
-  }
-  return 3;
-}
-
-CheckResult run_check_in_process(const Check& check) {
-  CheckResult result;
-  result.check = check;
-  GoldenStore goldens;
-  for (const std::string& g : check.goldens) goldens.load(g);
-  LazyProduceContext context;
-  const Artifact artifact = check.produce(context);
-  if (auto it = artifact.values.find("ms"); it != artifact.values.end()) result.render_ms = it->second;
-  result.verdict = check.judge(artifact, goldens);
-  result.outcome = "ok";
-  return result;
-}
-
-std::vector<fs::path> update_goldens(const GradeOptions& options) {
-  if (!is_reference_build())
-    throw UsageError(
-        std::string("--update-golden needs a build of the reference solutions (this one is built with "
-                    "GFXLAB_IMPL=") +
-        student_implementation() + ")");
-  std::vector<fs::path> written;
-  GradeOptions all = options;
-  for (const auto& module : all_modules()) {
-    const std::string& number = module->info().number;
-    if (!options.modules.empty() &&
-        std::find(options.modules.begin(), options.modules.end(), number) == options.modules.end())
-      continue;
-    LazyProduceContext context;
-    for (const Check& check : module->checks()) {
-      if (check.goldens.size() != 1) continue;
-      if (options.backend != "both" && check.backend != options.backend) continue;
-      const Artifact artifact = check.produce(context);
-      const auto it = artifact.images.find("actual");
-      if (it == artifact.images.end()) continue;
-      const fs::path path = project_root() / check.goldens.front();
-      write_png(path, it->second);
-      written.push_back(path);
-    }
-  }
-  return written;
 }
 
 }  // namespace gfxlab

@@ -1,6 +1,8 @@
 #pragma once
-// The autograder: runs each check's produce() in its own child process (sandboxed where bubblewrap
-// works), judges the artifacts in this process, and collects the results.
+// The autograder (`gfxlab-grade`): a binary that links no student code. It starts the check runner
+// (`gfxlab-check`, the only binary with student code) once per check, in a sandbox that shows it only
+// what that check needs, judges what each child sent in this process, and collects the results.
+// Nothing a child prints or writes is trusted: scores come from judge(), run here on the artifact.
 
 #include <filesystem>
 #include <map>
@@ -12,6 +14,13 @@
 
 namespace gfxlab {
 
+/// Whether children run in the bubblewrap sandbox.
+enum class SandboxMode {
+  Required,  ///< refuse to grade where the sandbox cannot start (the default)
+  Allowed,   ///< sandbox where it starts, plain child processes (loudly noted) where it cannot
+  Off,       ///< plain child processes even where it starts (tests of the fallback)
+};
+
 /// `gfxlab grade` options.
 struct GradeOptions {
   std::vector<std::string> modules;  ///< module numbers; empty: all
@@ -19,16 +28,20 @@ struct GradeOptions {
   double timeout_seconds = 10;       ///< default per-check limit (a check may set its own)
   std::size_t address_space_bytes = std::size_t{2} << 30;
   int jobs = 1;
-  bool allow_sandbox = true;  ///< false: plain child processes even where bubblewrap works
+  SandboxMode sandbox = SandboxMode::Required;
+  std::filesystem::path runner;       ///< the check runner (gfxlab-check) built with the student's code
+  std::filesystem::path student_dir;  ///< its GLSL files (module 05 on), shown read-only to each child
 };
 
 /// The result of one check.
 struct CheckResult {
   Check check;
   Verdict verdict;
-  std::string outcome;   ///< "ok", or what went wrong with the child ("crashed: SIGSEGV ...")
-  double seconds = 0;    ///< wall time of the child
-  double render_ms = 0;  ///< the render's own time, as the child measured it (not used for scoring)
+  std::string outcome;        ///< "ok", or what went wrong with the child ("crashed: SIGSEGV ...")
+  double seconds = 0;         ///< wall time of the child
+  double limit_seconds = 0;   ///< its time limit
+  double render_ms = 0;       ///< the render's own time, as the child measured it (not used for scoring)
+  bool near_limit() const;    ///< it used 80% of its time limit or more
 };
 
 /// A whole grading run.
@@ -45,19 +58,14 @@ struct GradeRun {
 /// goldens are absent (the student handout) are left out.
 std::vector<Check> select_checks(const GradeOptions& options);
 
+/// Thrown when the sandbox cannot start and options.sandbox is Required; the message says why and
+/// what to do.
+class SandboxUnavailable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// Grades `checks`, printing progress lines ("[ 3/24] 01.1 ... pass") to `progress`.
 GradeRun grade(const std::vector<Check>& checks, const GradeOptions& options, std::ostream& progress);
-
-/// The child's side: runs the check named `name` and writes its artifact into `dir`. Returns the
-/// process exit status (0, or 3 after writing the exception's message to dir/error.txt).
-int produce_check(const std::string& name, const std::filesystem::path& dir);
-
-/// Runs every check's produce() and judge() in this process (no isolation): for tests of the
-/// reference solutions and for writing goldens.
-CheckResult run_check_in_process(const Check& check);
-
-/// Renders every image check's expected image from the linked (reference) code and writes it as its
-/// golden. Throws UsageError unless this binary was built with GFXLAB_IMPL=solutions.
-std::vector<std::filesystem::path> update_goldens(const GradeOptions& options);
 
 }  // namespace gfxlab

@@ -5,7 +5,7 @@
 
 #include "core/errors.h"
 #include "core/paths.h"
-#include "modules/registry.h"
+#include "modules/check_lists.h"
 
 namespace gfxlab {
 
@@ -30,8 +30,8 @@ bool starts_with(const fs::path& path, const std::string& prefix) {
 /// The goldens of hidden checks: their expected images are the secret.
 std::set<std::string> hidden_goldens() {
   std::set<std::string> hidden;
-  for (const auto& module : all_modules())
-    for (const Check& check : module->checks())
+  for (const ModuleChecks& module : all_module_checks())
+    for (const Check& check : module.checks())
       if (check.visibility == Visibility::Hidden) hidden.insert(check.goldens.begin(), check.goldens.end());
   return hidden;
 }

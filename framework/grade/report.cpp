@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
-#include "modules/registry.h"
+#include "modules/check_lists.h"
 
 namespace gfxlab {
 
@@ -50,8 +50,8 @@ std::string number(double v, int digits = 3) {
 }
 
 std::string module_title(const std::string& number_text) {
-  for (const auto& m : all_modules())
-    if (m->info().number == number_text) return m->info().number + " " + m->info().title;
+  for (const ModuleChecks& m : all_module_checks())
+    if (m.number == number_text) return m.number + " " + m.title;
   return number_text;
 }
 
@@ -159,6 +159,8 @@ void write_results_json(const fs::path& file, const GradeRun& run) {
   print_summary(run, summary);
   for (const std::string& note : run.notes) summary << "note: " << note << "\n";
   j["output"] = summary.str();
+  // Gradescope keeps extra_data as it is: whether the run was sandboxed, and each check's time.
+  j["extra_data"] = {{"sandboxed", run.sandboxed}, {"notes", run.notes}};
   j["tests"] = nlohmann::json::array();
   for (const CheckResult& r : run.results) {
     j["tests"].push_back({{"name", r.check.name},
@@ -166,7 +168,13 @@ void write_results_json(const fs::path& file, const GradeRun& run) {
                           {"score", r.verdict.score},
                           {"max_score", r.check.points},
                           {"output", r.verdict.output},
-                          {"visibility", visibility_name(r.check.visibility)}});
+                          {"visibility", visibility_name(r.check.visibility)},
+                          {"extra_data",
+                           {{"seconds", r.seconds},
+                            {"time_limit_seconds", r.limit_seconds},
+                            {"near_time_limit", r.near_limit()},
+                            {"render_ms", r.render_ms},
+                            {"outcome", r.outcome}}}});
   }
   if (file.has_parent_path()) fs::create_directories(file.parent_path());
   std::ofstream out(file);
@@ -197,7 +205,10 @@ void print_summary(const GradeRun& run, std::ostream& out) {
     out << "  total " << number(score, 4) << " / " << number(max, 4) << "\n";
   }
   out << "score " << number(run.score(), 4) << " / " << number(run.max_score(), 4) << " in "
-      << number(run.seconds) << " s" << (run.sandboxed ? " (sandboxed)" : "") << "\n";
+      << number(run.seconds) << " s" << (run.sandboxed ? " (sandboxed)" : " (UNSANDBOXED)") << "\n";
+  std::size_t near = 0;
+  for (const CheckResult& r : run.results) near += r.near_limit() ? 1 : 0;
+  if (near > 0) out << near << " check(s) used 80% or more of their time limit (marked in the report)\n";
 }
 
 void write_report_html(const fs::path& file, const GradeRun& run) {
@@ -215,7 +226,7 @@ void write_report_html(const fs::path& file, const GradeRun& run) {
        << "figcaption{font-size:12px;text-align:center}</style></head><body>\n";
   html << "<h1>gfxlab grade report</h1>\n<p>Score <b>" << number(run.score(), 4) << " / "
        << number(run.max_score(), 4) << "</b>, " << run.results.size() << " checks in " << number(run.seconds)
-       << " s" << (run.sandboxed ? ", each in a sandboxed child process" : ", each in a child process")
+       << " s" << (run.sandboxed ? ", each in a sandboxed child process" : ", each in a child process, UNSANDBOXED")
        << ".</p>\n";
   for (const std::string& note : run.notes)
     html << "<p class=\"note\">Note: " << html_escape(note) << "</p>\n";
@@ -226,14 +237,16 @@ void write_report_html(const fs::path& file, const GradeRun& run) {
          << html_escape(module_title(module)) << ": " << number(score, 4) << " / " << number(max, 4)
          << "</h2>\n";
     html << "<h3>Error against run time</h3>\n" << plot_svg(results);
-    html << "<h3>Checks</h3>\n<table><tr><th>check</th><th>task</th><th>backend</th><th>score</th><th>run "
-            "time</th>"
+    html << "<h3>Checks</h3>\n<table><tr><th>check</th><th>task</th><th>backend</th><th>score</th><th>render "
+            "time</th><th>check time (limit)</th>"
          << "<th>error</th><th>visibility</th></tr>\n";
     for (const CheckResult* r : results)
       html << "<tr><td>" << html_escape(r->check.name) << "</td><td>" << r->check.task << "</td><td>"
            << r->check.backend << "</td><td class=\"" << (passed(*r) ? "pass" : "fail") << "\">"
            << number(r->verdict.score, 4) << " / " << number(r->check.points, 4) << "</td><td>"
-           << number(r->render_ms) << " ms</td><td>" << number(r->verdict.error) << " "
+           << number(r->render_ms) << " ms</td><td" << (r->near_limit() ? " class=\"fail\"" : "") << ">"
+           << number(r->seconds) << " s (" << number(r->limit_seconds) << " s)"
+           << (r->near_limit() ? " near the limit" : "") << "</td><td>" << number(r->verdict.error) << " "
            << html_escape(r->verdict.error_unit) << "</td><td>" << visibility_name(r->check.visibility)
            << "</td></tr>\n";
     html << "</table>\n";

@@ -1,19 +1,19 @@
 #include "grade/sandbox.h"
 
+#include <dirent.h>
 #include <fcntl.h>
+#include <grp.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <mutex>
-#include <thread>
-
-#include "core/paths.h"
-#include "module/implementation.h"
 
 namespace gfxlab {
 
@@ -27,53 +27,112 @@ constexpr bool kSanitizerBuild = true;  // ASan reserves terabytes of shadow mem
 constexpr bool kSanitizerBuild = false;
 #endif
 
+/// The first of the unprivileged uids (and gids) children run as when the grader is root.
+constexpr uid_t kFirstChildUid = 61000;
+
+/// The result channel's file descriptor in the child.
+constexpr int kResultFd = 3;
+
 std::string signal_name(int sig) {
   static const std::pair<int, const char*> names[] = {
       {SIGSEGV, "SIGSEGV"}, {SIGABRT, "SIGABRT"}, {SIGFPE, "SIGFPE"},
       {SIGILL, "SIGILL"},   {SIGBUS, "SIGBUS"},   {SIGKILL, "SIGKILL"},
-      {SIGTERM, "SIGTERM"}, {SIGTRAP, "SIGTRAP"}, {SIGXCPU, "SIGXCPU"}};
+      {SIGTERM, "SIGTERM"}, {SIGTRAP, "SIGTRAP"}, {SIGXCPU, "SIGXCPU"}, {SIGXFSZ, "SIGXFSZ"}};
   for (const auto& [number, name] : names)
     if (number == sig) return name;
   return "signal " + std::to_string(sig);
 }
 
-std::vector<std::string> sandbox_prefix(const fs::path& private_dir) {
-  std::vector<std::string> args = {"bwrap", "--ro-bind", "/",     "/",       "--dev",
-                                   "/dev",  "--proc",    "/proc", "--tmpfs", "/tmp"};
-  // The private /tmp hides anything under the real one: bring back, read-only, the executable's
-  // folder, the project tree and the student's directory (its GLSL is read at run time), wherever
-  // they are (a build, a checkout or a submission may live under /tmp).
-  for (const fs::path& keep : {current_executable().parent_path(), project_root(), student_directory()}) {
+/// The bubblewrap command line that shows the child `view` and nothing else of the host.
+std::vector<std::string> sandbox_prefix(const SandboxView& view, const ChildLimits& limits) {
+  std::vector<std::string> args = {"bwrap",           "--unshare-all",   "--unshare-user", "--disable-userns",
+                                   "--die-with-parent", "--new-session", "--clearenv",     "--ro-bind",
+                                   "/usr",            "/usr"};
+  // The merged-/usr links (/lib -> usr/lib ...), or the directories themselves on older systems.
+  for (const char* top : {"/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"}) {
     std::error_code ec;
-    const fs::path dir = fs::canonical(keep, ec);
-    if (!ec) args.insert(args.end(), {"--ro-bind-try", dir.string(), dir.string()});
+    if (fs::is_symlink(top, ec))
+      args.insert(args.end(), {"--symlink", fs::read_symlink(top, ec).string(), top});
+    else if (fs::is_directory(top, ec))
+      args.insert(args.end(), {"--ro-bind", top, top});
   }
-  args.insert(args.end(), {"--bind", private_dir.string(), private_dir.string(), "--unshare-net",
-                           "--unshare-pid", "--die-with-parent", "--new-session", "--"});
+  args.insert(args.end(), {"--ro-bind-try", "/etc/ld.so.cache", "/etc/ld.so.cache", "--dev", "/dev", "--proc",
+                           "/proc", "--size", std::to_string(limits.tmp_bytes), "--tmpfs", "/tmp"});
+  std::vector<std::string> shown;
+  for (const fs::path& p : view.read_only) {
+    std::error_code ec;
+    const fs::path canonical = fs::canonical(p, ec);
+    shown.push_back(ec ? p.string() : canonical.string());  // a missing path makes bwrap say so
+  }
+  std::sort(shown.begin(), shown.end());  // a folder before what is inside it
+  shown.erase(std::unique(shown.begin(), shown.end()), shown.end());
+  for (const std::string& p : shown) args.insert(args.end(), {"--ro-bind", p, p});
+  args.insert(args.end(), {"--setenv", "PATH", "/usr/bin:/bin", "--setenv", "HOME", "/tmp", "--setenv", "TMPDIR",
+                           "/tmp"});
+  for (const auto& [name, value] : view.environment) args.insert(args.end(), {"--setenv", name, value});
+  args.insert(args.end(), {"--chdir", "/tmp", "--"});
   return args;
 }
 
-/// In the forked child: limits, output files, then exec. Only async-signal-safe calls after fork.
-[[noreturn]] void exec_child(const std::vector<std::string>& argv, const fs::path& private_dir,
-                             const ChildLimits& limits) {
+/// How many tasks (processes and threads) `uid` runs now: RLIMIT_NPROC counts them all.
+std::size_t tasks_of(uid_t uid) {
+  std::size_t count = 0;
+  DIR* proc = opendir("/proc");
+  if (!proc) return 0;
+  while (const dirent* entry = readdir(proc)) {
+    if (entry->d_name[0] < '0' || entry->d_name[0] > '9') continue;
+    const std::string task_dir = std::string("/proc/") + entry->d_name + "/task";
+    struct stat st {};
+    if (stat(task_dir.c_str(), &st) != 0 || st.st_uid != uid) continue;
+    if (DIR* tasks = opendir(task_dir.c_str())) {
+      while (const dirent* t = readdir(tasks)) count += t->d_name[0] != '.';
+      closedir(tasks);
+    }
+  }
+  closedir(proc);
+  return count;
+}
+
+/// In the forked child: limits, user, pipes, then exec. Only async-signal-safe calls after fork.
+[[noreturn]] void exec_child(char* const* argv, const ChildLimits& limits, rlim_t max_processes, uid_t run_as,
+                             const char* working_directory, const int out_fd, const int err_fd,
+                             const int result_fd) {
   setpgid(0, 0);
+  if (*working_directory != '\0' && chdir(working_directory) != 0) _exit(126);
   if (!kSanitizerBuild) {
     const rlimit as{limits.address_space_bytes, limits.address_space_bytes};
     setrlimit(RLIMIT_AS, &as);
   }
-  const rlimit no_core{0, 0};
+  const rlimit no_core{0, 0}, nproc{max_processes, max_processes},
+      fsize{limits.max_file_bytes, limits.max_file_bytes};
   setrlimit(RLIMIT_CORE, &no_core);
-  const int out = open((private_dir / "stdout.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-  const int err = open((private_dir / "stderr.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  setrlimit(RLIMIT_NPROC, &nproc);
+  setrlimit(RLIMIT_FSIZE, &fsize);
   const int null_in = open("/dev/null", O_RDONLY);
-  if (out >= 0) dup2(out, 1);
-  if (err >= 0) dup2(err, 2);
-  if (null_in >= 0) dup2(null_in, 0);
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  execvp(args[0], args.data());
+  if (null_in < 0 || dup2(null_in, 0) < 0 || dup2(out_fd, 1) < 0 || dup2(err_fd, 2) < 0 ||
+      dup2(result_fd, kResultFd) < 0)
+    _exit(126);
+  close_range(kResultFd + 1, ~0U, 0);
+  if (run_as != 0 && (setgroups(0, nullptr) != 0 || setgid(run_as) != 0 || setuid(run_as) != 0)) _exit(126);
+  execvp(argv[0], argv);
   _exit(127);
+}
+
+/// Reads what is there on `fd` into `into` (up to `keep` bytes; the rest is read and dropped).
+/// Returns false at end of file or on an error other than "try again".
+bool drain(int fd, std::string& into, std::size_t keep, bool& over) {
+  char buffer[65536];
+  for (;;) {
+    const ssize_t n = read(fd, buffer, sizeof buffer);
+    if (n > 0) {
+      const std::size_t room = keep > into.size() ? keep - into.size() : 0;
+      into.append(buffer, std::min<std::size_t>(room, static_cast<std::size_t>(n)));
+      if (static_cast<std::size_t>(n) > room) over = true;
+      continue;
+    }
+    if (n < 0 && (errno == EAGAIN || errno == EINTR)) return true;
+    return false;
+  }
 }
 
 }  // namespace
@@ -89,6 +148,8 @@ std::string ChildOutcome::describe() const {
       std::snprintf(text, sizeof text, "timed out after %.3g s (killed)", seconds);
       return text;
     }
+    case Status::ResultTooLarge:
+      return "sent a result larger than the limit (killed)";
     case Status::FailedToStart:
       return "could not be started";
   }
@@ -99,67 +160,108 @@ fs::path current_executable() {
   return fs::read_symlink("/proc/self/exe");
 }
 
-bool sandbox_available() {
-  static std::once_flag once;
-  static bool available = false;
-  std::call_once(once, [] {
-    const fs::path dir = fs::temp_directory_path() / ("gfxlab-probe-" + std::to_string(getpid()));
-    fs::create_directories(dir);
-    std::vector<std::string> argv = sandbox_prefix(dir);
-    argv.push_back("/bin/true");
-    const ChildOutcome probe = run_child(argv, dir, ChildLimits{5, std::size_t{1} << 30}, false);
-    available = probe.status == ChildOutcome::Status::Exited && probe.exit_code == 0;
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  });
-  return available;
-}
-
-ChildOutcome run_child(const std::vector<std::string>& command, const fs::path& private_dir,
-                       const ChildLimits& limits, bool sandboxed) {
+ChildOutcome run_child(const std::vector<std::string>& command, const SandboxView* view,
+                       const ChildLimits& limits, int slot, const std::string& working_directory) {
   std::vector<std::string> argv;
-  if (sandboxed) argv = sandbox_prefix(private_dir);
+  if (view) argv = sandbox_prefix(*view, limits);
   argv.insert(argv.end(), command.begin(), command.end());
+  std::vector<char*> c_argv;
+  for (std::string& a : argv) c_argv.push_back(a.data());
+  c_argv.push_back(nullptr);
+
+  const bool root = geteuid() == 0;
+  const uid_t run_as = root ? kFirstChildUid + static_cast<uid_t>(std::max(0, slot)) : 0;
+  const rlim_t max_processes = root ? limits.max_processes : tasks_of(getuid()) + limits.max_processes;
+
+  if (root && !working_directory.empty() && chown(working_directory.c_str(), run_as, run_as) != 0) {
+    // Not fatal: the child then works in a folder it cannot write.
+  }
 
   ChildOutcome outcome;
+  int pipes[3][2];  // stdout, stderr, result
+  for (auto& p : pipes)
+    if (pipe2(p, O_CLOEXEC) != 0) return outcome;
   const auto start = std::chrono::steady_clock::now();
   const pid_t pid = fork();
-  if (pid < 0) return outcome;
-  if (pid == 0) exec_child(argv, private_dir, limits);
+  if (pid == 0) {
+    // dup2 clears O_CLOEXEC on the copies the child keeps.
+    exec_child(c_argv.data(), limits, max_processes, run_as, working_directory.c_str(), pipes[0][1], pipes[1][1],
+               pipes[2][1]);
+  }
+  for (auto& p : pipes) close(p[1]);
+  if (pid < 0) {
+    for (auto& p : pipes) close(p[0]);
+    return outcome;
+  }
   setpgid(pid, pid);  // also in the parent, so killpg works however the race goes
+  for (auto& p : pipes) fcntl(p[0], F_SETFL, O_NONBLOCK);
 
   const auto deadline = start + std::chrono::duration<double>(limits.timeout_seconds);
+  std::string* targets[3] = {&outcome.stdout_text, &outcome.stderr_text, &outcome.result};
+  const std::size_t keeps[3] = {limits.kept_output_bytes, limits.kept_output_bytes, limits.result_bytes};
+  bool open[3] = {true, true, true}, over[3] = {false, false, false};
   int status = 0;
-  auto pause = std::chrono::microseconds(200);
-  for (;;) {
-    const pid_t done = waitpid(pid, &status, WNOHANG);
-    if (done == pid) break;
-    if (std::chrono::steady_clock::now() >= deadline) {
+  bool exited = false, timed_out = false;
+  while (!exited) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline || over[2]) {
+      timed_out = !over[2];
       killpg(pid, SIGKILL);
       kill(pid, SIGKILL);
       waitpid(pid, &status, 0);
-      outcome.status = ChildOutcome::Status::TimedOut;
-      outcome.seconds = limits.timeout_seconds;
-      return outcome;
+      break;
     }
-    std::this_thread::sleep_for(pause);
-    pause = std::min(pause * 2, std::chrono::microseconds(5000));
+    pollfd fds[3];
+    int count = 0;
+    int index[3];
+    for (int i = 0; i < 3; ++i)
+      if (open[i]) {
+        fds[count] = {pipes[i][0], POLLIN, 0};
+        index[count++] = i;
+      }
+    const auto wait_ms = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now).count();
+    poll(fds, static_cast<nfds_t>(count), static_cast<int>(std::clamp<long long>(wait_ms, 1, 20)));
+    for (int k = 0; k < count; ++k)
+      if (fds[k].revents) open[index[k]] = drain(fds[k].fd, *targets[index[k]], keeps[index[k]], over[index[k]]);
+    exited = waitpid(pid, &status, WNOHANG) == pid;
   }
-  killpg(pid, SIGKILL);  // anything it left behind in its group
+  if (exited) killpg(pid, SIGKILL);  // anything it left behind in its group
+  for (int i = 0; i < 3; ++i) {
+    if (open[i]) drain(pipes[i][0], *targets[i], keeps[i], over[i]);  // what it wrote before it ended
+    close(pipes[i][0]);
+  }
   outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (WIFSIGNALED(status)) {
+  if (over[2]) {
+    outcome.status = ChildOutcome::Status::ResultTooLarge;
+    outcome.result.clear();
+  } else if (timed_out) {
+    outcome.status = ChildOutcome::Status::TimedOut;
+    outcome.seconds = limits.timeout_seconds;
+  } else if (WIFSIGNALED(status)) {
     outcome.status = ChildOutcome::Status::Signaled;
     outcome.signal = WTERMSIG(status);
   } else {
     outcome.status = ChildOutcome::Status::Exited;
     outcome.exit_code = WEXITSTATUS(status);
-    if (sandboxed && outcome.exit_code > 128) {  // bwrap reports its child's signal as 128 + n
+    if (view && outcome.exit_code > 128) {  // bwrap reports its child's signal as 128 + n
       outcome.status = ChildOutcome::Status::Signaled;
       outcome.signal = outcome.exit_code - 128;
     }
-    if (outcome.exit_code == 127) outcome.status = ChildOutcome::Status::FailedToStart;
+    if (outcome.exit_code == 127 || outcome.exit_code == 126) outcome.status = ChildOutcome::Status::FailedToStart;
   }
   return outcome;
+}
+
+bool sandbox_works(const SandboxView& view, const std::vector<std::string>& probe_argv, std::string& why) {
+  const ChildOutcome probe = run_child(probe_argv, &view, ChildLimits{10, std::size_t{2} << 30});
+  if (probe.status == ChildOutcome::Status::Exited && probe.exit_code == 0) return true;
+  std::string said = probe.stderr_text.substr(0, 400);
+  while (!said.empty() && (said.back() == '\n' || said.back() == '\r')) said.pop_back();
+  if (probe.status == ChildOutcome::Status::FailedToStart && said.empty())
+    why = "bubblewrap (bwrap) could not be started: is it installed? (Debian: apt-get install bubblewrap)";
+  else
+    why = "bubblewrap could not run the check runner (" + probe.describe() + ")" + (said.empty() ? "" : ": " + said);
+  return false;
 }
 
 }  // namespace gfxlab

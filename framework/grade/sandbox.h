@@ -1,9 +1,20 @@
 #pragma once
-// Running one check's child process with a wall-clock limit, an address-space limit and, where
-// bubblewrap works, a sandbox: the whole file system read-only except a private directory, a private
-// /tmp, no network, its own process namespace.
+// Running one check's child process: a wall-clock limit, resource limits and, where bubblewrap can
+// start, a sandbox that shows the child only what its check needs.
+//
+// Inside the sandbox the child sees, read-only: /usr (libraries, Mesa), the dynamic linker's cache,
+// and the paths the grader names (the check runner, the framework's shaders, its own scene, the
+// student's directory); a private /dev, /proc and a sized tmpfs /tmp, its only writable place. It has
+// its own user, PID, network, IPC, UTS and cgroup namespaces (no network, no host socket), cannot make
+// further user namespaces, runs with a cleared environment and, when the grader runs as root, as an
+// unprivileged user. When it ends, or at its time limit, everything it started is killed with it.
+//
+// The child hands its result back on file descriptor 3 (a pipe the grader reads, capped in size),
+// never through a file; its stdout and stderr are pipes too, drained and capped.
 
+#include <cstddef>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -13,26 +24,47 @@ namespace gfxlab {
 struct ChildLimits {
   double timeout_seconds = 10;
   std::size_t address_space_bytes = std::size_t{2} << 30;  ///< 2 GiB; not applied in sanitizer builds
+  std::size_t max_processes = 128;  ///< RLIMIT_NPROC, threads included (see run_child)
+  std::size_t max_file_bytes = std::size_t{64} << 20;    ///< RLIMIT_FSIZE: the largest file it may write
+  std::size_t tmp_bytes = std::size_t{64} << 20;         ///< the size of its /tmp (sandbox only)
+  std::size_t result_bytes = std::size_t{96} << 20;      ///< the most it may send on file descriptor 3
+  std::size_t kept_output_bytes = std::size_t{16} << 10;  ///< stdout / stderr kept (the rest is drained)
 };
 
-/// How a child ended.
+/// What a sandboxed child may see besides the system's libraries: paths shown read-only at the same
+/// place, and environment variables passed in (everything else is cleared).
+struct SandboxView {
+  std::vector<std::filesystem::path> read_only;
+  std::map<std::string, std::string> environment;
+};
+
+/// How a child ended, and what it sent.
 struct ChildOutcome {
-  enum class Status { Exited, Signaled, TimedOut, FailedToStart } status = Status::FailedToStart;
+  enum class Status { Exited, Signaled, TimedOut, FailedToStart, ResultTooLarge } status = Status::FailedToStart;
   int exit_code = 0;  ///< Exited
   int signal = 0;     ///< Signaled
   double seconds = 0;
+  std::string result;        ///< the bytes it wrote to file descriptor 3
+  std::string stdout_text;   ///< the first ChildLimits::kept_output_bytes of its stdout
+  std::string stderr_text;   ///< and of its stderr
   /// One line: "exited with status 3", "crashed: SIGSEGV (Segmentation fault)", "timed out after 10 s".
   std::string describe() const;
 };
 
-/// True when `bwrap` is installed and can start a sandbox here (probed once per process).
-bool sandbox_available();
+/// Runs `argv` as a child with `limits`, inside a bubblewrap sandbox showing `view` when `view` is
+/// not null, or as a plain child process (limits, its own process group, nothing else) when it is.
+/// When this process runs as root, the child runs as the unprivileged uid and gid 61000 + `slot`,
+/// so that children running at once (one slot each) do not share a process limit; otherwise the
+/// process limit counts on top of what the user already runs. The child is killed at its time limit,
+/// and with it everything it started (in the sandbox, its whole PID namespace). A plain child starts in
+/// `working_directory` when it is given (a sandboxed one in its /tmp).
+ChildOutcome run_child(const std::vector<std::string>& argv, const SandboxView* view, const ChildLimits& limits,
+                       int slot = 0, const std::string& working_directory = "");
 
-/// Runs `argv` as a child with `limits`. Its stdout and stderr go to files in `private_dir`, the only
-/// place it may write when `sandboxed`. The child is killed (with its whole process group) at the
-/// time limit.
-ChildOutcome run_child(const std::vector<std::string>& argv, const std::filesystem::path& private_dir,
-                       const ChildLimits& limits, bool sandboxed);
+/// Whether a sandbox showing `view` starts here and runs `probe_argv` to a clean exit (a check runner's
+/// `--probe`). On failure `why` says what went wrong (bubblewrap missing, no user namespaces, a path
+/// the unprivileged user cannot read ...).
+bool sandbox_works(const SandboxView& view, const std::vector<std::string>& probe_argv, std::string& why);
 
 /// The path of the running executable (/proc/self/exe).
 std::filesystem::path current_executable();

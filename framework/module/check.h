@@ -1,12 +1,22 @@
 #pragma once
 // A graded check: the one way every module writes one.
 //
-// A check has two halves that never meet in one process:
-//  - produce() runs in a child process (sandboxed where the machine allows): it calls the student's
-//    code and hands back an Artifact, images and numbers only;
-//  - judge() runs in the grader: it validates the artifact against the expectation (an ASCII-art
-//    pixel set, a golden image, exact values) and computes the score. Nothing the child prints,
-//    and no verdict of the child's, is ever used.
+// A check has two halves that never meet in one binary:
+//  - produce() runs in the check runner (`gfxlab-check`, the only binary that links student code), in
+//    a sandboxed child process: it calls the student's code and hands back an Artifact, images and
+//    numbers only;
+//  - judge() runs in the grader (`gfxlab-grade`, which links no student code): it validates the
+//    artifact against the expectation (an ASCII-art pixel set, a golden image, exact values) and
+//    computes the score. Nothing the child prints, and no verdict of the child's, is ever used.
+//
+// Each check is still written once, in its module's *_checks.cpp, with its inputs beside what it
+// expects; that file is compiled twice (framework/CMakeLists.txt):
+//  - for the check runner and the student's tools, with GFXLAB_CHECK_RUNNER defined: every check has
+//    its produce() and no judge(), and no expected value, art or reference computation is compiled in;
+//  - for the grader, without it: every check has its judge() and no produce(), and no student
+//    function is referenced, so the grader links without any.
+// GFXLAB_RUNS(...) keeps its argument only in the runner's compilation and GFXLAB_EXPECTS(...) only in
+// the grader's; the other side sees `{}` in its place (an empty value, or an empty statement).
 
 #include <functional>
 #include <map>
@@ -15,9 +25,26 @@
 
 #include "image/image.h"
 
+#if defined(GFXLAB_CHECK_RUNNER)
+#define GFXLAB_RUNS(...) __VA_ARGS__
+#define GFXLAB_EXPECTS(...) \
+  {}
+#else
+#define GFXLAB_RUNS(...) \
+  {}
+#define GFXLAB_EXPECTS(...) __VA_ARGS__
+#endif
+
 namespace gfxlab {
 
 class GlSession;
+
+/// True in the check runner's compilation of the checks (see above), false in the grader's.
+#if defined(GFXLAB_CHECK_RUNNER)
+inline constexpr bool kCheckRunnerSide = true;
+#else
+inline constexpr bool kCheckRunnerSide = false;
+#endif
 
 /// Who sees a check's result on Gradescope.
 enum class Visibility { Visible, Hidden, AfterDueDate };
@@ -46,12 +73,18 @@ struct Verdict {
   std::string error_unit;           ///< e.g. "mean abs (8-bit steps)", "wrong pixels"
 };
 
-/// What produce() may use: a GL context, created only when a check asks for one.
+/// Numbers the grader hands a check's child on its command line: the inputs that follow from the
+/// expectation's shape (a raster check's framebuffer size), so the runner need not hold the expectation.
+using CheckInputs = std::map<std::string, double>;
+
+/// What produce() may use: a GL context, created only when a check asks for one, and the check's inputs.
 class ProduceContext {
  public:
   virtual ~ProduceContext() = default;
   /// The headless GL session (created on first use).
   virtual GlSession& gl() = 0;
+  /// The input `name` the grader passed (Check::inputs); throws InputError when it is missing.
+  virtual double input(const std::string& name) const = 0;
 };
 
 /// What judge() may use: golden images, read by the grader before any child ran.
@@ -71,9 +104,12 @@ struct Check {
   double points = 0;
   Visibility visibility = Visibility::Visible;
   double timeout_seconds = 0;  ///< 0: the grader's default (10 s, or --timeout)
-  std::function<Artifact(ProduceContext&)> produce;
-  std::function<Verdict(const Artifact&, const JudgeContext&)> judge;
+  std::function<Artifact(ProduceContext&)> produce;                    ///< the runner's side only
+  std::function<Verdict(const Artifact&, const JudgeContext&)> judge;  ///< the grader's side only
   std::vector<std::string> goldens;  ///< golden images judge() reads (relative to the project root)
+  CheckInputs inputs;                ///< set by the grader's side, passed to the child (see CheckInputs)
+  /// Project files the child reads (its scene), made visible in its sandbox; shaders/ always is.
+  std::vector<std::string> files;
 };
 
 }  // namespace gfxlab

@@ -10,7 +10,6 @@
 
 #include "core/stage_log.h"
 #include "image/image.h"
-#include "module/check.h"
 #include "module/parameters.h"
 #include "scene/scene.h"
 
@@ -83,8 +82,6 @@ class Module {
   /// GL version: draws into `target` (bound, viewport set, cleared to the background). `gl` holds the
   /// current context and its shader cache.
   virtual void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) = 0;
-  /// The module's graded checks (see module/check.h), in task order.
-  virtual std::vector<Check> checks() const { return {}; }
   /// The GL render target this request needs (sample count, supersampling scale, depth format).
   virtual TargetLayout gl_target(const RenderRequest& request) const {
     (void)request;

@@ -12,7 +12,7 @@
 #include "grade/check_kinds.h"
 #include "modules/barycentrics.h"
 #include "modules/barycentrics_pipeline.h"
-#include "modules/registry.h"
+#include "modules/check_lists.h"
 #include "modules/triangles.h"
 
 namespace gfxlab {

@@ -104,7 +104,6 @@ class BarycentricsModule final : public Module {
     glViewport(0, 0, width, height);
   }
 
-  std::vector<Check> checks() const override { return barycentrics_checks(); }
 
   std::optional<Image> ground_truth(const RenderRequest& request) const override {
     const ClipScene scene =

@@ -1,10 +1,11 @@
-// Module 01's graded checks: which task each tests, its points and its expectation.
+// Module 01's graded checks: which task each tests, its points, what it runs (GFXLAB_RUNS: the
+// check runner's side) and what it expects (GFXLAB_EXPECTS: the grader's side); see module/check.h.
 #include <cmath>
 #include <limits>
 
 #include "grade/check_kinds.h"
+#include "modules/check_lists.h"
 #include "modules/dda_lines.h"
-#include "modules/registry.h"
 
 namespace gfxlab {
 
@@ -38,8 +39,8 @@ std::vector<Line> extreme_lines() {
 }
 
 void add_cpu_checks(std::vector<Check>& checks, const std::string& task, const std::string& algorithm,
-                    DrawLine draw, const char* shallow, const char* steep, const char* tie,
-                    const char* extremes) {
+                    DrawLine draw, const std::string& shallow, const std::string& steep,
+                    const std::string& tie, const std::string& extremes) {
   checks.push_back(raster_check(header(task, 4, algorithm + ": shallow line, pixel centre to centre"),
                                 shallow, drawing(draw, {white(1.5f, 1.5f, 6.5f, 3.5f)})));
   checks.push_back(raster_check(header(task, 4, algorithm + ": steep line drawn right to left, downwards"),
@@ -54,7 +55,7 @@ void add_cpu_checks(std::vector<Check>& checks, const std::string& task, const s
 
 /// extreme_lines() as DDA and Bresenham draw them (both endpoints drawn; the zero-length line is one
 /// pixel; the NaN line is skipped; the billion-pixel row fills the framebuffer's width).
-const char* const kExtremesDrawnByDdaAndBresenham = R"(
+const std::string kExtremesDrawnByDdaAndBresenham = GFXLAB_EXPECTS(R"(
       ................
       ################
       ................
@@ -66,7 +67,7 @@ const char* const kExtremesDrawnByDdaAndBresenham = R"(
       #...........#...
       #...............
       #.#############.
-      ................)";
+      ................)");
 
 }  // namespace
 
@@ -78,26 +79,26 @@ std::vector<Check> dda_lines_checks() {
   const ImageTolerance gl_tolerance{1, 0.0};
 
   // 01.1 DDA: v = 1, 1.4, 1.8, 2.2, 2.6, 3.0 rounded; steep lines swap x and y; ties round up.
-  add_cpu_checks(checks, "01.1", "dda", dda_lines::draw_line_dda, R"(
+  add_cpu_checks(checks, "01.1", "dda", GFXLAB_RUNS(dda_lines::draw_line_dda), GFXLAB_EXPECTS(R"(
       ........
       .....##.
       ...##...
       .##.....
-      ........)",
-                 R"(
+      ........)"),
+                 GFXLAB_EXPECTS(R"(
       .....#.
       ....#..
       ....#..
       ...#...
       ...#...
-      ..#....)",
-                 R"(
+      ..#....)"),
+                 GFXLAB_EXPECTS(R"(
       ...##
       .##..
       #....
       .....
       .##..
-      #....)",
+      #....)"),
                  kExtremesDrawnByDdaAndBresenham);
   checks.push_back(image_check(header("01.1", 4, "dda: star scene (cpu)"), "cpu", dir + "star.json",
                                {"algorithm=dda"}, exact, "star-cpu-dda"));
@@ -105,26 +106,26 @@ std::vector<Check> dda_lines_checks() {
                                dir + "clipped.json", {"algorithm=dda"}, exact, "clipped-cpu-dda"));
 
   // 01.2 Bresenham: the same as DDA except at ties (D == 0 does not advance).
-  add_cpu_checks(checks, "01.2", "bresenham", dda_lines::draw_line_bresenham, R"(
+  add_cpu_checks(checks, "01.2", "bresenham", GFXLAB_RUNS(dda_lines::draw_line_bresenham), GFXLAB_EXPECTS(R"(
       ........
       .....##.
       ...##...
       .##.....
-      ........)",
-                 R"(
+      ........)"),
+                 GFXLAB_EXPECTS(R"(
       .....#.
       ....#..
       ....#..
       ...#...
       ...#...
-      ..#....)",
-                 R"(
+      ..#....)"),
+                 GFXLAB_EXPECTS(R"(
       ....#
       ..##.
       ##...
       .....
       ..#..
-      ##...)",
+      ##...)"),
                  kExtremesDrawnByDdaAndBresenham);
   checks.push_back(image_check(header("01.2", 4, "bresenham: star scene (cpu)"), "cpu", dir + "star.json",
                                {"algorithm=bresenham"}, exact, "star-cpu-bresenham"));
@@ -134,26 +135,26 @@ std::vector<Check> dda_lines_checks() {
 
   // 01.3 diamond exit: half-open at the end; a zero-length line draws nothing; llvmpipe's quirks.
   checks.push_back(raster_check(header("01.3", 3, "diamond: half-open at the end, zero length draws nothing"),
-                                R"(
+                                GFXLAB_EXPECTS(R"(
       .......
       .####..
       .......
-      .......)",
-                                drawing(dda_lines::draw_line_diamond_exit,
+      .......)"),
+                                drawing(GFXLAB_RUNS(dda_lines::draw_line_diamond_exit),
                                         {white(1.5f, 2.5f, 5.5f, 2.5f), white(3.5f, 0.5f, 3.5f, 0.5f)})));
-  checks.push_back(raster_check(header("01.3", 3, "diamond: vertical downwards, row boundary (llvmpipe)"), R"(
+  checks.push_back(raster_check(header("01.3", 3, "diamond: vertical downwards, row boundary (llvmpipe)"),
+                                GFXLAB_EXPECTS(R"(
       ........
       ........
       .#......
       .#......
       .#......
       ..######
-      ........)",
-                                drawing(dda_lines::draw_line_diamond_exit,
+      ........)"),
+                                drawing(GFXLAB_RUNS(dda_lines::draw_line_diamond_exit),
                                         {white(1.5f, 5.5f, 1.5f, 1.5f), white(2.0f, 2.0f, 8.0f, 2.0f)})));
-  checks.push_back(
-      raster_check(header("01.3", 3, "diamond: extreme lines (1e9 off screen, NaN, slopes 1e-6, 1e6)"),
-                   R"(
+  checks.push_back(raster_check(
+      header("01.3", 3, "diamond: extreme lines (1e9 off screen, NaN, slopes 1e-6, 1e6)"), GFXLAB_EXPECTS(R"(
       ................
       ################
       ................
@@ -165,8 +166,8 @@ std::vector<Check> dda_lines_checks() {
       #...........#...
       #...............
       #.############..
-      ................)",
-                   drawing(dda_lines::draw_line_diamond_exit, extreme_lines())));
+      ................)"),
+      drawing(GFXLAB_RUNS(dda_lines::draw_line_diamond_exit), extreme_lines())));
   for (const char* scene : {"octants", "solid", "interpolated", "star", "clipped", "subpixel"}) {
     const Visibility visibility = std::string(scene) == "subpixel" ? Visibility::Hidden : Visibility::Visible;
     checks.push_back(image_check(

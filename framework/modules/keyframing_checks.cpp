@@ -1,5 +1,5 @@
 // Module 08's graded checks: which task each tests, its points and its expectation.
-#include "modules/keyframing_checks.h"
+#include "modules/check_lists.h"
 
 #include <cmath>
 #include <limits>

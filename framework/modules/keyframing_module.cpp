@@ -7,7 +7,6 @@
 #include "gl/render_target.h"
 #include "module/gl_session.h"
 #include "modules/keyframing.h"
-#include "modules/keyframing_checks.h"
 #include "modules/keyframing_pipeline.h"
 #include "modules/keyframing_truth.h"
 #include "modules/registry.h"
@@ -118,7 +117,6 @@ class KeyframingModule final : public Module {
             request.log);
   }
 
-  std::vector<Check> checks() const override { return keyframing_checks(); }
 
   /// The analytic motions' exact pose at `time`, drawn by the framework (scenes with `motions` only).
   std::optional<Image> ground_truth(const RenderRequest& request) const override {

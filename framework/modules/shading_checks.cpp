@@ -7,7 +7,7 @@
 
 #include "core/timing.h"
 #include "grade/check_kinds.h"
-#include "modules/registry.h"
+#include "modules/check_lists.h"
 #include "modules/shading.h"
 #include "modules/shading_truth.h"
 

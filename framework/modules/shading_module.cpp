@@ -114,7 +114,6 @@ class ShadingModule final : public Module {
     glViewport(0, 0, width, height);
   }
 
-  std::vector<Check> checks() const override { return shading_checks(); }
 
   /// Per-pixel shading of the exact sphere (shading_truth.h) for scenes with one uv_sphere.
   std::optional<Image> ground_truth(const RenderRequest& request) const override {

@@ -8,7 +8,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "grade/check_kinds.h"
-#include "modules/registry.h"
+#include "modules/check_lists.h"
 #include "modules/shadow_maps.h"
 #include "modules/shadow_maps_pipeline.h"
 #include "modules/shadow_maps_truth.h"

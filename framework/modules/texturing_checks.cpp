@@ -5,7 +5,7 @@
 
 #include "core/timing.h"
 #include "grade/check_kinds.h"
-#include "modules/registry.h"
+#include "modules/check_lists.h"
 #include "modules/texturing.h"
 #include "modules/texturing_scene.h"
 

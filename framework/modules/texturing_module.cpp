@@ -249,7 +249,6 @@ class TexturingModule final : public Module {
     glViewport(0, 0, width, height);
   }
 
-  std::vector<Check> checks() const override { return texturing_checks(); }
 
   TargetLayout gl_target(const RenderRequest& request) const override {
     TargetLayout layout;

@@ -5,7 +5,7 @@
 #include "core/errors.h"
 #include "core/timing.h"
 #include "grade/check_kinds.h"
-#include "modules/registry.h"
+#include "modules/check_lists.h"
 #include "modules/triangles.h"
 
 namespace gfxlab {

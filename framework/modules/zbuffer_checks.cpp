@@ -5,7 +5,7 @@
 
 #include "core/timing.h"
 #include "grade/check_kinds.h"
-#include "modules/registry.h"
+#include "modules/check_lists.h"
 #include "modules/zbuffer.h"
 
 namespace gfxlab {

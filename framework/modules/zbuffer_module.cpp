@@ -180,7 +180,6 @@ class ZbufferModule final : public Module {
     glViewport(0, 0, width, height);
   }
 
-  std::vector<Check> checks() const override { return zbuffer_checks(); }
 
   TargetLayout gl_target(const RenderRequest& request) const override {
     TargetLayout layout;

@@ -1,0 +1,107 @@
+// gfxlab-grade: the autograder. It links no student code: it starts the check runner built with the
+// student's code (gfxlab-check, beside it unless --runner names another) once per check in a sandbox,
+// judges each artifact itself, and writes results.json (Gradescope's format) and report.html.
+// `gfxlab grade` hands over to it; Gradescope's run_autograder and the GitHub Classroom workflow run it.
+#include <iostream>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "core/errors.h"
+#include "grade/grader.h"
+#include "grade/report.h"
+#include "grade/sandbox.h"
+#include "modules/check_lists.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Options {
+  std::string modules;
+  std::string backend = "both";
+  std::string out_dir = "gfxlab-out/grade";
+  std::string runner;
+  std::string student_dir = GFXLAB_DEFAULT_STUDENT_DIR;
+  double timeout = 10;
+  int jobs = 1;
+  bool allow_unsandboxed = false;
+  bool no_sandbox = false;
+};
+
+gfxlab::GradeOptions to_grade_options(const Options& o) {
+  gfxlab::GradeOptions g;
+  std::stringstream list(o.modules);
+  for (std::string item; std::getline(list, item, ',');)
+    if (!item.empty()) g.modules.push_back(gfxlab::module_number(item));  // "1" -> "01"; unknown: UsageError
+  g.backend = o.backend;
+  g.timeout_seconds = o.timeout;
+  g.jobs = o.jobs;
+  g.sandbox = o.no_sandbox          ? gfxlab::SandboxMode::Off
+              : o.allow_unsandboxed ? gfxlab::SandboxMode::Allowed
+                                    : gfxlab::SandboxMode::Required;
+  g.runner = o.runner.empty() ? gfxlab::current_executable().parent_path() / "gfxlab-check" : fs::path(o.runner);
+  g.runner = fs::absolute(g.runner);
+  if (!fs::is_regular_file(g.runner))
+    throw gfxlab::UsageError("no check runner at " + g.runner.string() +
+                             " (build the gfxlab-check target, or name one with --runner)");
+  g.student_dir = o.student_dir.empty() ? fs::path() : fs::absolute(o.student_dir);
+  return g;
+}
+
+int grade(const Options& o) {
+  const gfxlab::GradeOptions options = to_grade_options(o);
+  const std::vector<gfxlab::Check> checks = gfxlab::select_checks(options);
+  std::cout << "grading " << checks.size() << " checks (runner " << options.runner.string() << ", backend "
+            << o.backend << ", " << o.jobs << " job" << (o.jobs == 1 ? "" : "s") << ", " << o.timeout
+            << " s per check)\n";
+  const gfxlab::GradeRun run = gfxlab::grade(checks, options, std::cout);
+  std::cout << "\n";
+  gfxlab::print_summary(run, std::cout);
+  const fs::path dir = o.out_dir;
+  gfxlab::write_results_json(dir / "results.json", run);
+  gfxlab::write_report_html(dir / "report.html", run);
+  std::cout << "wrote " << (dir / "results.json").string() << " and " << (dir / "report.html").string() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"gfxlab-grade: the autograder (every check in its own sandboxed child process)"};
+  Options o;
+  app.add_option("--modules", o.modules, "comma-separated modules (default: all)");
+  app.add_option("--backend", o.backend, "cpu, gl or both")
+      ->check(CLI::IsMember({"cpu", "gl", "both"}))
+      ->capture_default_str();
+  app.add_option("--out,-o", o.out_dir, "directory for results.json and report.html")->capture_default_str();
+  app.add_option("--timeout", o.timeout, "seconds per check (a check may set its own)")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+  app.add_option("--jobs,-j", o.jobs, "checks run at once")->check(CLI::Range(1, 64))->capture_default_str();
+  app.add_option("--runner", o.runner, "the check runner built with the student's code (default: gfxlab-check "
+                                       "beside this binary)");
+  app.add_option("--student-dir", o.student_dir, "the student's directory (GLSL read at run time)")
+      ->capture_default_str();
+  app.add_flag("--allow-unsandboxed", o.allow_unsandboxed,
+               "where bubblewrap cannot start, grade with plain child processes (recorded in results.json)");
+  app.add_flag("--no-sandbox", o.no_sandbox, "plain child processes even where bubblewrap works");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "gfxlab-grade: " << e.what() << "\nrun 'gfxlab-grade --help' for usage\n";
+    return 2;
+  }
+  try {
+    return grade(o);
+  } catch (const gfxlab::UsageError& e) {
+    std::cerr << "gfxlab-grade: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "gfxlab-grade: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,106 @@
+#include "grade/check_runner.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <memory>
+
+#include "core/errors.h"
+#include "core/paths.h"
+#include "grade/artifact_io.h"
+#include "module/gl_session.h"
+#include "module/implementation.h"
+#include "modules/check_lists.h"
+
+namespace gfxlab {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A GL session created only when a check's produce() asks for one, and the grader's inputs.
+class RunnerContext final : public ProduceContext {
+ public:
+  explicit RunnerContext(CheckInputs inputs) : inputs_(std::move(inputs)) {}
+  GlSession& gl() override {
+    if (!session_) session_ = std::make_unique<GlSession>();
+    return *session_;
+  }
+  double input(const std::string& name) const override {
+    const auto it = inputs_.find(name);
+    if (it == inputs_.end()) throw InputError("the grader passed no input '" + name + "'");
+    return it->second;
+  }
+
+ private:
+  CheckInputs inputs_;
+  std::unique_ptr<GlSession> session_;
+};
+
+/// Writes all of `bytes` to `fd`.
+void write_all(int fd, const std::string& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = write(fd, bytes.data() + done, bytes.size() - done);
+    if (n <= 0) return;
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+bool selected(const std::vector<std::string>& modules, const std::string& number) {
+  return modules.empty() || std::find(modules.begin(), modules.end(), number) != modules.end();
+}
+
+}  // namespace
+
+int produce_check(const std::string& name, const CheckInputs& inputs, int result_fd) {
+  std::string error;
+  try {
+    for (const ModuleChecks& module : all_module_checks()) {
+      for (const Check& check : module.checks()) {
+        if (check.name != name) continue;
+        RunnerContext context(inputs);
+        write_all(result_fd, encode_artifact(name, check.produce(context)));
+        return 0;
+      }
+    }
+    throw UsageError("no check named '" + name + "'");
+  } catch (const std::bad_alloc&) {
+    error = "std::bad_alloc: out of memory (the address-space limit is 2 GiB)";
+  } catch (const std::exception& e) {
+    error = e.what();
+  } catch (...) {
+    error = "an exception that is not a std::exception";
+  }
+  write_all(result_fd, encode_error(error));
+  return 3;
+}
+
+std::string golden_writing_refusal(const std::string& implementation) {
+  if (implementation == "solutions") return "";
+  return "--update-golden needs a build of the reference solutions (this one is built with GFXLAB_IMPL=" +
+         implementation + ")";
+}
+
+std::vector<fs::path> update_goldens(const std::vector<std::string>& modules, const std::string& backend) {
+  if (const std::string refusal = golden_writing_refusal(student_implementation()); !refusal.empty())
+    throw UsageError(refusal);
+  std::vector<fs::path> written;
+  for (const ModuleChecks& module : all_module_checks()) {
+    if (!selected(modules, module.number)) continue;
+    RunnerContext context({});
+    for (const Check& check : module.checks()) {
+      if (check.goldens.size() != 1) continue;
+      if (backend != "both" && check.backend != backend) continue;
+      const Artifact artifact = check.produce(context);
+      const auto it = artifact.images.find("actual");
+      if (it == artifact.images.end()) continue;
+      const fs::path path = project_root() / check.goldens.front();
+      write_png(path, it->second);
+      written.push_back(path);
+    }
+  }
+  return written;
+}
+
+}  // namespace gfxlab
