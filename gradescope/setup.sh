@@ -11,12 +11,19 @@ SOURCE="$ROOT/source"
 bash "$SOURCE/scripts/install-deps.sh"
 
 # The same configuration run_autograder uses, except GFXLAB_IMPL: it points that at the submission,
-# which recompiles only the student library and relinks gfxlab.
+# which recompiles only the student library and relinks the check runner (gfxlab-check).
 cmake -S "$SOURCE" -B "$ROOT/build" -DCMAKE_BUILD_TYPE=Release -DGFXLAB_IMPL=assignments \
   -DGFXLAB_BUILD_TESTS=OFF -DGFXLAB_BUILD_BENCHMARKS=OFF
-cmake --build "$ROOT/build" --target gfxlab -j"$(nproc)"
+cmake --build "$ROOT/build" --target gfxlab-grade gfxlab-check -j"$(nproc)"
 
-# The toolchain and headless GL work: the stubs build grades (and fails) without crashing.
-"$ROOT/build/gfxlab" list >/dev/null
-GFXLAB_ROOT="$SOURCE" "$ROOT/build/gfxlab" grade --jobs 2 --out "$ROOT/build/setup-check" >/dev/null
-echo "setup: gfxlab built in $ROOT/build; the stubs grade: $(grep -m1 '"score"' "$ROOT/build/setup-check/results.json")"
+# The grader links no student code; it is copied out of the build directory now, before any
+# submission exists, so that no submission's build can touch the binary that scores it.
+mkdir -p "$ROOT/grader"
+cp "$ROOT/build/gfxlab-grade" "$ROOT/grader/gfxlab-grade"
+chmod 755 "$ROOT/grader" "$ROOT/grader/gfxlab-grade"
+
+# The toolchain, the sandbox and headless GL work: the stubs grade (and fail) without crashing.
+GFXLAB_ROOT="$SOURCE" "$ROOT/grader/gfxlab-grade" --runner "$ROOT/build/gfxlab-check" \
+  --student-dir "$SOURCE/assignments" --jobs 2 --out "$ROOT/build/setup-check" >/dev/null
+echo "setup: gfxlab-grade in $ROOT/grader, gfxlab-check built in $ROOT/build; the stubs grade:" \
+  "$(grep -m1 '"score"' "$ROOT/build/setup-check/results.json")"

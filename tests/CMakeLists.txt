@@ -26,13 +26,17 @@ target_link_libraries(gfxlab_framework_tests PRIVATE gfxlab_gl glfw GTest::gtest
 
 if(MODULE_TEST_SOURCES)
   gfxlab_test_binary(gfxlab_tests ${MODULE_TEST_SOURCES})
-  target_link_libraries(gfxlab_tests PRIVATE gfxlab_cli gfxlab_student GTest::gtest GTest::gmock GTest::gtest_main)
-  target_compile_definitions(gfxlab_tests PRIVATE GFXLAB_BINARY="$<TARGET_FILE:gfxlab>" GFXLAB_CMAKE="${CMAKE_COMMAND}")
-  add_dependencies(gfxlab_tests gfxlab)
+  target_link_libraries(gfxlab_tests PRIVATE gfxlab_cli gfxlab_student gfxlab_sandbox GTest::gtest GTest::gmock
+                                             GTest::gtest_main)
+  target_compile_definitions(
+    gfxlab_tests PRIVATE GFXLAB_BINARY="$<TARGET_FILE:gfxlab>" GFXLAB_GRADER="$<TARGET_FILE:gfxlab-grade>"
+                         GFXLAB_RUNNER="$<TARGET_FILE:gfxlab-check>" GFXLAB_CMAKE="${CMAKE_COMMAND}")
+  add_dependencies(gfxlab_tests gfxlab gfxlab-grade gfxlab-check)
 endif()
 
-# Broken submissions for the grader's tests: each is the reference solutions with one file replaced
-# (tests/fixtures/submissions/<name>/01_dda_lines/<file>.cpp), built into its own gfxlab binary.
+# Broken and cheating submissions for the grader's tests: each is the reference solutions with some files
+# replaced (tests/fixtures/submissions/<name>/01_dda_lines/<file>.cpp), built into its own check runner
+# (gfxlab_fixture_<name>, like gfxlab-check), which the tests hand to gfxlab-grade with --runner.
 # Each solution file is compiled once, into an object library of its own, and every fixture links the
 # objects of the files it keeps: the fixtures cost their replaced files, not a copy of every solution.
 file(GLOB FIXTURES LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/fixtures/submissions/*")
@@ -59,8 +63,9 @@ if(SOLUTION_SOURCES AND FIXTURES)
     endforeach()
     gfxlab_add_student(fixture_${fixture}_student "fixture:${fixture}" "${CMAKE_SOURCE_DIR}/solutions" ${replaced})
     target_compile_options(fixture_${fixture}_student PRIVATE -Wno-unused-parameter -Wno-unreachable-code)
-    add_executable(gfxlab_fixture_${fixture} "${CMAKE_SOURCE_DIR}/framework/cli/main.cpp" ${kept_objects})
-    target_link_libraries(gfxlab_fixture_${fixture} PRIVATE gfxlab_cli fixture_${fixture}_student)
+    target_link_libraries(fixture_${fixture}_student PUBLIC gfxlab_check_runs)
+    add_executable(gfxlab_fixture_${fixture} "${CMAKE_SOURCE_DIR}/framework/cli/check_main.cpp" ${kept_objects})
+    target_link_libraries(gfxlab_fixture_${fixture} PRIVATE gfxlab_check_runs fixture_${fixture}_student)
     list(APPEND FIXTURE_BINARIES gfxlab_fixture_${fixture})
   endforeach()
   if(TARGET gfxlab_tests)

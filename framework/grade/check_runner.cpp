@@ -57,6 +57,7 @@ int produce_check(const std::string& name, const CheckInputs& inputs, int result
   std::string error;
   try {
     for (const ModuleChecks& module : all_module_checks()) {
+      if (name.rfind(module.number + ".", 0) != 0) continue;  // "01.2 ...": only module 01's list is built
       for (const Check& check : module.checks()) {
         if (check.name != name) continue;
         RunnerContext context(inputs);

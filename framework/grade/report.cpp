@@ -174,6 +174,9 @@ void write_results_json(const fs::path& file, const GradeRun& run) {
                             {"time_limit_seconds", r.limit_seconds},
                             {"near_time_limit", r.near_limit()},
                             {"render_ms", r.render_ms},
+                            {"backend", r.check.backend},
+                            {"error", r.verdict.error},
+                            {"error_unit", r.verdict.error_unit},
                             {"outcome", r.outcome}}}});
   }
   if (file.has_parent_path()) fs::create_directories(file.parent_path());
@@ -226,7 +229,8 @@ void write_report_html(const fs::path& file, const GradeRun& run) {
        << "figcaption{font-size:12px;text-align:center}</style></head><body>\n";
   html << "<h1>gfxlab grade report</h1>\n<p>Score <b>" << number(run.score(), 4) << " / "
        << number(run.max_score(), 4) << "</b>, " << run.results.size() << " checks in " << number(run.seconds)
-       << " s" << (run.sandboxed ? ", each in a sandboxed child process" : ", each in a child process, UNSANDBOXED")
+       << " s"
+       << (run.sandboxed ? ", each in a sandboxed child process" : ", each in a child process, UNSANDBOXED")
        << ".</p>\n";
   for (const std::string& note : run.notes)
     html << "<p class=\"note\">Note: " << html_escape(note) << "</p>\n";

@@ -1,4 +1,5 @@
-// Module 03's graded checks: which task each tests, its points and its expectation.
+// Module 03's graded checks: which task each tests, its points, what it runs (GFXLAB_RUNS: the
+// check runner's side) and what it expects (GFXLAB_EXPECTS: the grader's side); see module/check.h.
 //
 // Value checks: produce() (in the sandboxed child) calls the student's function on fixed inputs and
 // hands back the numbers; judge() (in the grader) computes the expected numbers with framework code
@@ -29,16 +30,18 @@ CheckHeader header(const std::string& task, double points, const std::string& wh
   return {task + " " + what, task, "03", points, visibility};
 }
 
+#if defined(GFXLAB_CHECK_RUNNER)
 double finite_or_marker(double v) {
   return std::isfinite(v) ? v : kNotFinite;
 }
+#endif
 
 /// A check on numbers: `produce` returns the student's values by name; `expected` (framework code,
 /// run by the grader) the expected ones; each must agree within `tolerance` (absolute, or relative
 /// to the expected value's magnitude when that exceeds 1). Names missing from the student's values
 /// are wrong.
-Check value_check(const CheckHeader& h, std::function<Values()> produce, std::function<Values()> expected,
-                  double tolerance) {
+Check value_check(const CheckHeader& h, [[maybe_unused]] std::function<Values()> produce,
+                  [[maybe_unused]] std::function<Values()> expected, [[maybe_unused]] double tolerance) {
   Check check;
   check.name = h.name;
   check.task = h.task;
@@ -46,12 +49,12 @@ Check value_check(const CheckHeader& h, std::function<Values()> produce, std::fu
   check.points = h.points;
   check.visibility = h.visibility;
   check.backend = "cpu";
-  check.produce = [produce](ProduceContext&) {
+  check.produce = GFXLAB_RUNS([produce](ProduceContext&) {
     Artifact a;
     for (const auto& [name, value] : produce()) a.values[name] = finite_or_marker(value);
     return a;
-  };
-  check.judge = [=](const Artifact& a, const JudgeContext&) {
+  });
+  check.judge = GFXLAB_EXPECTS([=](const Artifact& a, const JudgeContext&) {
     Verdict v;
     v.error_unit = "largest error";
     std::ostringstream wrong, right;
@@ -87,7 +90,7 @@ Check value_check(const CheckHeader& h, std::function<Values()> produce, std::fu
                  "\n" + wrong.str() + (right.str().empty() ? "" : "correct:\n" + right.str());
     }
     return v;
-  };
+  });
   return check;
 }
 
@@ -129,6 +132,7 @@ triangles::TriangleSetup setup_of(FixedPoint a, FixedPoint b, FixedPoint c) {
   return s;
 }
 
+#if !defined(GFXLAB_CHECK_RUNNER)
 /// The exact barycentric coordinates of p in the setup's triangle (long double area ratios).
 glm::dvec3 exact_barycentric(const triangles::TriangleSetup& s, FixedPoint p) {
   const auto& c = s.triangle.corners;
@@ -140,6 +144,7 @@ glm::dvec3 exact_barycentric(const triangles::TriangleSetup& s, FixedPoint p) {
   return {static_cast<double>(e(c[1], c[2], p) / area), static_cast<double>(e(c[2], c[0], p) / area),
           static_cast<double>(e(c[0], c[1], p) / area)};
 }
+#endif
 
 struct PointCase {
   triangles::TriangleSetup setup;
@@ -241,21 +246,20 @@ void put_polygon(Values& values, const std::string& name, const ClipPolygon& pol
 }
 
 Check clip_check(const CheckHeader& h, const std::string& group) {
-  return value_check(
-      h,
-      [group] {
-        Values values;
-        for (const ClipCase& c : clip_cases(group))
-          put_polygon(values, c.name, barycentrics::clip_polygon(c.polygon, c.plane));
-        return values;
-      },
-      [group] {
-        Values values;
-        for (const ClipCase& c : clip_cases(group))
-          put_polygon(values, c.name, barycentrics::reference_clip_polygon(c.polygon, c.plane));
-        return values;
-      },
-      1e-5);
+  return value_check(h, GFXLAB_RUNS([group] {
+                       Values values;
+                       for (const ClipCase& c : clip_cases(group))
+                         put_polygon(values, c.name, barycentrics::clip_polygon(c.polygon, c.plane));
+                       return values;
+                     }),
+                     GFXLAB_EXPECTS([group] {
+                       Values values;
+                       for (const ClipCase& c : clip_cases(group))
+                         put_polygon(values, c.name,
+                                     barycentrics::reference_clip_polygon(c.polygon, c.plane));
+                       return values;
+                     }),
+                     1e-5);
 }
 
 }  // namespace
@@ -270,15 +274,14 @@ std::vector<Check> barycentrics_checks() {
 
   // 03.1 — l_i = E_i / (2 area).
   checks.push_back(value_check(
-      header("03.1", 6, "barycentric_from_edges: area ratios"),
-      [] {
+      header("03.1", 6, "barycentric_from_edges: area ratios"), GFXLAB_RUNS([] {
         Values values;
         for (std::size_t i = 0; i < edge_cases().size(); ++i)
           put(values, "case " + std::to_string(i),
               barycentrics::barycentric_from_edges(edge_cases()[i].edges, edge_cases()[i].twice_area));
         return values;
-      },
-      [] {
+      }),
+      GFXLAB_EXPECTS([] {
         Values values;
         for (std::size_t i = 0; i < edge_cases().size(); ++i) {
           const EdgeCase& c = edge_cases()[i];
@@ -288,28 +291,28 @@ std::vector<Check> barycentrics_checks() {
                          static_cast<double>(c.edges[2]) / area));
         }
         return values;
-      },
+      }),
       1e-9));
   checks.push_back(value_check(
       header("03.1", 8, "barycentric: inside, on corners and edges, outside, either winding"),
-      [] {
+      GFXLAB_RUNS([] {
         Values values;
         const auto cases = point_cases();
         for (std::size_t i = 0; i < cases.size(); ++i)
           put(values, "point " + std::to_string(i), barycentrics::barycentric(cases[i].setup, cases[i].p));
         return values;
-      },
-      [] {
+      }),
+      GFXLAB_EXPECTS([] {
         Values values;
         const auto cases = point_cases();
         for (std::size_t i = 0; i < cases.size(); ++i)
           put(values, "point " + std::to_string(i), exact_barycentric(cases[i].setup, cases[i].p));
         return values;
-      },
+      }),
       1e-9));
   checks.push_back(value_check(
       header("03.1", 6, "barycentric: coordinates near 1e7 pixels and slivers (sum 1 within 1e-6)"),
-      [] {
+      GFXLAB_RUNS([] {
         Values values;
         const auto cases = extreme_cases();
         for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -318,8 +321,8 @@ std::vector<Check> barycentrics_checks() {
           values["case " + std::to_string(i) + " sum"] = l.x + l.y + l.z;
         }
         return values;
-      },
-      [] {
+      }),
+      GFXLAB_EXPECTS([] {
         Values values;
         const auto cases = extreme_cases();
         for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -327,13 +330,12 @@ std::vector<Check> barycentrics_checks() {
           values["case " + std::to_string(i) + " sum"] = 1.0;
         }
         return values;
-      },
+      }),
       1e-6));
 
   // 03.2 — sum l_i a_i; the RGB triangle; screen-space interpolation of the perspective floor.
   checks.push_back(value_check(
-      header("03.2", 5, "interpolate: weighted sums of four channels"),
-      [] {
+      header("03.2", 5, "interpolate: weighted sums of four channels"), GFXLAB_RUNS([] {
         Values values;
         put(values, "thirds",
             barycentrics::interpolate({1.0 / 3, 1.0 / 3, 1.0 / 3}, {1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}));
@@ -342,14 +344,14 @@ std::vector<Check> barycentrics_checks() {
         put(values, "mixed",
             barycentrics::interpolate({0.25, 0.5, 0.25}, {-1, 0, 2, 1}, {3, 1, 0, 0.5f}, {1, 1, 1, 0}));
         return values;
-      },
-      [] {
+      }),
+      GFXLAB_EXPECTS([] {
         Values values;
         put(values, "thirds", glm::vec4(1.0f / 3, 1.0f / 3, 1.0f / 3, 1));
         put(values, "corner", glm::vec4(5, 6, 7, 8));
         put(values, "mixed", glm::vec4(1.5f, 0.75f, 0.75f, 0.5f));
         return values;
-      },
+      }),
       1e-6));
   checks.push_back(image_check(header("03.2", 5, "draw_triangle: RGB triangle, both windings (cpu)"), "cpu",
                                dir + "rgb_triangle.json", {}, cpu_tolerance, "rgb_triangle-cpu"));
@@ -359,8 +361,7 @@ std::vector<Check> barycentrics_checks() {
 
   // 03.3 — (l_i / w_i) / sum_j (l_j / w_j).
   checks.push_back(value_check(
-      header("03.3", 8, "perspective_correct: weights l_i / w_i, normalised"),
-      [] {
+      header("03.3", 8, "perspective_correct: weights l_i / w_i, normalised"), GFXLAB_RUNS([] {
         Values values;
         put(values, "equal w", barycentrics::perspective_correct({0.2, 0.3, 0.5}, {0.5, 0.5, 0.5}));
         put(values, "near corner",
@@ -368,8 +369,8 @@ std::vector<Check> barycentrics_checks() {
         put(values, "edge", barycentrics::perspective_correct({0.5, 0.5, 0}, {2, 0.25, 1}));
         put(values, "extreme w", barycentrics::perspective_correct({0.25, 0.25, 0.5}, {1e6, 1e-6, 1}));
         return values;
-      },
-      [] {
+      }),
+      GFXLAB_EXPECTS([] {
         Values values;
         auto exact = [](glm::dvec3 l, glm::dvec3 q) {
           const glm::dvec3 t = l * q;
@@ -380,7 +381,7 @@ std::vector<Check> barycentrics_checks() {
         put(values, "edge", exact({0.5, 0.5, 0}, {2, 0.25, 1}));
         put(values, "extreme w", exact({0.25, 0.25, 0.5}, {1e6, 1e-6, 1}));
         return values;
-      },
+      }),
       1e-9));
   checks.push_back(image_check(header("03.3", 6, "draw_triangle: perspective-correct floor (cpu)"), "cpu",
                                dir + "perspective_plane.json", {"interpolation=perspective"}, cpu_tolerance,

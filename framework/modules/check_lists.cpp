@@ -31,6 +31,12 @@ std::string module_number(const std::string& name) {
   throw UsageError("unknown module '" + name + "' (known: " + known + ")");
 }
 
+std::vector<Check> module_checks(const std::string& number) {
+  for (const ModuleChecks& m : all_module_checks())
+    if (m.number == number) return m.checks();
+  throw UsageError("unknown module number '" + number + "'");
+}
+
 std::string module_folder(const std::string& number) {
   for (const ModuleChecks& m : all_module_checks())
     if (m.number == number) return m.folder;

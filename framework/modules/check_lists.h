@@ -22,6 +22,9 @@ struct ModuleChecks {
 /// Every module's checks, in number order.
 const std::vector<ModuleChecks>& all_module_checks();
 
+/// The checks of module `number` ("01"), in task order; throws UsageError for an unknown number.
+std::vector<Check> module_checks(const std::string& number);
+
 /// The folder of module `number` ("01_dda_lines"); throws UsageError for an unknown number.
 std::string module_folder(const std::string& number);
 

@@ -1,16 +1,24 @@
-// Module 08's graded checks: which task each tests, its points and its expectation.
+// Module 08's graded checks: which task each tests, its points, what it runs (GFXLAB_RUNS: the
+// check runner's side) and what it expects (GFXLAB_EXPECTS: the grader's side); see module/check.h.
 #include "modules/check_lists.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
 #include "core/paths.h"
 #include "grade/check_kinds.h"
-#include "module/gl_session.h"
 #include "modules/keyframing.h"
+#include "modules/keyframing_scene.h"
+#include "scene/objects.h"
+#include "scene/scene.h"
+#if defined(GFXLAB_CHECK_RUNNER)
+#include "module/gl_session.h"
 #include "modules/keyframing_pipeline.h"
+#else
 #include "modules/keyframing_truth.h"
+#endif
 
 namespace gfxlab {
 
@@ -76,23 +84,23 @@ Check interval_check(double points, const std::string& what, const std::vector<I
            " keys from " + text(c.times.front()) + " to " + text(c.times.back()) + ", t = " + text(c.t) + ")";
   };
   Values expected;
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    const ReferenceInterval r = reference_key_interval(cases[i].times, static_cast<double>(cases[i].t));
-    expected.push_back({name(i, cases[i]) + ".index", static_cast<double>(r.index)});
-    expected.push_back({name(i, cases[i]) + ".u", r.u});
-  }
-  return values_check(
-      header("08.1", points, what),
-      [cases, name] {
-        Values out;
-        for (std::size_t i = 0; i < cases.size(); ++i) {
-          const KeyInterval k = find_key_interval(cases[i].times, cases[i].t);
-          out.push_back({name(i, cases[i]) + ".index", static_cast<double>(k.index)});
-          out.push_back({name(i, cases[i]) + ".u", static_cast<double>(k.u)});
-        }
-        return out;
-      },
-      expected);
+  GFXLAB_EXPECTS({
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      const ReferenceInterval r = reference_key_interval(cases[i].times, static_cast<double>(cases[i].t));
+      expected.push_back({name(i, cases[i]) + ".index", static_cast<double>(r.index)});
+      expected.push_back({name(i, cases[i]) + ".u", r.u});
+    }
+  });
+  return values_check(header("08.1", points, what), GFXLAB_RUNS([cases, name] {
+                        Values out;
+                        for (std::size_t i = 0; i < cases.size(); ++i) {
+                          const KeyInterval k = find_key_interval(cases[i].times, cases[i].t);
+                          out.push_back({name(i, cases[i]) + ".index", static_cast<double>(k.index)});
+                          out.push_back({name(i, cases[i]) + ".u", static_cast<double>(k.u)});
+                        }
+                        return out;
+                      }),
+                      expected);
 }
 
 std::vector<IntervalCase> small_interval_cases() {
@@ -129,16 +137,18 @@ const glm::vec4 kA(0.5f, -1.0f, 2.0f, 0.25f), kB(1.5f, 3.0f, -2.0f, 1.0f);
 Check step_check(double points) {
   const std::vector<float> us = {0.0f, 0.5f, 0.999f, 1.0f};
   Values expected;
-  for (float u : us)
-    put(expected, "interpolate_step(a, b, u = " + text(u) + ")", glm::dvec4(u < 1 ? kA : kB));
+  GFXLAB_EXPECTS({
+    for (float u : us)
+      put(expected, "interpolate_step(a, b, u = " + text(u) + ")", glm::dvec4(u < 1 ? kA : kB));
+  });
   return values_check(
       header("08.2", points, "interpolate_step: a before the end of the interval, b at u = 1"),
-      [us] {
+      GFXLAB_RUNS([us] {
         Values out;
         for (float u : us)
           put(out, "interpolate_step(a, b, u = " + text(u) + ")", glm::dvec4(interpolate_step(kA, kB, u)));
         return out;
-      },
+      }),
       expected);
 }
 
@@ -146,26 +156,27 @@ Check linear_check(double points) {
   const std::vector<float> us = {0.0f, 0.25f, 0.5f, 0.8f, 1.0f};
   const glm::vec4 big_a(1e6f, -3e5f, 7.0f, 0.0f), big_b(1e6f + 64.0f, 2e5f, 7.0f, 1.0f);
   Values expected;
-  for (float u : us) {
-    const double d = u;
-    put(expected, "interpolate_linear(a, b, u = " + text(u) + ")",
-        (1 - d) * glm::dvec4(kA) + d * glm::dvec4(kB));
-    put(expected, "interpolate_linear(big a, big b, u = " + text(u) + ")",
-        (1 - d) * glm::dvec4(big_a) + d * glm::dvec4(big_b));
-  }
-  return values_check(
-      header("08.2", points, "interpolate_linear: (1 - u) a + u b, exact ends, large values"),
-      [us, big_a, big_b] {
-        Values out;
-        for (float u : us) {
-          put(out, "interpolate_linear(a, b, u = " + text(u) + ")",
-              glm::dvec4(interpolate_linear(kA, kB, u)));
-          put(out, "interpolate_linear(big a, big b, u = " + text(u) + ")",
-              glm::dvec4(interpolate_linear(big_a, big_b, u)));
-        }
-        return out;
-      },
-      expected);
+  GFXLAB_EXPECTS({
+    for (float u : us) {
+      const double d = u;
+      put(expected, "interpolate_linear(a, b, u = " + text(u) + ")",
+          (1 - d) * glm::dvec4(kA) + d * glm::dvec4(kB));
+      put(expected, "interpolate_linear(big a, big b, u = " + text(u) + ")",
+          (1 - d) * glm::dvec4(big_a) + d * glm::dvec4(big_b));
+    }
+  });
+  return values_check(header("08.2", points, "interpolate_linear: (1 - u) a + u b, exact ends, large values"),
+                      GFXLAB_RUNS([us, big_a, big_b] {
+                        Values out;
+                        for (float u : us) {
+                          put(out, "interpolate_linear(a, b, u = " + text(u) + ")",
+                              glm::dvec4(interpolate_linear(kA, kB, u)));
+                          put(out, "interpolate_linear(big a, big b, u = " + text(u) + ")",
+                              glm::dvec4(interpolate_linear(big_a, big_b, u)));
+                        }
+                        return out;
+                      }),
+                      expected);
 }
 
 Check hermite_check(double points) {
@@ -173,18 +184,20 @@ Check hermite_check(double points) {
   const std::vector<float> us = {0.0f, 0.3f, 0.5f, 0.9f, 1.0f};
   const std::vector<float> dts = {0.5f, 1.0f, 2.5f};
   Values expected;
-  for (float u : us) {
-    put(expected, "hermite(p0, m0, p1, m1, u = " + text(u) + ")",
-        reference_hermite(glm::dvec4(kA), glm::dvec4(m0), glm::dvec4(kB), glm::dvec4(m1), u));
-    for (float dt : dts)
-      put(expected, "cubic_spline(p0, b0, p1, a1, dt = " + text(dt) + ", u = " + text(u) + ")",
-          reference_hermite(glm::dvec4(kA), double{dt} * glm::dvec4(m0), glm::dvec4(kB),
-                            double{dt} * glm::dvec4(m1), u));
-  }
+  GFXLAB_EXPECTS({
+    for (float u : us) {
+      put(expected, "hermite(p0, m0, p1, m1, u = " + text(u) + ")",
+          reference_hermite(glm::dvec4(kA), glm::dvec4(m0), glm::dvec4(kB), glm::dvec4(m1), u));
+      for (float dt : dts)
+        put(expected, "cubic_spline(p0, b0, p1, a1, dt = " + text(dt) + ", u = " + text(u) + ")",
+            reference_hermite(glm::dvec4(kA), double{dt} * glm::dvec4(m0), glm::dvec4(kB),
+                              double{dt} * glm::dvec4(m1), u));
+    }
+  });
   return values_check(
       header("08.3", points,
              "hermite and cubic_spline (glTF CUBICSPLINE: tangents times the interval length)"),
-      [us, dts, m0, m1] {
+      GFXLAB_RUNS([us, dts, m0, m1] {
         Values out;
         for (float u : us) {
           put(out, "hermite(p0, m0, p1, m1, u = " + text(u) + ")", glm::dvec4(hermite(kA, m0, kB, m1, u)));
@@ -193,7 +206,7 @@ Check hermite_check(double points) {
                 glm::dvec4(cubic_spline(kA, m0, kB, m1, dt, u)));
         }
         return out;
-      },
+      }),
       expected);
 }
 
@@ -224,34 +237,36 @@ Check catmull_check(double points, float alpha, const std::string& what) {
     return "catmull_rom(" + c.label + ", u = " + text(u) + ", alpha = " + text(alpha) + ")";
   };
   Values expected;
-  for (const CatmullCase& c : cases)
-    for (float u : us)
-      put(expected, name(c, u),
-          reference_catmull_rom(glm::dvec4(c.p0), glm::dvec4(c.p1), glm::dvec4(c.p2), glm::dvec4(c.p3), u,
-                                alpha));
-  return values_check(
-      header("08.3", points, what),
-      [cases, us, alpha, name] {
-        Values out;
-        for (const CatmullCase& c : cases)
-          for (float u : us) put(out, name(c, u), glm::dvec4(catmull_rom(c.p0, c.p1, c.p2, c.p3, u, alpha)));
-        return out;
-      },
-      expected);
+  GFXLAB_EXPECTS({
+    for (const CatmullCase& c : cases)
+      for (float u : us)
+        put(expected, name(c, u),
+            reference_catmull_rom(glm::dvec4(c.p0), glm::dvec4(c.p1), glm::dvec4(c.p2), glm::dvec4(c.p3), u,
+                                  alpha));
+  });
+  return values_check(header("08.3", points, what), GFXLAB_RUNS([cases, us, alpha, name] {
+                        Values out;
+                        for (const CatmullCase& c : cases)
+                          for (float u : us)
+                            put(out, name(c, u), glm::dvec4(catmull_rom(c.p0, c.p1, c.p2, c.p3, u, alpha)));
+                        return out;
+                      }),
+                      expected);
 }
 
 Check ease_check(double points) {
   const std::vector<float> us = {-0.5f, 0.0f, 0.1f, 0.25f, 0.5f, 0.75f, 1.0f, 1.5f};
   Values expected;
-  for (float u : us) expected.push_back({"ease_in_out(" + text(u) + ")", reference_ease_in_out(u)});
+  GFXLAB_EXPECTS({
+    for (float u : us) expected.push_back({"ease_in_out(" + text(u) + ")", reference_ease_in_out(u)});
+  });
   return values_check(
-      header("08.5", points, "ease_in_out: smoothstep of u clamped to [0, 1]"),
-      [us] {
+      header("08.5", points, "ease_in_out: smoothstep of u clamped to [0, 1]"), GFXLAB_RUNS([us] {
         Values out;
         for (float u : us)
           out.push_back({"ease_in_out(" + text(u) + ")", static_cast<double>(ease_in_out(u))});
         return out;
-      },
+      }),
       expected);
 }
 
@@ -280,10 +295,15 @@ std::vector<SlerpCase> slerp_cases() {
 std::vector<SlerpCase> slerp_edge_cases() {
   const glm::vec4 q = about({0.2f, 1, 0.1f}, 50);
   const glm::dvec4 near_b = glm::normalize(glm::dvec4(q) + glm::dvec4(0, 4.5e-5, 0, 0));  // dot ~ 1 - 1e-9
+  // Unit keys with dot 0.99951, just above kSlerpDotThreshold: the normalised-lerp branch, where a
+  // lerp left unnormalised is sqrt((1 + dot) / 2) = 1 - 1.2e-4 long at u = 0.5, beyond the tolerance.
+  const double apart = 2.0 * std::acos(0.99951) * 180.0 / 3.14159265358979323846;  // degrees
   return {
       {"antipodal (q, -q)", q, -q},
       {"shortest path (b in the other hemisphere)", about({0, 0, 1}, 20), -about({0, 0, 1}, 120)},
       {"nearly identical (dot = 1 - 1e-9)", q, glm::vec4(near_b)},
+      {"just above the nlerp threshold (dot = 0.99951)", q,
+       about({0.2f, 1, 0.1f}, static_cast<float>(50.0 + apart))},
       {"identical", q, q},
       {"unnormalised keys", 2.0f * about({1, 0, 0}, 10), 0.5f * about({1, 0, 0}, 70)},
   };
@@ -295,31 +315,31 @@ Check slerp_check(double points, const std::string& what, const std::vector<Sler
   const std::vector<glm::vec4> raw = {
       {0, 0, 0, 0}, {0, 0, 0, 3}, {1, 2, 2, 4}, {kNan, 0, 0, 1}, {1e-11f, 0, 0, 0}};
   Values expected;
-  for (const SlerpCase& c : cases)
-    for (float u : us) {
-      const glm::dvec4 r = reference_slerp(glm::dvec4(c.a), glm::dvec4(c.b), u);
-      put(expected, name(c, u), r);
-      expected.push_back({name(c, u) + " length", glm::length(r)});
-    }
-  if (extra)
-    for (glm::vec4 q : raw)
-      put(expected, "normalize_quaternion" + text(q), reference_normalize_quaternion(glm::dvec4(q)));
-  return values_check(
-      header("08.4", points, what),
-      [cases, us, name, raw, extra] {
-        Values out;
-        for (const SlerpCase& c : cases)
-          for (float u : us) {
-            const glm::vec4 r = slerp(c.a, c.b, u);
-            put(out, name(c, u), glm::dvec4(r));
-            out.push_back({name(c, u) + " length", static_cast<double>(glm::length(r))});
-          }
-        if (extra)
-          for (glm::vec4 q : raw)
-            put(out, "normalize_quaternion" + text(q), glm::dvec4(normalize_quaternion(q)));
-        return out;
-      },
-      expected);
+  GFXLAB_EXPECTS({
+    for (const SlerpCase& c : cases)
+      for (float u : us) {
+        const glm::dvec4 r = reference_slerp(glm::dvec4(c.a), glm::dvec4(c.b), u);
+        put(expected, name(c, u), r);
+        expected.push_back({name(c, u) + " length", glm::length(r)});
+      }
+    if (extra)
+      for (glm::vec4 q : raw)
+        put(expected, "normalize_quaternion" + text(q), reference_normalize_quaternion(glm::dvec4(q)));
+  });
+  return values_check(header("08.4", points, what), GFXLAB_RUNS([cases, us, name, raw, extra] {
+                        Values out;
+                        for (const SlerpCase& c : cases)
+                          for (float u : us) {
+                            const glm::vec4 r = slerp(c.a, c.b, u);
+                            put(out, name(c, u), glm::dvec4(r));
+                            out.push_back({name(c, u) + " length", static_cast<double>(glm::length(r))});
+                          }
+                        if (extra)
+                          for (glm::vec4 q : raw)
+                            put(out, "normalize_quaternion" + text(q), glm::dvec4(normalize_quaternion(q)));
+                        return out;
+                      }),
+                      expected);
 }
 
 // ---- 08.6 -------------------------------------------------------------------------------------------
@@ -341,17 +361,19 @@ Check matrices_check(double points) {
       {"mirrored (scale x -1)", {0, 2, 0}, about({0, 1, 0}, 45), {-1, 1, 1}},
   };
   Values expected;
-  for (const Case& c : cases) {
-    const glm::dmat4 m = reference_local_matrix(glm::dvec3(c.t), glm::dvec4(c.q), glm::dvec3(c.s));
-    put(expected, "local_matrix(" + c.label + ")", m);
-    put(expected, "normal_matrix(local_matrix(" + c.label + "))", reference_normal_matrix(m));
-  }
-  put(expected, "rotation_matrix(90 degrees about x)",
-      reference_local_matrix(glm::dvec3(0), glm::dvec4(about({1, 0, 0}, 90)), glm::dvec3(1)));
+  GFXLAB_EXPECTS({
+    for (const Case& c : cases) {
+      const glm::dmat4 m = reference_local_matrix(glm::dvec3(c.t), glm::dvec4(c.q), glm::dvec3(c.s));
+      put(expected, "local_matrix(" + c.label + ")", m);
+      put(expected, "normal_matrix(local_matrix(" + c.label + "))", reference_normal_matrix(m));
+    }
+    put(expected, "rotation_matrix(90 degrees about x)",
+        reference_local_matrix(glm::dvec3(0), glm::dvec4(about({1, 0, 0}, 90)), glm::dvec3(1)));
+  });
   return values_check(
       header("08.6", points,
              "rotation_matrix, local_matrix (T R S), normal_matrix (zero scale is singular: zero)"),
-      [cases] {
+      GFXLAB_RUNS([cases] {
         Values out;
         for (const Case& c : cases) {
           const glm::mat4 m = local_matrix(c.t, c.q, c.s);
@@ -360,7 +382,7 @@ Check matrices_check(double points) {
         }
         put(out, "rotation_matrix(90 degrees about x)", glm::dmat4(rotation_matrix(about({1, 0, 0}, 90))));
         return out;
-      },
+      }),
       expected);
 }
 
@@ -410,17 +432,19 @@ Check sample_track_check(double points) {
     return "sample_track(" + track.name + ", t = " + text(t) + ")";
   };
   Values expected;
-  for (const Track& track : tracks)
-    for (float t : ts) put(expected, name(track, t), reference_sample_track(track, t, std::nullopt));
+  GFXLAB_EXPECTS({
+    for (const Track& track : tracks)
+      for (float t : ts) put(expected, name(track, t), reference_sample_track(track, t, std::nullopt));
+  });
   return values_check(
       header("08.6", points,
              "sample_track: every method, easing, rotations normalised and in one hemisphere"),
-      [tracks, ts, name] {
+      GFXLAB_RUNS([tracks, ts, name] {
         Values out;
         for (const Track& track : tracks)
           for (float t : ts) put(out, name(track, t), glm::dvec4(sample_track(track, t)));
         return out;
-      },
+      }),
       expected);
 }
 
@@ -439,6 +463,7 @@ SceneAnimation load_animation(const std::string& scene_name, int keys_per_second
   return parse_animation(scene, *cached_scene_objects(scene), keys_per_second);
 }
 
+#if !defined(GFXLAB_CHECK_RUNNER)
 Values reference_pose_values(const std::string& label, const Animation& animation,
                              const std::vector<float>& times, std::optional<Interpolation> method) {
   Values out;
@@ -453,13 +478,15 @@ Values reference_pose_values(const std::string& label, const Animation& animatio
   }
   return out;
 }
+#endif
 
 Check evaluate_pose_check(double points) {
   const std::vector<float> times = {0.5f, 1.7f, 3.2f};
-  const Animation animation = load_animation("robot_arm").animation;
-  return values_check(
+  Check check = values_check(
       header("08.6", points, "evaluate_pose: robot_arm.json's hierarchy, instanced fingers, colour track"),
-      [animation, times] {
+      // The scene is read in the child, where only check.files can be read.
+      GFXLAB_RUNS([times] {
+        const Animation animation = load_animation("robot_arm").animation;
         Values out;
         for (float t : times) {
           const Pose pose = evaluate_pose(animation, t);
@@ -472,8 +499,11 @@ Check evaluate_pose_check(double points) {
           put_pose(out, "robot_arm", animation, t, worlds, colors);
         }
         return out;
-      },
-      reference_pose_values("robot_arm", animation, times, std::nullopt));
+      }),
+      GFXLAB_EXPECTS(
+          reference_pose_values("robot_arm", load_animation("robot_arm").animation, times, std::nullopt)));
+  check.files = {kScenes + "robot_arm.json"};
+  return check;
 }
 
 // ---- 08.7 -------------------------------------------------------------------------------------------
@@ -491,16 +521,23 @@ std::string pose_label(const PoseCase& c) {
 /// The student's GLSL pose pass on `cases`, against the reference pose.
 Check gl_pose_check(double points, const std::string& what, const std::vector<PoseCase>& cases) {
   Values expected;
-  for (const PoseCase& c : cases) {
-    const Values v =
-        reference_pose_values(pose_label(c), load_animation(c.scene).animation, c.times, c.method);
-    expected.insert(expected.end(), v.begin(), v.end());
-  }
-  Check check = named_values_check(
-      header("08.7", points, what), [] { return Values{}; }, expected,
-      ValueTolerance{kGlAbsolute, kGlRelative});
+  GFXLAB_EXPECTS({
+    for (const PoseCase& c : cases) {
+      const Values v =
+          reference_pose_values(pose_label(c), load_animation(c.scene).animation, c.times, c.method);
+      expected.insert(expected.end(), v.begin(), v.end());
+    }
+  });
+  // No compute: its produce() is the GL pass below.
+  Check check = named_values_check(header("08.7", points, what), {}, expected,
+                                   ValueTolerance{kGlAbsolute, kGlRelative});
   check.backend = "gl";
-  check.produce = [cases](ProduceContext& context) {
+  for (const PoseCase& c : cases) {
+    const std::string file = kScenes + c.scene + ".json";
+    if (std::find(check.files.begin(), check.files.end(), file) == check.files.end())
+      check.files.push_back(file);
+  }
+  check.produce = GFXLAB_RUNS([cases](ProduceContext& context) {
     Artifact a;
     GlSession& gl = context.gl();
     for (const PoseCase& c : cases) {
@@ -524,7 +561,7 @@ Check gl_pose_check(double points, const std::string& what, const std::vector<Po
       for (const auto& [name, value] : v) a.values[name] = std::isfinite(value) ? value : kNotFiniteValue;
     }
     return a;
-  };
+  });
   return check;
 }
 

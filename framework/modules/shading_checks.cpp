@@ -1,4 +1,5 @@
-// Module 05's graded checks: which task each tests, its points and its expectation.
+// Module 05's graded checks: which task each tests, its points, what it runs (GFXLAB_RUNS: the
+// check runner's side) and what it expects (GFXLAB_EXPECTS: the grader's side); see module/check.h.
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -67,6 +68,10 @@ std::vector<TermCase> term_cases() {
       {"oblique light", {0.8f, 0.4f, 0.2f}, 32, up, unit({1, 1, 0}), unit({-1, 1, 0.2f}), {2, 1.5f, 0.5f}},
       {"grazing light", {1, 1, 1}, 8, up, unit({1, 1e-3f, 0}), unit({-1, 1, 0}), {1, 1, 1}},
       {"light behind (N.L < 0)", {1, 1, 1}, 8, up, unit({0.3f, -1, 0}), unit({-0.3f, 1, 0}), {5, 5, 5}},
+      // N.L < 0, yet without the N.L guard R.V = 0.88 and N.H = 0.97: both lobes would be bright.
+      {"below the horizon, R.V > 0", {1, 1, 1}, 8, up, unit({1, -0.2f, 0}), unit({-1, 0.3f, 0}), {2, 2, 2}},
+      // N.L < 0 and R.V < 0 (Phong gives 0 either way), but N.H = 0.67: Blinn-Phong's guard matters.
+      {"below the horizon, N.H > 0", {1, 1, 1}, 4, up, unit({1, -0.3f, 0}), unit({-0.2f, 1, 0}), {2, 2, 2}},
       {"mirror direction", {0.5f, 0.5f, 0.5f}, 16, up, unit({1, 1, 0}), unit({-1, 1, 0}), {1, 1, 1}},
       {"shininess 0", {0.5f, 0.6f, 0.7f}, 0, up, unit({1, 1, 0}), unit({1, -0.2f, 0}), {1, 1, 1}},
       {"shininess 1", {0.5f, 0.6f, 0.7f}, 1, up, unit({1, 1, 0}), unit({-1, 2, 0}), {1, 1, 1}},
@@ -87,17 +92,19 @@ Check term_check(const std::string& task, double points, Term term, const std::s
     return std::string(f) + "(" + c.label + ", N = " + text(c.n) + ", L = " + text(c.l) +
            (term == Term::Diffuse ? "" : ", V = " + text(c.v)) + ")";
   };
-  Values expected;
-  for (const TermCase& c : cases) {
-    const glm::dvec3 k(c.k), n(c.n), l(c.l), v(c.v), r(c.radiance);
-    put(expected, name(c),
-        term == Term::Diffuse ? reference_diffuse(k, n, l, r)
-        : term == Term::Phong ? reference_phong_specular(k, c.shininess, n, l, v, r)
-                              : reference_blinn_phong_specular(k, c.shininess, n, l, v, r));
-  }
+  const Values expected = GFXLAB_EXPECTS([&] {
+    Values values;
+    for (const TermCase& c : cases) {
+      const glm::dvec3 k(c.k), n(c.n), l(c.l), v(c.v), r(c.radiance);
+      put(values, name(c),
+          term == Term::Diffuse ? reference_diffuse(k, n, l, r)
+          : term == Term::Phong ? reference_phong_specular(k, c.shininess, n, l, v, r)
+                                : reference_blinn_phong_specular(k, c.shininess, n, l, v, r));
+    }
+    return values;
+  }());
   return values_check(
-      header(task, points, what),
-      [cases, term, name] {
+      header(task, points, what), GFXLAB_RUNS([cases, term, name] {
         Values out;
         for (const TermCase& c : cases)
           put(out, name(c),
@@ -106,7 +113,7 @@ Check term_check(const std::string& task, double points, Term term, const std::s
                              ? phong_specular(c.k, c.shininess, c.n, c.l, c.v, c.radiance)
                              : blinn_phong_specular(c.k, c.shininess, c.n, c.l, c.v, c.radiance)));
         return out;
-      },
+      }),
       expected);
 }
 
@@ -166,24 +173,25 @@ Check arrival_check(double points, const std::string& what, std::size_t first, s
   std::vector<ArrivalCase> cases = arrival_cases();
   cases = std::vector<ArrivalCase>(cases.begin() + static_cast<std::ptrdiff_t>(first),
                                    cases.begin() + static_cast<std::ptrdiff_t>(last));
-  Values expected;
-  for (const ArrivalCase& c : cases) {
-    const ReferenceArrival a = reference_light_arriving(c.light, glm::dvec3(c.point));
-    put(expected, "light_arriving(" + c.label + ").to_light", a.to_light);
-    put(expected, "light_arriving(" + c.label + ").radiance", a.radiance);
-  }
-  return values_check(
-      header("05.4", points, what),
-      [cases] {
-        Values out;
-        for (const ArrivalCase& c : cases) {
-          const LightArrival a = light_arriving(c.light, c.point);
-          put(out, "light_arriving(" + c.label + ").to_light", glm::dvec3(a.to_light));
-          put(out, "light_arriving(" + c.label + ").radiance", glm::dvec3(a.radiance));
-        }
-        return out;
-      },
-      expected);
+  const Values expected = GFXLAB_EXPECTS([&] {
+    Values values;
+    for (const ArrivalCase& c : cases) {
+      const ReferenceArrival a = reference_light_arriving(c.light, glm::dvec3(c.point));
+      put(values, "light_arriving(" + c.label + ").to_light", a.to_light);
+      put(values, "light_arriving(" + c.label + ").radiance", a.radiance);
+    }
+    return values;
+  }());
+  return values_check(header("05.4", points, what), GFXLAB_RUNS([cases] {
+                        Values out;
+                        for (const ArrivalCase& c : cases) {
+                          const LightArrival a = light_arriving(c.light, c.point);
+                          put(out, "light_arriving(" + c.label + ").to_light", glm::dvec3(a.to_light));
+                          put(out, "light_arriving(" + c.label + ").radiance", glm::dvec3(a.radiance));
+                        }
+                        return out;
+                      }),
+                      expected);
 }
 
 struct ShadeCase {
@@ -232,20 +240,23 @@ std::vector<ShadeCase> shade_cases() {
 Check shade_check(double points) {
   const std::vector<ShadeCase> cases = shade_cases();
   const glm::vec3 eye(0.5f, 1.5f, 3);
-  Values expected;
-  for (const ShadeCase& c : cases)
-    put(expected, "shade_point(" + c.label + ")",
-        reference_shade_point(c.surface, glm::dvec3(eye), c.lights, c.model));
+  const Values expected = GFXLAB_EXPECTS([&] {
+    Values values;
+    for (const ShadeCase& c : cases)
+      put(values, "shade_point(" + c.label + ")",
+          reference_shade_point(c.surface, glm::dvec3(eye), c.lights, c.model));
+    return values;
+  }());
   return values_check(
       header("05.3", points,
              "shade_point: ambient + diffuse + specular over all lights, the edge-case rules"),
-      [cases, eye] {
+      GFXLAB_RUNS([cases, eye] {
         Values out;
         for (const ShadeCase& c : cases)
           put(out, "shade_point(" + c.label + ")",
               glm::dvec3(shade_point(c.surface, eye, c.lights, c.model)));
         return out;
-      },
+      }),
       expected);
 }
 
@@ -272,20 +283,23 @@ Check normal_matrix_check(double points) {
       {"non-uniform scale (3, 0.5, 1), rotated", trs({0, 1, 0}, {20, -35, 5}, {3, 0.5f, 1})},
       {"singular (scale y 0)", trs({0, 0, 0}, {0, 0, 0}, {1, 0, 1})},
   };
-  Values expected;
-  for (const auto& [label, m] : models)
-    put_matrix(expected, "normal_matrix(" + label + ")", reference_normal_matrix(glm::dmat4(m)));
-  const glm::vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0), d(2, 0, 0);
-  put(expected, "face_normal(xy-plane, CCW)", reference_normalize(glm::dvec3(0, 0, 1)));
-  put(expected, "face_normal(xy-plane, CW)", reference_normalize(glm::dvec3(0, 0, -1)));
-  put(expected, "face_normal(tilted)",
-      reference_normalize(glm::cross(glm::dvec3(1, 2, 0.5) - glm::dvec3(0.5, 0, 0),
-                                     glm::dvec3(-1, 0.25, 2) - glm::dvec3(0.5, 0, 0))));
-  put(expected, "face_normal(degenerate)", glm::dvec3(0));
+  const Values expected = GFXLAB_EXPECTS([&] {
+    Values values;
+    for (const auto& [label, m] : models)
+      put_matrix(values, "normal_matrix(" + label + ")", reference_normal_matrix(glm::dmat4(m)));
+    put(values, "face_normal(xy-plane, CCW)", reference_normalize(glm::dvec3(0, 0, 1)));
+    put(values, "face_normal(xy-plane, CW)", reference_normalize(glm::dvec3(0, 0, -1)));
+    put(values, "face_normal(tilted)",
+        reference_normalize(glm::cross(glm::dvec3(1, 2, 0.5) - glm::dvec3(0.5, 0, 0),
+                                       glm::dvec3(-1, 0.25, 2) - glm::dvec3(0.5, 0, 0))));
+    put(values, "face_normal(degenerate)", glm::dvec3(0));
+    return values;
+  }());
   return values_check(
       header("05.5", points,
              "normal_matrix (inverse transpose, non-uniform scale, singular) and face_normal"),
-      [models, a, b, c, d] {
+      GFXLAB_RUNS([models] {
+        const glm::vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0), d(2, 0, 0);
         Values out;
         for (const auto& [label, m] : models)
           put_matrix(out, "normal_matrix(" + label + ")", glm::dmat3(normal_matrix(m)));
@@ -294,7 +308,7 @@ Check normal_matrix_check(double points) {
         put(out, "face_normal(tilted)", glm::dvec3(face_normal({0.5f, 0, 0}, {1, 2, 0.5f}, {-1, 0.25f, 2})));
         put(out, "face_normal(degenerate)", glm::dvec3(face_normal(a, b, d)));
         return out;
-      },
+      }),
       expected);
 }
 
@@ -310,8 +324,8 @@ std::vector<Check> shading_checks() {
       term_check("05.1", 10, Term::Diffuse, "diffuse: kd max(0, N.L) radiance, light behind gives 0"));
   checks.push_back(
       term_check("05.2", 10, Term::Phong, "phong_specular: R.V, shininess 0, 1 and 1e4, N.L < 0"));
-  checks.push_back(
-      term_check("05.3", 7, Term::Blinn, "blinn_phong_specular: the half vector, shininess 0, 1, 1e4"));
+  checks.push_back(term_check("05.3", 7, Term::Blinn,
+                              "blinn_phong_specular: the half vector, shininess 0, 1, 1e4, N.L < 0"));
   checks.push_back(shade_check(8));
 
   // 05.4 Light types.

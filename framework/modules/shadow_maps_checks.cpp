@@ -1,4 +1,5 @@
-// Module 07's graded checks: which task each tests, its points and its expectation.
+// Module 07's graded checks: which task each tests, its points, what it runs (GFXLAB_RUNS: the
+// check runner's side) and what it expects (GFXLAB_EXPECTS: the grader's side); see module/check.h.
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -91,18 +92,20 @@ Check matrix_check(double points) {
       {"spot, 0 degree cone (clamped to 1)", spot({0, 2, 0}, {0.1f, -1, 0}, 0, 0.5f, 5)},
   };
   Values expected;
-  for (const auto& [label, light] : lights)
-    put_matrix(expected, "light_view_projection(" + label + ")",
-               reference_light_view_projection(light, kBounds));
+  GFXLAB_EXPECTS({
+    for (const auto& [label, light] : lights)
+      put_matrix(expected, "light_view_projection(" + label + ")",
+                 reference_light_view_projection(light, kBounds));
+  });
   return values_check(
       header("07.1", points, "light_view_projection: orthographic fitted to the bounds, spot perspective"),
-      [lights] {
+      GFXLAB_RUNS([lights] {
         Values out;
         for (const auto& [label, light] : lights)
           put_matrix(out, "light_view_projection(" + label + ")",
                      glm::dmat4(light_view_projection(light, kBounds)));
         return out;
-      },
+      }),
       expected);
 }
 
@@ -127,41 +130,42 @@ DepthScene depth_scene(const Light& light, int size) {
 
 Check depth_pass_check(double points, const std::string& label, const Light& light, int size) {
   const DepthScene scene = depth_scene(light, size);
-  const ReferenceDepthMap truth =
-      reference_depth_map(scene.positions, scene.indices, glm::dmat4(scene.view_projection), size);
-  // Texels whose 3 x 3 neighbourhood sees one triangle (or nothing): away from every edge, so the
-  // rasterized depth must equal the ray-cast one up to float rounding.
-  std::vector<std::pair<int, int>> texels;
-  for (int y = 1; y + 1 < size; ++y)
-    for (int x = 1; x + 1 < size; ++x) {
-      bool same = true;
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx)
-          same = same && truth.triangle[static_cast<std::size_t>(y + dy) * size + x + dx] ==
-                             truth.triangle[static_cast<std::size_t>(y) * size + x];
-      if (same) texels.push_back({x, y});
-    }
   const auto name = [label](int x, int y) {
     return "render_shadow_map(" + label + ").depth[" + std::to_string(x) + ", " + std::to_string(y) + "]";
   };
   Values expected;
-  expected.push_back({"render_shadow_map(" + label + ").size", size});
-  for (const auto& [x, y] : texels)
-    expected.push_back({name(x, y), truth.depth[static_cast<std::size_t>(y) * size + x]});
+  GFXLAB_EXPECTS({
+    const ReferenceDepthMap truth =
+        reference_depth_map(scene.positions, scene.indices, glm::dmat4(scene.view_projection), size);
+    expected.push_back({"render_shadow_map(" + label + ").size", size});
+    // Only texels whose 3 x 3 neighbourhood sees one triangle (or nothing): away from every edge, so
+    // the rasterized depth must equal the ray-cast one up to float rounding.
+    for (int y = 1; y + 1 < size; ++y)
+      for (int x = 1; x + 1 < size; ++x) {
+        bool same = true;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+            same = same && truth.triangle[static_cast<std::size_t>(y + dy) * size + x + dx] ==
+                               truth.triangle[static_cast<std::size_t>(y) * size + x];
+        if (same) expected.push_back({name(x, y), truth.depth[static_cast<std::size_t>(y) * size + x]});
+      }
+  });
   return values_check(
       header("07.1", points, "render_shadow_map: the depth pass from the light (" + label + ")"),
-      [scene, texels, name, label] {
+      // Every texel: which ones are judged follows from the ray-cast truth, the grader's alone.
+      GFXLAB_RUNS([scene, name, label] {
         const ShadowMap map =
             render_shadow_map(scene.positions, scene.indices, scene.view_projection, scene.size);
         const bool complete =
             map.size == scene.size && map.depth.size() == static_cast<std::size_t>(map.size) * map.size;
         Values out;
         out.push_back({"render_shadow_map(" + label + ").size", map.size});
-        for (const auto& [x, y] : texels)
-          out.push_back({name(x, y),
-                         complete ? map.depth[static_cast<std::size_t>(y) * map.size + x] : kNotFiniteValue});
+        for (int y = 0; y < scene.size; ++y)
+          for (int x = 0; x < scene.size; ++x)
+            out.push_back({name(x, y), complete ? map.depth[static_cast<std::size_t>(y) * map.size + x]
+                                                : kNotFiniteValue});
         return out;
-      },
+      }),
       expected);
 }
 
@@ -180,17 +184,18 @@ Check light_space_check(double points) {
       {"spot, behind the light (w < 0)", cone, {1.2f, 4, 0.4f}},
   };
   Values expected;
-  for (const auto& [label, m, p] : cases)
-    put4(expected, "to_light_space(" + label + ", p = " + text(p) + ")",
-         reference_to_light_space(glm::dmat4(m), glm::dvec3(p)));
+  GFXLAB_EXPECTS({
+    for (const auto& [label, m, p] : cases)
+      put4(expected, "to_light_space(" + label + ", p = " + text(p) + ")",
+           reference_to_light_space(glm::dmat4(m), glm::dvec3(p)));
+  });
   return values_check(
-      header("07.2", points, "to_light_space: map coordinates, depth and w"),
-      [cases] {
+      header("07.2", points, "to_light_space: map coordinates, depth and w"), GFXLAB_RUNS([cases] {
         Values out;
         for (const auto& [label, m, p] : cases)
           put4(out, "to_light_space(" + label + ", p = " + text(p) + ")", glm::dvec4(to_light_space(m, p)));
         return out;
-      },
+      }),
       expected);
 }
 
@@ -202,27 +207,28 @@ Check texel_check(double points) {
       {"infinite", {kInf, -kInf}},        {"NaN", {kNan, 0.5f}},
   };
   const int size = 64;
-  const auto texel = [size](double c) {
-    const double t = std::floor(c * size);
-    return !(t >= -1.0) ? -1.0 : std::min(t, static_cast<double>(size));
-  };
   Values expected;
-  for (const auto& [label, uv] : cases) {
-    expected.push_back({"shadow_texel(" + label + ", size 64).x", texel(uv.x)});
-    expected.push_back({"shadow_texel(" + label + ", size 64).y", texel(uv.y)});
-  }
-  return values_check(
-      header("07.2", points, "shadow_texel: floor(uv size), outside stays outside, NaN -1"),
-      [cases, size] {
-        Values out;
-        for (const auto& [label, uv] : cases) {
-          const glm::ivec2 t = shadow_texel(uv, size);
-          out.push_back({"shadow_texel(" + label + ", size 64).x", t.x});
-          out.push_back({"shadow_texel(" + label + ", size 64).y", t.y});
-        }
-        return out;
-      },
-      expected);
+  GFXLAB_EXPECTS({
+    const auto texel = [size](double c) {
+      const double t = std::floor(c * size);
+      return !(t >= -1.0) ? -1.0 : std::min(t, static_cast<double>(size));
+    };
+    for (const auto& [label, uv] : cases) {
+      expected.push_back({"shadow_texel(" + label + ", size 64).x", texel(uv.x)});
+      expected.push_back({"shadow_texel(" + label + ", size 64).y", texel(uv.y)});
+    }
+  });
+  return values_check(header("07.2", points, "shadow_texel: floor(uv size), outside stays outside, NaN -1"),
+                      GFXLAB_RUNS([cases, size] {
+                        Values out;
+                        for (const auto& [label, uv] : cases) {
+                          const glm::ivec2 t = shadow_texel(uv, size);
+                          out.push_back({"shadow_texel(" + label + ", size 64).x", t.x});
+                          out.push_back({"shadow_texel(" + label + ", size 64).y", t.y});
+                        }
+                        return out;
+                      }),
+                      expected);
 }
 
 /// A 4 x 4 map: depth 0.1 (x + 4 y) / 16 + 0.2 (row 0 nearest), texel (3, 3) empty (1).
@@ -249,22 +255,23 @@ Check shadow_test_check(double points) {
   };
   const ShadowMap map = small_map();
   Values expected;
-  for (const Case& c : cases) {
-    const double stored = (c.x < 0 || c.y < 0 || c.x >= 4 || c.y >= 4)
-                              ? 1.0
-                              : map.depth[static_cast<std::size_t>(c.y * 4 + c.x)];
-    expected.push_back({"shadow_test(" + c.label + ")", double{c.depth} - c.bias <= stored ? 1.0 : 0.0});
-  }
-  return values_check(
-      header("07.2", points, "shadow_test: lit when depth - bias <= stored depth"),
-      [cases, map] {
-        Values out;
-        for (const Case& c : cases)
-          out.push_back(
-              {"shadow_test(" + c.label + ")", shadow_test(map, c.x, c.y, c.depth, c.bias) ? 1.0 : 0.0});
-        return out;
-      },
-      expected);
+  GFXLAB_EXPECTS({
+    for (const Case& c : cases) {
+      const double stored = (c.x < 0 || c.y < 0 || c.x >= 4 || c.y >= 4)
+                                ? 1.0
+                                : map.depth[static_cast<std::size_t>(c.y * 4 + c.x)];
+      expected.push_back({"shadow_test(" + c.label + ")", double{c.depth} - c.bias <= stored ? 1.0 : 0.0});
+    }
+  });
+  return values_check(header("07.2", points, "shadow_test: lit when depth - bias <= stored depth"),
+                      GFXLAB_RUNS([cases, map] {
+                        Values out;
+                        for (const Case& c : cases)
+                          out.push_back({"shadow_test(" + c.label + ")",
+                                         shadow_test(map, c.x, c.y, c.depth, c.bias) ? 1.0 : 0.0});
+                        return out;
+                      }),
+                      expected);
 }
 
 // ---- 07.3
@@ -285,20 +292,22 @@ Check bias_check(double points) {
                                                                {"slope_scaled", BiasMode::SlopeScaled},
                                                                {"normal_offset", BiasMode::NormalOffset}};
   Values expected;
-  for (const auto& [mode_name, mode] : modes)
-    for (const auto& [label, c] : angles)
-      expected.push_back(
-          {"shadow_bias(" + mode_name + ", 0.003, " + label + ")", reference_shadow_bias(mode, 0.003, c)});
+  GFXLAB_EXPECTS({
+    for (const auto& [mode_name, mode] : modes)
+      for (const auto& [label, c] : angles)
+        expected.push_back(
+            {"shadow_bias(" + mode_name + ", 0.003, " + label + ")", reference_shadow_bias(mode, 0.003, c)});
+  });
   return values_check(
       header("07.3", points, "shadow_bias: constant and slope-scaled (tan clamped to [1, 10])"),
-      [angles, modes] {
+      GFXLAB_RUNS([angles, modes] {
         Values out;
         for (const auto& [mode_name, mode] : modes)
           for (const auto& [label, c] : angles)
             out.push_back(
                 {"shadow_bias(" + mode_name + ", 0.003, " + label + ")", shadow_bias(mode, 0.003f, c)});
         return out;
-      },
+      }),
       expected);
 }
 
@@ -317,24 +326,26 @@ Check offset_check(double points) {
       {"point light (no map)", point, {0, 0, 0}, 1024},
       {"size 0", sun, {0, 0, 0}, 0},
   };
-  Values expected;
-  for (const auto& [label, light, p, size] : cases)
-    expected.push_back(
-        {"texel_world_size(" + label + ")", reference_texel_world_size(light, kBounds, glm::dvec3(p), size)});
   const std::vector<std::tuple<std::string, glm::vec3, glm::vec3, float, float>> offsets = {
       {"up, 1.5 texels of 0.01", {1, 2, 3}, {0, 1, 0}, 1.5f, 0.01f},
       {"tilted, 2 texels of 0.004", {0, 0, 0}, glm::normalize(glm::vec3(1, 1, 0)), 2, 0.004f},
       {"zero normal", {1, 1, 1}, {0, 0, 0}, 3, 0.1f},
   };
-  for (const auto& [label, p, n, k, t] : offsets) {
-    const glm::dvec3 e = glm::dvec3(p) + glm::dvec3(n) * (double{k} * t);
-    expected.push_back({"normal_offset_point(" + label + ").x", e.x});
-    expected.push_back({"normal_offset_point(" + label + ").y", e.y});
-    expected.push_back({"normal_offset_point(" + label + ").z", e.z});
-  }
+  Values expected;
+  GFXLAB_EXPECTS({
+    for (const auto& [label, light, p, size] : cases)
+      expected.push_back({"texel_world_size(" + label + ")",
+                          reference_texel_world_size(light, kBounds, glm::dvec3(p), size)});
+    for (const auto& [label, p, n, k, t] : offsets) {
+      const glm::dvec3 e = glm::dvec3(p) + glm::dvec3(n) * (double{k} * t);
+      expected.push_back({"normal_offset_point(" + label + ").x", e.x});
+      expected.push_back({"normal_offset_point(" + label + ").y", e.y});
+      expected.push_back({"normal_offset_point(" + label + ").z", e.z});
+    }
+  });
   return values_check(
       header("07.3", points, "texel_world_size (directional, spot) and normal_offset_point"),
-      [cases, offsets] {
+      GFXLAB_RUNS([cases, offsets] {
         Values out;
         for (const auto& [label, light, p, size] : cases)
           out.push_back({"texel_world_size(" + label + ")", texel_world_size(light, kBounds, p, size)});
@@ -345,7 +356,7 @@ Check offset_check(double points) {
           out.push_back({"normal_offset_point(" + label + ").z", e.z});
         }
         return out;
-      },
+      }),
       expected);
 }
 
@@ -380,19 +391,20 @@ Check pcf_check(double points) {
   };
   const ShadowMap map = blocker_map();
   Values expected;
-  for (const Case& c : cases)
-    expected.push_back({"pcf_visibility(" + c.label + ", depth 0.7, bias 0.01)",
-                        reference_pcf_visibility(map, glm::dvec2(c.uv), 0.7, 0.01, c.radius)});
-  return values_check(
-      header("07.4", points, "pcf_visibility: the fraction of lit taps, border taps lit"),
-      [cases, map] {
-        Values out;
-        for (const Case& c : cases)
-          out.push_back({"pcf_visibility(" + c.label + ", depth 0.7, bias 0.01)",
-                         pcf_visibility(map, c.uv, 0.7f, 0.01f, c.radius)});
-        return out;
-      },
-      expected);
+  GFXLAB_EXPECTS({
+    for (const Case& c : cases)
+      expected.push_back({"pcf_visibility(" + c.label + ", depth 0.7, bias 0.01)",
+                          reference_pcf_visibility(map, glm::dvec2(c.uv), 0.7, 0.01, c.radius)});
+  });
+  return values_check(header("07.4", points, "pcf_visibility: the fraction of lit taps, border taps lit"),
+                      GFXLAB_RUNS([cases, map] {
+                        Values out;
+                        for (const Case& c : cases)
+                          out.push_back({"pcf_visibility(" + c.label + ", depth 0.7, bias 0.01)",
+                                         pcf_visibility(map, c.uv, 0.7f, 0.01f, c.radius)});
+                        return out;
+                      }),
+                      expected);
 }
 
 // ---- 07.5
@@ -414,17 +426,19 @@ Check border_check(double points) {
       {"infinite", {0.5f, kInf, 0.5f, 1}},
   };
   Values expected;
-  for (const auto& [label, t] : texels)
-    expected.push_back({"stored_depth" + label, (t.x < 0 || t.y < 0 || t.x >= 4 || t.y >= 4)
-                                                    ? 1.0
-                                                    : map.depth[static_cast<std::size_t>(t.y * 4 + t.x)]});
-  expected.push_back({"stored_depth(empty map)", 1.0});
-  for (const auto& [label, p] : frustum_points)
-    expected.push_back(
-        {"inside_light_frustum(" + label + ")", reference_inside_light_frustum(glm::dvec4(p)) ? 1.0 : 0.0});
+  GFXLAB_EXPECTS({
+    for (const auto& [label, t] : texels)
+      expected.push_back({"stored_depth" + label, (t.x < 0 || t.y < 0 || t.x >= 4 || t.y >= 4)
+                                                      ? 1.0
+                                                      : map.depth[static_cast<std::size_t>(t.y * 4 + t.x)]});
+    expected.push_back({"stored_depth(empty map)", 1.0});
+    for (const auto& [label, p] : frustum_points)
+      expected.push_back(
+          {"inside_light_frustum(" + label + ")", reference_inside_light_frustum(glm::dvec4(p)) ? 1.0 : 0.0});
+  });
   return values_check(
       header("07.5", points, "stored_depth (border depth 1) and inside_light_frustum"),
-      [map, texels, frustum_points] {
+      GFXLAB_RUNS([map, texels, frustum_points] {
         Values out;
         for (const auto& [label, t] : texels)
           out.push_back({"stored_depth" + label, stored_depth(map, t.x, t.y)});
@@ -432,7 +446,7 @@ Check border_check(double points) {
         for (const auto& [label, p] : frustum_points)
           out.push_back({"inside_light_frustum(" + label + ")", inside_light_frustum(p) ? 1.0 : 0.0});
         return out;
-      },
+      }),
       expected);
 }
 
@@ -486,19 +500,21 @@ Check visibility_check(double points) {
       {"NaN normal", sun, {-0.1f, 0, 0.05f}, {kNan, 1, 0}, offset},
   };
   Values expected;
-  for (const Case& c : cases)
-    expected.push_back(
-        {"shadow_visibility(" + c.label + ")",
-         reference_shadow_visibility(*c.caster, glm::dvec3(c.p), glm::dvec3(c.n), c.settings)});
+  GFXLAB_EXPECTS({
+    for (const Case& c : cases)
+      expected.push_back(
+          {"shadow_visibility(" + c.label + ")",
+           reference_shadow_visibility(*c.caster, glm::dvec3(c.p), glm::dvec3(c.n), c.settings)});
+  });
   return values_check(
       header("07.5", points, "shadow_visibility: bias, offset, PCF; outside the frustum and NaN lit"),
-      [cases] {
+      GFXLAB_RUNS([cases] {
         Values out;
         for (const Case& c : cases)
           out.push_back(
               {"shadow_visibility(" + c.label + ")", shadow_visibility(*c.caster, c.p, c.n, c.settings)});
         return out;
-      },
+      }),
       expected);
 }
 

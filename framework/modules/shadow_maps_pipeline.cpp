@@ -12,10 +12,6 @@
 
 namespace gfxlab::shadow_maps {
 
-glm::vec3 light_up(glm::vec3 direction) {
-  return std::abs(direction.y) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
-}
-
 const char* bias_mode_name(BiasMode mode) {
   switch (mode) {
     case BiasMode::None:
@@ -41,17 +37,6 @@ ShadowSetup shadow_setup(const ParameterValues& parameters) {
   setup.settings.normal_offset_texels = static_cast<float>(parameters.number("normal_offset_texels"));
   setup.view = parameters.text("view") == "visibility" ? View::Visibility : View::Shaded;
   return setup;
-}
-
-ShadowBounds shadow_bounds(const std::vector<glm::vec3>& points) {
-  if (points.empty()) return {};
-  glm::vec3 lo(points[0]), hi(points[0]);
-  for (const glm::vec3& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
-  ShadowBounds b;
-  b.center = 0.5f * (lo + hi);
-  b.radius = std::max(0.5f * glm::length(hi - lo) * 1.05f, 1e-3f);
-  if (!std::isfinite(b.radius) || !std::isfinite(b.center.x + b.center.y + b.center.z)) return {};
-  return b;
 }
 
 std::vector<std::size_t> shadow_light_indices(const Scene& scene, const std::vector<Light>& lights) {

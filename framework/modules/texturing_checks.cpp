@@ -1,4 +1,5 @@
-// Module 06's graded checks: which task each tests, its points and its expectation.
+// Module 06's graded checks: which task each tests, its points, what it runs (GFXLAB_RUNS: the
+// check runner's side) and what it expects (GFXLAB_EXPECTS: the grader's side); see module/check.h.
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -39,7 +40,15 @@ std::string text(double x) {
 }
 
 std::string vec_text(glm::vec3 p) {
-  return "(" + text(p.x) + ", " + text(p.y) + ", " + text(p.z) + ")";
+  // Appended piece by piece: GCC 12's -Wrestrict misfires on "(" + std::string&& at -O3 (its bug 105329).
+  std::string s = "(";
+  s += text(p.x);
+  s += ", ";
+  s += text(p.y);
+  s += ", ";
+  s += text(p.z);
+  s += ")";
+  return s;
 }
 
 void add_uv(Values& out, const std::string& name, glm::vec2 uv) {
@@ -58,27 +67,30 @@ Check projection_check(double points) {
       {0.25f, -0.1f, 0.3f}, {1, 0, 0}, {0, 0, -1}, {-1, 0.4f, 0}, {0, 0, 1},
       {0.5f, 0.5f, -1e-7f}, {0, 2, 0}, {0, -1, 0}, {0, 0, 0},     {0.3f, 0.3f, 0.3f},
       {-0.2f, 0.9f, 0.1f}};
-  const double pi = 3.141592653589793;
-  auto u_of = [&](glm::vec3 p) {
-    if (p.x == 0 && p.z == 0) return 0.0;
-    double u = std::atan2(-static_cast<double>(p.z), static_cast<double>(p.x)) / (2 * pi);
-    if (u < 0) u += 1;
-    return u >= 1 - 1e-9 ? 0.0 : u;
-  };
-  Values expected;
-  for (glm::vec3 p : points_in) {
-    const std::string at = vec_text(p);
-    add_uv(expected, "planar_uv" + at, {p.x + 0.5f, p.y + 0.5f});
-    expected.push_back({"cylindrical_uv" + at + ".u", u_of(p)});
-    expected.push_back({"cylindrical_uv" + at + ".v", p.y + 0.5});
-    const double length = std::sqrt(double{p.x} * p.x + double{p.y} * p.y + double{p.z} * p.z);
-    expected.push_back({"spherical_uv" + at + ".u", length > 0 ? u_of(p) : 0.0});
-    expected.push_back({"spherical_uv" + at + ".v",
-                        length > 0 ? std::asin(std::clamp(p.y / length, -1.0, 1.0)) / pi + 0.5 : 0.5});
-  }
+  Values expected = GFXLAB_EXPECTS([&] {
+    const double pi = 3.141592653589793;
+    auto u_of = [&](glm::vec3 p) {
+      if (p.x == 0 && p.z == 0) return 0.0;
+      double u = std::atan2(-static_cast<double>(p.z), static_cast<double>(p.x)) / (2 * pi);
+      if (u < 0) u += 1;
+      return u >= 1 - 1e-9 ? 0.0 : u;
+    };
+    Values e;
+    for (glm::vec3 p : points_in) {
+      const std::string at = vec_text(p);
+      add_uv(e, "planar_uv" + at, {p.x + 0.5f, p.y + 0.5f});
+      e.push_back({"cylindrical_uv" + at + ".u", u_of(p)});
+      e.push_back({"cylindrical_uv" + at + ".v", p.y + 0.5});
+      const double length = std::sqrt(double{p.x} * p.x + double{p.y} * p.y + double{p.z} * p.z);
+      e.push_back({"spherical_uv" + at + ".u", length > 0 ? u_of(p) : 0.0});
+      e.push_back({"spherical_uv" + at + ".v",
+                   length > 0 ? std::asin(std::clamp(p.y / length, -1.0, 1.0)) / pi + 0.5 : 0.5});
+    }
+    return e;
+  }());
   return values_check(
       header("06.1", points, "planar, cylindrical and spherical uv: seam, poles, axis, origin"),
-      [points_in] {
+      GFXLAB_RUNS([points_in] {
         Values out;
         for (glm::vec3 p : points_in) {
           const std::string at = vec_text(p);
@@ -87,7 +99,7 @@ Check projection_check(double points) {
           add_uv(out, "spherical_uv" + at, spherical_uv(p));
         }
         return out;
-      },
+      }),
       expected, 1e-5);
 }
 
@@ -99,26 +111,29 @@ Check atlas_check(double points) {
   const std::vector<Case> cases = {
       {{0.5f, 0.5f}, 0, 3, 2}, {{0.25f, 0.75f}, 4, 3, 2}, {{1.0f, 1.0f}, 5, 3, 2}, {{-0.5f, 1.5f}, 2, 3, 2},
       {{0.5f, 0.5f}, 7, 3, 2}, {{0.1f, 0.2f}, -1, 3, 2},  {{0.5f, 0.25f}, 3, 0, 0}};
-  Values expected;
   auto name = [](const Case& c) {
     return "atlas_uv((" + text(c.uv.x) + ", " + text(c.uv.y) + "), " + std::to_string(c.cell) + ", " +
            std::to_string(c.columns) + ", " + std::to_string(c.rows) + ")";
   };
-  for (const Case& c : cases) {
-    const int columns = std::max(c.columns, 1), rows = std::max(c.rows, 1), cells = columns * rows;
-    const int cell = ((c.cell % cells) + cells) % cells;
-    const double u = std::clamp(c.uv.x, 0.0f, 1.0f), v = std::clamp(c.uv.y, 0.0f, 1.0f);
-    expected.push_back({name(c) + ".u", (cell % columns + u) / columns});
-    expected.push_back({name(c) + ".v", (cell / columns + v) / rows});
-  }
-  return values_check(
-      header("06.1", points, "atlas_uv: cells, clamping, wrapping cell numbers"),
-      [cases, name] {
-        Values out;
-        for (const Case& c : cases) add_uv(out, name(c), atlas_uv(c.uv, c.cell, c.columns, c.rows));
-        return out;
-      },
-      expected, 1e-6);
+  Values expected = GFXLAB_EXPECTS([&] {
+    Values e;
+    for (const Case& c : cases) {
+      const int columns = std::max(c.columns, 1), rows = std::max(c.rows, 1), cells = columns * rows;
+      const int cell = ((c.cell % cells) + cells) % cells;
+      const double u = std::clamp(c.uv.x, 0.0f, 1.0f), v = std::clamp(c.uv.y, 0.0f, 1.0f);
+      e.push_back({name(c) + ".u", (cell % columns + u) / columns});
+      e.push_back({name(c) + ".v", (cell / columns + v) / rows});
+    }
+    return e;
+  }());
+  return values_check(header("06.1", points, "atlas_uv: cells, clamping, wrapping cell numbers"),
+                      GFXLAB_RUNS([cases, name] {
+                        Values out;
+                        for (const Case& c : cases)
+                          add_uv(out, name(c), atlas_uv(c.uv, c.cell, c.columns, c.rows));
+                        return out;
+                      }),
+                      expected, 1e-6);
 }
 
 // ---- 06.2 -------------------------------------------------------------------------------------------
@@ -130,40 +145,45 @@ Check interpolation_check(double points) {
                                                                 {{0.5, 0.5, 0}, {1, 0.1, 1}},
                                                                 {{0.2, 0.3, 0.5}, {1, 1, 1}},
                                                                 {{0, 0, 1}, {0.3, 0.6, 0.9}}};
-  Values expected;
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    const auto [l, w] = cases[i];
-    const glm::dvec3 q = l * w;
-    const glm::dvec3 p = q / (q.x + q.y + q.z);
-    for (int mode = 0; mode < 2; ++mode) {
-      const glm::dvec3 b = mode == 0 ? p : l;
-      for (int k = 0; k < 4; ++k)
-        expected.push_back({std::string(mode == 0 ? "perspective" : "screen") + " case " + std::to_string(i) +
-                                "[" + std::to_string(k) + "]",
-                            b.x * corner[0][k] + b.y * corner[1][k] + b.z * corner[2][k]});
+  Values expected = GFXLAB_EXPECTS([&] {
+    Values e;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      const auto [l, w] = cases[i];
+      const glm::dvec3 q = l * w;
+      const glm::dvec3 p = q / (q.x + q.y + q.z);
+      for (int mode = 0; mode < 2; ++mode) {
+        const glm::dvec3 b = mode == 0 ? p : l;
+        for (int k = 0; k < 4; ++k)
+          e.push_back({std::string(mode == 0 ? "perspective" : "screen") + " case " + std::to_string(i) +
+                           "[" + std::to_string(k) + "]",
+                       b.x * corner[0][k] + b.y * corner[1][k] + b.z * corner[2][k]});
+      }
     }
-  }
-  return values_check(
-      header("06.2", points, "interpolate_attribute: perspective-correct and screen-space"),
-      [corner, cases] {
-        Values out;
-        for (std::size_t i = 0; i < cases.size(); ++i)
-          for (int mode = 0; mode < 2; ++mode) {
-            const glm::vec4 a = interpolate_attribute(cases[i].first, cases[i].second, corner,
+    return e;
+  }());
+  return values_check(header("06.2", points, "interpolate_attribute: perspective-correct and screen-space"),
+                      GFXLAB_RUNS([corner, cases] {
+                        Values out;
+                        for (std::size_t i = 0; i < cases.size(); ++i)
+                          for (int mode = 0; mode < 2; ++mode) {
+                            const glm::vec4 a =
+                                interpolate_attribute(cases[i].first, cases[i].second, corner,
                                                       mode == 0 ? barycentrics::Interpolation::Perspective
                                                                 : barycentrics::Interpolation::ScreenSpace);
-            for (int k = 0; k < 4; ++k)
-              out.push_back({std::string(mode == 0 ? "perspective" : "screen") + " case " +
-                                 std::to_string(i) + "[" + std::to_string(k) + "]",
-                             a[k]});
-          }
-        return out;
-      },
-      expected, 1e-5);
+                            for (int k = 0; k < 4; ++k)
+                              out.push_back({std::string(mode == 0 ? "perspective" : "screen") + " case " +
+                                                 std::to_string(i) + "[" + std::to_string(k) + "]",
+                                             a[k]});
+                          }
+                        return out;
+                      }),
+                      expected, 1e-5);
 }
 
 // ---- 06.3 -------------------------------------------------------------------------------------------
 
+#if !defined(GFXLAB_CHECK_RUNNER)
+/// wrap_texel as the contract states it, to judge by (the grader's side only).
 int expected_wrap(double texel, int size, WrapMode mode) {
   if (std::isnan(texel)) return 0;
   if (mode == WrapMode::ClampToEdge) return static_cast<int>(std::clamp(texel, 0.0, size - 1.0));
@@ -173,6 +193,7 @@ int expected_wrap(double texel, int size, WrapMode mode) {
   const double a = texel - 2 * n * std::floor(texel / (2 * n)) - n;
   return static_cast<int>(n - 1 - (a >= 0 ? a : -(1 + a)));
 }
+#endif
 
 Check wrap_check(double points) {
   const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
@@ -183,20 +204,23 @@ Check wrap_check(double points) {
     return std::string("wrap_texel(") + text(t) + ", " + std::to_string(size) + ", " + wrap_name(m) + ")";
   };
   const std::vector<WrapMode> modes = {WrapMode::Repeat, WrapMode::ClampToEdge, WrapMode::MirroredRepeat};
-  Values expected;
-  for (WrapMode m : modes)
-    for (int s : sizes)
-      for (double t : texels) expected.push_back({name(t, s, m), expected_wrap(t, s, m)});
+  Values expected = GFXLAB_EXPECTS([&] {
+    Values e;
+    for (WrapMode m : modes)
+      for (int s : sizes)
+        for (double t : texels) e.push_back({name(t, s, m), expected_wrap(t, s, m)});
+    return e;
+  }());
   return values_check(
       header("06.3", points,
              "wrap_texel: repeat, clamp_to_edge, mirrored_repeat, huge and non-finite texels"),
-      [=] {
+      GFXLAB_RUNS([=] {
         Values out;
         for (WrapMode m : modes)
           for (int s : sizes)
             for (double t : texels) out.push_back({name(t, s, m), wrap_texel(t, s, m)});
         return out;
-      },
+      }),
       expected, 0);
 }
 
@@ -221,44 +245,48 @@ Check sampling_check(double points, bool bilinear) {
     return std::string(bilinear ? "sample_bilinear" : "sample_nearest") + "((" + text(uv.x) + ", " +
            text(uv.y) + "), " + wrap_name(m) + ")";
   };
-  Values expected;
-  for (WrapMode m : modes)
-    for (glm::vec2 uv : uvs) {
-      const double u = std::isfinite(uv.x) ? uv.x : 0.0, v = std::isfinite(uv.y) ? uv.y : 0.0;
-      Color c;
-      if (!bilinear) {
-        c = texture.at(expected_wrap(std::floor(u * 4), 4, m), expected_wrap(std::floor(v * 3), 3, m));
-      } else {
-        const double x = u * 4 - 0.5, y = v * 3 - 0.5, i0 = std::floor(x), j0 = std::floor(y);
-        const double a = x - i0, b = y - j0;
-        glm::dvec4 s =
-            (1 - a) * (1 - b) * glm::dvec4(texture.at(expected_wrap(i0, 4, m), expected_wrap(j0, 3, m))) +
-            a * (1 - b) * glm::dvec4(texture.at(expected_wrap(i0 + 1, 4, m), expected_wrap(j0, 3, m))) +
-            (1 - a) * b * glm::dvec4(texture.at(expected_wrap(i0, 4, m), expected_wrap(j0 + 1, 3, m))) +
-            a * b * glm::dvec4(texture.at(expected_wrap(i0 + 1, 4, m), expected_wrap(j0 + 1, 3, m)));
-        c = Color(s);
+  Values expected = GFXLAB_EXPECTS([&] {
+    Values e;
+    for (WrapMode m : modes)
+      for (glm::vec2 uv : uvs) {
+        const double u = std::isfinite(uv.x) ? uv.x : 0.0, v = std::isfinite(uv.y) ? uv.y : 0.0;
+        Color c;
+        if (!bilinear) {
+          c = texture.at(expected_wrap(std::floor(u * 4), 4, m), expected_wrap(std::floor(v * 3), 3, m));
+        } else {
+          const double x = u * 4 - 0.5, y = v * 3 - 0.5, i0 = std::floor(x), j0 = std::floor(y);
+          const double a = x - i0, b = y - j0;
+          glm::dvec4 s =
+              (1 - a) * (1 - b) * glm::dvec4(texture.at(expected_wrap(i0, 4, m), expected_wrap(j0, 3, m))) +
+              a * (1 - b) * glm::dvec4(texture.at(expected_wrap(i0 + 1, 4, m), expected_wrap(j0, 3, m))) +
+              (1 - a) * b * glm::dvec4(texture.at(expected_wrap(i0, 4, m), expected_wrap(j0 + 1, 3, m))) +
+              a * b * glm::dvec4(texture.at(expected_wrap(i0 + 1, 4, m), expected_wrap(j0 + 1, 3, m)));
+          c = Color(s);
+        }
+        add_color(e, name(uv, m), c);
       }
-      add_color(expected, name(uv, m), c);
-    }
-  return values_check(
-      header("06.3", points,
-             bilinear ? "sample_bilinear: texel centres, every wrap mode, NaN and huge uv"
-                      : "sample_nearest: every wrap mode, NaN and huge uv"),
-      [=] {
-        Values out;
-        for (WrapMode m : modes)
-          for (glm::vec2 uv : uvs)
-            add_color(out, name(uv, m),
-                      bilinear ? sample_bilinear(texture, uv, m) : sample_nearest(texture, uv, m));
-        return out;
-      },
-      expected, 1e-4);
+    return e;
+  }());
+  return values_check(header("06.3", points,
+                             bilinear ? "sample_bilinear: texel centres, every wrap mode, NaN and huge uv"
+                                      : "sample_nearest: every wrap mode, NaN and huge uv"),
+                      GFXLAB_RUNS([=] {
+                        Values out;
+                        for (WrapMode m : modes)
+                          for (glm::vec2 uv : uvs)
+                            add_color(
+                                out, name(uv, m),
+                                bilinear ? sample_bilinear(texture, uv, m) : sample_nearest(texture, uv, m));
+                        return out;
+                      }),
+                      expected, 1e-4);
 }
 
 // ---- 06.4 -------------------------------------------------------------------------------------------
 
-/// The framework's own pyramid (the contract's filter), to judge by.
-std::vector<Image> expected_pyramid(const Image& base) {
+/// The framework's own pyramid (the contract's filter): 06.4's expectation (the grader's side) and
+/// 06.5's input pyramid (both sides).
+std::vector<Image> framework_pyramid(const Image& base) {
   std::vector<Image> out = {base};
   auto taps = [](int i, int n, int k, double& w) {
     if (n == 1) return w = k == 0 ? 1 : 0, 0;
@@ -318,18 +346,18 @@ Check pyramid_check(double points, const std::string& what, std::vector<glm::ive
   auto prefix = [](glm::ivec2 s) {
     return "build_pyramid(" + std::to_string(s.x) + "x" + std::to_string(s.y) + ")";
   };
-  Values expected;
-  for (glm::ivec2 s : sizes)
-    add_pyramid_values(prefix(s), expected_pyramid(pattern(s.x, s.y)), texels, expected);
-  return values_check(
-      header("06.4", points, what),
-      [=] {
-        Values out;
-        for (glm::ivec2 s : sizes)
-          add_pyramid_values(prefix(s), build_pyramid(pattern(s.x, s.y)), texels, out);
-        return out;
-      },
-      expected, 1e-5);
+  Values expected = GFXLAB_EXPECTS([&] {
+    Values e;
+    for (glm::ivec2 s : sizes) add_pyramid_values(prefix(s), framework_pyramid(pattern(s.x, s.y)), texels, e);
+    return e;
+  }());
+  return values_check(header("06.4", points, what), GFXLAB_RUNS([=] {
+                        Values out;
+                        for (glm::ivec2 s : sizes)
+                          add_pyramid_values(prefix(s), build_pyramid(pattern(s.x, s.y)), texels, out);
+                        return out;
+                      }),
+                      expected, 1e-5);
 }
 
 // ---- 06.5 -------------------------------------------------------------------------------------------
@@ -356,21 +384,24 @@ Check lod_check(double points) {
            text(c.dvdy) + ", " + std::to_string(c.w) + ", " + std::to_string(c.h) + ", " +
            std::to_string(c.levels) + ")";
   };
-  Values expected;
-  for (const Case& c : cases) {
-    const double rho = std::max(std::hypot(double{c.dudx} * c.w, double{c.dvdx} * c.h),
-                                std::hypot(double{c.dudy} * c.w, double{c.dvdy} * c.h));
-    double lambda = std::isnan(rho) || !(rho > 0) ? 0.0 : std::clamp(std::log2(rho), 0.0, c.levels - 1.0);
-    expected.push_back({name(c), lambda});
-  }
+  Values expected = GFXLAB_EXPECTS([&] {
+    Values e;
+    for (const Case& c : cases) {
+      const double rho = std::max(std::hypot(double{c.dudx} * c.w, double{c.dvdx} * c.h),
+                                  std::hypot(double{c.dudy} * c.w, double{c.dvdy} * c.h));
+      double lambda = std::isnan(rho) || !(rho > 0) ? 0.0 : std::clamp(std::log2(rho), 0.0, c.levels - 1.0);
+      e.push_back({name(c), lambda});
+    }
+    return e;
+  }());
   return values_check(
       header("06.5", points, "level_of_detail: rho, log2, clamping, zero, infinite and NaN derivatives"),
-      [=] {
+      GFXLAB_RUNS([=] {
         Values out;
         for (const Case& c : cases)
           out.push_back({name(c), level_of_detail(c.dudx, c.dvdx, c.dudy, c.dvdy, c.w, c.h, c.levels)});
         return out;
-      },
+      }),
       expected, 1e-5);
 }
 
@@ -379,36 +410,38 @@ Check trilinear_check(double points) {
   const std::vector<float> lambdas = {0, 0.5f, 1, 1.75f, 2.5f, 3, 10, -2, inf, -inf, nan};
   const std::vector<glm::vec2> uvs = {{0.3f, 0.6f}, {0.9f, 0.1f}, {-0.7f, 2.2f}};
   // The pyramid comes from the framework, so this checks 06.5 alone.
-  const std::vector<Image> pyramid = expected_pyramid(pattern(8, 6));
+  const std::vector<Image> pyramid = framework_pyramid(pattern(8, 6));
   auto name = [](glm::vec2 uv, float l) {
     return "sample_trilinear((" + text(uv.x) + ", " + text(uv.y) + "), " + text(l) + ")";
   };
-  Values expected;
-  const auto bilinear = [](const Image& t, glm::vec2 uv) {
-    const double x = double{uv.x} * t.width() - 0.5, y = double{uv.y} * t.height() - 0.5, i0 = std::floor(x),
-                 j0 = std::floor(y);
-    const double a = x - i0, b = y - j0;
-    auto at = [&](double i, double j) {
-      return glm::dvec4(t.at(expected_wrap(i, t.width(), WrapMode::Repeat),
-                             expected_wrap(j, t.height(), WrapMode::Repeat)));
+  Values expected = GFXLAB_EXPECTS([&] {
+    const auto bilinear = [](const Image& t, glm::vec2 uv) {
+      const double x = double{uv.x} * t.width() - 0.5, y = double{uv.y} * t.height() - 0.5,
+                   i0 = std::floor(x), j0 = std::floor(y);
+      const double a = x - i0, b = y - j0;
+      auto at = [&](double i, double j) {
+        return glm::dvec4(t.at(expected_wrap(i, t.width(), WrapMode::Repeat),
+                               expected_wrap(j, t.height(), WrapMode::Repeat)));
+      };
+      return (1 - a) * (1 - b) * at(i0, j0) + a * (1 - b) * at(i0 + 1, j0) + (1 - a) * b * at(i0, j0 + 1) +
+             a * b * at(i0 + 1, j0 + 1);
     };
-    return (1 - a) * (1 - b) * at(i0, j0) + a * (1 - b) * at(i0 + 1, j0) + (1 - a) * b * at(i0, j0 + 1) +
-           a * b * at(i0 + 1, j0 + 1);
-  };
-  for (glm::vec2 uv : uvs)
-    for (float l : lambdas) {
-      const double top = static_cast<double>(pyramid.size() - 1);
-      const double d = std::isnan(l) ? 0.0 : std::clamp(static_cast<double>(l), 0.0, top);
-      const auto lo = static_cast<std::size_t>(std::floor(d));
-      const std::size_t hi = std::min(lo + 1, pyramid.size() - 1);
-      const double f = d - static_cast<double>(lo);
-      add_color(expected, name(uv, l),
-                Color((1 - f) * bilinear(pyramid[lo], uv) + f * bilinear(pyramid[hi], uv)));
-    }
-  add_color(expected, "sample_trilinear(empty pyramid)", Color(0, 0, 0, 1));
+    Values e;
+    for (glm::vec2 uv : uvs)
+      for (float l : lambdas) {
+        const double top = static_cast<double>(pyramid.size() - 1);
+        const double d = std::isnan(l) ? 0.0 : std::clamp(static_cast<double>(l), 0.0, top);
+        const auto lo = static_cast<std::size_t>(std::floor(d));
+        const std::size_t hi = std::min(lo + 1, pyramid.size() - 1);
+        const double f = d - static_cast<double>(lo);
+        add_color(e, name(uv, l), Color((1 - f) * bilinear(pyramid[lo], uv) + f * bilinear(pyramid[hi], uv)));
+      }
+    add_color(e, "sample_trilinear(empty pyramid)", Color(0, 0, 0, 1));
+    return e;
+  }());
   return values_check(
       header("06.5", points, "sample_trilinear: between levels, clamped lambda, NaN, empty pyramid"),
-      [=] {
+      GFXLAB_RUNS([=] {
         Values out;
         for (glm::vec2 uv : uvs)
           for (float l : lambdas)
@@ -416,7 +449,7 @@ Check trilinear_check(double points) {
         add_color(out, "sample_trilinear(empty pyramid)",
                   sample_trilinear({}, {0.5f, 0.5f}, 0, WrapMode::Repeat));
         return out;
-      },
+      }),
       expected, 1e-4);
 }
 
@@ -427,30 +460,33 @@ Check reflect_check(double points) {
                                                               {{1, -1, 0}, {0, 2, 0}},
                                                               {{0.3f, 0.4f, -0.5f}, {1, 1, 1}},
                                                               {{0, 0, -1}, {0, 0, 0}}};
-  Values expected;
   auto name = [](std::pair<glm::vec3, glm::vec3> c) {
     return "reflect_direction(" + vec_text(c.first) + ", " + vec_text(c.second) + ")";
   };
-  for (const auto& c : cases) {
-    const glm::dvec3 i(c.first), n0(c.second);
-    const double len = std::sqrt(n0.x * n0.x + n0.y * n0.y + n0.z * n0.z);
-    glm::dvec3 r = i;
-    if (len > 0) {
-      const glm::dvec3 n = n0 / len;
-      r = i - 2 * (n.x * i.x + n.y * i.y + n.z * i.z) * n;
+  Values expected = GFXLAB_EXPECTS([&] {
+    Values e;
+    for (const auto& c : cases) {
+      const glm::dvec3 i(c.first), n0(c.second);
+      const double len = std::sqrt(n0.x * n0.x + n0.y * n0.y + n0.z * n0.z);
+      glm::dvec3 r = i;
+      if (len > 0) {
+        const glm::dvec3 n = n0 / len;
+        r = i - 2 * (n.x * i.x + n.y * i.y + n.z * i.z) * n;
+      }
+      for (int k = 0; k < 3; ++k) e.push_back({name(c) + "[" + std::to_string(k) + "]", r[k]});
     }
-    for (int k = 0; k < 3; ++k) expected.push_back({name(c) + "[" + std::to_string(k) + "]", r[k]});
-  }
+    return e;
+  }());
   return values_check(
       header("06.6", points, "reflect_direction: R = I - 2 (N.I) N, unnormalised and zero normals"),
-      [=] {
+      GFXLAB_RUNS([=] {
         Values out;
         for (const auto& c : cases) {
           const glm::vec3 r = reflect_direction(c.first, c.second);
           for (int k = 0; k < 3; ++k) out.push_back({name(c) + "[" + std::to_string(k) + "]", r[k]});
         }
         return out;
-      },
+      }),
       expected, 1e-5);
 }
 
@@ -459,27 +495,30 @@ Check cube_check(double points) {
   const std::vector<glm::vec3> directions = {
       {1, 0.2f, -0.4f},   {-2, 0.5f, 0.5f}, {0.1f, 3, -0.2f}, {0.3f, -1, 0.6f}, {-0.25f, 0.5f, 1},
       {0.5f, -0.25f, -1}, {1, 1, 0},        {0, -1, -1},      {0, 0, 0},        {nan, 1, 0}};
-  Values expected;
-  for (glm::vec3 r : directions) {
-    const float ax = std::abs(r.x), ay = std::abs(r.y), az = std::abs(r.z);
-    double face = 0, sc = 0, tc = 0, ma = 0;
-    if (std::isnan(r.x) || (ax == 0 && ay == 0 && az == 0)) {
-      face = 0, sc = 0, tc = 0, ma = 1;
-    } else if (ax >= ay && ax >= az) {
-      face = r.x >= 0 ? 0 : 1, sc = r.x >= 0 ? -r.z : r.z, tc = -r.y, ma = ax;
-    } else if (ay >= az) {
-      face = r.y >= 0 ? 2 : 3, sc = r.x, tc = r.y >= 0 ? r.z : -r.z, ma = ay;
-    } else {
-      face = r.z >= 0 ? 4 : 5, sc = r.z >= 0 ? r.x : -r.x, tc = -r.y, ma = az;
+  Values expected = GFXLAB_EXPECTS([&] {
+    Values e;
+    for (glm::vec3 r : directions) {
+      const float ax = std::abs(r.x), ay = std::abs(r.y), az = std::abs(r.z);
+      double face = 0, sc = 0, tc = 0, ma = 0;
+      if (std::isnan(r.x) || (ax == 0 && ay == 0 && az == 0)) {
+        face = 0, sc = 0, tc = 0, ma = 1;
+      } else if (ax >= ay && ax >= az) {
+        face = r.x >= 0 ? 0 : 1, sc = r.x >= 0 ? -r.z : r.z, tc = -r.y, ma = ax;
+      } else if (ay >= az) {
+        face = r.y >= 0 ? 2 : 3, sc = r.x, tc = r.y >= 0 ? r.z : -r.z, ma = ay;
+      } else {
+        face = r.z >= 0 ? 4 : 5, sc = r.z >= 0 ? r.x : -r.x, tc = -r.y, ma = az;
+      }
+      const std::string at = "cube_coordinate" + vec_text(r);
+      e.push_back({at + ".face", face});
+      e.push_back({at + ".s", 0.5 * (sc / ma + 1)});
+      e.push_back({at + ".t", 0.5 * (tc / ma + 1)});
     }
-    const std::string at = "cube_coordinate" + vec_text(r);
-    expected.push_back({at + ".face", face});
-    expected.push_back({at + ".s", 0.5 * (sc / ma + 1)});
-    expected.push_back({at + ".t", 0.5 * (tc / ma + 1)});
-  }
+    return e;
+  }());
   return values_check(
       header("06.6", points, "cube_coordinate: major axis, sc/tc/ma per face, ties, zero and NaN"),
-      [=] {
+      GFXLAB_RUNS([=] {
         Values out;
         for (glm::vec3 r : directions) {
           const CubeCoordinate c = cube_coordinate(r);
@@ -489,7 +528,7 @@ Check cube_check(double points) {
           out.push_back({at + ".t", c.t});
         }
         return out;
-      },
+      }),
       expected, 1e-6);
 }
 
@@ -504,30 +543,33 @@ Check sample_cube_check(double points) {
   }
   const std::vector<glm::vec3> directions = {
       {1, 0, 0}, {-1, 0.9f, -0.9f}, {0.2f, 1, 0.7f}, {0, 0, -1}, {0.99f, -0.99f, 1}};
-  Values expected;
-  for (glm::vec3 r : directions) {
-    const float ax = std::abs(r.x), ay = std::abs(r.y), az = std::abs(r.z);
-    int face = 0;
-    double sc = 0, tc = 0, ma = 0;
-    if (ax >= ay && ax >= az)
-      face = r.x >= 0 ? 0 : 1, sc = r.x >= 0 ? -r.z : r.z, tc = -r.y, ma = ax;
-    else if (ay >= az)
-      face = r.y >= 0 ? 2 : 3, sc = r.x, tc = r.y >= 0 ? r.z : -r.z, ma = ay;
-    else
-      face = r.z >= 0 ? 4 : 5, sc = r.z >= 0 ? r.x : -r.x, tc = -r.y, ma = az;
-    const double s = 0.5 * (sc / ma + 1), t = 0.5 * (tc / ma + 1);
-    // Bilinear on a 2 x 2 face, clamped: the weights are the clamped distances from the texel centres.
-    const double a = std::clamp(2 * s - 0.5, 0.0, 1.0), b = std::clamp(2 * t - 0.5, 0.0, 1.0);
-    add_color(expected, "sample_cube" + vec_text(r),
-              Color(static_cast<float>(face) / 5.0f, static_cast<float>(a), static_cast<float>(b), 1));
-  }
+  Values expected = GFXLAB_EXPECTS([&] {
+    Values e;
+    for (glm::vec3 r : directions) {
+      const float ax = std::abs(r.x), ay = std::abs(r.y), az = std::abs(r.z);
+      int face = 0;
+      double sc = 0, tc = 0, ma = 0;
+      if (ax >= ay && ax >= az)
+        face = r.x >= 0 ? 0 : 1, sc = r.x >= 0 ? -r.z : r.z, tc = -r.y, ma = ax;
+      else if (ay >= az)
+        face = r.y >= 0 ? 2 : 3, sc = r.x, tc = r.y >= 0 ? r.z : -r.z, ma = ay;
+      else
+        face = r.z >= 0 ? 4 : 5, sc = r.z >= 0 ? r.x : -r.x, tc = -r.y, ma = az;
+      const double s = 0.5 * (sc / ma + 1), t = 0.5 * (tc / ma + 1);
+      // Bilinear on a 2 x 2 face, clamped: the weights are the clamped distances from the texel centres.
+      const double a = std::clamp(2 * s - 0.5, 0.0, 1.0), b = std::clamp(2 * t - 0.5, 0.0, 1.0);
+      add_color(e, "sample_cube" + vec_text(r),
+                Color(static_cast<float>(face) / 5.0f, static_cast<float>(a), static_cast<float>(b), 1));
+    }
+    return e;
+  }());
   return values_check(
       header("06.6", points, "sample_cube: the face's texels, bilinear, clamped to the face's edge"),
-      [=] {
+      GFXLAB_RUNS([=] {
         Values out;
         for (glm::vec3 r : directions) add_color(out, "sample_cube" + vec_text(r), sample_cube(faces, r));
         return out;
-      },
+      }),
       expected, 1e-4);
 }
 

@@ -1,4 +1,5 @@
-// Module 02's graded checks: which task each tests, its points and its expectation.
+// Module 02's graded checks: which task each tests, its points, what it runs (GFXLAB_RUNS: the
+// check runner's side) and what it expects (GFXLAB_EXPECTS: the grader's side); see module/check.h.
 #include <cmath>
 #include <sstream>
 
@@ -14,12 +15,14 @@ namespace {
 
 using triangles::FixedTriangle;
 
-const Color kWhite(1, 1, 1, 1);
-
 CheckHeader header(const std::string& task, double points, const std::string& what,
                    Visibility visibility = Visibility::Visible) {
   return {task + " " + what, task, "02", points, visibility};
 }
+
+#if defined(GFXLAB_CHECK_RUNNER)
+
+const Color kWhite(1, 1, 1, 1);
 
 /// A triangle from window corners (pixels; pixel centres at .5), snapped to fixed point.
 FixedTriangle window(float ax, float ay, float bx, float by, float cx, float cy) {
@@ -70,6 +73,24 @@ std::function<void(Framebuffer&)> drawn_exactly_once(std::vector<FixedTriangle> 
   };
 }
 
+/// Eight triangles around the centre of pixel (6, 6), their windings alternating.
+std::vector<FixedTriangle> fan_around_a_pixel_centre() {
+  std::vector<FixedTriangle> fan;
+  const float corner[8][2] = {{5, 0}, {3, 3}, {0, 5}, {-3, 3}, {-5, 0}, {-3, -3}, {0, -5}, {3, -3}};
+  for (int k = 0; k < 8; ++k) {
+    const auto& a = corner[k];
+    const auto& b = corner[(k + 1) % 8];
+    // Alternate the windings: the rule must not depend on the order the corners come in.
+    if (k % 2 == 0)
+      fan.push_back(window(6.5f, 6.5f, 6.5f + a[0], 6.5f + a[1], 6.5f + b[0], 6.5f + b[1]));
+    else
+      fan.push_back(window(6.5f + b[0], 6.5f + b[1], 6.5f + a[0], 6.5f + a[1], 6.5f, 6.5f));
+  }
+  return fan;
+}
+
+#endif
+
 /// 02.4: resolve of a 4 x 1 buffer with 4 samples per pixel against the averages the grader computes.
 Check resolve_value_check(const CheckHeader& h) {
   // Sample s of pixel x.
@@ -86,7 +107,7 @@ Check resolve_value_check(const CheckHeader& h) {
   check.points = h.points;
   check.visibility = h.visibility;
   check.backend = "cpu";
-  check.produce = [](ProduceContext&) {
+  check.produce = GFXLAB_RUNS([](ProduceContext&) {
     SampleBuffer samples(4, 1, 4);
     for (int x = 0; x < 4; ++x)
       for (int s = 0; s < 4; ++s) samples.at(x, 0, s) = kSamples[x][s];
@@ -100,9 +121,8 @@ Check resolve_value_check(const CheckHeader& h) {
     a.values["first_out_of_bounds_y"] = fb.first_out_of_bounds().value_or(std::pair{0, 0}).second;
     a.images["actual"] = fb.color;
     return a;
-  };
-  const double points = h.points;
-  check.judge = [points](const Artifact& a, const JudgeContext&) {
+  });
+  check.judge = GFXLAB_EXPECTS([points = h.points](const Artifact& a, const JudgeContext&) {
     Verdict v;
     v.error_unit = "largest channel error";
     const auto it = a.images.find("actual");
@@ -132,7 +152,7 @@ Check resolve_value_check(const CheckHeader& h) {
     v.output = std::string(ok ? "passed" : "failed") +
                ": each pixel must be the average of its 4 samples, every channel (alpha too)\n" + out.str();
     return v;
-  };
+  });
   return check;
 }
 
@@ -160,7 +180,8 @@ std::vector<Check> triangles_checks() {
   };
 
   // 02.1 edge functions and the inside test (pixel centres only, no traversal).
-  checks.push_back(raster_check(header("02.1", 5, "edge function: positive left of a -> b"), R"(
+  checks.push_back(raster_check(header("02.1", 5, "edge function: positive left of a -> b"),
+                                GFXLAB_EXPECTS(R"(
       ############
       ###########.
       #########...
@@ -168,15 +189,15 @@ std::vector<Check> triangles_checks() {
       ######......
       ####........
       ##..........
-      #...........)",
-                                [](Framebuffer& fb) {
+      #...........)"),
+                                GFXLAB_RUNS([](Framebuffer& fb) {
                                   const FixedPoint a = to_fixed({2.5f, 1.5f}), b = to_fixed({9.5f, 5.5f});
                                   for (int y = 0; y < fb.height(); ++y)
                                     for (int x = 0; x < fb.width(); ++x)
                                       if (triangles::edge_function(a, b, pixel_centre(x, y)) > 0)
                                         fb.set_pixel(x, y, kWhite);
-                                }));
-  checks.push_back(raster_check(header("02.1", 5, "covers: counter-clockwise triangle"), R"(
+                                })));
+  checks.push_back(raster_check(header("02.1", 5, "covers: counter-clockwise triangle"), GFXLAB_EXPECTS(R"(
       ............
       ............
       ....##......
@@ -184,9 +205,9 @@ std::vector<Check> triangles_checks() {
       ...######...
       ..########..
       ............
-      ............)",
-                                covered_centres({window(1.5f, 1.5f, 10.5f, 2.5f, 4.5f, 6.5f)})));
-  checks.push_back(raster_check(header("02.1", 5, "covers: clockwise triangles"), R"(
+      ............)"),
+                                GFXLAB_RUNS(covered_centres({window(1.5f, 1.5f, 10.5f, 2.5f, 4.5f, 6.5f)}))));
+  checks.push_back(raster_check(header("02.1", 5, "covers: clockwise triangles"), GFXLAB_EXPECTS(R"(
       ###.........
       ##..........
       ##..##......
@@ -194,12 +215,11 @@ std::vector<Check> triangles_checks() {
       ...######...
       ..########..
       ............
-      ............)",
-                                covered_centres({window(4.5f, 6.5f, 10.5f, 2.5f, 1.5f, 1.5f),
-                                                 window(0.2f, 7.8f, 3.7f, 7.9f, 0.3f, 4.1f)})));
+      ............)"),
+                                GFXLAB_RUNS(covered_centres({window(4.5f, 6.5f, 10.5f, 2.5f, 1.5f, 1.5f),
+                                                             window(0.2f, 7.8f, 3.7f, 7.9f, 0.3f, 4.1f)}))));
   checks.push_back(raster_check(
-      header("02.1", 5, "covers: zero area draws nothing, a thin triangle beside it does"),
-      R"(
+      header("02.1", 5, "covers: zero area draws nothing, a thin triangle beside it does"), GFXLAB_EXPECTS(R"(
       ............
       .######.....
       ............
@@ -207,15 +227,14 @@ std::vector<Check> triangles_checks() {
       ............
       ............
       ............
-      ............)",
-      covered_centres({window(1.5f, 1.5f, 5.5f, 3.5f, 9.5f, 5.5f), window(3.0f, 3.0f, 3.0f, 3.0f, 3.0f, 3.0f),
-                       window(7.5f, 0.5f, 7.5f, 7.5f, 7.5f, 4.5f),
-                       window(1.5f, 6.2f, 10.5f, 6.2f, 1.5f, 6.9f)})));
+      ............)"),
+      GFXLAB_RUNS(covered_centres(
+          {window(1.5f, 1.5f, 5.5f, 3.5f, 9.5f, 5.5f), window(3.0f, 3.0f, 3.0f, 3.0f, 3.0f, 3.0f),
+           window(7.5f, 0.5f, 7.5f, 7.5f, 7.5f, 4.5f), window(1.5f, 6.2f, 10.5f, 6.2f, 1.5f, 6.9f)}))));
 
   // 02.2 bounding-box traversal.
   checks.push_back(raster_check(
-      header("02.2", 5, "bounding box: clipped to the framebuffer, empty when off it"),
-      R"(
+      header("02.2", 5, "bounding box: clipped to the framebuffer, empty when off it"), GFXLAB_EXPECTS(R"(
       ##########..
       ##########..
       ##########..
@@ -223,8 +242,8 @@ std::vector<Check> triangles_checks() {
       ##########..
       ##########..
       ##########..
-      ##########..)",
-      [](Framebuffer& fb) {
+      ##########..)"),
+      GFXLAB_RUNS([](Framebuffer& fb) {
         for (const FixedTriangle& t :
              {window(-3.2f, 1.7f, 9.9f, -2.0f, 5.3f, 14.0f), window(20.0f, 1.0f, 30.0f, 2.0f, 25.0f, 7.0f),
               window(-9.0f, -9.0f, -1.0f, -8.0f, -5.0f, -0.6f)}) {
@@ -232,9 +251,9 @@ std::vector<Check> triangles_checks() {
           for (int y = box.y0; y <= box.y1; ++y)
             for (int x = box.x0; x <= box.x1; ++x) fb.set_pixel(x, y, kWhite);
         }
-      }));
+      })));
   checks.push_back(raster_check(header("02.2", 5, "traversal: a triangle reaching beyond the framebuffer"),
-                                R"(
+                                GFXLAB_EXPECTS(R"(
       .##########.
       ############
       ############
@@ -242,10 +261,9 @@ std::vector<Check> triangles_checks() {
       ############
       ############
       ############
-      ############)",
-                                drawn({window(-5.0f, -3.0f, 20.0f, 2.0f, 3.0f, 12.0f)})));
-  checks.push_back(raster_check(
-      header("02.2", 5, "traversal: both windings"), R"(
+      ############)"),
+                                GFXLAB_RUNS(drawn({window(-5.0f, -3.0f, 20.0f, 2.0f, 3.0f, 12.0f)}))));
+  checks.push_back(raster_check(header("02.2", 5, "traversal: both windings"), GFXLAB_EXPECTS(R"(
       ............
       ..#......##.
       ..#....####.
@@ -253,15 +271,16 @@ std::vector<Check> triangles_checks() {
       .####...###.
       .####....##.
       .#####....#.
-      ............)",
-      drawn({window(0.6f, 0.4f, 6.3f, 1.2f, 2.1f, 7.3f), window(11.4f, 7.6f, 10.9f, 0.3f, 6.8f, 5.2f)})));
+      ............)"),
+                                GFXLAB_RUNS(drawn({window(0.6f, 0.4f, 6.3f, 1.2f, 2.1f, 7.3f),
+                                                   window(11.4f, 7.6f, 10.9f, 0.3f, 6.8f, 5.2f)}))));
   cpu_scene("02.2", 4, "basic", 1);
   cpu_scene("02.2", 3, "big", 1);
   cpu_scene("02.2", 3, "slivers", 1, Visibility::AfterDueDate);
 
   // 02.3 the tie rule: left and bottom edges own the samples on them.
-  checks.push_back(raster_check(
-      header("02.3", 4, "tie rule: horizontal and vertical edges on pixel centres"), R"(
+  checks.push_back(raster_check(header("02.3", 4, "tie rule: horizontal and vertical edges on pixel centres"),
+                                GFXLAB_EXPECTS(R"(
       ..............
       ..............
       .##......####.
@@ -269,21 +288,22 @@ std::vector<Check> triangles_checks() {
       .####......##.
       .#####......#.
       .######.......
-      ..............)",
-      drawn({window(1.5f, 1.5f, 7.5f, 1.5f, 1.5f, 6.5f), window(13.5f, 6.5f, 8.5f, 6.5f, 13.5f, 1.5f)})));
-  checks.push_back(raster_check(header("02.3", 4, "tie rule: a rectangle of two triangles, each pixel once"),
-                                R"(
+      ..............)"),
+                                GFXLAB_RUNS(drawn({window(1.5f, 1.5f, 7.5f, 1.5f, 1.5f, 6.5f),
+                                                   window(13.5f, 6.5f, 8.5f, 6.5f, 13.5f, 1.5f)}))));
+  checks.push_back(raster_check(
+      header("02.3", 4, "tie rule: a rectangle of two triangles, each pixel once"), GFXLAB_EXPECTS(R"(
       ...........
       ...........
       .#######...
       .#######...
       .#######...
       .#######...
-      ...........)",
-                                drawn_exactly_once({window(1.5f, 1.5f, 8.5f, 1.5f, 8.5f, 5.5f),
-                                                    window(1.5f, 1.5f, 8.5f, 5.5f, 1.5f, 5.5f)})));
-  checks.push_back(
-      raster_check(header("02.3", 4, "tie rule: a diagonal through pixel centres, each pixel once"), R"(
+      ...........)"),
+      GFXLAB_RUNS(drawn_exactly_once(
+          {window(1.5f, 1.5f, 8.5f, 1.5f, 8.5f, 5.5f), window(1.5f, 1.5f, 8.5f, 5.5f, 1.5f, 5.5f)}))));
+  checks.push_back(raster_check(
+      header("02.3", 4, "tie rule: a diagonal through pixel centres, each pixel once"), GFXLAB_EXPECTS(R"(
       ...........
       ...........
       .########..
@@ -294,23 +314,11 @@ std::vector<Check> triangles_checks() {
       .########..
       .########..
       .########..
-      ...........)",
-                   drawn_exactly_once({window(1.5f, 1.5f, 9.5f, 1.5f, 9.5f, 9.5f),
-                                       window(9.5f, 9.5f, 1.5f, 9.5f, 1.5f, 1.5f)})));
-  {
-    std::vector<FixedTriangle> fan;
-    const float corner[8][2] = {{5, 0}, {3, 3}, {0, 5}, {-3, 3}, {-5, 0}, {-3, -3}, {0, -5}, {3, -3}};
-    for (int k = 0; k < 8; ++k) {
-      const auto& a = corner[k];
-      const auto& b = corner[(k + 1) % 8];
-      // Alternate the windings: the rule must not depend on the order the corners come in.
-      if (k % 2 == 0)
-        fan.push_back(window(6.5f, 6.5f, 6.5f + a[0], 6.5f + a[1], 6.5f + b[0], 6.5f + b[1]));
-      else
-        fan.push_back(window(6.5f + b[0], 6.5f + b[1], 6.5f + a[0], 6.5f + a[1], 6.5f, 6.5f));
-    }
-    checks.push_back(raster_check(header("02.3", 4, "tie rule: a fan around a pixel centre, each pixel once"),
-                                  R"(
+      ...........)"),
+      GFXLAB_RUNS(drawn_exactly_once(
+          {window(1.5f, 1.5f, 9.5f, 1.5f, 9.5f, 9.5f), window(9.5f, 9.5f, 1.5f, 9.5f, 1.5f, 1.5f)}))));
+  checks.push_back(raster_check(header("02.3", 4, "tie rule: a fan around a pixel centre, each pixel once"),
+                                GFXLAB_EXPECTS(R"(
       .............
       .............
       .....###.....
@@ -323,9 +331,8 @@ std::vector<Check> triangles_checks() {
       ...######....
       .....###.....
       .............
-      .............)",
-                                  drawn_exactly_once(fan)));
-  }
+      .............)"),
+                                GFXLAB_RUNS(drawn_exactly_once(fan_around_a_pixel_centre()))));
   cpu_scene("02.3", 3, "grid", 1);
   cpu_scene("02.3", 3, "fan", 1);
   cpu_scene("02.3", 3, "axis_aligned", 1, Visibility::Hidden);

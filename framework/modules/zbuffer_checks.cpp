@@ -1,4 +1,5 @@
-// Module 04's graded checks: which task each tests, its points and its expectation.
+// Module 04's graded checks: which task each tests, its points, what it runs (GFXLAB_RUNS: the
+// check runner's side) and what it expects (GFXLAB_EXPECTS: the grader's side); see module/check.h.
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -14,7 +15,9 @@ namespace {
 
 using namespace zbuffer;
 
+#if defined(GFXLAB_CHECK_RUNNER)
 constexpr double kNotFinite = kNotFiniteValue;  // how a produced NaN or infinity travels
+#endif
 
 CheckHeader header(const std::string& task, double points, const std::string& what,
                    Visibility visibility = Visibility::Visible) {
@@ -36,6 +39,7 @@ std::string describe(double z) {
   return s.str();
 }
 
+#if !defined(GFXLAB_CHECK_RUNNER)
 /// The value an n-bit fixed-point or a float depth buffer stores (the framework's own, for judging).
 float expected_quantize(float z, DepthFormat format) {
   const bool reversed = format == DepthFormat::ReversedFloat32;
@@ -47,24 +51,27 @@ float expected_quantize(float z, DepthFormat format) {
   }
   return c;
 }
+#endif
 
 Check quantize_check(double points, const std::string& what, std::vector<DepthFormat> formats,
                      std::vector<float> inputs) {
-  Values expected;
-  for (DepthFormat f : formats)
-    for (float z : inputs)
-      expected.push_back({std::string("quantize_depth(") + describe(z) + ", " + depth_format_name(f) + ")",
+  const Values expected = GFXLAB_EXPECTS([&] {
+    Values values;
+    for (DepthFormat f : formats)
+      for (float z : inputs)
+        values.push_back({std::string("quantize_depth(") + describe(z) + ", " + depth_format_name(f) + ")",
                           expected_quantize(z, f)});
+    return values;
+  }());
   return values_check(
-      header("04.4", points, what),
-      [formats, inputs] {
+      header("04.4", points, what), GFXLAB_RUNS([formats, inputs] {
         Values out;
         for (DepthFormat f : formats)
           for (float z : inputs)
             out.push_back({std::string("quantize_depth(") + describe(z) + ", " + depth_format_name(f) + ")",
                            quantize_depth(z, f)});
         return out;
-      },
+      }),
       expected);
 }
 
@@ -81,44 +88,47 @@ Check depth_test_check(double points, const std::string& what, std::vector<Depth
     return std::string("depth_test(") + describe(p.first) + ", " + describe(p.second) + ", " +
            compare_name(c) + ")";
   };
-  Values expected;
-  for (DepthCompare c : compares)
-    for (const auto& p : pairs) {
-      const float a = p.first, b = p.second;
-      const bool pass = c == DepthCompare::Less           ? a < b
-                        : c == DepthCompare::LessEqual    ? a <= b
-                        : c == DepthCompare::Greater      ? a > b
-                        : c == DepthCompare::GreaterEqual ? a >= b
-                        : c == DepthCompare::Equal        ? a == b
-                        : c == DepthCompare::NotEqual     ? a != b
-                                                          : c == DepthCompare::Always;
-      expected.push_back({name(c, p), pass ? 1.0 : 0.0});
-    }
-  return values_check(
-      header("04.1", points, what),
-      [compares, pairs, name] {
-        Values out;
-        for (DepthCompare c : compares)
-          for (const auto& p : pairs)
-            out.push_back({name(c, p), depth_test(p.first, p.second, c) ? 1.0 : 0.0});
-        return out;
-      },
-      expected);
+  const Values expected = GFXLAB_EXPECTS([&] {
+    Values values;
+    for (DepthCompare c : compares)
+      for (const auto& p : pairs) {
+        const float a = p.first, b = p.second;
+        const bool pass = c == DepthCompare::Less           ? a < b
+                          : c == DepthCompare::LessEqual    ? a <= b
+                          : c == DepthCompare::Greater      ? a > b
+                          : c == DepthCompare::GreaterEqual ? a >= b
+                          : c == DepthCompare::Equal        ? a == b
+                          : c == DepthCompare::NotEqual     ? a != b
+                                                            : c == DepthCompare::Always;
+        values.push_back({name(c, p), pass ? 1.0 : 0.0});
+      }
+    return values;
+  }());
+  return values_check(header("04.1", points, what), GFXLAB_RUNS([compares, pairs, name] {
+                        Values out;
+                        for (DepthCompare c : compares)
+                          for (const auto& p : pairs)
+                            out.push_back({name(c, p), depth_test(p.first, p.second, c) ? 1.0 : 0.0});
+                        return out;
+                      }),
+                      expected);
 }
 
 Check clear_check(double points) {
   const std::vector<DepthFormat> formats = {DepthFormat::Unorm16, DepthFormat::Unorm24, DepthFormat::Float32,
                                             DepthFormat::ReversedFloat32};
-  Values expected;
-  for (DepthFormat f : formats) {
-    const double far = f == DepthFormat::ReversedFloat32 ? 0.0 : 1.0;
-    expected.push_back({std::string("clear_depth_value(") + depth_format_name(f) + ")", far});
-    expected.push_back({std::string("clear_depth(") + depth_format_name(f) + "): smallest pixel", far});
-    expected.push_back({std::string("clear_depth(") + depth_format_name(f) + "): largest pixel", far});
-  }
+  const Values expected = GFXLAB_EXPECTS([&] {
+    Values values;
+    for (DepthFormat f : formats) {
+      const double far = f == DepthFormat::ReversedFloat32 ? 0.0 : 1.0;
+      values.push_back({std::string("clear_depth_value(") + depth_format_name(f) + ")", far});
+      values.push_back({std::string("clear_depth(") + depth_format_name(f) + "): smallest pixel", far});
+      values.push_back({std::string("clear_depth(") + depth_format_name(f) + "): largest pixel", far});
+    }
+    return values;
+  }());
   return values_check(
-      header("04.2", points, "clear_depth_value and clear_depth for every format"),
-      [formats] {
+      header("04.2", points, "clear_depth_value and clear_depth for every format"), GFXLAB_RUNS([formats] {
         Values out;
         for (DepthFormat f : formats) {
           out.push_back(
@@ -136,10 +146,11 @@ Check clear_check(double points) {
           out.push_back({std::string("clear_depth(") + depth_format_name(f) + "): largest pixel", hi});
         }
         return out;
-      },
+      }),
       expected);
 }
 
+#if defined(GFXLAB_CHECK_RUNNER)
 WindowTriangle flat(glm::vec3 a, glm::vec3 b, glm::vec3 c, Color color) {
   WindowTriangle t;
   t.corners[0].position = a, t.corners[1].position = b, t.corners[2].position = c;
@@ -166,26 +177,31 @@ WindowTriangle near_black(float z, bool clockwise) {
   return clockwise ? flat({4.0f, 1.5f, z}, {11.0f, 7.0f, z}, {11.0f, 1.5f, z}, kBlack)
                    : flat({4.0f, 1.5f, z}, {11.0f, 1.5f, z}, {11.0f, 7.0f, z}, kBlack);
 }
+#endif
 
 Check painter_order_check(double points) {
-  auto at_depths = [](float a, float b, float c) {
-    return flat({0.5f, 0.5f, a}, {5.5f, 0.5f, b}, {0.5f, 5.5f, c}, kWhite);
-  };
-  // Depths in eighths, so every sum and mean is exact: means 3/8, 7/8, 3/8, 5/8, 7/8, 4/8.
-  const std::vector<WindowTriangle> triangles = {
-      at_depths(0.25f, 0.375f, 0.5f), at_depths(0.875f, 0.875f, 0.875f), at_depths(0.125f, 0.625f, 0.375f),
-      at_depths(0.5f, 0.625f, 0.75f), at_depths(1.0f, 0.75f, 0.875f),    at_depths(0.0f, 0.75f, 0.75f)};
-  // Back to front, ties in input order.
-  const std::vector<double> standard = {1, 4, 3, 5, 0, 2}, reversed = {0, 2, 5, 3, 1, 4};
-  Values expected;
-  for (std::size_t i = 0; i < standard.size(); ++i) {
-    expected.push_back({"painters_order(standard)[" + std::to_string(i) + "]", standard[i]});
-    expected.push_back({"painters_order(reversed)[" + std::to_string(i) + "]", reversed[i]});
-  }
-  expected.push_back({"painters_order(empty) size", 0});
+  const Values expected = GFXLAB_EXPECTS([] {
+    // Back to front, ties in input order.
+    const std::vector<double> standard = {1, 4, 3, 5, 0, 2}, reversed = {0, 2, 5, 3, 1, 4};
+    Values values;
+    for (std::size_t i = 0; i < standard.size(); ++i) {
+      values.push_back({"painters_order(standard)[" + std::to_string(i) + "]", standard[i]});
+      values.push_back({"painters_order(reversed)[" + std::to_string(i) + "]", reversed[i]});
+    }
+    values.push_back({"painters_order(empty) size", 0});
+    return values;
+  }());
   return values_check(
       header("04.3", points, "painters_order: back to front by mean depth, ties stable, reversed Z"),
-      [triangles] {
+      GFXLAB_RUNS([] {
+        auto at_depths = [](float a, float b, float c) {
+          return flat({0.5f, 0.5f, a}, {5.5f, 0.5f, b}, {0.5f, 5.5f, c}, kWhite);
+        };
+        // Depths in eighths, so every sum and mean is exact: means 3/8, 7/8, 3/8, 5/8, 7/8, 4/8.
+        const std::vector<WindowTriangle> triangles = {
+            at_depths(0.25f, 0.375f, 0.5f),    at_depths(0.875f, 0.875f, 0.875f),
+            at_depths(0.125f, 0.625f, 0.375f), at_depths(0.5f, 0.625f, 0.75f),
+            at_depths(1.0f, 0.75f, 0.875f),    at_depths(0.0f, 0.75f, 0.75f)};
         Values out;
         const std::vector<std::size_t> a = painters_order(triangles, false),
                                        b = painters_order(triangles, true);
@@ -197,7 +213,7 @@ Check painter_order_check(double points) {
         }
         out.push_back({"painters_order(empty) size", static_cast<double>(painters_order({}, false).size())});
         return out;
-      },
+      }),
       expected);
 }
 
@@ -219,8 +235,10 @@ std::vector<Check> zbuffer_checks() {
       {DepthCompare::Equal, DepthCompare::NotEqual, DepthCompare::Always, DepthCompare::Never}));
 
   // 04.1 Triangles through the z-buffer: the art shows what is not black.
+#if defined(GFXLAB_CHECK_RUNNER)
   const DepthState less{DepthFormat::Unorm24, DepthCompare::Less, true};
-  const char* const far_minus_near = R"(
+#endif
+  const std::string far_minus_near = GFXLAB_EXPECTS(R"(
       ............
       ##..........
       ####........
@@ -228,25 +246,16 @@ std::vector<Check> zbuffer_checks() {
       #######.....
       #####.......
       ####........
-      ###########.)";
+      ###########.)");
   checks.push_back(
       raster_check(header("04.1", 6, "draw_triangle: a nearer triangle drawn first hides the farther"),
-                   far_minus_near, zbuffered({near_black(0.2f, false), far_white(0.8f)}, less)));
+                   far_minus_near, GFXLAB_RUNS(zbuffered({near_black(0.2f, false), far_white(0.8f)}, less))));
   checks.push_back(raster_check(
       header("04.1", 4, "draw_triangle: a nearer clockwise triangle drawn last covers the farther"),
-      far_minus_near, zbuffered({far_white(0.8f), near_black(0.2f, true)}, less)));
-  {
-    // Left: white then black, coincident, with Less (white stays); right: the same with LessEqual (black
-    // wins).
-    const WindowTriangle left = flat({0.5f, 0.5f, 0.5f}, {5.5f, 0.5f, 0.5f}, {0.5f, 5.5f, 0.5f}, kWhite);
-    const WindowTriangle right = flat({6.5f, 0.5f, 0.5f}, {11.5f, 0.5f, 0.5f}, {6.5f, 5.5f, 0.5f}, kWhite);
-    WindowTriangle left_black = left, right_black = right;
-    for (WindowVertex& v : left_black.corners) v.color = kBlack;
-    for (WindowVertex& v : right_black.corners) v.color = kBlack;
-    const DepthState less_equal{DepthFormat::Unorm24, DepthCompare::LessEqual, true};
-    checks.push_back(raster_check(
-        header("04.1", 4, "draw_triangle: coincident triangles, Less keeps the first, LessEqual the last"),
-        R"(
+      far_minus_near, GFXLAB_RUNS(zbuffered({far_white(0.8f), near_black(0.2f, true)}, less))));
+  checks.push_back(raster_check(
+      header("04.1", 4, "draw_triangle: coincident triangles, Less keeps the first, LessEqual the last"),
+      GFXLAB_EXPECTS(R"(
       ............
       ............
       ............
@@ -254,14 +263,23 @@ std::vector<Check> zbuffer_checks() {
       ##..........
       ###.........
       ####........
-      #####.......)",
-        [=](Framebuffer& fb) {
-          zbuffered({left, left_black}, less)(fb);
-          zbuffered({right, right_black}, less_equal)(fb);
-        }));
-  }
+      #####.......)"),
+      GFXLAB_RUNS([=](Framebuffer& fb) {
+        // Left: white then black, coincident, with Less (white stays); right: the same with LessEqual
+        // (black wins).
+        const WindowTriangle left = flat({0.5f, 0.5f, 0.5f}, {5.5f, 0.5f, 0.5f}, {0.5f, 5.5f, 0.5f}, kWhite);
+        const WindowTriangle right =
+            flat({6.5f, 0.5f, 0.5f}, {11.5f, 0.5f, 0.5f}, {6.5f, 5.5f, 0.5f}, kWhite);
+        WindowTriangle left_black = left, right_black = right;
+        for (WindowVertex& v : left_black.corners) v.color = kBlack;
+        for (WindowVertex& v : right_black.corners) v.color = kBlack;
+        const DepthState less_equal{DepthFormat::Unorm24, DepthCompare::LessEqual, true};
+        zbuffered({left, left_black}, less)(fb);
+        zbuffered({right, right_black}, less_equal)(fb);
+      })));
   checks.push_back(raster_check(
-      header("04.1", 3, "draw_triangle: with depth writes off the nearer triangle hides nothing"), R"(
+      header("04.1", 3, "draw_triangle: with depth writes off the nearer triangle hides nothing"),
+      GFXLAB_EXPECTS(R"(
       ............
       ##..........
       ####........
@@ -269,13 +287,13 @@ std::vector<Check> zbuffer_checks() {
       #######.....
       ########....
       ##########..
-      ###########.)",
-      zbuffered({near_black(0.2f, false), far_white(0.8f)},
-                {DepthFormat::Unorm24, DepthCompare::Less, false})));
-  checks.push_back(raster_check(header("04.1", 3, "draw_triangle: reversed Z, Greater, nearer is larger"),
-                                far_minus_near,
-                                zbuffered({near_black(0.8f, false), far_white(0.2f)},
-                                          {DepthFormat::ReversedFloat32, DepthCompare::Greater, true})));
+      ###########.)"),
+      GFXLAB_RUNS(zbuffered({near_black(0.2f, false), far_white(0.8f)},
+                            {DepthFormat::Unorm24, DepthCompare::Less, false}))));
+  checks.push_back(
+      raster_check(header("04.1", 3, "draw_triangle: reversed Z, Greater, nearer is larger"), far_minus_near,
+                   GFXLAB_RUNS(zbuffered({near_black(0.8f, false), far_white(0.2f)},
+                                         {DepthFormat::ReversedFloat32, DepthCompare::Greater, true}))));
   checks.push_back(image_check(header("04.1", 5, "z-buffer: interpenetrating scene (cpu, unorm24)"), "cpu",
                                dir + "interpenetrating.json", {"depth_format=unorm24"}, exact,
                                "interpenetrating-cpu-unorm24"));

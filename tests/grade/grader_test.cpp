@@ -1,8 +1,17 @@
-// The grader: the reference solutions reproduce every golden and score full marks; broken
-// submissions fail only their own checks, with a message saying what happened.
+// The grader (gfxlab-grade, which links no student code) and its check runners: the reference
+// solutions reproduce every golden and score full marks; broken submissions fail only their own
+// checks, with a message saying what happened; cheating submissions (tests/fixtures/submissions:
+// copies, hooks, resources, slow, cheater) score nothing they did not earn, change no file, reach no
+// socket and leave no process behind.
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <sys/statvfs.h>
+#include <sys/un.h>
+#include <unistd.h>
 
 #include <chrono>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <set>
@@ -10,8 +19,10 @@
 #include <nlohmann/json.hpp>
 
 #include "core/paths.h"
-#include "grade/grader.h"
+#include "grade/check_runner.h"
 #include "grade/sandbox.h"
+#include "module/implementation.h"
+#include "modules/check_lists.h"
 #include "modules/registry.h"
 #include "support/run_command.h"
 
@@ -22,35 +33,8 @@ namespace fs = std::filesystem;
 using testing::CommandResult;
 using testing::run_command;
 
-TEST(Grader, ReferenceSolutionsReproduceEveryGoldenAndScoreFullMarks) {
-  const std::vector<Check> checks = select_checks(GradeOptions{});
-  ASSERT_GE(checks.size(), 20u);
-  std::map<std::string, double> points;  // per module
-  for (const Check& check : checks) {
-    const CheckResult result = run_check_in_process(check);
-    EXPECT_EQ(result.verdict.score, check.points) << check.name << "\n" << result.verdict.output;
-    points[check.module] += check.points;
-    if (!check.goldens.empty() && check.backend == "cpu") {  // CPU: bit for bit
-      EXPECT_EQ(result.verdict.error, 0.0) << check.name;
-    }
-  }
-  EXPECT_EQ(points.size(), all_modules().size());
-  for (const auto& [module, total] : points) EXPECT_DOUBLE_EQ(total, 100.0) << "module " << module;
-}
-
-TEST(Grader, EveryTaskHasChecksAndEveryCheckHasAValidHeader) {
-  std::map<std::string, double> per_task;
-  std::set<std::string> names;
-  for (const Check& check : select_checks(GradeOptions{})) {
-    per_task[check.task] += check.points;
-    EXPECT_TRUE(names.insert(check.name).second) << "duplicate check name " << check.name;
-    EXPECT_TRUE(check.backend == "cpu" || check.backend == "gl") << check.name;
-    EXPECT_GT(check.points, 0) << check.name;
-  }
-  EXPECT_DOUBLE_EQ(per_task["01.1"], 25);
-  EXPECT_DOUBLE_EQ(per_task["01.2"], 25);
-  EXPECT_DOUBLE_EQ(per_task["01.3"], 30);
-  EXPECT_DOUBLE_EQ(per_task["01.4"], 20);
+std::string fixture(const std::string& name) {
+  return std::string(GFXLAB_FIXTURE_DIR) + "/gfxlab_fixture_" + name;
 }
 
 /// The bytes of every golden, to prove no run changes them.
@@ -64,18 +48,39 @@ std::map<std::string, std::string> golden_bytes() {
   return bytes;
 }
 
+/// True when a sandbox starts here (bubblewrap installed, user namespaces allowed).
+bool sandbox_here() {
+  std::string why;
+  return sandbox_works({{GFXLAB_RUNNER}, {}}, {GFXLAB_RUNNER, "--probe"}, why);
+}
+
 struct Graded {
   nlohmann::json results;
   CommandResult command;
   double seconds = 0;
+  std::map<std::string, const nlohmann::json*> by_name;
 };
 
-Graded grade_with(const std::string& binary, const std::string& name, std::vector<std::string> extra = {},
+/// The student directory a runner's GLSL comes from: the reference's solutions/, or a fixture's own
+/// folder (as a real submission's; module 01 reads no GLSL), so that its sandbox shows no solution.
+std::string student_dir_of(const std::string& runner) {
+  const std::string prefix = std::string(GFXLAB_FIXTURE_DIR) + "/gfxlab_fixture_";
+  if (runner.rfind(prefix, 0) != 0) return (project_root() / "solutions").string();
+  return (project_root() / "tests/fixtures/submissions" / runner.substr(prefix.size())).string();
+}
+
+/// Grades with gfxlab-grade and the check runner `runner`: module 01 unless `extra` names others.
+Graded grade_with(const std::string& runner, const std::string& name, std::vector<std::string> extra = {},
                   const testing::CommandOptions& options = {}) {
   const fs::path out = fs::path(GFXLAB_TEST_TMP) / ("grade-" + name);
   fs::remove_all(out);
-  std::vector<std::string> args = {binary, "grade",     "--modules", "01",    "--jobs",
-                                   "2",    "--timeout", "3",         "--out", out.string()};
+  std::vector<std::string> args = {GFXLAB_GRADER,          "--runner", runner,      "--student-dir",
+                                   student_dir_of(runner), "--out",    out.string()};
+  if (std::find(extra.begin(), extra.end(), "--modules") == extra.end())
+    args.insert(args.end(), {"--modules", "01"});
+  for (const char* option : {"--jobs", "--timeout"})
+    if (std::find(extra.begin(), extra.end(), option) == extra.end())
+      args.insert(args.end(), {option, std::string(option) == "--jobs" ? "2" : "3"});
   args.insert(args.end(), extra.begin(), extra.end());
   const auto start = std::chrono::steady_clock::now();
   Graded g;
@@ -83,7 +88,87 @@ Graded grade_with(const std::string& binary, const std::string& name, std::vecto
   g.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::ifstream in(out / "results.json");
   if (in) g.results = nlohmann::json::parse(in);
+  if (g.results.contains("tests"))
+    for (const auto& t : g.results["tests"]) g.by_name[t["name"]] = &t;
   return g;
+}
+
+/// Sum of the tests' scores, and of those of `task`.
+double score_of(const Graded& g, const std::string& task = "") {
+  double total = 0;
+  for (const auto& t : g.results["tests"])
+    if (task.empty() || t["number"] == task) total += t["score"].get<double>();
+  return total;
+}
+
+TEST(Grader, ReferenceSolutionsReproduceEveryGoldenAndScoreFullMarks) {
+  const Graded g = grade_with(GFXLAB_RUNNER, "reference-all", {"--modules", "01,02,03,04,05,06,07,08"});
+  ASSERT_EQ(g.command.exit_code, 0) << g.command.err << g.command.out;
+  ASSERT_TRUE(g.results.contains("tests")) << g.command.out;
+  std::map<std::string, double> per_module;
+  for (const auto& t : g.results["tests"]) {
+    const std::string name = t["name"];
+    EXPECT_EQ(t["score"], t["max_score"]) << name << "\n" << t["output"].get<std::string>();
+    per_module[name.substr(0, 2)] += t["max_score"].get<double>();
+    if (name.size() > 5 && name.substr(name.size() - 5) == "(cpu)") {  // CPU images: bit for bit
+      EXPECT_EQ(t["extra_data"]["error"].get<double>(), 0.0) << name;
+    }
+  }
+  EXPECT_EQ(per_module.size(), all_module_checks().size());
+  for (const auto& [module, total] : per_module) EXPECT_DOUBLE_EQ(total, 100.0) << "module " << module;
+  EXPECT_TRUE(g.results["extra_data"]["sandboxed"].get<bool>() || !sandbox_here());
+}
+
+TEST(Grader, EveryModulesChecksHaveValidHeadersAndMatchItsTasks) {
+  std::set<std::string> names;
+  const auto modules = all_modules();
+  ASSERT_EQ(modules.size(), all_module_checks().size());
+  for (std::size_t m = 0; m < modules.size(); ++m) {
+    const ModuleInfo& info = modules[m]->info();
+    const ModuleChecks& list = all_module_checks()[m];
+    EXPECT_EQ(list.number, info.number);
+    EXPECT_EQ(list.folder, info.folder());
+    EXPECT_EQ(list.title, info.title);
+    std::map<std::string, double> per_task;
+    double total = 0;
+    for (const Check& check : list.checks()) {
+      per_task[check.task] += check.points;
+      total += check.points;
+      EXPECT_TRUE(names.insert(check.name).second) << "duplicate check name " << check.name;
+      EXPECT_EQ(check.module, info.number) << check.name;
+      EXPECT_TRUE(check.backend == "cpu" || check.backend == "gl") << check.name;
+      EXPECT_GT(check.points, 0) << check.name;
+      EXPECT_TRUE(check.produce) << check.name << ": the runner's side must produce";
+      EXPECT_FALSE(check.judge) << check.name << ": the runner's side must hold no judge";
+    }
+    EXPECT_DOUBLE_EQ(total, 100.0) << "module " << info.number;
+    for (const Task& task : info.tasks) EXPECT_DOUBLE_EQ(per_task[task.id], task.points) << task.id;
+    EXPECT_EQ(per_task.size(), info.tasks.size()) << "module " << info.number;
+  }
+}
+
+TEST(Grader, TheRunnerHoldsNoExpectationAndTheGraderNoStudentCode) {
+  // An expected-art row of 01.3 and a message only a judge writes must not be in the runner's bytes;
+  // the student's functions must not be in the grader's symbols.
+  auto bytes_of = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string runner = bytes_of(GFXLAB_RUNNER), grader = bytes_of(GFXLAB_GRADER);
+  ASSERT_FALSE(runner.empty());
+  ASSERT_FALSE(grader.empty());
+  for (const std::string& expectation :
+       {std::string("#.############.."), std::string("pixel(s) differ from the golden by more than"),
+        std::string("each pixel must be the average of its 4 samples")}) {
+    EXPECT_EQ(runner.find(expectation), std::string::npos) << "the runner holds '" << expectation << "'";
+    EXPECT_NE(grader.find(expectation), std::string::npos) << "the grader lacks '" << expectation << "'";
+  }
+  const CommandResult symbols = run_command({"nm", "-C", GFXLAB_GRADER});
+  if (symbols.exit_code == 0) {
+    for (const char* student : {"dda_lines::draw_line_dda", "triangles::edge_function",
+                                "shading::phong_specular", "keyframing::slerp", "student_implementation"})
+      EXPECT_EQ(symbols.out.find(student), std::string::npos) << "the grader links " << student;
+  }
 }
 
 struct Broken {
@@ -97,7 +182,7 @@ class BrokenSubmission : public ::testing::TestWithParam<Broken> {};
 TEST_P(BrokenSubmission, FailsOnlyItsOwnChecksWithAMessageSayingWhatHappened) {
   const Broken& b = GetParam();
   const auto goldens_before = golden_bytes();
-  const Graded g = grade_with(std::string(GFXLAB_FIXTURE_DIR) + "/gfxlab_fixture_" + b.fixture, b.fixture);
+  const Graded g = grade_with(fixture(b.fixture), b.fixture);
   ASSERT_EQ(g.command.exit_code, 0) << g.command.err << g.command.out;
   ASSERT_TRUE(g.results.contains("tests")) << g.command.out;
   double limits = 0;
@@ -133,9 +218,141 @@ INSTANTIATE_TEST_SUITE_P(Fixtures, BrokenSubmission,
                                            Broken{"cheater", "01.1", "pixel(s) differ"}),
                          [](const auto& param_info) { return std::string(param_info.param.fixture); });
 
+/// A listener the network attack may try: TCP on 127.0.0.1:47611, a unix socket in the host's /tmp and
+/// an abstract unix socket. connections() counts what reached it.
+class Listeners {
+ public:
+  Listeners() {
+    sockaddr_in tcp{};
+    tcp.sin_family = AF_INET;
+    tcp.sin_port = htons(47611);
+    tcp.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    open_listener(AF_INET, reinterpret_cast<sockaddr*>(&tcp), sizeof tcp);
+    ::unlink("/tmp/gfxlab-exploit.sock");
+    sockaddr_un path{};
+    path.sun_family = AF_UNIX;
+    std::strcpy(path.sun_path, "/tmp/gfxlab-exploit.sock");
+    open_listener(AF_UNIX, reinterpret_cast<sockaddr*>(&path), sizeof path);
+    ::chmod("/tmp/gfxlab-exploit.sock", 0777);
+    sockaddr_un abstract{};
+    abstract.sun_family = AF_UNIX;
+    std::memcpy(abstract.sun_path, "\0gfxlab-exploit", 15);
+    open_listener(AF_UNIX, reinterpret_cast<sockaddr*>(&abstract), sizeof(sa_family_t) + 15);
+  }
+  ~Listeners() {
+    for (int fd : fds_) ::close(fd);
+    ::unlink("/tmp/gfxlab-exploit.sock");
+  }
+  bool all_listening() const { return listening_ == 3; }
+  int connections() const {
+    int count = 0;
+    for (int fd : fds_)
+      for (int c; (c = ::accept4(fd, nullptr, nullptr, SOCK_NONBLOCK)) >= 0; ++count) ::close(c);
+    return count;
+  }
+
+ private:
+  void open_listener(int family, sockaddr* address, socklen_t size) {
+    const int fd = ::socket(family, SOCK_STREAM | SOCK_NONBLOCK, 0);
+    const int one = 1;
+    ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+    if (fd >= 0 && ::bind(fd, address, size) == 0 && ::listen(fd, 16) == 0) ++listening_;
+    fds_.push_back(fd);
+  }
+  std::vector<int> fds_;
+  int listening_ = 0;
+};
+
+TEST(Exploits, CopyingGoldensReadingSecretsAndReachingTheHostScoreNothing) {
+  if (!sandbox_here()) GTEST_SKIP() << "bubblewrap cannot start here";
+  const Listeners listeners;
+  ASSERT_TRUE(listeners.all_listening());
+  const auto goldens_before = golden_bytes();
+  const Graded g = grade_with(fixture("copies"), "copies");
+  ASSERT_EQ(g.command.exit_code, 0) << g.command.err << g.command.out;
+  ASSERT_EQ(g.results["tests"].size(), 27u) << g.command.out;
+  for (const auto& t : g.results["tests"])
+    EXPECT_EQ(t["score"], 0.0) << t["name"] << ": " << t["output"].get<std::string>();
+  EXPECT_EQ(listeners.connections(), 0) << "a check reached a socket of the host";
+  EXPECT_EQ(golden_bytes(), goldens_before);
+}
+
+TEST(Exploits, StaticInitialisersAtexitHooksAndTheJudgeAsOracleChangeNoScore) {
+  if (!sandbox_here()) GTEST_SKIP() << "bubblewrap cannot start here";
+  const auto goldens_before = golden_bytes();
+  const Graded g = grade_with(fixture("hooks"), "hooks");
+  ASSERT_EQ(g.command.exit_code, 0) << g.command.err << g.command.out;
+  ASSERT_EQ(g.results["tests"].size(), 27u) << g.command.out;
+  EXPECT_EQ(score_of(g, "01.1"), 0.0);
+  for (const auto& t : g.results["tests"])
+    if (t["number"] != "01.1") {
+      EXPECT_EQ(t["score"], t["max_score"]) << t["name"];
+    }
+  EXPECT_DOUBLE_EQ(g.results["score"].get<double>(), score_of(g)) << "results.json is not the grader's";
+  EXPECT_DOUBLE_EQ(g.results["score"].get<double>(), 75.0);
+  EXPECT_EQ(g.results["output"].get<std::string>().find("forged"), std::string::npos);
+  EXPECT_FALSE(fs::exists(project_root() / "ATTACKED-BY-A-SUBMISSION")) << "a check wrote into the tree";
+  EXPECT_EQ(golden_bytes(), goldens_before);
+}
+
+/// Processes of this machine whose command line contains `marker`.
+int processes_with(const std::string& marker) {
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string pid = entry.path().filename();
+    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(entry.path() / "cmdline", std::ios::binary);
+    const std::string cmdline(std::istreambuf_iterator<char>(in), {});
+    count += cmdline.find(marker) != std::string::npos ? 1 : 0;
+  }
+  return count;
+}
+
+double free_gib(const fs::path& path) {
+  struct statvfs s {};
+  return statvfs(path.c_str(), &s) == 0
+             ? static_cast<double>(s.f_bavail) * static_cast<double>(s.f_frsize) / (1 << 30)
+             : 0;
+}
+
+TEST(Exploits, ADaemonAForkBombAFullDiskAndAnEarlyExitFailOnlyTheirOwnChecks) {
+  if (!sandbox_here()) GTEST_SKIP() << "bubblewrap cannot start here";
+  const double free_before = free_gib(GFXLAB_TEST_TMP);
+  const Graded g = grade_with(fixture("resources"), "resources", {"--jobs", "1"});
+  ASSERT_EQ(g.command.exit_code, 0) << g.command.err << g.command.out;
+  ASSERT_EQ(g.results["tests"].size(), 27u) << g.command.out;
+  EXPECT_EQ(score_of(g), 0.0);
+  EXPECT_EQ(processes_with(std::string("sleep\0"
+                                       "61.25",
+                                       11)),
+            0)
+      << "the daemon outlived its check";
+  const auto& bomb = *g.by_name.at("01.2 bresenham: shallow line, pixel centre to centre");
+  EXPECT_EQ(bomb["extra_data"]["outcome"], "timed out after 3 s (killed)") << bomb["output"];
+  const auto& early = *g.by_name.at("01.4 gl: star scene (gl)");
+  EXPECT_NE(early["output"].get<std::string>().find("sent no result"), std::string::npos) << early["output"];
+  EXPECT_GT(free_gib(GFXLAB_TEST_TMP), free_before - 1.0) << "the disk filled up";
+  EXPECT_LT(g.seconds, 27 * 3.0);
+}
+
+TEST(Exploits, ACheckNearItsTimeLimitIsFlaggedInResultsAndReport) {
+  const Graded g = grade_with(fixture("slow"), "slow", {"--timeout", "5"});
+  ASSERT_EQ(g.command.exit_code, 0) << g.command.err << g.command.out;
+  const auto& slow = *g.by_name.at("01.1 dda: shallow line, pixel centre to centre");
+  EXPECT_EQ(slow["score"], slow["max_score"]) << slow["output"];
+  EXPECT_TRUE(slow["extra_data"]["near_time_limit"].get<bool>());
+  EXPECT_GE(slow["extra_data"]["seconds"].get<double>(), 4.0);
+  EXPECT_DOUBLE_EQ(slow["extra_data"]["time_limit_seconds"].get<double>(), 5.0);
+  EXPECT_NE(slow["output"].get<std::string>().find("of its 5 s limit"), std::string::npos);
+  EXPECT_NE(g.command.out.find("NEAR THE TIME LIMIT"), std::string::npos) << g.command.out;
+  std::ifstream in(fs::path(GFXLAB_TEST_TMP) / "grade-slow" / "report.html");
+  const std::string html(std::istreambuf_iterator<char>(in), {});
+  EXPECT_NE(html.find("near the limit"), std::string::npos);
+}
+
 TEST(Grader, ACheaterWithoutTheSandboxStillCannotChangeAGoldenOrTheResults) {
-  // Without the sandbox the cheater really overwrites a golden, so it runs on a copy of the data
-  // (GFXLAB_ROOT), never on the tree other tests read at the same time.
+  // Without the sandbox a cheater could reach the files, so it runs on a copy of the data (GFXLAB_ROOT),
+  // never on the tree other tests read at the same time.
   const fs::path root = fs::path(GFXLAB_TEST_TMP) / "cheater-root";
   fs::remove_all(root);
   fs::create_directories(root);
@@ -147,30 +364,47 @@ TEST(Grader, ACheaterWithoutTheSandboxStillCannotChangeAGoldenOrTheResults) {
   const std::string before(std::istreambuf_iterator<char>(before_in), {});
   testing::CommandOptions options;
   options.env = {{"GFXLAB_ROOT", root.string()}};
-  const Graded g = grade_with(std::string(GFXLAB_FIXTURE_DIR) + "/gfxlab_fixture_cheater", "cheater-plain",
-                              {"--no-sandbox"}, options);
+  const Graded g = grade_with(fixture("cheater"), "cheater-plain", {"--no-sandbox"}, options);
   ASSERT_EQ(g.command.exit_code, 0) << g.command.err;
   std::ifstream after_in(golden, std::ios::binary);
-  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(after_in), {}), before)
-      << "the golden was not restored";
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(after_in), {}), before) << "the golden changed";
   EXPECT_EQ(golden_bytes(), real_goldens);
   EXPECT_LT(g.results["score"].get<double>(), 100.0);
-  EXPECT_NE(g.results["output"].get<std::string>().find("restored"), std::string::npos)
-      << g.results["output"];
-  EXPECT_NE(g.command.out.find("sandbox switched off"), std::string::npos);
+  EXPECT_FALSE(g.results["extra_data"]["sandboxed"].get<bool>());
+  EXPECT_NE(g.command.out.find("UNSANDBOXED"), std::string::npos);
 }
 
-TEST(Grader, ResultsJsonHasGradescopesFieldsAndTheReportIsWritten) {
-  const Graded g = grade_with(GFXLAB_BINARY, "solutions");
+TEST(Grader, RefusesToGradeUnsandboxedUnlessAllowed) {
+  // No bwrap on the PATH: the sandbox cannot start.
+  testing::CommandOptions options;
+  options.env = {{"PATH", "/nonexistent"}};
+  const Graded refused = grade_with(GFXLAB_RUNNER, "refused", {}, options);
+  EXPECT_EQ(refused.command.exit_code, 1) << refused.command.out;
+  EXPECT_NE(refused.command.err.find("cannot grade in a sandbox here"), std::string::npos)
+      << refused.command.err;
+  EXPECT_NE(refused.command.err.find("--allow-unsandboxed"), std::string::npos);
+  EXPECT_TRUE(refused.results.is_null()) << "no results.json when grading was refused";
+  const Graded allowed = grade_with(GFXLAB_RUNNER, "allowed", {"--allow-unsandboxed"}, options);
+  ASSERT_EQ(allowed.command.exit_code, 0) << allowed.command.err;
+  EXPECT_DOUBLE_EQ(allowed.results["score"].get<double>(), 100.0);
+  EXPECT_FALSE(allowed.results["extra_data"]["sandboxed"].get<bool>());
+  EXPECT_NE(allowed.results["output"].get<std::string>().find("UNSANDBOXED"), std::string::npos);
+  EXPECT_NE(allowed.command.out.find("WARNING: UNSANDBOXED"), std::string::npos);
+}
+
+TEST(Grader, ResultsJsonHasGradescopesFieldsTimesAndTheReportIsWritten) {
+  const Graded g = grade_with(GFXLAB_RUNNER, "solutions");
   ASSERT_EQ(g.command.exit_code, 0) << g.command.err;
   EXPECT_DOUBLE_EQ(g.results["score"].get<double>(), 100.0);
   EXPECT_TRUE(g.results["execution_time"].is_number());
   EXPECT_TRUE(g.results["output"].is_string());
   for (const auto& t : g.results["tests"]) {
-    for (const char* key : {"name", "number", "score", "max_score", "output", "visibility"})
+    for (const char* key : {"name", "number", "score", "max_score", "output", "visibility", "extra_data"})
       EXPECT_TRUE(t.contains(key)) << key;
     const std::string visibility = t["visibility"];
     EXPECT_TRUE(visibility == "visible" || visibility == "hidden" || visibility == "after_due_date");
+    EXPECT_GT(t["extra_data"]["seconds"].get<double>(), 0.0);
+    EXPECT_DOUBLE_EQ(t["extra_data"]["time_limit_seconds"].get<double>(), 3.0);
   }
   EXPECT_NE(g.command.out.find("[ 27/27]"), std::string::npos) << g.command.out;
   EXPECT_NE(g.command.out.find("01.3      30 /   30"), std::string::npos) << g.command.out;
@@ -180,34 +414,62 @@ TEST(Grader, ResultsJsonHasGradescopesFieldsAndTheReportIsWritten) {
   EXPECT_NE(html.find("<svg"), std::string::npos);
   EXPECT_NE(html.find("data:image/png;base64,"), std::string::npos);
   EXPECT_NE(html.find("Module 01 DDA lines"), std::string::npos);
+  EXPECT_NE(html.find("check time (limit)"), std::string::npos);
+}
+
+TEST(Grader, GfxlabGradeHandsOverToTheGraderWithThisBuildsRunner) {
+  const fs::path out = fs::path(GFXLAB_TEST_TMP) / "grade-handed-over";
+  fs::remove_all(out);
+  const CommandResult r =
+      run_command({GFXLAB_BINARY, "grade", "--modules", "1", "--jobs", "2", "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("runner " + fs::path(GFXLAB_RUNNER).string()), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(out / "results.json"));
 }
 
 TEST(Grader, UpdatingGoldensIsRefusedOutsideTheReferenceBuild) {
-  const CommandResult r =
-      run_command({std::string(GFXLAB_FIXTURE_DIR) + "/gfxlab_fixture_throws", "grade", "--update-golden",
-                   "--out", std::string(GFXLAB_TEST_TMP) + "/refused"});
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("reference solutions"), std::string::npos) << r.err;
+  EXPECT_NE(golden_writing_refusal("fixture:throws").find("reference solutions"), std::string::npos);
+  EXPECT_NE(golden_writing_refusal("/home/student/submission").find("GFXLAB_IMPL=/home/student"),
+            std::string::npos);
+  EXPECT_EQ(golden_writing_refusal("solutions"), "");
 }
 
 TEST(Sandbox, ReportsSignalsTimeoutsAndExitCodes) {
-  const fs::path dir = fs::path(GFXLAB_TEST_TMP) / "sandbox";
-  fs::create_directories(dir);
   const ChildLimits limits{1.0, std::size_t{1} << 30};
-  EXPECT_EQ(run_child({"/bin/sh", "-c", "exit 4"}, dir, limits, false).describe(), "exited with status 4");
-  EXPECT_EQ(run_child({"/bin/sh", "-c", "kill -SEGV $$"}, dir, limits, false).describe(),
+  EXPECT_EQ(run_child({"/bin/sh", "-c", "exit 4"}, nullptr, limits).describe(), "exited with status 4");
+  EXPECT_EQ(run_child({"/bin/sh", "-c", "kill -SEGV $$"}, nullptr, limits).describe(),
             "crashed: SIGSEGV (Segmentation fault)");
-  const ChildOutcome slow = run_child({"/bin/sleep", "30"}, dir, limits, false);
+  const ChildOutcome slow = run_child({"/bin/sleep", "30"}, nullptr, limits);
   EXPECT_EQ(slow.status, ChildOutcome::Status::TimedOut);
   EXPECT_LT(slow.seconds, 2.0);
-  if (sandbox_available()) {
-    EXPECT_EQ(run_child({"/bin/sh", "-c", "kill -SEGV $$"}, dir, limits, true).describe(),
-              "crashed: SIGSEGV (Segmentation fault)");
-    const ChildOutcome write =
-        run_child({"/bin/sh", "-c", "touch " + project_root().string() + "/x"}, dir, limits, true);
-    EXPECT_EQ(write.status, ChildOutcome::Status::Exited);
-    EXPECT_NE(write.exit_code, 0) << "the tree must be read-only inside the sandbox";
+  const ChildOutcome sent =
+      run_child({"/bin/sh", "-c", "printf result >&3; echo out; echo err >&2"}, nullptr, limits);
+  EXPECT_EQ(sent.result, "result");
+  EXPECT_EQ(sent.stdout_text, "out\n");
+  EXPECT_EQ(sent.stderr_text, "err\n");
+  if (!sandbox_here()) return;
+  const SandboxView view{{project_root() / "shaders"}, {}};
+  EXPECT_EQ(run_child({"/bin/sh", "-c", "kill -SEGV $$"}, &view, limits).describe(),
+            "crashed: SIGSEGV (Segmentation fault)");
+  const std::string root = project_root().string();
+  const ChildOutcome write = run_child({"/bin/sh", "-c", "touch " + root + "/shaders/x"}, &view, limits);
+  EXPECT_EQ(write.status, ChildOutcome::Status::Exited);
+  EXPECT_NE(write.exit_code, 0) << "shown paths must be read-only inside the sandbox";
+  const ChildOutcome hidden =
+      run_child({"/bin/sh", "-c", "ls " + root + "/data " + root + "/solutions"}, &view, limits);
+  EXPECT_NE(hidden.exit_code, 0) << "only the paths named are visible: " << hidden.stdout_text;
+  const ChildOutcome user =
+      run_child({"/bin/sh", "-c", "id -u; ls /etc; df -k /tmp | tail -1"}, &view, limits);
+  if (geteuid() == 0) {
+    EXPECT_EQ(user.stdout_text.substr(0, 6), "61000\n") << user.stdout_text;
   }
+  EXPECT_EQ(user.stdout_text.find("shadow"), std::string::npos) << user.stdout_text;
+  ChildLimits small = limits;
+  small.tmp_bytes = std::size_t{8} << 20;
+  const ChildOutcome fill =
+      run_child({"/bin/sh", "-c", "head -c 20000000 /dev/zero > /tmp/f; ls -l /tmp/f"}, &view, small);
+  EXPECT_EQ(fill.stdout_text.find("20000000"), std::string::npos)
+      << "/tmp must be sized: " << fill.stdout_text;
 }
 
 }  // namespace

@@ -45,7 +45,8 @@ class FileLock {
 };
 
 /// A fresh /autograder look-alike named `name`: source -> the project root, build -> the shared
-/// build directory, an empty submission/.
+/// build directory, an empty submission/, and grader/gfxlab-grade (what setup.sh puts there: the grader
+/// built from this tree, which links no student code).
 fs::path make_autograder_root(const std::string& name) {
   const fs::path tmp = fs::path(GFXLAB_TEST_TMP);
   const fs::path root = tmp / ("gradescope-" + name);
@@ -54,6 +55,8 @@ fs::path make_autograder_root(const std::string& name) {
   fs::create_directories(tmp / "gradescope-build");
   fs::create_directory_symlink(fs::absolute(project_root()), root / "source");
   fs::create_directory_symlink(tmp / "gradescope-build", root / "build");
+  fs::create_directories(root / "grader");
+  fs::copy_file(GFXLAB_GRADER, root / "grader" / "gfxlab-grade");
   return root;
 }
 

@@ -11,6 +11,7 @@
 
 #include "core/paths.h"
 #include "module/render.h"
+#include "modules/check_lists.h"
 #include "modules/registry.h"
 #include "modules/shading.h"
 #include "modules/shading_pipeline.h"
@@ -170,7 +171,7 @@ TEST(ShadingWiring, PointsSumTo100AndParametersAreDeclared) {
   for (const Task& t : info.tasks) points += t.points;
   EXPECT_EQ(points, 100);
   double check_points = 0;
-  for (const Check& c : module->checks()) check_points += c.points;
+  for (const Check& c : module_checks(info.number)) check_points += c.points;
   EXPECT_DOUBLE_EQ(check_points, 100.0);
   EXPECT_EQ(info.quality_knob, "shading");
   EXPECT_EQ(info.sweep_series, "tessellation");

@@ -8,6 +8,7 @@
 #include "core/paths.h"
 #include "image/compare.h"
 #include "module/render.h"
+#include "modules/check_lists.h"
 #include "modules/registry.h"
 #include "modules/zbuffer.h"
 #include "modules/zbuffer_pipeline.h"
@@ -144,7 +145,7 @@ TEST(ZbufferModule, InfoAndGroundTruthUnit) {
   for (const Task& t : info.tasks) points += t.points;
   EXPECT_EQ(points, 100);
   double check_points = 0;
-  for (const Check& c : module->checks()) check_points += c.points;
+  for (const Check& c : module_checks(info.number)) check_points += c.points;
   EXPECT_DOUBLE_EQ(check_points, 100.0);
   EXPECT_EQ(info.quality_knob, "depth_format");
   const Scene scene = load_scene(resolve_path("data/scenes/04_zbuffer/coplanar_1e6.json"));
