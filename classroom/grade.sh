@@ -22,6 +22,13 @@ SUBMISSION="$(cd -P "${SUBMISSION:?set SUBMISSION to the student repository}" &&
 OUT="${OUT:-gfxlab-results}"
 ROOT="${GFXLAB_AUTOGRADER_ROOT:-${RUNNER_TEMP:-/tmp}/gfxlab-autograder}"
 
+# A submission is compiled against $SOURCE: it could #include anything in it, so no reference solutions.
+if [ -d "$SOURCE/solutions" ]; then
+  echo "classroom/grade.sh: $SOURCE holds solutions/, which a submission could #include; grade against" \
+    "the instructor tree without them (as gradescope/make-zip.sh packs it)" >&2
+  exit 1
+fi
+
 # Only the student's own files travel: assignments/ if the repository has it, else its top level.
 mkdir -p "$ROOT"
 rm -rf "$ROOT/submission" "$ROOT/results"

@@ -4,7 +4,8 @@
 # The zip holds setup.sh and run_autograder at its root (where Gradescope looks for them) beside
 # the tree the build needs: CMakeLists.txt, cmake/, framework/, assignments/ (the stubs that
 # unsubmitted files fall back to), shaders/, data/ (scenes and every golden, hidden ones included:
-# the checks compare against them), scripts/ and README.md. Left out: solutions/ (grading never
+# the checks compare against them), scripts/, docs/, classroom/ (so the unpacked zip is also the
+# instructor repository of the GitHub Classroom workflow) and README.md. Left out: solutions/ (grading never
 # needs them, and a submission could #include them), tests/, bench/, build directories, outputs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,7 +20,7 @@ fi
 
 stage="$(mktemp -d)"
 trap 'rm -rf "$stage"' EXIT
-for item in CMakeLists.txt README.md .clang-format cmake framework assignments shaders data scripts; do
+for item in CMakeLists.txt README.md .clang-format cmake framework assignments shaders data scripts docs classroom; do
   [ -e "$item" ] && cp -R "$item" "$stage/"
 done
 mkdir -p "$stage/gradescope"

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # README command 2: the whole test suite. Installs what is missing, checks formatting, then
-#   1. builds the student stubs (GFXLAB_IMPL=assignments) and runs their module checks, which must
-#      fail cleanly: failures, but no crash, hang or sanitizer report;
-#   2. builds with AddressSanitizer + UndefinedBehaviorSanitizer and runs every test;
+#   1. builds with AddressSanitizer + UndefinedBehaviorSanitizer and runs every test;
+#   2. builds the reference solutions (Release, warnings as errors), and the same tests linked with the
+#      student stubs (gfxlab_stub_tests, sharing every other object), whose module checks must fail
+#      cleanly: failures, but no crash or hang;
 #   3. runs the window tests under a virtual X server (xvfb-run);
-#   4. builds the reference solutions (Release, warnings as errors) and runs every test with ctest.
+#   4. runs every test of the reference build with ctest;
+#   5. checks that the tests left the source tree as it was (git status is clean);
+# and prints each step's wall time.
 # Exits non-zero when anything fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,37 +15,64 @@ jobs="$(nproc)"
 
 bash scripts/install-deps.sh
 
-step() { printf '\n==== %s ====\n' "$*"; }
+# Each step's wall time, printed as a table when the run ends (also when it fails).
+step_names=() step_seconds=() step_started=$SECONDS
+step() {
+  finish_step
+  step_names+=("$*")
+  step_started=$SECONDS
+  printf '\n==== %s ====\n' "$*"
+}
+finish_step() {
+  [ ${#step_names[@]} -gt ${#step_seconds[@]} ] && step_seconds+=($((SECONDS - step_started)))
+  return 0
+}
+print_times() {
+  finish_step
+  printf '\n==== wall time per step ====\n'
+  for i in "${!step_names[@]}"; do printf '%6d s  %s\n' "${step_seconds[$i]}" "${step_names[$i]}"; done
+  printf '%6d s  in all\n' "$SECONDS"
+}
+trap print_times EXIT
 
 step "format: every C++ file as .clang-format says"
 git ls-files '*.cpp' '*.h' | xargs clang-format --dry-run --Werror
 echo "ok: formatted"
-
-step "student stubs (assignments): build, checks must fail cleanly"
-cmake -S . -B build-assignments -DCMAKE_BUILD_TYPE=Release -DGFXLAB_IMPL=assignments -DGFXLAB_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build build-assignments -j"$jobs"
-set +e
-./build-assignments/tests/gfxlab_tests --gtest_filter='DdaLines*:Triangles*:Barycentrics*:Zbuffer*:Shading*:Texturing*:ShadowMaps*:Keyframing*' --gtest_brief=1 >build-assignments/stub-checks.log 2>&1
-status=$?
-set -e
-tail -n 3 build-assignments/stub-checks.log
-if [ "$status" -ne 1 ]; then
-  echo "FAIL: the stub build's module checks (01-08) should fail cleanly (exit 1), got exit $status" >&2
-  exit 1
-fi
-echo "ok: stub checks failed cleanly, as they should before the student's work"
 
 step "sanitizers (ASan + UBSan): build and run every test"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGFXLAB_SANITIZE=ON -DGFXLAB_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-asan -j"$jobs"
 (cd build-asan && ctest --output-on-failure -j"$jobs")
 
-step "window tests under xvfb-run"
+step "reference solutions and the student stubs: build (Release, warnings as errors)"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DGFXLAB_IMPL=solutions >/dev/null
-cmake --build build -j"$jobs"
+cmake --build build -j"$jobs" --target all gfxlab_stub_tests
+
+step "student stubs (assignments): the module checks must fail cleanly"
+set +e
+./build/tests/gfxlab_stub_tests --gtest_filter='DdaLines*:Triangles*:Barycentrics*:Zbuffer*:Shading*:Texturing*:ShadowMaps*:Keyframing*' --gtest_brief=1 >build/stub-checks.log 2>&1
+status=$?
+set -e
+tail -n 3 build/stub-checks.log
+if [ "$status" -ne 1 ]; then
+  echo "FAIL: the stub build's module checks (01-08) should fail cleanly (exit 1), got exit $status" >&2
+  exit 1
+fi
+echo "ok: stub checks failed cleanly, as they should before the student's work"
+
+step "window tests under xvfb-run"
 xvfb-run -a -s "-screen 0 1280x1024x24" ./build/tests/gfxlab_framework_tests --gtest_filter='*Window*'
 xvfb-run -a -s "-screen 0 1920x1080x24" ./build/tests/gfxlab_tests --gtest_filter='Viewer*'
 
 step "reference solutions: every test"
 cd build
 ctest --output-on-failure -j"$jobs"
+cd ..
+
+step "the tests wrote nothing into the source tree"
+if [ -n "$(git status --porcelain 2>/dev/null)" ]; then
+  git status --porcelain >&2
+  echo "FAIL: the test run changed or left files in the source tree (above)" >&2
+  exit 1
+fi
+echo "ok: git status is clean"

@@ -1,6 +1,7 @@
 # GoogleTest suites: tests/<area>/<file>_test.cpp mirrors the tree.
 #   gfxlab_framework_tests  tests/framework/   (framework units: images, scenes, meshes, camera, GL)
 #   gfxlab_tests            every other folder (modules, stability, CLI, grader)
+#   gfxlab_stub_tests       the same objects linked with the student stubs (assignments/), not in ctest
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -25,13 +26,34 @@ gfxlab_test_binary(gfxlab_framework_tests ${FRAMEWORK_TEST_SOURCES})
 target_link_libraries(gfxlab_framework_tests PRIVATE gfxlab_gl glfw GTest::gtest GTest::gmock GTest::gtest_main)
 
 if(MODULE_TEST_SOURCES)
-  gfxlab_test_binary(gfxlab_tests ${MODULE_TEST_SOURCES})
+  # The module, CLI and grader tests are compiled once, into objects that two binaries link: gfxlab_tests
+  # with the student code this tree builds, and gfxlab_stub_tests with the stubs (below).
+  add_library(gfxlab_module_test_objects OBJECT ${MODULE_TEST_SOURCES})
+  target_include_directories(gfxlab_module_test_objects PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(gfxlab_module_test_objects PUBLIC gfxlab_cli gfxlab_sandbox GTest::gtest GTest::gmock)
+  target_compile_definitions(
+    gfxlab_module_test_objects
+    PRIVATE GFXLAB_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp" GFXLAB_BINARY="$<TARGET_FILE:gfxlab>"
+            GFXLAB_GRADER="$<TARGET_FILE:gfxlab-grade>" GFXLAB_RUNNER="$<TARGET_FILE:gfxlab-check>"
+            GFXLAB_CMAKE="${CMAKE_COMMAND}")
+  gfxlab_warnings(gfxlab_module_test_objects)
+  gfxlab_test_binary(gfxlab_tests $<TARGET_OBJECTS:gfxlab_module_test_objects>)
   target_link_libraries(gfxlab_tests PRIVATE gfxlab_cli gfxlab_student gfxlab_sandbox GTest::gtest GTest::gmock
                                              GTest::gtest_main)
-  target_compile_definitions(
-    gfxlab_tests PRIVATE GFXLAB_BINARY="$<TARGET_FILE:gfxlab>" GFXLAB_GRADER="$<TARGET_FILE:gfxlab-grade>"
-                         GFXLAB_RUNNER="$<TARGET_FILE:gfxlab-check>" GFXLAB_CMAKE="${CMAKE_COMMAND}")
   add_dependencies(gfxlab_tests gfxlab gfxlab-grade gfxlab-check)
+
+  # The same tests against the student stubs (scripts/test.sh runs the module checks with it: they must
+  # fail cleanly, without a crash or a hang), sharing every object but the student code. Not in ctest,
+  # not built by default: `cmake --build build --target gfxlab_stub_tests`.
+  if(IS_DIRECTORY "${CMAKE_SOURCE_DIR}/assignments" AND NOT GFXLAB_IMPL STREQUAL "assignments")
+    file(GLOB STUB_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/assignments/*/*.cpp")
+    gfxlab_add_student(gfxlab_stubs "assignments" "${CMAKE_SOURCE_DIR}/assignments" ${STUB_SOURCES})
+    set_target_properties(gfxlab_stubs PROPERTIES EXCLUDE_FROM_ALL ON)
+    add_executable(gfxlab_stub_tests EXCLUDE_FROM_ALL $<TARGET_OBJECTS:gfxlab_module_test_objects>)
+    target_link_libraries(gfxlab_stub_tests PRIVATE gfxlab_cli gfxlab_stubs gfxlab_sandbox GTest::gtest
+                                                    GTest::gmock GTest::gtest_main)
+    gfxlab_warnings(gfxlab_stub_tests)
+  endif()
 endif()
 
 # Broken and cheating submissions for the grader's tests: each is the reference solutions with some files

@@ -73,6 +73,8 @@ std::string tolerance_text(const ValueTolerance& t) {
 }
 #endif
 
+}  // namespace
+
 Check check_with_header(const CheckHeader& header, const std::string& backend) {
   Check check;
   check.name = header.name;
@@ -83,8 +85,6 @@ Check check_with_header(const CheckHeader& header, const std::string& backend) {
   check.backend = backend;
   return check;
 }
-
-}  // namespace
 
 std::vector<std::string> art_rows(const std::string& block) {
   std::vector<std::string> rows;

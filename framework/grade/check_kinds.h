@@ -27,6 +27,10 @@ struct CheckHeader {
   Visibility visibility = Visibility::Visible;
 };
 
+/// A check with `header`'s fields and `backend` ("cpu" or "gl"), and no produce() or judge() yet: the
+/// start of a hand-written check.
+Check check_with_header(const CheckHeader& header, const std::string& backend);
+
 /// A function-level check: `draw` fills a framebuffer of the art's size (cleared to black, no depth);
 /// the drawn pixels must be exactly the art's '#'s.
 Check raster_check(const CheckHeader& header, const std::string& art, std::function<void(Framebuffer&)> draw);

@@ -81,8 +81,17 @@ SandboxView base_view(const GradeOptions& options) {
   view.read_only = {options.runner, project_root() / "shaders"};
   if (!options.student_dir.empty()) view.read_only.push_back(options.student_dir);
   view.environment["GFXLAB_ROOT"] = project_root().string();
-  for (const char* name : {"ASAN_OPTIONS", "UBSAN_OPTIONS", "LSAN_OPTIONS", "LP_NUM_THREADS"})
-    if (const char* value = std::getenv(name)) view.environment[name] = value;
+  for (const char* name : {"ASAN_OPTIONS", "UBSAN_OPTIONS", "LSAN_OPTIONS", "LP_NUM_THREADS"}) {
+    const char* value = std::getenv(name);
+    if (!value) continue;
+    view.environment[name] = value;
+    // A sanitizer's suppressions file (sanitizer builds' tests) must be readable in the sandbox too.
+    const std::string text = value;
+    if (const std::size_t at = text.find("suppressions="); at != std::string::npos) {
+      const std::size_t start = at + std::string("suppressions=").size();
+      view.read_only.push_back(text.substr(start, text.find(':', start) - start));
+    }
+  }
   return view;
 }
 

@@ -20,7 +20,8 @@ const char* const kTopLevel[] = {"CMakeLists.txt", "README.md",   ".clang-format
                                  "bench",          "scripts",     "docs"};
 
 /// Paths under the kept folders that are the instructor's alone.
-const char* const kInstructorOnly[] = {"tests/grade", "tests/fixtures", "scripts/test.sh"};
+const char* const kInstructorOnly[] = {"tests/grade", "tests/fixtures", "scripts/test.sh",
+                                       "scripts/mutation-score.py"};
 
 bool starts_with(const fs::path& path, const std::string& prefix) {
   const std::string p = path.generic_string();

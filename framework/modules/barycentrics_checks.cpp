@@ -42,13 +42,7 @@ double finite_or_marker(double v) {
 /// are wrong.
 Check value_check(const CheckHeader& h, [[maybe_unused]] std::function<Values()> produce,
                   [[maybe_unused]] std::function<Values()> expected, [[maybe_unused]] double tolerance) {
-  Check check;
-  check.name = h.name;
-  check.task = h.task;
-  check.module = h.module;
-  check.points = h.points;
-  check.visibility = h.visibility;
-  check.backend = "cpu";
+  Check check = check_with_header(h, "cpu");
   check.produce = GFXLAB_RUNS([produce](ProduceContext&) {
     Artifact a;
     for (const auto& [name, value] : produce()) a.values[name] = finite_or_marker(value);

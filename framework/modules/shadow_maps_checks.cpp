@@ -527,8 +527,11 @@ std::vector<Check> shadow_maps_checks() {
 
   // 07.1 The light's frustum and the depth pass.
   checks.push_back(matrix_check(6));
-  checks.push_back(depth_pass_check(5, "directional light", directional({0.3f, -1, 0.2f}), 24));
-  checks.push_back(depth_pass_check(4, "spot light", spot({0.2f, 2.5f, 0.1f}, {0, -1, 0}, 35, 0.5f, 6), 24));
+  // Lights of their own: 07.4's visibility check hands the child ray-cast depth maps of this scene,
+  // which must not be 07.1's expected maps seen from another size.
+  checks.push_back(depth_pass_check(5, "directional light", directional({-0.35f, -1, 0.25f}), 24));
+  checks.push_back(
+      depth_pass_check(4, "spot light", spot({-0.15f, 2.4f, 0.2f}, {0.05f, -1, 0}, 35, 0.5f, 6), 24));
 
   // 07.2 Light space and the shadow test.
   checks.push_back(light_space_check(6));

@@ -284,8 +284,8 @@ Check sampling_check(double points, bool bilinear) {
 
 // ---- 06.4 -------------------------------------------------------------------------------------------
 
-/// The framework's own pyramid (the contract's filter): 06.4's expectation (the grader's side) and
-/// 06.5's input pyramid (both sides).
+#if !defined(GFXLAB_CHECK_RUNNER)
+/// The framework's own pyramid (the contract's filter): 06.4's expectation, on the grader's side only.
 std::vector<Image> framework_pyramid(const Image& base) {
   std::vector<Image> out = {base};
   auto taps = [](int i, int n, int k, double& w) {
@@ -313,6 +313,7 @@ std::vector<Image> framework_pyramid(const Image& base) {
   }
   return out;
 }
+#endif
 
 Image pattern(int w, int h) {
   Image image(w, h);
@@ -409,8 +410,20 @@ Check trilinear_check(double points) {
   const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
   const std::vector<float> lambdas = {0, 0.5f, 1, 1.75f, 2.5f, 3, 10, -2, inf, -inf, nan};
   const std::vector<glm::vec2> uvs = {{0.3f, 0.6f}, {0.9f, 0.1f}, {-0.7f, 2.2f}};
-  // The pyramid comes from the framework, so this checks 06.5 alone.
-  const std::vector<Image> pyramid = framework_pyramid(pattern(8, 6));
+  // The pyramid comes from the framework, so this checks 06.5 alone. Its levels have a pyramid's sizes
+  // (8x6, 4x3, 2x1, 1x1) but each its own pattern, not a filtered copy of the level below: the child
+  // sees this input, and it must not be 06.4's expected result.
+  std::vector<Image> pyramid;
+  for (const glm::ivec2 size : {glm::ivec2(8, 6), glm::ivec2(4, 3), glm::ivec2(2, 1), glm::ivec2(1, 1)}) {
+    Image level(size.x, size.y);
+    const int k = static_cast<int>(pyramid.size());
+    for (int y = 0; y < size.y; ++y)
+      for (int x = 0; x < size.x; ++x)
+        level.at(x, y) = Color(static_cast<float>((x * 7 + y * 3 + k * 5) % 11) / 10.0f,
+                               static_cast<float>((x * 2 + y * 9 + k) % 7) / 6.0f,
+                               static_cast<float>((x + k) % 3) / 2.0f, 1);
+    pyramid.push_back(level);
+  }
   auto name = [](glm::vec2 uv, float l) {
     return "sample_trilinear((" + text(uv.x) + ", " + text(uv.y) + "), " + text(l) + ")";
   };

@@ -100,13 +100,7 @@ Check resolve_value_check(const CheckHeader& h) {
       {{0, 0, 0, 1}, {0, 1, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}},
       {{1, 1, 1, 0}, {1, 1, 1, 1}, {1, 1, 1, 1}, {0.2f, 0.6f, 1, 1}},
   };
-  Check check;
-  check.name = h.name;
-  check.task = h.task;
-  check.module = h.module;
-  check.points = h.points;
-  check.visibility = h.visibility;
-  check.backend = "cpu";
+  Check check = check_with_header(h, "cpu");
   check.produce = GFXLAB_RUNS([](ProduceContext&) {
     SampleBuffer samples(4, 1, 4);
     for (int x = 0; x < 4; ++x)

@@ -336,14 +336,14 @@ TEST(Exploits, ADaemonAForkBombAFullDiskAndAnEarlyExitFailOnlyTheirOwnChecks) {
 }
 
 TEST(Exploits, ACheckNearItsTimeLimitIsFlaggedInResultsAndReport) {
-  const Graded g = grade_with(fixture("slow"), "slow", {"--timeout", "5"});
+  const Graded g = grade_with(fixture("slow"), "slow", {"--timeout", "10"});
   ASSERT_EQ(g.command.exit_code, 0) << g.command.err << g.command.out;
   const auto& slow = *g.by_name.at("01.1 dda: shallow line, pixel centre to centre");
   EXPECT_EQ(slow["score"], slow["max_score"]) << slow["output"];
   EXPECT_TRUE(slow["extra_data"]["near_time_limit"].get<bool>());
-  EXPECT_GE(slow["extra_data"]["seconds"].get<double>(), 4.0);
-  EXPECT_DOUBLE_EQ(slow["extra_data"]["time_limit_seconds"].get<double>(), 5.0);
-  EXPECT_NE(slow["output"].get<std::string>().find("of its 5 s limit"), std::string::npos);
+  EXPECT_GE(slow["extra_data"]["seconds"].get<double>(), 8.0);
+  EXPECT_DOUBLE_EQ(slow["extra_data"]["time_limit_seconds"].get<double>(), 10.0);
+  EXPECT_NE(slow["output"].get<std::string>().find("of its 10 s limit"), std::string::npos);
   EXPECT_NE(g.command.out.find("NEAR THE TIME LIMIT"), std::string::npos) << g.command.out;
   std::ifstream in(fs::path(GFXLAB_TEST_TMP) / "grade-slow" / "report.html");
   const std::string html(std::istreambuf_iterator<char>(in), {});
