@@ -126,8 +126,8 @@ CheckResult run_isolated(const Check& check, const GradeOptions& options, const 
       fs::temp_directory_path() / ("gfxlab-check-" + std::to_string(getpid()) + "-" + std::to_string(slot));
   std::error_code ec;
   if (!base) fs::create_directories(scratch, ec);
-  const ChildOutcome outcome =
-      run_child(runner_command(options, check), base ? &view : nullptr, limits, slot, base ? "" : scratch.string());
+  const ChildOutcome outcome = run_child(runner_command(options, check), base ? &view : nullptr, limits, slot,
+                                         base ? "" : scratch.string());
   if (!base) fs::remove_all(scratch, ec);
   result.seconds = outcome.seconds;
 
@@ -160,6 +160,9 @@ CheckResult run_isolated(const Check& check, const GradeOptions& options, const 
       message += ": the check runner " + options.runner.string() + " could not be run";
     result.verdict = failed(message);
   }
+  if (result.outcome != "ok" && !outcome.stderr_text.empty())
+    result.verdict.output +=
+        "\nwhat it printed on stderr (the first 1500 bytes):\n" + outcome.stderr_text.substr(0, 1500);
   if (result.near_limit())
     result.verdict.output += "\nnote: this check took " + format_seconds(result.seconds) + " s of its " +
                              format_seconds(limits.timeout_seconds) + " s limit";
@@ -221,8 +224,8 @@ GradeRun grade(const std::vector<Check>& checks, const GradeOptions& options, st
 #endif
   const SandboxView base = base_view(options);
   std::string why;
-  run.sandboxed = options.sandbox != SandboxMode::Off &&
-                  sandbox_works(base, {options.runner.string(), "--probe"}, why);
+  run.sandboxed =
+      options.sandbox != SandboxMode::Off && sandbox_works(base, {options.runner.string(), "--probe"}, why);
   if (!run.sandboxed && options.sandbox == SandboxMode::Required)
     throw SandboxUnavailable("cannot grade in a sandbox here: " + why +
                              ".\nWithout it a submission could read the expected results and change the "

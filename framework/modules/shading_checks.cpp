@@ -352,8 +352,11 @@ std::vector<Check> shading_checks() {
                                {"shading=flat"}, "sphere_point-gl-flat"));
   checks.push_back(scene_image("05.6", 5, "GLSL Gouraud shading: sphere, point light", "gl", "sphere_point",
                                {"shading=gouraud"}, "sphere_point-gl-gouraud"));
-  checks.push_back(scene_image("05.6", 5, "GLSL Phong shading: sphere, point light", "gl", "sphere_point",
+  checks.push_back(scene_image("05.6", 3, "GLSL Phong shading: sphere, point light", "gl", "sphere_point",
                                {"shading=phong"}, "sphere_point-gl-phong"));
+  checks.push_back(scene_image("05.6", 2,
+                               "GLSL Phong shading: rim light behind the sphere (N.L < 0, R.V > 0)", "gl",
+                               "sphere_rim_light", {"shading=phong"}, "sphere_rim_light-gl-phong"));
   checks.push_back(scene_image("05.6", 5, "GLSL all light types, Blinn-Phong, Phong shading", "gl",
                                "lights_all_types", {"shading=phong", "specular=blinn_phong"},
                                "lights_all_types-gl-phong-blinn_phong"));
