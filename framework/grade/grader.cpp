@@ -216,8 +216,11 @@ GradeRun grade(const std::vector<Check>& checks, const GradeOptions& options, st
   const auto start = std::chrono::steady_clock::now();
 #if defined(__SANITIZE_ADDRESS__)
   // No RLIMIT_AS under AddressSanitizer (it reserves terabytes of shadow): cap allocations instead,
-  // so a runaway allocation still fails as std::bad_alloc in the child.
-  const std::string asan = "allocator_may_return_null=1:max_allocation_size_mb=" +
+  // so a runaway allocation still fails as std::bad_alloc in the child. No leak check in the child:
+  // LeakSanitizer stops the process's threads with ptrace, which the sandbox's unprivileged user in
+  // its own namespaces may not do ("LeakSanitizer has encountered a fatal error"); the sanitizer
+  // build's in-process tests still check the same code for leaks.
+  const std::string asan = "allocator_may_return_null=1:detect_leaks=0:max_allocation_size_mb=" +
                            std::to_string(options.address_space_bytes >> 20);
   const char* old = std::getenv("ASAN_OPTIONS");
   setenv("ASAN_OPTIONS", (old && *old ? std::string(old) + ":" + asan : asan).c_str(), 1);

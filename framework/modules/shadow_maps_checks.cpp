@@ -247,13 +247,18 @@ Check shadow_test_check(double points) {
     int x, y;
     float depth, bias;
   };
-  const std::vector<Case> cases = {
-      {"in front of the stored depth", 1, 1, 0.2f, 0}, {"behind the stored depth", 1, 1, 0.5f, 0},
-      {"behind, bias too small", 2, 0, 0.22f, 0.005f}, {"behind, bias large enough", 2, 0, 0.22f, 0.01f},
-      {"empty texel (stored 1)", 3, 3, 0.99f, 0},      {"beyond the far plane, empty texel", 3, 3, 1.2f, 0},
-      {"outside the map (border 1)", 5, 1, 0.9f, 0},   {"outside the map, negative", -1, -2, 0.9f, 0},
-  };
   const ShadowMap map = small_map();
+  const std::vector<Case> cases = {
+      {"in front of the stored depth", 1, 1, 0.2f, 0},
+      {"behind the stored depth", 1, 1, 0.5f, 0},
+      {"exactly at the stored depth (a tie is lit)", 1, 1, map.depth[1 * 4 + 1], 0},
+      {"behind, bias too small", 2, 0, 0.22f, 0.005f},
+      {"behind, bias large enough", 2, 0, 0.22f, 0.01f},
+      {"empty texel (stored 1)", 3, 3, 0.99f, 0},
+      {"beyond the far plane, empty texel", 3, 3, 1.2f, 0},
+      {"outside the map (border 1)", 5, 1, 0.9f, 0},
+      {"outside the map, negative", -1, -2, 0.9f, 0},
+  };
   Values expected;
   GFXLAB_EXPECTS({
     for (const Case& c : cases) {

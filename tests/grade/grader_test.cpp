@@ -69,7 +69,8 @@ std::string student_dir_of(const std::string& runner) {
   return (project_root() / "tests/fixtures/submissions" / runner.substr(prefix.size())).string();
 }
 
-/// Grades with gfxlab-grade and the check runner `runner`: module 01 unless `extra` names others.
+/// Grades with gfxlab-grade and the check runner `runner`: module 01, 2 jobs, 10 s per check unless
+/// `extra` says otherwise.
 Graded grade_with(const std::string& runner, const std::string& name, std::vector<std::string> extra = {},
                   const testing::CommandOptions& options = {}) {
   const fs::path out = fs::path(GFXLAB_TEST_TMP) / ("grade-" + name);
@@ -80,7 +81,7 @@ Graded grade_with(const std::string& runner, const std::string& name, std::vecto
     args.insert(args.end(), {"--modules", "01"});
   for (const char* option : {"--jobs", "--timeout"})
     if (std::find(extra.begin(), extra.end(), option) == extra.end())
-      args.insert(args.end(), {option, std::string(option) == "--jobs" ? "2" : "3"});
+      args.insert(args.end(), {option, std::string(option) == "--jobs" ? "2" : "10"});
   args.insert(args.end(), extra.begin(), extra.end());
   const auto start = std::chrono::steady_clock::now();
   Graded g;
@@ -102,7 +103,9 @@ double score_of(const Graded& g, const std::string& task = "") {
 }
 
 TEST(Grader, ReferenceSolutionsReproduceEveryGoldenAndScoreFullMarks) {
-  const Graded g = grade_with(GFXLAB_RUNNER, "reference-all", {"--modules", "01,02,03,04,05,06,07,08"});
+  // A generous limit: this is about scores, and sanitizer builds run several times slower.
+  const Graded g =
+      grade_with(GFXLAB_RUNNER, "reference-all", {"--modules", "01,02,03,04,05,06,07,08", "--timeout", "60"});
   ASSERT_EQ(g.command.exit_code, 0) << g.command.err << g.command.out;
   ASSERT_TRUE(g.results.contains("tests")) << g.command.out;
   std::map<std::string, double> per_module;
@@ -171,6 +174,14 @@ TEST(Grader, TheRunnerHoldsNoExpectationAndTheGraderNoStudentCode) {
   }
 }
 
+/// The per-check limit of the broken submissions' runs: short, so an endless loop costs little, but with
+/// room for a loaded machine and the sanitizer build, which runs GL checks several times slower.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kBrokenTimeout = 8;
+#else
+constexpr double kBrokenTimeout = 4;
+#endif
+
 struct Broken {
   const char* fixture;
   const char* task;     ///< the task whose function is broken
@@ -182,13 +193,13 @@ class BrokenSubmission : public ::testing::TestWithParam<Broken> {};
 TEST_P(BrokenSubmission, FailsOnlyItsOwnChecksWithAMessageSayingWhatHappened) {
   const Broken& b = GetParam();
   const auto goldens_before = golden_bytes();
-  const Graded g = grade_with(fixture(b.fixture), b.fixture);
+  const Graded g = grade_with(fixture(b.fixture), b.fixture, {"--timeout", std::to_string(kBrokenTimeout)});
   ASSERT_EQ(g.command.exit_code, 0) << g.command.err << g.command.out;
   ASSERT_TRUE(g.results.contains("tests")) << g.command.out;
   double limits = 0;
   int broken_checks = 0;
   for (const auto& t : g.results["tests"]) {
-    limits += 3;
+    limits += kBrokenTimeout;
     const std::string output = t["output"];
     if (t["number"] == b.task) {
       ++broken_checks;
@@ -207,7 +218,7 @@ TEST_P(BrokenSubmission, FailsOnlyItsOwnChecksWithAMessageSayingWhatHappened) {
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, BrokenSubmission,
                          ::testing::Values(Broken{"segfault", "01.1", "crashed: SIGSEGV"},
-                                           Broken{"endless_loop", "01.2", "timed out after 3 s"},
+                                           Broken{"endless_loop", "01.2", "timed out after"},
                                            Broken{"abort", "01.3", "crashed: SIGABRT"},
                                            Broken{"throws", "01.1", "the student's DDA gave up"},
                                            Broken{"nan_colour", "01.2", "is NaN"},
@@ -318,7 +329,7 @@ double free_gib(const fs::path& path) {
 TEST(Exploits, ADaemonAForkBombAFullDiskAndAnEarlyExitFailOnlyTheirOwnChecks) {
   if (!sandbox_here()) GTEST_SKIP() << "bubblewrap cannot start here";
   const double free_before = free_gib(GFXLAB_TEST_TMP);
-  const Graded g = grade_with(fixture("resources"), "resources", {"--jobs", "1"});
+  const Graded g = grade_with(fixture("resources"), "resources", {"--jobs", "1", "--timeout", "5"});
   ASSERT_EQ(g.command.exit_code, 0) << g.command.err << g.command.out;
   ASSERT_EQ(g.results["tests"].size(), 27u) << g.command.out;
   EXPECT_EQ(score_of(g), 0.0);
@@ -328,22 +339,22 @@ TEST(Exploits, ADaemonAForkBombAFullDiskAndAnEarlyExitFailOnlyTheirOwnChecks) {
             0)
       << "the daemon outlived its check";
   const auto& bomb = *g.by_name.at("01.2 bresenham: shallow line, pixel centre to centre");
-  EXPECT_EQ(bomb["extra_data"]["outcome"], "timed out after 3 s (killed)") << bomb["output"];
+  EXPECT_EQ(bomb["extra_data"]["outcome"], "timed out after 5 s (killed)") << bomb["output"];
   const auto& early = *g.by_name.at("01.4 gl: star scene (gl)");
   EXPECT_NE(early["output"].get<std::string>().find("sent no result"), std::string::npos) << early["output"];
   EXPECT_GT(free_gib(GFXLAB_TEST_TMP), free_before - 1.0) << "the disk filled up";
-  EXPECT_LT(g.seconds, 27 * 3.0);
+  EXPECT_LT(g.seconds, 27 * 5.0);
 }
 
 TEST(Exploits, ACheckNearItsTimeLimitIsFlaggedInResultsAndReport) {
-  const Graded g = grade_with(fixture("slow"), "slow", {"--timeout", "10"});
+  const Graded g = grade_with(fixture("slow"), "slow", {"--timeout", "20"});
   ASSERT_EQ(g.command.exit_code, 0) << g.command.err << g.command.out;
   const auto& slow = *g.by_name.at("01.1 dda: shallow line, pixel centre to centre");
   EXPECT_EQ(slow["score"], slow["max_score"]) << slow["output"];
   EXPECT_TRUE(slow["extra_data"]["near_time_limit"].get<bool>());
-  EXPECT_GE(slow["extra_data"]["seconds"].get<double>(), 8.0);
-  EXPECT_DOUBLE_EQ(slow["extra_data"]["time_limit_seconds"].get<double>(), 10.0);
-  EXPECT_NE(slow["output"].get<std::string>().find("of its 10 s limit"), std::string::npos);
+  EXPECT_GE(slow["extra_data"]["seconds"].get<double>(), 16.0);
+  EXPECT_DOUBLE_EQ(slow["extra_data"]["time_limit_seconds"].get<double>(), 20.0);
+  EXPECT_NE(slow["output"].get<std::string>().find("of its 20 s limit"), std::string::npos);
   EXPECT_NE(g.command.out.find("NEAR THE TIME LIMIT"), std::string::npos) << g.command.out;
   std::ifstream in(fs::path(GFXLAB_TEST_TMP) / "grade-slow" / "report.html");
   const std::string html(std::istreambuf_iterator<char>(in), {});
@@ -404,7 +415,7 @@ TEST(Grader, ResultsJsonHasGradescopesFieldsTimesAndTheReportIsWritten) {
     const std::string visibility = t["visibility"];
     EXPECT_TRUE(visibility == "visible" || visibility == "hidden" || visibility == "after_due_date");
     EXPECT_GT(t["extra_data"]["seconds"].get<double>(), 0.0);
-    EXPECT_DOUBLE_EQ(t["extra_data"]["time_limit_seconds"].get<double>(), 3.0);
+    EXPECT_DOUBLE_EQ(t["extra_data"]["time_limit_seconds"].get<double>(), 10.0);
   }
   EXPECT_NE(g.command.out.find("[ 27/27]"), std::string::npos) << g.command.out;
   EXPECT_NE(g.command.out.find("01.3      30 /   30"), std::string::npos) << g.command.out;
