@@ -40,7 +40,8 @@ gfxlab::GradeOptions to_grade_options(const Options& o) {
   g.sandbox = o.no_sandbox          ? gfxlab::SandboxMode::Off
               : o.allow_unsandboxed ? gfxlab::SandboxMode::Allowed
                                     : gfxlab::SandboxMode::Required;
-  g.runner = o.runner.empty() ? gfxlab::current_executable().parent_path() / "gfxlab-check" : fs::path(o.runner);
+  g.runner =
+      o.runner.empty() ? gfxlab::current_executable().parent_path() / "gfxlab-check" : fs::path(o.runner);
   g.runner = fs::absolute(g.runner);
   if (!fs::is_regular_file(g.runner))
     throw gfxlab::UsageError("no check runner at " + g.runner.string() +
@@ -61,7 +62,8 @@ int grade(const Options& o) {
   const fs::path dir = o.out_dir;
   gfxlab::write_results_json(dir / "results.json", run);
   gfxlab::write_report_html(dir / "report.html", run);
-  std::cout << "wrote " << (dir / "results.json").string() << " and " << (dir / "report.html").string() << "\n";
+  std::cout << "wrote " << (dir / "results.json").string() << " and " << (dir / "report.html").string()
+            << "\n";
   return 0;
 }
 
@@ -79,8 +81,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.1, 3600.0))
       ->capture_default_str();
   app.add_option("--jobs,-j", o.jobs, "checks run at once")->check(CLI::Range(1, 64))->capture_default_str();
-  app.add_option("--runner", o.runner, "the check runner built with the student's code (default: gfxlab-check "
-                                       "beside this binary)");
+  app.add_option("--runner", o.runner,
+                 "the check runner built with the student's code (default: gfxlab-check "
+                 "beside this binary)");
   app.add_option("--student-dir", o.student_dir, "the student's directory (GLSL read at run time)")
       ->capture_default_str();
   app.add_flag("--allow-unsandboxed", o.allow_unsandboxed,

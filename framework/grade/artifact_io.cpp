@@ -68,7 +68,8 @@ ChildResult decode_result(const std::string& bytes, const std::string& check) {
     result.error = bytes.substr(kErrorMagic.size(), 2000);
     return result;
   }
-  if (bytes.compare(0, kArtifactMagic.size(), kArtifactMagic) != 0) malformed("it does not start as a result");
+  if (bytes.compare(0, kArtifactMagic.size(), kArtifactMagic) != 0)
+    malformed("it does not start as a result");
   const std::size_t line_end = bytes.find('\n', kArtifactMagic.size());
   if (line_end == std::string::npos || line_end - kArtifactMagic.size() > kMaxHeaderBytes)
     malformed("its header is missing or too long");
@@ -83,9 +84,10 @@ ChildResult decode_result(const std::string& bytes, const std::string& check) {
       !j["values"].is_object() || !j.contains("images") || !j["images"].is_array())
     malformed("its header lacks check, values or images");
   if (j["check"].get<std::string>() != check)
-    throw InputError("the check's result is for another check ('" + j["check"].get<std::string>().substr(0, 80) +
-                     "', not '" + check + "')");
-  if (j["values"].size() > kMaxValues || j["images"].size() > kMaxImages) malformed("too many values or images");
+    throw InputError("the check's result is for another check ('" +
+                     j["check"].get<std::string>().substr(0, 80) + "', not '" + check + "')");
+  if (j["values"].size() > kMaxValues || j["images"].size() > kMaxImages)
+    malformed("too many values or images");
   Artifact& artifact = result.artifact;
   for (const auto& [name, value] : j["values"].items()) {
     if (!is_printable_name(name, 200)) malformed("a value has a bad name");
@@ -95,12 +97,14 @@ ChildResult decode_result(const std::string& bytes, const std::string& check) {
   }
   std::size_t offset = line_end + 1;
   for (const auto& entry : j["images"]) {
-    if (!entry.is_object() || !entry.contains("name") || !entry["name"].is_string() || !entry.contains("width") ||
-        !entry["width"].is_number_integer() || !entry.contains("height") || !entry["height"].is_number_integer())
+    if (!entry.is_object() || !entry.contains("name") || !entry["name"].is_string() ||
+        !entry.contains("width") || !entry["width"].is_number_integer() || !entry.contains("height") ||
+        !entry["height"].is_number_integer())
       malformed("an image entry lacks name, width or height");
     const std::string name = entry["name"];
     const long long width = entry["width"], height = entry["height"];
-    if (!is_plain_name(name, 64) || artifact.images.count(name)) malformed("an image has a bad or repeated name");
+    if (!is_plain_name(name, 64) || artifact.images.count(name))
+      malformed("an image has a bad or repeated name");
     if (width < 1 || height < 1 || width > kMaxSide || height > kMaxSide)
       malformed("the image '" + name + "' has a size out of range");
     const std::size_t size = static_cast<std::size_t>(width * height) * sizeof(Color);
@@ -109,7 +113,8 @@ ChildResult decode_result(const std::string& bytes, const std::string& check) {
     const char* pixels = bytes.data() + offset;
     for (int y = 0; y < image.height(); ++y)
       for (int x = 0; x < image.width(); ++x)
-        std::memcpy(&image.at(x, y), pixels + (static_cast<std::size_t>(y) * image.width() + x) * sizeof(Color),
+        std::memcpy(&image.at(x, y),
+                    pixels + (static_cast<std::size_t>(y) * image.width() + x) * sizeof(Color),
                     sizeof(Color));
     offset += size;
     artifact.images.emplace(name, std::move(image));

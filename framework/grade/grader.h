@@ -37,11 +37,11 @@ struct GradeOptions {
 struct CheckResult {
   Check check;
   Verdict verdict;
-  std::string outcome;        ///< "ok", or what went wrong with the child ("crashed: SIGSEGV ...")
-  double seconds = 0;         ///< wall time of the child
-  double limit_seconds = 0;   ///< its time limit
-  double render_ms = 0;       ///< the render's own time, as the child measured it (not used for scoring)
-  bool near_limit() const;    ///< it used 80% of its time limit or more
+  std::string outcome;       ///< "ok", or what went wrong with the child ("crashed: SIGSEGV ...")
+  double seconds = 0;        ///< wall time of the child
+  double limit_seconds = 0;  ///< its time limit
+  double render_ms = 0;      ///< the render's own time, as the child measured it (not used for scoring)
+  bool near_limit() const;   ///< it used 80% of its time limit or more
 };
 
 /// A whole grading run.

@@ -35,9 +35,9 @@ constexpr int kResultFd = 3;
 
 std::string signal_name(int sig) {
   static const std::pair<int, const char*> names[] = {
-      {SIGSEGV, "SIGSEGV"}, {SIGABRT, "SIGABRT"}, {SIGFPE, "SIGFPE"},
-      {SIGILL, "SIGILL"},   {SIGBUS, "SIGBUS"},   {SIGKILL, "SIGKILL"},
-      {SIGTERM, "SIGTERM"}, {SIGTRAP, "SIGTRAP"}, {SIGXCPU, "SIGXCPU"}, {SIGXFSZ, "SIGXFSZ"}};
+      {SIGSEGV, "SIGSEGV"}, {SIGABRT, "SIGABRT"}, {SIGFPE, "SIGFPE"},   {SIGILL, "SIGILL"},
+      {SIGBUS, "SIGBUS"},   {SIGKILL, "SIGKILL"}, {SIGTERM, "SIGTERM"}, {SIGTRAP, "SIGTRAP"},
+      {SIGXCPU, "SIGXCPU"}, {SIGXFSZ, "SIGXFSZ"}};
   for (const auto& [number, name] : names)
     if (number == sig) return name;
   return "signal " + std::to_string(sig);
@@ -45,9 +45,16 @@ std::string signal_name(int sig) {
 
 /// The bubblewrap command line that shows the child `view` and nothing else of the host.
 std::vector<std::string> sandbox_prefix(const SandboxView& view, const ChildLimits& limits) {
-  std::vector<std::string> args = {"bwrap",           "--unshare-all",   "--unshare-user", "--disable-userns",
-                                   "--die-with-parent", "--new-session", "--clearenv",     "--ro-bind",
-                                   "/usr",            "/usr"};
+  std::vector<std::string> args = {"bwrap",
+                                   "--unshare-all",
+                                   "--unshare-user",
+                                   "--disable-userns",
+                                   "--die-with-parent",
+                                   "--new-session",
+                                   "--clearenv",
+                                   "--ro-bind",
+                                   "/usr",
+                                   "/usr"};
   // The merged-/usr links (/lib -> usr/lib ...), or the directories themselves on older systems.
   for (const char* top : {"/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"}) {
     std::error_code ec;
@@ -67,8 +74,8 @@ std::vector<std::string> sandbox_prefix(const SandboxView& view, const ChildLimi
   std::sort(shown.begin(), shown.end());  // a folder before what is inside it
   shown.erase(std::unique(shown.begin(), shown.end()), shown.end());
   for (const std::string& p : shown) args.insert(args.end(), {"--ro-bind", p, p});
-  args.insert(args.end(), {"--setenv", "PATH", "/usr/bin:/bin", "--setenv", "HOME", "/tmp", "--setenv", "TMPDIR",
-                           "/tmp"});
+  args.insert(args.end(), {"--setenv", "PATH", "/usr/bin:/bin", "--setenv", "HOME", "/tmp", "--setenv",
+                           "TMPDIR", "/tmp"});
   for (const auto& [name, value] : view.environment) args.insert(args.end(), {"--setenv", name, value});
   args.insert(args.end(), {"--chdir", "/tmp", "--"});
   return args;
@@ -185,8 +192,8 @@ ChildOutcome run_child(const std::vector<std::string>& command, const SandboxVie
   const pid_t pid = fork();
   if (pid == 0) {
     // dup2 clears O_CLOEXEC on the copies the child keeps.
-    exec_child(c_argv.data(), limits, max_processes, run_as, working_directory.c_str(), pipes[0][1], pipes[1][1],
-               pipes[2][1]);
+    exec_child(c_argv.data(), limits, max_processes, run_as, working_directory.c_str(), pipes[0][1],
+               pipes[1][1], pipes[2][1]);
   }
   for (auto& p : pipes) close(p[1]);
   if (pid < 0) {
@@ -222,7 +229,8 @@ ChildOutcome run_child(const std::vector<std::string>& command, const SandboxVie
     const auto wait_ms = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now).count();
     poll(fds, static_cast<nfds_t>(count), static_cast<int>(std::clamp<long long>(wait_ms, 1, 20)));
     for (int k = 0; k < count; ++k)
-      if (fds[k].revents) open[index[k]] = drain(fds[k].fd, *targets[index[k]], keeps[index[k]], over[index[k]]);
+      if (fds[k].revents)
+        open[index[k]] = drain(fds[k].fd, *targets[index[k]], keeps[index[k]], over[index[k]]);
     exited = waitpid(pid, &status, WNOHANG) == pid;
   }
   if (exited) killpg(pid, SIGKILL);  // anything it left behind in its group
@@ -247,7 +255,8 @@ ChildOutcome run_child(const std::vector<std::string>& command, const SandboxVie
       outcome.status = ChildOutcome::Status::Signaled;
       outcome.signal = outcome.exit_code - 128;
     }
-    if (outcome.exit_code == 127 || outcome.exit_code == 126) outcome.status = ChildOutcome::Status::FailedToStart;
+    if (outcome.exit_code == 127 || outcome.exit_code == 126)
+      outcome.status = ChildOutcome::Status::FailedToStart;
   }
   return outcome;
 }
@@ -260,7 +269,8 @@ bool sandbox_works(const SandboxView& view, const std::vector<std::string>& prob
   if (probe.status == ChildOutcome::Status::FailedToStart && said.empty())
     why = "bubblewrap (bwrap) could not be started: is it installed? (Debian: apt-get install bubblewrap)";
   else
-    why = "bubblewrap could not run the check runner (" + probe.describe() + ")" + (said.empty() ? "" : ": " + said);
+    why = "bubblewrap could not run the check runner (" + probe.describe() + ")" +
+          (said.empty() ? "" : ": " + said);
   return false;
 }
 

@@ -24,11 +24,11 @@ namespace gfxlab {
 struct ChildLimits {
   double timeout_seconds = 10;
   std::size_t address_space_bytes = std::size_t{2} << 30;  ///< 2 GiB; not applied in sanitizer builds
-  std::size_t max_processes = 128;  ///< RLIMIT_NPROC, threads included (see run_child)
-  std::size_t max_file_bytes = std::size_t{64} << 20;    ///< RLIMIT_FSIZE: the largest file it may write
-  std::size_t tmp_bytes = std::size_t{64} << 20;         ///< the size of its /tmp (sandbox only)
-  std::size_t result_bytes = std::size_t{96} << 20;      ///< the most it may send on file descriptor 3
-  std::size_t kept_output_bytes = std::size_t{16} << 10;  ///< stdout / stderr kept (the rest is drained)
+  std::size_t max_processes = 128;                         ///< RLIMIT_NPROC, threads included (see run_child)
+  std::size_t max_file_bytes = std::size_t{64} << 20;      ///< RLIMIT_FSIZE: the largest file it may write
+  std::size_t tmp_bytes = std::size_t{64} << 20;           ///< the size of its /tmp (sandbox only)
+  std::size_t result_bytes = std::size_t{96} << 20;        ///< the most it may send on file descriptor 3
+  std::size_t kept_output_bytes = std::size_t{16} << 10;   ///< stdout / stderr kept (the rest is drained)
 };
 
 /// What a sandboxed child may see besides the system's libraries: paths shown read-only at the same
@@ -40,13 +40,19 @@ struct SandboxView {
 
 /// How a child ended, and what it sent.
 struct ChildOutcome {
-  enum class Status { Exited, Signaled, TimedOut, FailedToStart, ResultTooLarge } status = Status::FailedToStart;
+  enum class Status {
+    Exited,
+    Signaled,
+    TimedOut,
+    FailedToStart,
+    ResultTooLarge
+  } status = Status::FailedToStart;
   int exit_code = 0;  ///< Exited
   int signal = 0;     ///< Signaled
   double seconds = 0;
-  std::string result;        ///< the bytes it wrote to file descriptor 3
-  std::string stdout_text;   ///< the first ChildLimits::kept_output_bytes of its stdout
-  std::string stderr_text;   ///< and of its stderr
+  std::string result;       ///< the bytes it wrote to file descriptor 3
+  std::string stdout_text;  ///< the first ChildLimits::kept_output_bytes of its stdout
+  std::string stderr_text;  ///< and of its stderr
   /// One line: "exited with status 3", "crashed: SIGSEGV (Segmentation fault)", "timed out after 10 s".
   std::string describe() const;
 };
@@ -58,8 +64,8 @@ struct ChildOutcome {
 /// process limit counts on top of what the user already runs. The child is killed at its time limit,
 /// and with it everything it started (in the sandbox, its whole PID namespace). A plain child starts in
 /// `working_directory` when it is given (a sandboxed one in its /tmp).
-ChildOutcome run_child(const std::vector<std::string>& argv, const SandboxView* view, const ChildLimits& limits,
-                       int slot = 0, const std::string& working_directory = "");
+ChildOutcome run_child(const std::vector<std::string>& argv, const SandboxView* view,
+                       const ChildLimits& limits, int slot = 0, const std::string& working_directory = "");
 
 /// Whether a sandbox showing `view` starts here and runs `probe_argv` to a clean exit (a check runner's
 /// `--probe`). On failure `why` says what went wrong (bubblewrap missing, no user namespaces, a path

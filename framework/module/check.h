@@ -103,8 +103,8 @@ struct Check {
   std::string backend;  ///< "cpu" or "gl" (`gfxlab grade --backend`)
   double points = 0;
   Visibility visibility = Visibility::Visible;
-  double timeout_seconds = 0;  ///< 0: the grader's default (10 s, or --timeout)
-  std::function<Artifact(ProduceContext&)> produce;                    ///< the runner's side only
+  double timeout_seconds = 0;                        ///< 0: the grader's default (10 s, or --timeout)
+  std::function<Artifact(ProduceContext&)> produce;  ///< the runner's side only
   std::function<Verdict(const Artifact&, const JudgeContext&)> judge;  ///< the grader's side only
   std::vector<std::string> goldens;  ///< golden images judge() reads (relative to the project root)
   CheckInputs inputs;                ///< set by the grader's side, passed to the child (see CheckInputs)

@@ -104,7 +104,6 @@ class BarycentricsModule final : public Module {
     glViewport(0, 0, width, height);
   }
 
-
   std::optional<Image> ground_truth(const RenderRequest& request) const override {
     const ClipScene scene =
         barycentrics::clip_scene(request.scene, request.width, request.height, request.log);

@@ -130,7 +130,6 @@ class DdaLinesModule final : public Module {
     glViewport(0, 0, target.spec().width, target.spec().height);
   }
 
-
   std::vector<Metric> metrics(const RenderRequest& request, const Image& cpu,
                               const Image& gl) const override {
     StageLog quiet;

@@ -117,7 +117,6 @@ class KeyframingModule final : public Module {
             request.log);
   }
 
-
   /// The analytic motions' exact pose at `time`, drawn by the framework (scenes with `motions` only).
   std::optional<Image> ground_truth(const RenderRequest& request) const override {
     const KeyframingSetup setup = keyframing_setup(request.parameters);

@@ -114,7 +114,6 @@ class ShadingModule final : public Module {
     glViewport(0, 0, width, height);
   }
 
-
   /// Per-pixel shading of the exact sphere (shading_truth.h) for scenes with one uv_sphere.
   std::optional<Image> ground_truth(const RenderRequest& request) const override {
     return exact_sphere_image(request.scene, request.width, request.height,

@@ -193,7 +193,6 @@ class ShadowMapsModule final : public Module {
     glViewport(0, 0, width, height);
   }
 
-
   /// The ray-cast visibility of the first shadow-casting light (shadow_maps_truth.h), for the
   /// visibility view only (a shaded image cannot be classified lit or shadowed).
   std::optional<Image> ground_truth(const RenderRequest& request) const override {

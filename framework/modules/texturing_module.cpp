@@ -249,7 +249,6 @@ class TexturingModule final : public Module {
     glViewport(0, 0, width, height);
   }
 
-
   TargetLayout gl_target(const RenderRequest& request) const override {
     TargetLayout layout;
     layout.scale = texturing_setup(request.parameters).scale();

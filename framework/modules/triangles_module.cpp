@@ -109,7 +109,6 @@ class TrianglesModule final : public Module {
     glViewport(0, 0, target.spec().width, target.spec().height);
   }
 
-
   TargetLayout gl_target(const RenderRequest& request) const override {
     switch (samples_of(request)) {
       case 4:

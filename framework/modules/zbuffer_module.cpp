@@ -180,7 +180,6 @@ class ZbufferModule final : public Module {
     glViewport(0, 0, width, height);
   }
 
-
   TargetLayout gl_target(const RenderRequest& request) const override {
     TargetLayout layout;
     layout.depth_format = depth_format_from_name(request.parameters.text("depth_format"));
