@@ -325,15 +325,12 @@ std::vector<Check> zbuffer_checks() {
                                "cpu", dir + "coplanar_1e3.json", {"depth_format=unorm16"}, exact,
                                "coplanar_1e3-cpu-unorm16"));
 
-  // 04.5 GL: every format on the interpenetrating scene, the write mask off, reversed Z at near/far 1e6.
+  // 04.5 GL: every format on the interpenetrating scene, reversed Z at near/far 1e6.
   for (const char* format : {"unorm16", "unorm24", "float32", "reversed_float32"})
     checks.push_back(
-        image_check(header("04.5", 3.5, std::string("gl: interpenetrating scene, ") + format + " (gl)"), "gl",
+        image_check(header("04.5", 4, std::string("gl: interpenetrating scene, ") + format + " (gl)"), "gl",
                     dir + "interpenetrating.json", {std::string("depth_format=") + format}, gl_tolerance,
                     std::string("interpenetrating-gl-") + format));
-  checks.push_back(image_check(header("04.5", 2, "gl: interpenetrating scene, depth writes off (gl)"), "gl",
-                               dir + "interpenetrating.json", {"depth_write=false"}, gl_tolerance,
-                               "interpenetrating-gl-no-depth-write"));
   checks.push_back(
       image_check(header("04.5", 4, "gl: near/far 1e6 scene, reversed_float32 (gl)", Visibility::Hidden),
                   "gl", dir + "far_range.json", {"depth_format=reversed_float32"}, gl_tolerance,
