@@ -30,6 +30,13 @@ constexpr bool kSanitizerBuild = false;
 /// The first of the unprivileged uids (and gids) children run as when the grader is root.
 constexpr uid_t kFirstChildUid = 61000;
 
+/// The uid of job slot `slot` (0..63) of this grader: a range of 64 per grader process, so that
+/// graders running at once (a test suite, several courses on one host) never share a process limit.
+uid_t child_uid(int slot) {
+  return kFirstChildUid + static_cast<uid_t>(getpid() % 4096) * 64 +
+         static_cast<uid_t>(std::clamp(slot, 0, 63));
+}
+
 /// The result channel's file descriptor in the child.
 constexpr int kResultFd = 3;
 
@@ -177,7 +184,7 @@ ChildOutcome run_child(const std::vector<std::string>& command, const SandboxVie
   c_argv.push_back(nullptr);
 
   const bool root = geteuid() == 0;
-  const uid_t run_as = root ? kFirstChildUid + static_cast<uid_t>(std::max(0, slot)) : 0;
+  const uid_t run_as = root ? child_uid(slot) : 0;
   const rlim_t max_processes = root ? limits.max_processes : tasks_of(getuid()) + limits.max_processes;
 
   if (root && !working_directory.empty() && chown(working_directory.c_str(), run_as, run_as) != 0) {

@@ -59,8 +59,9 @@ struct ChildOutcome {
 
 /// Runs `argv` as a child with `limits`, inside a bubblewrap sandbox showing `view` when `view` is
 /// not null, or as a plain child process (limits, its own process group, nothing else) when it is.
-/// When this process runs as root, the child runs as the unprivileged uid and gid 61000 + `slot`,
-/// so that children running at once (one slot each) do not share a process limit; otherwise the
+/// When this process runs as root, the child runs as an unprivileged uid and gid of its own,
+/// 61000 + 64 (this process's pid mod 4096) + `slot` (0..63), so that children running at once (one
+/// slot each, in one grader or several) do not share a process limit; otherwise the
 /// process limit counts on top of what the user already runs. The child is killed at its time limit,
 /// and with it everything it started (in the sandbox, its whole PID namespace). A plain child starts in
 /// `working_directory` when it is given (a sandboxed one in its /tmp).

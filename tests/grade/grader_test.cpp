@@ -472,7 +472,8 @@ TEST(Sandbox, ReportsSignalsTimeoutsAndExitCodes) {
   const ChildOutcome user =
       run_child({"/bin/sh", "-c", "id -u; ls /etc; df -k /tmp | tail -1"}, &view, limits);
   if (geteuid() == 0) {
-    EXPECT_EQ(user.stdout_text.substr(0, 6), "61000\n") << user.stdout_text;
+    const long uid = std::stol(user.stdout_text);
+    EXPECT_EQ(uid, 61000 + 64 * (getpid() % 4096)) << "slot 0 of this process's range: " << user.stdout_text;
   }
   EXPECT_EQ(user.stdout_text.find("shadow"), std::string::npos) << user.stdout_text;
   ChildLimits small = limits;
