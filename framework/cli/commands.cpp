@@ -425,22 +425,15 @@ int run_sweep_command(const SweepCliOptions& o, std::ostream& out, std::ostream&
 /// `gfxlab grade --update-golden [--modules ..] [--backend ..]`: the one grading job that stays in this
 /// binary, since it renders with the linked reference solutions.
 int run_update_golden(const std::string& modules, const std::string& backend, std::ostream& out) {
-  std::vector<std::string> numbers;
-  std::stringstream list(modules);
-  for (std::string item; std::getline(list, item, ',');)
-    if (!item.empty()) numbers.push_back(module_number(item));
-  for (const fs::path& path : update_goldens(numbers, backend)) out << "wrote " << path.string() << "\n";
+  for (const fs::path& path : update_goldens(module_numbers(modules), backend))
+    out << "wrote " << path.string() << "\n";
   return 0;
-}
-
-fs::path current_executable_dir() {
-  return fs::read_symlink("/proc/self/exe").parent_path();
 }
 
 /// `gfxlab grade ...`: hands over to the grader beside this binary (gfxlab-grade, which links no
 /// student code), naming this build's check runner and student directory. Returns only on failure.
 int hand_over_to_grader(int argc, const char* const* argv, std::ostream& err) {
-  const fs::path dir = current_executable_dir();
+  const fs::path dir = current_executable().parent_path();
   const std::string grader = (dir / "gfxlab-grade").string();
   std::vector<std::string> args = {grader};
   bool runner_given = false, student_given = false;

@@ -3,14 +3,13 @@
 // judges each artifact itself, and writes results.json (Gradescope's format) and report.html.
 // `gfxlab grade` hands over to it; Gradescope's run_autograder and the GitHub Classroom workflow run it.
 #include <iostream>
-#include <sstream>
 
 #include <CLI/CLI.hpp>
 
 #include "core/errors.h"
+#include "core/paths.h"
 #include "grade/grader.h"
 #include "grade/report.h"
-#include "grade/sandbox.h"
 #include "modules/check_lists.h"
 
 namespace {
@@ -31,9 +30,7 @@ struct Options {
 
 gfxlab::GradeOptions to_grade_options(const Options& o) {
   gfxlab::GradeOptions g;
-  std::stringstream list(o.modules);
-  for (std::string item; std::getline(list, item, ',');)
-    if (!item.empty()) g.modules.push_back(gfxlab::module_number(item));  // "1" -> "01"; unknown: UsageError
+  g.modules = gfxlab::module_numbers(o.modules);  // "1" -> "01"; unknown: UsageError
   g.backend = o.backend;
   g.timeout_seconds = o.timeout;
   g.jobs = o.jobs;

@@ -46,4 +46,8 @@ std::string read_text_file(const fs::path& path) {
   return text.str();
 }
 
+fs::path current_executable() {
+  return fs::read_symlink("/proc/self/exe");
+}
+
 }  // namespace gfxlab

@@ -21,6 +21,9 @@ std::filesystem::path resolve_path(const std::filesystem::path& relative);
 /// a user names on the command line, such as `gfxlab render 01 my_scene.json`).
 std::filesystem::path resolve_user_path(const std::filesystem::path& path);
 
+/// The path of the running executable (/proc/self/exe).
+std::filesystem::path current_executable();
+
 /// Reads a whole text file; throws InputError naming the file when it cannot be read.
 std::string read_text_file(const std::filesystem::path& path);
 

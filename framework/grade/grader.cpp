@@ -60,9 +60,10 @@ class GoldenStore final : public JudgeContext {
   std::map<std::string, std::string> bytes_;
 };
 
-std::string format_seconds(double seconds) {
+/// `v` with `digits` significant digits: "3", "2.5", "0.123".
+std::string format_number(double v, int digits = 3) {
   std::ostringstream s;
-  s << std::setprecision(3) << seconds;
+  s << std::setprecision(digits) << v;
   return s.str();
 }
 
@@ -155,7 +156,7 @@ CheckResult run_isolated(const Check& check, const GradeOptions& options, const 
     result.outcome = outcome.describe();
     std::string message = "the code under test " + outcome.describe();
     if (outcome.status == ChildOutcome::Status::TimedOut)
-      message += " (an endless loop? the limit is " + format_seconds(limits.timeout_seconds) + " s)";
+      message += " (an endless loop? the limit is " + format_number(limits.timeout_seconds) + " s)";
     if (outcome.status == ChildOutcome::Status::FailedToStart)
       message += ": the check runner " + options.runner.string() + " could not be run";
     result.verdict = failed(message);
@@ -164,15 +165,9 @@ CheckResult run_isolated(const Check& check, const GradeOptions& options, const 
     result.verdict.output +=
         "\nwhat it printed on stderr (the first 1500 bytes):\n" + outcome.stderr_text.substr(0, 1500);
   if (result.near_limit())
-    result.verdict.output += "\nnote: this check took " + format_seconds(result.seconds) + " s of its " +
-                             format_seconds(limits.timeout_seconds) + " s limit";
+    result.verdict.output += "\nnote: this check took " + format_number(result.seconds) + " s of its " +
+                             format_number(limits.timeout_seconds) + " s limit";
   return result;
-}
-
-std::string format_points(double v) {
-  std::ostringstream s;
-  s << std::setprecision(4) << v;
-  return s.str();
 }
 
 }  // namespace
@@ -260,7 +255,7 @@ GradeRun grade(const std::vector<Check>& checks, const GradeOptions& options, st
       const bool passed = result.verdict.score >= checks[i].points && checks[i].points > 0;
       progress << "[" << std::setw(3) << finished << "/" << checks.size() << "] " << std::left
                << std::setw(44) << checks[i].name << std::right << " " << (passed ? "pass" : "FAIL") << "  "
-               << format_points(result.verdict.score) << "/" << format_points(checks[i].points) << "  ("
+               << format_number(result.verdict.score, 4) << "/" << format_number(checks[i].points, 4) << "  ("
                << std::fixed << std::setprecision(2) << result.seconds << " s)" << std::defaultfloat;
       if (result.outcome != "ok") progress << "  " << result.outcome;
       if (result.near_limit()) progress << "  NEAR THE TIME LIMIT";

@@ -170,10 +170,6 @@ std::string ChildOutcome::describe() const {
   return "?";
 }
 
-fs::path current_executable() {
-  return fs::read_symlink("/proc/self/exe");
-}
-
 ChildOutcome run_child(const std::vector<std::string>& command, const SandboxView* view,
                        const ChildLimits& limits, int slot, const std::string& working_directory) {
   std::vector<std::string> argv;

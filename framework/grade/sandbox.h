@@ -73,7 +73,4 @@ ChildOutcome run_child(const std::vector<std::string>& argv, const SandboxView* 
 /// the unprivileged user cannot read ...).
 bool sandbox_works(const SandboxView& view, const std::vector<std::string>& probe_argv, std::string& why);
 
-/// The path of the running executable (/proc/self/exe).
-std::filesystem::path current_executable();
-
 }  // namespace gfxlab

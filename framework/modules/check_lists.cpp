@@ -1,5 +1,7 @@
 #include "modules/check_lists.h"
 
+#include <sstream>
+
 #include "core/errors.h"
 
 namespace gfxlab {
@@ -29,6 +31,14 @@ std::string module_number(const std::string& name) {
     known += (known.empty() ? "" : ", ") + m.number + " (" + slug + ")";
   }
   throw UsageError("unknown module '" + name + "' (known: " + known + ")");
+}
+
+std::vector<std::string> module_numbers(const std::string& comma_list) {
+  std::vector<std::string> numbers;
+  std::stringstream list(comma_list);
+  for (std::string item; std::getline(list, item, ',');)
+    if (!item.empty()) numbers.push_back(module_number(item));
+  return numbers;
 }
 
 std::vector<Check> module_checks(const std::string& number) {

@@ -22,6 +22,10 @@ struct ModuleChecks {
 /// Every module's checks, in number order.
 const std::vector<ModuleChecks>& all_module_checks();
 
+/// The module numbers of a comma-separated list of names ("1,dda_lines,08" -> "01", "01", "08");
+/// empty items are skipped; throws UsageError for an unknown module.
+std::vector<std::string> module_numbers(const std::string& comma_list);
+
 /// The checks of module `number` ("01"), in task order; throws UsageError for an unknown number.
 std::vector<Check> module_checks(const std::string& number);
 
