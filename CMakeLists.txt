@@ -22,10 +22,14 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # ccache, where installed (scripts/install-deps.sh installs it): a rebuild reuses what was compiled.
+# Its base_dir is this tree, so paths inside it are hashed relative to the compiler's working
+# directory: another copy of the tree built at the same place inside it (the handout's and the
+# Gradescope tests' trees, tree/build) reuses what this one compiled, file for file.
 find_program(GFXLAB_CCACHE ccache)
-if(GFXLAB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${GFXLAB_CCACHE}")
-  set(CMAKE_C_COMPILER_LAUNCHER "${GFXLAB_CCACHE}")
+find_program(GFXLAB_ENV env)
+if(GFXLAB_CCACHE AND GFXLAB_ENV AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${GFXLAB_ENV}" "CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}" "${GFXLAB_CCACHE}")
+  set(CMAKE_C_COMPILER_LAUNCHER ${CMAKE_CXX_COMPILER_LAUNCHER})
 endif()
 
 if(GFXLAB_IMPL STREQUAL "solutions" OR GFXLAB_IMPL STREQUAL "assignments")
@@ -63,8 +67,8 @@ add_subdirectory(framework)
 #   build/gfxlab-grade  the grader: judges, goldens, results.json and the report; links no student code
 add_executable(gfxlab framework/cli/main.cpp)
 target_link_libraries(gfxlab PRIVATE gfxlab_cli gfxlab_student)
-add_executable(gfxlab-check framework/cli/check_main.cpp)
-target_link_libraries(gfxlab-check PRIVATE gfxlab_check_runs gfxlab_student)
+add_executable(gfxlab-check)
+target_link_libraries(gfxlab-check PRIVATE gfxlab_check_main gfxlab_check_runs gfxlab_student)
 add_executable(gfxlab-grade framework/cli/grade_main.cpp)
 target_link_libraries(gfxlab-grade PRIVATE gfxlab_grade CLI11::CLI11)
 # The student directory the grader binds into the sandbox by default (--student-dir overrides it):

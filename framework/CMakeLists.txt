@@ -29,8 +29,10 @@ endfunction()
 gfxlab_glob(CORE_SOURCES core image scene geometry)
 add_library(gfxlab_core STATIC ${CORE_SOURCES})
 target_include_directories(gfxlab_core PUBLIC "${GFXLAB_FRAMEWORK_DIR}")
-target_compile_definitions(gfxlab_core PUBLIC GLM_FORCE_CXX17
-                           PRIVATE GFXLAB_SOURCE_ROOT="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(gfxlab_core PUBLIC GLM_FORCE_CXX17)
+# The tree's path, on the one unit that needs it: every other unit compiles the same in another tree
+# (ccache reuses it there, CMakeLists.txt).
+set_property(SOURCE core/paths.cpp APPEND PROPERTY COMPILE_DEFINITIONS GFXLAB_SOURCE_ROOT="${CMAKE_SOURCE_DIR}")
 target_link_libraries(gfxlab_core PUBLIC glm::glm nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader
                       PkgConfig::STB)
 gfxlab_warnings(gfxlab_core)
@@ -75,6 +77,10 @@ add_library(gfxlab_check_runs STATIC ${CHECK_SOURCES} grade/check_runner.cpp)
 target_compile_definitions(gfxlab_check_runs PUBLIC GFXLAB_CHECK_RUNNER)
 target_link_libraries(gfxlab_check_runs PUBLIC gfxlab_modules)
 gfxlab_warnings(gfxlab_check_runs)
+# The runner's main(), compiled once for gfxlab-check and the grader tests' fixture runners.
+add_library(gfxlab_check_main OBJECT cli/check_main.cpp)
+target_link_libraries(gfxlab_check_main PUBLIC gfxlab_check_runs)
+gfxlab_warnings(gfxlab_check_main)
 add_library(gfxlab_check_judges STATIC ${CHECK_SOURCES})
 target_link_libraries(gfxlab_check_judges PUBLIC gfxlab_modules)
 gfxlab_warnings(gfxlab_check_judges)

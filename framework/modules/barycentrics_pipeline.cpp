@@ -6,6 +6,7 @@
 #include <limits>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
 
 #include "core/errors.h"
 #include "geometry/vertex_stage.h"
@@ -109,7 +110,7 @@ ClipScene clip_scene(const Scene& scene, int width, int height, StageLog& log, i
   std::vector<ClipVertex> vertices;
   std::vector<glm::dvec4> exact;
   std::vector<std::string> names;
-  if (!scene.objects.empty()) {
+  if (!scene.objects->empty()) {
     const auto objects = cached_scene_objects(scene);
     const Camera camera = scene_camera(scene);
     const float aspect = static_cast<float>(width) / static_cast<float>(height);

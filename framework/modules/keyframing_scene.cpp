@@ -266,7 +266,7 @@ bool motion_rotates(const Motion& motion) {
 SceneAnimation parse_animation(const Scene& scene, const std::vector<SceneObject>& objects,
                                int keys_per_second) {
   SceneAnimation out;
-  if (scene.animation.is_null()) return out;
+  if (scene.animation->is_null()) return out;
   const JsonNode root(scene.animation, scene.file, "animation");
   root.check_keys({"duration", "nodes", "tracks", "motions"});
   Animation& animation = out.animation;

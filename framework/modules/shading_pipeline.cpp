@@ -7,6 +7,7 @@
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
+#include <nlohmann/json.hpp>
 
 #include "core/errors.h"
 #include "gl/shader.h"
@@ -52,7 +53,7 @@ ShadingSetup shading_setup(const ParameterValues& parameters) {
 Scene tessellated(const Scene& scene, int tessellation) {
   if (tessellation <= 0) return scene;
   Scene out = scene;
-  for (auto& object : out.objects)
+  for (auto& object : *out.objects)
     if (object.is_object() && object.value("shape", std::string()) == "uv_sphere") {
       object["slices"] = tessellation;
       object["stacks"] = std::max(2, tessellation / 2);

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
+#include <nlohmann/json.hpp>
 
 #include "scene/camera.h"
 #include "scene/lights.h"
@@ -115,8 +116,8 @@ glm::dmat3 reference_normal_matrix(const glm::dmat4& model) {
 }
 
 std::optional<ExactSphere> exact_sphere(const Scene& scene) {
-  if (scene.objects.size() != 1) return std::nullopt;
-  const auto& node = scene.objects[0];
+  if (scene.objects->size() != 1) return std::nullopt;
+  const auto& node = (*scene.objects)[0];
   if (!node.is_object() || node.value("shape", std::string()) != "uv_sphere") return std::nullopt;
   const std::vector<SceneObject> objects = scene_objects(scene);
   const SceneObject& object = objects.at(0);

@@ -158,7 +158,7 @@ std::shared_ptr<const std::vector<SceneObject>> cached_scene_objects(const Scene
   static std::mutex mutex;
   static std::deque<Entry> cache;  // most recent first
   constexpr std::size_t kCapacity = 4;
-  const std::string key = scene.file + "\n" + scene.objects.dump();
+  const std::string key = scene.file + "\n" + scene.objects->dump();
   {
     const std::lock_guard<std::mutex> lock(mutex);
     for (const Entry& e : cache)
@@ -173,7 +173,7 @@ std::shared_ptr<const std::vector<SceneObject>> cached_scene_objects(const Scene
 
 Camera scene_camera(const Scene& scene) {
   Camera camera;
-  if (scene.camera.is_null()) return camera;
+  if (scene.camera->is_null()) return camera;
   const JsonNode node(scene.camera, scene.file, "camera");
   node.check_keys({"eye", "target", "up", "projection", "fov_y_degrees", "ortho_height", "near", "far"});
   if (node.has("eye")) camera.eye = vec3(node["eye"]);

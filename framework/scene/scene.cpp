@@ -120,6 +120,27 @@ void expect_array(const JsonNode& node) {
 
 }  // namespace
 
+JsonSection::JsonSection() : value_(std::make_unique<nlohmann::json>()) {}
+JsonSection::JsonSection(nlohmann::json value) : value_(std::make_unique<nlohmann::json>(std::move(value))) {}
+JsonSection JsonSection::array() {
+  return JsonSection(nlohmann::json::array());
+}
+JsonSection::JsonSection(const JsonSection& other) : JsonSection(*other.value_) {}
+JsonSection& JsonSection::operator=(const JsonSection& other) {
+  *value_ = *other.value_;
+  return *this;
+}
+JsonSection::JsonSection(JsonSection&& other) : JsonSection(std::move(*other.value_)) {
+  *other.value_ = nullptr;
+}
+JsonSection& JsonSection::operator=(JsonSection&& other) {
+  if (this == &other) return *this;
+  *value_ = std::move(*other.value_);
+  *other.value_ = nullptr;
+  return *this;
+}
+JsonSection::~JsonSection() = default;
+
 std::string SceneNeeds::describe() const {
   std::string out;
   auto add = [&out](bool on, const char* name) {
@@ -141,17 +162,17 @@ SceneNeeds Scene::needs() const {
   SceneNeeds n;
   n.lines = !lines.empty();
   n.triangles = !triangles.empty();
-  n.depth = !objects.empty();
-  n.lights = !lights.empty();
+  n.depth = !objects->empty();
+  n.lights = !lights->empty();
   n.normals = n.depth && n.lights;
-  for (const auto& light : lights) {
+  for (const auto& light : *lights) {
     if (!light.is_object()) continue;
     const auto casts = light.find("casts_shadows");
     if (casts != light.end() && casts->is_boolean() && casts->get<bool>()) n.shadows = true;
   }
-  n.textures = !textures.empty();
+  n.textures = !textures->empty();
   n.uvs = n.depth && n.textures;
-  n.animation = !animation.is_null();
+  n.animation = !animation->is_null();
   return n;
 }
 

@@ -6,11 +6,12 @@
 
 #include <array>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <glm/vec2.hpp>
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "image/image.h"
 
@@ -55,6 +56,36 @@ struct SceneNeeds {
   std::string describe() const;
 };
 
+/// A section of a scene file kept as JSON until the module that reads it parses it (objects, lights,
+/// ...). It holds its value behind a pointer, so that this header, which nearly every unit includes,
+/// needs only <nlohmann/json_fwd.hpp>: the full <nlohmann/json.hpp> costs each unit that includes it
+/// about two seconds of compile time. A unit that reads a section includes <nlohmann/json.hpp> and
+/// uses it as a `const nlohmann::json&` (it converts) or through `->` and `*`.
+class JsonSection {
+ public:
+  /// A null value (a section the file does not have).
+  JsonSection();
+  /// The given value (implicit, so that `scene.camera = json` reads as an assignment of JSON).
+  JsonSection(nlohmann::json value);  // NOLINT(google-explicit-constructor)
+  /// An empty array.
+  static JsonSection array();
+
+  JsonSection(const JsonSection& other);
+  JsonSection& operator=(const JsonSection& other);
+  JsonSection(JsonSection&& other);  ///< leaves `other` null JSON
+  JsonSection& operator=(JsonSection&& other);
+  ~JsonSection();
+
+  const nlohmann::json& operator*() const { return *value_; }
+  nlohmann::json& operator*() { return *value_; }
+  const nlohmann::json* operator->() const { return value_.get(); }
+  nlohmann::json* operator->() { return value_.get(); }
+  operator const nlohmann::json&() const { return *value_; }  // NOLINT(google-explicit-constructor)
+
+ private:
+  std::unique_ptr<nlohmann::json> value_;  // never null
+};
+
 /// A loaded scene.
 struct Scene {
   std::string name;         ///< file stem, e.g. "star"
@@ -66,11 +97,11 @@ struct Scene {
   std::vector<Line> lines;
   std::vector<Triangle2D> triangles;  ///< the `triangles` section, fans and grids expanded
   // Sections used by the 3D modules; kept as validated JSON until the module that reads them parses them.
-  nlohmann::json objects = nlohmann::json::array();
-  nlohmann::json lights = nlohmann::json::array();
-  nlohmann::json textures = nlohmann::json::array();
-  nlohmann::json camera;
-  nlohmann::json animation;
+  JsonSection objects = JsonSection::array();
+  JsonSection lights = JsonSection::array();
+  JsonSection textures = JsonSection::array();
+  JsonSection camera;
+  JsonSection animation;
 
   /// What this scene uses.
   SceneNeeds needs() const;

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
+#include <cmath>
 
 #include "core/errors.h"
 #include "core/timing.h"

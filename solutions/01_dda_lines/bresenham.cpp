@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdint>
 #include <utility>
+#include <algorithm>
 
 #include "geometry/clip.h"
 #include "modules/dda_lines.h"

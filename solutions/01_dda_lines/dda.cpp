@@ -1,6 +1,7 @@
 // 01.1 — DDA lines (reference solution).
 #include <cmath>
 #include <utility>
+#include <algorithm>
 
 #include "geometry/clip.h"
 #include "modules/dda_lines.h"

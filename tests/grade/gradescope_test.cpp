@@ -1,8 +1,10 @@
-// The Gradescope autograder (gradescope/run_autograder) end to end, in a temporary directory laid
-// out like /autograder: the reference solutions, handed in as loose files, score full marks; a
-// submission that does not compile scores 0 with the compiler's errors. Each case builds gfxlab
-// (the first one from scratch, a few minutes), so there are only these two; they share one build
-// directory, so the second only recompiles the student's files.
+// The Gradescope autograder end to end, in a temporary directory laid out like /autograder, with
+// the instructor zip that gradescope/make-zip.sh writes unpacked in source/: the reference
+// solutions, handed in as loose files, score full marks; a submission that does not compile scores
+// 0 with the compiler's errors. Each case configures and builds the check runner in a fresh build
+// directory, source/build: laid out like this tree's build/, so with ccache each framework unit
+// is the one this tree compiled (CMakeLists.txt), and only the student's files compile. The cases
+// share the directory, one at a time, so the second case's unchanged student files are cached too.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/file.h>
@@ -44,17 +46,22 @@ class FileLock {
   int fd_;
 };
 
-/// A fresh /autograder look-alike named `name`: source -> the project root, build -> the shared
-/// build directory, an empty submission/, and grader/gfxlab-grade (what setup.sh puts there: the grader
-/// built from this tree, which links no student code).
-fs::path make_autograder_root(const std::string& name) {
-  const fs::path tmp = fs::path(GFXLAB_TEST_TMP);
-  const fs::path root = tmp / ("gradescope-" + name);
+/// A fresh /autograder look-alike: source/ the instructor zip (gradescope/make-zip.sh) unpacked,
+/// build/ -> source/build, an empty submission/, and grader/gfxlab-grade (what setup.sh puts there:
+/// the grader built from this tree, which links no student code).
+fs::path make_autograder_root() {
+  const fs::path root = fs::path(GFXLAB_TEST_TMP) / "gradescope";
   fs::remove_all(root);
   fs::create_directories(root / "submission");
-  fs::create_directories(tmp / "gradescope-build");
-  fs::create_directory_symlink(fs::absolute(project_root()), root / "source");
-  fs::create_directory_symlink(tmp / "gradescope-build", root / "build");
+  const fs::path zip = root / "autograder.zip";
+  const CommandResult made = run_command(
+      {"/usr/bin/env", "bash", (project_root() / "gradescope" / "make-zip.sh").string(), zip.string()});
+  EXPECT_EQ(made.exit_code, 0) << made.all();
+  const CommandResult unpacked = run_command(
+      {"/usr/bin/env", "python3", "-m", "zipfile", "-e", zip.string(), (root / "source").string()});
+  EXPECT_EQ(unpacked.exit_code, 0) << unpacked.all();
+  fs::create_directories(root / "source" / "build");
+  fs::create_directory_symlink(root / "source" / "build", root / "build");
   fs::create_directories(root / "grader");
   fs::copy_file(GFXLAB_GRADER, root / "grader" / "gfxlab-grade");
   return root;
@@ -75,14 +82,19 @@ int submit_reference_solutions(const fs::path& root) {
 }
 
 CommandResult run_autograder(const fs::path& root) {
-  const FileLock lock(fs::path(GFXLAB_TEST_TMP) / "gradescope-build.lock");
   const auto start = std::chrono::steady_clock::now();
   CommandResult result =
-      run_command({(project_root() / "gradescope" / "run_autograder").string()},
+      run_command({"/usr/bin/env", "bash", (root / "source" / "run_autograder").string()},
                   CommandOptions{root.string(), {{"GFXLAB_AUTOGRADER_ROOT", root.string()}}});
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "run_autograder took " << seconds << " s\n";
   return result;
+}
+
+/// The lock both cases hold while they use the shared directory (ctest may start them together).
+fs::path lock_file() {
+  fs::create_directories(GFXLAB_TEST_TMP);
+  return fs::path(GFXLAB_TEST_TMP) / "gradescope.lock";
 }
 
 nlohmann::json read_results(const fs::path& root) {
@@ -109,7 +121,8 @@ bool skip_reason(std::string& reason) {
 
 TEST(Gradescope, ReferenceSolutionsAsLooseFilesScoreFullMarks) {
   if (std::string reason; skip_reason(reason)) GTEST_SKIP() << reason;
-  const fs::path root = make_autograder_root("reference");
+  const FileLock lock(lock_file());
+  const fs::path root = make_autograder_root();
   const int modules = submit_reference_solutions(root);
   std::ofstream(root / "submission" / "notes.txt") << "not a source file; ignored\n";
 
@@ -135,7 +148,8 @@ TEST(Gradescope, ReferenceSolutionsAsLooseFilesScoreFullMarks) {
 
 TEST(Gradescope, SubmissionThatDoesNotCompileScoresZeroWithTheCompilerErrors) {
   if (std::string reason; skip_reason(reason)) GTEST_SKIP() << reason;
-  const fs::path root = make_autograder_root("broken");
+  const FileLock lock(lock_file());
+  const fs::path root = make_autograder_root();
   submit_reference_solutions(root);
   fs::remove(root / "submission" / "dda.cpp");
   fs::create_directories(root / "submission" / "01_dda_lines");

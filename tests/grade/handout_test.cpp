@@ -1,5 +1,7 @@
 // The student handout: built from scratch, its grader runs every stub check, each fails cleanly
-// (no crash, no timeout), and the score is 0.
+// (no crash, no timeout), and the score is 0. The handout is built in tree/build, where this tree
+// is built in build/: with ccache, each unit the two have alike is compiled once (CMakeLists.txt),
+// while the configure, the links and the grading run afresh.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -36,9 +38,8 @@ TEST(Handout, BuildsFromScratchAndItsGraderFailsEveryStubCheckCleanly) {
   GTEST_SKIP() << "a full build of the handout; run in the regular build";
 #endif
   const fs::path tree = fs::path(GFXLAB_TEST_TMP) / "handout-tree";
-  const fs::path build = fs::path(GFXLAB_TEST_TMP) / "handout-build";
+  const fs::path build = tree / "build";
   fs::remove_all(tree);
-  fs::remove_all(build);
   ASSERT_EQ(run_command({GFXLAB_BINARY, "handout", "--out", tree.string()}).exit_code, 0);
   const auto configure = run_command({GFXLAB_CMAKE, "-S", tree.string(), "-B", build.string(),
                                       "-DGFXLAB_BUILD_TESTS=OFF", "-DGFXLAB_BUILD_BENCHMARKS=OFF"});

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <nlohmann/json.hpp>
 
 #include "core/paths.h"
 #include "image/compare.h"

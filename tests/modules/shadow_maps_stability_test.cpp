@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <nlohmann/json.hpp>
 
 #include "core/errors.h"
 #include "core/paths.h"
