@@ -7,13 +7,18 @@
 #   3. runs the window tests under a virtual X server (xvfb-run);
 #   4. runs every test of the reference build with ctest;
 #   5. checks that the tests left the source tree as it was (git status is clean);
-# and prints each step's wall time.
+# and prints each step's wall time and what ccache reused (scripts/install-deps.sh installs it; a second
+# run on the same machine reuses what the first compiled, and so does the handout's fresh build).
 # Exits non-zero when anything fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"
 
 bash scripts/install-deps.sh
+
+# This run's compiler-cache hits and misses, printed at the end (ccache's own counters are machine-wide).
+ccache_log="$(mktemp)"
+export CCACHE_STATSLOG="$ccache_log"
 
 # Each step's wall time, printed as a table when the run ends (also when it fails).
 step_names=() step_seconds=() step_started=$SECONDS
@@ -32,6 +37,11 @@ print_times() {
   printf '\n==== wall time per step ====\n'
   for i in "${!step_names[@]}"; do printf '%6d s  %s\n' "${step_seconds[$i]}" "${step_names[$i]}"; done
   printf '%6d s  in all\n' "$SECONDS"
+  if command -v ccache >/dev/null 2>&1 && [ -s "$ccache_log" ]; then
+    printf '\n==== ccache, this run ====\n'
+    ccache --show-log-stats 2>/dev/null | grep -E 'Hits|Misses|calls' || true
+  fi
+  rm -f "$ccache_log"
 }
 trap print_times EXIT
 

@@ -9,12 +9,12 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <ctime>
 #include <exception>
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
-#include <cmath>
 
 #include "core/errors.h"
 #include "core/timing.h"

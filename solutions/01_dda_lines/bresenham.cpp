@@ -1,8 +1,8 @@
 // 01.2 — Bresenham's line algorithm (reference solution).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <utility>
-#include <algorithm>
 
 #include "geometry/clip.h"
 #include "modules/dda_lines.h"

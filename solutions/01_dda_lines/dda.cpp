@@ -1,7 +1,7 @@
 // 01.1 — DDA lines (reference solution).
+#include <algorithm>
 #include <cmath>
 #include <utility>
-#include <algorithm>
 
 #include "geometry/clip.h"
 #include "modules/dda_lines.h"

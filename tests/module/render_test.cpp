@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <string>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "core/paths.h"
 #include "image/compare.h"

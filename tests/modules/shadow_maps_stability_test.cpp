@@ -6,8 +6,8 @@
 
 #include <cmath>
 #include <limits>
-#include <string>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "core/errors.h"
 #include "core/paths.h"
