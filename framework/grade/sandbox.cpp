@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <thread>
 
 namespace gfxlab {
 
@@ -107,6 +108,15 @@ std::size_t tasks_of(uid_t uid) {
   return count;
 }
 
+/// Waits, up to `limit`, until `uid` runs no task. A killed child's processes (a fork bomb's) are still
+/// exiting for a moment after its PID namespace ends; the next child run as the same uid would find
+/// them counted against its RLIMIT_NPROC, and bubblewrap could not even start it (EAGAIN).
+void wait_until_idle(uid_t uid, std::chrono::milliseconds limit) {
+  const auto until = std::chrono::steady_clock::now() + limit;
+  while (tasks_of(uid) > 0 && std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+}
+
 /// In the forked child: limits, user, pipes, then exec. Only async-signal-safe calls after fork.
 [[noreturn]] void exec_child(char* const* argv, const ChildLimits& limits, rlim_t max_processes, uid_t run_as,
                              const char* working_directory, const int out_fd, const int err_fd,
@@ -183,6 +193,7 @@ ChildOutcome run_child(const std::vector<std::string>& command, const SandboxVie
   const uid_t run_as = root ? child_uid(slot) : 0;
   const rlim_t max_processes = root ? limits.max_processes : tasks_of(getuid()) + limits.max_processes;
 
+  if (root) wait_until_idle(run_as, std::chrono::seconds(5));
   if (root && !working_directory.empty() && chown(working_directory.c_str(), run_as, run_as) != 0) {
     // Not fatal: the child then works in a folder it cannot write.
   }
