@@ -28,7 +28,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 find_program(GFXLAB_CCACHE ccache)
 find_program(GFXLAB_ENV env)
 if(GFXLAB_CCACHE AND GFXLAB_ENV AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${GFXLAB_ENV}" "CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}" "${GFXLAB_CCACHE}")
+  # (pch_defines, time_macros: what ccache needs to cache the units that use the tests' precompiled
+  # header, tests/CMakeLists.txt.)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${GFXLAB_ENV}" "CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}"
+                                  "CCACHE_SLOPPINESS=pch_defines,time_macros" "${GFXLAB_CCACHE}")
   set(CMAKE_C_COMPILER_LAUNCHER ${CMAKE_CXX_COMPILER_LAUNCHER})
 endif()
 

@@ -22,7 +22,16 @@ function(gfxlab_test_binary name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 ENVIRONMENT "${sanitizer_env}")
 endfunction()
 
+# GoogleTest, GLM, nlohmann-json and the standard headers every test unit uses, precompiled once per
+# suite: each test unit parsed them again otherwise. The tests alone: the framework's units are shared
+# with other trees through ccache (CMakeLists.txt), and a precompiled header is a file of this build's
+# own that they would all depend on. (One per suite: GCC takes a precompiled header only with the
+# definitions it was built with, and the suites' differ.)
+set(GFXLAB_TEST_PCH <gtest/gtest.h> <gmock/gmock.h> <glm/glm.hpp> <nlohmann/json.hpp> <filesystem> <functional>
+                    <map> <sstream> <string> <vector>)
+
 gfxlab_test_binary(gfxlab_framework_tests ${FRAMEWORK_TEST_SOURCES})
+target_precompile_headers(gfxlab_framework_tests PRIVATE ${GFXLAB_TEST_PCH})
 target_link_libraries(gfxlab_framework_tests PRIVATE gfxlab_gl glfw GTest::gtest GTest::gmock GTest::gtest_main)
 
 if(MODULE_TEST_SOURCES)
@@ -37,6 +46,7 @@ if(MODULE_TEST_SOURCES)
             GFXLAB_GRADER="$<TARGET_FILE:gfxlab-grade>" GFXLAB_RUNNER="$<TARGET_FILE:gfxlab-check>"
             GFXLAB_CMAKE="${CMAKE_COMMAND}")
   gfxlab_warnings(gfxlab_module_test_objects)
+  target_precompile_headers(gfxlab_module_test_objects PRIVATE ${GFXLAB_TEST_PCH})
   gfxlab_test_binary(gfxlab_tests $<TARGET_OBJECTS:gfxlab_module_test_objects>)
   target_link_libraries(gfxlab_tests PRIVATE gfxlab_cli gfxlab_student gfxlab_sandbox GTest::gtest GTest::gmock
                                              GTest::gtest_main)
