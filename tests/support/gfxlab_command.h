@@ -2,6 +2,7 @@
 // Running the gfxlab binary from tests (CLI and viewer), and showing what it printed on failure.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "support/run_command.h"
@@ -10,8 +11,13 @@ namespace gfxlab::testing {
 
 /// Runs `gfxlab args...` (the binary under test, GFXLAB_BINARY).
 inline CommandResult gfxlab(std::vector<std::string> args, const CommandOptions& options = {}) {
-  args.insert(args.begin(), GFXLAB_BINARY);
-  return run_command(args, options);
+  // A new vector rather than args.insert(args.begin(), ...): GCC 12 at -O3 reports a false
+  // -Warray-bounds inside std::string's copy for that insert, depending on the binary path's length.
+  std::vector<std::string> command;
+  command.reserve(args.size() + 1);
+  command.emplace_back(GFXLAB_BINARY);
+  for (std::string& arg : args) command.push_back(std::move(arg));
+  return run_command(command, options);
 }
 
 /// Exit status, stdout and stderr of a run, for failure messages.
