@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <thread>
 
 namespace gfxlab {
@@ -89,8 +90,19 @@ std::vector<std::string> sandbox_prefix(const SandboxView& view, const ChildLimi
   return args;
 }
 
-/// How many tasks (processes and threads) `uid` runs now: RLIMIT_NPROC counts them all.
-std::size_t tasks_of(uid_t uid) {
+/// True when process `pid` (a /proc entry's name) has exited and waits to be reaped.
+bool is_zombie(const char* pid) {
+  std::ifstream stat_file(std::string("/proc/") + pid + "/stat");
+  std::string line;
+  std::getline(stat_file, line);
+  const std::size_t comm_end = line.rfind(')');  // the command's name may hold spaces and parentheses
+  return comm_end != std::string::npos && comm_end + 2 < line.size() &&
+         (line[comm_end + 2] == 'Z' || line[comm_end + 2] == 'X');
+}
+
+/// How many tasks (processes and threads) `uid` has now: RLIMIT_NPROC counts them all, zombies too;
+/// `live_only` leaves out the processes that have exited but are not reaped yet.
+std::size_t tasks_of(uid_t uid, bool live_only = false) {
   std::size_t count = 0;
   DIR* proc = opendir("/proc");
   if (!proc) return 0;
@@ -99,6 +111,7 @@ std::size_t tasks_of(uid_t uid) {
     const std::string task_dir = std::string("/proc/") + entry->d_name + "/task";
     struct stat st {};
     if (stat(task_dir.c_str(), &st) != 0 || st.st_uid != uid) continue;
+    if (live_only && is_zombie(entry->d_name)) continue;
     if (DIR* tasks = opendir(task_dir.c_str())) {
       while (const dirent* t = readdir(tasks)) count += t->d_name[0] != '.';
       closedir(tasks);
@@ -108,12 +121,14 @@ std::size_t tasks_of(uid_t uid) {
   return count;
 }
 
-/// Waits, up to `limit`, until `uid` runs no task. A killed child's processes (a fork bomb's) are still
-/// exiting for a moment after its PID namespace ends; the next child run as the same uid would find
-/// them counted against its RLIMIT_NPROC, and bubblewrap could not even start it (EAGAIN).
+/// Waits, up to `limit`, until `uid` runs no live task. A killed child's processes (a fork bomb's) are
+/// still exiting for a moment after its PID namespace ends; the next child run as the same uid would
+/// find them counted against its RLIMIT_NPROC, and bubblewrap could not even start it (EAGAIN).
+/// Zombies are not waited for: the sandbox's own monitor process is one after every check, until the
+/// host's init reaps it (in a container, a second or two later), and one zombie is harmless.
 void wait_until_idle(uid_t uid, std::chrono::milliseconds limit) {
   const auto until = std::chrono::steady_clock::now() + limit;
-  while (tasks_of(uid) > 0 && std::chrono::steady_clock::now() < until)
+  while (tasks_of(uid, /*live_only=*/true) > 0 && std::chrono::steady_clock::now() < until)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
 }
 
