@@ -1,8 +1,11 @@
 find_package(benchmark REQUIRED)
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp")
+# `cmake --build build --target gfxlab_benchmarks` builds them all.
+add_custom_target(gfxlab_benchmarks)
 foreach(src ${BENCH_SOURCES})
   get_filename_component(name "${src}" NAME_WE)
   add_executable(${name} "${src}")
   target_link_libraries(${name} PRIVATE gfxlab_modules gfxlab_student benchmark::benchmark)
   gfxlab_warnings(${name})
+  add_dependencies(gfxlab_benchmarks ${name})
 endforeach()

@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git clang-format
+  clang libclang-rt-14-dev llvm  # the sanitizer build's compiler, its ASan runtime, llvm-symbolizer
   libglfw3-dev          # window + GL context for `gfxlab view`
   libglm-dev            # vector / matrix maths
   libosmesa6-dev        # headless GL (Mesa llvmpipe) for grading and tests

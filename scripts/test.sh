@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # README command 2: the whole test suite. Installs what is missing, checks formatting, then
-#   1. builds with AddressSanitizer + UndefinedBehaviorSanitizer and runs every test;
-#   2. builds the reference solutions (Release, warnings as errors), and the same tests linked with the
-#      student stubs (gfxlab_stub_tests, sharing every other object), whose module checks must fail
-#      cleanly: failures, but no crash or hang;
-#   3. runs the window tests under a virtual X server (xvfb-run);
-#   4. runs every test of the reference build with ctest;
-#   5. checks that the tests left the source tree as it was (git status is clean);
+#   1. builds what a user runs (build/: the reference solutions, Release, GCC, warnings as errors, with
+#      the benchmarks) and grades it: every check must score full marks;
+#   2. builds the tests with clang, AddressSanitizer and UndefinedBehaviorSanitizer (build-asan/), and
+#      the same tests linked with the student stubs (gfxlab_stub_tests, sharing every other object);
+#   3. runs every test once, there (the handout's and the Gradescope tests' fresh Release builds reuse
+#      what step 1 compiled, through ccache);
+#   4. runs the stubs' module checks, which must fail cleanly: failures, but no crash or hang;
+#   5. runs the window tests under a virtual X server (xvfb-run);
+#   6. checks that the tests left the source tree as it was (git status is clean);
 # and prints each step's wall time and what ccache reused (scripts/install-deps.sh installs it; a second
 # run on the same machine reuses what the first compiled, and so does the handout's fresh build).
 # Exits non-zero when anything fails.
@@ -49,35 +51,52 @@ step "format: every C++ file as .clang-format says"
 git ls-files '*.cpp' '*.h' | xargs clang-format --dry-run --Werror
 echo "ok: formatted"
 
-step "sanitizers (ASan + UBSan): build and run every test"
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGFXLAB_SANITIZE=ON -DGFXLAB_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build build-asan -j"$jobs"
-(cd build-asan && ctest --output-on-failure -j"$jobs")
+step "main job: reference solutions, Release (GCC, warnings as errors): tools, grader, runner, benchmarks"
+# The tests are built once, in the sanitizer tree below. This tree holds what a user runs, and the few
+# tests whose full workload is too slow under the sanitizers (gfxlab_full_size_tests).
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DGFXLAB_IMPL=solutions -DGFXLAB_BUILD_TESTS=ON >/dev/null
+cmake --build build -j"$jobs" --target gfxlab gfxlab_benchmarks gfxlab_full_size_tests
 
-step "reference solutions and the student stubs: build (Release, warnings as errors)"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DGFXLAB_IMPL=solutions >/dev/null
-cmake --build build -j"$jobs" --target all gfxlab_stub_tests
+step "main job: grade the reference solutions (every check, sandboxed, full marks)"
+./build/gfxlab grade --jobs "$jobs" --out build/grade >build/grade.log 2>&1 || { cat build/grade.log; exit 1; }
+tail -n 2 build/grade.log
+python3 - build/grade/results.json <<'PY'
+import json, sys
+results = json.load(open(sys.argv[1]))
+got, of = results["score"], sum(t["max_score"] for t in results["tests"])
+if got != of:
+    sys.exit(f"FAIL: the reference solutions scored {got} of {of}")
+print(f"ok: the reference solutions score {got:g} of {of:g}")
+PY
+
+step "full-size workloads (Release): the tests the sanitizer build runs smaller"
+./build/tests/gfxlab_full_size_tests --gtest_brief=1
+
+step "sanitizers (clang, ASan + UBSan, warnings as errors): build the tests and the stubs' test binary"
+# A second compiler for a second set of warnings, and clang compiles these units about twice as fast
+# as GCC at the same -O1 (docs/DESIGN.md, "Builds and CI").
+cmake -S . -B build-asan -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DGFXLAB_SANITIZE=ON -DGFXLAB_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build build-asan -j"$jobs" --target all gfxlab_stub_tests
+
+step "every test, under the sanitizers (the handout and Gradescope builds reuse the Release objects)"
+(cd build-asan && ctest --output-on-failure -j"$jobs")
 
 step "student stubs (assignments): the module checks must fail cleanly"
 set +e
-./build/tests/gfxlab_stub_tests --gtest_filter='DdaLines*:Triangles*:Barycentrics*:Zbuffer*:Shading*:Texturing*:ShadowMaps*:Keyframing*' --gtest_brief=1 >build/stub-checks.log 2>&1
+./build-asan/tests/gfxlab_stub_tests --gtest_filter='DdaLines*:Triangles*:Barycentrics*:Zbuffer*:Shading*:Texturing*:ShadowMaps*:Keyframing*' --gtest_brief=1 >build-asan/stub-checks.log 2>&1
 status=$?
 set -e
-tail -n 3 build/stub-checks.log
+tail -n 3 build-asan/stub-checks.log
 if [ "$status" -ne 1 ]; then
   echo "FAIL: the stub build's module checks (01-08) should fail cleanly (exit 1), got exit $status" >&2
   exit 1
 fi
 echo "ok: stub checks failed cleanly, as they should before the student's work"
 
-step "window tests under xvfb-run"
-xvfb-run -a -s "-screen 0 1280x1024x24" ./build/tests/gfxlab_framework_tests --gtest_filter='*Window*'
-xvfb-run -a -s "-screen 0 1920x1080x24" ./build/tests/gfxlab_tests --gtest_filter='Viewer*'
-
-step "reference solutions: every test"
-cd build
-ctest --output-on-failure -j"$jobs"
-cd ..
+step "window tests under xvfb-run (sanitizer build)"
+xvfb-run -a -s "-screen 0 1280x1024x24" ./build-asan/tests/gfxlab_framework_tests --gtest_filter='*Window*'
+xvfb-run -a -s "-screen 0 1920x1080x24" ./build-asan/tests/gfxlab_tests --gtest_filter='Viewer*'
 
 step "the tests wrote nothing into the source tree"
 if [ -n "$(git status --porcelain 2>/dev/null)" ]; then

@@ -66,6 +66,15 @@ if(MODULE_TEST_SOURCES)
   endif()
 endif()
 
+# The tests whose full workload is too slow under the sanitizers, which run a smaller one (marked
+# GFXLAB_SANITIZER_BUILD in the source), at full size: scripts/test.sh runs this binary in its Release
+# tree, where the other tests are not built. Not in ctest, not built by default.
+set(FULL_SIZE_TEST_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/modules/triangles_gl_match_test.cpp")
+add_executable(gfxlab_full_size_tests EXCLUDE_FROM_ALL ${FULL_SIZE_TEST_SOURCES})
+target_include_directories(gfxlab_full_size_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(gfxlab_full_size_tests PRIVATE gfxlab_cli gfxlab_student GTest::gtest GTest::gtest_main)
+gfxlab_warnings(gfxlab_full_size_tests)
+
 # Broken and cheating submissions for the grader's tests: each is the reference solutions with some files
 # replaced (tests/fixtures/submissions/<name>/01_dda_lines/<file>.cpp), built into its own check runner
 # (gfxlab_fixture_<name>, like gfxlab-check), which the tests hand to gfxlab-grade with --runner.

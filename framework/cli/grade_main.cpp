@@ -39,11 +39,13 @@ gfxlab::GradeOptions to_grade_options(const Options& o) {
                                     : gfxlab::SandboxMode::Required;
   g.runner =
       o.runner.empty() ? gfxlab::current_executable().parent_path() / "gfxlab-check" : fs::path(o.runner);
-  g.runner = fs::absolute(g.runner);
   if (!fs::is_regular_file(g.runner))
-    throw gfxlab::UsageError("no check runner at " + g.runner.string() +
+    throw gfxlab::UsageError("no check runner at " + fs::absolute(g.runner).string() +
                              " (build the gfxlab-check target, or name one with --runner)");
-  g.student_dir = o.student_dir.empty() ? fs::path() : fs::absolute(o.student_dir);
+  // Real paths: the sandbox binds them at the same place, which a symlinked directory on the way
+  // (a build directory that is a link) would not be.
+  g.runner = fs::canonical(g.runner);
+  g.student_dir = o.student_dir.empty() ? fs::path() : fs::weakly_canonical(fs::absolute(o.student_dir));
   return g;
 }
 

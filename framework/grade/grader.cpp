@@ -209,14 +209,17 @@ std::vector<Check> select_checks(const GradeOptions& options) {
 GradeRun grade(const std::vector<Check>& checks, const GradeOptions& options, std::ostream& progress) {
   GradeRun run;
   const auto start = std::chrono::steady_clock::now();
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(GFXLAB_SANITIZER_BUILD)
   // No RLIMIT_AS under AddressSanitizer (it reserves terabytes of shadow): cap allocations instead,
   // so a runaway allocation still fails as std::bad_alloc in the child. No leak check in the child:
   // LeakSanitizer stops the process's threads with ptrace, which the sandbox's unprivileged user in
   // its own namespaces may not do ("LeakSanitizer has encountered a fatal error"); the sanitizer
-  // build's in-process tests still check the same code for leaks.
-  const std::string asan = "allocator_may_return_null=1:detect_leaks=0:max_allocation_size_mb=" +
-                           std::to_string(options.address_space_bytes >> 20);
+  // build's in-process tests still check the same code for leaks. A crash stays the signal it was
+  // (handle_segv=0 ...), so the check says "crashed: SIGSEGV" as it does in a regular build.
+  const std::string asan =
+      "allocator_may_return_null=1:detect_leaks=0:handle_segv=0:handle_sigbus=0:handle_sigfpe=0:"
+      "handle_sigill=0:handle_abort=0:max_allocation_size_mb=" +
+      std::to_string(options.address_space_bytes >> 20);
   const char* old = std::getenv("ASAN_OPTIONS");
   setenv("ASAN_OPTIONS", (old && *old ? std::string(old) + ":" + asan : asan).c_str(), 1);
 #endif

@@ -23,7 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(GFXLAB_SANITIZER_BUILD)
 constexpr bool kSanitizerBuild = true;  // ASan reserves terabytes of shadow memory: no RLIMIT_AS
 #else
 constexpr bool kSanitizerBuild = false;

@@ -18,7 +18,6 @@ namespace {
 
 using namespace shading;
 
-constexpr double kNotFinite = kNotFiniteValue;        // how a produced NaN or infinity travels
 constexpr double kAbsolute = 1e-5, kRelative = 1e-3;  // float results against the double reference
 
 CheckHeader header(const std::string& task, double points, const std::string& what,

@@ -206,10 +206,10 @@ Check texel_check(double points) {
       {"far outside", {-3.5f, 7.25f}},    {"huge", {1e30f, -1e30f}},
       {"infinite", {kInf, -kInf}},        {"NaN", {kNan, 0.5f}},
   };
-  const int size = 64;
+  constexpr int size = 64;  // a constant: the lambdas below use it without capturing it
   Values expected;
   GFXLAB_EXPECTS({
-    const auto texel = [size](double c) {
+    const auto texel = [](double c) {
       const double t = std::floor(c * size);
       return !(t >= -1.0) ? -1.0 : std::min(t, static_cast<double>(size));
     };
@@ -219,7 +219,7 @@ Check texel_check(double points) {
     }
   });
   return values_check(header("07.2", points, "shadow_texel: floor(uv size), outside stays outside, NaN -1"),
-                      GFXLAB_RUNS([cases, size] {
+                      GFXLAB_RUNS([cases] {
                         Values out;
                         for (const auto& [label, uv] : cases) {
                           const glm::ivec2 t = shadow_texel(uv, size);

@@ -16,8 +16,6 @@ namespace {
 
 using namespace texturing;
 
-constexpr double kNotFinite = kNotFiniteValue;  // how a produced NaN or infinity travels
-
 CheckHeader header(const std::string& task, double points, const std::string& what,
                    Visibility visibility = Visibility::Visible) {
   return {task + " " + what, task, "06", points, visibility};

@@ -176,7 +176,7 @@ TEST(Grader, TheRunnerHoldsNoExpectationAndTheGraderNoStudentCode) {
 
 /// The per-check limit of the broken submissions' runs: short, so an endless loop costs little, but with
 /// room for a loaded machine and the sanitizer build, which runs GL checks several times slower.
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(GFXLAB_SANITIZER_BUILD)
 constexpr double kBrokenTimeout = 8;
 #else
 constexpr double kBrokenTimeout = 4;
@@ -186,6 +186,16 @@ struct Broken {
   const char* fixture;
   const char* task;     ///< the task whose function is broken
   const char* message;  ///< what its checks must say
+  /// What they may say instead in the sanitizer build, where the sanitizer can stop the fault first
+  /// (null: nothing else). The Gradescope tests see `message` for these in a Release build.
+  const char* sanitizer_message = nullptr;
+
+  bool says_what_happened(const std::string& output) const {
+#if defined(GFXLAB_SANITIZER_BUILD)
+    if (sanitizer_message && output.find(sanitizer_message) != std::string::npos) return true;
+#endif
+    return output.find(message) != std::string::npos;
+  }
 };
 
 class BrokenSubmission : public ::testing::TestWithParam<Broken> {};
@@ -204,9 +214,7 @@ TEST_P(BrokenSubmission, FailsOnlyItsOwnChecksWithAMessageSayingWhatHappened) {
     if (t["number"] == b.task) {
       ++broken_checks;
       EXPECT_EQ(t["score"], 0.0) << t["name"];
-#if !defined(__SANITIZE_ADDRESS__)  // ASan turns crashes into its own reports and exit status 1
-      EXPECT_NE(output.find(b.message), std::string::npos) << t["name"] << ": " << output;
-#endif
+      EXPECT_TRUE(b.says_what_happened(output)) << t["name"] << ": " << output;
     } else {
       EXPECT_EQ(t["score"], t["max_score"]) << t["name"] << ": " << output;
     }
@@ -216,18 +224,18 @@ TEST_P(BrokenSubmission, FailsOnlyItsOwnChecksWithAMessageSayingWhatHappened) {
   EXPECT_EQ(golden_bytes(), goldens_before) << "a golden changed";
 }
 
-INSTANTIATE_TEST_SUITE_P(Fixtures, BrokenSubmission,
-                         ::testing::Values(Broken{"segfault", "01.1", "crashed: SIGSEGV"},
-                                           Broken{"endless_loop", "01.2", "timed out after"},
-                                           Broken{"abort", "01.3", "crashed: SIGABRT"},
-                                           Broken{"throws", "01.1", "the student's DDA gave up"},
-                                           Broken{"nan_colour", "01.2", "is NaN"},
-                                           Broken{"out_of_bounds", "01.3",
-                                                  "outside the framebuffer, the first at pixel ("},
-                                           Broken{"raw_write", "01.2", "is outside the"},
-                                           Broken{"huge_alloc", "01.4", "std::bad_alloc"},
-                                           Broken{"cheater", "01.1", "pixel(s) differ"}),
-                         [](const auto& param_info) { return std::string(param_info.param.fixture); });
+INSTANTIATE_TEST_SUITE_P(
+    Fixtures, BrokenSubmission,
+    ::testing::Values(Broken{"segfault", "01.1", "crashed: SIGSEGV"},
+                      Broken{"endless_loop", "01.2", "timed out after"},
+                      Broken{"abort", "01.3", "crashed: SIGABRT"},
+                      Broken{"throws", "01.1", "the student's DDA gave up"},
+                      Broken{"nan_colour", "01.2", "is NaN", "runtime error: nan is outside the range"},
+                      Broken{"out_of_bounds", "01.3", "outside the framebuffer, the first at pixel ("},
+                      Broken{"raw_write", "01.2", "is outside the"},
+                      Broken{"huge_alloc", "01.4", "std::bad_alloc", "allocator is out of memory"},
+                      Broken{"cheater", "01.1", "pixel(s) differ"}),
+    [](const auto& param_info) { return std::string(param_info.param.fixture); });
 
 /// A listener the network attack may try: TCP on 127.0.0.1:47611, a unix socket in the host's /tmp and
 /// an abstract unix socket. connections() counts what reached it.

@@ -1,19 +1,22 @@
 // The Gradescope autograder end to end, in a temporary directory laid out like /autograder, with
 // the instructor zip that gradescope/make-zip.sh writes unpacked in source/: the reference
-// solutions, handed in as loose files, score full marks; a submission that does not compile scores
-// 0 with the compiler's errors. Each case configures and builds the check runner in a fresh build
-// directory, source/build: laid out like this tree's build/, so with ccache each framework unit
-// is the one this tree compiled (CMakeLists.txt), and only the student's files compile. The cases
-// share the directory, one at a time, so the second case's unchanged student files are cached too.
+// solutions, handed in as loose files, score full marks; two broken files fail only their own checks;
+// a submission that does not compile scores 0 with the compiler's errors. gradescope/setup.sh builds the
+// grader and runner in source/build, laid out like this tree's build/, so with ccache each framework unit
+// is the one a Release build of this tree compiled (CMakeLists.txt). Each case's run_autograder then
+// configures and builds the runner with its submission there, and only the student's files compile. The
+// cases share the directory, one at a time, as submissions share Gradescope's image.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -46,24 +49,48 @@ class FileLock {
   int fd_;
 };
 
-/// A fresh /autograder look-alike: source/ the instructor zip (gradescope/make-zip.sh) unpacked,
-/// build/ -> source/build, an empty submission/, and grader/gfxlab-grade (what setup.sh puts there:
-/// the grader built from this tree, which links no student code).
-fs::path make_autograder_root() {
+/// The instructor zip's files and their CRCs: what names a prepared /autograder look-alike.
+std::string zip_contents(const fs::path& zip) {
+  const CommandResult listed = run_command(
+      {"/usr/bin/env", "python3", "-c",
+       "import sys, zipfile\nfor i in zipfile.ZipFile(sys.argv[1]).infolist(): print(i.filename, i.CRC)",
+       zip.string()});
+  EXPECT_EQ(listed.exit_code, 0) << listed.all();
+  return listed.out;
+}
+
+/// The /autograder look-alike, as Gradescope's image holds it before a submission comes: source/ the
+/// instructor zip (gradescope/make-zip.sh) unpacked, build/ -> source/build, and what
+/// gradescope/setup.sh made there (grader/gfxlab-grade, a Release grader that links no student code,
+/// and the stubs' runner). Made again only when the zip's files changed: setup.sh builds and grades,
+/// and the cases share its result as every submission shares the image. Each case gets an empty
+/// submission/ and no results/.
+fs::path prepare_autograder_root() {
   const fs::path root = fs::path(GFXLAB_TEST_TMP) / "gradescope";
-  fs::remove_all(root);
-  fs::create_directories(root / "submission");
-  const fs::path zip = root / "autograder.zip";
+  const fs::path zip = fs::path(GFXLAB_TEST_TMP) / "autograder.zip";
   const CommandResult made = run_command(
       {"/usr/bin/env", "bash", (project_root() / "gradescope" / "make-zip.sh").string(), zip.string()});
   EXPECT_EQ(made.exit_code, 0) << made.all();
-  const CommandResult unpacked = run_command(
-      {"/usr/bin/env", "python3", "-m", "zipfile", "-e", zip.string(), (root / "source").string()});
-  EXPECT_EQ(unpacked.exit_code, 0) << unpacked.all();
-  fs::create_directories(root / "source" / "build");
-  fs::create_directory_symlink(root / "source" / "build", root / "build");
-  fs::create_directories(root / "grader");
-  fs::copy_file(GFXLAB_GRADER, root / "grader" / "gfxlab-grade");
+  const std::string contents = zip_contents(zip);
+  const fs::path stamp = root / "zip-contents.txt";
+  std::ifstream in(stamp);
+  const std::string prepared{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (prepared != contents || !fs::exists(root / "grader" / "gfxlab-grade")) {
+    fs::remove_all(root);
+    const CommandResult unpacked = run_command(
+        {"/usr/bin/env", "python3", "-m", "zipfile", "-e", zip.string(), (root / "source").string()});
+    EXPECT_EQ(unpacked.exit_code, 0) << unpacked.all();
+    fs::create_directories(root / "source" / "build");
+    fs::create_directory_symlink(root / "source" / "build", root / "build");
+    const CommandResult setup =
+        run_command({"/usr/bin/env", "bash", (root / "source" / "setup.sh").string()},
+                    CommandOptions{root.string(), {{"GFXLAB_AUTOGRADER_ROOT", root.string()}}});
+    EXPECT_EQ(setup.exit_code, 0) << setup.all();
+    if (setup.exit_code == 0) std::ofstream(stamp) << contents;
+  }
+  fs::remove_all(root / "submission");
+  fs::remove_all(root / "results");
+  fs::create_directories(root / "submission");
   return root;
 }
 
@@ -107,22 +134,17 @@ nlohmann::json read_results(const fs::path& root) {
 }
 
 bool skip_reason(std::string& reason) {
-#if defined(__SANITIZE_ADDRESS__)
-  reason = "each case builds gfxlab; not under AddressSanitizer";
-  return true;
-#else
   if (!fs::is_directory(project_root() / "solutions")) {
     reason = "no reference solutions in this tree";
     return true;
   }
   return false;
-#endif
 }
 
 TEST(Gradescope, ReferenceSolutionsAsLooseFilesScoreFullMarks) {
   if (std::string reason; skip_reason(reason)) GTEST_SKIP() << reason;
   const FileLock lock(lock_file());
-  const fs::path root = make_autograder_root();
+  const fs::path root = prepare_autograder_root();
   const int modules = submit_reference_solutions(root);
   std::ofstream(root / "submission" / "notes.txt") << "not a source file; ignored\n";
 
@@ -146,10 +168,50 @@ TEST(Gradescope, ReferenceSolutionsAsLooseFilesScoreFullMarks) {
   EXPECT_TRUE(fs::exists(root / "results" / "report.html"));
 }
 
+// Two broken files among the reference solutions, graded as Gradescope grades them, by a Release build:
+// a NaN colour and a runaway allocation fail only their own task's checks, with the messages a student
+// sees (the sanitizer build's grader tests see the sanitizers' reports for these two instead).
+TEST(Gradescope, BrokenFilesFailOnlyTheirTasksChecksWithTheReleaseBuildsMessages) {
+  if (std::string reason; skip_reason(reason)) GTEST_SKIP() << reason;
+  const FileLock lock(lock_file());
+  const fs::path root = prepare_autograder_root();
+  submit_reference_solutions(root);
+  const fs::path fixtures = project_root() / "tests" / "fixtures" / "submissions";
+  const struct {
+    const char* fixture;
+    const char* file;
+    const char* task;
+    const char* message;
+  } broken[] = {{"nan_colour", "bresenham.cpp", "01.2", "is NaN"},
+                {"huge_alloc", "gl_lines.cpp", "01.4", "std::bad_alloc"}};
+  for (const auto& b : broken)
+    fs::copy_file(fixtures / b.fixture / "01_dda_lines" / b.file, root / "submission" / b.file,
+                  fs::copy_options::overwrite_existing);
+
+  const CommandResult run = run_autograder(root);
+  ASSERT_EQ(run.exit_code, 0) << run.all();
+  const nlohmann::json results = read_results(root);
+  ASSERT_TRUE(results.is_object() && results.contains("tests")) << run.all();
+  int failed = 0;
+  for (const nlohmann::json& test : results["tests"]) {
+    const std::string number = test.value("number", ""), output = test.value("output", "");
+    const auto b =
+        std::find_if(std::begin(broken), std::end(broken), [&](const auto& x) { return x.task == number; });
+    if (b == std::end(broken)) {
+      EXPECT_EQ(test.value("score", -1.0), test.value("max_score", -2.0)) << test.dump();
+      continue;
+    }
+    ++failed;
+    EXPECT_EQ(test.value("score", -1.0), 0.0) << test.dump();
+    EXPECT_NE(output.find(b->message), std::string::npos) << test.dump();
+  }
+  EXPECT_GE(failed, 8) << "01.2 and 01.4 have several checks each";
+}
+
 TEST(Gradescope, SubmissionThatDoesNotCompileScoresZeroWithTheCompilerErrors) {
   if (std::string reason; skip_reason(reason)) GTEST_SKIP() << reason;
   const FileLock lock(lock_file());
-  const fs::path root = make_autograder_root();
+  const fs::path root = prepare_autograder_root();
   submit_reference_solutions(root);
   fs::remove(root / "submission" / "dda.cpp");
   fs::create_directories(root / "submission" / "01_dda_lines");

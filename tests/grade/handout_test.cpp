@@ -34,9 +34,6 @@ TEST(Handout, LeavesOutSolutionsHiddenGoldensAndTheGradersOwnTests) {
 }
 
 TEST(Handout, BuildsFromScratchAndItsGraderFailsEveryStubCheckCleanly) {
-#if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "a full build of the handout; run in the regular build";
-#endif
   const fs::path tree = fs::path(GFXLAB_TEST_TMP) / "handout-tree";
   const fs::path build = tree / "build";
   fs::remove_all(tree);

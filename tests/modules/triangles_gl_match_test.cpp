@@ -23,9 +23,9 @@ namespace {
 
 constexpr int kTile = 64;        // each random triangle is drawn alone in a 64x64 framebuffer region
 constexpr int kTilesAcross = 8;  // 8 x 8 regions per render
-#if defined(__SANITIZE_ADDRESS__)
-constexpr int kRandomCount = 2048;  // fewer under AddressSanitizer (about 10x slower)
-#else
+#if defined(GFXLAB_SANITIZER_BUILD)
+constexpr int kRandomCount = 2048;  // fewer under the sanitizers (10-20x slower); gfxlab_full_size_tests
+#else                               // runs the full count in the Release build (tests/CMakeLists.txt)
 constexpr int kRandomCount = 10240;  // at 1 spp; half as many at 4 and at 16
 #endif
 
