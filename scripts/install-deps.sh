@@ -21,6 +21,7 @@ packages=(
   xvfb xauth            # viewer tests under a virtual X server
   bubblewrap            # grader sandbox
   ccache                # compiler cache: rebuilds reuse what was compiled
+  lld                   # LLVM's linker: links in a quarter of GNU ld's time
   chromium              # headless browser for the report test
 )
 

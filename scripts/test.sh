@@ -95,8 +95,15 @@ fi
 echo "ok: stub checks failed cleanly, as they should before the student's work"
 
 step "window tests under xvfb-run (sanitizer build)"
-xvfb-run -a -s "-screen 0 1280x1024x24" ./build-asan/tests/gfxlab_framework_tests --gtest_filter='*Window*'
-xvfb-run -a -s "-screen 0 1920x1080x24" ./build-asan/tests/gfxlab_tests --gtest_filter='Viewer*'
+# The sanitizers' settings ctest gives every test (tests/CMakeLists.txt), and Mesa's GLX driver loaded up
+# front: Mesa unloads it at exit otherwise, and LeakSanitizer could neither name its allocations nor
+# match them to the suppressions (tests/lsan.supp).
+window_env=(LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
+            UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1")
+dri_driver="/usr/lib/$(gcc -print-multiarch)/dri/swrast_dri.so"
+[ -f "$dri_driver" ] && window_env+=(LD_PRELOAD="$dri_driver")
+env "${window_env[@]}" xvfb-run -a -s "-screen 0 1280x1024x24" ./build-asan/tests/gfxlab_framework_tests --gtest_filter='*Window*'
+env "${window_env[@]}" xvfb-run -a -s "-screen 0 1920x1080x24" ./build-asan/tests/gfxlab_tests --gtest_filter='Viewer*'
 
 step "the tests wrote nothing into the source tree"
 if [ -n "$(git status --porcelain 2>/dev/null)" ]; then

@@ -1,6 +1,6 @@
 // The Gradescope autograder end to end, in a temporary directory laid out like /autograder, with
 // the instructor zip that gradescope/make-zip.sh writes unpacked in source/: the reference
-// solutions, handed in as loose files, score full marks; two broken files fail only their own checks;
+// solutions, handed in as loose files, score full marks but where two broken files fail their own checks;
 // a submission that does not compile scores 0 with the compiler's errors. gradescope/setup.sh builds the
 // grader and runner in source/build, laid out like this tree's build/, so with ccache each framework unit
 // is the one a Release build of this tree compiled (CMakeLists.txt). Each case's run_autograder then
@@ -141,41 +141,17 @@ bool skip_reason(std::string& reason) {
   return false;
 }
 
-TEST(Gradescope, ReferenceSolutionsAsLooseFilesScoreFullMarks) {
+// The reference solutions as loose files, two of them replaced by broken ones, graded as Gradescope
+// grades them, by a Release build: every check of the others scores full marks, and a NaN colour and a
+// runaway allocation fail only their own task's checks, with the messages a student sees (the sanitizer
+// build's grader tests see the sanitizers' reports for these two instead). One run for both, as a full
+// grade is the costly part.
+TEST(Gradescope, LooseFilesScoreFullMarksAndTwoBrokenFilesFailOnlyTheirTasksChecks) {
   if (std::string reason; skip_reason(reason)) GTEST_SKIP() << reason;
   const FileLock lock(lock_file());
   const fs::path root = prepare_autograder_root();
   const int modules = submit_reference_solutions(root);
   std::ofstream(root / "submission" / "notes.txt") << "not a source file; ignored\n";
-
-  const CommandResult run = run_autograder(root);
-  ASSERT_EQ(run.exit_code, 0) << run.all();
-  const nlohmann::json results = read_results(root);
-  ASSERT_TRUE(results.is_object()) << run.all();
-  EXPECT_EQ(results.value("score", -1.0), 100.0 * modules) << results.dump(2);
-  ASSERT_TRUE(results.contains("tests") && results["tests"].is_array());
-  EXPECT_FALSE(results["tests"].empty());
-  for (const nlohmann::json& test : results["tests"]) {
-    for (const char* key : {"name", "number", "score", "max_score", "output", "visibility"})
-      EXPECT_TRUE(test.contains(key)) << key << " missing in " << test.dump();
-    EXPECT_EQ(test.value("score", -1.0), test.value("max_score", -2.0)) << test.dump();
-  }
-  const std::string output = results.value("output", "");
-  EXPECT_NE(output.find("01_dda_lines/dda.cpp (from dda.cpp)"), std::string::npos) << output;
-  EXPECT_NE(output.find("Not used (not named like a stub, a link, or another copy was taken):\n  notes.txt"),
-            std::string::npos)
-      << output;
-  EXPECT_TRUE(fs::exists(root / "results" / "report.html"));
-}
-
-// Two broken files among the reference solutions, graded as Gradescope grades them, by a Release build:
-// a NaN colour and a runaway allocation fail only their own task's checks, with the messages a student
-// sees (the sanitizer build's grader tests see the sanitizers' reports for these two instead).
-TEST(Gradescope, BrokenFilesFailOnlyTheirTasksChecksWithTheReleaseBuildsMessages) {
-  if (std::string reason; skip_reason(reason)) GTEST_SKIP() << reason;
-  const FileLock lock(lock_file());
-  const fs::path root = prepare_autograder_root();
-  submit_reference_solutions(root);
   const fs::path fixtures = project_root() / "tests" / "fixtures" / "submissions";
   const struct {
     const char* fixture;
@@ -191,9 +167,14 @@ TEST(Gradescope, BrokenFilesFailOnlyTheirTasksChecksWithTheReleaseBuildsMessages
   const CommandResult run = run_autograder(root);
   ASSERT_EQ(run.exit_code, 0) << run.all();
   const nlohmann::json results = read_results(root);
-  ASSERT_TRUE(results.is_object() && results.contains("tests")) << run.all();
+  ASSERT_TRUE(results.is_object()) << run.all();
+  ASSERT_TRUE(results.contains("tests") && results["tests"].is_array());
+  EXPECT_FALSE(results["tests"].empty());
+  double lost = 0;
   int failed = 0;
   for (const nlohmann::json& test : results["tests"]) {
+    for (const char* key : {"name", "number", "score", "max_score", "output", "visibility"})
+      EXPECT_TRUE(test.contains(key)) << key << " missing in " << test.dump();
     const std::string number = test.value("number", ""), output = test.value("output", "");
     const auto b =
         std::find_if(std::begin(broken), std::end(broken), [&](const auto& x) { return x.task == number; });
@@ -202,10 +183,18 @@ TEST(Gradescope, BrokenFilesFailOnlyTheirTasksChecksWithTheReleaseBuildsMessages
       continue;
     }
     ++failed;
+    lost += test.value("max_score", 0.0);
     EXPECT_EQ(test.value("score", -1.0), 0.0) << test.dump();
     EXPECT_NE(output.find(b->message), std::string::npos) << test.dump();
   }
   EXPECT_GE(failed, 8) << "01.2 and 01.4 have several checks each";
+  EXPECT_EQ(results.value("score", -1.0), 100.0 * modules - lost) << results.dump(2);
+  const std::string output = results.value("output", "");
+  EXPECT_NE(output.find("01_dda_lines/dda.cpp (from dda.cpp)"), std::string::npos) << output;
+  EXPECT_NE(output.find("Not used (not named like a stub, a link, or another copy was taken):\n  notes.txt"),
+            std::string::npos)
+      << output;
+  EXPECT_TRUE(fs::exists(root / "results" / "report.html"));
 }
 
 TEST(Gradescope, SubmissionThatDoesNotCompileScoresZeroWithTheCompilerErrors) {
