@@ -39,7 +39,18 @@ gfxlab_warnings(gfxlab_core)
 
 gfxlab_glob(GL_SOURCES gl)
 add_library(gfxlab_gl STATIC ${GL_SOURCES})
-target_link_libraries(gfxlab_gl PUBLIC gfxlab_core glad PRIVATE PkgConfig::OSMESA glfw)
+# OSMesa is loaded at run time, on the first headless context (gl/osmesa_context.cpp): its headers at
+# build time, its soname (libOSMesa.so.8) compiled into that one unit.
+find_library(GFXLAB_OSMESA_FILE NAMES OSMesa HINTS ${OSMESA_LIBRARY_DIRS} REQUIRED)
+file(REAL_PATH "${GFXLAB_OSMESA_FILE}" osmesa_file)
+get_filename_component(osmesa_file "${osmesa_file}" NAME)
+string(REGEX MATCH "^lib[^.]+\\.so\\.[0-9]+" osmesa_soname "${osmesa_file}")
+if(NOT osmesa_soname)
+  set(osmesa_soname "${osmesa_file}")
+endif()
+set_property(SOURCE gl/osmesa_context.cpp APPEND PROPERTY COMPILE_DEFINITIONS GFXLAB_OSMESA_LIBRARY="${osmesa_soname}")
+target_include_directories(gfxlab_gl PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(gfxlab_gl PUBLIC gfxlab_core glad PRIVATE ${CMAKE_DL_LIBS} glfw)
 target_compile_definitions(gfxlab_gl PUBLIC $<$<CONFIG:Debug>:GFXLAB_GL_DEBUG=1>)
 gfxlab_warnings(gfxlab_gl)
 

@@ -1,5 +1,11 @@
 // The headless context: OSMesa (Mesa llvmpipe) with a core profile, rendering into FBOs.
+//
+// libOSMesa is loaded when the first headless context is made, not at program start: it brings
+// LLVM, whose loading and static initialisers cost every process that links it about 80 ms
+// (measured: an empty program starts in 6 ms, 88 ms linked with -lOSMesa). Most of gfxlab's
+// processes never make a GL context: a CPU check's runner, most CLI commands, most test processes.
 
+#include <dlfcn.h>
 #include <glad/gl.h>
 
 // glad has already claimed <GL/gl.h>, which osmesa.h includes for these two macros.
@@ -21,6 +27,42 @@
 namespace gfxlab {
 
 namespace {
+
+/// The OSMesa functions gfxlab calls, from the library loaded at first use.
+struct OsMesaApi {
+  decltype(&OSMesaCreateContextAttribs) create_context_attribs = nullptr;
+  decltype(&OSMesaDestroyContext) destroy_context = nullptr;
+  decltype(&OSMesaMakeCurrent) make_current = nullptr;
+  decltype(&OSMesaGetCurrentContext) get_current_context = nullptr;
+  decltype(&OSMesaGetProcAddress) get_proc_address = nullptr;
+};
+
+template <typename Function>
+void find_function(void* library, const char* name, Function& function) {
+  function = reinterpret_cast<Function>(dlsym(library, name));
+  if (function == nullptr)
+    throw std::runtime_error(std::string("OSMesa: ") + name + " is missing in " + GFXLAB_OSMESA_LIBRARY);
+}
+
+OsMesaApi load_osmesa() {
+  void* library = dlopen(GFXLAB_OSMESA_LIBRARY, RTLD_NOW | RTLD_LOCAL);  // never closed: Mesa stays loaded
+  if (library == nullptr)
+    throw std::runtime_error(std::string("OSMesa: cannot load ") + GFXLAB_OSMESA_LIBRARY + " (" + dlerror() +
+                             "); scripts/install-deps.sh installs it (libosmesa6)");
+  OsMesaApi api;
+  find_function(library, "OSMesaCreateContextAttribs", api.create_context_attribs);
+  find_function(library, "OSMesaDestroyContext", api.destroy_context);
+  find_function(library, "OSMesaMakeCurrent", api.make_current);
+  find_function(library, "OSMesaGetCurrentContext", api.get_current_context);
+  find_function(library, "OSMesaGetProcAddress", api.get_proc_address);
+  return api;
+}
+
+/// OSMesa, loaded on the first call (again on the next call if loading failed).
+const OsMesaApi& osmesa() {
+  static const OsMesaApi api = load_osmesa();
+  return api;
+}
 
 constexpr int kRequiredMajor = 3;
 constexpr int kRequiredMinor = 3;
@@ -49,7 +91,7 @@ class OsMesaContext final : public GlContext {
                               OSMESA_CONTEXT_MINOR_VERSION,
                               kRequiredMinor,
                               0};
-    context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+    context_ = osmesa().create_context_attribs(attributes, nullptr);
     if (context_ == nullptr)
       throw std::runtime_error("OSMesa: cannot create a GL " + std::to_string(kRequiredMajor) + "." +
                                std::to_string(kRequiredMinor) +
@@ -57,24 +99,24 @@ class OsMesaContext final : public GlContext {
     try {
       make_current();
     } catch (...) {
-      OSMesaDestroyContext(context_);
+      osmesa().destroy_context(context_);
       throw;
     }
   }
 
   ~OsMesaContext() override {
-    if (OSMesaGetCurrentContext() == context_) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-    OSMesaDestroyContext(context_);
+    if (osmesa().get_current_context() == context_) osmesa().make_current(nullptr, nullptr, 0, 0, 0);
+    osmesa().destroy_context(context_);
   }
 
   OsMesaContext(const OsMesaContext&) = delete;
   OsMesaContext& operator=(const OsMesaContext&) = delete;
 
   void make_current() override {
-    if (!OSMesaMakeCurrent(context_, g_default_buffer.data(), GL_UNSIGNED_BYTE, kBufferSize, kBufferSize))
+    if (!osmesa().make_current(context_, g_default_buffer.data(), GL_UNSIGNED_BYTE, kBufferSize, kBufferSize))
       throw std::runtime_error("OSMesa: cannot make the context current");
     // glad's (non-MX) function pointers are global; reloading them keeps them right for this context.
-    const int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(OSMesaGetProcAddress));
+    const int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(osmesa().get_proc_address));
     if (version == 0) throw std::runtime_error("OSMesa: glad could not load the GL functions");
     const int major = GLAD_VERSION_MAJOR(version);
     const int minor = GLAD_VERSION_MINOR(version);

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
+#include "geometry/polygon_clip.h"
 #include "geometry/vertex_stage.h"
 #include "scene/objects.h"
 
@@ -18,10 +19,6 @@ namespace {
 
 /// How many dropped triangles are named one by one before the rest are only counted.
 constexpr std::size_t kNamedDrops = 5;
-
-float distance(const ClipVertex& v, glm::vec4 plane) {
-  return v.position.x * plane.x + v.position.y * plane.y + v.position.z * plane.z + v.position.w * plane.w;
-}
 
 bool same_position(const ClipVertex& a, const ClipVertex& b) {
   return a.position.x == b.position.x && a.position.y == b.position.y && a.position.z == b.position.z &&
@@ -42,7 +39,7 @@ constexpr std::array<glm::vec4, 6> kPlanes = {glm::vec4(-1, 0, 0, 1),
 unsigned outside_mask(const ClipVertex& v) {
   unsigned mask = 0;
   for (std::size_t i = 0; i < kPlanes.size(); ++i)
-    if (distance(v, kPlanes[i]) < 0) mask |= 1u << i;
+    if (plane_distance(v, kPlanes[i]) < 0) mask |= 1u << i;
   return mask;
 }
 
@@ -79,20 +76,6 @@ void keep_finite(ClipScene& out, const std::vector<ClipVertex>& vertices,
   }
   if (out.dropped > kNamedDrops)
     log.warn(file + ": " + std::to_string(out.dropped) + " triangles skipped in all (non-finite corners)");
-}
-
-ClipVertex lerp(const ClipVertex& from, const ClipVertex& to, float t) {
-  ClipVertex v;
-  v.position = from.position + t * (to.position - from.position);
-  v.color = from.color + t * (to.color - from.color);
-  v.uv = from.uv + t * (to.uv - from.uv);
-  return v;
-}
-
-/// Mesa's choice of the corner a crossing is measured from: the one nearer the plane, the inside one
-/// when both are as near.
-bool measured_from_a(float da, float db) {
-  return std::fabs(da) < std::fabs(db) || (std::fabs(da) == std::fabs(db) && da >= 0);
 }
 
 }  // namespace
@@ -166,7 +149,7 @@ void noperspective_corners(const ClipPolygon& before, glm::vec4 plane, ClipPolyg
     std::size_t edge = n;
     for (std::size_t i = 0; i < n; ++i) {
       const ClipVertex &a = before[i], &b = before[(i + 1) % n];
-      const float da = distance(a, plane), db = distance(b, plane);
+      const float da = plane_distance(a, plane), db = plane_distance(b, plane);
       if ((da >= 0) == (db >= 0)) continue;
       const double t = static_cast<double>(da) / (static_cast<double>(da) - db);
       const glm::dvec4 p = glm::dvec4(a.position) + t * (glm::dvec4(b.position) - glm::dvec4(a.position));
@@ -177,9 +160,9 @@ void noperspective_corners(const ClipPolygon& before, glm::vec4 plane, ClipPolyg
     if (edge == n) continue;
     const ClipVertex& a = before[edge];
     const ClipVertex& b = before[(edge + 1) % n];
-    const float da = distance(a, plane), db = distance(b, plane);
+    const float da = plane_distance(a, plane), db = plane_distance(b, plane);
     // Mesa's interp(): `out` is the corner t is measured from, `in` the other.
-    const bool from_a = measured_from_a(da, db);
+    const bool from_a = cut_from_first_corner(da, db, CrossingRule::FromNearerCorner);
     const ClipVertex& out = from_a ? a : b;
     const ClipVertex& in = from_a ? b : a;
     float t = from_a ? da / (da - db) : db / (db - da);
@@ -245,21 +228,7 @@ std::vector<WindowTriangle> window_triangles(const ClipScene& scene, Interpolati
 }
 
 ClipPolygon reference_clip_polygon(const ClipPolygon& polygon, glm::vec4 plane) {
-  const std::size_t n = polygon.size();
-  std::vector<float> d(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    d[i] = distance(polygon[i], plane);
-    if (!std::isfinite(d[i])) return {};
-  }
-  ClipPolygon out;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t j = (i + 1) % n;
-    if (d[i] >= 0) out.push_back(polygon[i]);
-    if ((d[i] >= 0) != (d[j] >= 0))
-      out.push_back(measured_from_a(d[i], d[j]) ? lerp(polygon[i], polygon[j], d[i] / (d[i] - d[j]))
-                                                : lerp(polygon[j], polygon[i], d[j] / (d[j] - d[i])));
-  }
-  return out;
+  return clip_to_plane(polygon, plane, CrossingRule::FromNearerCorner);
 }
 
 Image exact_image(const ClipScene& scene, int width, int height, Color background) {

@@ -49,7 +49,8 @@ void draw_line_bresenham(const Line& line, Framebuffer& framebuffer);
 ///  2. The line becomes a parallelogram one pixel thick across the major axis, with its ends moved by
 ///     up to half a pixel along the major axis so that step 1's decisions for the two end pixels hold.
 ///  3. The four corners are snapped to fixed point with 8 sub-pixel bits; a pixel is drawn when its
-///     centre is inside all four edges, ties broken by GL's fill rule (see the solution's comments).
+///     centre is inside all four edges. A centre exactly on an edge is inside for a left or a bottom
+///     edge: llvmpipe's fill rule in GL's y-up window coordinates, module 02's tie rule (triangles.h).
 /// A zero-length line draws nothing. Colour: interpolated along the major axis, not clamped in t.
 void draw_line_diamond_exit(const Line& line, Framebuffer& framebuffer);
 

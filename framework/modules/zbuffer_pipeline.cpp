@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/errors.h"
+#include "geometry/polygon_clip.h"
 #include "scene/objects.h"
 
 namespace gfxlab::zbuffer {
@@ -16,15 +17,11 @@ namespace {
 /// edge functions of 02 could overflow, so triangles reaching further are cut by the guard band.
 constexpr float kGuardBandPixels = 2097152.0f;
 
-float distance(const ClipVertex& v, glm::vec4 plane) {
-  return v.position.x * plane.x + v.position.y * plane.y + v.position.z * plane.z + v.position.w * plane.w;
-}
-
 /// True when every corner is inside every plane (then clipping would return the triangle unchanged).
 bool inside_all(const ClipPolygon& polygon, const std::vector<glm::vec4>& planes) {
   for (const ClipVertex& v : polygon)
     for (const glm::vec4& plane : planes)
-      if (!(distance(v, plane) >= 0)) return false;
+      if (!(plane_distance(v, plane) >= 0)) return false;
   return true;
 }
 
@@ -74,24 +71,7 @@ DepthSetup depth_setup(const ParameterValues& parameters) {
 }
 
 ClipPolygon reference_clip_polygon(const ClipPolygon& polygon, glm::vec4 plane) {
-  const std::size_t n = polygon.size();
-  ClipPolygon out;
-  for (std::size_t i = 0; i < n; ++i) {
-    const ClipVertex& v = polygon[i];
-    const ClipVertex& next = polygon[(i + 1) % n];
-    const float d = distance(v, plane), d_next = distance(next, plane);
-    if (!std::isfinite(d) || !std::isfinite(d_next)) return {};
-    if (d >= 0) out.push_back(v);
-    if ((d >= 0) != (d_next >= 0)) {
-      const float t = d / (d - d_next);
-      ClipVertex cut;
-      cut.position = v.position + t * (next.position - v.position);
-      cut.color = v.color + t * (next.color - v.color);
-      cut.uv = v.uv + t * (next.uv - v.uv);
-      out.push_back(cut);
-    }
-  }
-  return out;
+  return clip_to_plane(polygon, plane, CrossingRule::FromFirstCorner);
 }
 
 PreparedScene prepare_scene(const Scene& scene, int width, int height, const DepthSetup& setup,

@@ -66,23 +66,6 @@ void ImageTexture::update(const Image& image, std::uint64_t generation) {
   generation_ = generation;
 }
 
-int shown_version(DisplayMode mode, std::size_t pane_index, const ImagePlacement& placement, float wipe,
-                  float sx) {
-  switch (mode) {
-    case DisplayMode::Cpu:
-      return 0;
-    case DisplayMode::Gl:
-      return 1;
-    case DisplayMode::Split:
-      return pane_index == 0 ? 0 : 1;
-    case DisplayMode::Diff:
-      return 2;
-    case DisplayMode::Wipe:
-      return sx < placement.image.x + wipe * placement.image.width ? 0 : 1;
-  }
-  return 0;
-}
-
 void draw_images(ImDrawList& list, const ViewLayout& layout, const ViewSettings& settings,
                  const DisplayTextures& textures) {
   for (std::size_t i = 0; i < layout.panes.size(); ++i) {

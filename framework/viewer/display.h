@@ -52,9 +52,4 @@ struct DisplayTextures {
 void draw_images(ImDrawList& draw_list, const ViewLayout& layout, const ViewSettings& settings,
                  const DisplayTextures& textures);
 
-/// Which texture pane `index` of `layout` shows in `mode` (0 CPU, 1 GL, 2 difference); in wipe mode the
-/// side of the wipe line under screen x `sx` decides.
-int shown_version(DisplayMode mode, std::size_t pane_index, const ImagePlacement& placement, float wipe,
-                  float sx);
-
 }  // namespace gfxlab::viewer

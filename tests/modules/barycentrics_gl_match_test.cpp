@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/paths.h"
+#include "geometry/polygon_clip.h"
 #include "gl/render_target.h"
 #include "module/gl_session.h"
 #include "module/render.h"
@@ -131,24 +132,7 @@ Image draw_cpu(const std::array<ClipVertex, 3>& triangle, Interpolation mode, co
 
 /// The textbook crossing rule: t = d_v / (d_v - d_next) measured from the edge's first corner v.
 ClipPolygon clip_from_first_corner(const ClipPolygon& polygon, glm::vec4 plane) {
-  auto d = [&](const ClipVertex& v) {
-    return v.position.x * plane.x + v.position.y * plane.y + v.position.z * plane.z + v.position.w * plane.w;
-  };
-  ClipPolygon out;
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const ClipVertex &v = polygon[i], &next = polygon[(i + 1) % polygon.size()];
-    const float dv = d(v), dn = d(next);
-    if (dv >= 0) out.push_back(v);
-    if ((dv >= 0) != (dn >= 0)) {
-      const float t = dv / (dv - dn);
-      ClipVertex cut;
-      cut.position = v.position + t * (next.position - v.position);
-      cut.color = v.color + t * (next.color - v.color);
-      cut.uv = v.uv + t * (next.uv - v.uv);
-      out.push_back(cut);
-    }
-  }
-  return out;
+  return clip_to_plane(polygon, plane, CrossingRule::FromFirstCorner);
 }
 
 /// 2,000 random triangles across the near plane and w = 0, alone in a 48x48 tile, both modes: with

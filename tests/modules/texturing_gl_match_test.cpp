@@ -1,5 +1,5 @@
 // Module 06: the CPU version against llvmpipe's sampler on every bundled scene and filter mode,
-// within the tolerance stated for each mode (solutions/06_texturing/README.md), at 1, 4 and 16
+// within the tolerance stated for each mode (assignments/06_texturing/README.md), at 1, 4 and 16
 // samples per pixel on the grazing plane; and the student's pyramid against glGenerateMipmap.
 #include <gtest/gtest.h>
 
