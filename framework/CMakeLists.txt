@@ -51,6 +51,12 @@ endif()
 set_property(SOURCE gl/osmesa_context.cpp APPEND PROPERTY COMPILE_DEFINITIONS GFXLAB_OSMESA_LIBRARY="${osmesa_soname}")
 target_include_directories(gfxlab_gl PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(gfxlab_gl PUBLIC gfxlab_core glad PRIVATE ${CMAKE_DL_LIBS} glfw)
+if(GFXLAB_SANITIZE)
+  # Loaded at start under the sanitizers (dlopen then finds it): LeakSanitizer's stop-the-world tracer
+  # crashes now and then at exit on the dynamic TLS of a library loaded later ("Tracer caught signal
+  # 11", 2 of 489 tests in one run; a known sanitizer-runtime bug).
+  target_link_libraries(gfxlab_gl PRIVATE PkgConfig::OSMESA)
+endif()
 target_compile_definitions(gfxlab_gl PUBLIC $<$<CONFIG:Debug>:GFXLAB_GL_DEBUG=1>)
 gfxlab_warnings(gfxlab_gl)
 
