@@ -81,7 +81,7 @@ target_link_libraries(gfxlab PRIVATE gfxlab_cli gfxlab_student)
 add_executable(gfxlab-check)
 target_link_libraries(gfxlab-check PRIVATE gfxlab_check_main gfxlab_check_runs gfxlab_student)
 add_executable(gfxlab-grade framework/cli/grade_main.cpp)
-target_link_libraries(gfxlab-grade PRIVATE gfxlab_grade CLI11::CLI11)
+target_link_libraries(gfxlab-grade PRIVATE gfxlab_grade gfxlab_check_judges CLI11::CLI11)
 # The student directory the grader binds into the sandbox by default (--student-dir overrides it):
 # configuration, not student code.
 target_compile_definitions(gfxlab-grade PRIVATE GFXLAB_DEFAULT_STUDENT_DIR="${GFXLAB_IMPL_DIR}")

@@ -9,7 +9,7 @@
 //   module/gl/star                render_gl on the same scene
 // items_per_second is lines per second; pixels_per_second counts the pixels the algorithm draws
 // (measured once per batch, each line alone in a scratch framebuffer; GL draws exactly the
-// diamond-exit pixels, see tests/modules/dda_lines_gl_match_test.cpp, so GL uses those counts).
+// diamond-exit pixels, see tests/modules/01_dda_lines/gl_match_test.cpp, so GL uses those counts).
 //
 // Run: build/bench/dda_lines_bench [--benchmark_filter=cpu/] [--benchmark_min_time=0.2]
 #include <benchmark/benchmark.h>
@@ -28,12 +28,12 @@
 #include <string>
 #include <vector>
 
+#include "contracts/dda_lines.h"
 #include "core/paths.h"
 #include "gl/render_target.h"
-#include "module/gl_session.h"
-#include "module/render.h"
-#include "modules/dda_lines.h"
-#include "modules/dda_lines_viewport.h"
+#include "module_api/gl_session.h"
+#include "module_api/render.h"
+#include "modules/01_dda_lines/viewport.h"
 #include "modules/registry.h"
 #include "scene/scene.h"
 

@@ -27,8 +27,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "module/gl_session.h"
-#include "module/render.h"
+#include "module_api/gl_session.h"
+#include "module_api/render.h"
 #include "modules/registry.h"
 #include "scene/scene.h"
 

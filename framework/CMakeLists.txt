@@ -1,41 +1,102 @@
-# gfxlab is layered; each layer is one library, and each only uses the ones above it:
-#   gfxlab_core         core/ image/ scene/ geometry/   (no GL)
-#   gfxlab_gl           gl/                             (OSMesa + GLFW contexts, FBOs, shaders)
-#   gfxlab_modules      module/ modules/ (no checks)    (module interface, registry, wiring, pipelines, truths)
-#   gfxlab_student      the student code chosen by GFXLAB_IMPL (assignments/, solutions/ or a submission),
-#                       an object library linked into each executable that runs student code
-#   gfxlab_check_runs   the checks' runner side: every *_checks.cpp compiled with GFXLAB_CHECK_RUNNER
-#                       (produce() only, no expectation; module/check.h), and the check runner
-#   gfxlab_check_judges the checks' grader side: the same files compiled without it (judge() only,
-#                       no student function referenced)
-#   gfxlab_sandbox      grade/sandbox.cpp                (a child process in bubblewrap, with limits)
-#   gfxlab_grade        grade/ grader, report           (the grading parent: links no student code)
-#   gfxlab_viewer       viewer/                         (`gfxlab view`: GLFW window, Dear ImGui)
-#   gfxlab_cli          cli/ and grade/handout.cpp      (the `gfxlab` command's subcommands)
+# gfxlab is layered; each layer is one library (or two, for the checks) and uses only the layers
+# above it in this table, which configure time holds the includes to (gfxlab_layer below: an
+# `#include "dir/..."` of a dir its layer may not use stops the configure, naming the file and line).
+#   layer        library                 dirs                 uses
+#   core         gfxlab_core             core/ image/         -
+#   scene        gfxlab_scene            scene/               core
+#   geometry     gfxlab_geometry         geometry/            core scene
+#   gl           gfxlab_gl               gl/                  core (OSMesa + GLFW contexts, FBOs, shaders)
+#   module API   gfxlab_module_api       module_api/          core scene geometry gl (the Module interface,
+#                                                             render, sweep, check kinds, the module list)
+#   modules      gfxlab_modules          contracts/ modules/  the above (one folder per module: wiring,
+#                                                             pipeline, truth, GL host code, scene sections;
+#                                                             the shared software pipeline; the registry)
+#                gfxlab_check_runs       each module's checks.cpp, the registry and the check kinds compiled
+#                                        with GFXLAB_CHECK_RUNNER (produce() only; module_api/check.h)
+#                gfxlab_check_judges     the same without it (judge() only, no student function referenced)
+#   grade        gfxlab_check_runner     grade/ check_runner, artifact_io (the child's side of a check)
+#                gfxlab_sandbox          grade/sandbox (a child process in bubblewrap, with limits)
+#                gfxlab_grade            grade/ grader, report (the grading parent: links no student code)
+#                                        grade/ uses the module API only: the programs hand it the modules
+#   viewer       gfxlab_viewer           viewer/              the module API (`gfxlab view`, Dear ImGui)
+#   cli          gfxlab_cli              cli/                 everything (the `gfxlab` subcommands, handout)
+# gfxlab_student is the student code chosen by GFXLAB_IMPL (assignments/, solutions/ or a submission), an
+# object library linked into each executable that runs student code.
 # Executables (top-level CMakeLists.txt): gfxlab (the student's tools: cli + student code),
 # gfxlab-check (the check runner: check_runs + student code, started by the grader in the sandbox) and
 # gfxlab-grade (the grader: grade + check_judges, no student code).
 set(GFXLAB_FRAMEWORK_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
+# gfxlab_layer(<name> DIRS <dir>... USES <dir>...): stops the configure when a file under one of
+# DIRS includes "<top>/..." for a <top> that is neither one of DIRS nor one of USES.
+function(gfxlab_layer name)
+  cmake_parse_arguments(LAYER "" "" "DIRS;USES" ${ARGN})
+  set(allowed ${LAYER_DIRS} ${LAYER_USES})
+  foreach(dir ${LAYER_DIRS})
+    file(GLOB_RECURSE files CONFIGURE_DEPENDS "${GFXLAB_FRAMEWORK_DIR}/${dir}/*.h" "${GFXLAB_FRAMEWORK_DIR}/${dir}/*.cpp")
+    foreach(file ${files})
+      file(STRINGS "${file}" includes REGEX "^#include \"[a-z0-9_]+/")
+      foreach(line ${includes})
+        string(REGEX REPLACE "^#include \"([a-z0-9_]+)/.*" "\\1" top "${line}")
+        if(NOT top IN_LIST allowed)
+          file(RELATIVE_PATH shown "${CMAKE_SOURCE_DIR}" "${file}")
+          string(REPLACE ";" ", " uses "${allowed}")
+          message(FATAL_ERROR "${shown}: `${line}` reaches up a layer: the ${name} layer may include "
+                              "only ${uses} (framework/CMakeLists.txt)")
+        endif()
+      endforeach()
+    endforeach()
+  endforeach()
+endfunction()
+
+gfxlab_layer(core DIRS core image)
+gfxlab_layer(scene DIRS scene USES core image)
+gfxlab_layer(geometry DIRS geometry USES core image scene)
+gfxlab_layer(gl DIRS gl USES core image)
+gfxlab_layer("module API" DIRS module_api USES core image scene geometry gl)
+gfxlab_layer(modules DIRS contracts modules USES core image scene geometry gl module_api)
+gfxlab_layer(grade DIRS grade USES core image module_api)
+gfxlab_layer(viewer DIRS viewer USES core image scene geometry gl module_api)
+# (cli/ may use every layer.)
+
+# No module finds itself, or another, through the registry: a module's files name what they use.
+file(GLOB_RECURSE module_files "${GFXLAB_FRAMEWORK_DIR}/modules/*/*")
+foreach(file ${module_files})
+  file(STRINGS "${file}" registry_includes REGEX "^#include \"modules/registry.h\"")
+  if(registry_includes)
+    file(RELATIVE_PATH shown "${CMAKE_SOURCE_DIR}" "${file}")
+    message(FATAL_ERROR "${shown}: a module folder includes the registry (modules/registry.h)")
+  endif()
+endforeach()
+
 function(gfxlab_glob out)
   set(files)
   foreach(dir ${ARGN})
-    file(GLOB found CONFIGURE_DEPENDS "${dir}/*.cpp")
+    file(GLOB_RECURSE found CONFIGURE_DEPENDS "${dir}/*.cpp")
     list(APPEND files ${found})
   endforeach()
   set(${out} ${files} PARENT_SCOPE)
 endfunction()
 
-gfxlab_glob(CORE_SOURCES core image scene geometry)
+gfxlab_glob(CORE_SOURCES core image)
 add_library(gfxlab_core STATIC ${CORE_SOURCES})
 target_include_directories(gfxlab_core PUBLIC "${GFXLAB_FRAMEWORK_DIR}")
 target_compile_definitions(gfxlab_core PUBLIC GLM_FORCE_CXX17)
 # The tree's path, on the one unit that needs it: every other unit compiles the same in another tree
 # (ccache reuses it there, CMakeLists.txt).
 set_property(SOURCE core/paths.cpp APPEND PROPERTY COMPILE_DEFINITIONS GFXLAB_SOURCE_ROOT="${CMAKE_SOURCE_DIR}")
-target_link_libraries(gfxlab_core PUBLIC glm::glm nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader
-                      PkgConfig::STB)
+target_link_libraries(gfxlab_core PUBLIC glm::glm PkgConfig::STB)
 gfxlab_warnings(gfxlab_core)
+
+gfxlab_glob(SCENE_SOURCES scene)
+add_library(gfxlab_scene STATIC ${SCENE_SOURCES})
+target_link_libraries(gfxlab_scene PUBLIC gfxlab_core nlohmann_json::nlohmann_json PRIVATE tinyobjloader::tinyobjloader)
+gfxlab_warnings(gfxlab_scene)
+
+gfxlab_glob(GEOMETRY_SOURCES geometry)
+add_library(gfxlab_geometry STATIC ${GEOMETRY_SOURCES})
+target_link_libraries(gfxlab_geometry PUBLIC gfxlab_scene)
+gfxlab_warnings(gfxlab_geometry)
 
 gfxlab_glob(GL_SOURCES gl)
 add_library(gfxlab_gl STATIC ${GL_SOURCES})
@@ -60,6 +121,12 @@ endif()
 target_compile_definitions(gfxlab_gl PUBLIC $<$<CONFIG:Debug>:GFXLAB_GL_DEBUG=1>)
 gfxlab_warnings(gfxlab_gl)
 
+gfxlab_glob(MODULE_API_SOURCES module_api)
+list(FILTER MODULE_API_SOURCES EXCLUDE REGEX "/module_api/check_kinds\\.cpp$")
+add_library(gfxlab_module_api STATIC ${MODULE_API_SOURCES})
+target_link_libraries(gfxlab_module_api PUBLIC gfxlab_geometry gfxlab_gl PRIVATE nlohmann_json::nlohmann_json)
+gfxlab_warnings(gfxlab_module_api)
+
 # Student code is an object library: every executable links (and so contains) exactly one student
 # implementation (gfxlab_student here; the grader's fixture submissions bring their own), so the
 # framework libraries below never pull one in themselves.
@@ -70,53 +137,63 @@ endif()
 
 # gfxlab_add_student(<name> <implementation name> <directory> <sources>...): an object library of
 # student code, which also records the implementation's name and the directory its GLSL files are
-# read from at run time (module/implementation.h).
+# read from at run time (module_api/implementation.h).
 function(gfxlab_add_student name implementation directory)
   add_library(${name} OBJECT ${ARGN} "${CMAKE_SOURCE_DIR}/framework/student/implementation_name.cpp")
-  target_link_libraries(${name} PUBLIC gfxlab_gl)
+  target_link_libraries(${name} PUBLIC gfxlab_geometry gfxlab_gl)
   target_compile_definitions(${name} PRIVATE GFXLAB_STUDENT_IMPL="${implementation}"
                                              GFXLAB_STUDENT_DIR="${directory}")
   gfxlab_warnings(${name})
 endfunction()
 gfxlab_add_student(gfxlab_student "${GFXLAB_IMPL}" "${GFXLAB_IMPL_DIR}" ${STUDENT_SOURCES})
 
-gfxlab_glob(MODULE_SOURCES module modules)
-list(FILTER MODULE_SOURCES EXCLUDE REGEX "/modules/(.*_checks|check_lists)\\.cpp$")
+gfxlab_glob(MODULE_SOURCES modules)
+list(FILTER MODULE_SOURCES EXCLUDE REGEX "/modules/(.*/checks|registry)\\.cpp$")
 add_library(gfxlab_modules STATIC ${MODULE_SOURCES})
-target_link_libraries(gfxlab_modules PUBLIC gfxlab_gl)
+target_link_libraries(gfxlab_modules PUBLIC gfxlab_module_api PRIVATE nlohmann_json::nlohmann_json)
 gfxlab_warnings(gfxlab_modules)
 
-# Every check is written once and compiled twice (module/check.h): GFXLAB_RUNS(...) survives only in
-# the runner's compilation, GFXLAB_EXPECTS(...) only in the grader's.
-file(GLOB CHECK_SOURCES CONFIGURE_DEPENDS "modules/*_checks.cpp")
-list(APPEND CHECK_SOURCES modules/check_lists.cpp grade/check_kinds.cpp grade/artifact_io.cpp)
-add_library(gfxlab_check_runs STATIC ${CHECK_SOURCES} grade/check_runner.cpp)
+# Every check is written once and compiled twice (module_api/check.h): GFXLAB_RUNS(...) survives only
+# in the runner's compilation, GFXLAB_EXPECTS(...) only in the grader's. The registry is compiled the
+# same way: the grader's has no Module factories.
+file(GLOB CHECK_SOURCES CONFIGURE_DEPENDS "modules/*/checks.cpp")
+list(APPEND CHECK_SOURCES modules/registry.cpp module_api/check_kinds.cpp)
+add_library(gfxlab_check_runs STATIC ${CHECK_SOURCES})
 target_compile_definitions(gfxlab_check_runs PUBLIC GFXLAB_CHECK_RUNNER)
-target_link_libraries(gfxlab_check_runs PUBLIC gfxlab_modules)
+target_link_libraries(gfxlab_check_runs PUBLIC gfxlab_modules PRIVATE nlohmann_json::nlohmann_json)
 gfxlab_warnings(gfxlab_check_runs)
+add_library(gfxlab_check_judges STATIC ${CHECK_SOURCES})
+target_link_libraries(gfxlab_check_judges PUBLIC gfxlab_modules PRIVATE nlohmann_json::nlohmann_json)
+gfxlab_warnings(gfxlab_check_judges)
+
+add_library(gfxlab_artifacts STATIC grade/artifact_io.cpp)
+target_link_libraries(gfxlab_artifacts PUBLIC gfxlab_module_api PRIVATE nlohmann_json::nlohmann_json)
+gfxlab_warnings(gfxlab_artifacts)
+
+add_library(gfxlab_check_runner STATIC grade/check_runner.cpp)
+target_link_libraries(gfxlab_check_runner PUBLIC gfxlab_artifacts)
+gfxlab_warnings(gfxlab_check_runner)
 # The runner's main(), compiled once for gfxlab-check and the grader tests' fixture runners.
 add_library(gfxlab_check_main OBJECT cli/check_main.cpp)
-target_link_libraries(gfxlab_check_main PUBLIC gfxlab_check_runs)
+target_link_libraries(gfxlab_check_main PUBLIC gfxlab_check_runner gfxlab_check_runs)
 gfxlab_warnings(gfxlab_check_main)
-add_library(gfxlab_check_judges STATIC ${CHECK_SOURCES})
-target_link_libraries(gfxlab_check_judges PUBLIC gfxlab_modules)
-gfxlab_warnings(gfxlab_check_judges)
 
 add_library(gfxlab_sandbox STATIC grade/sandbox.cpp)
 target_link_libraries(gfxlab_sandbox PUBLIC gfxlab_core)
 gfxlab_warnings(gfxlab_sandbox)
 
 add_library(gfxlab_grade STATIC grade/grader.cpp grade/report.cpp)
-target_link_libraries(gfxlab_grade PUBLIC gfxlab_check_judges gfxlab_sandbox)
+target_link_libraries(gfxlab_grade PUBLIC gfxlab_artifacts gfxlab_sandbox PRIVATE nlohmann_json::nlohmann_json)
 gfxlab_warnings(gfxlab_grade)
 
 # Dear ImGui's headers come from the pkg-config target's include directory, which CMake passes as -isystem
 # (imported targets' include directories are system ones), so they are exempt from our warnings.
 gfxlab_glob(VIEWER_SOURCES viewer)
 add_library(gfxlab_viewer STATIC ${VIEWER_SOURCES})
-target_link_libraries(gfxlab_viewer PUBLIC gfxlab_modules PRIVATE glfw PkgConfig::IMGUI)
+target_link_libraries(gfxlab_viewer PUBLIC gfxlab_module_api PRIVATE glfw PkgConfig::IMGUI)
 gfxlab_warnings(gfxlab_viewer)
 
-add_library(gfxlab_cli STATIC cli/commands.cpp grade/handout.cpp)
-target_link_libraries(gfxlab_cli PUBLIC gfxlab_check_runs gfxlab_viewer CLI11::CLI11)
+add_library(gfxlab_cli STATIC cli/commands.cpp cli/handout.cpp)
+target_link_libraries(gfxlab_cli PUBLIC gfxlab_check_runner gfxlab_check_runs gfxlab_viewer CLI11::CLI11
+                      PRIVATE nlohmann_json::nlohmann_json)
 gfxlab_warnings(gfxlab_cli)

@@ -10,10 +10,21 @@ file(GLOB_RECURSE ALL_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR
 set(MODULE_TEST_SOURCES ${ALL_TEST_SOURCES})
 list(REMOVE_ITEM MODULE_TEST_SOURCES ${FRAMEWORK_TEST_SOURCES})
 
+# This build's paths (its programs, the scratch directory), compiled into one unit: every test unit
+# then compiles the same in any clone, so ccache reuses it there (support/build_paths.h).
+add_library(gfxlab_test_paths STATIC support/build_paths.cpp)
+target_include_directories(gfxlab_test_paths PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(
+  gfxlab_test_paths
+  PRIVATE GFXLAB_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp" GFXLAB_BINARY="$<TARGET_FILE:gfxlab>"
+          GFXLAB_GRADER="$<TARGET_FILE:gfxlab-grade>" GFXLAB_RUNNER="$<TARGET_FILE:gfxlab-check>"
+          GFXLAB_CMAKE="${CMAKE_COMMAND}")
+gfxlab_warnings(gfxlab_test_paths)
+
 function(gfxlab_test_binary name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_compile_definitions(${name} PRIVATE GFXLAB_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  target_link_libraries(${name} PRIVATE gfxlab_test_paths)
   gfxlab_warnings(${name})
   if(GFXLAB_SANITIZE)
     set(sanitizer_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0"
@@ -32,19 +43,15 @@ set(GFXLAB_TEST_PCH <gtest/gtest.h> <gmock/gmock.h> <glm/glm.hpp> <nlohmann/json
 
 gfxlab_test_binary(gfxlab_framework_tests ${FRAMEWORK_TEST_SOURCES})
 target_precompile_headers(gfxlab_framework_tests PRIVATE ${GFXLAB_TEST_PCH})
-target_link_libraries(gfxlab_framework_tests PRIVATE gfxlab_gl glfw GTest::gtest GTest::gmock GTest::gtest_main)
+target_link_libraries(gfxlab_framework_tests PRIVATE gfxlab_geometry gfxlab_gl glfw GTest::gtest GTest::gmock GTest::gtest_main)
 
 if(MODULE_TEST_SOURCES)
   # The module, CLI and grader tests are compiled once, into objects that two binaries link: gfxlab_tests
   # with the student code this tree builds, and gfxlab_stub_tests with the stubs (below).
   add_library(gfxlab_module_test_objects OBJECT ${MODULE_TEST_SOURCES})
   target_include_directories(gfxlab_module_test_objects PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(gfxlab_module_test_objects PUBLIC gfxlab_cli gfxlab_sandbox GTest::gtest GTest::gmock)
-  target_compile_definitions(
-    gfxlab_module_test_objects
-    PRIVATE GFXLAB_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp" GFXLAB_BINARY="$<TARGET_FILE:gfxlab>"
-            GFXLAB_GRADER="$<TARGET_FILE:gfxlab-grade>" GFXLAB_RUNNER="$<TARGET_FILE:gfxlab-check>"
-            GFXLAB_CMAKE="${CMAKE_COMMAND}")
+  target_link_libraries(gfxlab_module_test_objects PUBLIC gfxlab_cli gfxlab_sandbox gfxlab_test_paths GTest::gtest
+                                                          GTest::gmock)
   gfxlab_warnings(gfxlab_module_test_objects)
   target_precompile_headers(gfxlab_module_test_objects PRIVATE ${GFXLAB_TEST_PCH})
   gfxlab_test_binary(gfxlab_tests $<TARGET_OBJECTS:gfxlab_module_test_objects>)
@@ -60,7 +67,7 @@ if(MODULE_TEST_SOURCES)
     gfxlab_add_student(gfxlab_stubs "assignments" "${CMAKE_SOURCE_DIR}/assignments" ${STUB_SOURCES})
     set_target_properties(gfxlab_stubs PROPERTIES EXCLUDE_FROM_ALL ON)
     add_executable(gfxlab_stub_tests EXCLUDE_FROM_ALL $<TARGET_OBJECTS:gfxlab_module_test_objects>)
-    target_link_libraries(gfxlab_stub_tests PRIVATE gfxlab_cli gfxlab_stubs gfxlab_sandbox GTest::gtest
+    target_link_libraries(gfxlab_stub_tests PRIVATE gfxlab_cli gfxlab_stubs gfxlab_sandbox gfxlab_test_paths GTest::gtest
                                                     GTest::gmock GTest::gtest_main)
     gfxlab_warnings(gfxlab_stub_tests)
   endif()
@@ -69,10 +76,11 @@ endif()
 # The tests whose full workload is too slow under the sanitizers, which run a smaller one (marked
 # GFXLAB_SANITIZER_BUILD in the source), at full size: scripts/test.sh runs this binary in its Release
 # tree, where the other tests are not built. Not in ctest, not built by default.
-set(FULL_SIZE_TEST_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/modules/triangles_gl_match_test.cpp")
+set(FULL_SIZE_TEST_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/modules/02_triangles/gl_match_test.cpp")
 add_executable(gfxlab_full_size_tests EXCLUDE_FROM_ALL ${FULL_SIZE_TEST_SOURCES})
 target_include_directories(gfxlab_full_size_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(gfxlab_full_size_tests PRIVATE gfxlab_cli gfxlab_student GTest::gtest GTest::gtest_main)
+target_link_libraries(gfxlab_full_size_tests PRIVATE gfxlab_cli gfxlab_student gfxlab_test_paths GTest::gtest
+                                                     GTest::gtest_main)
 gfxlab_warnings(gfxlab_full_size_tests)
 
 # Broken and cheating submissions for the grader's tests: each is the reference solutions with some files
@@ -112,6 +120,6 @@ if(SOLUTION_SOURCES AND FIXTURES)
   endforeach()
   if(TARGET gfxlab_tests)
     add_dependencies(gfxlab_tests ${FIXTURE_BINARIES})
-    target_compile_definitions(gfxlab_module_test_objects PRIVATE GFXLAB_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+    target_compile_definitions(gfxlab_test_paths PRIVATE GFXLAB_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   endif()
 endif()

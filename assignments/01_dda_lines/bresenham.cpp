@@ -1,8 +1,8 @@
-// 01.2 — Bresenham lines. Your code goes here; see framework/modules/dda_lines.h for the contract.
+// 01.2 — Bresenham lines. Your code goes here; see framework/contracts/dda_lines.h for the contract.
 #include <cmath>
 
+#include "contracts/dda_lines.h"
 #include "geometry/clip.h"
-#include "modules/dda_lines.h"
 
 namespace gfxlab::dda_lines {
 
@@ -18,9 +18,7 @@ void plot_endpoint(const LineVertex& v, Framebuffer& framebuffer) {
 }  // namespace
 
 void draw_line_bresenham(const Line& line, Framebuffer& framebuffer) {
-  // TODO(01.2): Bresenham's integer loop (decision variable D = 2 dy - dx, advance when D > 0) for
-  // every octant; round the endpoints to pixels first; same colour rule as DDA. Clip first:
-  // clip_line(line, guard_band(width, height)). Replace the two placeholder calls below.
+  // TODO(01.2): Bresenham's integer loop, every octant: draw_line_bresenham in contracts/dda_lines.h.
   plot_endpoint(line.start, framebuffer);
   plot_endpoint(line.end, framebuffer);
 }

@@ -1,8 +1,8 @@
-// 01.1 — DDA lines. Your code goes here; see framework/modules/dda_lines.h for the contract.
+// 01.1 — DDA lines. Your code goes here; see framework/contracts/dda_lines.h for the contract.
 #include <cmath>
 
+#include "contracts/dda_lines.h"
 #include "geometry/clip.h"
-#include "modules/dda_lines.h"
 
 namespace gfxlab::dda_lines {
 
@@ -18,9 +18,7 @@ void plot_endpoint(const LineVertex& v, Framebuffer& framebuffer) {
 }  // namespace
 
 void draw_line_dda(const Line& line, Framebuffer& framebuffer) {
-  // TODO(01.1): the DDA loop of the notes, for every octant (swap x/y for steep lines, swap the
-  // endpoints for right-to-left lines), colours interpolated along the major axis. Clip first:
-  // clip_line(line, guard_band(width, height)). Replace the two placeholder calls below.
+  // TODO(01.1): the DDA loop of the notes, every octant: draw_line_dda in contracts/dda_lines.h.
   plot_endpoint(line.start, framebuffer);
   plot_endpoint(line.end, framebuffer);
 }

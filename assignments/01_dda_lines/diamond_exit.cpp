@@ -1,8 +1,8 @@
-// 01.3 — GL's diamond-exit rule. Your code goes here; see framework/modules/dda_lines.h for the contract.
+// 01.3 — GL's diamond-exit rule. Your code goes here; see framework/contracts/dda_lines.h for the contract.
 #include <cmath>
 
+#include "contracts/dda_lines.h"
 #include "geometry/clip.h"
-#include "modules/dda_lines.h"
 
 namespace gfxlab::dda_lines {
 
@@ -18,10 +18,7 @@ void plot_endpoint(const LineVertex& v, Framebuffer& framebuffer) {
 }  // namespace
 
 void draw_line_diamond_exit(const Line& line, Framebuffer& framebuffer) {
-  // TODO(01.3): step 1, the diamond-exit decisions for the start's and the end's pixel; step 2, the
-  // one-pixel-thick parallelogram with its ends moved to honour them; step 3, snap its corners to
-  // 1/256 pixel and fill it with four edge functions and the fill rule. Clip first. Replace the two
-  // placeholder calls below.
+  // TODO(01.3): GL's diamond-exit rule, steps 1-3 of draw_line_diamond_exit in contracts/dda_lines.h.
   plot_endpoint(line.start, framebuffer);
   plot_endpoint(line.end, framebuffer);
 }

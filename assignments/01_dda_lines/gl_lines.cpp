@@ -1,18 +1,14 @@
-// 01.4 — The GL version. Your code goes here; see framework/modules/dda_lines.h for the contract.
+// 01.4 — The GL version. Your code goes here; see framework/contracts/dda_lines.h for the contract.
 #include <glad/gl.h>
 
 #include <cmath>
 
-#include "modules/dda_lines.h"
+#include "contracts/dda_lines.h"
 
 namespace gfxlab::dda_lines {
 
 void draw_lines_gl(const std::vector<Line>& lines) {
-  // TODO(01.4): create a vertex array object and a vertex buffer, upload two vertices per line
-  // (position as attribute 0, colour as attribute 1), describe both attributes with
-  // glVertexAttribPointer, draw with glDrawArrays(GL_LINES, ...), and delete what you created.
-  //
-  // Placeholder so the stub shows something: a 1x1 scissored clear at each endpoint.
+  // TODO(01.4): the lines from a vertex buffer with GL_LINES; placeholder: a 1x1 clear per endpoint.
   glEnable(GL_SCISSOR_TEST);
   for (const Line& line : lines) {
     for (const LineVertex& v : {line.start, line.end}) {

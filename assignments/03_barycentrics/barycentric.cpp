@@ -1,6 +1,6 @@
 // 03.1, 03.2 and 03.3 — Barycentric coordinates, interpolation and perspective correction. Your code
-// goes here; see framework/modules/barycentrics.h for the contract.
-#include "modules/barycentrics.h"
+// goes here; see framework/contracts/barycentrics.h for the contract.
+#include "contracts/barycentrics.h"
 
 namespace gfxlab::barycentrics {
 
@@ -10,22 +10,21 @@ namespace {
 }  // namespace
 
 glm::dvec3 barycentric_from_edges(const std::array<std::int64_t, 3>& edges, std::int64_t twice_area) {
-  // TODO(03.1): l_i = edges[i] / twice_area, in double precision.
+  // TODO(03.1): the area ratios, as contracts/barycentrics.h says for barycentric_from_edges.
   (void)edges;
   (void)twice_area;
   return glm::dvec3(1, 0, 0);
 }
 
 glm::dvec3 barycentric(const triangles::TriangleSetup& setup, FixedPoint p) {
-  // TODO(03.1): the three edge values of `p` (02's edge_function; edge i runs from corner i+1 to
-  // corner i+2 of setup.triangle), then barycentric_from_edges.
+  // TODO(03.1): the three edge values of `p` with 02's edge_function, then barycentric_from_edges.
   (void)setup;
   (void)p;
   return glm::dvec3(1, 0, 0);
 }
 
 glm::dvec3 perspective_correct(glm::dvec3 lambda, glm::dvec3 inv_w) {
-  // TODO(03.3): weigh each l_i by 1 / w_i and divide by the sum of the weights.
+  // TODO(03.3): perspective correction, as contracts/barycentrics.h says for perspective_correct.
   (void)inv_w;
   return lambda;
 }

@@ -1,6 +1,6 @@
 // 03.4 — Clipping against one plane in homogeneous clip space. Your code goes here; see
-// framework/modules/barycentrics.h for the contract.
-#include "modules/barycentrics.h"
+// framework/contracts/barycentrics.h for the contract.
+#include "contracts/barycentrics.h"
 
 namespace gfxlab::barycentrics {
 
@@ -10,10 +10,7 @@ namespace {
 }  // namespace
 
 ClipPolygon clip_polygon(const ClipPolygon& polygon, glm::vec4 plane) {
-  // TODO(03.4): Sutherland–Hodgman against one plane: walk the edges (v, next), keep the corners
-  // with dot(plane, position) >= 0, and add the crossing point of every edge whose corners lie on
-  // different sides (position, colour and uv interpolated linearly in clip space).
-  // Placeholder: the polygon unchanged (wrong for every polygon that crosses the plane).
+  // TODO(03.4): Sutherland–Hodgman against one plane (contracts/barycentrics.h); placeholder: the input.
   (void)plane;
   return polygon;
 }

@@ -1,8 +1,8 @@
 // 03.2 + 03.3 — A triangle with interpolated colours. Your code goes here; see
-// framework/modules/barycentrics.h for the contract.
+// framework/contracts/barycentrics.h for the contract.
 #include <cmath>
 
-#include "modules/barycentrics.h"
+#include "contracts/barycentrics.h"
 
 namespace gfxlab::barycentrics {
 
@@ -20,13 +20,8 @@ void plot_corner(const WindowVertex& v, Framebuffer& framebuffer) {
 }  // namespace
 
 void draw_triangle(const WindowTriangle& triangle, Interpolation mode, Framebuffer& framebuffer) {
-  // TODO(03.2): snap the corners with to_fixed, prepare with triangles::setup_triangle, walk its box
-  // with incremental edge values (as in 02's draw_triangle, one sample at the pixel centre), and
-  // write every covered pixel's colour: barycentric_from_edges (03.1), then interpolate (03.2).
-  // Mind setup.was_clockwise: the setup's corners 1 and 2 are then the given corners 2 and 1.
-  // TODO(03.3): when mode is Interpolation::Perspective, correct the weights with perspective_correct
-  // and the corners' inv_w before interpolating.
-  // Placeholder: the three corner pixels only.
+  // TODO(03.2): 02's setup and edge walk, a colour per covered pixel, as contracts/barycentrics.h says.
+  // TODO(03.3): in Perspective mode, correct the weights with perspective_correct; placeholder: corners.
   (void)mode;
   for (const WindowVertex& v : triangle.corners) plot_corner(v, framebuffer);
 }

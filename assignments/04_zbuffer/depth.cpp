@@ -1,8 +1,8 @@
 // 04.1, 04.2 and 04.4 — Depth storage, the depth test and the depth clear. Your code goes here; see
-// framework/modules/zbuffer.h for the contract.
+// framework/contracts/zbuffer.h for the contract.
 #include <cmath>
 
-#include "modules/zbuffer.h"
+#include "contracts/zbuffer.h"
 
 namespace gfxlab::zbuffer {
 
@@ -12,21 +12,19 @@ namespace {
 }  // namespace
 
 float quantize_depth(float z, DepthFormat format) {
-  // TODO(04.4): NaN is stored as the format's far value; clamp to [0, 1]; the fixed-point formats
-  // round to the nearest of 2^n - 1 steps (compute in double: a float cannot hold z * (2^24 - 1)
-  // exactly); the float formats keep z. Replace the placeholder below.
+  // TODO(04.4): quantize_depth of contracts/zbuffer.h, in double (a float cannot hold z (2^24 - 1)).
   (void)format;
   return z;
 }
 
 bool depth_test(float incoming, float stored, DepthCompare compare) {
-  // TODO(04.1): true when `incoming <op> stored` holds, for each of the eight comparisons.
+  // TODO(04.1): the depth test for each of the eight comparisons, as contracts/zbuffer.h says.
   (void)incoming, (void)stored, (void)compare;
   return true;
 }
 
 float clear_depth_value(DepthFormat format) {
-  // TODO(04.2): the far plane's depth: 1 for the standard formats, 0 for reversed Z.
+  // TODO(04.2): the far plane's depth, as contracts/zbuffer.h says for clear_depth_value.
   (void)format;
   return 1.0f;
 }

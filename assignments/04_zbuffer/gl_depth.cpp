@@ -1,8 +1,8 @@
-// 04.5 — The GL version's depth state. Your code goes here; see framework/modules/zbuffer.h for the
+// 04.5 — The GL version's depth state. Your code goes here; see framework/contracts/zbuffer.h for the
 // contract.
 #include <glad/gl.h>
 
-#include "modules/zbuffer.h"
+#include "contracts/zbuffer.h"
 
 namespace gfxlab::zbuffer {
 
@@ -11,10 +11,7 @@ namespace {
 }  // namespace
 
 void set_depth_state_gl(const DepthState& state) {
-  // TODO(04.5): glClipControl (GL_ZERO_TO_ONE for reversed Z, else GL_NEGATIVE_ONE_TO_ONE),
-  // glEnable(GL_DEPTH_TEST), glClearDepth with the format's far value and glClear(GL_DEPTH_BUFFER_BIT)
-  // (glClear writes depth only while glDepthMask is GL_TRUE), glDepthFunc(state.compare as GL's enum),
-  // glDepthMask(state.write). The framework left the depth test off.
+  // TODO(04.5): GL's depth state (contracts/zbuffer.h); glClear writes depth only while glDepthMask is on.
   (void)state;
 }
 

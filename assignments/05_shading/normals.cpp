@@ -1,24 +1,22 @@
 // 05.5 — Normals for the three shading modes: the normal matrix (the inverse transpose of the
 // model's upper 3x3) and the face normal of flat shading. Your code goes here; see
-// framework/modules/shading.h for the contract.
+// framework/contracts/shading.h for the contract.
 #include <cmath>
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "modules/shading.h"
+#include "contracts/shading.h"
 
 namespace gfxlab::shading {
 
 glm::mat3 normal_matrix(const glm::mat4& model) {
-  // TODO(05.5): the inverse transpose of the upper 3x3 of `model`; the zero matrix when its
-  // determinant is 0 or not finite. The placeholder (the upper 3x3 itself) is wrong under
-  // non-uniform scale.
+  // TODO(05.5): the normal matrix (contracts/shading.h); the upper-3x3 placeholder fails non-uniform scale.
   return glm::mat3(model);
 }
 
 glm::vec3 face_normal(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
-  // TODO(05.5): safe_normalize(cross(b - a, c - a)); zero for a degenerate triangle.
+  // TODO(05.5): the unit face normal, as contracts/shading.h says for face_normal.
   (void)a, (void)b, (void)c;
   return glm::vec3(0.0f);
 }

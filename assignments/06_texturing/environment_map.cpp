@@ -1,29 +1,28 @@
 // 06.6 — Environment mapping: the reflection vector and the cube map lookup. Contract:
-// framework/modules/texturing.h.
+// framework/contracts/texturing.h.
 #include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
 
-#include "modules/texturing.h"
+#include "contracts/texturing.h"
 
 namespace gfxlab::texturing {
 
 glm::vec3 reflect_direction(glm::vec3 incident, glm::vec3 normal) {
-  // TODO(06.6): R = I - 2 (N . I) N with N the normalised normal; a zero normal gives I back.
+  // TODO(06.6): the mirror direction, as contracts/texturing.h says for reflect_direction.
   (void)normal;
   return incident;
 }
 
 CubeCoordinate cube_coordinate(glm::vec3 direction) {
-  // TODO(06.6): the major axis (ties: x, then y, then z) picks the face; (sc, tc, ma) from the GL spec's
-  // table 8.19 give s = (sc / |ma| + 1) / 2, t = (tc / |ma| + 1) / 2.
+  // TODO(06.6): the face and (s, t) of table 8.19, as contracts/texturing.h says for cube_coordinate.
   (void)direction;
   return {};
 }
 
 Color sample_cube(const std::array<Image, 6>& faces, glm::vec3 direction) {
-  // TODO(06.6): cube_coordinate, then sample_bilinear with clamp_to_edge on that face.
+  // TODO(06.6): cube_coordinate, then bilinear on that face, as contracts/texturing.h says.
   (void)faces, (void)direction;
   return Color(0, 0, 0, 1);
 }

@@ -1,26 +1,25 @@
-// 06.3 — Wrap modes, nearest and bilinear sampling. Contract: framework/modules/texturing.h.
+// 06.3 — Wrap modes, nearest and bilinear sampling. Contract: framework/contracts/texturing.h.
 #include <algorithm>
 #include <cmath>
 
-#include "modules/texturing.h"
+#include "contracts/texturing.h"
 
 namespace gfxlab::texturing {
 
 int wrap_texel(double texel, int size, WrapMode mode) {
-  // TODO(06.3): repeat, clamp_to_edge and mirrored_repeat on an integer texel coordinate (GL spec table
-  // 8.20). Use std::fmod on the double (never convert a huge texel to int first); NaN gives 0.
+  // TODO(06.3): the wrap modes in double with std::fmod, as contracts/texturing.h says for wrap_texel.
   (void)texel, (void)size, (void)mode;
   return 0;
 }
 
 Color sample_nearest(const Image& texture, glm::vec2 uv, WrapMode wrap) {
-  // TODO(06.3): the texel (wrap(floor(u W)), wrap(floor(v H))); a NaN or infinite component is read as 0.
+  // TODO(06.3): nearest sampling, as contracts/texturing.h says for sample_nearest.
   (void)texture, (void)uv, (void)wrap;
   return Color(1, 0, 1, 1);  // magenta: not sampled yet
 }
 
 Color sample_bilinear(const Image& texture, glm::vec2 uv, WrapMode wrap) {
-  // TODO(06.3): u' = u W - 1/2, i0 = floor(u'), alpha = u' - i0 (likewise v); mix the four wrapped texels.
+  // TODO(06.3): bilinear sampling, as contracts/texturing.h says for sample_bilinear.
   (void)texture, (void)uv, (void)wrap;
   return Color(1, 0, 1, 1);
 }

@@ -1,6 +1,6 @@
 #version 330 core
 // Module 06 — the GL version's fragment shader (your file). Inputs and uniforms:
-// framework/modules/texturing.h. The framework sets the textures' filter and wrap modes.
+// framework/contracts/texturing.h. The framework sets the textures' filter and wrap modes.
 
 in vec3 v_object;
 in vec2 v_uv;
@@ -22,11 +22,8 @@ uniform vec3 u_eye;
 layout(location = 0) out vec4 o_color;
 
 void main() {
-  // TODO(06.1): when u_has_texture, compute the uv (the mesh's, or 06.1's projection of v_object as in
-  // your C++; the atlas cell gl_PrimitiveID / 2 when u_atlas.x > 0), scale it by u_uv_scale and multiply
-  // the colour by texture(u_texture, uv).
+  // TODO(06.1): with u_has_texture, kd * texel at uv (06.1's, atlas cell gl_PrimitiveID / 2, * u_uv_scale).
   // TODO(06.2): use the noperspective inputs when u_screen_space is set.
-  // TODO(06.6): when u_has_environment, mix in texture(u_environment, R) by u_reflectivity, with R the
-  // reflection of the view direction normalize(v_world - u_eye) about the normal (a zero normal: R = I).
+  // TODO(06.6): mix env(R) in by u_reflectivity, R = reflect_direction(normalize(v_world - u_eye), N).
   o_color = vec4(v_color.rgb, 1.0);  // the vertex colour alone: untextured
 }

@@ -1,5 +1,5 @@
 #version 330 core
-// Module 06 — the GL version's vertex shader (your file). Inputs: framework/modules/texturing.h.
+// Module 06 — the GL version's vertex shader (your file). Inputs: framework/contracts/texturing.h.
 
 layout(location = 0) in vec4 a_clip;    // the framework's clip position (pipeline viewport)
 layout(location = 1) in vec3 a_object;  // object-space position
@@ -10,8 +10,7 @@ layout(location = 5) in vec4 a_color;   // the vertex colour kd
 
 out vec3 v_object;
 out vec2 v_uv;
-// TODO(06.2): also pass the object position and uv with the noperspective qualifier, so that the
-// fragment shader can pick screen-space interpolation when u_screen_space is set.
+// TODO(06.2): also pass the object position and uv `noperspective`, for u_screen_space.
 out vec3 v_normal;
 out vec3 v_world;
 out vec4 v_color;

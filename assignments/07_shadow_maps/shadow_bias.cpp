@@ -1,12 +1,12 @@
 // 07.3 — The cures for shadow acne: constant bias, slope-scaled bias and normal offset. Your code
-// goes here; see framework/modules/shadow_maps.h for the contract.
+// goes here; see framework/contracts/shadow_maps.h for the contract.
 #include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "modules/shadow_maps.h"
+#include "contracts/shadow_maps.h"
 
 namespace gfxlab::shadow_maps {
 
@@ -15,16 +15,13 @@ namespace {
 }  // namespace
 
 float shadow_bias(BiasMode mode, float amount, float n_dot_l) {
-  // TODO(07.3): None and NormalOffset 0; Constant amount; SlopeScaled amount * clamp(tan(theta), 1,
-  // kMaxSlopeScale) with cos(theta) = n_dot_l (n_dot_l <= 0 or NaN: kMaxSlopeScale). Replace the
-  // placeholder below.
+  // TODO(07.3): the depth bias of each mode, as contracts/shadow_maps.h says for shadow_bias.
   (void)mode, (void)amount, (void)n_dot_l;
   return 0.0f;
 }
 
 float texel_world_size(const Light& light, const ShadowBounds& bounds, glm::vec3 p, int size) {
-  // TODO(07.3): directional 2 r / size; spot 2 max(dot(p - position, direction), shadow_near) tan(h)
-  // / size; other lights and size < 1: 0. Replace the placeholder below.
+  // TODO(07.3): a texel's world size at p, as contracts/shadow_maps.h says for texel_world_size.
   (void)light, (void)bounds, (void)p, (void)size;
   return 0.0f;
 }

@@ -1,5 +1,5 @@
 #version 330 core
-// Module 07 — the GL version's fragment shader (student file); see framework/modules/shadow_maps.h.
+// Module 07 — the GL version's fragment shader (student file); see framework/contracts/shadow_maps.h.
 // The lighting model of module 05 is given below (Blinn-Phong); the shadow part is yours (07.6):
 // for each light with a shadow map, the light-space transform, the bias (or normal offset), the
 // border rule and PCF, read with texelFetch (a manual compare), as the CPU version does.
@@ -25,14 +25,14 @@ uniform vec3 u_light_direction[MAX_LIGHTS];  // unit, the way the light travels
 uniform float u_light_inner_degrees[MAX_LIGHTS];
 uniform float u_light_outer_degrees[MAX_LIGHTS];
 
-// v / |v|, or zero for a zero-length, NaN or infinite v.
+// safe_normalize, as contracts/shading.h says.
 vec3 safe_normalize(vec3 v) {
   float len2 = dot(v, v);
   if (!(len2 > 1e-30) || !(len2 < 3.0e38)) return vec3(0.0);
   return v / sqrt(len2);
 }
 
-// x^s with x^0 = 1, also for x = 0 (pow(0, 0) is undefined in GLSL).
+// x^s with the shininess-0 rule of contracts/shading.h (phong_specular, blinn_phong_specular).
 float specular_power(float x, float shininess) {
   return shininess == 0.0 ? 1.0 : pow(x, shininess);
 }
@@ -88,7 +88,7 @@ float output_channel(float c) {
   return c > 0.0 ? (c < 1.0 ? c : 1.0) : 0.0;
 }
 
-// 05.3 The colour of a surface point: ambient + diffuse + specular over all lights, clamped to [0, 1].
+// 05.3 shade_point of contracts/shading.h, each light's radiance times its visibility.
 vec3 shade_point(vec3 position, vec3 normal, vec3 kd, float visibility[MAX_LIGHTS]) {
   vec3 ka = u_has_ambient ? u_ka : kd;
   vec3 n = safe_normalize(normal);
@@ -109,7 +109,7 @@ vec3 shade_point(vec3 position, vec3 normal, vec3 kd, float visibility[MAX_LIGHT
 }
 // ---- end of the lighting model
 
-// ---- The shadow maps (07.6). Uniforms and defines as in framework/modules/shadow_maps.h.
+// ---- The shadow maps (07.6). Uniforms and defines as in framework/contracts/shadow_maps.h.
 const float kMaxSlopeScale = 10.0;
 
 uniform int u_light_shadow[MAX_LIGHTS];  // the light's shadow map, -1 for none
@@ -133,12 +133,7 @@ void main() {
   float visibility[MAX_LIGHTS];
   for (int i = 0; i < MAX_LIGHTS; ++i) visibility[i] = 1.0;
   float first = 1.0;  // the first shadow map's light (VIEW 1)
-  // TODO(07.6): for each light i with u_light_shadow[i] == j >= 0 (j < SHADOW_MAPS; index the
-  // samplers with a constant: u_shadow_map[0], u_shadow_map[1]), set visibility[i] as the CPU's
-  // shadow_visibility does: the bias of BIAS_MODE (or the normal offset), the light-space transform
-  // with u_shadow_matrix[j], the border rule (outside the frustum, NaN: lit; taps outside the map
-  // read depth 1) and PCF over (2 PCF_RADIUS + 1)^2 texels read with texelFetch. Put `first` = the
-  // visibility of map 0's light. The placeholder lights everything.
+  // TODO(07.6): visibility[i] of each mapped light as shadow_visibility does; `first`: map 0's light.
 #if VIEW == 1
   frag_color = vec4(vec3(first), 1.0);
 #else

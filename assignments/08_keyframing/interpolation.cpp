@@ -1,22 +1,22 @@
 // 08.2, 08.3, 08.5 — Step, linear, cubic Hermite (glTF's CUBICSPLINE), Catmull-Rom (uniform and
-// centripetal) and ease-in/out. Your code goes here; see framework/modules/keyframing.h.
+// centripetal) and ease-in/out. Your code goes here; see framework/contracts/keyframing.h.
 #include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
 
-#include "modules/keyframing.h"
+#include "contracts/keyframing.h"
 
 namespace gfxlab::keyframing {
 
 glm::vec4 interpolate_step(glm::vec4 a, glm::vec4 b, float u) {
-  // TODO(08.2): a for u < 1, b at u >= 1. The placeholder always gives a.
+  // TODO(08.2): STEP, as contracts/keyframing.h says for interpolate_step; the placeholder gives a.
   (void)b, (void)u;
   return a;
 }
 
 glm::vec4 interpolate_linear(glm::vec4 a, glm::vec4 b, float u) {
-  // TODO(08.2): (1 - u) a + u b. The placeholder always gives a.
+  // TODO(08.2): LINEAR, (1 - u) a + u b. The placeholder always gives a.
   (void)b, (void)u;
   return a;
 }
@@ -35,14 +35,13 @@ glm::vec4 cubic_spline(glm::vec4 p0, glm::vec4 out_tangent0, glm::vec4 p1, glm::
 }
 
 glm::vec4 catmull_rom(glm::vec4 p0, glm::vec4 p1, glm::vec4 p2, glm::vec4 p3, float u, float alpha) {
-  // TODO(08.3): knot spacings d_i = |p_{i+1} - p_i|^alpha (the coincident-point rules), the tangents
-  // m1, m2 of keyframing.h, then hermite(p1, m1, p2, m2, u). The placeholder gives p1.
+  // TODO(08.3): Catmull-Rom as a Hermite segment (contracts/keyframing.h); the placeholder gives p1.
   (void)p0, (void)p2, (void)p3, (void)u, (void)alpha;
   return p1;
 }
 
 float ease_in_out(float u) {
-  // TODO(08.5): smoothstep of u clamped to [0, 1]. The placeholder leaves u as it is.
+  // TODO(08.5): the smoothstep of u, as contracts/keyframing.h says. The placeholder leaves u as it is.
   return u;
 }
 

@@ -1,5 +1,5 @@
 #version 330 core
-// Module 08 — the GL version's fragment shader (your file); see framework/modules/keyframing.h.
+// Module 08 — the GL version's fragment shader (your file); see framework/contracts/keyframing.h.
 // The fixed lighting is given (not a task); with POSE_PASS the framework's pose values pass through.
 layout(location = 0) out vec4 frag_color;
 

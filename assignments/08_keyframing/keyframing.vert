@@ -1,5 +1,5 @@
 #version 330 core
-// Module 08 — the GL version's vertex shader (your file); see framework/modules/keyframing.h.
+// Module 08 — the GL version's vertex shader (your file); see framework/contracts/keyframing.h.
 // It evaluates the node's tracks at u_time (the same rules as the C++ 08.1-08.6) and composes the
 // world matrix of node u_node from its chain of ancestors.
 
@@ -49,7 +49,7 @@ vec4 hermite(vec4 p0, vec4 m0, vec4 p1, vec4 m1, float u) {
   return p0;
 }
 
-// d^alpha with 0^0 = 1 (GLSL's pow(0, 0) is undefined).
+// d^alpha with catmull_rom's 0^0 rule (contracts/keyframing.h); GLSL's pow(0, 0) is undefined.
 float knot(vec4 d, float alpha) {
   return alpha == 0.0 ? 1.0 : pow(length(d), alpha);
 }
@@ -60,19 +60,19 @@ vec4 catmull_rom(vec4 p0, vec4 p1, vec4 p2, vec4 p3, float u, float alpha) {
   return p1;
 }
 
-// 08.7 (08.4) q / |q|; the identity for the zero or a non-finite quaternion.
+// 08.7 (08.4) q / |q|, as normalize_quaternion in contracts/keyframing.h.
 vec4 normalize_quaternion(vec4 q) {
   // TODO(08.7): as 08.4's normalize_quaternion. The placeholder returns q.
   return q;
 }
 
-// 08.7 (08.4) Slerp along the shortest path, normalised lerp for nearly parallel keys.
+// 08.7 (08.4) Slerp along the shortest path, as slerp in contracts/keyframing.h.
 vec4 slerp(vec4 a, vec4 b, float u) {
   // TODO(08.7): as 08.4's slerp. The placeholder gives a.
   return a;
 }
 
-// 08.7 (08.5) Smoothstep easing of u clamped to [0, 1].
+// 08.7 (08.5) Ease-in/out, as ease_in_out in contracts/keyframing.h.
 float ease_in_out(float u) {
   // TODO(08.7): as 08.5's ease_in_out. The placeholder leaves u.
   return u;
@@ -84,8 +84,7 @@ vec4 same_hemisphere(vec4 v, vec4 reference) {
 
 // 08.7 The track in `row` at time t (sample_track's rules).
 vec4 sample_track(int row, float t) {
-  // TODO(08.7): as 08.6's sample_track: the header texel (n, interpolation, easing, path), u_override,
-  // find_key_interval, easing, the method; normalise rotations. The placeholder is the first key.
+  // TODO(08.7): as 08.6's sample_track, from the header texel and u_override. The placeholder is key 0.
   return key_value(row, 0);
 }
 
@@ -97,27 +96,24 @@ mat4 rotation_matrix(vec4 q) {
 
 // 08.7 The node's local matrix T * R * S at time t (its tracks, or its rest pose).
 mat4 node_local(int node, float t) {
-  // TODO(08.7): T * R * S from the node's tracks (u_node_tracks) or its rest pose. The placeholder is
-  // the identity.
+  // TODO(08.7): T * R * S from the node's tracks (u_node_tracks) or rest pose; placeholder: identity.
   return mat4(1.0);
 }
 
 // 08.7 The world matrix of `node` at time t: the product of the locals from the root down.
 mat4 node_world(int node, float t) {
-  // TODO(08.7): the product of node_local from the root down to `node` (follow u_parent; stop after
-  // MAX_NODES steps). The placeholder is the identity: nothing moves.
+  // TODO(08.7): node_local from the root down via u_parent (<= MAX_NODES steps); placeholder: identity.
   return mat4(1.0);
 }
 
 // 08.7 The node's colour track at time t; false when it has none.
 bool node_color(int node, float t, out vec4 color) {
-  // TODO(08.7): the colour track (row u_node_tracks[node].w) at t; false when there is none. The
-  // placeholder says there is none.
+  // TODO(08.7): the colour track (row u_node_tracks[node].w) at t, false without one; placeholder: none.
   color = vec4(1.0);
   return false;
 }
 
-// The inverse transpose of m; zero when m is singular or not finite.
+// normal_matrix of contracts/keyframing.h, on a mat3 (given).
 mat3 normal_matrix(mat3 m) {
   float det = determinant(m);
   if (det == 0.0 || isinf(det) || isnan(det)) return mat3(0.0);

@@ -1,19 +1,17 @@
 // 08.6 — Sampling a track and evaluating the scene graph at time t: local T * R * S matrices,
 // world matrices composed from the root, normals by the inverse transpose. Your code goes here;
-// see framework/modules/keyframing.h.
+// see framework/contracts/keyframing.h.
 #include <cmath>
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "modules/keyframing.h"
+#include "contracts/keyframing.h"
 
 namespace gfxlab::keyframing {
 
 glm::vec4 sample_track(const Track& track, float t, std::optional<Interpolation> method) {
-  // TODO(08.6): find_key_interval, easing, then the method (the track's own unless `method` is
-  // given): step, linear / slerp, cubic_spline, catmull_rom with the end rules; normalise rotations.
-  // The placeholder is the first key's value.
+  // TODO(08.6): the value at t, as contracts/keyframing.h says for sample_track; placeholder: key 0.
   (void)t, (void)method;
   return track.values.front();
 }
@@ -31,15 +29,12 @@ glm::mat4 local_matrix(glm::vec3 translation, glm::vec4 rotation, glm::vec3 scal
 }
 
 glm::mat3 normal_matrix(const glm::mat4& world) {
-  // TODO(08.6): the inverse transpose of the upper 3x3; zero when singular or not finite. The
-  // placeholder (the upper 3x3 itself) is wrong under non-uniform scale.
+  // TODO(08.6): the normal matrix of contracts/keyframing.h; placeholder: the upper 3x3 (wrong).
   return glm::mat3(world);
 }
 
 Pose evaluate_pose(const Animation& animation, float t, std::optional<Interpolation> method) {
-  // TODO(08.6): each node's rest T, R, S replaced by its tracks (sample_track), local_matrix, world
-  // = parent's world * local, normal_matrix(world), the colour track. The placeholder is one
-  // identity pose per node (nothing moves).
+  // TODO(08.6): the pose at t, as contracts/keyframing.h says for evaluate_pose; placeholder: identity.
   (void)t, (void)method;
   Pose pose;
   pose.nodes.resize(animation.nodes.size());

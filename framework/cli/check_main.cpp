@@ -1,6 +1,6 @@
 // gfxlab-check: the check runner. The only binary that holds student code and is run for grading,
 // always by the grader (gfxlab-grade), in its sandbox; it holds no judge and no expected value
-// (module/check.h). It runs one check and sends the artifact to the grader on file descriptor 3.
+// (module_api/check.h). It runs one check and sends the artifact to the grader on file descriptor 3.
 //
 //   gfxlab-check CHECK-NAME [INPUT=VALUE]...   run one check (inputs: numbers the grader passes)
 //   gfxlab-check --probe                       exit 0: the grader's test that the sandbox can run it
@@ -11,6 +11,7 @@
 #include <string>
 
 #include "grade/check_runner.h"
+#include "modules/registry.h"
 
 int main(int argc, char** argv) {
   if (argc == 2 && std::string(argv[1]) == "--probe") return 0;
@@ -30,5 +31,5 @@ int main(int argc, char** argv) {
     }
     inputs[assignment.substr(0, eq)] = value;
   }
-  return gfxlab::produce_check(argv[1], inputs, 3);
+  return gfxlab::produce_check(gfxlab::module_registry(), argv[1], inputs, 3);
 }

@@ -15,16 +15,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/handout.h"
 #include "core/errors.h"
 #include "core/paths.h"
 #include "core/timing.h"
 #include "grade/check_runner.h"
-#include "grade/handout.h"
 #include "image/compare.h"
-#include "module/implementation.h"
-#include "module/render.h"
-#include "module/sweep.h"
-#include "modules/check_lists.h"
+#include "module_api/implementation.h"
+#include "module_api/render.h"
+#include "module_api/sweep.h"
 #include "modules/registry.h"
 #include "viewer/viewer.h"
 
@@ -425,7 +424,8 @@ int run_sweep_command(const SweepCliOptions& o, std::ostream& out, std::ostream&
 /// `gfxlab grade --update-golden [--modules ..] [--backend ..]`: the one grading job that stays in this
 /// binary, since it renders with the linked reference solutions.
 int run_update_golden(const std::string& modules, const std::string& backend, std::ostream& out) {
-  for (const fs::path& path : update_goldens(module_numbers(modules), backend))
+  for (const fs::path& path :
+       update_goldens(module_registry(), module_numbers(module_registry(), modules), backend))
     out << "wrote " << path.string() << "\n";
   return 0;
 }
@@ -507,7 +507,7 @@ int run_view(ViewCliOptions o, std::ostream& out, std::ostream& err) {
       throw UsageError("--inspect: expected X,Y (an image pixel), got '" + o.inspect + "'");
   }
   o.viewer.grid = !o.no_grid;
-  return run_viewer(o.viewer, out, err);
+  return run_viewer(module_registry(), o.viewer, out, err);
 }
 
 }  // namespace

@@ -10,7 +10,7 @@
 #include "core/paths.h"
 #include "grade/grader.h"
 #include "grade/report.h"
-#include "modules/check_lists.h"
+#include "modules/registry.h"
 
 namespace {
 
@@ -30,7 +30,8 @@ struct Options {
 
 gfxlab::GradeOptions to_grade_options(const Options& o) {
   gfxlab::GradeOptions g;
-  g.modules = gfxlab::module_numbers(o.modules);  // "1" -> "01"; unknown: UsageError
+  g.modules =
+      gfxlab::module_numbers(gfxlab::module_registry(), o.modules);  // "1" -> "01"; unknown: UsageError
   g.backend = o.backend;
   g.timeout_seconds = o.timeout;
   g.jobs = o.jobs;
@@ -51,16 +52,16 @@ gfxlab::GradeOptions to_grade_options(const Options& o) {
 
 int grade(const Options& o) {
   const gfxlab::GradeOptions options = to_grade_options(o);
-  const std::vector<gfxlab::Check> checks = gfxlab::select_checks(options);
+  const std::vector<gfxlab::Check> checks = gfxlab::select_checks(gfxlab::module_registry(), options);
   std::cout << "grading " << checks.size() << " checks (runner " << options.runner.string() << ", backend "
             << o.backend << ", " << o.jobs << " job" << (o.jobs == 1 ? "" : "s") << ", " << o.timeout
             << " s per check)\n";
   const gfxlab::GradeRun run = gfxlab::grade(checks, options, std::cout);
   std::cout << "\n";
-  gfxlab::print_summary(run, std::cout);
+  gfxlab::print_summary(run, gfxlab::module_registry(), std::cout);
   const fs::path dir = o.out_dir;
-  gfxlab::write_results_json(dir / "results.json", run);
-  gfxlab::write_report_html(dir / "report.html", run);
+  gfxlab::write_results_json(dir / "results.json", run, gfxlab::module_registry());
+  gfxlab::write_report_html(dir / "report.html", run, gfxlab::module_registry());
   std::cout << "wrote " << (dir / "results.json").string() << " and " << (dir / "report.html").string()
             << "\n";
   return 0;

@@ -18,17 +18,27 @@ bool is_identifier(const std::string& name) {
   return true;
 }
 
-/// Inserts `#define NAME VALUE` lines right after the #version line, followed by a `#line` so the
-/// compiler still reports the file's own line numbers. Without a #version line they go first.
+/// Prelude i's lines are numbered from (i + 1) * kPreludeLines + 1, so a message's line number alone
+/// says whose line it is (Mesa does not report `#line`'s source-string number for every message).
+constexpr int kPreludeLines = 100000;
+
+/// Inserts `#define NAME VALUE` lines right after the #version line, then each prelude (its lines
+/// numbered as kPreludeLines says), then a `#line` so the compiler still reports the file's own line
+/// numbers. Without a #version line they go first.
 std::string insert_defines(const std::string& name, const std::string& source,
-                           const std::map<std::string, std::string>& defines) {
-  if (defines.empty()) return source;
+                           const std::map<std::string, std::string>& defines,
+                           const std::vector<ShaderSource>& preludes) {
+  if (defines.empty() && preludes.empty()) return source;
   std::string block;
   for (const auto& [define, value] : defines) {
     if (!is_identifier(define)) throw ShaderError(name + ": bad define name '" + define + "'");
     if (value.find_first_of("\r\n") != std::string::npos)
       throw ShaderError(name + ": the value of define " + define + " spans lines");
     block += "#define " + define + (value.empty() ? "" : " " + value) + "\n";
+  }
+  for (std::size_t i = 0; i < preludes.size(); ++i) {
+    block += "#line " + std::to_string(static_cast<int>(i + 1) * kPreludeLines + 1) + "\n" + preludes[i].text;
+    if (!preludes[i].text.empty() && preludes[i].text.back() != '\n') block += "\n";
   }
 
   // Find the #version line: the first line whose first non-blank text is "#version".
@@ -52,7 +62,9 @@ std::string insert_defines(const std::string& name, const std::string& source,
 }
 
 /// Compiles one shader stage; on failure returns 0 and appends the formatted log to `errors`.
-GLuint compile_stage(GLenum stage, const std::string& name, const std::string& source, std::string& errors) {
+GLuint compile_stage(GLenum stage, const std::vector<std::string>& names, const std::string& source,
+                     std::string& errors) {
+  const std::string& name = names.front();
   const GLuint shader = glCreateShader(stage);
   const char* text = source.c_str();
   const auto length = static_cast<GLint>(source.size());
@@ -67,7 +79,7 @@ GLuint compile_stage(GLenum stage, const std::string& name, const std::string& s
   std::string log(static_cast<std::size_t>(log_length > 0 ? log_length : 0), '\0');
   if (log_length > 0) glGetShaderInfoLog(shader, log_length, nullptr, log.data());
   glDeleteShader(shader);
-  std::string formatted = format_shader_log(name, log.c_str());
+  std::string formatted = format_shader_log(names, log.c_str());
   if (formatted.empty()) formatted = name + ": compile failed (the driver gave no log)";
   if (!errors.empty()) errors += "\n";
   errors += formatted;
@@ -97,12 +109,24 @@ std::string lower(std::string text) {
 }  // namespace
 
 std::string format_shader_log(const std::string& file, const std::string& info_log) {
+  return format_shader_log(std::vector<std::string>{file}, info_log);
+}
+
+std::string format_shader_log(const std::vector<std::string>& files, const std::string& info_log) {
   // Mesa:          0:12(5): error: syntax error, unexpected ...
-  static const std::regex mesa(R"(^\d+:(\d+)\(\d+\)\s*:\s*(.*)$)");
+  static const std::regex mesa(R"(^(\d+):(\d+)\(\d+\)\s*:\s*(.*)$)");
   // NVIDIA:        0(12) : error C0000: syntax error, unexpected ...
-  static const std::regex nvidia(R"(^\d+\((\d+)\)\s*:\s*(.*)$)");
+  static const std::regex nvidia(R"(^(\d+)\((\d+)\)\s*:\s*(.*)$)");
   // AMD, Intel, Apple:  ERROR: 0:12: 'x' : undeclared identifier
-  static const std::regex amd(R"(^(ERROR|WARNING|INFO):\s*\d+:(\d+)\s*:\s*(.*)$)", std::regex::icase);
+  static const std::regex amd(R"(^(ERROR|WARNING|INFO):\s*(\d+):(\d+)\s*:\s*(.*)$)", std::regex::icase);
+  // "12" -> "main.frag:12", "100003" -> "lighting.glsl:3" (kPreludeLines).
+  const auto where = [&](const std::string& line_text) {
+    const long line = line_text.size() < 10 ? std::stol(line_text) : 0;
+    const std::size_t i = static_cast<std::size_t>(line / kPreludeLines);
+    if (i == 0 || i >= files.size()) return files.front() + ":" + line_text;
+    return files[i] + ":" + std::to_string(line % kPreludeLines);
+  };
+  const std::string& file = files.front();
 
   std::ostringstream out;
   bool first = true;
@@ -114,9 +138,9 @@ std::string format_shader_log(const std::string& file, const std::string& info_l
     std::smatch m;
     std::string formatted;
     if (std::regex_match(line, m, mesa) || std::regex_match(line, m, nvidia)) {
-      formatted = file + ":" + m[1].str() + ": " + m[2].str();
+      formatted = where(m[2].str()) + ": " + m[3].str();
     } else if (std::regex_match(line, m, amd)) {
-      formatted = file + ":" + m[2].str() + ": " + lower(m[1].str()) + ": " + m[3].str();
+      formatted = where(m[3].str()) + ": " + lower(m[1].str()) + ": " + m[4].str();
     } else {
       formatted = file + ": " + line;
     }
@@ -129,23 +153,34 @@ std::string format_shader_log(const std::string& file, const std::string& info_l
 
 ShaderProgram ShaderProgram::from_files(const std::filesystem::path& vertex,
                                         const std::filesystem::path& fragment,
-                                        const std::map<std::string, std::string>& defines) {
+                                        const std::map<std::string, std::string>& defines,
+                                        const std::vector<std::filesystem::path>& preludes) {
   const std::string vertex_source = read_text_file(resolve_path(vertex));
   const std::string fragment_source = read_text_file(resolve_path(fragment));
-  return from_sources(vertex.string(), vertex_source, fragment.string(), fragment_source, defines);
+  std::vector<ShaderSource> prelude_sources;
+  for (const std::filesystem::path& prelude : preludes)
+    prelude_sources.push_back({prelude.string(), read_text_file(resolve_path(prelude))});
+  return from_sources(vertex.string(), vertex_source, fragment.string(), fragment_source, defines,
+                      prelude_sources);
 }
 
 ShaderProgram ShaderProgram::from_sources(const std::string& vertex_name, const std::string& vertex_source,
                                           const std::string& fragment_name,
                                           const std::string& fragment_source,
-                                          const std::map<std::string, std::string>& defines) {
-  const std::string vertex_text = insert_defines(vertex_name, vertex_source, defines);
-  const std::string fragment_text = insert_defines(fragment_name, fragment_source, defines);
+                                          const std::map<std::string, std::string>& defines,
+                                          const std::vector<ShaderSource>& preludes) {
+  const std::string vertex_text = insert_defines(vertex_name, vertex_source, defines, preludes);
+  const std::string fragment_text = insert_defines(fragment_name, fragment_source, defines, preludes);
+  std::vector<std::string> vertex_files{vertex_name}, fragment_files{fragment_name};
+  for (const ShaderSource& prelude : preludes) {
+    vertex_files.push_back(prelude.name);
+    fragment_files.push_back(prelude.name);
+  }
 
   // Both stages are compiled before giving up, so one run shows every error.
   std::string errors;
-  const GLuint vertex_shader = compile_stage(GL_VERTEX_SHADER, vertex_name, vertex_text, errors);
-  const GLuint fragment_shader = compile_stage(GL_FRAGMENT_SHADER, fragment_name, fragment_text, errors);
+  const GLuint vertex_shader = compile_stage(GL_VERTEX_SHADER, vertex_files, vertex_text, errors);
+  const GLuint fragment_shader = compile_stage(GL_FRAGMENT_SHADER, fragment_files, fragment_text, errors);
   if (!errors.empty()) {
     glDeleteShader(vertex_shader);
     glDeleteShader(fragment_shader);

@@ -21,6 +21,16 @@ class ShaderError : public std::runtime_error {
 /// forms) into `file:line: message` lines, naming `file`. Lines it cannot parse are kept as `file: line`.
 std::string format_shader_log(const std::string& file, const std::string& info_log);
 
+/// The same for a stage built from a file and preludes (ShaderProgram::from_files): a line number of
+/// prelude i's (numbered from (i + 1) * 100000 + 1) names files[i + 1] and its own line.
+std::string format_shader_log(const std::vector<std::string>& files, const std::string& info_log);
+
+/// GLSL text and the name it is reported under.
+struct ShaderSource {
+  std::string name;
+  std::string text;
+};
+
 /// A linked GL program. Owns the program object; needs a current context.
 class ShaderProgram {
  public:
@@ -29,14 +39,18 @@ class ShaderProgram {
   /// `defines` are inserted after the #version line as `#define NAME VALUE` (shader variants), followed by
   /// a `#line` directive so messages keep the file's own line numbers. Files are named in messages by the
   /// path as passed. Both stages are compiled before an error is thrown, so what() lists every error.
+  /// `preludes` (e.g. a module's lighting.glsl) are put into both stages after the defines, in order;
+  /// messages about their lines name the prelude's file and its own line.
   /// Throws ShaderError (`file:line: message`; link errors `vertex + fragment: link: message`) or
   /// InputError (missing file).
   static ShaderProgram from_files(const std::filesystem::path& vertex, const std::filesystem::path& fragment,
-                                  const std::map<std::string, std::string>& defines = {});
+                                  const std::map<std::string, std::string>& defines = {},
+                                  const std::vector<std::filesystem::path>& preludes = {});
   /// The same from source strings; `vertex_name` and `fragment_name` are used in messages.
   static ShaderProgram from_sources(const std::string& vertex_name, const std::string& vertex_source,
                                     const std::string& fragment_name, const std::string& fragment_source,
-                                    const std::map<std::string, std::string>& defines = {});
+                                    const std::map<std::string, std::string>& defines = {},
+                                    const std::vector<ShaderSource>& preludes = {});
   /// Deletes the program (if any); needs the context it was made in to be current.
   ~ShaderProgram();
   /// Takes over `other`'s program; `other` is left empty (not valid()).

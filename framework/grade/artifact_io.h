@@ -10,7 +10,7 @@
 
 #include <string>
 
-#include "module/check.h"
+#include "module_api/check.h"
 
 namespace gfxlab {
 

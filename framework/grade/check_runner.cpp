@@ -8,9 +8,8 @@
 #include "core/errors.h"
 #include "core/paths.h"
 #include "grade/artifact_io.h"
-#include "module/gl_session.h"
-#include "module/implementation.h"
-#include "modules/check_lists.h"
+#include "module_api/gl_session.h"
+#include "module_api/implementation.h"
 
 namespace gfxlab {
 
@@ -21,10 +20,14 @@ namespace fs = std::filesystem;
 /// A GL session created only when a check's produce() asks for one, and the grader's inputs.
 class RunnerContext final : public ProduceContext {
  public:
-  explicit RunnerContext(CheckInputs inputs) : inputs_(std::move(inputs)) {}
+  RunnerContext(CheckInputs inputs, ModuleFactory make) : inputs_(std::move(inputs)), make_(make) {}
   GlSession& gl() override {
     if (!session_) session_ = std::make_unique<GlSession>();
     return *session_;
+  }
+  Module& module() override {
+    if (!module_) module_ = make_();
+    return *module_;
   }
   double input(const std::string& name) const override {
     const auto it = inputs_.find(name);
@@ -34,7 +37,9 @@ class RunnerContext final : public ProduceContext {
 
  private:
   CheckInputs inputs_;
+  ModuleFactory make_;
   std::unique_ptr<GlSession> session_;
+  std::unique_ptr<Module> module_;
 };
 
 /// Writes all of `bytes` to `fd`.
@@ -53,14 +58,15 @@ bool selected(const std::vector<std::string>& modules, const std::string& number
 
 }  // namespace
 
-int produce_check(const std::string& name, const CheckInputs& inputs, int result_fd) {
+int produce_check(const ModuleList& modules, const std::string& name, const CheckInputs& inputs,
+                  int result_fd) {
   std::string error;
   try {
-    for (const ModuleChecks& module : all_module_checks()) {
+    for (const ModuleEntry& module : modules) {
       if (name.rfind(module.number + ".", 0) != 0) continue;  // "01.2 ...": only module 01's list is built
       for (const Check& check : module.checks()) {
         if (check.name != name) continue;
-        RunnerContext context(inputs);
+        RunnerContext context(inputs, module.make);
         write_all(result_fd, encode_artifact(name, check.produce(context)));
         return 0;
       }
@@ -83,20 +89,21 @@ std::string golden_writing_refusal(const std::string& implementation) {
          implementation + ")";
 }
 
-std::vector<fs::path> update_goldens(const std::vector<std::string>& modules, const std::string& backend) {
+std::vector<fs::path> update_goldens(const ModuleList& all, const std::vector<std::string>& modules,
+                                     const std::string& backend) {
   if (const std::string refusal = golden_writing_refusal(student_implementation()); !refusal.empty())
     throw UsageError(refusal);
   std::vector<fs::path> written;
-  for (const ModuleChecks& module : all_module_checks()) {
+  for (const ModuleEntry& module : all) {
     if (!selected(modules, module.number)) continue;
-    RunnerContext context({});
+    RunnerContext context({}, module.make);
     for (const Check& check : module.checks()) {
       if (check.goldens.size() != 1) continue;
       if (backend != "both" && check.backend != backend) continue;
       const Artifact artifact = check.produce(context);
       const auto it = artifact.images.find("actual");
       if (it == artifact.images.end()) continue;
-      const fs::path path = project_root() / check.goldens.front();
+      const fs::path path = project_root() / golden_path(module.folder, check.goldens.front());
       write_png(path, it->second);
       written.push_back(path);
     }

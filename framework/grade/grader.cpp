@@ -14,7 +14,6 @@
 #include "core/paths.h"
 #include "grade/artifact_io.h"
 #include "grade/sandbox.h"
-#include "modules/check_lists.h"
 
 namespace gfxlab {
 
@@ -23,7 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 /// Goldens read once, before any child runs, so a child cannot change what it is judged against.
-class GoldenStore final : public JudgeContext {
+class GoldenStore {
  public:
   void load(const std::string& relative) {
     if (images_.count(relative)) return;
@@ -33,7 +32,7 @@ class GoldenStore final : public JudgeContext {
     bytes_[relative] = std::string(std::istreambuf_iterator<char>(in), {});
     images_.emplace(relative, read_png(path));
   }
-  const Image& golden(const std::string& relative) const override {
+  const Image& golden(const std::string& relative) const {
     auto it = images_.find(relative);
     if (it == images_.end())
       throw InputError(relative + ": golden image missing (looked in " +
@@ -58,6 +57,19 @@ class GoldenStore final : public JudgeContext {
  private:
   std::map<std::string, Image> images_;
   std::map<std::string, std::string> bytes_;
+};
+
+/// One check's view of the goldens: its module's, by name.
+class CheckGoldens final : public JudgeContext {
+ public:
+  CheckGoldens(const GoldenStore& store, std::string folder) : store_(store), folder_(std::move(folder)) {}
+  const Image& golden(const std::string& name) const override {
+    return store_.golden(golden_path(folder_, name));
+  }
+
+ private:
+  const GoldenStore& store_;
+  std::string folder_;
 };
 
 /// `v` with `digits` significant digits: "3", "2.5", "0.123".
@@ -144,7 +156,7 @@ CheckResult run_isolated(const Check& check, const GradeOptions& options, const 
       } else {
         const Artifact& artifact = sent.artifact;
         if (auto it = artifact.values.find("ms"); it != artifact.values.end()) result.render_ms = it->second;
-        result.verdict = check.judge(artifact, goldens);
+        result.verdict = check.judge(artifact, CheckGoldens(goldens, check.folder));
         result.verdict.score = std::clamp(result.verdict.score, 0.0, check.points);
         result.outcome = "ok";
       }
@@ -188,17 +200,17 @@ bool CheckResult::near_limit() const {
   return limit_seconds > 0 && seconds >= 0.8 * limit_seconds;
 }
 
-std::vector<Check> select_checks(const GradeOptions& options) {
+std::vector<Check> select_checks(const ModuleList& modules, const GradeOptions& options) {
   std::vector<Check> selected;
-  for (const ModuleChecks& module : all_module_checks()) {
+  for (const ModuleEntry& module : modules) {
     if (!options.modules.empty() &&
         std::find(options.modules.begin(), options.modules.end(), module.number) == options.modules.end())
       continue;
     for (Check& check : module.checks()) {
       if (options.backend != "both" && check.backend != options.backend) continue;
-      const bool goldens_present =
-          std::all_of(check.goldens.begin(), check.goldens.end(),
-                      [](const std::string& g) { return fs::exists(project_root() / g); });
+      const bool goldens_present = std::all_of(
+          check.goldens.begin(), check.goldens.end(),
+          [&](const std::string& g) { return fs::exists(project_root() / golden_path(module.folder, g)); });
       if (check.visibility == Visibility::Hidden && !goldens_present) continue;  // the student handout
       selected.push_back(std::move(check));
     }
@@ -244,7 +256,7 @@ GradeRun grade(const std::vector<Check>& checks, const GradeOptions& options, st
   }
   GoldenStore goldens;
   for (const Check& check : checks)
-    for (const std::string& g : check.goldens) goldens.load(g);
+    for (const std::string& g : check.goldens) goldens.load(golden_path(check.folder, g));
 
   run.results.resize(checks.size());
   std::atomic<std::size_t> next{0};

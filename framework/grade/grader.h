@@ -10,7 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "module/check.h"
+#include "module_api/check.h"
+#include "module_api/module_list.h"
 
 namespace gfxlab {
 
@@ -54,9 +55,9 @@ struct GradeRun {
   double max_score() const;
 };
 
-/// The checks of the selected modules and backend, in module and task order; hidden checks whose
+/// The checks of the selected `modules` and backend, in module and task order; hidden checks whose
 /// goldens are absent (the student handout) are left out.
-std::vector<Check> select_checks(const GradeOptions& options);
+std::vector<Check> select_checks(const ModuleList& modules, const GradeOptions& options);
 
 /// Thrown when the sandbox cannot start and options.sandbox is Required; the message says why and
 /// what to do.

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
-#include "modules/check_lists.h"
+#include "core/plot.h"
 
 namespace gfxlab {
 
@@ -20,37 +20,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string html_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 std::string number(double v, int digits = 3) {
   std::ostringstream s;
   s << std::setprecision(digits) << v;
   return s.str();
 }
 
-std::string module_title(const std::string& number_text) {
-  for (const ModuleChecks& m : all_module_checks())
+std::string module_title(const ModuleList& modules, const std::string& number_text) {
+  for (const ModuleEntry& m : modules)
     if (m.number == number_text) return m.number + " " + m.title;
   return number_text;
 }
@@ -59,61 +36,27 @@ bool passed(const CheckResult& r) {
   return r.check.points > 0 && r.verdict.score >= r.check.points;
 }
 
-/// The error-against-run-time plot of one module: x = render time (ms, log scale), y = error as the
-/// fraction of pixels wrong; CPU checks blue circles, GL checks orange squares.
-std::string plot_svg(const std::vector<const CheckResult*>& results) {
-  const double w = 640, h = 300, left = 60, right = 20, top = 20, bottom = 45;
-  double lo = 1e9, hi = 0;
-  for (const CheckResult* r : results) {
-    const double ms = std::max(r->render_ms, 1e-3);
-    lo = std::min(lo, ms);
-    hi = std::max(hi, ms);
-  }
-  if (results.empty()) lo = 1e-3, hi = 1;
-  const double llo = std::floor(std::log10(lo)), lhi = std::max(llo + 1, std::ceil(std::log10(hi)));
-  auto px = [&](double ms) {
-    return left + (std::log10(std::max(ms, 1e-3)) - llo) / (lhi - llo) * (w - left - right);
-  };
-  auto py = [&](double err) { return top + (1.0 - std::clamp(err, 0.0, 1.0)) * (h - top - bottom); };
-  std::ostringstream svg;
-  svg << "<svg class=\"plot\" xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h
-      << "\" viewBox=\"0 0 " << w << " " << h << "\">\n";
-  svg << "<rect x=\"0\" y=\"0\" width=\"" << w << "\" height=\"" << h << "\" fill=\"#fff\"/>\n";
-  svg << "<line x1=\"" << left << "\" y1=\"" << h - bottom << "\" x2=\"" << w - right << "\" y2=\""
-      << h - bottom << "\" stroke=\"#333\"/>\n<line x1=\"" << left << "\" y1=\"" << top << "\" x2=\"" << left
-      << "\" y2=\"" << h - bottom << "\" stroke=\"#333\"/>\n";
-  for (double e = llo; e <= lhi + 1e-9; e += 1) {
-    const double x = px(std::pow(10.0, e));
-    svg << "<line x1=\"" << x << "\" y1=\"" << h - bottom << "\" x2=\"" << x << "\" y2=\"" << h - bottom + 5
-        << "\" stroke=\"#333\"/><text x=\"" << x << "\" y=\"" << h - bottom + 18
-        << "\" font-size=\"11\" text-anchor=\"middle\">" << number(std::pow(10.0, e), 6) << "</text>\n";
-  }
-  for (double f : {0.0, 0.25, 0.5, 0.75, 1.0})
-    svg << "<text x=\"" << left - 6 << "\" y=\"" << py(f) + 4 << "\" font-size=\"11\" text-anchor=\"end\">"
-        << f << "</text><line x1=\"" << left << "\" y1=\"" << py(f) << "\" x2=\"" << w - right << "\" y2=\""
-        << py(f) << "\" stroke=\"#eee\"/>\n";
-  svg << "<text x=\"" << (left + w - right) / 2 << "\" y=\"" << h - 8
-      << "\" font-size=\"12\" text-anchor=\"middle\">render time (ms, log scale)</text>\n";
-  svg << "<text x=\"14\" y=\"" << (top + h - bottom) / 2 << "\" font-size=\"12\" text-anchor=\"middle\" "
-      << "transform=\"rotate(-90 14 " << (top + h - bottom) / 2
-      << ")\">error (fraction of pixels wrong)</text>\n";
-  for (const CheckResult* r : results) {
-    const double x = px(r->render_ms), y = py(r->verdict.error);
-    const std::string title = html_escape(r->check.name + ": " + number(r->render_ms) + " ms, error " +
-                                          number(r->verdict.error) + " (" + r->verdict.error_unit + ")");
-    if (r->check.backend == "gl")
-      svg << "<rect class=\"point gl\" x=\"" << x - 5 << "\" y=\"" << y - 5
-          << "\" width=\"10\" height=\"10\" fill=\"#e67e22\" fill-opacity=\"0.8\"><title>" << title
-          << "</title></rect>\n";
-    else
-      svg << "<circle class=\"point cpu\" cx=\"" << x << "\" cy=\"" << y
-          << "\" r=\"5\" fill=\"#2e86de\" fill-opacity=\"0.8\"><title>" << title << "</title></circle>\n";
-  }
-  svg << "<circle cx=\"" << w - 150 << "\" cy=\"" << top + 8 << "\" r=\"5\" fill=\"#2e86de\"/><text x=\""
-      << w - 140 << "\" y=\"" << top + 12 << "\" font-size=\"11\">CPU</text><rect x=\"" << w - 95 << "\" y=\""
-      << top + 3 << "\" width=\"10\" height=\"10\" fill=\"#e67e22\"/><text x=\"" << w - 80 << "\" y=\""
-      << top + 12 << "\" font-size=\"11\">GL</text>\n</svg>\n";
-  return svg.str();
+/// The error-against-run-time plot of one module: x = render time (ms, log scale), y = the check's
+/// error (for image checks the fraction of pixels over tolerance); CPU checks circles, GL checks squares.
+std::string error_time_plot(const std::string& title, const std::vector<const CheckResult*>& results) {
+  Plot plot;
+  plot.title = title;
+  plot.svg_class = "plot";
+  plot.x.title = "render time (ms, log scale)";
+  plot.x.log = true;
+  plot.y = {"error (fraction of pixels wrong)", false, 0.0, 1.0};
+  plot.width = 680;
+  plot.height = 320;
+  PlotSeries cpu{"CPU", "#2e86de", PlotMarker::Circle, false, "point cpu", {}};
+  PlotSeries gl{"GL", "#e67e22", PlotMarker::Square, false, "point gl", {}};
+  for (const CheckResult* r : results)
+    (r->check.backend == "gl" ? gl : cpu)
+        .points.push_back({std::max(r->render_ms, 1e-3), std::clamp(r->verdict.error, 0.0, 1.0),
+                           r->check.task,
+                           r->check.name + ": " + number(r->render_ms) + " ms, error " +
+                               number(r->verdict.error) + " (" + r->verdict.error_unit + ")"});
+  plot.series = {cpu, gl};
+  return plot_svg(plot);
 }
 
 }  // namespace
@@ -151,12 +94,12 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-void write_results_json(const fs::path& file, const GradeRun& run) {
+void write_results_json(const fs::path& file, const GradeRun& run, const ModuleList& modules) {
   nlohmann::json j;
   j["score"] = run.score();
   j["execution_time"] = run.seconds;
   std::ostringstream summary;
-  print_summary(run, summary);
+  print_summary(run, modules, summary);
   for (const std::string& note : run.notes) summary << "note: " << note << "\n";
   j["output"] = summary.str();
   // Gradescope keeps extra_data as it is: whether the run was sandboxed, and each check's time.
@@ -185,11 +128,11 @@ void write_results_json(const fs::path& file, const GradeRun& run) {
   if (!out) throw InputError(file.string() + ": cannot write results");
 }
 
-void print_summary(const GradeRun& run, std::ostream& out) {
+void print_summary(const GradeRun& run, const ModuleList& modules, std::ostream& out) {
   std::map<std::string, std::vector<const CheckResult*>> by_module;
   for (const CheckResult& r : run.results) by_module[r.check.module].push_back(&r);
   for (const auto& [module, results] : by_module) {
-    out << "module " << module_title(module) << "\n";
+    out << "module " << module_title(modules, module) << "\n";
     std::map<std::string, std::pair<double, double>> tasks;
     std::map<std::string, std::pair<int, int>> counts;
     double score = 0, max = 0;
@@ -214,7 +157,7 @@ void print_summary(const GradeRun& run, std::ostream& out) {
   if (near > 0) out << near << " check(s) used 80% or more of their time limit (marked in the report)\n";
 }
 
-void write_report_html(const fs::path& file, const GradeRun& run) {
+void write_report_html(const fs::path& file, const GradeRun& run, const ModuleList& modules) {
   std::map<std::string, std::vector<const CheckResult*>> by_module;
   for (const CheckResult& r : run.results) by_module[r.check.module].push_back(&r);
   std::ostringstream html;
@@ -233,34 +176,37 @@ void write_report_html(const fs::path& file, const GradeRun& run) {
        << (run.sandboxed ? ", each in a sandboxed child process" : ", each in a child process, UNSANDBOXED")
        << ".</p>\n";
   for (const std::string& note : run.notes)
-    html << "<p class=\"note\">Note: " << html_escape(note) << "</p>\n";
+    html << "<p class=\"note\">Note: " << xml_escape(note) << "</p>\n";
   for (const auto& [module, results] : by_module) {
     double score = 0, max = 0;
     for (const CheckResult* r : results) score += r->verdict.score, max += r->check.points;
     html << "<section class=\"module\" id=\"module-" << module << "\">\n<h2>Module "
-         << html_escape(module_title(module)) << ": " << number(score, 4) << " / " << number(max, 4)
+         << xml_escape(module_title(modules, module)) << ": " << number(score, 4) << " / " << number(max, 4)
          << "</h2>\n";
-    html << "<h3>Error against run time</h3>\n" << plot_svg(results);
+    html << "<h3>Error against run time</h3>\n"
+         << error_time_plot(
+                "module " + module_title(modules, module) + ": each check's error against its render time",
+                results);
     html << "<h3>Checks</h3>\n<table><tr><th>check</th><th>task</th><th>backend</th><th>score</th><th>render "
             "time</th><th>check time (limit)</th>"
          << "<th>error</th><th>visibility</th></tr>\n";
     for (const CheckResult* r : results)
-      html << "<tr><td>" << html_escape(r->check.name) << "</td><td>" << r->check.task << "</td><td>"
+      html << "<tr><td>" << xml_escape(r->check.name) << "</td><td>" << r->check.task << "</td><td>"
            << r->check.backend << "</td><td class=\"" << (passed(*r) ? "pass" : "fail") << "\">"
            << number(r->verdict.score, 4) << " / " << number(r->check.points, 4) << "</td><td>"
            << number(r->render_ms) << " ms</td><td" << (r->near_limit() ? " class=\"fail\"" : "") << ">"
            << number(r->seconds) << " s (" << number(r->limit_seconds) << " s)"
            << (r->near_limit() ? " near the limit" : "") << "</td><td>" << number(r->verdict.error) << " "
-           << html_escape(r->verdict.error_unit) << "</td><td>" << visibility_name(r->check.visibility)
+           << xml_escape(r->verdict.error_unit) << "</td><td>" << visibility_name(r->check.visibility)
            << "</td></tr>\n";
     html << "</table>\n";
     for (const CheckResult* r : results) {
       html << "<div class=\"check\"><h4 class=\"" << (passed(*r) ? "pass" : "fail") << "\">"
-           << html_escape(r->check.name) << "</h4>\n<pre>" << html_escape(r->verdict.output) << "</pre>\n";
+           << xml_escape(r->check.name) << "</h4>\n<pre>" << xml_escape(r->verdict.output) << "</pre>\n";
       for (const ReportImage& image : r->verdict.images)
-        html << "<figure><img alt=\"" << html_escape(image.label) << "\" src=\"data:image/png;base64,"
+        html << "<figure><img alt=\"" << xml_escape(image.label) << "\" src=\"data:image/png;base64,"
              << base64(encode_png(image.image)) << "\" width=\"" << std::min(320, image.image.width() * 4)
-             << "\"><figcaption>" << html_escape(image.label) << "</figcaption></figure>\n";
+             << "\"><figcaption>" << xml_escape(image.label) << "</figcaption></figure>\n";
       html << "</div>\n";
     }
     html << "</section>\n";

@@ -4,30 +4,37 @@
 
 namespace gfxlab {
 
-std::vector<std::unique_ptr<Module>> all_modules() {
-  std::vector<std::unique_ptr<Module>> modules;
-  modules.push_back(make_dda_lines_module());
-  modules.push_back(make_triangles_module());
-  modules.push_back(make_barycentrics_module());
-  modules.push_back(make_zbuffer_module());
-  modules.push_back(make_shading_module());
-  modules.push_back(make_texturing_module());
-  modules.push_back(make_shadow_maps_module());
-  modules.push_back(make_keyframing_module());
-  return modules;
+const ModuleList& module_registry() {
+  // A new module adds its line here (and its two declarations in registry.h).
+  static const ModuleList table = {
+      {"01", "01_dda_lines", "DDA lines", GFXLAB_RUNS(make_dda_lines_module), dda_lines_checks},
+      {"02", "02_triangles", "Triangle rasterization", GFXLAB_RUNS(make_triangles_module), triangles_checks},
+      {"03", "03_barycentrics", "Barycentric interpolation", GFXLAB_RUNS(make_barycentrics_module),
+       barycentrics_checks},
+      {"04", "04_zbuffer", "Z-buffer", GFXLAB_RUNS(make_zbuffer_module), zbuffer_checks},
+      {"05", "05_shading", "Shading", GFXLAB_RUNS(make_shading_module), shading_checks},
+      {"06", "06_texturing", "Texturing", GFXLAB_RUNS(make_texturing_module), texturing_checks},
+      {"07", "07_shadow_maps", "Shadow maps", GFXLAB_RUNS(make_shadow_maps_module), shadow_maps_checks},
+      {"08", "08_keyframing", "Keyframing", GFXLAB_RUNS(make_keyframing_module), keyframing_checks},
+  };
+  return table;
 }
 
 std::unique_ptr<Module> find_module(const std::string& name) {
-  std::string known;
-  for (auto& module : all_modules()) {
-    const ModuleInfo& info = module->info();
-    const bool by_number = !name.empty() && name.size() <= 3 &&
-                           name.find_first_not_of("0123456789") == std::string::npos &&
-                           std::stoi(name) == std::stoi(info.number);
-    if (by_number || name == info.slug || name == info.folder()) return std::move(module);
-    known += (known.empty() ? "" : ", ") + info.number + " (" + info.slug + ")";
-  }
-  throw UsageError("unknown module '" + name + "' (known: " + known + ")");
+  const ModuleEntry& entry = find_entry(module_registry(), name);
+  if (!entry.make)
+    throw UsageError("module " + entry.number + " cannot be made here (the grader links no student code)");
+  return entry.make();
+}
+
+std::vector<std::unique_ptr<Module>> all_modules() {
+  std::vector<std::unique_ptr<Module>> modules;
+  for (const ModuleEntry& entry : module_registry()) modules.push_back(find_module(entry.number));
+  return modules;
+}
+
+std::vector<Check> module_checks(const std::string& name) {
+  return find_entry(module_registry(), name).checks();
 }
 
 }  // namespace gfxlab

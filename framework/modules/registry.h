@@ -1,18 +1,33 @@
 #pragma once
-// The list of modules. A new module adds its factory here, and its checks to modules/check_lists.h:
-// the CLI, the check runner and the viewer find it through this list (the grader, which links no
-// student code, through the check lists alone).
+// The registry: every module, one line each (modules/registry.cpp). The programs hand this list to
+// the layers above the module API (the grader, the check runner, the viewer, the CLI).
+//
+// This file is compiled twice, as the checks are (module_api/check.h): the check runner's and the
+// student tools' registry can make each Module; the grader's has no factories and links no student code.
 
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "module/module.h"
+#include "module_api/module_list.h"
 
 namespace gfxlab {
 
-std::unique_ptr<Module> make_dda_lines_module();
+/// Every module, in number order.
+const ModuleList& module_registry();
 
+/// Module `name`'s Module object (by number, folder or slug, as find_entry); throws UsageError for an
+/// unknown module. The check runner's side only.
+std::unique_ptr<Module> find_module(const std::string& name);
+
+/// Every module's Module object, in number order. The check runner's side only.
+std::vector<std::unique_ptr<Module>> all_modules();
+
+/// The checks of module `name` (number, folder or slug), in task order.
+std::vector<Check> module_checks(const std::string& name);
+
+// What each module folder defines: modules/NN_x/module.cpp its factory, modules/NN_x/checks.cpp its checks.
+std::unique_ptr<Module> make_dda_lines_module();
 std::unique_ptr<Module> make_triangles_module();
 std::unique_ptr<Module> make_barycentrics_module();
 std::unique_ptr<Module> make_zbuffer_module();
@@ -20,12 +35,13 @@ std::unique_ptr<Module> make_shading_module();
 std::unique_ptr<Module> make_texturing_module();
 std::unique_ptr<Module> make_shadow_maps_module();
 std::unique_ptr<Module> make_keyframing_module();
-
-/// Every module, in number order.
-std::vector<std::unique_ptr<Module>> all_modules();
-
-/// The module named by number ("01", "1") or slug ("dda_lines"); throws UsageError listing the
-/// known modules when there is none.
-std::unique_ptr<Module> find_module(const std::string& name);
+std::vector<Check> dda_lines_checks();
+std::vector<Check> triangles_checks();
+std::vector<Check> barycentrics_checks();
+std::vector<Check> zbuffer_checks();
+std::vector<Check> shading_checks();
+std::vector<Check> texturing_checks();
+std::vector<Check> shadow_maps_checks();
+std::vector<Check> keyframing_checks();
 
 }  // namespace gfxlab

@@ -1,7 +1,7 @@
 // Compiled into each student object library (see gfxlab_add_student), so a binary knows which
 // student code it carries ("solutions", "assignments", a submission's path, or a test fixture) and
 // the directory its GLSL files are read from.
-#include "module/implementation.h"
+#include "module_api/implementation.h"
 
 namespace gfxlab {
 

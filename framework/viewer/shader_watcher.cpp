@@ -3,7 +3,7 @@
 #include <system_error>
 
 #include "core/paths.h"
-#include "module/implementation.h"
+#include "module_api/implementation.h"
 
 namespace gfxlab::viewer {
 

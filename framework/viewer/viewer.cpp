@@ -4,7 +4,7 @@
 
 #include "core/errors.h"
 #include "gl/context.h"
-#include "modules/registry.h"
+#include "module_api/module_list.h"
 #include "viewer/viewer_app.h"
 #include "viewer/viewer_session.h"
 
@@ -38,12 +38,15 @@ viewer::ViewSettings settings_from(const ViewerOptions& o) {
 
 }  // namespace
 
-int run_viewer(const ViewerOptions& options, std::ostream& out, std::ostream& err) {
+int run_viewer(const ModuleList& modules, const ViewerOptions& options, std::ostream& out,
+               std::ostream& err) {
   // Everything the command line names is checked before a window opens, so usage and input errors are
   // reported the same way with or without a display.
-  const std::string number = find_module(options.module)->info().number;
+  const std::string number = find_entry(modules, options.module).number;
   const viewer::ViewSettings settings = settings_from(options);
-  viewer::ViewerSession session(all_modules());
+  std::vector<std::unique_ptr<Module>> made;
+  for (const ModuleEntry& entry : modules) made.push_back(entry.make());
+  viewer::ViewerSession session(std::move(made));
   session.select_module(session.index_of(number).value());
   for (const std::string& s : options.sets) {
     const auto eq = s.find('=');

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "module_api/module_list.h"
+
 namespace gfxlab {
 
 /// Everything `gfxlab view` takes on the command line.
@@ -32,10 +34,10 @@ struct ViewerOptions {
                              ///< print median frame and render times, then exit
 };
 
-/// Runs the viewer until its window is closed (or, with a screenshot or benchmark, until it is done).
-/// Returns 0 on success and 1 when no window can be opened (the message on `err` points to the headless
-/// commands and to xvfb-run). Throws UsageError for a bad module, mode, size or parameter, and InputError
-/// for a scene that cannot be loaded, before any window is opened.
-int run_viewer(const ViewerOptions& options, std::ostream& out, std::ostream& err);
+/// Runs the viewer over `modules` until its window is closed (or, with a screenshot or benchmark, until it is
+/// done). Returns 0 on success and 1 when no window can be opened (the message on `err` points to the
+/// headless commands and to xvfb-run). Throws UsageError for a bad module, mode, size or parameter, and
+/// InputError for a scene that cannot be loaded, before any window is opened.
+int run_viewer(const ModuleList& modules, const ViewerOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace gfxlab

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "gl/context.h"
-#include "module/gl_session.h"
+#include "module_api/gl_session.h"
 #include "viewer/display.h"
 #include "viewer/panels.h"
 #include "viewer/shader_watcher.h"

@@ -10,7 +10,7 @@
 
 #include "core/errors.h"
 #include "core/paths.h"
-#include "module/render.h"
+#include "module_api/render.h"
 
 namespace gfxlab::viewer {
 

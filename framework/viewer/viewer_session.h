@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "image/compare.h"
-#include "module/gl_session.h"
-#include "module/module.h"
+#include "module_api/gl_session.h"
+#include "module_api/module.h"
 
 namespace gfxlab::viewer {
 

@@ -1,7 +1,7 @@
 #version 330 core
 // Module 01: lines given in window coordinates (pixels, bottom-left origin).
 // The framework picks a power-of-two viewport reaching past the framebuffer
-// (framework/modules/dda_lines_viewport.h), so that window -> NDC -> window is exact for
+// (framework/modules/01_dda_lines/viewport.h), so that window -> NDC -> window is exact for
 // positions on the 1/256-pixel grid and GL never cuts a line the CPU does not.
 layout(location = 0) in vec2 position;
 layout(location = 1) in vec4 color;

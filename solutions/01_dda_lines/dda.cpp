@@ -3,8 +3,8 @@
 #include <cmath>
 #include <utility>
 
+#include "contracts/dda_lines.h"
 #include "geometry/clip.h"
-#include "modules/dda_lines.h"
 
 namespace gfxlab::dda_lines {
 

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <utility>
 
+#include "contracts/dda_lines.h"
 #include "geometry/clip.h"
-#include "modules/dda_lines.h"
 
 namespace gfxlab::dda_lines {
 

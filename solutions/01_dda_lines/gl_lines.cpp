@@ -3,7 +3,7 @@
 
 #include <cstddef>
 
-#include "modules/dda_lines.h"
+#include "contracts/dda_lines.h"
 
 namespace gfxlab::dda_lines {
 

@@ -1,5 +1,5 @@
 // 02.1 and 02.3 — Edge functions, the inside test and the tie rule (reference solution).
-#include "modules/triangles.h"
+#include "contracts/triangles.h"
 
 namespace gfxlab::triangles {
 

@@ -2,7 +2,7 @@
 // (reference solution).
 #include <glad/gl.h>
 
-#include "modules/triangles.h"
+#include "contracts/triangles.h"
 
 namespace gfxlab::triangles {
 

@@ -1,5 +1,5 @@
 // 02.4 — The box resolve: a pixel is the average of its samples (reference solution).
-#include "modules/triangles.h"
+#include "contracts/triangles.h"
 
 namespace gfxlab::triangles {
 

@@ -1,7 +1,7 @@
 // 02.2 — Bounding-box traversal with incremental edge functions (reference solution).
 #include <algorithm>
 
-#include "modules/triangles.h"
+#include "contracts/triangles.h"
 
 namespace gfxlab::triangles {
 

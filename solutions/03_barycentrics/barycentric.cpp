@@ -1,6 +1,6 @@
 // 03.1, 03.2 and 03.3 — Barycentric coordinates from edge functions, attribute interpolation and
 // perspective correction (reference solution).
-#include "modules/barycentrics.h"
+#include "contracts/barycentrics.h"
 
 namespace gfxlab::barycentrics {
 

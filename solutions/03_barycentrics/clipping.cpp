@@ -1,7 +1,7 @@
 // 03.4 — Sutherland–Hodgman clipping against one plane in homogeneous clip space (reference solution).
 #include <cmath>
 
-#include "modules/barycentrics.h"
+#include "contracts/barycentrics.h"
 
 namespace gfxlab::barycentrics {
 

@@ -3,7 +3,7 @@
 
 #include <cstddef>
 
-#include "modules/barycentrics.h"
+#include "contracts/barycentrics.h"
 
 namespace gfxlab::barycentrics {
 

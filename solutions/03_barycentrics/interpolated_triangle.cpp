@@ -2,7 +2,7 @@
 // barycentric coordinates at every covered pixel centre (reference solution).
 #include <utility>
 
-#include "modules/barycentrics.h"
+#include "contracts/barycentrics.h"
 
 namespace gfxlab::barycentrics {
 

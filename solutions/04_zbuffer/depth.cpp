@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "modules/zbuffer.h"
+#include "contracts/zbuffer.h"
 
 namespace gfxlab::zbuffer {
 

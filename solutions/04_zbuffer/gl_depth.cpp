@@ -1,7 +1,7 @@
 // 04.5 — The GL version's depth state (reference solution).
 #include <glad/gl.h>
 
-#include "modules/zbuffer.h"
+#include "contracts/zbuffer.h"
 
 namespace gfxlab::zbuffer {
 

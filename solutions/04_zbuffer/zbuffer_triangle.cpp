@@ -1,10 +1,10 @@
 // 04.1 — One triangle through the z-buffer (reference solution).
 #include <algorithm>
 
+#include "contracts/barycentrics.h"
+#include "contracts/triangles.h"
+#include "contracts/zbuffer.h"
 #include "geometry/fixed_point.h"
-#include "modules/barycentrics.h"
-#include "modules/triangles.h"
-#include "modules/zbuffer.h"
 
 namespace gfxlab::zbuffer {
 

@@ -1,12 +1,12 @@
 // 05.4 — The light types of the notes: ambient, directional, point (1 / d^2) and spot (a cone with a
-// smooth edge). See framework/modules/shading.h for the contract.
+// smooth edge). See framework/contracts/shading.h for the contract.
 #include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "modules/shading.h"
+#include "contracts/shading.h"
 
 namespace gfxlab::shading {
 

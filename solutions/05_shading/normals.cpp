@@ -1,11 +1,11 @@
 // 05.5 — Normals for the three shading modes: the normal matrix (the inverse transpose of the
-// model's upper 3x3) and the face normal of flat shading. See framework/modules/shading.h.
+// model's upper 3x3) and the face normal of flat shading. See framework/contracts/shading.h.
 #include <cmath>
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "modules/shading.h"
+#include "contracts/shading.h"
 
 namespace gfxlab::shading {
 

@@ -1,10 +1,10 @@
 // 05.1, 05.2, 05.3 — The reflection model: Lambertian diffuse, Phong and Blinn-Phong specular, and
-// the sum over the lights at one surface point. See framework/modules/shading.h for the contract.
+// the sum over the lights at one surface point. See framework/contracts/shading.h for the contract.
 #include <cmath>
 
 #include <glm/geometric.hpp>
 
-#include "modules/shading.h"
+#include "contracts/shading.h"
 
 namespace gfxlab::shading {
 

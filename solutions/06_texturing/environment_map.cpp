@@ -4,7 +4,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "modules/texturing.h"
+#include "contracts/texturing.h"
 
 namespace gfxlab::texturing {
 

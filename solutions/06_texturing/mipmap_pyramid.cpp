@@ -1,7 +1,7 @@
 // 06.4 — The mipmap pyramid by 2x2 box filtering, with a 3-tap box along odd sizes (reference solution).
 #include <algorithm>
 
-#include "modules/texturing.h"
+#include "contracts/texturing.h"
 
 namespace gfxlab::texturing {
 

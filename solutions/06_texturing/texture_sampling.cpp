@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "modules/texturing.h"
+#include "contracts/texturing.h"
 
 namespace gfxlab::texturing {
 

@@ -1,6 +1,6 @@
 #version 330 core
 // Module 06 — the GL version's fragment shader (reference solution). Inputs and uniforms:
-// framework/modules/texturing.h. The framework sets the textures' filter and wrap modes.
+// framework/contracts/texturing.h. The framework sets the textures' filter and wrap modes.
 
 in vec3 v_object;
 in vec2 v_uv;

@@ -1,5 +1,5 @@
 #version 330 core
-// Module 06 — the GL version's vertex shader (reference solution). Inputs: framework/modules/texturing.h.
+// Module 06 — the GL version's vertex shader (reference solution). Inputs: framework/contracts/texturing.h.
 
 layout(location = 0) in vec4 a_clip;    // the framework's clip position (pipeline viewport)
 layout(location = 1) in vec3 a_object;  // object-space position

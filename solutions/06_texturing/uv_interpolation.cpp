@@ -1,6 +1,6 @@
 // 06.2 — Perspective-correct texture coordinates, and the screen-space version that shows the
 // distortion (reference solution).
-#include "modules/texturing.h"
+#include "contracts/texturing.h"
 
 namespace gfxlab::texturing {
 

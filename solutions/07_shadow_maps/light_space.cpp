@@ -1,13 +1,13 @@
 // 07.1 — The light's view-projection and the depth pass into the shadow map; 07.2 — light space,
-// the texel lookup and the shadow test. See framework/modules/shadow_maps.h for the contract.
+// the texel lookup and the shadow test. See framework/contracts/shadow_maps.h for the contract.
 #include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "contracts/shadow_maps.h"
 #include "geometry/pipeline.h"
-#include "modules/shadow_maps.h"
-#include "modules/software_pipeline.h"
+#include "modules/software_pipeline/pipeline.h"
 
 namespace gfxlab::shadow_maps {
 

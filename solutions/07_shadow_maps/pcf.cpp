@@ -1,12 +1,12 @@
 // 07.4 — Percentage-closer filtering; 07.5 — the border rule and the whole visibility of a point.
-// See framework/modules/shadow_maps.h for the contract.
+// See framework/contracts/shadow_maps.h for the contract.
 #include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
 
-#include "modules/shading.h"
-#include "modules/shadow_maps.h"
+#include "contracts/shading.h"
+#include "contracts/shadow_maps.h"
 
 namespace gfxlab::shadow_maps {
 

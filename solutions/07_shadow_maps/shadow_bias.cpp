@@ -1,12 +1,12 @@
 // 07.3 — The cures for shadow acne: constant bias, slope-scaled bias and normal offset. See
-// framework/modules/shadow_maps.h for the contract.
+// framework/contracts/shadow_maps.h for the contract.
 #include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "modules/shadow_maps.h"
+#include "contracts/shadow_maps.h"
 
 namespace gfxlab::shadow_maps {
 

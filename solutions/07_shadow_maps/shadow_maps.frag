@@ -1,5 +1,5 @@
 #version 330 core
-// Module 07 — the GL version's fragment shader (student file); see framework/modules/shadow_maps.h.
+// Module 07 — the GL version's fragment shader (student file); see framework/contracts/shadow_maps.h.
 // The lighting model of module 05 is given below (Blinn-Phong); the shadow part is yours (07.6):
 // for each light with a shadow map, the light-space transform, the bias (or normal offset), the
 // border rule and PCF, read with texelFetch (a manual compare), as the CPU version does.
@@ -109,7 +109,7 @@ vec3 shade_point(vec3 position, vec3 normal, vec3 kd, float visibility[MAX_LIGHT
 }
 // ---- end of the lighting model
 
-// ---- The shadow maps (07.6). Uniforms and defines as in framework/modules/shadow_maps.h.
+// ---- The shadow maps (07.6). Uniforms and defines as in framework/contracts/shadow_maps.h.
 const float kMaxSlopeScale = 10.0;
 
 uniform int u_light_shadow[MAX_LIGHTS];  // the light's shadow map, -1 for none

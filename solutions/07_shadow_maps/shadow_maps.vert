@@ -1,6 +1,6 @@
 #version 330 core
 // Module 07 — the GL version's vertex shader (student file; given, no task in it). The inputs are
-// documented in framework/modules/shadow_maps.h: the framework's clip position goes to gl_Position
+// documented in framework/contracts/shadow_maps.h: the framework's clip position goes to gl_Position
 // unchanged, and the world position, normal and kd go to the fragment shader.
 layout(location = 0) in vec4 a_clip;
 layout(location = 1) in vec3 a_position;

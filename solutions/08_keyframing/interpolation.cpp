@@ -1,11 +1,11 @@
 // 08.2, 08.3, 08.5 — Step, linear, cubic Hermite (glTF's CUBICSPLINE), Catmull-Rom (uniform and
-// centripetal) and ease-in/out. See framework/modules/keyframing.h.
+// centripetal) and ease-in/out. See framework/contracts/keyframing.h.
 #include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
 
-#include "modules/keyframing.h"
+#include "contracts/keyframing.h"
 
 namespace gfxlab::keyframing {
 

@@ -1,7 +1,7 @@
-// 08.1 — Finding the key interval of time t by binary search. See framework/modules/keyframing.h.
+// 08.1 — Finding the key interval of time t by binary search. See framework/contracts/keyframing.h.
 #include <cmath>
 
-#include "modules/keyframing.h"
+#include "contracts/keyframing.h"
 
 namespace gfxlab::keyframing {
 

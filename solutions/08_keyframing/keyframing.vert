@@ -1,5 +1,5 @@
 #version 330 core
-// Module 08 — the GL version's vertex shader (student file); see framework/modules/keyframing.h.
+// Module 08 — the GL version's vertex shader (student file); see framework/contracts/keyframing.h.
 // It evaluates the node's tracks at u_time (the same rules as the C++ 08.1-08.6) and composes the
 // world matrix of node u_node from its chain of ancestors.
 

@@ -1,10 +1,10 @@
 // 08.4 — Quaternion slerp along the shortest path, with normalised lerp for nearly parallel keys.
-// See framework/modules/keyframing.h.
+// See framework/contracts/keyframing.h.
 #include <cmath>
 
 #include <glm/geometric.hpp>
 
-#include "modules/keyframing.h"
+#include "contracts/keyframing.h"
 
 namespace gfxlab::keyframing {
 

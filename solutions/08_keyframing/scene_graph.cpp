@@ -1,12 +1,12 @@
 // 08.6 — Sampling a track and evaluating the scene graph at time t: local T * R * S matrices,
 // world matrices composed from the root, normals by the inverse transpose.
-// See framework/modules/keyframing.h.
+// See framework/contracts/keyframing.h.
 #include <cmath>
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "modules/keyframing.h"
+#include "contracts/keyframing.h"
 
 namespace gfxlab::keyframing {
 

@@ -12,6 +12,7 @@
 #include "image/image.h"
 #include "modules/registry.h"
 #include "scene/scene.h"
+#include "support/build_paths.h"
 #include "support/gfxlab_command.h"
 
 namespace gfxlab {
@@ -28,7 +29,7 @@ const std::string kStar = "data/scenes/01_dda_lines/star.json";
 
 /// A fresh, empty directory for one test.
 fs::path test_dir(const std::string& name) {
-  const fs::path dir = fs::path(GFXLAB_TEST_TMP) / "cli" / name;
+  const fs::path dir = fs::path(testing::test_tmp()) / "cli" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -11,8 +11,9 @@
 
 #include "core/errors.h"
 #include "core/paths.h"
-#include "module/sweep.h"
+#include "module_api/sweep.h"
 #include "modules/registry.h"
+#include "support/build_paths.h"
 #include "support/gfxlab_command.h"
 
 namespace gfxlab {
@@ -50,13 +51,13 @@ TEST(SweepKnob, ValuesForEveryParameterType) {
 }
 
 TEST(SweepCli, AValueTheKnobDoesNotAllowIsAUsageError) {
-  const auto r = gfxlab({"sweep", "01", "--values", "dda,nope", "--out", GFXLAB_TEST_TMP "/sweep-bad"});
+  const auto r = gfxlab({"sweep", "01", "--values", "dda,nope", "--out", testing::test_tmp() + "/sweep-bad"});
   EXPECT_EQ(r.exit_code, 2) << show(r);
   EXPECT_TRUE(contains(r.err, "nope")) << show(r);
 }
 
 TEST(SweepCli, WritesTableCsvJsonPlotAndImages) {
-  const fs::path dir = GFXLAB_TEST_TMP "/sweep-01";
+  const fs::path dir = testing::test_tmp() + "/sweep-01";
   fs::remove_all(dir);
   const auto r = gfxlab({"sweep", "01", "--runs", "1", "--out", dir.string()});
   ASSERT_EQ(r.exit_code, 0) << show(r);
@@ -74,8 +75,8 @@ TEST(SweepCli, WritesTableCsvJsonPlotAndImages) {
 }
 
 TEST(SweepCli, JsonIsOneObject) {
-  const auto r =
-      gfxlab({"sweep", "01", "--runs", "1", "--cpu-only", "--json", "--out", GFXLAB_TEST_TMP "/sweep-json"});
+  const auto r = gfxlab(
+      {"sweep", "01", "--runs", "1", "--cpu-only", "--json", "--out", testing::test_tmp() + "/sweep-json"});
   ASSERT_EQ(r.exit_code, 0) << show(r);
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["module"], "01");
@@ -85,7 +86,7 @@ TEST(SweepCli, JsonIsOneObject) {
 /// A module's truth details (07: wrongly lit and wrongly shadowed pixels apart) reach every output:
 /// a line under the table row for each version, CSV columns and a JSON object per point.
 TEST(SweepCli, TruthDetailsReachTheTableCsvAndJson) {
-  const fs::path dir = GFXLAB_TEST_TMP "/sweep-details";
+  const fs::path dir = testing::test_tmp() + "/sweep-details";
   fs::remove_all(dir);
   const auto r = gfxlab({"sweep", "07", "--values", "256", "--series-values", "1", "--set", "view=visibility",
                          "--runs", "1", "--size", "48x48", "--out", dir.string()});

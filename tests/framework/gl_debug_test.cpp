@@ -20,9 +20,9 @@ TEST(GlDebug, ErrorStringsNameTheEnum) {
 TEST(GlDebug, DebugBuildsPrintGlErrorsToStderr) {
   const auto context = create_headless_context();
   if (!GLAD_GL_KHR_debug) GTEST_SKIP() << "this GL has no KHR_debug";
-  testing::internal::CaptureStderr();
+  ::testing::internal::CaptureStderr();
   glEnable(0xFFFF);  // not a capability: GL_INVALID_ENUM
-  const std::string printed = testing::internal::GetCapturedStderr();
+  const std::string printed = ::testing::internal::GetCapturedStderr();
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
   EXPECT_NE(printed.find("gl debug [api/error/"), std::string::npos) << printed;
 }

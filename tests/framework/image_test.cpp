@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/errors.h"
+#include "support/build_paths.h"
 
 namespace gfxlab {
 namespace {
@@ -23,7 +24,7 @@ TEST(Image, PngRoundTripKeepsBottomLeftOrigin) {
   Image image(3, 2, Color(0, 0, 0, 1));
   image.at(0, 0) = Color(1, 0, 0, 1);  // bottom-left red
   image.at(2, 1) = Color(0, 0, 1, 1);  // top-right blue
-  const auto path = std::filesystem::path(GFXLAB_TEST_TMP) / "roundtrip.png";
+  const auto path = std::filesystem::path(testing::test_tmp()) / "roundtrip.png";
   write_png(path, image);
   const Image back = read_png(path);
   ASSERT_EQ(back.width(), 3);

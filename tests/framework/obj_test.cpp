@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/errors.h"
+#include "support/build_paths.h"
 
 namespace gfxlab {
 namespace {
@@ -17,9 +18,9 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-// Writes `text` to GFXLAB_TEST_TMP/obj/<name> and returns the path.
+// Writes `text` to testing::test_tmp()/obj/<name> and returns the path.
 std::filesystem::path write_obj(const std::string& name, const std::string& text) {
-  const std::filesystem::path dir = std::filesystem::path(GFXLAB_TEST_TMP) / "obj";
+  const std::filesystem::path dir = std::filesystem::path(testing::test_tmp()) / "obj";
   std::filesystem::create_directories(dir);
   const std::filesystem::path path = dir / name;
   std::ofstream(path, std::ios::binary) << text;
@@ -101,7 +102,7 @@ TEST(Obj, SharesVerticesAndMergesShapes) {
 }
 
 TEST(Obj, MissingFileNamesThePath) {
-  const std::filesystem::path path = std::filesystem::path(GFXLAB_TEST_TMP) / "obj" / "no_such_mesh.obj";
+  const std::filesystem::path path = std::filesystem::path(testing::test_tmp()) / "obj" / "no_such_mesh.obj";
   const std::string message = load_error(path);
   EXPECT_THAT(message, StartsWith(path.string()));
   EXPECT_THAT(message, HasSubstr("not found"));

@@ -38,7 +38,7 @@ std::string red_as_ascii(const Image& image) {
   return out.str();
 }
 
-class RenderTargetTest : public testing::Test {
+class RenderTargetTest : public ::testing::Test {
  protected:
   /// Draws one red triangle (NDC xy corners) into whatever framebuffer is bound.
   void draw_triangle(const std::array<float, 6>& corners) {

@@ -8,6 +8,7 @@
 
 #include "core/errors.h"
 #include "core/paths.h"
+#include "support/build_paths.h"
 
 namespace gfxlab {
 namespace {
@@ -38,7 +39,7 @@ std::string load_error(const fs::path& file) {
 }
 
 fs::path write_file(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::path(GFXLAB_TEST_TMP) / "scene_test";
+  const fs::path dir = fs::path(testing::test_tmp()) / "scene_test";
   fs::create_directories(dir);
   const fs::path path = dir / name;
   std::ofstream(path) << text;
@@ -290,7 +291,7 @@ TEST(SceneErrors, BadValueInAFileNamesTheFile) {
 }
 
 TEST(SceneErrors, MissingFileNamesTheFile) {
-  const fs::path path = fs::path(GFXLAB_TEST_TMP) / "scene_test" / "does_not_exist.json";
+  const fs::path path = fs::path(testing::test_tmp()) / "scene_test" / "does_not_exist.json";
   const std::string message = load_error(path);
   EXPECT_EQ(message.rfind(path.string() + ": ", 0), 0u) << message;
   EXPECT_NE(message.find("cannot open"), std::string::npos) << message;

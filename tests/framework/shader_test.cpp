@@ -10,6 +10,7 @@
 
 #include "core/errors.h"
 #include "gl/context.h"
+#include "support/build_paths.h"
 
 namespace gfxlab {
 namespace {
@@ -51,7 +52,7 @@ void main() {
 )";
 
 fs::path write_temp(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::path(GFXLAB_TEST_TMP) / "shader_test";
+  const fs::path dir = fs::path(testing::test_tmp()) / "shader_test";
   fs::create_directories(dir);
   const fs::path path = dir / name;
   std::ofstream(path) << text;
@@ -90,7 +91,7 @@ TEST(ShaderLog, KeepsLinesItCannotParseAndDropsBlankOnes) {
   EXPECT_EQ(format_shader_log("a.frag", ""), "");
 }
 
-class ShaderProgramTest : public testing::Test {
+class ShaderProgramTest : public ::testing::Test {
  protected:
   std::unique_ptr<GlContext> context_ = create_headless_context();
 };
@@ -119,6 +120,42 @@ TEST_F(ShaderProgramTest, ErrorsInBothStagesAreAllReported) {
       error_of([] { ShaderProgram::from_sources("bad.vert", kBrokenFragment, "bad.frag", kBrokenFragment); });
   EXPECT_NE(what.find("bad.vert:5: "), std::string::npos) << what;
   EXPECT_NE(what.find("bad.frag:5: "), std::string::npos) << what;
+}
+
+TEST_F(ShaderProgramTest, APreludeGoesIntoBothStagesAndItsErrorsNameItsOwnFileAndLine) {
+  // Both stages call the prelude's function; each stage's own error keeps its file and line.
+  const fs::path vertex = write_temp("prelude.vert", R"(#version 330 core
+layout(location = 0) in vec2 position;
+void main() { gl_Position = vec4(half_of(vec3(position, 0.0)), 1.0); }
+)");
+  const fs::path fragment = write_temp("prelude.frag", R"(#version 330 core
+out vec4 color;
+void main() { color = vec4(half_of(TINT), 1.0); }
+)");
+  const fs::path prelude =
+      write_temp("lighting.glsl", "// the shared model\nvec3 half_of(vec3 c) { return 0.5 * c; }\n");
+  const ShaderProgram program =
+      ShaderProgram::from_files(vertex, fragment, {{"TINT", "vec3(1.0)"}}, {prelude});
+  EXPECT_TRUE(program.valid());
+  EXPECT_THROW(ShaderProgram::from_files(vertex, fragment, {{"TINT", "vec3(1.0)"}}), ShaderError)
+      << "without the prelude half_of is undeclared";
+
+  const fs::path broken =
+      write_temp("broken.glsl", "vec3 half_of(vec3 c) {\n  return 0.5 * not_declared;\n}\n");
+  const std::string what = error_of([&] {
+    ShaderProgram::from_files(vertex, fragment, {{"TINT", "vec3(1.0)"}}, {broken});
+  });
+  EXPECT_NE(what.find(broken.string() + ":2: "), std::string::npos) << what;
+  EXPECT_EQ(what.find(vertex.string() + ":"), std::string::npos) << "the error is the prelude's: " << what;
+
+  const fs::path wrong_stage = write_temp("wrong.frag", R"(#version 330 core
+out vec4 color;
+void main() { color = vec4(half_of(TINT), missing_on_line_3); }
+)");
+  const std::string stage_error = error_of([&] {
+    ShaderProgram::from_files(vertex, wrong_stage, {{"TINT", "vec3(1.0)"}}, {prelude});
+  });
+  EXPECT_EQ(stage_error.rfind(wrong_stage.string() + ":3: ", 0), 0u) << stage_error;
 }
 
 TEST_F(ShaderProgramTest, DefinesMakeVariantsAndKeepLineNumbers) {

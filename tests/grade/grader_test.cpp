@@ -21,9 +21,9 @@
 #include "core/paths.h"
 #include "grade/check_runner.h"
 #include "grade/sandbox.h"
-#include "module/implementation.h"
-#include "modules/check_lists.h"
+#include "module_api/implementation.h"
 #include "modules/registry.h"
+#include "support/build_paths.h"
 #include "support/run_command.h"
 
 namespace gfxlab {
@@ -34,7 +34,7 @@ using testing::CommandResult;
 using testing::run_command;
 
 std::string fixture(const std::string& name) {
-  return std::string(GFXLAB_FIXTURE_DIR) + "/gfxlab_fixture_" + name;
+  return testing::fixture_dir() + "/gfxlab_fixture_" + name;
 }
 
 /// The bytes of every golden, to prove no run changes them.
@@ -51,7 +51,7 @@ std::map<std::string, std::string> golden_bytes() {
 /// True when a sandbox starts here (bubblewrap installed, user namespaces allowed).
 bool sandbox_here() {
   std::string why;
-  return sandbox_works({{GFXLAB_RUNNER}, {}}, {GFXLAB_RUNNER, "--probe"}, why);
+  return sandbox_works({{testing::runner_binary()}, {}}, {testing::runner_binary(), "--probe"}, why);
 }
 
 struct Graded {
@@ -64,7 +64,7 @@ struct Graded {
 /// The student directory a runner's GLSL comes from: the reference's solutions/, or a fixture's own
 /// folder (as a real submission's; module 01 reads no GLSL), so that its sandbox shows no solution.
 std::string student_dir_of(const std::string& runner) {
-  const std::string prefix = std::string(GFXLAB_FIXTURE_DIR) + "/gfxlab_fixture_";
+  const std::string prefix = testing::fixture_dir() + "/gfxlab_fixture_";
   if (runner.rfind(prefix, 0) != 0) return (project_root() / "solutions").string();
   return (project_root() / "tests/fixtures/submissions" / runner.substr(prefix.size())).string();
 }
@@ -73,10 +73,10 @@ std::string student_dir_of(const std::string& runner) {
 /// `extra` says otherwise.
 Graded grade_with(const std::string& runner, const std::string& name, std::vector<std::string> extra = {},
                   const testing::CommandOptions& options = {}) {
-  const fs::path out = fs::path(GFXLAB_TEST_TMP) / ("grade-" + name);
+  const fs::path out = fs::path(testing::test_tmp()) / ("grade-" + name);
   fs::remove_all(out);
-  std::vector<std::string> args = {GFXLAB_GRADER,          "--runner", runner,      "--student-dir",
-                                   student_dir_of(runner), "--out",    out.string()};
+  std::vector<std::string> args = {testing::grader_binary(), "--runner", runner,      "--student-dir",
+                                   student_dir_of(runner),   "--out",    out.string()};
   if (std::find(extra.begin(), extra.end(), "--modules") == extra.end())
     args.insert(args.end(), {"--modules", "01"});
   for (const char* option : {"--jobs", "--timeout"})
@@ -104,8 +104,8 @@ double score_of(const Graded& g, const std::string& task = "") {
 
 TEST(Grader, ReferenceSolutionsReproduceEveryGoldenAndScoreFullMarks) {
   // A generous limit: this is about scores, and sanitizer builds run several times slower.
-  const Graded g =
-      grade_with(GFXLAB_RUNNER, "reference-all", {"--modules", "01,02,03,04,05,06,07,08", "--timeout", "60"});
+  const Graded g = grade_with(testing::runner_binary(), "reference-all",
+                              {"--modules", "01,02,03,04,05,06,07,08", "--timeout", "60"});
   ASSERT_EQ(g.command.exit_code, 0) << g.command.err << g.command.out;
   ASSERT_TRUE(g.results.contains("tests")) << g.command.out;
   std::map<std::string, double> per_module;
@@ -117,37 +117,9 @@ TEST(Grader, ReferenceSolutionsReproduceEveryGoldenAndScoreFullMarks) {
       EXPECT_EQ(t["extra_data"]["error"].get<double>(), 0.0) << name;
     }
   }
-  EXPECT_EQ(per_module.size(), all_module_checks().size());
+  EXPECT_EQ(per_module.size(), module_registry().size());
   for (const auto& [module, total] : per_module) EXPECT_DOUBLE_EQ(total, 100.0) << "module " << module;
   EXPECT_TRUE(g.results["extra_data"]["sandboxed"].get<bool>() || !sandbox_here());
-}
-
-TEST(Grader, EveryModulesChecksHaveValidHeadersAndMatchItsTasks) {
-  std::set<std::string> names;
-  const auto modules = all_modules();
-  ASSERT_EQ(modules.size(), all_module_checks().size());
-  for (std::size_t m = 0; m < modules.size(); ++m) {
-    const ModuleInfo& info = modules[m]->info();
-    const ModuleChecks& list = all_module_checks()[m];
-    EXPECT_EQ(list.number, info.number);
-    EXPECT_EQ(list.folder, info.folder());
-    EXPECT_EQ(list.title, info.title);
-    std::map<std::string, double> per_task;
-    double total = 0;
-    for (const Check& check : list.checks()) {
-      per_task[check.task] += check.points;
-      total += check.points;
-      EXPECT_TRUE(names.insert(check.name).second) << "duplicate check name " << check.name;
-      EXPECT_EQ(check.module, info.number) << check.name;
-      EXPECT_TRUE(check.backend == "cpu" || check.backend == "gl") << check.name;
-      EXPECT_GT(check.points, 0) << check.name;
-      EXPECT_TRUE(check.produce) << check.name << ": the runner's side must produce";
-      EXPECT_FALSE(check.judge) << check.name << ": the runner's side must hold no judge";
-    }
-    EXPECT_DOUBLE_EQ(total, 100.0) << "module " << info.number;
-    for (const Task& task : info.tasks) EXPECT_DOUBLE_EQ(per_task[task.id], task.points) << task.id;
-    EXPECT_EQ(per_task.size(), info.tasks.size()) << "module " << info.number;
-  }
 }
 
 TEST(Grader, TheRunnerHoldsNoExpectationAndTheGraderNoStudentCode) {
@@ -157,16 +129,16 @@ TEST(Grader, TheRunnerHoldsNoExpectationAndTheGraderNoStudentCode) {
     std::ifstream in(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
   };
-  const std::string runner = bytes_of(GFXLAB_RUNNER), grader = bytes_of(GFXLAB_GRADER);
+  const std::string runner = bytes_of(testing::runner_binary()), grader = bytes_of(testing::grader_binary());
   ASSERT_FALSE(runner.empty());
   ASSERT_FALSE(grader.empty());
   for (const std::string& expectation :
        {std::string("#.############.."), std::string("pixel(s) differ from the golden by more than"),
-        std::string("each pixel must be the average of its 4 samples")}) {
+        std::string("pixel(s) differ ('#' drawn, '.' not; top row first)")}) {
     EXPECT_EQ(runner.find(expectation), std::string::npos) << "the runner holds '" << expectation << "'";
     EXPECT_NE(grader.find(expectation), std::string::npos) << "the grader lacks '" << expectation << "'";
   }
-  const CommandResult symbols = run_command({"nm", "-C", GFXLAB_GRADER});
+  const CommandResult symbols = run_command({"nm", "-C", testing::grader_binary()});
   if (symbols.exit_code == 0) {
     for (const char* student : {"dda_lines::draw_line_dda", "triangles::edge_function",
                                 "shading::phong_specular", "keyframing::slerp", "student_implementation"})
@@ -336,7 +308,7 @@ double free_gib(const fs::path& path) {
 
 TEST(Exploits, ADaemonAForkBombAFullDiskAndAnEarlyExitFailOnlyTheirOwnChecks) {
   if (!sandbox_here()) GTEST_SKIP() << "bubblewrap cannot start here";
-  const double free_before = free_gib(GFXLAB_TEST_TMP);
+  const double free_before = free_gib(testing::test_tmp());
   const Graded g = grade_with(fixture("resources"), "resources", {"--jobs", "1", "--timeout", "5"});
   ASSERT_EQ(g.command.exit_code, 0) << g.command.err << g.command.out;
   ASSERT_EQ(g.results["tests"].size(), 27u) << g.command.out;
@@ -350,7 +322,7 @@ TEST(Exploits, ADaemonAForkBombAFullDiskAndAnEarlyExitFailOnlyTheirOwnChecks) {
   EXPECT_EQ(bomb["extra_data"]["outcome"], "timed out after 5 s (killed)") << bomb["output"];
   const auto& early = *g.by_name.at("01.4 gl: star scene (gl)");
   EXPECT_NE(early["output"].get<std::string>().find("sent no result"), std::string::npos) << early["output"];
-  EXPECT_GT(free_gib(GFXLAB_TEST_TMP), free_before - 1.0) << "the disk filled up";
+  EXPECT_GT(free_gib(testing::test_tmp()), free_before - 1.0) << "the disk filled up";
   EXPECT_LT(g.seconds, 27 * 5.0);
 }
 
@@ -364,7 +336,7 @@ TEST(Exploits, ACheckNearItsTimeLimitIsFlaggedInResultsAndReport) {
   EXPECT_DOUBLE_EQ(slow["extra_data"]["time_limit_seconds"].get<double>(), 20.0);
   EXPECT_NE(slow["output"].get<std::string>().find("of its 20 s limit"), std::string::npos);
   EXPECT_NE(g.command.out.find("NEAR THE TIME LIMIT"), std::string::npos) << g.command.out;
-  std::ifstream in(fs::path(GFXLAB_TEST_TMP) / "grade-slow" / "report.html");
+  std::ifstream in(fs::path(testing::test_tmp()) / "grade-slow" / "report.html");
   const std::string html(std::istreambuf_iterator<char>(in), {});
   EXPECT_NE(html.find("near the limit"), std::string::npos);
 }
@@ -372,7 +344,7 @@ TEST(Exploits, ACheckNearItsTimeLimitIsFlaggedInResultsAndReport) {
 TEST(Grader, ACheaterWithoutTheSandboxStillCannotChangeAGoldenOrTheResults) {
   // Without the sandbox a cheater could reach the files, so it runs on a copy of the data (GFXLAB_ROOT),
   // never on the tree other tests read at the same time.
-  const fs::path root = fs::path(GFXLAB_TEST_TMP) / "cheater-root";
+  const fs::path root = fs::path(testing::test_tmp()) / "cheater-root";
   fs::remove_all(root);
   fs::create_directories(root);
   for (const char* dir : {"data", "shaders"})
@@ -397,13 +369,13 @@ TEST(Grader, RefusesToGradeUnsandboxedUnlessAllowed) {
   // No bwrap on the PATH: the sandbox cannot start.
   testing::CommandOptions options;
   options.env = {{"PATH", "/nonexistent"}};
-  const Graded refused = grade_with(GFXLAB_RUNNER, "refused", {}, options);
+  const Graded refused = grade_with(testing::runner_binary(), "refused", {}, options);
   EXPECT_EQ(refused.command.exit_code, 1) << refused.command.out;
   EXPECT_NE(refused.command.err.find("cannot grade in a sandbox here"), std::string::npos)
       << refused.command.err;
   EXPECT_NE(refused.command.err.find("--allow-unsandboxed"), std::string::npos);
   EXPECT_TRUE(refused.results.is_null()) << "no results.json when grading was refused";
-  const Graded allowed = grade_with(GFXLAB_RUNNER, "allowed", {"--allow-unsandboxed"}, options);
+  const Graded allowed = grade_with(testing::runner_binary(), "allowed", {"--allow-unsandboxed"}, options);
   ASSERT_EQ(allowed.command.exit_code, 0) << allowed.command.err;
   EXPECT_DOUBLE_EQ(allowed.results["score"].get<double>(), 100.0);
   EXPECT_FALSE(allowed.results["extra_data"]["sandboxed"].get<bool>());
@@ -412,7 +384,7 @@ TEST(Grader, RefusesToGradeUnsandboxedUnlessAllowed) {
 }
 
 TEST(Grader, ResultsJsonHasGradescopesFieldsTimesAndTheReportIsWritten) {
-  const Graded g = grade_with(GFXLAB_RUNNER, "solutions");
+  const Graded g = grade_with(testing::runner_binary(), "solutions");
   ASSERT_EQ(g.command.exit_code, 0) << g.command.err;
   EXPECT_DOUBLE_EQ(g.results["score"].get<double>(), 100.0);
   EXPECT_TRUE(g.results["execution_time"].is_number());
@@ -427,7 +399,7 @@ TEST(Grader, ResultsJsonHasGradescopesFieldsTimesAndTheReportIsWritten) {
   }
   EXPECT_NE(g.command.out.find("[ 27/27]"), std::string::npos) << g.command.out;
   EXPECT_NE(g.command.out.find("01.3      30 /   30"), std::string::npos) << g.command.out;
-  const fs::path report = fs::path(GFXLAB_TEST_TMP) / "grade-solutions" / "report.html";
+  const fs::path report = fs::path(testing::test_tmp()) / "grade-solutions" / "report.html";
   std::ifstream in(report);
   const std::string html(std::istreambuf_iterator<char>(in), {});
   EXPECT_NE(html.find("<svg"), std::string::npos);
@@ -437,12 +409,12 @@ TEST(Grader, ResultsJsonHasGradescopesFieldsTimesAndTheReportIsWritten) {
 }
 
 TEST(Grader, GfxlabGradeHandsOverToTheGraderWithThisBuildsRunner) {
-  const fs::path out = fs::path(GFXLAB_TEST_TMP) / "grade-handed-over";
+  const fs::path out = fs::path(testing::test_tmp()) / "grade-handed-over";
   fs::remove_all(out);
-  const CommandResult r =
-      run_command({GFXLAB_BINARY, "grade", "--modules", "1", "--jobs", "2", "--out", out.string()});
+  const CommandResult r = run_command(
+      {testing::gfxlab_binary(), "grade", "--modules", "1", "--jobs", "2", "--out", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
-  EXPECT_NE(r.out.find("runner " + fs::path(GFXLAB_RUNNER).string()), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("runner " + fs::path(testing::runner_binary()).string()), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(out / "results.json"));
 }
 

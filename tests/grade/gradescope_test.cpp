@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/paths.h"
+#include "support/build_paths.h"
 #include "support/run_command.h"
 
 namespace gfxlab {
@@ -66,8 +67,8 @@ std::string zip_contents(const fs::path& zip) {
 /// and the cases share its result as every submission shares the image. Each case gets an empty
 /// submission/ and no results/.
 fs::path prepare_autograder_root() {
-  const fs::path root = fs::path(GFXLAB_TEST_TMP) / "gradescope";
-  const fs::path zip = fs::path(GFXLAB_TEST_TMP) / "autograder.zip";
+  const fs::path root = fs::path(testing::test_tmp()) / "gradescope";
+  const fs::path zip = fs::path(testing::test_tmp()) / "autograder.zip";
   const CommandResult made = run_command(
       {"/usr/bin/env", "bash", (project_root() / "gradescope" / "make-zip.sh").string(), zip.string()});
   EXPECT_EQ(made.exit_code, 0) << made.all();
@@ -102,7 +103,8 @@ int submit_reference_solutions(const fs::path& root) {
     if (!module.is_directory()) continue;
     ++modules;
     for (const auto& entry : fs::directory_iterator(module.path()))
-      if (const fs::path ext = entry.path().extension(); ext == ".cpp" || ext == ".vert" || ext == ".frag")
+      if (const fs::path ext = entry.path().extension();
+          ext == ".cpp" || ext == ".vert" || ext == ".frag" || ext == ".glsl")
         fs::copy_file(entry.path(), root / "submission" / entry.path().filename());
   }
   return modules;
@@ -120,8 +122,8 @@ CommandResult run_autograder(const fs::path& root) {
 
 /// The lock both cases hold while they use the shared directory (ctest may start them together).
 fs::path lock_file() {
-  fs::create_directories(GFXLAB_TEST_TMP);
-  return fs::path(GFXLAB_TEST_TMP) / "gradescope.lock";
+  fs::create_directories(testing::test_tmp());
+  return fs::path(testing::test_tmp()) / "gradescope.lock";
 }
 
 nlohmann::json read_results(const fs::path& root) {
@@ -205,7 +207,7 @@ TEST(Gradescope, SubmissionThatDoesNotCompileScoresZeroWithTheCompilerErrors) {
   fs::remove(root / "submission" / "dda.cpp");
   fs::create_directories(root / "submission" / "01_dda_lines");
   std::ofstream(root / "submission" / "01_dda_lines" / "dda.cpp")
-      << "#include \"modules/dda_lines.h\"\n"
+      << "#include \"contracts/dda_lines.h\"\n"
          "namespace gfxlab::dda_lines {\n"
          "void draw_line_dda(const Line& line, Framebuffer& framebuffer) {\n"
          "  this_function_does_not_exist(line, framebuffer);\n"

@@ -8,7 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "grade/handout.h"
+#include "cli/handout.h"
+#include "support/build_paths.h"
 #include "support/run_command.h"
 
 namespace gfxlab {
@@ -18,7 +19,7 @@ namespace fs = std::filesystem;
 using testing::run_command;
 
 TEST(Handout, LeavesOutSolutionsHiddenGoldensAndTheGradersOwnTests) {
-  const fs::path out = fs::path(GFXLAB_TEST_TMP) / "handout-files";
+  const fs::path out = fs::path(testing::test_tmp()) / "handout-files";
   fs::remove_all(out);
   const auto files = write_handout(out);
   EXPECT_GT(files.size(), 50u);
@@ -29,22 +30,23 @@ TEST(Handout, LeavesOutSolutionsHiddenGoldensAndTheGradersOwnTests) {
   EXPECT_TRUE(fs::exists(out / "data/golden/01_dda_lines/star-gl.png"));
   EXPECT_TRUE(fs::exists(out / "assignments/01_dda_lines/dda.cpp"));
   EXPECT_TRUE(fs::exists(out / "assignments/01_dda_lines/README.md"));
-  EXPECT_TRUE(fs::exists(out / "framework/modules/dda_lines.h"));
+  EXPECT_TRUE(fs::exists(out / "framework/contracts/dda_lines.h"));
   EXPECT_THROW(write_handout(out), std::exception) << "refuses to write into a non-empty directory";
 }
 
 TEST(Handout, BuildsFromScratchAndItsGraderFailsEveryStubCheckCleanly) {
-  const fs::path tree = fs::path(GFXLAB_TEST_TMP) / "handout-tree";
+  const fs::path tree = fs::path(testing::test_tmp()) / "handout-tree";
   const fs::path build = tree / "build";
   fs::remove_all(tree);
-  ASSERT_EQ(run_command({GFXLAB_BINARY, "handout", "--out", tree.string()}).exit_code, 0);
-  const auto configure = run_command({GFXLAB_CMAKE, "-S", tree.string(), "-B", build.string(),
+  ASSERT_EQ(run_command({testing::gfxlab_binary(), "handout", "--out", tree.string()}).exit_code, 0);
+  const auto configure = run_command({testing::cmake_binary(), "-S", tree.string(), "-B", build.string(),
                                       "-DGFXLAB_BUILD_TESTS=OFF", "-DGFXLAB_BUILD_BENCHMARKS=OFF"});
   ASSERT_EQ(configure.exit_code, 0) << configure.all();
   EXPECT_NE(configure.out.find("student code from " + (tree / "assignments").string()), std::string::npos)
       << "without solutions/ the default is the stubs\n"
       << configure.out;
-  const auto compile = run_command({GFXLAB_CMAKE, "--build", build.string(), "-j2", "--target", "gfxlab"});
+  const auto compile =
+      run_command({testing::cmake_binary(), "--build", build.string(), "-j2", "--target", "gfxlab"});
   ASSERT_EQ(compile.exit_code, 0) << compile.all();
 
   const fs::path results = build / "grade";

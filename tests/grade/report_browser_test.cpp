@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "image/image.h"
+#include "support/build_paths.h"
 #include "support/run_command.h"
 
 namespace gfxlab {
@@ -24,8 +25,8 @@ const char* const kChromium = "/usr/bin/chromium";
 
 /// A fresh, empty directory under the test's temporary folder.
 fs::path fresh_dir(const std::string& prefix) {
-  fs::create_directories(GFXLAB_TEST_TMP);
-  std::string pattern = (fs::path(GFXLAB_TEST_TMP) / (prefix + "XXXXXX")).string();
+  fs::create_directories(testing::test_tmp());
+  std::string pattern = (fs::path(testing::test_tmp()) / (prefix + "XXXXXX")).string();
   if (mkdtemp(pattern.data()) == nullptr) return {};
   return pattern;
 }
@@ -60,11 +61,11 @@ TEST(ReportBrowser, ImagesLoadPlotHasPointsAndScreenshotIsNotBlank) {
   if (!fs::exists(kChromium))
     GTEST_SKIP() << kChromium << " is missing: run scripts/install-deps.sh to install chromium "
                  << "(CI installs it)";
-  const fs::path dir = fs::path(GFXLAB_TEST_TMP) / "browser";
+  const fs::path dir = fs::path(testing::test_tmp()) / "browser";
   std::error_code ignored;
   fs::remove_all(dir, ignored);
-  const CommandResult grade =
-      run_command({GFXLAB_BINARY, "grade", "--modules", "01", "--jobs", "2", "--out", dir.string()});
+  const CommandResult grade = run_command(
+      {testing::gfxlab_binary(), "grade", "--modules", "01", "--jobs", "2", "--out", dir.string()});
   ASSERT_EQ(grade.exit_code, 0) << grade.all();
   const fs::path report = dir / "report.html";
   ASSERT_TRUE(fs::exists(report)) << grade.all();

@@ -5,17 +5,18 @@
 #include <utility>
 #include <vector>
 
+#include "support/build_paths.h"
 #include "support/run_command.h"
 
 namespace gfxlab::testing {
 
-/// Runs `gfxlab args...` (the binary under test, GFXLAB_BINARY).
+/// Runs `gfxlab args...` (the binary under test, testing::gfxlab_binary()).
 inline CommandResult gfxlab(std::vector<std::string> args, const CommandOptions& options = {}) {
   // A new vector rather than args.insert(args.begin(), ...): GCC 12 at -O3 reports a false
   // -Warray-bounds inside std::string's copy for that insert, depending on the binary path's length.
   std::vector<std::string> command;
   command.reserve(args.size() + 1);
-  command.emplace_back(GFXLAB_BINARY);
+  command.emplace_back(testing::gfxlab_binary());
   for (std::string& arg : args) command.push_back(std::move(arg));
   return run_command(command, options);
 }

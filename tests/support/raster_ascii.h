@@ -1,11 +1,11 @@
 #pragma once
-// Pixel sets as ASCII art for the tests: the grader's own helpers (grade/check_kinds.h), so a test
+// Pixel sets as ASCII art for the tests: the grader's own helpers (module_api/check_kinds.h), so a test
 // failure and a grading failure show the pixels the same way ('#' drawn, '.' not; top row first).
 
 #include <string>
 #include <vector>
 
-#include "grade/check_kinds.h"
+#include "module_api/check_kinds.h"
 
 namespace gfxlab::testing {
 

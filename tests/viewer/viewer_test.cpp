@@ -19,6 +19,7 @@
 #include "core/paths.h"
 #include "image/image.h"
 #include "modules/registry.h"
+#include "support/build_paths.h"
 #include "support/gfxlab_command.h"
 #include "viewer/layout.h"
 #include "viewer/shader_watcher.h"
@@ -40,7 +41,7 @@ using viewer::ViewSettings;
 const std::string kStar = "data/scenes/01_dda_lines/star.json";
 
 fs::path test_dir(const std::string& name) {
-  const fs::path dir = fs::path(GFXLAB_TEST_TMP) / "viewer" / name;
+  const fs::path dir = fs::path(testing::test_tmp()) / "viewer" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

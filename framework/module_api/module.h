@@ -1,0 +1,115 @@
+#pragma once
+// The one interface every assignment module implements: a CPU version (the lecture's algorithm in
+// software) and a GL version (the same effect on the OpenGL 3.3 core pipeline), rendering the same
+// scene with the same parameters into images of the same size.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/stage_log.h"
+#include "image/image.h"
+#include "module_api/parameters.h"
+#include "scene/scene.h"
+
+namespace gfxlab {
+
+class GlSession;
+class RenderTarget;
+
+/// A student task: the id is the one in the TODO marker and in the grader's check name.
+struct Task {
+  std::string id;           ///< e.g. "01.2"
+  int points = 0;           ///< points the grader gives for it
+  std::string description;  ///< one line
+};
+
+/// Everything the framework, the CLI, the grader and the viewer need to know about a module.
+struct ModuleInfo {
+  std::string number;                 ///< "01"
+  std::string slug;                   ///< "dda_lines"
+  std::string title;                  ///< "DDA lines"
+  std::vector<Task> tasks;            ///< the student tasks, in order
+  std::vector<Parameter> parameters;  ///< the module's knobs
+  std::string quality_knob;           ///< the parameter `gfxlab sweep` turns
+  /// A second parameter `gfxlab sweep` also turns (empty: none): each of its values is one series of
+  /// the sweep (one line per version in the plot), e.g. the tessellation beside the shading mode.
+  std::string sweep_series;
+  /// Parameter values `gfxlab sweep` starts from ("name=value"; `--set` overrides them), e.g. the view
+  /// in which the module's ground truth can be compared.
+  std::vector<std::string> sweep_sets;
+  std::vector<std::string>
+      scenes;  ///< bundled scenes, relative to the project root; the first is the default
+
+  /// "01_dda_lines", the folder name used under assignments/, solutions/, data/scenes/.
+  std::string folder() const { return number + "_" + slug; }
+};
+
+/// One extra error measure a module reports beside the image comparison (e.g. distance from the ideal line).
+struct Metric {
+  std::string name;  ///< snake_case, used as the JSON key
+  double value = 0;
+  std::string unit;  ///< "px", "pixels", ...
+};
+
+/// How a request's GL render target is laid out beyond what the scene needs.
+struct TargetLayout {
+  int samples = 1;  ///< MSAA samples per pixel (llvmpipe offers 1 and 4)
+  /// Render at this many times the size and box-filter down by scale x scale on read-back (16
+  /// samples per pixel = 4x MSAA at scale 2, since llvmpipe has no 16x MSAA).
+  int scale = 1;
+  DepthFormat depth_format = DepthFormat::Unorm24;  ///< the depth attachment (3D scenes only)
+};
+
+/// What to render: the scene, the image size, the parameter values, and where to log what ran.
+struct RenderRequest {
+  const Scene& scene;
+  int width = 0;
+  int height = 0;
+  const ParameterValues& parameters;
+  StageLog& log;
+};
+
+/// The module interface. Implementations live in framework/modules/ and call the student's functions.
+class Module {
+ public:
+  virtual ~Module() = default;
+  /// Number, slug, title, tasks, parameters, quality knob and scenes.
+  virtual const ModuleInfo& info() const = 0;
+  /// Software version: draws `request.scene` into `framebuffer` (already cleared to the background).
+  virtual void render_cpu(const RenderRequest& request, Framebuffer& framebuffer) = 0;
+  /// GL version: draws into `target` (bound, viewport set, cleared to the background). `gl` holds the
+  /// current context and its shader cache.
+  virtual void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) = 0;
+  /// The GL render target this request needs (sample count, supersampling scale, depth format).
+  virtual TargetLayout gl_target(const RenderRequest& request) const {
+    (void)request;
+    return {};
+  }
+  /// The module's ground truth for this request, for `gfxlab sweep` (analytic coverage, the exact
+  /// attribute, the true visible surface), or nothing when the module has none.
+  virtual std::optional<Image> ground_truth(const RenderRequest& request) const {
+    (void)request;
+    return std::nullopt;
+  }
+  /// The error of one version's `image` against `truth` (from ground_truth). The default is the mean
+  /// absolute difference over all pixels and channels, in 8-bit steps.
+  virtual Metric truth_error(const RenderRequest& request, const Image& image, const Image& truth) const;
+  /// Further error measures of one version's `image` against `truth`, reported by `gfxlab sweep`
+  /// beside truth_error's (e.g. wrongly lit and wrongly shadowed pixels counted apart). `gl` is the
+  /// GL session when `image` is the GL version's (a module may measure more with it, e.g. the pose
+  /// its shaders evaluate), null for the CPU version's. Default: none.
+  virtual std::vector<Metric> truth_details(const RenderRequest& request, const Image& image,
+                                            const Image& truth, GlSession* gl) const {
+    (void)request, (void)image, (void)truth, (void)gl;
+    return {};
+  }
+  /// Module-specific error measures of a CPU image against the GL image of the same request.
+  virtual std::vector<Metric> metrics(const RenderRequest& request, const Image& cpu, const Image& gl) const {
+    (void)request, (void)cpu, (void)gl;
+    return {};
+  }
+};
+
+}  // namespace gfxlab

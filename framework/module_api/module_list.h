@@ -1,0 +1,45 @@
+#pragma once
+// The list of modules as each program is handed it (modules/registry.h builds it): every layer above
+// the module API (grade/, viewer/, cli/) works from a ModuleList and never names a module itself.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "module_api/check.h"
+#include "module_api/module.h"
+
+namespace gfxlab {
+
+/// Makes a module's Module object (its wiring calls student code).
+using ModuleFactory = std::unique_ptr<Module> (*)();
+
+/// One module: its number, folder and title (the same as its ModuleInfo's; a test holds them equal),
+/// how to make it, and the function that builds its checks in task order.
+struct ModuleEntry {
+  std::string number;  ///< "01"
+  std::string folder;  ///< "01_dda_lines"
+  std::string title;   ///< "DDA lines"
+  /// Null in the grader's compilation of the registry, which links no student code (module_api/check.h).
+  ModuleFactory make = nullptr;
+  std::vector<Check> (*make_checks)() = nullptr;
+
+  /// Its checks in task order, each knowing its module's folder (Check::folder).
+  std::vector<Check> checks() const;
+
+  /// "dda_lines": the folder without its number.
+  std::string slug() const { return folder.substr(number.size() + 1); }
+};
+
+/// Every module, in number order.
+using ModuleList = std::vector<ModuleEntry>;
+
+/// The module named by number ("1", "01"), folder ("01_dda_lines") or slug ("dda_lines"); throws
+/// UsageError naming the known modules when there is none.
+const ModuleEntry& find_entry(const ModuleList& modules, const std::string& name);
+
+/// The module numbers of a comma-separated list of names ("1,dda_lines,08" -> "01", "01", "08");
+/// empty items are skipped; throws UsageError for an unknown module.
+std::vector<std::string> module_numbers(const ModuleList& modules, const std::string& comma_list);
+
+}  // namespace gfxlab

@@ -1,0 +1,100 @@
+#include "module_api/render.h"
+
+#include <algorithm>
+
+#include "core/timing.h"
+#include "gl/render_target.h"
+
+namespace gfxlab {
+
+namespace {
+
+std::string size_text(int width, int height) {
+  return std::to_string(width) + "x" + std::to_string(height);
+}
+
+void log_needs(const Scene& scene, StageLog& log) {
+  log.state("scene needs: " + scene.needs().describe());
+}
+
+}  // namespace
+
+RenderOutput render_cpu(Module& module, const Scene& scene, int width, int height,
+                        const ParameterValues& params) {
+  RenderOutput out;
+  const SceneNeeds needs = scene.needs();
+  log_needs(scene, out.log);
+  Framebuffer framebuffer(width, height, needs.depth, scene.background);
+  out.log.buffer("cpu colour buffer RGBA32F " + size_text(width, height));
+  if (needs.depth)
+    out.log.buffer("cpu depth buffer F32 " + size_text(width, height));
+  else
+    out.log.skip("cpu depth buffer: not allocated (scene has no 3D objects)");
+
+  const RenderRequest request{scene, width, height, params, out.log};
+  Stopwatch watch;
+  module.render_cpu(request, framebuffer);
+  out.milliseconds = watch.elapsed_ms();
+
+  out.out_of_bounds_writes = framebuffer.out_of_bounds_writes();
+  if (const auto first = framebuffer.first_out_of_bounds()) {
+    out.first_out_of_bounds = *first;
+    out.log.warn(std::to_string(out.out_of_bounds_writes) +
+                 " write(s) outside the framebuffer, the first at (" + std::to_string(first->first) + ", " +
+                 std::to_string(first->second) + ")");
+  }
+  out.image = std::move(framebuffer.color);
+  out.depth = std::move(framebuffer.depth);
+  return out;
+}
+
+RenderOutput render_gl(Module& module, const Scene& scene, int width, int height,
+                       const ParameterValues& params, GlSession& gl) {
+  RenderOutput out;
+  gl.context().make_current();
+  const SceneNeeds needs = scene.needs();
+  log_needs(scene, out.log);
+  const RenderRequest request{scene, width, height, params, out.log};
+  const TargetLayout layout = module.gl_target(request);
+  const int scale = std::max(1, layout.scale);
+  RenderTarget& target = gl.render_target(
+      RenderTargetSpec{width * scale, height * scale, needs.depth, layout.samples, layout.depth_format});
+  std::string colour = "gl colour attachment RGBA8 " + size_text(width * scale, height * scale);
+  if (layout.samples > 1) colour += ", " + std::to_string(layout.samples) + "x MSAA";
+  if (scale > 1)
+    colour += ", box-filtered " + std::to_string(scale) + "x" + std::to_string(scale) + " down to " +
+              size_text(width, height);
+  out.log.buffer(colour);
+  if (needs.depth)
+    out.log.buffer(std::string("gl depth attachment ") + depth_format_name(layout.depth_format) + " " +
+                   size_text(width * scale, height * scale));
+  else
+    out.log.skip("gl depth attachment: not allocated (scene has no 3D objects)");
+
+  target.bind();
+  const Color& bg = scene.background;
+  glClearColor(bg.r, bg.g, bg.b, bg.a);
+  GLbitfield clear_bits = GL_COLOR_BUFFER_BIT;
+  if (needs.depth) {
+    glEnable(GL_DEPTH_TEST);
+    glClearDepth(1.0);
+    clear_bits |= GL_DEPTH_BUFFER_BIT;
+    out.log.state("gl depth test: on");
+  } else {
+    glDisable(GL_DEPTH_TEST);
+    out.log.state("gl depth test: off");
+  }
+  glClear(clear_bits);
+
+  Stopwatch watch;
+  module.render_gl(request, gl, target);
+  glFinish();
+  out.milliseconds = watch.elapsed_ms();
+
+  out.image = box_downsample(target.read_color(), scale);
+  if (needs.depth && scale == 1) out.depth = target.read_depth();
+  glDisable(GL_DEPTH_TEST);
+  return out;
+}
+
+}  // namespace gfxlab

@@ -1,0 +1,32 @@
+#pragma once
+// Running a module's CPU or GL version: the framework allocates only what the scene needs,
+// times the render, and records what it set up and ran.
+
+#include <string>
+
+#include "module_api/gl_session.h"
+#include "module_api/module.h"
+
+namespace gfxlab {
+
+/// One render's result: the image, its run time and what ran.
+struct RenderOutput {
+  Image image;
+  std::optional<DepthBuffer> depth;  ///< only for scenes that need depth
+  double milliseconds = 0;           ///< the module's render call (GL: up to glFinish; no read-back)
+  StageLog log;
+  std::size_t out_of_bounds_writes = 0;           ///< CPU only: writes that fell outside the framebuffer
+  std::pair<int, int> first_out_of_bounds{0, 0};  ///< CPU only: the first such pixel
+};
+
+/// Renders with the module's CPU version into a framebuffer cleared to the scene's background.
+/// A depth buffer is allocated only when the scene needs one.
+RenderOutput render_cpu(Module& module, const Scene& scene, int width, int height,
+                        const ParameterValues& params);
+
+/// Renders with the module's GL version into an FBO of the given size in `gl`'s context. The depth
+/// attachment and the depth test are set up only when the scene needs them.
+RenderOutput render_gl(Module& module, const Scene& scene, int width, int height,
+                       const ParameterValues& params, GlSession& gl);
+
+}  // namespace gfxlab

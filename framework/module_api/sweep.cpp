@@ -1,0 +1,204 @@
+#include "module_api/sweep.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "core/errors.h"
+#include "core/paths.h"
+#include "core/plot.h"
+#include "core/timing.h"
+#include "image/compare.h"
+#include "module_api/render.h"
+
+namespace gfxlab {
+
+namespace {
+
+/// The series parameter's values to sweep: {""} when there is no series (or `sets` fixes it).
+std::vector<std::string> series_of(const ModuleInfo& info, const SweepOptions& options) {
+  if (info.sweep_series.empty()) return {""};
+  for (const std::string& s : options.sets)
+    if (s.rfind(info.sweep_series + "=", 0) == 0) return {""};
+  for (const Parameter& p : info.parameters)
+    if (p.name == info.sweep_series)
+      return options.series_values.empty() ? knob_values(p) : options.series_values;
+  throw UsageError("module " + info.number + ": sweep_series names no parameter: " + info.sweep_series);
+}
+
+const Parameter& knob_of(const ModuleInfo& info) {
+  for (const Parameter& p : info.parameters)
+    if (p.name == info.quality_knob) return p;
+  throw UsageError("module " + info.number + " (" + info.slug + ") declares no quality knob to sweep");
+}
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+/// Renders once to warm up (GL: program compile, llvmpipe's shader variants), then `runs` times;
+/// keeps the last output with the median time.
+template <typename RenderOnce>
+RenderOutput median_of(int runs, RenderOnce render_once) {
+  std::vector<double> times;
+  RenderOutput last = render_once();
+  for (int i = 0; i < std::max(1, runs); ++i) {
+    last = render_once();
+    times.push_back(last.milliseconds);
+  }
+  last.milliseconds = median(times);
+  return last;
+}
+
+/// The scene's path as the plot's title shows it: relative to the project when inside it, else its file name.
+std::string shown_scene_path(const std::string& scene) {
+  const std::filesystem::path path(scene);
+  const std::filesystem::path relative = path.lexically_relative(project_root());
+  if (path.is_relative()) return scene;
+  if (!relative.empty() && *relative.begin() != "..") return relative.generic_string();
+  return path.filename().string();
+}
+
+}  // namespace
+
+std::vector<std::string> knob_values(const Parameter& parameter) {
+  switch (parameter.type) {
+    case Parameter::Type::Choice:
+      return parameter.choices;
+    case Parameter::Type::Bool:
+      return {"false", "true"};
+    case Parameter::Type::Int: {
+      std::vector<std::string> values;
+      for (long long v = static_cast<long long>(parameter.min); v <= static_cast<long long>(parameter.max);
+           v = v <= 0 ? v + 1 : v * 2)
+        values.push_back(std::to_string(v));
+      const std::string last = std::to_string(static_cast<long long>(parameter.max));
+      if (values.empty() || values.back() != last) values.push_back(last);
+      return values;
+    }
+    case Parameter::Type::Float: {
+      std::vector<std::string> values;
+      for (int i = 0; i < 5; ++i)
+        values.push_back(number_text(parameter.min + (parameter.max - parameter.min) * i / 4.0));
+      return values;
+    }
+  }
+  return {};
+}
+
+SweepResult run_sweep(Module& module, const Scene& scene, int width, int height, const SweepOptions& options,
+                      GlSession* gl) {
+  const ModuleInfo& info = module.info();
+  const Parameter& knob = knob_of(info);
+  SweepResult result;
+  result.module = info.number;
+  result.slug = info.slug;
+  result.scene = scene.file;
+  result.width = width;
+  result.height = height;
+  result.knob = knob.name;
+  result.runs = options.runs;
+  result.gl = options.gl && gl != nullptr;
+
+  ParameterValues base(info.parameters);
+  for (const std::string& s : info.sweep_sets) base.set_assignment(s);
+  for (const std::string& s : options.sets) base.set_assignment(s);
+  const std::vector<std::string> values = options.values.empty() ? knob_values(knob) : options.values;
+  const std::vector<std::string> series = series_of(info, options);
+  if (series.size() > 1 || !series.front().empty()) result.series = info.sweep_series;
+  for (const std::string& v : values)
+    ParameterValues(base).set(knob.name, v);  // usage errors before any work
+  for (const std::string& s : series)
+    if (!s.empty()) ParameterValues(base).set(info.sweep_series, s);
+
+  {
+    StageLog quiet;
+    const RenderRequest request{scene, width, height, base, quiet};
+    Stopwatch watch;
+    result.truth = module.ground_truth(request);
+    result.truth_ms = watch.elapsed_ms();
+  }
+
+  for (const std::string& series_value : series)
+    for (const std::string& value : values) {
+      ParameterValues params(base);
+      if (!series_value.empty()) params.set(info.sweep_series, series_value);
+      params.set(knob.name, value);
+      SweepPoint point;
+      point.series = series_value;
+      point.value = value;
+      const RenderOutput cpu =
+          median_of(options.runs, [&] { return render_cpu(module, scene, width, height, params); });
+      point.cpu_ms = cpu.milliseconds;
+      point.cpu_image = cpu.image;
+      StageLog quiet;
+      const RenderRequest request{scene, width, height, params, quiet};
+      if (result.truth) {
+        const Metric m = module.truth_error(request, cpu.image, *result.truth);
+        point.cpu_error = m.value;
+        point.cpu_details = module.truth_details(request, cpu.image, *result.truth, nullptr);
+        result.error_name = m.name;
+        result.error_unit = m.unit;
+      }
+      if (result.gl) {
+        const RenderOutput glr =
+            median_of(options.runs, [&] { return render_gl(module, scene, width, height, params, *gl); });
+        point.gl_ms = glr.milliseconds;
+        point.gl_image = glr.image;
+        if (result.truth) {
+          point.gl_error = module.truth_error(request, glr.image, *result.truth).value;
+          point.gl_details = module.truth_details(request, glr.image, *result.truth, gl);
+        }
+        const ImageDiff diff = compare_images(cpu.image, glr.image, 1);
+        point.cpu_vs_gl_mean_abs = diff.mean_abs_rgb();
+        point.cpu_vs_gl_differing = diff.differing_pixels;
+      }
+      result.points.push_back(std::move(point));
+    }
+  return result;
+}
+
+std::string sweep_svg(const SweepResult& result) {
+  Plot plot;
+  plot.title = result.module + " " + result.slug + ": " + shown_scene_path(result.scene) + ", knob " +
+               result.knob + (result.series.empty() ? "" : " x " + result.series);
+  plot.x.title = "run time (ms, log scale)";
+  plot.x.log = true;
+  plot.y.title = result.truth ? "error vs truth (" + result.error_unit + ")" : "no ground truth";
+  plot.y.min = 0;
+  plot.width = 800;
+  plot.height = 440;
+  // One line per version and series; the series of one version share its hue.
+  static const char* const cpu_colours[] = {"#e67e22", "#c0392b", "#f1c40f", "#8e5b2a", "#d35400", "#e84393"};
+  static const char* const gl_colours[] = {"#2e86de", "#16a085", "#6c5ce7", "#00cec9", "#2d3436", "#0984e3"};
+  std::vector<std::string> series_values;
+  for (const SweepPoint& p : result.points)
+    if (std::find(series_values.begin(), series_values.end(), p.series) == series_values.end())
+      series_values.push_back(p.series);
+  for (std::size_t i = 0; i < series_values.size(); ++i) {
+    const std::string suffix = result.series.empty() ? "" : " " + result.series + "=" + series_values[i];
+    for (const bool cpu : {true, false}) {
+      if (!cpu && !result.gl) continue;
+      PlotSeries line;
+      line.name = (cpu ? "cpu" : "gl") + suffix;
+      line.colour = (cpu ? cpu_colours : gl_colours)[i % 6];
+      line.connect = true;
+      line.marker_class = cpu ? "point cpu" : "point gl";
+      for (const SweepPoint& p : result.points) {
+        const std::optional<double> e = cpu ? p.cpu_error : p.gl_error;
+        if (p.series != series_values[i] || !e) continue;
+        const double ms = cpu ? p.cpu_ms : p.gl_ms;
+        line.points.push_back({std::max(ms, 1e-3), *e, p.value,
+                               line.name + ", " + result.knob + "=" + p.value + ": " + number_text(ms) +
+                                   " ms, error " + number_text(*e)});
+      }
+      plot.series.push_back(std::move(line));
+    }
+  }
+  return plot_svg(plot);
+}
+
+}  // namespace gfxlab

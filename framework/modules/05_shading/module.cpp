@@ -1,0 +1,181 @@
+// Module 05 — Shading: the wiring between the framework and the student's functions and shaders.
+#include <glad/gl.h>
+
+#include <cmath>
+#include <string>
+
+#include "contracts/shading.h"
+#include "gl/render_target.h"
+#include "gl/vertex_buffer.h"
+#include "module_api/gl_session.h"
+#include "module_api/implementation.h"
+#include "module_api/module.h"
+#include "modules/05_shading/pipeline.h"
+#include "modules/05_shading/truth.h"
+
+namespace gfxlab {
+
+namespace {
+
+using namespace shading;
+
+void set_object_uniforms(const ShaderProgram& program, const PreparedObject& part) {
+  glUniformMatrix4fv(program.uniform("u_model"), 1, GL_FALSE, &part.object->model[0][0]);
+  glUniform3fv(program.uniform("u_ka"), 1, &part.ka[0]);
+  glUniform3fv(program.uniform("u_ks"), 1, &part.ks[0]);
+  glUniform1f(program.uniform("u_shininess"), part.shininess);
+  glUniform1i(program.uniform("u_has_ambient"), part.has_ambient ? 1 : 0);
+}
+
+/// Mean absolute 8-bit difference over the pixels where either image is not the background.
+struct CoveredDifference {
+  double mean = 0;
+  int max = 0;
+  std::size_t pixels = 0;
+};
+
+class ShadingModule final : public Module {
+ public:
+  ShadingModule() {
+    info_.number = "05";
+    info_.slug = "shading";
+    info_.title = "Shading";
+    info_.tasks = {
+        {"05.1", 10, "Lambertian diffuse: kd max(0, N.L) times the light"},
+        {"05.2", 10, "Phong specular: max(0, R.V)^shininess"},
+        {"05.3", 15, "Blinn-Phong specular (half vector) and shade_point: ambient + diffuse + specular"},
+        {"05.4", 15, "light types: ambient, directional, point (1/d^2), spot (smooth cone)"},
+        {"05.5", 25, "normal matrix, face normals; flat, Gouraud and Phong shading (cpu)"},
+        {"05.6", 25, "GL version: the model, the light types and the three modes in GLSL"},
+    };
+    info_.parameters = {
+        choice_parameter(
+            "shading", {"flat", "gouraud", "phong"}, "phong",
+            "where the model is evaluated: per triangle (flat), per vertex (Gouraud), per pixel (Phong)"),
+        choice_parameter("specular", {"phong", "blinn_phong"}, "phong",
+                         "the specular term: R.V (Phong) or N.H (Blinn-Phong)"),
+        choice_parameter("tessellation", {"scene", "8", "16", "32", "64", "128"}, "scene",
+                         "slices of every uv_sphere (stacks = slices / 2); scene: as the scene says"),
+    };
+    info_.quality_knob = "shading";
+    info_.sweep_series = "tessellation";
+    const std::string dir = "data/scenes/05_shading/";
+    info_.scenes = {dir + "sphere_point.json",        dir + "lights_all_types.json",
+                    dir + "non_uniform_scale.json",   dir + "torus_specular.json",
+                    dir + "stability_shininess.json", dir + "stability_lights.json"};
+  }
+
+  const ModuleInfo& info() const override { return info_; }
+
+  void render_cpu(const RenderRequest& request, Framebuffer& framebuffer) override {
+    const ShadingSetup setup = shading_setup(request.parameters);
+    const PreparedScene prepared =
+        prepare_scene(request.scene, request.width, request.height, setup.tessellation, true);
+    request.log.stage("cpu vertex stage: " + std::to_string(prepared.mesh.triangle_count()) +
+                      " triangles; normal matrix (05.5) per object");
+    render_shaded_cpu(prepared, setup, framebuffer, request.log);
+  }
+
+  void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) override {
+    const ShadingSetup setup = shading_setup(request.parameters);
+    const int width = target.spec().width, height = target.spec().height;
+    const PreparedScene prepared = prepare_scene(request.scene, width, height, setup.tessellation, false);
+    const std::map<std::string, std::string> defines = {
+        {"MAX_LIGHTS", std::to_string(kMaxLights)},
+        {"SHADING_MODE", std::to_string(static_cast<int>(setup.mode))},
+        {"BLINN_PHONG", setup.specular == SpecularModel::BlinnPhong ? "1" : "0"}};
+    // The student's lighting model, written once, goes into both stages.
+    ShaderProgram& program = gl.program(student_file(info_.folder(), "shading.vert").string(),
+                                        student_file(info_.folder(), "shading.frag").string(), defines,
+                                        {student_file(info_.folder(), "lighting.glsl").string()});
+    program.use();
+    const PipelineViewport& vp = prepared.viewport;
+    glViewport(vp.x, vp.y, vp.width, vp.height);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+    glUniform3fv(program.uniform("u_eye"), 1, &prepared.eye[0]);
+    set_light_uniforms(program, prepared.lights);
+    const std::vector<VertexAttribute> attributes = {{0, 4, 0}, {1, 3, 4}, {2, 3, 7}, {3, 3, 10}, {4, 3, 13}};
+    for (const PreparedObject& part : prepared.parts) {
+      if (part.triangle_count == 0) continue;
+      const std::vector<float> data = gl_vertex_data(prepared, part);
+      std::vector<std::uint32_t> indices(part.triangle_count * 3);
+      for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = static_cast<std::uint32_t>(i);
+      set_object_uniforms(program, part);
+      VertexBuffer buffer(data, 16, attributes, indices);
+      buffer.draw_triangles();
+    }
+    request.log.stage(std::string("gl ") + shading_mode_name(setup.mode) + " shading, " +
+                      specular_model_name(setup.specular) +
+                      " specular: program shading.vert + shading.frag (" + student_directory().string() +
+                      "), " + std::to_string(prepared.mesh.triangle_count()) + " triangles un-indexed, " +
+                      std::to_string(prepared.lights.size()) + " lights, back faces culled");
+    glDisable(GL_CULL_FACE);
+    glUseProgram(0);
+    glViewport(0, 0, width, height);
+  }
+
+  /// Per-pixel shading of the exact sphere (shading_truth.h) for scenes with one uv_sphere.
+  std::optional<Image> ground_truth(const RenderRequest& request) const override {
+    return exact_sphere_image(request.scene, request.width, request.height,
+                              shading_setup(request.parameters).specular);
+  }
+
+  /// Mean absolute 8-bit error (RGB) over the pixels covered by the exact sphere or by the image
+  /// (a pixel not equal to the background).
+  Metric truth_error(const RenderRequest& request, const Image& image, const Image& truth) const override {
+    std::vector<bool> covered;
+    exact_sphere_image(request.scene, request.width, request.height,
+                       shading_setup(request.parameters).specular, &covered);
+    const bool sphere = covered.size() == static_cast<std::size_t>(image.width()) * image.height();
+    const CoveredDifference d =
+        covered_difference(request.scene.background, image, truth, sphere ? &covered : nullptr);
+    return {"mean_abs_error_covered", d.mean, "8-bit steps"};
+  }
+
+  /// CPU against GL: the mean and largest 8-bit difference over covered pixels.
+  std::vector<Metric> metrics(const RenderRequest& request, const Image& cpu,
+                              const Image& gl) const override {
+    const CoveredDifference d = covered_difference(request.scene.background, cpu, gl, nullptr);
+    return {{"cpu_gl_mean_abs_covered", d.mean, "8-bit steps"},
+            {"cpu_gl_max_abs", static_cast<double>(d.max), "8-bit steps"},
+            {"covered_pixels", static_cast<double>(d.pixels), "pixels"}};
+  }
+
+ private:
+  static CoveredDifference covered_difference(const Color& background, const Image& a, const Image& b,
+                                              const std::vector<bool>* covered) {
+    CoveredDifference d;
+    double sum = 0;
+    const auto is_background = [&background](const Color& c) {
+      for (int k = 0; k < 3; ++k)
+        if (quantize_channel(c[k]) != quantize_channel(background[k])) return false;
+      return true;
+    };
+    for (int y = 0; y < a.height(); ++y)
+      for (int x = 0; x < a.width(); ++x) {
+        const bool in_truth = covered && (*covered)[static_cast<std::size_t>(y) * a.width() + x];
+        if (!in_truth && is_background(a.at(x, y)) && is_background(b.at(x, y))) continue;
+        ++d.pixels;
+        for (int k = 0; k < 3; ++k) {
+          const int diff =
+              std::abs(int{quantize_channel(a.at(x, y)[k])} - int{quantize_channel(b.at(x, y)[k])});
+          sum += diff;
+          d.max = std::max(d.max, diff);
+        }
+      }
+    d.mean = d.pixels > 0 ? sum / (3.0 * static_cast<double>(d.pixels)) : 0.0;
+    return d;
+  }
+
+  ModuleInfo info_;
+};
+
+}  // namespace
+
+std::unique_ptr<Module> make_shading_module() {
+  return std::make_unique<ShadingModule>();
+}
+
+}  // namespace gfxlab

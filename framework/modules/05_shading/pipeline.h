@@ -1,0 +1,109 @@
+#pragma once
+// Module 05's framework side, shared by its CPU and GL versions, its ground truth, checks and tests:
+// the parameters a request asks for, the scene's objects in world space with their clip positions,
+// and the lights.
+//
+//   objects (uv_spheres re-tessellated by `tessellation`) --vertex_stage--> clip space (pipeline viewport)
+//     and, per vertex: world position (model), world normal (05.5 normal_matrix), kd;
+//     per triangle: the face normal of its object-space corners (05.5 face_normal) through the normal matrix
+//   CPU: --flat / Gouraud / Phong (05.5) with 05.1-05.4's shade_point--> software::draw, back faces culled
+//   GL:  un-indexed triangles (the last corner is the provoking vertex) through the student's
+//        shading.vert / shading.frag, back faces culled
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+
+#include "contracts/shading.h"
+#include "core/stage_log.h"
+#include "geometry/pipeline.h"
+#include "geometry/vertex_stage.h"
+#include "image/image.h"
+#include "module_api/parameters.h"
+#include "scene/objects.h"
+#include "scene/scene.h"
+
+namespace gfxlab {
+class ShaderProgram;
+}  // namespace gfxlab
+
+namespace gfxlab::shading {
+
+/// What the module's parameters ask for.
+struct ShadingSetup {
+  ShadingMode mode = ShadingMode::Phong;
+  SpecularModel specular = SpecularModel::Phong;
+  int tessellation = 0;  ///< uv_sphere slices (stacks = slices / 2); 0: as the scene says
+};
+
+/// "flat", "gouraud", "phong".
+const char* shading_mode_name(ShadingMode mode);
+/// "phong", "blinn_phong".
+const char* specular_model_name(SpecularModel model);
+
+/// The setup from the parameters `shading`, `specular` and `tessellation`.
+ShadingSetup shading_setup(const ParameterValues& parameters);
+
+/// The scene with every uv_sphere at `tessellation` slices and max(2, tessellation / 2) stacks;
+/// the scene itself when tessellation is 0.
+Scene tessellated(const Scene& scene, int tessellation);
+
+/// The scene's lights; throws InputError naming the scene when it has more than kMaxLights.
+std::vector<Light> checked_lights(const Scene& scene);
+
+/// The framework's own face normal (the rule of 05.5's face_normal), for the GL vertex data and tests.
+glm::vec3 reference_face_normal(glm::vec3 a, glm::vec3 b, glm::vec3 c);
+
+/// One object's range of the prepared geometry.
+struct PreparedObject {
+  const SceneObject* object = nullptr;
+  glm::mat3 normal_matrix{1.0f};  ///< the student's 05.5 (CPU), or the reference (for GL data)
+  std::uint32_t first_vertex = 0;
+  std::size_t first_triangle = 0, triangle_count = 0;
+  glm::vec3 ka{0}, ks{0};
+  float shininess = 32;
+  bool has_ambient = false;
+};
+
+/// The scene's geometry for one request, in both clip space (for the pipeline viewport) and world space.
+struct PreparedScene {
+  Scene scene;  ///< tessellated
+  std::shared_ptr<const std::vector<SceneObject>> objects;
+  PipelineViewport viewport;
+  ClipMesh mesh;  ///< clip positions and kd of every vertex, indices of every triangle
+  std::vector<glm::vec3> world_position;  ///< per vertex
+  std::vector<glm::vec3> world_normal;  ///< per vertex: normal matrix * object normal (zero without normals)
+  std::vector<glm::vec3> object_position;  ///< per vertex, object space
+  std::vector<glm::vec3> object_normal;    ///< per vertex, object space (zero without normals)
+  std::vector<PreparedObject> parts;
+  std::vector<std::uint32_t> triangle_object;  ///< per triangle: its index in `parts`
+  std::vector<Light> lights;
+  glm::vec3 eye{0};
+};
+
+/// Runs the vertex stage above for a width x height image. `student_normals` picks the student's
+/// 05.5 normal_matrix (CPU) or the framework's reference (GL data needs only object space).
+PreparedScene prepare_scene(const Scene& scene, int width, int height, int tessellation,
+                            bool student_normals);
+
+/// The surface at vertex `v` of part `p` with normal `normal` (world).
+SurfacePoint surface_at(const PreparedScene& prepared, const PreparedObject& part, std::uint32_t v,
+                        glm::vec3 normal);
+
+/// The CPU version: draws `prepared` in `setup.mode` into `framebuffer` (its depth buffer is cleared
+/// here), calling the student's 05.1-05.5 and the 02-04 rasterizer. Logs what ran.
+void render_shaded_cpu(const PreparedScene& prepared, const ShadingSetup& setup, Framebuffer& framebuffer,
+                       StageLog& log);
+
+/// The GL vertex data of one part: un-indexed, 16 floats a vertex (clip 4, object position 3, object
+/// normal 3, object face normal 3, kd 3), the attributes of shading.h.
+std::vector<float> gl_vertex_data(const PreparedScene& prepared, const PreparedObject& part);
+
+/// Sets the light uniforms of shading.h (u_light_count, u_light_type[] ... u_light_outer_degrees[])
+/// on `program`, which is in use. Module 07's shaders take the same ones.
+void set_light_uniforms(const ShaderProgram& program, const std::vector<Light>& lights);
+
+}  // namespace gfxlab::shading

@@ -1,0 +1,186 @@
+// Module 08 — Keyframing: the wiring between the framework and the student's functions and shaders.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "contracts/keyframing.h"
+#include "gl/render_target.h"
+#include "module_api/gl_session.h"
+#include "module_api/module.h"
+#include "modules/08_keyframing/pipeline.h"
+#include "modules/08_keyframing/truth.h"
+
+namespace gfxlab {
+
+namespace {
+
+using namespace keyframing;
+
+std::string time_text(float t) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", static_cast<double>(t));
+  return text;
+}
+
+std::string method_text(const KeyframingSetup& setup) {
+  return setup.method ? std::string("every track ") + interpolation_name(*setup.method) : "as authored";
+}
+
+/// evaluate_pose (the student's C++) at each time.
+std::vector<Pose> cpu_poses(const Animation& animation, const std::vector<float>& times,
+                            std::optional<Interpolation> method) {
+  std::vector<Pose> poses;
+  poses.reserve(times.size());
+  for (float t : times) poses.push_back(evaluate_pose(animation, t, method));
+  return poses;
+}
+
+/// The poses the student's keyframing.vert evaluates at each time (the GL pose pass): world matrices
+/// and colours; the local and normal matrices are left at identity (the pose error reads the world).
+std::vector<Pose> gl_poses(const PreparedAnimation& prepared, const std::vector<float>& times,
+                           std::optional<Interpolation> method, GlSession& gl, const std::string& folder) {
+  const std::size_t nodes = prepared.animation.animation.nodes.size();
+  const std::vector<glm::vec4> columns = gl_pose_pass(prepared, times, method, gl, folder);
+  std::vector<Pose> poses(times.size());
+  for (std::size_t t = 0; t < times.size(); ++t) {
+    poses[t].nodes.resize(nodes);
+    for (std::size_t n = 0; n < nodes; ++n) {
+      const std::size_t base = (t * nodes + n) * 5;
+      NodePose& node = poses[t].nodes[n];
+      for (int c = 0; c < 4; ++c) node.world[c] = columns[base + static_cast<std::size_t>(c)];
+      node.has_color = columns[base + 4].x >= 0.0f;
+      if (node.has_color) node.color = columns[base + 4];
+    }
+  }
+  return poses;
+}
+
+class KeyframingModule final : public Module {
+ public:
+  KeyframingModule() {
+    info_.number = "08";
+    info_.slug = "keyframing";
+    info_.title = "Keyframing";
+    info_.tasks = {
+        {"08.1", 10, "find the key interval of time t by binary search; clamping; exact key times"},
+        {"08.2", 10, "step and linear interpolation"},
+        {"08.3", 20,
+         "cubic Hermite (glTF CUBICSPLINE, tangents scaled by the interval), Catmull-Rom uniform and "
+         "centripetal"},
+        {"08.4", 15, "quaternion slerp along the shortest path, nlerp for nearly parallel keys, normalised"},
+        {"08.5", 5, "ease-in/out remapping of the interval parameter"},
+        {"08.6", 15,
+         "sampling tracks and evaluating the scene graph: T R S, world from the root, normal matrix"},
+        {"08.7", 25, "GL version: the tracks and the world matrix in the vertex shader, pose for pose"},
+    };
+    info_.parameters = {
+        number_parameter("time", Parameter::Type::Float, 0, 10, "1.3", "scrub animation time (seconds)"),
+        choice_parameter(
+            "interpolation", {"as_authored", "step", "linear", "catmull_rom", "centripetal", "cubic"},
+            "as_authored", "every track's interpolation: as the scene says, or one method for all"),
+        number_parameter("keys_per_second", Parameter::Type::Int, 1, 32, "4",
+                         "keys a second the sweep scenes' analytic motions are sampled at"),
+    };
+    info_.quality_knob = "keys_per_second";
+    info_.sweep_series = "interpolation";
+    const std::string dir = "data/scenes/08_keyframing/";
+    info_.scenes = {dir + "analytic_motions.json",      dir + "robot_arm.json",
+                    dir + "interpolation_test.json",    dir + "uneven_keys.json",
+                    dir + "stability_quaternions.json", dir + "stability_scale.json"};
+  }
+
+  const ModuleInfo& info() const override { return info_; }
+
+  void render_cpu(const RenderRequest& request, Framebuffer& framebuffer) override {
+    const KeyframingSetup setup = keyframing_setup(request.parameters);
+    const PreparedAnimation prepared = prepare_animation(request.scene, setup.keys_per_second);
+    const Animation& animation = prepared.animation.animation;
+    if (animation.nodes.empty())
+      request.log.skip("pose evaluation: the scene has no animation nodes (objects drawn as placed)");
+    const Pose pose = evaluate_pose(animation, setup.time, setup.method);  // 08.6
+    request.log.stage("cpu pose: evaluate_pose (08.1-08.6) at t = " + time_text(setup.time) + ", " +
+                      std::to_string(animation.nodes.size()) + " node(s), " +
+                      std::to_string(animation.tracks.size()) + " track(s), " + method_text(setup));
+    draw_pose_cpu(prepared, pose, framebuffer, request.log);
+  }
+
+  void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) override {
+    const KeyframingSetup setup = keyframing_setup(request.parameters);
+    const PreparedAnimation prepared = prepare_animation(request.scene, setup.keys_per_second);
+    draw_gl(prepared, setup.time, setup.method, target.spec().width, target.spec().height, gl, info_.folder(),
+            request.log);
+  }
+
+  /// The analytic motions' exact pose at `time`, drawn by the framework (scenes with `motions` only).
+  std::optional<Image> ground_truth(const RenderRequest& request) const override {
+    const KeyframingSetup setup = keyframing_setup(request.parameters);
+    const PreparedAnimation prepared = prepare_animation(request.scene, setup.keys_per_second);
+    if (prepared.animation.motions.empty()) return std::nullopt;
+    Framebuffer framebuffer(request.width, request.height, true, request.scene.background);
+    StageLog log;
+    draw_pose_cpu(prepared, to_pose(analytic_pose(prepared.animation, setup.time)), framebuffer, log, false);
+    return framebuffer.color;
+  }
+
+  /// The pose error over the whole animation (97 evenly spaced times) against the analytic motions,
+  /// and the time per pose: for the CPU image, evaluate_pose's poses; for the GL image, the poses the
+  /// student's keyframing.vert evaluates (the GL pose pass, read back; its time includes the key upload
+  /// and the read-back). Each version's image error is truth_error, the frame at `time`.
+  std::vector<Metric> truth_details(const RenderRequest& request, const Image& image, const Image& truth,
+                                    GlSession* gl) const override {
+    (void)image, (void)truth;
+    const KeyframingSetup setup = keyframing_setup(request.parameters);
+    const PreparedAnimation prepared = prepare_animation(request.scene, setup.keys_per_second);
+    if (prepared.animation.motions.empty()) return {};
+    const Animation& animation = prepared.animation.animation;
+    constexpr int kSamples = 97;
+    std::vector<float> times;
+    for (int s = 0; s < kSamples; ++s)
+      times.push_back(static_cast<float>(static_cast<double>(animation.duration) * s / (kSamples - 1)));
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<Pose> poses = gl ? gl_poses(prepared, times, setup.method, *gl, info_.folder())
+                                       : cpu_poses(animation, times, setup.method);
+    const double us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+    std::size_t next = 0;
+    const MotionError e = motion_error(
+        prepared.animation, [&](float) { return poses[std::min(next++, poses.size() - 1)]; }, kSamples);
+    return {{"max_position_error", e.max_position, "world units"},
+            {"mean_position_error", e.mean_position, "world units"},
+            {"max_rotation_error", e.max_rotation_degrees, "degrees"},
+            {"eval_time", us / kSamples, "us per pose"}};
+  }
+
+  /// CPU against GL: the largest channel difference and the share of pixels more than one step apart.
+  std::vector<Metric> metrics(const RenderRequest& request, const Image& cpu,
+                              const Image& gl) const override {
+    (void)request;
+    int max_steps = 0;
+    std::size_t over = 0;
+    for (int y = 0; y < cpu.height(); ++y)
+      for (int x = 0; x < cpu.width(); ++x) {
+        int pixel = 0;
+        for (int k = 0; k < 3; ++k)
+          pixel = std::max(pixel, std::abs(int{quantize_channel(cpu.at(x, y)[k])} -
+                                           int{quantize_channel(gl.at(x, y)[k])}));
+        max_steps = std::max(max_steps, pixel);
+        over += pixel > 1 ? 1 : 0;
+      }
+    const double pixels = static_cast<double>(cpu.width()) * cpu.height();
+    return {
+        {"cpu_gl_max_channel", static_cast<double>(max_steps), "8-bit steps"},
+        {"cpu_gl_over_1_step", pixels > 0 ? 100.0 * static_cast<double>(over) / pixels : 0, "% of pixels"}};
+  }
+
+ private:
+  ModuleInfo info_;
+};
+
+}  // namespace
+
+std::unique_ptr<Module> make_keyframing_module() {
+  return std::make_unique<KeyframingModule>();
+}
+
+}  // namespace gfxlab

@@ -1,0 +1,343 @@
+// Module 08: the `animation` section, the analytic motions and the parameters (see keyframing_scene.h).
+#include "modules/08_keyframing/scene.h"
+
+#include <cmath>
+#include <map>
+
+#include <glm/geometric.hpp>
+
+#include "core/errors.h"
+#include "scene/json_reader.h"
+
+namespace gfxlab::keyframing {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr std::size_t kMaxKeys = 4096;
+
+/// The quaternion (x, y, z, w) of a rotation by `radians` about unit `axis`.
+glm::dvec4 axis_angle(glm::dvec3 axis, double radians) {
+  const double s = std::sin(radians / 2);
+  return {axis.x * s, axis.y * s, axis.z * s, std::cos(radians / 2)};
+}
+
+/// The Hamilton product a * b of quaternions (x, y, z, w): rotate by b, then by a.
+glm::dvec4 multiply(glm::dvec4 a, glm::dvec4 b) {
+  return {a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y, a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w, a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z};
+}
+
+Interpolation parse_interpolation(const JsonNode& node) {
+  const std::string name = node.string();
+  if (name == "STEP") return Interpolation::Step;
+  if (name == "LINEAR") return Interpolation::Linear;
+  if (name == "CUBICSPLINE") return Interpolation::CubicSpline;
+  if (name == "CATMULL_ROM") return Interpolation::CatmullRom;
+  if (name == "CATMULL_ROM_CENTRIPETAL") return Interpolation::Centripetal;
+  node.fail("unknown interpolation \"" + name +
+            "\" (STEP, LINEAR, CUBICSPLINE, CATMULL_ROM or CATMULL_ROM_CENTRIPETAL)");
+}
+
+Path parse_path(const JsonNode& node) {
+  const std::string name = node.string();
+  if (name == "translation") return Path::Translation;
+  if (name == "rotation") return Path::Rotation;
+  if (name == "scale") return Path::Scale;
+  if (name == "color") return Path::Color;
+  node.fail("unknown path \"" + name + "\" (translation, rotation, scale or color)");
+}
+
+const char* path_name(Path path) {
+  switch (path) {
+    case Path::Translation:
+      return "translation";
+    case Path::Rotation:
+      return "rotation";
+    case Path::Scale:
+      return "scale";
+    case Path::Color:
+      break;
+  }
+  return "color";
+}
+
+glm::vec4 unit_quaternion(const JsonNode& node) {
+  if (node.array_size() != 4) node.fail("expected a quaternion [x, y, z, w]");
+  glm::dvec4 q(node.at(0).number(), node.at(1).number(), node.at(2).number(), node.at(3).number());
+  const double length = std::sqrt(glm::dot(q, q));
+  if (!(length > 1e-10)) node.fail("the zero quaternion is no rotation");
+  return glm::vec4(q / length);
+}
+
+glm::vec3 scale_of(const JsonNode& node) {
+  if (node.value().is_number()) return glm::vec3(static_cast<float>(node.number()));
+  return node.vec3();
+}
+
+/// A key value of `path`: translation and scale [x, y, z] (scale also a number), rotation [x, y, z, w]
+/// (normalised), colour [r, g, b] or [r, g, b, a]. `tangent`: any vec3 / vec4, not normalised.
+glm::vec4 key_value(const JsonNode& node, Path path, bool tangent) {
+  switch (path) {
+    case Path::Translation:
+      return glm::vec4(node.vec3(), 0.0f);
+    case Path::Scale:
+      return glm::vec4(scale_of(node), 0.0f);
+    case Path::Rotation:
+      if (tangent) {
+        if (node.array_size() != 4) node.fail("expected a quaternion tangent [x, y, z, w]");
+        return glm::vec4(
+            glm::dvec4(node.at(0).number(), node.at(1).number(), node.at(2).number(), node.at(3).number()));
+      }
+      return unit_quaternion(node);
+    case Path::Color:
+      break;
+  }
+  return node.color();
+}
+
+std::vector<glm::vec4> key_values(const JsonNode& node, Path path, bool tangent, std::size_t count) {
+  if (node.array_size() != count)
+    node.fail("expected " + std::to_string(count) + " values (one per key time), got " +
+              std::to_string(node.array_size()));
+  std::vector<glm::vec4> out;
+  for (std::size_t i = 0; i < count; ++i) out.push_back(key_value(node.at(i), path, tangent));
+  return out;
+}
+
+/// Key times: finite, strictly increasing; a duplicate or an unsorted key names the track and key.
+std::vector<float> key_times(const JsonNode& node, const std::string& track) {
+  const std::size_t n = node.array_size();
+  if (n == 0) node.fail("track \"" + track + "\" has no keys");
+  if (n > kMaxKeys) node.fail("track \"" + track + "\" has more than " + std::to_string(kMaxKeys) + " keys");
+  std::vector<float> times;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double seconds = node.at(i).number();
+    if (std::abs(seconds) > 1e30) node.at(i).fail("track \"" + track + "\": key time outside +-1e30 seconds");
+    const float t = static_cast<float>(seconds);
+    if (i > 0 && t == times.back())
+      node.at(i).fail("track \"" + track + "\": key " + std::to_string(i) + " has the same time as key " +
+                      std::to_string(i - 1) + " (duplicate key time)");
+    if (i > 0 && t < times.back())
+      node.at(i).fail("track \"" + track + "\": key " + std::to_string(i) + " is earlier than key " +
+                      std::to_string(i - 1) + " (key times must increase)");
+    times.push_back(t);
+  }
+  return times;
+}
+
+int node_index(const JsonNode& node, const std::map<std::string, int>& names, const std::string& what) {
+  const std::string name = node.string();
+  const auto it = names.find(name);
+  if (it == names.end()) node.fail(what + " \"" + name + "\" is not an earlier node");
+  return it->second;
+}
+
+Node parse_node(const JsonNode& node, const std::map<std::string, int>& names,
+                const std::vector<SceneObject>& objects) {
+  node.check_keys({"name", "parent", "mesh", "translation", "rotation", "scale"});
+  Node out;
+  out.name = node["name"].string();
+  if (names.count(out.name)) node["name"].fail("a second node named \"" + out.name + "\"");
+  if (node.has("parent")) out.parent = node_index(node["parent"], names, "parent");
+  if (node.has("mesh")) {
+    const std::string mesh = node["mesh"].string();
+    for (std::size_t i = 0; i < objects.size(); ++i)
+      if (objects[i].name == mesh) out.mesh = static_cast<int>(i);
+    if (out.mesh < 0) node["mesh"].fail("the scene has no object named \"" + mesh + "\"");
+  }
+  if (node.has("translation")) out.translation = node["translation"].vec3();
+  if (node.has("rotation")) out.rotation = unit_quaternion(node["rotation"]);
+  if (node.has("scale")) out.scale = scale_of(node["scale"]);
+  return out;
+}
+
+Track parse_track(const JsonNode& node, const Animation& animation, const std::map<std::string, int>& names) {
+  node.check_keys(
+      {"node", "path", "interpolation", "easing", "times", "values", "in_tangents", "out_tangents"});
+  Track track;
+  track.node = node_index(node["node"], names, "node");
+  track.path = parse_path(node["path"]);
+  track.name = animation.nodes[static_cast<std::size_t>(track.node)].name + "." + path_name(track.path);
+  if (node.has("interpolation")) track.interpolation = parse_interpolation(node["interpolation"]);
+  if (node.has("easing")) {
+    const std::string easing = node["easing"].string();
+    if (easing == "ease_in_out")
+      track.easing = Easing::EaseInOut;
+    else if (easing != "none")
+      node["easing"].fail("unknown easing \"" + easing + "\" (none or ease_in_out)");
+  }
+  track.times = key_times(node["times"], track.name);
+  track.values = key_values(node["values"], track.path, false, track.times.size());
+  if (node.has("in_tangents") != node.has("out_tangents"))
+    node.fail("track \"" + track.name + "\": give both in_tangents and out_tangents, or neither");
+  if (node.has("in_tangents")) {
+    track.in_tangents = key_values(node["in_tangents"], track.path, true, track.times.size());
+    track.out_tangents = key_values(node["out_tangents"], track.path, true, track.times.size());
+  } else if (track.interpolation == Interpolation::CubicSpline) {
+    node.fail("track \"" + track.name + "\": CUBICSPLINE needs in_tangents and out_tangents");
+  }
+  return track;
+}
+
+Motion parse_motion(const JsonNode& node, const std::map<std::string, int>& names) {
+  node.check_keys({"node", "kind", "center", "radius", "period", "rise", "tilt_degrees", "spin_period",
+                   "precession_period", "interpolation"});
+  Motion m;
+  m.node = node_index(node["node"], names, "node");
+  const std::string kind = node["kind"].string();
+  if (kind == "circle")
+    m.kind = Motion::Kind::Circle;
+  else if (kind == "helix")
+    m.kind = Motion::Kind::Helix;
+  else if (kind == "spinning_top")
+    m.kind = Motion::Kind::SpinningTop;
+  else
+    node["kind"].fail("unknown motion \"" + kind + "\" (circle, helix or spinning_top)");
+  const auto positive = [&node](const char* key, double fallback) {
+    if (!node.has(key)) return fallback;
+    const double v = node[key].number();
+    if (!(v > 0)) node[key].fail("expected a positive number");
+    return v;
+  };
+  if (node.has("center")) m.center = glm::dvec3(node["center"].vec3());
+  m.radius = positive("radius", m.radius);
+  m.period = positive("period", m.period);
+  m.spin_period = positive("spin_period", m.spin_period);
+  m.precession_period = positive("precession_period", m.precession_period);
+  if (node.has("rise")) m.rise = node["rise"].number();
+  if (node.has("tilt_degrees")) m.tilt_degrees = node["tilt_degrees"].number();
+  if (node.has("interpolation")) m.interpolation = parse_interpolation(node["interpolation"]);
+  return m;
+}
+
+/// The motion sampled at keys_per_second over [0, duration], with exact tangents (central differences
+/// of the analytic function in double precision, step 1e-5 s).
+Track motion_track(const Motion& m, const Animation& animation, int keys_per_second) {
+  Track track;
+  track.node = m.node;
+  track.path = motion_rotates(m) ? Path::Rotation : Path::Translation;
+  track.name = animation.nodes[static_cast<std::size_t>(m.node)].name + "." + path_name(track.path);
+  track.interpolation = m.interpolation;
+  const auto value = [&m](double t) {
+    return motion_rotates(m) ? motion_rotation(m, t) : glm::dvec4(motion_translation(m, t), 0.0);
+  };
+  const double k = static_cast<double>(keys_per_second);
+  const auto count = static_cast<std::size_t>(std::ceil(animation.duration * k - 1e-9)) + 1;
+  const double h = 1e-5;
+  for (std::size_t i = 0; i < count; ++i) {
+    const double t = static_cast<double>(i) / k;
+    track.times.push_back(static_cast<float>(t));
+    track.values.push_back(glm::vec4(value(t)));
+    const glm::vec4 derivative((value(t + h) - value(t - h)) / (2 * h));
+    track.in_tangents.push_back(derivative);
+    track.out_tangents.push_back(derivative);
+  }
+  return track;
+}
+
+}  // namespace
+
+glm::dvec3 motion_translation(const Motion& m, double t) {
+  const double angle = 2 * kPi * t / m.period;
+  switch (m.kind) {
+    case Motion::Kind::Circle:
+      return m.center + glm::dvec3(m.radius * std::cos(angle), 0, m.radius * std::sin(angle));
+    case Motion::Kind::Helix:
+      return m.center + glm::dvec3(m.radius * std::cos(angle), m.rise * t, m.radius * std::sin(angle));
+    case Motion::Kind::SpinningTop:
+      break;
+  }
+  return m.center;
+}
+
+glm::dvec4 motion_rotation(const Motion& m, double t) {
+  if (!motion_rotates(m)) return {0, 0, 0, 1};
+  const glm::dvec4 precession = axis_angle({0, 1, 0}, 2 * kPi * t / m.precession_period);
+  const glm::dvec4 tilt = axis_angle({1, 0, 0}, m.tilt_degrees * kPi / 180);
+  const glm::dvec4 spin = axis_angle({0, 1, 0}, 2 * kPi * t / m.spin_period);
+  return multiply(precession, multiply(tilt, spin));
+}
+
+bool motion_rotates(const Motion& motion) {
+  return motion.kind == Motion::Kind::SpinningTop;
+}
+
+SceneAnimation parse_animation(const Scene& scene, const std::vector<SceneObject>& objects,
+                               int keys_per_second) {
+  SceneAnimation out;
+  if (scene.animation->is_null()) return out;
+  const JsonNode root(scene.animation, scene.file, "animation");
+  root.check_keys({"duration", "nodes", "tracks", "motions"});
+  Animation& animation = out.animation;
+  if (root.has("duration")) {
+    const double duration = root["duration"].number();
+    if (!(duration >= 0) || duration > 1e6) root["duration"].fail("expected a duration in [0, 1e6] seconds");
+    animation.duration = static_cast<float>(duration);
+  }
+  std::map<std::string, int> names;
+  const JsonNode nodes = root["nodes"];
+  if (nodes.array_size() > static_cast<std::size_t>(kMaxNodes))
+    nodes.fail(std::to_string(nodes.array_size()) + " nodes, module 08 takes at most " +
+               std::to_string(kMaxNodes));
+  for (std::size_t i = 0; i < nodes.array_size(); ++i) {
+    animation.nodes.push_back(parse_node(nodes.at(i), names, objects));
+    names[animation.nodes.back().name] = static_cast<int>(i);
+  }
+  std::map<std::pair<int, Path>, std::string> animated;
+  const auto add = [&](Track track, const JsonNode& where) {
+    const auto [it, fresh] = animated.emplace(std::pair{track.node, track.path}, where.path());
+    if (!fresh)
+      where.fail("a second " + std::string(path_name(track.path)) + " track for node \"" +
+                 animation.nodes[static_cast<std::size_t>(track.node)].name + "\" (the first is " +
+                 it->second + ")");
+    animation.tracks.push_back(std::move(track));
+  };
+  if (root.has("tracks")) {
+    const JsonNode tracks = root["tracks"];
+    for (std::size_t i = 0; i < tracks.array_size(); ++i)
+      add(parse_track(tracks.at(i), animation, names), tracks.at(i));
+  }
+  if (root.has("motions")) {
+    const JsonNode motions = root["motions"];
+    for (std::size_t i = 0; i < motions.array_size(); ++i) {
+      out.motions.push_back(parse_motion(motions.at(i), names));
+      if (static_cast<double>(animation.duration) * keys_per_second >= static_cast<double>(kMaxKeys))
+        motions.at(i).fail("duration * keys_per_second gives more than " + std::to_string(kMaxKeys) +
+                           " keys");
+      add(motion_track(out.motions.back(), animation, keys_per_second), motions.at(i));
+    }
+  }
+  return out;
+}
+
+const char* interpolation_name(Interpolation interpolation) {
+  switch (interpolation) {
+    case Interpolation::Step:
+      return "STEP";
+    case Interpolation::Linear:
+      return "LINEAR";
+    case Interpolation::CatmullRom:
+      return "CATMULL_ROM";
+    case Interpolation::Centripetal:
+      return "CATMULL_ROM_CENTRIPETAL";
+    case Interpolation::CubicSpline:
+      break;
+  }
+  return "CUBICSPLINE";
+}
+
+KeyframingSetup keyframing_setup(const ParameterValues& parameters) {
+  KeyframingSetup setup;
+  setup.time = static_cast<float>(parameters.number("time"));
+  setup.keys_per_second = parameters.integer("keys_per_second");
+  const std::string& m = parameters.text("interpolation");
+  if (m == "step") setup.method = Interpolation::Step;
+  if (m == "linear") setup.method = Interpolation::Linear;
+  if (m == "catmull_rom") setup.method = Interpolation::CatmullRom;
+  if (m == "centripetal") setup.method = Interpolation::Centripetal;
+  if (m == "cubic") setup.method = Interpolation::CubicSpline;
+  return setup;
+}
+
+}  // namespace gfxlab::keyframing

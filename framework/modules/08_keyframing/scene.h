@@ -1,0 +1,78 @@
+#pragma once
+// Module 08: the scene's `animation` section (format: data/scenes/README.md), the analytic motions
+// of the sweep scenes, and the module's parameters.
+//
+//   "animation": { "duration": 4,
+//     "nodes":  [ { "name", "parent", "mesh", "translation", "rotation" [x, y, z, w], "scale" } ],
+//     "tracks": [ { "node", "path", "interpolation", "easing", "times", "values",
+//                   "in_tangents", "out_tangents" } ],
+//     "motions": [ { "node", "kind": "circle" | "helix" | "spinning_top", ... } ] }
+//
+// A motion is an analytic pose the framework samples at keys_per_second into a track (with exact
+// tangents for CUBICSPLINE); the sweep rebuilds it with each method and measures the error.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "contracts/keyframing.h"
+#include "module_api/parameters.h"
+#include "scene/objects.h"
+#include "scene/scene.h"
+
+namespace gfxlab::keyframing {
+
+/// An analytic motion of one node (the sweep's ground truth).
+struct Motion {
+  enum class Kind { Circle, Helix, SpinningTop };
+  Kind kind = Kind::Circle;
+  int node = 0;
+  glm::dvec3 center{0.0};
+  double radius = 1;                                    ///< circle, helix
+  double period = 4;                                    ///< circle, helix: seconds a turn
+  double rise = 0;                                      ///< helix: units a second along +y
+  double tilt_degrees = 20;                             ///< spinning top: the axis' tilt from +y
+  double spin_period = 1;                               ///< spinning top: seconds a turn about its axis
+  double precession_period = 4;                         ///< spinning top: seconds a turn of the axis about +y
+  Interpolation interpolation = Interpolation::Linear;  ///< the generated track's
+};
+
+/// The motion's translation at time t (circle, helix; a spinning top stays at its centre).
+glm::dvec3 motion_translation(const Motion& motion, double t);
+/// The motion's rotation (x, y, z, w) at time t (the identity for circle and helix).
+glm::dvec4 motion_rotation(const Motion& motion, double t);
+/// True when the motion animates the rotation (a spinning top), else the translation.
+bool motion_rotates(const Motion& motion);
+
+/// A scene's parsed animation: its nodes and tracks (motions sampled into tracks) and the motions.
+struct SceneAnimation {
+  Animation animation;
+  std::vector<Motion> motions;
+};
+
+/// Parses `scene.animation` against the scene's objects (a node's `mesh` names one). Motions become
+/// tracks with keys at i / keys_per_second, i = 0 .. ceil(duration * keys_per_second). Throws
+/// InputError naming the scene file and the JSON path: unknown keys, a parent that is not an earlier
+/// node, a mesh the scene has no object for, a track's duplicate or unsorted key times (naming the
+/// track and the key), counts that differ, a zero quaternion, CUBICSPLINE without tangents, more
+/// than kMaxNodes nodes.
+SceneAnimation parse_animation(const Scene& scene, const std::vector<SceneObject>& objects,
+                               int keys_per_second);
+
+/// "STEP", "LINEAR", "CATMULL_ROM", "CATMULL_ROM_CENTRIPETAL", "CUBICSPLINE".
+const char* interpolation_name(Interpolation interpolation);
+
+/// What the module's parameters ask for.
+struct KeyframingSetup {
+  float time = 0;
+  std::optional<Interpolation> method;  ///< none: as authored
+  int keys_per_second = 8;
+};
+
+/// The setup from the parameters `time`, `interpolation` and `keys_per_second`.
+KeyframingSetup keyframing_setup(const ParameterValues& parameters);
+
+}  // namespace gfxlab::keyframing

@@ -1,0 +1,128 @@
+// What every module must hold, tested once over the registry: its ModuleInfo matches its registry
+// line, its tasks and checks both sum to 100 and agree task by task, its checks are well formed and
+// their files exist, its scenes load, and its student folder has a TODO for every task and no other.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "core/paths.h"
+#include "modules/registry.h"
+#include "scene/scene.h"
+
+namespace gfxlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+}  // namespace
+
+/// How GoogleTest names a module's parameter in its messages.
+void PrintTo(const ModuleEntry& entry, std::ostream* out) {
+  *out << entry.folder;
+}
+
+namespace {
+
+class EveryModule : public ::testing::TestWithParam<ModuleEntry> {
+ protected:
+  const ModuleEntry& entry() const { return GetParam(); }
+};
+
+TEST_P(EveryModule, InfoMatchesItsRegistryLine) {
+  const std::unique_ptr<Module> module = entry().make();
+  const ModuleInfo& info = module->info();
+  EXPECT_EQ(info.number, entry().number);
+  EXPECT_EQ(info.folder(), entry().folder);
+  EXPECT_EQ(info.title, entry().title);
+  EXPECT_EQ(info.slug, entry().slug());
+}
+
+TEST_P(EveryModule, TasksAndChecksBothSumTo100AndAgreeTaskByTask) {
+  const ModuleInfo info = entry().make()->info();
+  double task_total = 0, check_total = 0;
+  std::map<std::string, double> per_task;
+  for (const Task& task : info.tasks) task_total += task.points;
+  for (const Check& check : entry().checks()) {
+    per_task[check.task] += check.points;
+    check_total += check.points;
+  }
+  EXPECT_DOUBLE_EQ(task_total, 100.0);
+  EXPECT_DOUBLE_EQ(check_total, 100.0);
+  for (const Task& task : info.tasks) EXPECT_DOUBLE_EQ(per_task[task.id], task.points) << task.id;
+  EXPECT_EQ(per_task.size(), info.tasks.size()) << "a check tests a task the module does not declare";
+}
+
+TEST_P(EveryModule, ChecksAreWellFormedAndTheirFilesExist) {
+  std::set<std::string> names;
+  for (const Check& check : entry().checks()) {
+    EXPECT_TRUE(names.insert(check.name).second) << "duplicate check name " << check.name;
+    EXPECT_EQ(check.name.rfind(check.task + " ", 0), 0u) << check.name << ": a name starts with its task";
+    EXPECT_EQ(check.module, entry().number) << check.name;
+    EXPECT_EQ(check.folder, entry().folder) << check.name;
+    EXPECT_TRUE(check.backend == "cpu" || check.backend == "gl") << check.name;
+    EXPECT_GT(check.points, 0) << check.name;
+    EXPECT_TRUE(check.produce) << check.name << ": the runner's side must produce";
+    EXPECT_FALSE(check.judge) << check.name << ": the runner's side must hold no judge";
+    for (const std::string& golden : check.goldens)
+      EXPECT_TRUE(fs::exists(project_root() / golden_path(check.folder, golden)))
+          << check.name << ": " << golden;
+    for (const std::string& file : check.files)
+      EXPECT_TRUE(fs::exists(project_root() / file)) << check.name << ": " << file;
+  }
+}
+
+TEST_P(EveryModule, ScenesLoadAndTheQualityKnobIsAParameter) {
+  const ModuleInfo info = entry().make()->info();
+  EXPECT_FALSE(info.scenes.empty());
+  for (const std::string& scene : info.scenes) EXPECT_NO_THROW(load_scene(resolve_path(scene))) << scene;
+  if (!info.quality_knob.empty()) {
+    bool declared = false;
+    for (const Parameter& p : info.parameters) declared = declared || p.name == info.quality_knob;
+    EXPECT_TRUE(declared) << "quality knob " << info.quality_knob;
+  }
+}
+
+/// The ids of the TODO(NN.k) markers in the module's student stubs.
+std::set<std::string> todo_ids(const fs::path& folder) {
+  static const std::regex todo(R"(TODO\((\d\d\.\d+)\))");
+  std::set<std::string> ids;
+  for (const auto& file : fs::directory_iterator(folder)) {
+    if (file.path().extension() == ".md") continue;
+    std::ifstream in(file.path());
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string s = text.str();
+    for (auto it = std::sregex_iterator(s.begin(), s.end(), todo); it != std::sregex_iterator(); ++it)
+      ids.insert((*it)[1].str());
+  }
+  return ids;
+}
+
+TEST_P(EveryModule, EveryTaskHasATodoAndEveryTodoNamesATaskAndTheReadmeLinksTheContract) {
+  const fs::path stubs = project_root() / "assignments" / entry().folder;
+  ASSERT_TRUE(fs::is_directory(stubs)) << stubs;
+  const ModuleInfo info = entry().make()->info();
+  std::set<std::string> tasks;
+  for (const Task& task : info.tasks) tasks.insert(task.id);
+  EXPECT_EQ(todo_ids(stubs), tasks);
+  std::ifstream readme(stubs / "README.md");
+  std::stringstream text;
+  text << readme.rdbuf();
+  EXPECT_NE(text.str().find("](../../framework/contracts/"), std::string::npos)
+      << "assignments/" << entry().folder << "/README.md links its contract";
+}
+
+std::string test_name(const ::testing::TestParamInfo<ModuleEntry>& info) {
+  return "module_" + info.param.folder;
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, EveryModule, ::testing::ValuesIn(module_registry()), test_name);
+
+}  // namespace
+}  // namespace gfxlab
