@@ -82,6 +82,9 @@ add_executable(gfxlab-check)
 target_link_libraries(gfxlab-check PRIVATE gfxlab_check_main gfxlab_check_runs gfxlab_student)
 add_executable(gfxlab-grade framework/cli/grade_main.cpp)
 target_link_libraries(gfxlab-grade PRIVATE gfxlab_grade gfxlab_check_judges CLI11::CLI11)
+# The student code is checked for calls it may not make before the two programs that run it link it.
+add_dependencies(gfxlab gfxlab_student_symbols)
+add_dependencies(gfxlab-check gfxlab_student_symbols)
 # The student directory the grader binds into the sandbox by default (--student-dir overrides it):
 # configuration, not student code.
 target_compile_definitions(gfxlab-grade PRIVATE GFXLAB_DEFAULT_STUDENT_DIR="${GFXLAB_IMPL_DIR}")

@@ -197,3 +197,32 @@ add_library(gfxlab_cli STATIC cli/commands.cpp cli/handout.cpp)
 target_link_libraries(gfxlab_cli PUBLIC gfxlab_check_runner gfxlab_check_runs gfxlab_viewer CLI11::CLI11
                       PRIVATE nlohmann_json::nlohmann_json)
 gfxlab_warnings(gfxlab_cli)
+
+# What student code may call, held at build time (cmake/StudentSymbols.cmake): a call into the modules'
+# own code (their references, wiring, checks), the module API or the framework's clipper stops the build
+# naming the file and the call. What the contracts give (modules/NN_x/given.cpp, the software pipeline)
+# and the lower layers stay callable. gfxlab_student_symbols(<student object library>) makes the target
+# <library>_symbols, which the executables that link that student code depend on.
+find_program(GFXLAB_CXXFILT NAMES c++filt llvm-cxxfilt)
+function(gfxlab_student_symbols student)
+  set(module_objects
+      "$<FILTER:$<TARGET_OBJECTS:gfxlab_modules>,EXCLUDE,/(software_pipeline/[^/]*|[^/]*/given)\\.cpp\\.o$>")
+  set(clipper "$<FILTER:$<TARGET_OBJECTS:gfxlab_geometry>,INCLUDE,/polygon_clip\\.cpp\\.o$>")
+  set(lists "${CMAKE_BINARY_DIR}/student_symbols/${student}.cmake")
+  file(GENERATE OUTPUT "${lists}"
+       CONTENT "set(STUDENT_OBJECTS \"$<TARGET_OBJECTS:${student}>\")
+set(FRAMEWORK_OBJECTS \"${module_objects};$<TARGET_OBJECTS:gfxlab_module_api>;$<TARGET_OBJECTS:gfxlab_check_runs>;${clipper}\")
+")
+  set(stamp "${CMAKE_BINARY_DIR}/student_symbols/${student}.ok")
+  add_custom_command(
+    OUTPUT "${stamp}"
+    COMMAND "${CMAKE_COMMAND}" "-DNM=${CMAKE_NM}" "-DCXXFILT=${GFXLAB_CXXFILT}" "-DLISTS=${lists}" "-DSTAMP=${stamp}"
+            -P "${CMAKE_SOURCE_DIR}/cmake/StudentSymbols.cmake"
+    DEPENDS ${student} $<TARGET_OBJECTS:${student}> gfxlab_modules gfxlab_module_api gfxlab_check_runs gfxlab_geometry
+            "${lists}"
+            "${CMAKE_SOURCE_DIR}/cmake/StudentSymbols.cmake"
+    COMMENT "Checking what ${student}'s code calls"
+    VERBATIM)
+  add_custom_target(${student}_symbols DEPENDS "${stamp}")
+endfunction()
+gfxlab_student_symbols(gfxlab_student)

@@ -66,10 +66,13 @@ if(MODULE_TEST_SOURCES)
     file(GLOB STUB_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/assignments/*/*.cpp")
     gfxlab_add_student(gfxlab_stubs "assignments" "${CMAKE_SOURCE_DIR}/assignments" ${STUB_SOURCES})
     set_target_properties(gfxlab_stubs PROPERTIES EXCLUDE_FROM_ALL ON)
+    gfxlab_student_symbols(gfxlab_stubs)
+    set_target_properties(gfxlab_stubs_symbols PROPERTIES EXCLUDE_FROM_ALL ON)
     add_executable(gfxlab_stub_tests EXCLUDE_FROM_ALL $<TARGET_OBJECTS:gfxlab_module_test_objects>)
     target_link_libraries(gfxlab_stub_tests PRIVATE gfxlab_cli gfxlab_stubs gfxlab_sandbox gfxlab_test_paths GTest::gtest
                                                     GTest::gmock GTest::gtest_main)
     gfxlab_warnings(gfxlab_stub_tests)
+    add_dependencies(gfxlab_stub_tests gfxlab_stubs_symbols)
   endif()
 endif()
 
@@ -121,5 +124,27 @@ if(SOLUTION_SOURCES AND FIXTURES)
   if(TARGET gfxlab_tests)
     add_dependencies(gfxlab_tests ${FIXTURE_BINARIES})
     target_compile_definitions(gfxlab_test_paths PRIVATE GFXLAB_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+  endif()
+endif()
+
+# The check of what student code calls (cmake/StudentSymbols.cmake), on a file that calls the framework's
+# clipper and module 05's reference: the build of such code stops, naming both calls. (The build itself
+# runs the check on the solutions and the stubs, which call only what they may.)
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/fixtures/symbols/calls_the_framework.cpp")
+  add_library(gfxlab_symbol_probe OBJECT fixtures/symbols/calls_the_framework.cpp)
+  target_link_libraries(gfxlab_symbol_probe PRIVATE gfxlab_modules)
+  gfxlab_warnings(gfxlab_symbol_probe)
+  file(GENERATE OUTPUT "${CMAKE_BINARY_DIR}/student_symbols/probe-objects.cmake"
+       CONTENT "include(\"${CMAKE_BINARY_DIR}/student_symbols/gfxlab_student.cmake\")
+set(STUDENT_OBJECTS \"$<TARGET_OBJECTS:gfxlab_symbol_probe>\")
+")
+  add_test(NAME StudentSymbols.ACallIntoTheFrameworksOwnCodeStopsTheBuildNamingIt
+           COMMAND "${CMAKE_COMMAND}" "-DNM=${CMAKE_NM}" "-DCXXFILT=${GFXLAB_CXXFILT}"
+                   "-DLISTS=${CMAKE_BINARY_DIR}/student_symbols/probe-objects.cmake"
+                   "-DSTAMP=${CMAKE_CURRENT_BINARY_DIR}/tmp/probe.ok" -P "${CMAKE_SOURCE_DIR}/cmake/StudentSymbols.cmake")
+  set_tests_properties(StudentSymbols.ACallIntoTheFrameworksOwnCodeStopsTheBuildNamingIt PROPERTIES
+    PASS_REGULAR_EXPRESSION "calls_the_framework.cpp: calls gfxlab::clip_to_plane.*calls_the_framework.cpp: calls gfxlab::shading::reference_diffuse|calls_the_framework.cpp: calls gfxlab::shading::reference_diffuse.*calls_the_framework.cpp: calls gfxlab::clip_to_plane")
+  if(TARGET gfxlab_tests)
+    add_dependencies(gfxlab_tests gfxlab_symbol_probe)
   endif()
 endif()

@@ -126,7 +126,7 @@ ImageCheckTable image_table() {
 }  // namespace
 
 std::vector<Check> dda_lines_checks() {
-  // 01.1 DDA: v = 1, 1.4, 1.8, 2.2, 2.6, 3.0 rounded; steep lines swap x and y; ties round up.
+  // 01.1 DDA (contracts/dda_lines.h): v = 1, 1.4, 1.8, 2.2, 2.6, 3.0 rounded; steep lines swap x and y.
   std::vector<RasterCheckRow> rows =
       line_rows("01.1", "dda", GFXLAB_RUNS(dda_lines::draw_line_dda), GFXLAB_EXPECTS(R"(
       ........

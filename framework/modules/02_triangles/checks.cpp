@@ -310,7 +310,7 @@ std::vector<Check> triangles_checks() {
                                 GFXLAB_RUNS(drawn({window(0.6f, 0.4f, 6.3f, 1.2f, 2.1f, 7.3f),
                                                    window(11.4f, 7.6f, 10.9f, 0.3f, 6.8f, 5.2f)}))));
 
-  // 02.3 the tie rule: left and bottom edges own the samples on them.
+  // 02.3 the tie rule (contracts/triangles.h, edge_owns_ties).
   checks.push_back(raster_check(
       check_header("02.3", 4, "tie rule: horizontal and vertical edges on pixel centres"), GFXLAB_EXPECTS(R"(
       ..............

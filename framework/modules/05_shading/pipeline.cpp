@@ -1,4 +1,4 @@
-// Module 05's framework side of the pipeline (see shading_pipeline.h).
+// Module 05's framework side of the pipeline (see pipeline.h).
 #include "modules/05_shading/pipeline.h"
 
 #include <glad/gl.h>
@@ -14,12 +14,6 @@
 #include "modules/software_pipeline/pipeline.h"
 
 namespace gfxlab::shading {
-
-glm::vec3 safe_normalize(glm::vec3 v) {
-  const float len2 = glm::dot(v, v);
-  if (!(len2 > 1e-30f) || !(len2 < 3.0e38f)) return glm::vec3(0.0f);
-  return v / std::sqrt(len2);
-}
 
 const char* shading_mode_name(ShadingMode mode) {
   switch (mode) {

@@ -1,19 +1,13 @@
-// Module 07's light framing (declared in contracts/shadow_maps.h and bounds.h): the light's up
-// vector and the bounding sphere its frustum is fitted to. Apart from the pipeline because it calls no
-// student code: the grader's judges frame the light with it too.
+// Module 07's light framing (bounds.h): the bounding sphere the light's frustum is fitted to. Apart
+// from the pipeline because it calls no student code: the grader's judges frame the light with it too.
 #include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
 
-#include "contracts/shadow_maps.h"
 #include "modules/07_shadow_maps/bounds.h"
 
 namespace gfxlab::shadow_maps {
-
-glm::vec3 light_up(glm::vec3 direction) {
-  return std::abs(direction.y) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
-}
 
 ShadowBounds shadow_bounds(const std::vector<glm::vec3>& points) {
   if (points.empty()) return {};

@@ -1,0 +1,52 @@
+# What student code may call, held at build time:
+#   cmake -DNM=<nm> -DCXXFILT=<c++filt> -DLISTS=<file> -DSTAMP=<file> -P cmake/StudentSymbols.cmake
+# LISTS sets STUDENT_OBJECTS (the student code's objects) and FRAMEWORK_OBJECTS (the objects of the
+# framework code student code may not call: the modules' wiring, pipelines and references, the module
+# API, the checks, the framework's own clipper). A student object that references a function one of
+# those defines stops the build, naming the file and the call: calling the framework's reference
+# (its double-precision shading, its clipper) would pass a check without doing the task. What the
+# contracts give (modules/NN_x/given.cpp, the software pipeline) and the lower layers (core, image,
+# scene, geometry, gl) stay callable. Symbols of namespace gfxlab are compared mangled (one word each),
+# demangled only for the message.
+include("${LISTS}")
+
+# One nm for all the framework's objects, one for all the student's (-A: each line names its object).
+execute_process(COMMAND "${NM}" -A --defined-only ${FRAMEWORK_OBJECTS} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "StudentSymbols: ${NM} failed on the framework's objects")
+endif()
+# Strong definitions only (T text, D data, R read-only, B bss): weak ones (inline functions, templates)
+# are the headers' and are everyone's.
+string(REGEX MATCHALL " [TDRB] _ZNK?6gfxlab[A-Za-z0-9_.$]+" lines "${out}")
+set(defined "|")
+foreach(line IN LISTS lines)
+  string(REGEX REPLACE "^ [TDRB] " "" symbol "${line}")
+  string(APPEND defined "${symbol}|")
+endforeach()
+
+execute_process(COMMAND "${NM}" -A --undefined-only ${STUDENT_OBJECTS} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "StudentSymbols: ${NM} failed on the student's objects")
+endif()
+string(REGEX MATCHALL "[^\n]*: +U _ZNK?6gfxlab[A-Za-z0-9_.$]+" lines "${out}")
+set(problems "")
+foreach(line IN LISTS lines)
+  string(REGEX REPLACE "^.* U " "" symbol "${line}")
+  string(FIND "${defined}" "|${symbol}|" at)
+  if(at GREATER -1)
+    string(REGEX REPLACE ": +U .*$" "" object "${line}")
+    string(REGEX REPLACE "^.*\\.dir/" "" source "${object}")
+    string(REGEX REPLACE "\\.o$" "" source "${source}")
+    string(REPLACE "__/" "" source "${source}")
+    execute_process(COMMAND "${CXXFILT}" "${symbol}" OUTPUT_VARIABLE shown OUTPUT_STRIP_TRAILING_WHITESPACE)
+    string(APPEND problems "\n  ${source}: calls ${shown}")
+  endif()
+endforeach()
+
+if(problems)
+  message(FATAL_ERROR "student code calls framework code it may not call:${problems}\n"
+                      "Student code may call what its contract declares (framework/contracts/) and the "
+                      "framework's lower layers (core, image, scene, geometry, gl), not the modules' own "
+                      "code: write the task yourself.")
+endif()
+file(WRITE "${STAMP}" "ok\n")
