@@ -211,9 +211,10 @@ ImageCheckTable image_table() {
 
 std::vector<Check> triangles_checks() {
   std::vector<Check> checks;
-  // 02.1 edge functions and the inside test (pixel centres only, no traversal).
-  checks.push_back(raster_check(check_header("02.1", 5, "edge function: positive left of a -> b"),
-                                GFXLAB_EXPECTS(R"(
+  // 02.1 edge functions and the inside test (pixel centres only, no traversal), 02.2 bounding-box
+  // traversal, 02.3 the tie rule (contracts/triangles.h, edge_owns_ties).
+  const std::vector<RasterCheckRow> rasters = {
+      {"02.1", 5, "edge function: positive left of a -> b", GFXLAB_EXPECTS(R"(
       ############
       ###########.
       #########...
@@ -222,15 +223,13 @@ std::vector<Check> triangles_checks() {
       ####........
       ##..........
       #...........)"),
-                                GFXLAB_RUNS([](Framebuffer& fb) {
-                                  const FixedPoint a = to_fixed({2.5f, 1.5f}), b = to_fixed({9.5f, 5.5f});
-                                  for (int y = 0; y < fb.height(); ++y)
-                                    for (int x = 0; x < fb.width(); ++x)
-                                      if (triangles::edge_function(a, b, pixel_centre(x, y)) > 0)
-                                        fb.set_pixel(x, y, kWhite);
-                                })));
-  checks.push_back(raster_check(check_header("02.1", 5, "covers: counter-clockwise triangle"),
-                                GFXLAB_EXPECTS(R"(
+       GFXLAB_RUNS([](Framebuffer& fb) {
+         const FixedPoint a = to_fixed({2.5f, 1.5f}), b = to_fixed({9.5f, 5.5f});
+         for (int y = 0; y < fb.height(); ++y)
+           for (int x = 0; x < fb.width(); ++x)
+             if (triangles::edge_function(a, b, pixel_centre(x, y)) > 0) fb.set_pixel(x, y, kWhite);
+       })},
+      {"02.1", 5, "covers: counter-clockwise triangle", GFXLAB_EXPECTS(R"(
       ............
       ............
       ....##......
@@ -239,8 +238,8 @@ std::vector<Check> triangles_checks() {
       ..########..
       ............
       ............)"),
-                                GFXLAB_RUNS(covered_centres({window(1.5f, 1.5f, 10.5f, 2.5f, 4.5f, 6.5f)}))));
-  checks.push_back(raster_check(check_header("02.1", 5, "covers: clockwise triangles"), GFXLAB_EXPECTS(R"(
+       GFXLAB_RUNS(covered_centres({window(1.5f, 1.5f, 10.5f, 2.5f, 4.5f, 6.5f)}))},
+      {"02.1", 5, "covers: clockwise triangles", GFXLAB_EXPECTS(R"(
       ###.........
       ##..........
       ##..##......
@@ -249,11 +248,9 @@ std::vector<Check> triangles_checks() {
       ..########..
       ............
       ............)"),
-                                GFXLAB_RUNS(covered_centres({window(4.5f, 6.5f, 10.5f, 2.5f, 1.5f, 1.5f),
-                                                             window(0.2f, 7.8f, 3.7f, 7.9f, 0.3f, 4.1f)}))));
-  checks.push_back(raster_check(
-      check_header("02.1", 5, "covers: zero area draws nothing, a thin triangle beside it does"),
-      GFXLAB_EXPECTS(R"(
+       GFXLAB_RUNS(covered_centres(
+           {window(4.5f, 6.5f, 10.5f, 2.5f, 1.5f, 1.5f), window(0.2f, 7.8f, 3.7f, 7.9f, 0.3f, 4.1f)}))},
+      {"02.1", 5, "covers: zero area draws nothing, a thin triangle beside it does", GFXLAB_EXPECTS(R"(
       ............
       .######.....
       ............
@@ -262,14 +259,10 @@ std::vector<Check> triangles_checks() {
       ............
       ............
       ............)"),
-      GFXLAB_RUNS(covered_centres(
-          {window(1.5f, 1.5f, 5.5f, 3.5f, 9.5f, 5.5f), window(3.0f, 3.0f, 3.0f, 3.0f, 3.0f, 3.0f),
-           window(7.5f, 0.5f, 7.5f, 7.5f, 7.5f, 4.5f), window(1.5f, 6.2f, 10.5f, 6.2f, 1.5f, 6.9f)}))));
-
-  // 02.2 bounding-box traversal.
-  checks.push_back(raster_check(
-      check_header("02.2", 5, "bounding box: clipped to the framebuffer, empty when off it"),
-      GFXLAB_EXPECTS(R"(
+       GFXLAB_RUNS(covered_centres(
+           {window(1.5f, 1.5f, 5.5f, 3.5f, 9.5f, 5.5f), window(3.0f, 3.0f, 3.0f, 3.0f, 3.0f, 3.0f),
+            window(7.5f, 0.5f, 7.5f, 7.5f, 7.5f, 4.5f), window(1.5f, 6.2f, 10.5f, 6.2f, 1.5f, 6.9f)}))},
+      {"02.2", 5, "bounding box: clipped to the framebuffer, empty when off it", GFXLAB_EXPECTS(R"(
       ##########..
       ##########..
       ##########..
@@ -278,17 +271,16 @@ std::vector<Check> triangles_checks() {
       ##########..
       ##########..
       ##########..)"),
-      GFXLAB_RUNS([](Framebuffer& fb) {
-        for (const FixedTriangle& t :
-             {window(-3.2f, 1.7f, 9.9f, -2.0f, 5.3f, 14.0f), window(20.0f, 1.0f, 30.0f, 2.0f, 25.0f, 7.0f),
-              window(-9.0f, -9.0f, -1.0f, -8.0f, -5.0f, -0.6f)}) {
-          const triangles::PixelBox box = triangles::bounding_box(t, fb.width(), fb.height());
-          for (int y = box.y0; y <= box.y1; ++y)
-            for (int x = box.x0; x <= box.x1; ++x) fb.set_pixel(x, y, kWhite);
-        }
-      })));
-  checks.push_back(raster_check(
-      check_header("02.2", 5, "traversal: a triangle reaching beyond the framebuffer"), GFXLAB_EXPECTS(R"(
+       GFXLAB_RUNS([](Framebuffer& fb) {
+         for (const FixedTriangle& t :
+              {window(-3.2f, 1.7f, 9.9f, -2.0f, 5.3f, 14.0f), window(20.0f, 1.0f, 30.0f, 2.0f, 25.0f, 7.0f),
+               window(-9.0f, -9.0f, -1.0f, -8.0f, -5.0f, -0.6f)}) {
+           const triangles::PixelBox box = triangles::bounding_box(t, fb.width(), fb.height());
+           for (int y = box.y0; y <= box.y1; ++y)
+             for (int x = box.x0; x <= box.x1; ++x) fb.set_pixel(x, y, kWhite);
+         }
+       })},
+      {"02.2", 5, "traversal: a triangle reaching beyond the framebuffer", GFXLAB_EXPECTS(R"(
       .##########.
       ############
       ############
@@ -297,8 +289,8 @@ std::vector<Check> triangles_checks() {
       ############
       ############
       ############)"),
-      GFXLAB_RUNS(drawn({window(-5.0f, -3.0f, 20.0f, 2.0f, 3.0f, 12.0f)}))));
-  checks.push_back(raster_check(check_header("02.2", 5, "traversal: both windings"), GFXLAB_EXPECTS(R"(
+       GFXLAB_RUNS(drawn({window(-5.0f, -3.0f, 20.0f, 2.0f, 3.0f, 12.0f)}))},
+      {"02.2", 5, "traversal: both windings", GFXLAB_EXPECTS(R"(
       ............
       ..#......##.
       ..#....####.
@@ -307,12 +299,9 @@ std::vector<Check> triangles_checks() {
       .####....##.
       .#####....#.
       ............)"),
-                                GFXLAB_RUNS(drawn({window(0.6f, 0.4f, 6.3f, 1.2f, 2.1f, 7.3f),
-                                                   window(11.4f, 7.6f, 10.9f, 0.3f, 6.8f, 5.2f)}))));
-
-  // 02.3 the tie rule (contracts/triangles.h, edge_owns_ties).
-  checks.push_back(raster_check(
-      check_header("02.3", 4, "tie rule: horizontal and vertical edges on pixel centres"), GFXLAB_EXPECTS(R"(
+       GFXLAB_RUNS(drawn(
+           {window(0.6f, 0.4f, 6.3f, 1.2f, 2.1f, 7.3f), window(11.4f, 7.6f, 10.9f, 0.3f, 6.8f, 5.2f)}))},
+      {"02.3", 4, "tie rule: horizontal and vertical edges on pixel centres", GFXLAB_EXPECTS(R"(
       ..............
       ..............
       .##......####.
@@ -321,10 +310,9 @@ std::vector<Check> triangles_checks() {
       .#####......#.
       .######.......
       ..............)"),
-      GFXLAB_RUNS(drawn(
-          {window(1.5f, 1.5f, 7.5f, 1.5f, 1.5f, 6.5f), window(13.5f, 6.5f, 8.5f, 6.5f, 13.5f, 1.5f)}))));
-  checks.push_back(raster_check(
-      check_header("02.3", 4, "tie rule: a rectangle of two triangles, each pixel once"), GFXLAB_EXPECTS(R"(
+       GFXLAB_RUNS(drawn(
+           {window(1.5f, 1.5f, 7.5f, 1.5f, 1.5f, 6.5f), window(13.5f, 6.5f, 8.5f, 6.5f, 13.5f, 1.5f)}))},
+      {"02.3", 4, "tie rule: a rectangle of two triangles, each pixel once", GFXLAB_EXPECTS(R"(
       ...........
       ...........
       .#######...
@@ -332,11 +320,9 @@ std::vector<Check> triangles_checks() {
       .#######...
       .#######...
       ...........)"),
-      GFXLAB_RUNS(drawn_exactly_once(
-          {window(1.5f, 1.5f, 8.5f, 1.5f, 8.5f, 5.5f), window(1.5f, 1.5f, 8.5f, 5.5f, 1.5f, 5.5f)}))));
-  checks.push_back(
-      raster_check(check_header("02.3", 4, "tie rule: a diagonal through pixel centres, each pixel once"),
-                   GFXLAB_EXPECTS(R"(
+       GFXLAB_RUNS(drawn_exactly_once(
+           {window(1.5f, 1.5f, 8.5f, 1.5f, 8.5f, 5.5f), window(1.5f, 1.5f, 8.5f, 5.5f, 1.5f, 5.5f)}))},
+      {"02.3", 4, "tie rule: a diagonal through pixel centres, each pixel once", GFXLAB_EXPECTS(R"(
       ...........
       ...........
       .########..
@@ -348,10 +334,9 @@ std::vector<Check> triangles_checks() {
       .########..
       .########..
       ...........)"),
-                   GFXLAB_RUNS(drawn_exactly_once({window(1.5f, 1.5f, 9.5f, 1.5f, 9.5f, 9.5f),
-                                                   window(9.5f, 9.5f, 1.5f, 9.5f, 1.5f, 1.5f)}))));
-  checks.push_back(raster_check(
-      check_header("02.3", 4, "tie rule: a fan around a pixel centre, each pixel once"), GFXLAB_EXPECTS(R"(
+       GFXLAB_RUNS(drawn_exactly_once(
+           {window(1.5f, 1.5f, 9.5f, 1.5f, 9.5f, 9.5f), window(9.5f, 9.5f, 1.5f, 9.5f, 1.5f, 1.5f)}))},
+      {"02.3", 4, "tie rule: a fan around a pixel centre, each pixel once", GFXLAB_EXPECTS(R"(
       .............
       .............
       .....###.....
@@ -365,7 +350,9 @@ std::vector<Check> triangles_checks() {
       .....###.....
       .............
       .............)"),
-      GFXLAB_RUNS(drawn_exactly_once(fan_around_a_pixel_centre()))));
+       GFXLAB_RUNS(drawn_exactly_once(fan_around_a_pixel_centre()))},
+  };
+  append(checks, raster_checks(rasters));
 
   // 02.4 supersampling and the box resolve.
   checks.push_back(

@@ -311,16 +311,13 @@ std::vector<Check> zbuffer_checks() {
       #####.......
       ####........
       ###########.)");
-  checks.push_back(
-      raster_check(check_header("04.1", 6, "draw_triangle: a nearer triangle drawn first hides the farther"),
-                   far_minus_near, GFXLAB_RUNS(zbuffered({near_black(0.2f, false), far_white(0.8f)}, less))));
-  checks.push_back(raster_check(
-      check_header("04.1", 4, "draw_triangle: a nearer clockwise triangle drawn last covers the farther"),
-      far_minus_near, GFXLAB_RUNS(zbuffered({far_white(0.8f), near_black(0.2f, true)}, less))));
-  checks.push_back(raster_check(
-      check_header("04.1", 4,
-                   "draw_triangle: coincident triangles, Less keeps the first, LessEqual the last"),
-      GFXLAB_EXPECTS(R"(
+  const std::vector<RasterCheckRow> rasters = {
+      {"04.1", 6, "draw_triangle: a nearer triangle drawn first hides the farther", far_minus_near,
+       GFXLAB_RUNS(zbuffered({near_black(0.2f, false), far_white(0.8f)}, less))},
+      {"04.1", 4, "draw_triangle: a nearer clockwise triangle drawn last covers the farther", far_minus_near,
+       GFXLAB_RUNS(zbuffered({far_white(0.8f), near_black(0.2f, true)}, less))},
+      {"04.1", 4, "draw_triangle: coincident triangles, Less keeps the first, LessEqual the last",
+       GFXLAB_EXPECTS(R"(
       ............
       ............
       ............
@@ -329,22 +326,20 @@ std::vector<Check> zbuffer_checks() {
       ###.........
       ####........
       #####.......)"),
-      GFXLAB_RUNS([=](Framebuffer& fb) {
-        // Left: white then black, coincident, with Less (white stays); right: the same with LessEqual
-        // (black wins).
-        const WindowTriangle left = flat({0.5f, 0.5f, 0.5f}, {5.5f, 0.5f, 0.5f}, {0.5f, 5.5f, 0.5f}, kWhite);
-        const WindowTriangle right =
-            flat({6.5f, 0.5f, 0.5f}, {11.5f, 0.5f, 0.5f}, {6.5f, 5.5f, 0.5f}, kWhite);
-        WindowTriangle left_black = left, right_black = right;
-        for (WindowVertex& v : left_black.corners) v.color = kBlack;
-        for (WindowVertex& v : right_black.corners) v.color = kBlack;
-        const DepthState less_equal{DepthFormat::Unorm24, DepthCompare::LessEqual, true};
-        zbuffered({left, left_black}, less)(fb);
-        zbuffered({right, right_black}, less_equal)(fb);
-      })));
-  checks.push_back(raster_check(
-      check_header("04.1", 3, "draw_triangle: with depth writes off the nearer triangle hides nothing"),
-      GFXLAB_EXPECTS(R"(
+       GFXLAB_RUNS([=](Framebuffer& fb) {
+         // Left: white then black, coincident, with Less (white stays); right: the same with LessEqual
+         // (black wins).
+         const WindowTriangle left = flat({0.5f, 0.5f, 0.5f}, {5.5f, 0.5f, 0.5f}, {0.5f, 5.5f, 0.5f}, kWhite);
+         const WindowTriangle right =
+             flat({6.5f, 0.5f, 0.5f}, {11.5f, 0.5f, 0.5f}, {6.5f, 5.5f, 0.5f}, kWhite);
+         WindowTriangle left_black = left, right_black = right;
+         for (WindowVertex& v : left_black.corners) v.color = kBlack;
+         for (WindowVertex& v : right_black.corners) v.color = kBlack;
+         const DepthState less_equal{DepthFormat::Unorm24, DepthCompare::LessEqual, true};
+         zbuffered({left, left_black}, less)(fb);
+         zbuffered({right, right_black}, less_equal)(fb);
+       })},
+      {"04.1", 3, "draw_triangle: with depth writes off the nearer triangle hides nothing", GFXLAB_EXPECTS(R"(
       ............
       ##..........
       ####........
@@ -353,12 +348,13 @@ std::vector<Check> zbuffer_checks() {
       ########....
       ##########..
       ###########.)"),
-      GFXLAB_RUNS(zbuffered({near_black(0.2f, false), far_white(0.8f)},
-                            {DepthFormat::Unorm24, DepthCompare::Less, false}))));
-  checks.push_back(raster_check(
-      check_header("04.1", 3, "draw_triangle: reversed Z, Greater, nearer is larger"), far_minus_near,
-      GFXLAB_RUNS(zbuffered({near_black(0.8f, false), far_white(0.2f)},
-                            {DepthFormat::ReversedFloat32, DepthCompare::Greater, true}))));
+       GFXLAB_RUNS(zbuffered({near_black(0.2f, false), far_white(0.8f)},
+                             {DepthFormat::Unorm24, DepthCompare::Less, false}))},
+      {"04.1", 3, "draw_triangle: reversed Z, Greater, nearer is larger", far_minus_near,
+       GFXLAB_RUNS(zbuffered({near_black(0.8f, false), far_white(0.2f)},
+                             {DepthFormat::ReversedFloat32, DepthCompare::Greater, true}))},
+  };
+  append(checks, raster_checks(rasters));
 
   // 04.2 The depth clear.
   checks.push_back(clear_check(5));
