@@ -25,8 +25,15 @@ vec3 safe_normalize(vec3 v) {
   return v / sqrt(len2);
 }
 
-// 05.6 shade_point, as contracts/shading.h says (pow(0, 0) too); BLINN_PHONG picks the specular term.
-vec3 shade_point(vec3 position, vec3 normal, vec3 kd) {
-  // TODO(05.6): per light: light_arriving (05.4), then ambient or diffuse + specular; placeholder: kd.
+// 05.6 shade_point_visible, as contracts/shading.h says (pow(0, 0) too); BLINN_PHONG picks the specular.
+vec3 shade_point_visible(vec3 position, vec3 normal, vec3 kd, float visibility[MAX_LIGHTS]) {
+  // TODO(05.6): per light: light_arriving (05.4) times visibility[i], then ambient or diffuse + specular.
   return kd;
+}
+
+// shade_point with every light fully visible (given).
+vec3 shade_point(vec3 position, vec3 normal, vec3 kd) {
+  float visible[MAX_LIGHTS];
+  for (int i = 0; i < MAX_LIGHTS; ++i) visible[i] = 1.0;
+  return shade_point_visible(position, normal, kd, visible);
 }

@@ -38,9 +38,13 @@
 // Gouraud and Phong mode, face normals in flat mode.
 //
 // The GL version (student files shading.vert / shading.frag, #version 330 core, and lighting.glsl):
-//   lighting.glsl holds the lighting model (its uniforms, the light types, shade_point). The framework
-//   puts it into both stages after the #version line and the defines, so both stages call the one
-//   shade_point; compile errors in it name lighting.glsl and its own line.
+//   lighting.glsl holds the lighting model (its uniforms, safe_normalize, the light types) and
+//     vec3 shade_point_visible(vec3 position, vec3 normal, vec3 kd, float visibility[MAX_LIGHTS]):
+//   shade_point's colour with each light's radiance times visibility[i] (1: fully lit, 0: in shadow;
+//   module 07 passes its shadow maps' visibilities); the given shade_point(position, normal, kd) is
+//   shade_point_visible with every light at 1. The framework puts lighting.glsl into both stages after
+//   the #version line and the defines, so both call the one model; module 07's fragment shader gets it
+//   too (with BLINN_PHONG 1). Compile errors in it name lighting.glsl and its own line.
 //   vertex inputs: layout(location = 0) in vec4 a_clip;         the framework's clip position (pipeline
 //                                                               viewport): write it to gl_Position unchanged
 //                  layout(location = 1) in vec3 a_position;     object space

@@ -90,7 +90,7 @@ float output_channel(float c) {
 }
 
 // 05.3 The colour of a surface point: ambient + diffuse + specular over all lights, clamped to [0, 1].
-vec3 shade_point(vec3 position, vec3 normal, vec3 kd) {
+vec3 shade_point_visible(vec3 position, vec3 normal, vec3 kd, float visibility[MAX_LIGHTS]) {
   vec3 ka = u_has_ambient ? u_ka : kd;
   vec3 n = safe_normalize(normal);
   vec3 v = safe_normalize(u_eye - position);
@@ -98,6 +98,7 @@ vec3 shade_point(vec3 position, vec3 normal, vec3 kd) {
   for (int i = 0; i < u_light_count; ++i) {
     vec3 l, radiance;
     light_arriving(i, position, l, radiance);
+    radiance *= visibility[i];
     if (u_light_type[i] == 0) {
       color += ka * radiance;
       continue;
@@ -110,4 +111,11 @@ vec3 shade_point(vec3 position, vec3 normal, vec3 kd) {
 #endif
   }
   return vec3(output_channel(color.r), output_channel(color.g), output_channel(color.b));
+}
+
+// shade_point with every light fully visible (given).
+vec3 shade_point(vec3 position, vec3 normal, vec3 kd) {
+  float visible[MAX_LIGHTS];
+  for (int i = 0; i < MAX_LIGHTS; ++i) visible[i] = 1.0;
+  return shade_point_visible(position, normal, kd, visible);
 }

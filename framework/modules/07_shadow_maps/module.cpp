@@ -146,9 +146,11 @@ class ShadowMapsModule final : public Module {
         {"SHADOW_MAPS", std::to_string(casters.size())},
         {"PCF_RADIUS", std::to_string(std::clamp(setup.settings.pcf_radius, 0, kMaxPcfRadius))},
         {"BIAS_MODE", std::to_string(static_cast<int>(setup.settings.bias))},
-        {"VIEW", setup.view == View::Visibility ? "1" : "0"}};
+        {"VIEW", setup.view == View::Visibility ? "1" : "0"},
+        {"BLINN_PHONG", "1"}};
     ShaderProgram& program = gl.program(student_file(info_.folder(), "shadow_maps.vert").string(),
-                                        student_file(info_.folder(), "shadow_maps.frag").string(), defines);
+                                        student_file(info_.folder(), "shadow_maps.frag").string(), defines,
+                                        {student_file("05_shading", "lighting.glsl").string()});
     program.use();
     const PipelineViewport& vp = prepared.viewport;
     glViewport(vp.x, vp.y, vp.width, vp.height);
