@@ -21,20 +21,11 @@ target_compile_definitions(
           GFXLAB_CMAKE="${CMAKE_COMMAND}")
 gfxlab_warnings(gfxlab_test_paths)
 
-# The test units compile at -O0 in the sanitizer build, half the time of its -O1 (measured with clang 14:
-# grader_test.cpp 9.3 s against 18.6 s): what they test, the framework, keeps -O1.
-function(gfxlab_test_optimization target)
-  if(GFXLAB_SANITIZE)
-    target_compile_options(${target} PRIVATE -O0)
-  endif()
-endfunction()
-
 function(gfxlab_test_binary name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE gfxlab_test_paths)
   gfxlab_warnings(${name})
-  gfxlab_test_optimization(${name})
   if(GFXLAB_SANITIZE)
     set(sanitizer_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0"
                       "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
@@ -62,7 +53,6 @@ if(MODULE_TEST_SOURCES)
   target_link_libraries(gfxlab_module_test_objects PUBLIC gfxlab_cli gfxlab_sandbox gfxlab_test_paths GTest::gtest
                                                           GTest::gmock)
   gfxlab_warnings(gfxlab_module_test_objects)
-  gfxlab_test_optimization(gfxlab_module_test_objects)
   target_precompile_headers(gfxlab_module_test_objects PRIVATE ${GFXLAB_TEST_PCH})
   gfxlab_test_binary(gfxlab_tests $<TARGET_OBJECTS:gfxlab_module_test_objects>)
   target_link_libraries(gfxlab_tests PRIVATE gfxlab_cli gfxlab_student gfxlab_sandbox GTest::gtest GTest::gmock
