@@ -25,7 +25,7 @@ constexpr int kPreludeLines = 100000;
 /// Inserts `#define NAME VALUE` lines right after the #version line, then each prelude (its lines
 /// numbered as kPreludeLines says), then a `#line` so the compiler still reports the file's own line
 /// numbers. Without a #version line they go first.
-std::string insert_defines(const std::string& name, const std::string& source,
+std::string assemble_stage(const std::string& name, const std::string& source,
                            const std::map<std::string, std::string>& defines,
                            const std::vector<ShaderSource>& preludes) {
   if (defines.empty() && preludes.empty()) return source;
@@ -169,8 +169,8 @@ ShaderProgram ShaderProgram::from_sources(const std::string& vertex_name, const 
                                           const std::string& fragment_source,
                                           const std::map<std::string, std::string>& defines,
                                           const std::vector<ShaderSource>& preludes) {
-  const std::string vertex_text = insert_defines(vertex_name, vertex_source, defines, preludes);
-  const std::string fragment_text = insert_defines(fragment_name, fragment_source, defines, preludes);
+  const std::string vertex_text = assemble_stage(vertex_name, vertex_source, defines, preludes);
+  const std::string fragment_text = assemble_stage(fragment_name, fragment_source, defines, preludes);
   std::vector<std::string> vertex_files{vertex_name}, fragment_files{fragment_name};
   for (const ShaderSource& prelude : preludes) {
     vertex_files.push_back(prelude.name);

@@ -56,8 +56,8 @@ RenderOutput median_of(int runs, RenderOnce render_once) {
 /// The scene's path as the plot's title shows it: relative to the project when inside it, else its file name.
 std::string shown_scene_path(const std::string& scene) {
   const std::filesystem::path path(scene);
-  const std::filesystem::path relative = path.lexically_relative(project_root());
   if (path.is_relative()) return scene;
+  const std::filesystem::path relative = path.lexically_relative(project_root());
   if (!relative.empty() && *relative.begin() != "..") return relative.generic_string();
   return path.filename().string();
 }

@@ -20,16 +20,23 @@ const ModuleList& module_registry() {
   return table;
 }
 
-std::unique_ptr<Module> find_module(const std::string& name) {
-  const ModuleEntry& entry = find_entry(module_registry(), name);
+namespace {
+
+std::unique_ptr<Module> make(const ModuleEntry& entry) {
   if (!entry.make)
     throw UsageError("module " + entry.number + " cannot be made here (the grader links no student code)");
   return entry.make();
 }
 
+}  // namespace
+
+std::unique_ptr<Module> find_module(const std::string& name) {
+  return make(find_entry(module_registry(), name));
+}
+
 std::vector<std::unique_ptr<Module>> all_modules() {
   std::vector<std::unique_ptr<Module>> modules;
-  for (const ModuleEntry& entry : module_registry()) modules.push_back(find_module(entry.number));
+  for (const ModuleEntry& entry : module_registry()) modules.push_back(make(entry));
   return modules;
 }
 

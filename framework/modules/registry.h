@@ -2,7 +2,7 @@
 // The registry: every module, one line each (modules/registry.cpp). The programs hand this list to
 // the layers above the module API (the grader, the check runner, the viewer, the CLI).
 //
-// This file is compiled twice, as the checks are (module_api/check.h): the check runner's and the
+// registry.cpp is compiled twice, as the checks are (module_api/check.h): the check runner's and the
 // student tools' registry can make each Module; the grader's has no factories and links no student code.
 
 #include <memory>

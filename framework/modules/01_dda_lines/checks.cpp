@@ -49,6 +49,21 @@ std::vector<RasterCheckRow> line_rows(const std::string& task, const std::string
   };
 }
 
+/// The shallow and the steep line of line_rows as DDA and Bresenham draw them (no tie on either).
+const std::string kShallowDrawnByDdaAndBresenham = GFXLAB_EXPECTS(R"(
+      ........
+      .....##.
+      ...##...
+      .##.....
+      ........)");
+const std::string kSteepDrawnByDdaAndBresenham = GFXLAB_EXPECTS(R"(
+      .....#.
+      ....#..
+      ....#..
+      ...#...
+      ...#...
+      ..#....)");
+
 /// extreme_lines() as DDA and Bresenham draw them (both endpoints drawn; the zero-length line is one
 /// pixel; the NaN line is skipped; the billion-pixel row fills the framebuffer's width).
 const std::string kExtremesDrawnByDdaAndBresenham = GFXLAB_EXPECTS(R"(
@@ -128,20 +143,8 @@ ImageCheckTable image_table() {
 std::vector<Check> dda_lines_checks() {
   // 01.1 DDA (contracts/dda_lines.h): v = 1, 1.4, 1.8, 2.2, 2.6, 3.0 rounded; steep lines swap x and y.
   std::vector<RasterCheckRow> rows =
-      line_rows("01.1", "dda", GFXLAB_RUNS(dda_lines::draw_line_dda), GFXLAB_EXPECTS(R"(
-      ........
-      .....##.
-      ...##...
-      .##.....
-      ........)"),
-                GFXLAB_EXPECTS(R"(
-      .....#.
-      ....#..
-      ....#..
-      ...#...
-      ...#...
-      ..#....)"),
-                GFXLAB_EXPECTS(R"(
+      line_rows("01.1", "dda", GFXLAB_RUNS(dda_lines::draw_line_dda), kShallowDrawnByDdaAndBresenham,
+                kSteepDrawnByDdaAndBresenham, GFXLAB_EXPECTS(R"(
       ...##
       .##..
       #....
@@ -151,20 +154,8 @@ std::vector<Check> dda_lines_checks() {
                 kExtremesDrawnByDdaAndBresenham);
   // 01.2 Bresenham: the same as DDA except at ties (D == 0 does not advance).
   for (RasterCheckRow& row :
-       line_rows("01.2", "bresenham", GFXLAB_RUNS(dda_lines::draw_line_bresenham), GFXLAB_EXPECTS(R"(
-      ........
-      .....##.
-      ...##...
-      .##.....
-      ........)"),
-                 GFXLAB_EXPECTS(R"(
-      .....#.
-      ....#..
-      ....#..
-      ...#...
-      ...#...
-      ..#....)"),
-                 GFXLAB_EXPECTS(R"(
+       line_rows("01.2", "bresenham", GFXLAB_RUNS(dda_lines::draw_line_bresenham),
+                 kShallowDrawnByDdaAndBresenham, kSteepDrawnByDdaAndBresenham, GFXLAB_EXPECTS(R"(
       ....#
       ..##.
       ##...

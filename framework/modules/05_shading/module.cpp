@@ -85,9 +85,9 @@ class ShadingModule final : public Module {
         {"SHADING_MODE", std::to_string(static_cast<int>(setup.mode))},
         {"BLINN_PHONG", setup.specular == SpecularModel::BlinnPhong ? "1" : "0"}};
     // The student's lighting model, written once, goes into both stages.
-    ShaderProgram& program = gl.program(student_file(info_.folder(), "shading.vert").string(),
-                                        student_file(info_.folder(), "shading.frag").string(), defines,
-                                        {student_file(info_.folder(), "lighting.glsl").string()});
+    ShaderProgram& program =
+        gl.program(student_file(info_.folder(), "shading.vert").string(),
+                   student_file(info_.folder(), "shading.frag").string(), defines, {lighting_model_file()});
     program.use();
     const PipelineViewport& vp = prepared.viewport;
     glViewport(vp.x, vp.y, vp.width, vp.height);

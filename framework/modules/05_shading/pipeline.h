@@ -22,6 +22,7 @@
 #include "geometry/pipeline.h"
 #include "geometry/vertex_stage.h"
 #include "image/image.h"
+#include "module_api/implementation.h"
 #include "module_api/parameters.h"
 #include "scene/objects.h"
 #include "scene/scene.h"
@@ -40,6 +41,12 @@ struct ShadingSetup {
 };
 
 /// "flat", "gouraud", "phong".
+/// The student's lighting model (module 05's lighting.glsl): the prelude of every shader stage that
+/// lights, 05's and 07's.
+inline std::string lighting_model_file() {
+  return student_file("05_shading", "lighting.glsl").string();
+}
+
 const char* shading_mode_name(ShadingMode mode);
 /// "phong", "blinn_phong".
 const char* specular_model_name(SpecularModel model);

@@ -150,7 +150,7 @@ class ShadowMapsModule final : public Module {
         {"BLINN_PHONG", "1"}};
     ShaderProgram& program = gl.program(student_file(info_.folder(), "shadow_maps.vert").string(),
                                         student_file(info_.folder(), "shadow_maps.frag").string(), defines,
-                                        {student_file("05_shading", "lighting.glsl").string()});
+                                        {shading::lighting_model_file()});
     program.use();
     const PipelineViewport& vp = prepared.viewport;
     glViewport(vp.x, vp.y, vp.width, vp.height);
