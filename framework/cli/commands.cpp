@@ -25,6 +25,7 @@
 #include "module_api/render.h"
 #include "module_api/sweep.h"
 #include "modules/registry.h"
+#include "scene/view.h"
 #include "viewer/viewer.h"
 
 namespace gfxlab {
@@ -39,10 +40,13 @@ struct SceneOptions {
   std::string scene;  ///< empty: the module's default scene
   std::string size;   ///< "WxH"; empty: the scene's size
   std::vector<std::string> sets;
+  std::string eye;     ///< "X,Y,Z"; empty: the scene's
+  std::string target;  ///< "X,Y,Z"; empty: the scene's
+  std::string view;    ///< a name from the scene's `views`; empty: its camera
   bool verbose = false;
 };
 
-/// A module, a scene and parameters, resolved from SceneOptions.
+/// A module, a scene (with --view, --eye and --target applied) and parameters, resolved from SceneOptions.
 struct Job {
   std::unique_ptr<Module> module;
   Scene scene;
@@ -55,7 +59,30 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o) {
   cmd->add_option("scene", o.scene, "scene file (default: the module's first bundled scene)");
   cmd->add_option("--size", o.size, "image size WxH (default: the scene's)");
   cmd->add_option("--set", o.sets, "parameter value name=value (repeatable)");
+  cmd->add_option("--view", o.view, "a named view of the scene (its `views`) instead of its camera");
+  cmd->add_option("--eye", o.eye, "put the camera's eye at X,Y,Z (world space; after --view)");
+  cmd->add_option("--target", o.target, "aim the camera at X,Y,Z (world space; after --view)");
   cmd->add_flag("--verbose,-v", o.verbose, "list the buffers and stages that were set up");
+}
+
+/// "X,Y,Z" as three finite numbers; throws UsageError naming `option`.
+glm::vec3 parse_point(const std::string& text, const std::string& option) {
+  glm::vec3 p(0.0f);
+  char comma1 = 0, comma2 = 0;
+  std::istringstream in(text);
+  if (!(in >> p.x >> comma1 >> p.y >> comma2 >> p.z) || comma1 != ',' || comma2 != ',' || !in.eof() ||
+      !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+    throw UsageError(option + ": expected X,Y,Z (three finite numbers), got '" + text + "'");
+  return p;
+}
+
+/// The camera moves the options ask for (--view, --eye, --target).
+ViewOverride view_override(const SceneOptions& o) {
+  ViewOverride view;
+  view.view = o.view;
+  if (!o.eye.empty()) view.eye = parse_point(o.eye, "--eye");
+  if (!o.target.empty()) view.target = parse_point(o.target, "--target");
+  return view;
 }
 
 std::pair<int, int> parse_size(const std::string& text) {
@@ -76,8 +103,9 @@ Job make_job(const SceneOptions& o) {
   for (const std::string& s : o.sets) job.params->set_assignment(s);
   std::optional<std::pair<int, int>> size;
   if (!o.size.empty()) size = parse_size(o.size);
+  const ViewOverride view = view_override(o);
   const std::string scene_name = o.scene.empty() ? info.scenes.front() : o.scene;
-  job.scene = load_scene(resolve_user_path(scene_name));
+  job.scene = staged_scene(load_scene(resolve_user_path(scene_name)), view);
   std::tie(job.width, job.height) = size.value_or(std::pair{job.scene.width, job.scene.height});
   return job;
 }
@@ -130,6 +158,10 @@ int run_list(std::ostream& out) {
     }
     out << "  scenes:\n";
     for (const std::string& s : info.scenes) out << "    " << s << "\n";
+    if (!info.buffers.empty()) {
+      out << "  buffers (--buffer):\n";
+      for (const BufferView& b : info.buffers) out << "    " << b.name << "  " << b.description << "\n";
+    }
   }
   return 0;
 }
@@ -140,21 +172,28 @@ struct RenderOptions {
   SceneOptions scene;
   std::string backend = "cpu";
   std::string out;
+  std::string buffer;  ///< write this buffer view's picture instead of the image; empty: the image
 };
 
 int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
   Job job = make_job(o.scene);
+  std::optional<BufferRequest> buffer;
+  if (!o.buffer.empty()) {
+    check_buffer_name(job.module->info(), o.buffer);
+    buffer.emplace(o.buffer);
+  }
+  BufferRequest* wanted = buffer ? &*buffer : nullptr;
   RenderOutput result;
   if (o.backend == "cpu") {
-    result = render_cpu(*job.module, job.scene, job.width, job.height, *job.params);
+    result = render_cpu(*job.module, job.scene, job.width, job.height, *job.params, wanted);
   } else {
     GlSession gl;
-    result = render_gl(*job.module, job.scene, job.width, job.height, *job.params, gl);
+    result = render_gl(*job.module, job.scene, job.width, job.height, *job.params, gl, wanted);
   }
-  write_png(o.out, result.image);
+  write_png(o.out, buffer ? *buffer->picture() : result.image);
   print_warnings(result.log, err);
   out << "rendered " << describe_job(job) << " with " << o.backend << " in " << fixed(result.milliseconds, 3)
-      << " ms -> " << o.out << "\n";
+      << " ms -> " << o.out << (buffer ? " (buffer " + o.buffer + ")" : std::string()) << "\n";
   if (o.scene.verbose) print_log(o.backend + " set-up and stages", result.log, out);
   return 0;
 }
@@ -487,6 +526,7 @@ struct ViewCliOptions {
   std::string size;     ///< "WxH" render size
   std::string window;   ///< "WxH" window size
   std::string inspect;  ///< "X,Y" image pixel
+  std::string view, eye, target;
   bool no_grid = false;
 };
 
@@ -507,6 +547,11 @@ int run_view(ViewCliOptions o, std::ostream& out, std::ostream& err) {
       throw UsageError("--inspect: expected X,Y (an image pixel), got '" + o.inspect + "'");
   }
   o.viewer.grid = !o.no_grid;
+  SceneOptions camera;
+  camera.view = o.view;
+  camera.eye = o.eye;
+  camera.target = o.target;
+  o.viewer.camera = view_override(camera);
   return run_viewer(module_registry(), o.viewer, out, err);
 }
 
@@ -525,6 +570,9 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   add_scene_options(render, render_opts.scene);
   render->add_option("--backend", render_opts.backend, "cpu or gl")->check(CLI::IsMember({"cpu", "gl"}));
   render->add_option("--out,-o", render_opts.out, "output PNG")->required();
+  render->add_option(
+      "--buffer", render_opts.buffer,
+      "write this intermediate buffer's picture instead of the image (gfxlab list names them)");
 
   CompareOptions compare_opts;
   CLI::App* compare =
@@ -567,8 +615,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   view->add_option("--scene", view_opts.viewer.scene,
                    "scene file (default: the module's first bundled scene)");
   view->add_option("--set", view_opts.viewer.sets, "parameter value name=value (repeatable)");
-  view->add_option("--mode", view_opts.viewer.mode, "cpu, gl, split, diff or wipe")
-      ->check(CLI::IsMember({"cpu", "gl", "split", "diff", "wipe"}))
+  view->add_option("--mode", view_opts.viewer.mode, "cpu, gl, split, diff, wipe or buffer")
+      ->check(CLI::IsMember({"cpu", "gl", "split", "diff", "wipe", "buffer"}))
       ->capture_default_str();
   view->add_option("--size", view_opts.size, "render size WxH (default: the scene's)");
   view->add_option("--pixel-scale", view_opts.viewer.pixel_scale,
@@ -581,7 +629,24 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   view->add_option("--ui-scale", view_opts.viewer.ui_scale, "UI scale for projectors")
       ->check(CLI::Range(0.5, 4.0));
   view->add_option("--inspect", view_opts.inspect, "screenshots: show the inspector for image pixel X,Y");
+  view->add_option("--buffer", view_opts.viewer.buffer,
+                   "the buffer --mode buffer shows (gfxlab list names them)");
+  view->add_option("--view", view_opts.view, "start from this named view of the scene (its `views`)");
+  view->add_option("--eye", view_opts.eye, "start with the camera's eye at X,Y,Z");
+  view->add_option("--target", view_opts.target, "start with the camera aimed at X,Y,Z");
+  view->add_option("--drag", view_opts.viewer.drags,
+                   "replay a mouse drag BUTTON:DX,DY (left orbits, right pans, shift-left moves the light)");
+  view->add_flag("--reset-after-drags", view_opts.viewer.reset_after_drags,
+                 "press the reset key (C) after the drags");
   view->add_option("--screenshot", view_opts.viewer.screenshot, "write the window to this PNG and exit");
+  view->add_option("--step", view_opts.viewer.step,
+                   "start in step-through: the CPU image after only the first K pixel writes")
+      ->check(CLI::NonNegativeNumber);
+  view->add_flag("--shortcuts", view_opts.viewer.show_shortcuts,
+                 "start with the shortcut list shown (key ?)");
+  view->add_flag("--hide-panel", view_opts.viewer.hide_panel, "start with the panel hidden (key H)");
+  view->add_option("--sequence", view_opts.viewer.sequence,
+                   "with --screenshot: also write the last N frames as <stem>-0001.png ... (slides)");
   view->add_option("--frames", view_opts.viewer.frames, "frames drawn before --screenshot")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
@@ -616,7 +681,10 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (render->parsed()) return run_render(render_opts, out, err);
     if (compare->parsed()) return run_compare(compare_opts, out, err);
     if (sweep->parsed()) return run_sweep_command(sweep_opts, out, err);
-    if (view->parsed()) return run_view(view_opts, out, err);
+    if (view->parsed()) {
+      view_opts.viewer.ui_scale_given = view->count("--ui-scale") > 0;
+      return run_view(view_opts, out, err);
+    }
     if (handout->parsed()) {
       const auto files = write_handout(handout_dir);
       out << "wrote the student tree to " << handout_dir << " (" << files.size() << " files)\n";

@@ -95,7 +95,15 @@ bool Framebuffer::set_pixel(int x, int y, Color c) {
     return false;
   }
   color.at(x, y) = c;
+  if (writes_) writes_->push_back({x, y, c});
   return true;
+}
+
+Image replay_writes(const Image& cleared, const std::vector<PixelWrite>& writes, std::size_t count) {
+  Image image = cleared;
+  const std::size_t n = std::min(count, writes.size());
+  for (std::size_t i = 0; i < n; ++i) image.at(writes[i].x, writes[i].y) = writes[i].color;
+  return image;
 }
 
 Image box_downsample(const Image& image, int scale) {

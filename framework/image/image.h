@@ -94,6 +94,13 @@ class DepthBuffer {
   std::vector<float> depth_;
 };
 
+/// One pixel write of a CPU render, in the order the code made it (the viewer's step-through).
+struct PixelWrite {
+  int x = 0;
+  int y = 0;
+  Color color{0, 0, 0, 1};
+};
+
 /// What a CPU render writes into: a colour image and, only when the scene needs one, a depth buffer.
 ///
 /// Student code writes pixels through set_pixel(), which ignores writes outside the image and
@@ -113,13 +120,26 @@ class Framebuffer {
   std::size_t out_of_bounds_writes() const { return out_of_bounds_writes_; }
   std::optional<std::pair<int, int>> first_out_of_bounds() const { return first_out_of_bounds_; }
 
+  /// From now on, records every write that lands, in order (step-through). Off unless asked for, so
+  /// the grader and the benchmarks pay one test per write.
+  void record_writes() { writes_.emplace(); }
+  /// The writes recorded since record_writes(); null when not recording.
+  const std::vector<PixelWrite>* writes() const { return writes_ ? &*writes_ : nullptr; }
+  /// Moves the recorded writes out (empty when not recording).
+  std::vector<PixelWrite> take_writes() { return writes_ ? std::move(*writes_) : std::vector<PixelWrite>(); }
+
   Image color;
   std::optional<DepthBuffer> depth;
 
  private:
   std::size_t out_of_bounds_writes_ = 0;
   std::optional<std::pair<int, int>> first_out_of_bounds_;
+  std::optional<std::vector<PixelWrite>> writes_;
 };
+
+/// `cleared` with the first `count` of `writes` made again, in order: a CPU render's image part way
+/// through (the step-through). `count` past the end gives every write.
+Image replay_writes(const Image& cleared, const std::vector<PixelWrite>& writes, std::size_t count);
 
 /// Averages each scale x scale block of `image` into one pixel, every channel (the box resolve of
 /// supersampling); scale 1 gives the image itself. The size is divided by scale, rounding down.

@@ -10,6 +10,7 @@
 
 #include "core/stage_log.h"
 #include "image/image.h"
+#include "module_api/buffers.h"
 #include "module_api/parameters.h"
 #include "scene/scene.h"
 
@@ -41,6 +42,8 @@ struct ModuleInfo {
   std::vector<std::string> sweep_sets;
   std::vector<std::string>
       scenes;  ///< bundled scenes, relative to the project root; the first is the default
+  /// The intermediate buffers it can show (buffer views; `--buffer NAME`), e.g. depth_buffer_view().
+  std::vector<BufferView> buffers;
 
   /// "01_dda_lines", the folder name used under assignments/, solutions/, data/scenes/.
   std::string folder() const { return number + "_" + slug; }
@@ -69,6 +72,9 @@ struct RenderRequest {
   int height = 0;
   const ParameterValues& parameters;
   StageLog& log;
+  /// A buffer view asked for (null: none): the module keeps that buffer's picture in it, unless the
+  /// framework makes it (the depth buffer).
+  BufferRequest* buffer = nullptr;
 };
 
 /// The module interface. Implementations live in framework/modules/ and call the student's functions.

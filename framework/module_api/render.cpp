@@ -1,9 +1,12 @@
 #include "module_api/render.h"
 
 #include <algorithm>
+#include <stdexcept>
 
+#include "core/errors.h"
 #include "core/timing.h"
 #include "gl/render_target.h"
+#include "scene/objects.h"
 
 namespace gfxlab {
 
@@ -15,12 +18,42 @@ std::string size_text(int width, int height) {
 
 void log_needs(const Scene& scene, StageLog& log) {
   log.state("scene needs: " + scene.needs().describe());
+  if (!scene.staging.empty()) log.state("camera and lights moved: " + scene.staging);
+}
+
+/// Whether the module stores depth reversed (near 1) for this request: its declared depth format.
+DepthDirection depth_direction(const Module& module, const RenderRequest& request) {
+  return module.gl_target(request).depth_format == DepthFormat::ReversedFloat32 ? DepthDirection::Reversed
+                                                                                : DepthDirection::Standard;
+}
+
+/// After a render with a buffer request: the depth buffer's picture, or that the module kept its own.
+void finish_buffer(const Module& module, const RenderRequest& request,
+                   const std::optional<DepthBuffer>& depth, const char* version) {
+  BufferRequest* buffer = request.buffer;
+  if (buffer == nullptr) return;
+  if (buffer->wants("depth") && depth && !buffer->picture())
+    buffer->keep(depth_picture(*depth, scene_camera(request.scene), depth_direction(module, request)));
+  if (!buffer->picture())
+    throw std::runtime_error(std::string(version) + " version of module " + module.info().number +
+                             " has no picture of buffer " + buffer->name() + " for this scene");
+  request.log.stage(std::string(version) + " buffer view: " + buffer->name());
 }
 
 }  // namespace
 
+void check_buffer_name(const ModuleInfo& info, const std::string& name) {
+  std::string known;
+  for (const BufferView& b : info.buffers) {
+    if (b.name == name) return;
+    known += (known.empty() ? "" : ", ") + b.name;
+  }
+  throw UsageError("--buffer " + name + ": module " + info.number + " has no such buffer (" +
+                   (known.empty() ? "it has none" : "it has: " + known) + ")");
+}
+
 RenderOutput render_cpu(Module& module, const Scene& scene, int width, int height,
-                        const ParameterValues& params) {
+                        const ParameterValues& params, BufferRequest* buffer, bool record_writes) {
   RenderOutput out;
   const SceneNeeds needs = scene.needs();
   log_needs(scene, out.log);
@@ -31,10 +64,15 @@ RenderOutput render_cpu(Module& module, const Scene& scene, int width, int heigh
   else
     out.log.skip("cpu depth buffer: not allocated (scene has no 3D objects)");
 
-  const RenderRequest request{scene, width, height, params, out.log};
+  if (record_writes) {
+    framebuffer.record_writes();
+    out.log.state("cpu pixel writes: recorded in order (step-through)");
+  }
+  const RenderRequest request{scene, width, height, params, out.log, buffer};
   Stopwatch watch;
   module.render_cpu(request, framebuffer);
   out.milliseconds = watch.elapsed_ms();
+  finish_buffer(module, request, framebuffer.depth, "the CPU");
 
   out.out_of_bounds_writes = framebuffer.out_of_bounds_writes();
   if (const auto first = framebuffer.first_out_of_bounds()) {
@@ -43,18 +81,19 @@ RenderOutput render_cpu(Module& module, const Scene& scene, int width, int heigh
                  " write(s) outside the framebuffer, the first at (" + std::to_string(first->first) + ", " +
                  std::to_string(first->second) + ")");
   }
+  out.writes = framebuffer.take_writes();
   out.image = std::move(framebuffer.color);
   out.depth = std::move(framebuffer.depth);
   return out;
 }
 
 RenderOutput render_gl(Module& module, const Scene& scene, int width, int height,
-                       const ParameterValues& params, GlSession& gl) {
+                       const ParameterValues& params, GlSession& gl, BufferRequest* buffer) {
   RenderOutput out;
   gl.context().make_current();
   const SceneNeeds needs = scene.needs();
   log_needs(scene, out.log);
-  const RenderRequest request{scene, width, height, params, out.log};
+  const RenderRequest request{scene, width, height, params, out.log, buffer};
   const TargetLayout layout = module.gl_target(request);
   const int scale = std::max(1, layout.scale);
   RenderTarget& target = gl.render_target(
@@ -94,6 +133,7 @@ RenderOutput render_gl(Module& module, const Scene& scene, int width, int height
   out.image = box_downsample(target.read_color(), scale);
   if (needs.depth && scale == 1) out.depth = target.read_depth();
   glDisable(GL_DEPTH_TEST);
+  finish_buffer(module, request, out.depth, "the GL");
   return out;
 }
 

@@ -17,16 +17,25 @@ struct RenderOutput {
   StageLog log;
   std::size_t out_of_bounds_writes = 0;           ///< CPU only: writes that fell outside the framebuffer
   std::pair<int, int> first_out_of_bounds{0, 0};  ///< CPU only: the first such pixel
+  std::vector<PixelWrite> writes;  ///< CPU, when asked (record_writes): every landed write, in order
 };
 
 /// Renders with the module's CPU version into a framebuffer cleared to the scene's background.
-/// A depth buffer is allocated only when the scene needs one.
+/// A depth buffer is allocated only when the scene needs one. With `buffer`, that buffer's picture
+/// is kept in it too (the depth buffer's by this function, others by the module); throws
+/// std::runtime_error when the version has no picture of it.
+/// With `record_writes`, RenderOutput::writes holds every pixel write that landed, in order (the
+/// step-through replays them over the cleared framebuffer: the scene's background).
 RenderOutput render_cpu(Module& module, const Scene& scene, int width, int height,
-                        const ParameterValues& params);
+                        const ParameterValues& params, BufferRequest* buffer = nullptr,
+                        bool record_writes = false);
 
 /// Renders with the module's GL version into an FBO of the given size in `gl`'s context. The depth
-/// attachment and the depth test are set up only when the scene needs them.
+/// attachment and the depth test are set up only when the scene needs them. `buffer` as render_cpu.
 RenderOutput render_gl(Module& module, const Scene& scene, int width, int height,
-                       const ParameterValues& params, GlSession& gl);
+                       const ParameterValues& params, GlSession& gl, BufferRequest* buffer = nullptr);
+
+/// Throws UsageError, listing the module's buffers, when it has none named `name`.
+void check_buffer_name(const ModuleInfo& info, const std::string& name);
 
 }  // namespace gfxlab

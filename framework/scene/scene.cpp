@@ -4,6 +4,7 @@
 
 #include "core/errors.h"
 #include "scene/json_reader.h"
+#include "scene/objects.h"
 
 namespace gfxlab {
 
@@ -118,6 +119,23 @@ void expect_array(const JsonNode& node) {
   node.array_size();
 }
 
+/// `"views": {"top": {"eye": [0, 5, 0.01], "up": [0, 0, -1]}, ...}`: each a camera's keys, checked
+/// here by the camera's own parser with the view written over the file's camera.
+void parse_views(const JsonNode& views, Scene& scene) {
+  if (!views.value().is_object()) views.fail("expected an object: view name -> camera keys");
+  if (scene.objects->empty()) views.fail("views move the 3D camera, and this scene has no objects");
+  for (const auto& [name, value] : views.value().items()) {
+    const JsonNode view = views[name.c_str()];
+    if (!value.is_object()) view.fail("expected an object of camera keys");
+    Scene with_view;
+    with_view.file = scene.file + " (views." + name + ")";
+    with_view.camera = scene.camera->is_null() ? nlohmann::json::object() : *scene.camera;
+    for (const auto& [key, v] : value.items()) (*with_view.camera)[key] = v;
+    scene_camera(with_view);
+  }
+  scene.views = views.value();
+}
+
 }  // namespace
 
 JsonSection::JsonSection() : value_(std::make_unique<nlohmann::json>()) {}
@@ -179,7 +197,7 @@ SceneNeeds Scene::needs() const {
 Scene parse_scene(const nlohmann::json& document, const std::string& file) {
   const JsonNode root(document, file, "");
   root.check_keys({"description", "size", "background", "lines", "triangles", "objects", "lights", "textures",
-                   "camera", "animation"});
+                   "camera", "animation", "views"});
   Scene scene;
   scene.file = file;
   scene.name = std::filesystem::path(file).stem().string();
@@ -208,6 +226,7 @@ Scene parse_scene(const nlohmann::json& document, const std::string& file) {
   if (root.has("textures")) scene.textures = root["textures"].value();
   if (root.has("camera")) scene.camera = root["camera"].value();
   if (root.has("animation")) scene.animation = root["animation"].value();
+  if (root.has("views")) parse_views(root["views"], scene);
   return scene;
 }
 

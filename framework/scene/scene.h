@@ -102,6 +102,12 @@ struct Scene {
   JsonSection textures = JsonSection::array();
   JsonSection camera;
   JsonSection animation;
+  /// Named cameras beside `camera` (`views`: name -> camera keys that replace the file's), for
+  /// `--view NAME` and the viewer's view list; null when the file names none.
+  JsonSection views;
+  /// How the camera and lights were moved from the file's (ViewOverride::describe), for --verbose;
+  /// empty for the scene as loaded.
+  std::string staging;
 
   /// What this scene uses.
   SceneNeeds needs() const;

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace gfxlab::viewer {
@@ -22,6 +23,19 @@ void draw_texture(ImDrawList& list, const ImagePlacement& placement, const Image
   const ImVec2 p0(placement.image.x + u0 * w, placement.image.y);
   const ImVec2 p1(placement.image.x + u1 * w, placement.image.y + h);
   list.AddImage(texture_id(texture), p0, p1, ImVec2(u0, 0), ImVec2(u1, 1));
+}
+
+/// The whole of `texture`, as large as fits into `pane` (leaving room for the caption), centred, square
+/// pixels.
+void draw_fitted(ImDrawList& list, const ScreenRect& pane, const ImageTexture& texture) {
+  if (!texture.ready()) return;
+  constexpr float kMargin = 28;
+  const float w = static_cast<float>(texture.width()), h = static_cast<float>(texture.height());
+  const float scale =
+      std::max(1e-3f, std::min((pane.width - 2 * kMargin) / w, (pane.height - 2 * kMargin) / h));
+  const float x = std::floor(pane.x + (pane.width - w * scale) / 2);
+  const float y = std::floor(pane.y + (pane.height - h * scale) / 2);
+  list.AddImage(texture_id(texture), ImVec2(x, y), ImVec2(x + w * scale, y + h * scale));
 }
 
 void caption(ImDrawList& list, const ImagePlacement& placement, float x_offset, const char* text) {
@@ -97,6 +111,12 @@ void draw_images(ImDrawList& list, const ViewLayout& layout, const ViewSettings&
         list.AddLine(ImVec2(x, p.image.y), ImVec2(x, p.image.y + p.image.height),
                      IM_COL32(255, 255, 255, 230), 2);
         caption(list, p, 0, "CPU  |  GL (drag to wipe)");
+        break;
+      }
+      case DisplayMode::Buffer: {
+        const ImageTexture& picture = i == 0 ? textures.cpu_buffer : textures.gl_buffer;
+        draw_fitted(list, p.pane, picture);
+        caption(list, p, 0, i == 0 ? "CPU version's buffer" : "GL version's buffer");
         break;
       }
     }

@@ -39,16 +39,18 @@ class ImageTexture {
   std::uint64_t generation_ = 0;
 };
 
-/// The three textures a frame draws from.
+/// The textures a frame draws from.
 struct DisplayTextures {
   ImageTexture cpu;
   ImageTexture gl;
   ImageTexture difference;
+  ImageTexture cpu_buffer;  ///< buffer mode: the CPU version's picture of the buffer
+  ImageTexture gl_buffer;   ///< ... and the GL version's
 };
 
 /// Draws the images `settings.mode` shows into `layout`'s panes, with a caption per pane: the CPU or the
 /// GL image, both side by side, the heat map, or the CPU image left of the wipe line and the GL image
-/// right of it.
+/// right of it; or both versions' pictures of a buffer, each fitted into its pane.
 void draw_images(ImDrawList& draw_list, const ViewLayout& layout, const ViewSettings& settings,
                  const DisplayTextures& textures);
 

@@ -32,7 +32,7 @@ ImagePlacement place(const ScreenRect& pane, int width, int height, float zoom, 
 ViewLayout compute_layout(const ScreenRect& viewport, const ViewSettings& settings, int scene_width,
                           int scene_height) {
   std::vector<ScreenRect> panes;
-  if (settings.mode == DisplayMode::Split) {
+  if (settings.mode == DisplayMode::Split || settings.mode == DisplayMode::Buffer) {
     const float half = std::floor(viewport.width / 2);
     panes.push_back({viewport.x, viewport.y, half, viewport.height});
     panes.push_back({viewport.x + half, viewport.y, viewport.width - half, viewport.height});

@@ -2,11 +2,17 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <filesystem>
 #include <sstream>
+#include <string>
 #include <vector>
+
+#include "scene/objects.h"
+#include "scene/view.h"
+#include "viewer/camera_control.h"
 
 namespace gfxlab::viewer {
 
@@ -95,16 +101,35 @@ void module_and_scene(const ViewerSession& session, PanelRequests& requests) {
   if (!session.scene().description.empty()) ImGui::TextWrapped("%s", session.scene().description.c_str());
 }
 
+/// Buffer mode: which of the module's buffers is shown, and what its picture means.
+void buffer_controls(ViewSettings& settings, const ViewerSession& session) {
+  const std::vector<BufferView>& buffers = session.info().buffers;
+  if (buffers.empty()) {
+    ImGui::TextDisabled("module %s has no buffer views", session.info().number.c_str());
+    return;
+  }
+  const BufferView* shown = &buffers.front();
+  for (const BufferView& b : buffers)
+    if (b.name == settings.buffer) shown = &b;
+  if (ImGui::BeginCombo("buffer", shown->name.c_str())) {
+    for (const BufferView& b : buffers)
+      if (ImGui::Selectable(b.name.c_str(), &b == shown)) settings.buffer = b.name;
+    ImGui::EndCombo();
+  }
+  ImGui::TextWrapped("%s", shown->description.c_str());
+}
+
 void display_controls(ViewSettings& settings, const ViewerSession& session) {
   ImGui::Text("display (Tab)");
   int mode = static_cast<int>(settings.mode);
-  for (DisplayMode m :
-       {DisplayMode::Cpu, DisplayMode::Gl, DisplayMode::Split, DisplayMode::Diff, DisplayMode::Wipe}) {
-    if (m != DisplayMode::Cpu && m != DisplayMode::Split) ImGui::SameLine();
+  for (DisplayMode m : {DisplayMode::Cpu, DisplayMode::Gl, DisplayMode::Split, DisplayMode::Diff,
+                        DisplayMode::Wipe, DisplayMode::Buffer}) {
+    if (m == DisplayMode::Gl || m == DisplayMode::Diff || m == DisplayMode::Buffer) ImGui::SameLine();
     ImGui::RadioButton(mode_label(m).c_str(), &mode, static_cast<int>(m));
   }
   settings.mode = static_cast<DisplayMode>(mode);
   if (settings.mode == DisplayMode::Wipe) ImGui::SliderFloat("wipe", &settings.wipe, 0, 1, "%.2f");
+  if (settings.mode == DisplayMode::Buffer) buffer_controls(settings, session);
 
   const std::string fixed = settings.fixed_width > 0 ? "fixed " + std::to_string(settings.fixed_width) + "x" +
                                                            std::to_string(settings.fixed_height)
@@ -137,6 +162,71 @@ void display_controls(ViewSettings& settings, const ViewerSession& session) {
   ImGui::Checkbox("pixel grid (G)", &settings.grid);
   ImGui::SameLine();
   ImGui::Checkbox("ideal lines", &settings.overlay);
+}
+
+/// Step-through: replay the CPU version's pixel writes in the order its code made them.
+void step_controls(const ViewerSession& session, ViewSettings& settings) {
+  ImGui::Separator();
+  ImGui::Checkbox("step through the CPU writes", &settings.step_through);
+  if (!settings.step_through) return;
+  const std::size_t total = session.cpu().writes.size();
+  int step = static_cast<int>(std::min(settings.step, total));
+  if (ImGui::SliderInt("write", &step, 0, static_cast<int>(total), "%d"))
+    settings.step = static_cast<std::size_t>(std::max(0, step));
+  if (ImGui::Button("<") && settings.step > 0) --settings.step;
+  ImGui::SameLine();
+  if (ImGui::Button(settings.step_playing ? "pause" : "play")) {
+    if (settings.step >= total) settings.step = 0;
+    settings.step_playing = !settings.step_playing;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button(">") && settings.step < total) ++settings.step;
+  ImGui::SameLine();
+  ImGui::SliderFloat("/s", &settings.steps_per_second, 1, 5000, "%.0f", ImGuiSliderFlags_Logarithmic);
+  ImGui::TextDisabled("%zu writes; zoom in (pixel grid) to see each", total);
+}
+
+/// The camera and the lights of a 3D scene: its named views, which light a Shift-drag moves, where the
+/// camera is, and the reset.
+void camera_controls(const ViewerSession& session, ViewSettings& settings, PanelRequests& requests) {
+  const Scene& scene = session.scene();
+  if (!scene.needs().depth) return;
+  ImGui::Separator();
+  ImGui::Text("camera and lights");
+  const std::vector<std::string> views = view_names(session.loaded_scene());
+  if (!views.empty()) {
+    const std::string& current = session.view().view;
+    if (ImGui::BeginCombo("view", current.empty() ? "the scene's camera" : current.c_str())) {
+      if (ImGui::Selectable("the scene's camera", current.empty())) requests.reset_camera = true;
+      for (const std::string& v : views)
+        if (ImGui::Selectable(v.c_str(), v == current)) requests.view = v;
+      ImGui::EndCombo();
+    }
+  }
+  try {
+    const Camera camera = scene_camera(scene);
+    ImGui::Text("eye    %7.3f %7.3f %7.3f", camera.eye.x, camera.eye.y, camera.eye.z);
+    ImGui::Text("target %7.3f %7.3f %7.3f", camera.target.x, camera.target.y, camera.target.z);
+    const std::vector<Light> lights = scene_lights(scene);
+    if (!lights.empty()) {
+      settings.light = movable_light(lights, settings.light).value_or(0);
+      const Light& chosen = lights[settings.light];
+      const std::string preview = chosen.name + " (" + light_type_name(chosen.type) + ")";
+      if (ImGui::BeginCombo("light", preview.c_str())) {
+        for (std::size_t i = 0; i < lights.size(); ++i) {
+          const std::string label = lights[i].name + " (" + light_type_name(lights[i].type) + ")";
+          if (ImGui::Selectable(label.c_str(), i == settings.light)) settings.light = i;
+        }
+        ImGui::EndCombo();
+      }
+      ImGui::Checkbox("light handles", &settings.gizmos);
+    }
+  } catch (const std::exception& e) {
+    ImGui::TextWrapped("%s", e.what());
+  }
+  if (ImGui::Button("reset camera and lights (C)")) requests.reset_camera = true;
+  ImGui::TextDisabled("drag: orbit, right drag: pan, wheel: dolly");
+  ImGui::TextDisabled("Shift-drag: move the light; Ctrl: zoom/pan the image");
 }
 
 void figures(const ViewerSession& session, const PanelStatus& status) {
@@ -179,6 +269,8 @@ PanelRequests draw_control_panel(ViewerSession& session, ViewSettings& settings,
   if (session.animated()) ImGui::Checkbox("play (Space)", &settings.playing);
   ImGui::Separator();
   display_controls(settings, session);
+  step_controls(session, settings);
+  camera_controls(session, settings, requests);
   ImGui::Separator();
   figures(session, status);
   ImGui::Separator();
@@ -194,8 +286,7 @@ PanelRequests draw_control_panel(ViewerSession& session, ViewSettings& settings,
       ImGui::TextWrapped("%s", status.message.c_str());
   }
   ImGui::Separator();
-  ImGui::TextDisabled("1-9 module  Tab display mode  G grid");
-  ImGui::TextDisabled("R reload shaders  F12 screenshot");
+  ImGui::TextDisabled("? every shortcut   H hide this panel");
   ImGui::TextDisabled("hover the image to inspect a pixel");
   ImGui::PopItemWidth();
   ImGui::End();

@@ -25,6 +25,8 @@ struct PanelStatus {
 struct PanelRequests {
   std::optional<std::size_t> module;  ///< switch to this module
   std::optional<std::string> scene;   ///< open this scene file
+  std::optional<std::string> view;    ///< switch to this named view of the scene
+  bool reset_camera = false;          ///< camera and lights back to the scene file's
   bool reload_shaders = false;
   bool screenshot = false;
   std::string error;  ///< a parameter value the session refused

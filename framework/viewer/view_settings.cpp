@@ -6,8 +6,8 @@ namespace gfxlab::viewer {
 
 namespace {
 
-constexpr std::array<DisplayMode, 5> kModes = {DisplayMode::Cpu, DisplayMode::Gl, DisplayMode::Split,
-                                               DisplayMode::Diff, DisplayMode::Wipe};
+constexpr std::array<DisplayMode, 6> kModes = {DisplayMode::Cpu,  DisplayMode::Gl,   DisplayMode::Split,
+                                               DisplayMode::Diff, DisplayMode::Wipe, DisplayMode::Buffer};
 
 }  // namespace
 
@@ -23,6 +23,8 @@ std::string mode_name(DisplayMode mode) {
       return "diff";
     case DisplayMode::Wipe:
       return "wipe";
+    case DisplayMode::Buffer:
+      return "buffer";
   }
   return "split";
 }
@@ -39,6 +41,8 @@ std::string mode_label(DisplayMode mode) {
       return "difference";
     case DisplayMode::Wipe:
       return "A/B wipe";
+    case DisplayMode::Buffer:
+      return "buffer view";
   }
   return "side by side";
 }

@@ -2,21 +2,23 @@
 // What the viewer shows: the display mode, the render resolution, the pixel grid, the overlay and the
 // UI scale. Plain data, no GL and no ImGui, so the layout can be tested without a window.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
 namespace gfxlab::viewer {
 
-/// The five ways to look at the two versions.
-enum class DisplayMode { Cpu, Gl, Split, Diff, Wipe };
+/// The six ways to look at the two versions: one alone, side by side, the difference, an A/B wipe,
+/// and one of the module's intermediate buffers (both versions' pictures side by side).
+enum class DisplayMode { Cpu, Gl, Split, Diff, Wipe, Buffer };
 
-/// "cpu", "gl", "split", "diff" or "wipe": the names `--mode` takes.
+/// "cpu", "gl", "split", "diff", "wipe" or "buffer": the names `--mode` takes.
 std::string mode_name(DisplayMode mode);
-/// The panel's label: "CPU", "GL", "side by side", "difference", "A/B wipe".
+/// The panel's label: "CPU", "GL", "side by side", "difference", "A/B wipe", "buffer view".
 std::string mode_label(DisplayMode mode);
 /// The mode named `name` (a mode_name), or nullopt.
 std::optional<DisplayMode> parse_mode(const std::string& name);
-/// The mode Tab switches to: cpu -> gl -> split -> diff -> wipe -> cpu.
+/// The mode Tab switches to: cpu -> gl -> split -> diff -> wipe -> buffer -> cpu.
 DisplayMode next_mode(DisplayMode mode);
 /// Whether `mode` shows the CPU image (cpu, split, diff, wipe).
 bool shows_cpu(DisplayMode mode);
@@ -33,12 +35,20 @@ struct ViewSettings {
   int fixed_height = 0;  ///< see fixed_width
   int zoom = 0;      ///< screen pixels per image pixel at a fixed size; 0: the largest that fits (up to 32)
   bool grid = true;  ///< grid lines (and pixel centres from 8x up) once a pixel is 4 screen pixels wide
-  bool overlay = false;  ///< draw the scene's ideal primitives (the exact lines) over the image
-  float ui_scale = 1;    ///< ImGui font and style scale, for projectors
-  float pan_x = 0;       ///< screen pixels the images are moved from their centred place (drag to pan)
-  float pan_y = 0;       ///< see pan_x
-  float wipe = 0.5f;     ///< A/B wipe: the fraction of the image width that shows the CPU version
-  bool playing = false;  ///< animation play/pause (animated scenes only)
+  bool overlay = false;   ///< draw the scene's ideal primitives (the exact lines) over the image
+  float ui_scale = 1;     ///< ImGui font and style scale, for projectors
+  float pan_x = 0;        ///< screen pixels the images are moved from their centred place (drag to pan)
+  float pan_y = 0;        ///< see pan_x
+  float wipe = 0.5f;      ///< A/B wipe: the fraction of the image width that shows the CPU version
+  bool playing = false;   ///< animation play/pause (animated scenes only)
+  std::size_t light = 0;  ///< the light a Shift-drag moves (3D scenes), in the order of the scene's `lights`
+  bool gizmos = true;     ///< draw the light handles over 3D scenes
+  bool panel = true;      ///< the control panel is shown (H hides it, for slides)
+  bool step_through = false;    ///< show the CPU image after only the first `step` pixel writes
+  std::size_t step = 0;         ///< see step_through
+  bool step_playing = false;    ///< advance `step` by steps_per_second
+  float steps_per_second = 60;  ///< the replay's speed
+  std::string buffer;  ///< buffer mode: the buffer shown (ModuleInfo::buffers); empty: the module's first
 };
 
 }  // namespace gfxlab::viewer

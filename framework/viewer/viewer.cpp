@@ -1,10 +1,14 @@
 #include "viewer/viewer.h"
 
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/errors.h"
 #include "gl/context.h"
 #include "module_api/module_list.h"
+#include "module_api/render.h"
+#include "viewer/preferences.h"
 #include "viewer/viewer_app.h"
 #include "viewer/viewer_session.h"
 
@@ -15,7 +19,7 @@ namespace {
 viewer::ViewSettings settings_from(const ViewerOptions& o) {
   viewer::ViewSettings s;
   const auto mode = viewer::parse_mode(o.mode);
-  if (!mode) throw UsageError("--mode: expected cpu, gl, split, diff or wipe, got '" + o.mode + "'");
+  if (!mode) throw UsageError("--mode: expected cpu, gl, split, diff, wipe or buffer, got '" + o.mode + "'");
   s.mode = *mode;
   bool power_of_two = false;
   for (int n : {0, 1, 2, 4, 8, 16, 32}) power_of_two = power_of_two || o.pixel_scale == n;
@@ -33,7 +37,43 @@ viewer::ViewSettings settings_from(const ViewerOptions& o) {
   s.grid = o.grid;
   s.overlay = o.overlay;
   s.ui_scale = o.ui_scale;
+  if (!o.ui_scale_given)
+    if (const auto remembered = viewer::remembered_ui_scale()) s.ui_scale = *remembered;
+  if (o.sequence < 0 || o.sequence > 10000) throw UsageError("--sequence: expected 0 to 10000 frames");
+  if (o.sequence > 0 && o.screenshot.empty())
+    throw UsageError("--sequence needs --screenshot (the frames are written beside it)");
+  s.buffer = o.buffer;
+  if (o.step >= 0) {
+    s.step_through = true;
+    s.step = static_cast<std::size_t>(o.step);
+  }
   return s;
+}
+
+/// "left:40,0", "shift-left:10,-5", "right:...", "middle:...": one scripted drag; throws UsageError.
+viewer::ScriptedDrag parse_drag(const std::string& text) {
+  struct ButtonName {
+    const char* name;
+    viewer::ScriptedDrag::Button button;
+    bool shift;
+  };
+  static const ButtonName kButtons[] = {{"left", viewer::ScriptedDrag::Button::Left, false},
+                                        {"shift-left", viewer::ScriptedDrag::Button::Left, true},
+                                        {"right", viewer::ScriptedDrag::Button::Right, false},
+                                        {"middle", viewer::ScriptedDrag::Button::Middle, false}};
+  const auto colon = text.find(':');
+  const std::string name = text.substr(0, colon);
+  viewer::ScriptedDrag drag;
+  bool known = false;
+  for (const ButtonName& b : kButtons)
+    if (name == b.name) drag.button = b.button, drag.shift = b.shift, known = true;
+  char comma = 0;
+  std::istringstream in(colon == std::string::npos ? std::string() : text.substr(colon + 1));
+  if (!known || !(in >> drag.dx >> comma >> drag.dy) || comma != ',' || !in.eof() ||
+      !std::isfinite(drag.dx) || !std::isfinite(drag.dy))
+    throw UsageError("--drag: expected BUTTON:DX,DY with BUTTON left, shift-left, right or middle, got '" +
+                     text + "'");
+  return drag;
 }
 
 }  // namespace
@@ -54,6 +94,10 @@ int run_viewer(const ModuleList& modules, const ViewerOptions& options, std::ost
     session.set_parameter(s.substr(0, eq), s.substr(eq + 1));
   }
   if (!options.scene.empty()) session.open_scene(options.scene);
+  if (!options.camera.empty()) session.set_view(options.camera);
+  if (!options.buffer.empty()) check_buffer_name(session.info(), options.buffer);
+  std::vector<viewer::ScriptedDrag> drags;
+  for (const std::string& d : options.drags) drags.push_back(parse_drag(d));
 
   std::unique_ptr<WindowContext> window;
   try {
@@ -71,6 +115,12 @@ int run_viewer(const ModuleList& modules, const ViewerOptions& options, std::ost
   app_options.benchmark_frames = options.benchmark_frames;
   app_options.inspect_x = options.inspect_x;
   app_options.inspect_y = options.inspect_y;
+  app_options.drags = drags;
+  app_options.sequence = options.sequence;
+  app_options.show_shortcuts = options.show_shortcuts;
+  app_options.hide_panel = options.hide_panel;
+  app_options.remember_ui_scale = true;
+  app_options.reset_after_drags = options.reset_after_drags;
   viewer::ViewerApp app(*window, session, settings, app_options);
   return app.run(out, err);
 }

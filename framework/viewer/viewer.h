@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "module_api/module_list.h"
+#include "scene/view.h"
 
 namespace gfxlab {
 
@@ -26,12 +27,23 @@ struct ViewerOptions {
   int window_width = 1280;  ///< window size in screen pixels
   int window_height = 720;  ///< see window_width
   float ui_scale = 1;       ///< ImGui scale for projectors
-  std::string screenshot;   ///< write the window to this PNG after `frames` frames, then exit
-  int frames = 5;           ///< frames drawn before the screenshot
-  int inspect_x = -1;       ///< screenshots: show the inspector for this image pixel
-  int inspect_y = -1;       ///< see inspect_x
-  int benchmark_frames = 0;  ///< > 0: render the shown versions every frame for this many frames,
-                             ///< print median frame and render times, then exit
+  bool ui_scale_given = false;  ///< --ui-scale was given; otherwise the one remembered from the last run
+  std::string screenshot;       ///< write the window to this PNG after `frames` frames, then exit
+  int frames = 5;               ///< frames drawn before the screenshot
+  long step = -1;               ///< >= 0: start in step-through, showing the CPU image after this many writes
+  bool show_shortcuts = false;  ///< start with the shortcut overlay (`?`) shown
+  bool hide_panel = false;      ///< start with the panel hidden (H), e.g. for slides
+  int sequence = 0;             ///< with screenshot: also write the last N frames as <stem>-0001.png ...
+  int inspect_x = -1;           ///< screenshots: show the inspector for this image pixel
+  int inspect_y = -1;           ///< see inspect_x
+  int benchmark_frames = 0;     ///< > 0: render the shown versions every frame for this many frames,
+                                ///< print median frame and render times, then exit
+  ViewOverride camera;          ///< --view, --eye, --target: where the camera starts (C resets to the file's)
+  std::string buffer;  ///< --buffer: the buffer view shown in mode "buffer" (empty: the module's first)
+  /// Scripted drags "BUTTON:DX,DY" (BUTTON left, right, middle or shift-left; screen pixels), replayed
+  /// one per frame as the mouse would make them, for tests and slides.
+  std::vector<std::string> drags;
+  bool reset_after_drags = false;  ///< then press the reset key (C)
 };
 
 /// Runs the viewer over `modules` until its window is closed (or, with a screenshot or benchmark, until it is

@@ -30,7 +30,10 @@ void ViewerSession::select_module(std::size_t index) {
   const std::string path = chosen.scenes.empty() ? std::string() : chosen.scenes.front();
   Scene scene = path.empty() ? Scene() : load_scene(resolve_user_path(path));
   module_index_ = index;
+  buffer_.clear();
   scene_ = std::move(scene);
+  staged_ = scene_;
+  view_ = ViewOverride();
   scene_path_ = path;
   parameters_ = std::make_unique<ParameterValues>(chosen.parameters);
   cpu_ = RenderedVersion();
@@ -43,7 +46,34 @@ void ViewerSession::select_module(std::size_t index) {
 
 void ViewerSession::open_scene(const std::string& path) {
   scene_ = load_scene(resolve_user_path(path));
+  staged_ = scene_;
+  view_ = ViewOverride();
   scene_path_ = path;
+  invalidate();
+}
+
+void ViewerSession::set_buffer(const std::string& name) {
+  if (name == buffer_) return;
+  if (!name.empty()) check_buffer_name(info(), name);
+  buffer_ = name;
+  invalidate();
+}
+
+void ViewerSession::set_record_writes(bool on) {
+  if (on == record_writes_) return;
+  record_writes_ = on;
+  cpu_stale_ = true;
+}
+
+Image ViewerSession::replay(std::size_t count) const {
+  if (cpu_.image.empty()) return Image();
+  return replay_writes(Image(cpu_.image.width(), cpu_.image.height(), staged_.background), cpu_.writes,
+                       count);
+}
+
+void ViewerSession::set_view(const ViewOverride& view) {
+  staged_ = staged_scene(scene_, view);
+  view_ = view;
   invalidate();
 }
 
@@ -106,8 +136,11 @@ void ViewerSession::render(GlSession& gl, bool force_cpu, bool force_gl) {
 
 namespace {
 
-/// Stores a successful render as the version's current image (a new generation for the display).
-void keep(RenderOutput&& out, RenderedVersion& version) {
+/// Stores a successful render as the version's current image (a new generation for the display), with
+/// the buffer's picture when one was asked for.
+void keep(RenderOutput&& out, const std::optional<BufferRequest>& buffer, RenderedVersion& version) {
+  version.buffer = buffer && buffer->picture() ? *buffer->picture() : Image();
+  version.writes = std::move(out.writes);
   version.image = std::move(out.image);
   version.depth = std::move(out.depth);
   version.milliseconds = out.milliseconds;
@@ -120,8 +153,11 @@ void keep(RenderOutput&& out, RenderedVersion& version) {
 
 void ViewerSession::render_cpu_version() {
   try {
-    RenderOutput out = gfxlab::render_cpu(module(), scene_, width_, height_, *parameters_);
-    keep(std::move(out), cpu_);
+    std::optional<BufferRequest> buffer;
+    if (!buffer_.empty()) buffer.emplace(buffer_);
+    RenderOutput out = gfxlab::render_cpu(module(), staged_, width_, height_, *parameters_,
+                                          buffer ? &*buffer : nullptr, record_writes_);
+    keep(std::move(out), buffer, cpu_);
   } catch (const std::exception& e) {
     cpu_.error = std::string("CPU version: ") + e.what();
   }
@@ -129,8 +165,11 @@ void ViewerSession::render_cpu_version() {
 
 void ViewerSession::render_gl_version(GlSession& gl) {
   try {
-    RenderOutput out = gfxlab::render_gl(module(), scene_, width_, height_, *parameters_, gl);
-    keep(std::move(out), gl_);
+    std::optional<BufferRequest> buffer;
+    if (!buffer_.empty()) buffer.emplace(buffer_);
+    RenderOutput out =
+        gfxlab::render_gl(module(), staged_, width_, height_, *parameters_, gl, buffer ? &*buffer : nullptr);
+    keep(std::move(out), buffer, gl_);
   } catch (const std::exception& e) {
     // A failed render can leave its FBO or program bound; the window draws into the default framebuffer.
     gl_.error = e.what();
@@ -151,7 +190,7 @@ void ViewerSession::update_comparison() {
   ++difference_generation_;
   try {
     StageLog quiet;
-    const RenderRequest request{scene_, a.width(), a.height(), *parameters_, quiet};
+    const RenderRequest request{staged_, a.width(), a.height(), *parameters_, quiet};
     metrics_ = module().metrics(request, a, b);
   } catch (const std::exception&) {
     metrics_.clear();  // a module's extra measures are optional; the image comparison stands

@@ -13,6 +13,7 @@
 #include "image/compare.h"
 #include "module_api/gl_session.h"
 #include "module_api/module.h"
+#include "scene/view.h"
 
 namespace gfxlab::viewer {
 
@@ -24,6 +25,8 @@ struct RenderedVersion {
   std::string error;             ///< why the latest render failed (`file:line: message`); empty if it worked
   std::uint64_t generation = 0;  ///< counts the images made, so a display knows when to upload
   StageLog log;                  ///< what the render that made `image` set up and ran
+  Image buffer;                  ///< the picture of the buffer asked for (set_buffer), with `image`
+  std::vector<PixelWrite> writes;  ///< CPU with set_record_writes: the render's writes, in order
 };
 
 /// Module, scene, parameters and the two versions' renders.
@@ -50,8 +53,19 @@ class ViewerSession {
   /// Loads the scene file `path` (resolved as a command-line path: working directory, then project root).
   /// Throws InputError naming the file and JSON path; on failure the previous scene stays.
   void open_scene(const std::string& path);
-  /// The loaded scene.
-  const Scene& scene() const { return scene_; }
+  /// The scene as rendered: the loaded scene with view() applied (staged_scene).
+  const Scene& scene() const { return staged_; }
+  /// The scene as its file has it.
+  const Scene& loaded_scene() const { return scene_; }
+
+  /// Moves the camera and lights (the orbit camera, the light handles): renders from now on use the
+  /// loaded scene with `view` applied, and both versions are out of date. Throws as staged_scene does;
+  /// on failure the previous view stays.
+  void set_view(const ViewOverride& view);
+  /// The camera and light moves in use (empty: the scene file's).
+  const ViewOverride& view() const { return view_; }
+  /// Back to the scene file's camera and lights (the reset key), exactly.
+  void reset_view() { set_view(ViewOverride()); }
   /// The scene's path as it was given (e.g. "data/scenes/01_dda_lines/star.json").
   const std::string& scene_path() const { return scene_path_; }
 
@@ -74,6 +88,20 @@ class ViewerSession {
   int width() const { return width_; }
   /// See width().
   int height() const { return height_; }
+
+  /// Buffer views: renders from now on also keep the picture of buffer `name` (one of the module's
+  /// ModuleInfo::buffers; empty: none), in RenderedVersion::buffer. Marks both versions out of date
+  /// when it changed. Throws UsageError for a buffer the module does not have.
+  void set_buffer(const std::string& name);
+  /// The buffer asked for (empty: none).
+  const std::string& buffer() const { return buffer_; }
+
+  /// Step-through: the CPU version's renders from now on record their pixel writes in order
+  /// (RenderedVersion::writes). Marks the CPU version out of date when it changed.
+  void set_record_writes(bool on);
+  /// The CPU version's image part way through: the scene's background with the first `count` writes
+  /// of its latest render made again (replay_writes).
+  Image replay(std::size_t count) const;
 
   /// Marks both versions out of date.
   void invalidate() { cpu_stale_ = gl_stale_ = true; }
@@ -109,7 +137,11 @@ class ViewerSession {
 
   std::vector<std::unique_ptr<Module>> modules_;
   std::size_t module_index_ = 0;
-  Scene scene_;
+  Scene scene_;   ///< as loaded
+  Scene staged_;  ///< scene_ with view_ applied: what renders
+  ViewOverride view_;
+  std::string buffer_;  ///< the buffer view asked for; empty: none
+  bool record_writes_ = false;
   std::string scene_path_;
   std::unique_ptr<ParameterValues> parameters_;
   int width_ = 0, height_ = 0;

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/paths.h"
+#include "image/compare.h"
 #include "image/image.h"
 #include "modules/registry.h"
 #include "scene/scene.h"
@@ -226,6 +227,89 @@ void expect_failure(const std::vector<std::string>& args, int code, const std::v
 
 std::string scratch_png(const std::string& name) {
   return (test_dir(name) / "never.png").string();
+}
+
+// ---- the camera: --view, --eye, --target ----------------------------------------------------------
+
+const std::string kSpherePoint = "data/scenes/05_shading/sphere_point.json";
+
+/// Renders module 05's sphere_point with `extra` options; returns the image (empty on failure).
+Image render_sphere(const fs::path& dir, const std::string& name, const std::string& backend,
+                    std::vector<std::string> extra, CommandResult* result = nullptr) {
+  std::vector<std::string> args = {"render",    "05",    kSpherePoint,
+                                   "--backend", backend, "--size",
+                                   "64x64",     "--out", (dir / (name + ".png")).string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const CommandResult r = gfxlab(args);
+  if (result) *result = r;
+  EXPECT_EQ(r.exit_code, 0) << show(r);
+  return r.exit_code == 0 ? read_png(dir / (name + ".png")) : Image();
+}
+
+TEST(CliCamera, EyeAndTargetAndNamedViewsMoveTheCameraOfBothVersions) {
+  const fs::path dir = test_dir("camera");
+  for (const std::string backend : {"cpu", "gl"}) {
+    const Image still = render_sphere(dir, backend + "-still", backend, {});
+    // The file's own eye and target, given on the command line: the same image, pixel for pixel.
+    const Image same =
+        render_sphere(dir, backend + "-same", backend, {"--eye", "0,0.4,3.2", "--target", "0,0,0"});
+    EXPECT_EQ(compare_images(still, same).max_abs_any(), 0) << backend;
+    const Image side = render_sphere(dir, backend + "-side", backend, {"--view", "side"});
+    EXPECT_GT(compare_images(still, side).differing_pixels, 300u) << backend;
+    const Image side_by_eye = render_sphere(dir, backend + "-side-eye", backend, {"--eye", "3.2,0.4,0"});
+    EXPECT_EQ(compare_images(side, side_by_eye).max_abs_any(), 0) << backend << ": --view side is its eye";
+  }
+  CommandResult verbose;
+  render_sphere(dir, "verbose", "cpu", {"--view", "side", "--verbose"}, &verbose);
+  EXPECT_TRUE(contains(verbose.out, "camera and lights moved: view \"side\"")) << show(verbose);
+}
+
+TEST(CliCamera, BadCameraOptionsAreUsageErrorsNamingTheOption) {
+  const fs::path dir = test_dir("camera_errors");
+  const std::string out = (dir / "x.png").string();
+  const CommandResult short_eye = gfxlab({"render", "05", "--eye", "1,2", "--out", out});
+  EXPECT_EQ(short_eye.exit_code, 2) << show(short_eye);
+  EXPECT_TRUE(contains(short_eye.err, "--eye: expected X,Y,Z")) << show(short_eye);
+  const CommandResult nan_target = gfxlab({"render", "05", "--target", "nan,0,0", "--out", out});
+  EXPECT_EQ(nan_target.exit_code, 2) << show(nan_target);
+  const CommandResult unknown = gfxlab({"render", "05", kSpherePoint, "--view", "nope", "--out", out});
+  EXPECT_EQ(unknown.exit_code, 2) << show(unknown);
+  EXPECT_TRUE(contains(unknown.err, "from_the_light, side")) << show(unknown);
+  const CommandResult flat = gfxlab({"render", "01", "--eye", "0,0,1", "--out", out});
+  EXPECT_EQ(flat.exit_code, 2) << show(flat);
+  EXPECT_TRUE(contains(flat.err, "no 3D objects")) << show(flat);
+  const CommandResult on_target = gfxlab({"render", "05", kSpherePoint, "--eye", "0,0,0", "--out", out});
+  EXPECT_EQ(on_target.exit_code, 1) << show(on_target);
+  EXPECT_TRUE(contains(on_target.err, "sphere_point.json")) << show(on_target);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(CliBuffer, RenderWritesTheBuffersPictureInsteadOfTheImage) {
+  const fs::path dir = test_dir("buffer");
+  const fs::path depth = dir / "depth.png", map = dir / "map.png";
+  const CommandResult r = gfxlab({"render", "05", kSpherePoint, "--size", "64x64", "--buffer", "depth",
+                                  "--verbose", "--out", depth.string()});
+  ASSERT_EQ(r.exit_code, 0) << show(r);
+  EXPECT_TRUE(contains(r.out, "(buffer depth)")) << show(r);
+  EXPECT_TRUE(contains(r.out, "buffer view: depth")) << show(r);
+  const Image picture = read_png(depth);
+  EXPECT_EQ(picture.width(), 64);
+  // The sphere covers about a third of the image; the background stays black.
+  EXPECT_GT(drawn_pixels(picture), 64 * 64 / 5);
+  EXPECT_LT(drawn_pixels(picture), 64 * 64 * 2 / 3);
+  const CommandResult m = gfxlab({"render", "07", "--backend", "gl", "--set", "map_size=256", "--buffer",
+                                  "shadow_map", "--out", map.string()});
+  ASSERT_EQ(m.exit_code, 0) << show(m);
+  EXPECT_EQ(read_png(map).width(), 256) << "the shadow map at its own size";
+
+  const CommandResult none = gfxlab({"render", "01", "--buffer", "depth", "--out", (dir / "x.png").string()});
+  EXPECT_EQ(none.exit_code, 2) << show(none);
+  EXPECT_TRUE(contains(none.err, "it has none")) << show(none);
+  const CommandResult unknown =
+      gfxlab({"render", "07", "--buffer", "mip", "--out", (dir / "x.png").string()});
+  EXPECT_EQ(unknown.exit_code, 2) << show(unknown);
+  EXPECT_TRUE(contains(unknown.err, "depth, shadow_map")) << show(unknown);
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
 }
 
 TEST(CliErrors, UnknownModule) {

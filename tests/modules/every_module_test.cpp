@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <regex>
 #include <set>
@@ -12,6 +13,8 @@
 #include <string>
 
 #include "core/paths.h"
+#include "image/compare.h"
+#include "module_api/render.h"
 #include "modules/registry.h"
 #include "scene/scene.h"
 
@@ -116,6 +119,45 @@ TEST_P(EveryModule, EveryTaskHasATodoAndEveryTodoNamesATaskAndTheReadmeLinksTheC
   text << readme.rdbuf();
   EXPECT_NE(text.str().find("](../../framework/contracts/"), std::string::npos)
       << "assignments/" << entry().folder << "/README.md links its contract";
+}
+
+/// The share of a picture's pixels that are not black.
+double drawn_share(const Image& picture) {
+  std::size_t drawn = 0;
+  for (const Color& c : picture.pixels())
+    drawn += quantize_channel(c.r) + quantize_channel(c.g) + quantize_channel(c.b) > 0;
+  return picture.empty() ? 0.0 : static_cast<double>(drawn) / static_cast<double>(picture.pixels().size());
+}
+
+// Buffer views: each buffer a module declares has a picture in both versions on one of its scenes, the
+// two pictures are the same size, and they agree (the same buffer, made twice).
+TEST_P(EveryModule, EveryBufferViewHasANonBlankPictureInBothVersionsAndTheyAgree) {
+  const std::unique_ptr<Module> module = entry().make();
+  const ModuleInfo& info = module->info();
+  if (info.buffers.empty()) GTEST_SKIP() << "module " << info.number << " declares no buffers";
+  const ParameterValues params(info.parameters);
+  GlSession gl;
+  for (const BufferView& view : info.buffers) {
+    // The depth buffer on the module's first 3D scene (03 starts with a 2D triangle), the others on its
+    // first.
+    Scene scene = load_scene(resolve_path(info.scenes.front()));
+    for (const std::string& path : info.scenes)
+      if (view.name == "depth" && !scene.needs().depth) scene = load_scene(resolve_path(path));
+    BufferRequest cpu(view.name), on_gl(view.name);
+    render_cpu(*module, scene, 64, 48, params, &cpu);
+    render_gl(*module, scene, 64, 48, params, gl, &on_gl);
+    ASSERT_TRUE(cpu.picture() && on_gl.picture()) << view.name;
+    EXPECT_GT(drawn_share(*cpu.picture()), 0.05) << view.name << ": the CPU picture is blank";
+    EXPECT_GT(drawn_share(*on_gl.picture()), 0.05) << view.name << ": the GL picture is blank";
+    ASSERT_EQ(cpu.picture()->width(), on_gl.picture()->width()) << view.name;
+    ASSERT_EQ(cpu.picture()->height(), on_gl.picture()->height()) << view.name;
+    // Measured: at most 0.03 steps on average (05's depth; 07's shadow map 0.0001).
+    const ImageDiff diff = compare_images(*cpu.picture(), *on_gl.picture());
+    EXPECT_LT(diff.mean_abs_rgb(), 6.0)
+        << view.name << ": CPU and GL pictures differ by " << diff.mean_abs_rgb() << " steps on average";
+    std::cout << "[ buffer   ] " << info.number << " " << view.name << ": CPU vs GL mean abs "
+              << diff.mean_abs_rgb() << " steps, " << diff.differing_pixels << " pixels differ\n";
+  }
 }
 
 std::string test_name(const ::testing::TestParamInfo<ModuleEntry>& info) {

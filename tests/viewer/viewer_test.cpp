@@ -394,5 +394,138 @@ TEST(ViewerWindow, EveryDisplayModeAndThePixelGridDraw) {
   EXPECT_EQ(pane->zoom, 8.0f);
 }
 
+/// The rendered image inside a screenshot's first pane (`zoom` screen pixels per image pixel, sampled at
+/// each image pixel's centre), bottom-left origin.
+Image pane_image(const Image& shot, const PaneLine& pane) {
+  Image image(pane.render_width, pane.render_height);
+  const int zoom = static_cast<int>(pane.zoom);
+  for (int y = 0; y < pane.render_height; ++y)
+    for (int x = 0; x < pane.render_width; ++x) {
+      const int row_from_top = pane.render_height - 1 - y;
+      const int sx = pane.x + x * zoom + zoom / 2, sy = pane.y + row_from_top * zoom + zoom / 2;
+      image.at(x, y) = shot.at(sx, shot.height() - 1 - sy);
+    }
+  return image;
+}
+
+// The mouse moves a 3D scene's camera and light (scripted drags through the same code as the mouse), and
+// the reset key puts both back: the image is then the undisturbed one, pixel for pixel.
+TEST(ViewerWindow, ScriptedDragsOrbitAndMoveTheLightAndResetRestoresTheImagePixelForPixel) {
+  SKIP_WITHOUT_DISPLAY();
+  const fs::path dir = test_dir("orbit");
+  auto shoot = [&](const std::string& name, std::vector<std::string> extra) {
+    std::vector<std::string> args = {"view",
+                                     "--module",
+                                     "05",
+                                     "--mode",
+                                     "gl",
+                                     "--size",
+                                     "128x128",
+                                     "--zoom",
+                                     "2",
+                                     "--no-grid",
+                                     "--frames",
+                                     "4",
+                                     "--screenshot",
+                                     (dir / (name + ".png")).string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CommandResult r = gfxlab(args);
+    EXPECT_EQ(r.exit_code, 0) << name << "\n" << show(r);
+    const auto pane = pane_line(r.out, 0);
+    EXPECT_TRUE(pane) << show(r);
+    return pane ? pane_image(read_png(dir / (name + ".png")), *pane) : Image();
+  };
+  const Image still = shoot("still", {});
+  const Image orbit = shoot("orbit", {"--drag", "left:80,0", "--drag", "right:0,20"});
+  const Image light = shoot("light", {"--drag", "shift-left:60,40"});
+  const Image reset = shoot("reset", {"--drag", "left:80,0", "--drag", "right:0,20", "--reset-after-drags"});
+  ASSERT_FALSE(still.empty() || orbit.empty() || light.empty() || reset.empty());
+  EXPECT_GT(compare_images(still, orbit).differing_pixels, 1000u) << "the orbit should turn the sphere";
+  EXPECT_GT(compare_images(still, light).differing_pixels, 500u) << "the light should move";
+  const ImageDiff back = compare_images(still, reset);
+  EXPECT_EQ(back.max_abs_any(), 0) << back.differing_pixels << " pixels differ after the reset";
+}
+
+// Buffer mode: both versions' pictures of module 07's shadow map fill the two panes.
+TEST(ViewerWindow, BufferModeShowsBothVersionsPicturesOfTheShadowMap) {
+  SKIP_WITHOUT_DISPLAY();
+  const fs::path shot_path = test_dir("buffer") / "shadow_map.png";
+  const CommandResult r =
+      gfxlab({"view", "--module", "07", "--mode", "buffer", "--buffer", "shadow_map", "--set", "map_size=256",
+              "--screenshot", shot_path.string(), "--frames", "3"});
+  ASSERT_EQ(r.exit_code, 0) << show(r);
+  const Image shot = read_png(shot_path);
+  // In each half of the viewport (right of the panel), many pixels of the ramp: neither the viewport's
+  // grey nor black.
+  const auto background = rgb(shot, shot.width() - 3, 3);
+  for (const int half : {0, 1}) {
+    const int x0 = 340 + half * (shot.width() - 340) / 2, x1 = 340 + (half + 1) * (shot.width() - 340) / 2;
+    int coloured = 0;
+    for (int y = 0; y < shot.height(); y += 2)
+      for (int x = x0; x < x1; x += 2) {
+        const auto c = rgb(shot, x, y);
+        coloured += c != background && c[0] + c[1] + c[2] > 60;
+      }
+    EXPECT_GT(coloured, 5000) << (half == 0 ? "CPU" : "GL") << " pane";
+  }
+  const CommandResult bad = gfxlab({"view", "--module", "07", "--mode", "buffer", "--buffer", "mip"});
+  EXPECT_EQ(bad.exit_code, 2) << show(bad);
+}
+
+// Slides: the last N frames beside the screenshot, the panel hidden (the viewport then starts at the
+// window's left edge), the shortcut overlay.
+TEST(ViewerWindow, ASequenceOfFramesThePanelHiddenAndTheShortcutList) {
+  SKIP_WITHOUT_DISPLAY();
+  const fs::path dir = test_dir("slides");
+  const CommandResult r = gfxlab({"view", "--module", "05", "--drag", "left:30,0", "--drag", "left:30,0",
+                                  "--drag", "left:30,0", "--hide-panel", "--screenshot",
+                                  (dir / "orbit.png").string(), "--frames", "4", "--sequence", "3"});
+  ASSERT_EQ(r.exit_code, 0) << show(r);
+  for (const char* frame : {"orbit-0001.png", "orbit-0002.png", "orbit-0003.png"})
+    EXPECT_TRUE(fs::exists(dir / frame)) << frame << "\n" << show(r);
+  EXPECT_FALSE(fs::exists(dir / "orbit-0004.png"));
+  // Each drag turns the sphere a little further: consecutive frames differ.
+  EXPECT_GT(
+      compare_images(read_png(dir / "orbit-0001.png"), read_png(dir / "orbit-0002.png")).differing_pixels,
+      100u);
+  const auto pane = pane_line(r.out, 0);
+  ASSERT_TRUE(pane) << show(r);
+  EXPECT_LT(pane->x, 340) << "without the panel the image is centred in the whole window";
+
+  const CommandResult help =
+      gfxlab({"view", "--shortcuts", "--screenshot", (dir / "help.png").string(), "--frames", "3"});
+  ASSERT_EQ(help.exit_code, 0) << show(help);
+  const CommandResult plain = gfxlab({"view", "--screenshot", (dir / "plain.png").string(), "--frames", "3"});
+  ASSERT_EQ(plain.exit_code, 0) << show(plain);
+  EXPECT_GT(compare_images(read_png(dir / "help.png"), read_png(dir / "plain.png")).differing_pixels, 20000u)
+      << "the shortcut list covers the middle of the window";
+  const CommandResult bad = gfxlab({"view", "--sequence", "3"});
+  EXPECT_EQ(bad.exit_code, 2) << show(bad);
+}
+
+// Step-through in the window: the CPU pane at write 10 shows a few pixels of the star, at the end all.
+TEST(ViewerWindow, StepThroughShowsOnlyTheFirstWritesInTheCpuPane) {
+  SKIP_WITHOUT_DISPLAY();
+  const fs::path dir = test_dir("step");
+  auto drawn_in_pane = [&](const std::string& step) {
+    const fs::path path = dir / ("step-" + step + ".png");
+    const CommandResult r =
+        gfxlab({"view", "--scene", kStar, "--mode", "cpu", "--size", "128x128", "--zoom", "2", "--no-grid",
+                "--step", step, "--screenshot", path.string(), "--frames", "3"});
+    EXPECT_EQ(r.exit_code, 0) << show(r);
+    const auto pane = pane_line(r.out, 0);
+    if (!pane) return -1;
+    const Image image = pane_image(read_png(path), *pane);
+    int drawn = 0;
+    for (const Color& c : image.pixels())
+      drawn += quantize_channel(c.r) + quantize_channel(c.g) + quantize_channel(c.b) > 40;
+    return drawn;
+  };
+  const int early = drawn_in_pane("10"), all = drawn_in_pane("1000000");
+  EXPECT_GE(early, 5);
+  EXPECT_LE(early, 16) << "ten writes, and the marker around the latest (up to 4 sampled pixel centres)";
+  EXPECT_GT(all, 200);
+}
+
 }  // namespace
 }  // namespace gfxlab

@@ -100,6 +100,7 @@ class ZbufferModule final : public Module {
         bool_parameter("depth_write", "true", "store passing fragments' depth (glDepthMask)"),
     };
     info_.quality_knob = "depth_format";
+    info_.buffers = {depth_buffer_view()};
     const std::string dir = "data/scenes/04_zbuffer/";
     info_.scenes = {dir + "interpenetrating.json", dir + "cyclic.json",       dir + "coplanar_1e1.json",
                     dir + "coplanar_1e3.json",     dir + "coplanar_1e6.json", dir + "far_range.json"};

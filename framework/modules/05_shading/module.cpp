@@ -59,6 +59,7 @@ class ShadingModule final : public Module {
     };
     info_.quality_knob = "shading";
     info_.sweep_series = "tessellation";
+    info_.buffers = {depth_buffer_view()};
     const std::string dir = "data/scenes/05_shading/";
     info_.scenes = {dir + "sphere_point.json",        dir + "lights_all_types.json",
                     dir + "non_uniform_scale.json",   dir + "torus_specular.json",

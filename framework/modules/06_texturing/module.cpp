@@ -174,6 +174,7 @@ class TexturingModule final : public Module {
     };
     info_.quality_knob = "filter";
     info_.sweep_series = "supersampling";
+    info_.buffers = {depth_buffer_view()};
     const std::string dir = "data/scenes/06_texturing/";
     info_.scenes = {dir + "grazing_checker_plane.json", dir + "projections.json",
                     dir + "perspective_quad.json",      dir + "wrap_modes.json",
@@ -200,6 +201,7 @@ class TexturingModule final : public Module {
     }
     request.log.stage("cpu texturing: " + setup_text(setup) + "; " + stats.describe());
     framebuffer.color = box_downsample(target.color, scale);
+    if (scale == 1) framebuffer.depth = std::move(target.depth);  // the depth buffer view (GL: the same)
   }
 
   void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) override {

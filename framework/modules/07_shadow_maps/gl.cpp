@@ -70,4 +70,15 @@ void GlShadowMap::render(GlSession& gl, const shading::PreparedScene& prepared,
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
+std::vector<float> GlShadowMap::read_depth() const {
+  std::vector<float> depth(static_cast<std::size_t>(size_) * static_cast<std::size_t>(size_));
+  GLint previous = 0;
+  glGetIntegerv(GL_TEXTURE_BINDING_2D, &previous);
+  glBindTexture(GL_TEXTURE_2D, texture_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+  glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(previous));
+  return depth;
+}
+
 }  // namespace gfxlab::shadow_maps

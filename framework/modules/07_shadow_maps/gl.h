@@ -7,6 +7,8 @@
 
 #include <glad/gl.h>
 
+#include <vector>
+
 #include <glm/mat4x4.hpp>
 
 #include "module_api/gl_session.h"
@@ -28,6 +30,8 @@ class GlShadowMap {
   void render(GlSession& gl, const shading::PreparedScene& prepared, const glm::mat4& view_projection);
   /// The depth texture.
   GLuint texture() const { return texture_; }
+  /// The depths the pass stored, size * size, bottom row first (for the shadow_map buffer view).
+  std::vector<float> read_depth() const;
   int size() const { return size_; }
 
  private:

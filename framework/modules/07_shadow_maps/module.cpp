@@ -107,6 +107,10 @@ class ShadowMapsModule final : public Module {
     info_.quality_knob = "map_size";
     info_.sweep_series = "pcf_radius";
     info_.sweep_sets = {"view=visibility"};  // the truth is a visibility mask
+    info_.buffers = {depth_buffer_view(),
+                     {"shadow_map",
+                      "the first shadow-casting light's shadow map, as the depth pass stored it: "
+                      "nearest (yellow) to farthest (blue), black where nothing was drawn"}};
     const std::string dir = "data/scenes/07_shadow_maps/";
     info_.scenes = {dir + "box_sphere_sun.json", dir + "spot_columns.json",     dir + "grazing_light.json",
                     dir + "parallel_light.json", dir + "light_inside_box.json", dir + "extreme_near_far.json",
@@ -121,6 +125,8 @@ class ShadowMapsModule final : public Module {
         shading::prepare_scene(request.scene, request.width, request.height, 0, true);
     const std::vector<std::size_t> shadow_lights = shadow_light_indices(prepared.scene, prepared.lights);
     const std::vector<ShadowCaster> casters = shadow_casters(prepared, setup.map_size, true, request.log);
+    if (request.buffer && request.buffer->wants("shadow_map") && !casters.empty())
+      request.buffer->keep(shadow_map_picture(casters.front().map.size, casters.front().map.depth));
     render_shadowed_cpu(prepared, casters, shadow_lights, setup, framebuffer, request.log);
   }
 
@@ -140,6 +146,8 @@ class ShadowMapsModule final : public Module {
       request.log.stage("gl shadow pass: depth-only FBO, light '" + caster.light.name + "', " +
                         std::to_string(prepared.mesh.triangle_count()) + " triangles, both faces");
     }
+    if (request.buffer && request.buffer->wants("shadow_map") && !maps.empty())
+      request.buffer->keep(shadow_map_picture(maps.front()->size(), maps.front()->read_depth()));
     target.bind();
     const std::map<std::string, std::string> defines = {
         {"MAX_LIGHTS", std::to_string(shading::kMaxLights)},

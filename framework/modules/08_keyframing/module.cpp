@@ -84,6 +84,7 @@ class KeyframingModule final : public Module {
     };
     info_.quality_knob = "keys_per_second";
     info_.sweep_series = "interpolation";
+    info_.buffers = {depth_buffer_view()};
     const std::string dir = "data/scenes/08_keyframing/";
     info_.scenes = {dir + "analytic_motions.json",      dir + "robot_arm.json",
                     dir + "interpolation_test.json",    dir + "uneven_keys.json",
