@@ -183,6 +183,22 @@ Image RenderTarget::read_color() const {
   return Image::from_rgba8_bottom_up(spec_.width, spec_.height, rgba.data());
 }
 
+void RenderTarget::blit_color(GLuint destination, int x0, int y0, int x1, int y1) const {
+  const BindingGuard guard;
+  GLuint source = fbo_;
+  if (spec_.samples > 1) {  // a multisampled source may not be scaled or mirrored: resolve first
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+    glBlitFramebuffer(0, 0, spec_.width, spec_.height, 0, 0, spec_.width, spec_.height, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    source = resolve_fbo_;
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, destination);
+  glBlitFramebuffer(0, 0, spec_.width, spec_.height, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
 DepthBuffer RenderTarget::read_depth() const {
   if (!spec_.depth) throw std::logic_error("render target: read_depth on a target without a depth buffer");
   const BindingGuard guard;

@@ -39,6 +39,12 @@ class RenderTarget {
   /// Reads the colour buffer back (resolving multisampling first) into an image, bottom-left origin.
   /// Leaves the caller's framebuffer bindings and pack alignment as they were.
   Image read_color() const;
+  /// Copies the colour buffer (resolved first when multisampled) on the GPU into the rectangle
+  /// (x0, y0)-(x1, y1) of the draw framebuffer `destination` (0: the window's), nearest-neighbour, with
+  /// no read-back: how the viewer shows the GL version when nothing needs its pixels on the CPU. x1 < x0
+  /// or y1 < y0 mirrors it; the scissor test, when enabled, clips it. Leaves the caller's bindings as
+  /// they were.
+  void blit_color(GLuint destination, int x0, int y0, int x1, int y1) const;
   /// Reads the depth buffer back (a multisampled one is resolved to one sample per pixel first).
   /// Throws std::logic_error when the target has no depth.
   DepthBuffer read_depth() const;

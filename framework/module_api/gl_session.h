@@ -38,6 +38,9 @@ class GlSession {
   /// An off-screen target of this spec, reused while the spec stays the same (a viewer re-renders
   /// every frame; allocating an FBO each time costs more than the draw).
   RenderTarget& render_target(const RenderTargetSpec& spec);
+  /// The target the last render drew into (null before the first): what render_gl left on the GPU
+  /// when it read nothing back (the viewer draws it from there).
+  const RenderTarget* last_target() const { return target_.get(); }
 
  private:
   std::unique_ptr<GlContext> owned_;

@@ -88,7 +88,8 @@ RenderOutput render_cpu(Module& module, const Scene& scene, int width, int heigh
 }
 
 RenderOutput render_gl(Module& module, const Scene& scene, int width, int height,
-                       const ParameterValues& params, GlSession& gl, BufferRequest* buffer) {
+                       const ParameterValues& params, GlSession& gl, BufferRequest* buffer,
+                       GlReadBack read_back) {
   RenderOutput out;
   gl.context().make_current();
   const SceneNeeds needs = scene.needs();
@@ -130,8 +131,12 @@ RenderOutput render_gl(Module& module, const Scene& scene, int width, int height
   glFinish();
   out.milliseconds = watch.elapsed_ms();
 
-  out.image = box_downsample(target.read_color(), scale);
-  if (needs.depth && scale == 1) out.depth = target.read_depth();
+  if (read_back == GlReadBack::Image || scale > 1) {
+    out.image = scale > 1 ? box_downsample(target.read_color(), scale) : target.read_color();
+    if (needs.depth && scale == 1) out.depth = target.read_depth();
+  } else if (buffer != nullptr && buffer->wants("depth") && needs.depth) {
+    out.depth = target.read_depth();  // the depth buffer view needs it
+  }
   glDisable(GL_DEPTH_TEST);
   finish_buffer(module, request, out.depth, "the GL");
   return out;

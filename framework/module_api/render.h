@@ -30,10 +30,18 @@ RenderOutput render_cpu(Module& module, const Scene& scene, int width, int heigh
                         const ParameterValues& params, BufferRequest* buffer = nullptr,
                         bool record_writes = false);
 
+/// What render_gl reads back from the GPU after the render.
+enum class GlReadBack {
+  Image,  ///< the colour image (box-filtered when supersampled) and, for 3D scenes, the depth
+  None,   ///< nothing: the image stays in gl.last_target() (a viewer showing only the GL version)
+};
+
 /// Renders with the module's GL version into an FBO of the given size in `gl`'s context. The depth
 /// attachment and the depth test are set up only when the scene needs them. `buffer` as render_cpu.
+/// With GlReadBack::None the output's image is empty; a supersampled render is read back anyway.
 RenderOutput render_gl(Module& module, const Scene& scene, int width, int height,
-                       const ParameterValues& params, GlSession& gl, BufferRequest* buffer = nullptr);
+                       const ParameterValues& params, GlSession& gl, BufferRequest* buffer = nullptr,
+                       GlReadBack read_back = GlReadBack::Image);
 
 /// Throws UsageError, listing the module's buffers, when it has none named `name`.
 void check_buffer_name(const ModuleInfo& info, const std::string& name);

@@ -52,10 +52,7 @@ ImageTexture::~ImageTexture() {
   if (texture_ != 0) glDeleteTextures(1, &texture_);
 }
 
-void ImageTexture::update(const Image& image, std::uint64_t generation) {
-  if (image.empty() || (generation == generation_ && texture_ != 0)) return;
-  std::vector<std::uint8_t> rgba = image.to_rgba8_top_down();
-  for (std::size_t i = 3; i < rgba.size(); i += 4) rgba[i] = 255;  // shown opaque; the inspector has alpha
+void ImageTexture::allocate(int width, int height) {
   if (texture_ == 0) {
     glGenTextures(1, &texture_);
     glBindTexture(GL_TEXTURE_2D, texture_);
@@ -63,21 +60,40 @@ void ImageTexture::update(const Image& image, std::uint64_t generation) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_A, GL_ONE);  // shown opaque, however it was drawn
   }
   glBindTexture(GL_TEXTURE_2D, texture_);
+  if (width == width_ && height == height_) return;
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  width_ = width;
+  height_ = height;
+}
+
+void ImageTexture::update(const Image& image, std::uint64_t generation) {
+  if (image.empty() || (generation == generation_ && texture_ != 0)) return;
+  std::vector<std::uint8_t> rgba = image.to_rgba8_top_down();
+  allocate(image.width(), image.height());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   // Rows top first: texture row 0 is the image's top row, which ImGui draws at v = 0 (the top).
-  if (image.width() == width_ && image.height() == height_) {
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  } else {
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width(), image.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                 rgba.data());
-    width_ = image.width();
-    height_ = image.height();
-  }
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   glBindTexture(GL_TEXTURE_2D, 0);
   generation_ = generation;
+}
+
+void blit_to_window(const RenderTarget& target, const ImagePlacement& p, int framebuffer_height,
+                    float scale) {
+  auto px = [scale](float v) { return static_cast<int>(std::lround(v * scale)); };
+  const int pane_x = px(p.pane.x), pane_width = px(p.pane.width), pane_height = px(p.pane.height);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(pane_x, framebuffer_height - px(p.pane.y) - pane_height, pane_width, pane_height);
+  // The image's bottom-left pixel lands at the bottom of its rectangle: GL's window origin is bottom-left
+  // too.
+  const int x0 = px(p.image.x), top = px(p.image.y);
+  const int x1 = px(p.image.x + static_cast<float>(target.spec().width) * p.zoom);
+  const int bottom = px(p.image.y + static_cast<float>(target.spec().height) * p.zoom);
+  target.blit_color(0, x0, framebuffer_height - bottom, x1, framebuffer_height - top);
+  glDisable(GL_SCISSOR_TEST);
 }
 
 void draw_images(ImDrawList& list, const ViewLayout& layout, const ViewSettings& settings,
@@ -92,7 +108,7 @@ void draw_images(ImDrawList& list, const ViewLayout& layout, const ViewSettings&
         caption(list, p, 0, "CPU version");
         break;
       case DisplayMode::Gl:
-        draw_texture(list, p, textures.gl);
+        if (!textures.gl_blitted) draw_texture(list, p, textures.gl);
         caption(list, p, 0, "GL version");
         break;
       case DisplayMode::Split:

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 
+#include "gl/render_target.h"
 #include "image/image.h"
 #include "viewer/layout.h"
 
@@ -24,6 +25,7 @@ class ImageTexture {
 
   /// Uploads `image` (alpha shown as opaque) when `generation` differs from the last upload's.
   void update(const Image& image, std::uint64_t generation);
+
   /// True once an image has been uploaded.
   bool ready() const { return texture_ != 0 && width_ > 0; }
   /// The GL texture name, for ImGui draw lists.
@@ -34,6 +36,9 @@ class ImageTexture {
   int height() const { return height_; }
 
  private:
+  /// Creates the texture, or gives it a new size (contents undefined).
+  void allocate(int width, int height);
+
   GLuint texture_ = 0;
   int width_ = 0, height_ = 0;
   std::uint64_t generation_ = 0;
@@ -46,7 +51,14 @@ struct DisplayTextures {
   ImageTexture difference;
   ImageTexture cpu_buffer;  ///< buffer mode: the CPU version's picture of the buffer
   ImageTexture gl_buffer;   ///< ... and the GL version's
+  bool gl_blitted = false;  ///< the GL image is drawn by blit_to_window, not from `gl`
 };
+
+/// Draws `target` (the GL version left on the GPU) straight into the window's framebuffer at `placement`,
+/// clipped to its pane (the window `framebuffer_height` pixels tall, `scale` framebuffer pixels per
+/// screen pixel). Call after clearing the window and before ImGui draws over it.
+void blit_to_window(const RenderTarget& target, const ImagePlacement& placement, int framebuffer_height,
+                    float scale);
 
 /// Draws the images `settings.mode` shows into `layout`'s panes, with a caption per pane: the CPU or the
 /// GL image, both side by side, the heat map, or the CPU image left of the wipe line and the GL image

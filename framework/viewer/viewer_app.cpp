@@ -130,6 +130,9 @@ int ViewerApp::run(std::ostream& out, std::ostream& err) {
     if (!gl_ms_.empty()) out << ", median GL render " << fixed3(median(gl_ms_)) << " ms";
     if (!cpu_ms_.empty()) out << ", median CPU render " << fixed3(median(cpu_ms_)) << " ms";
     out << "\n";
+    out << "benchmark phases (median ms): input and panels " << fixed3(median(phase_ms_[0]))
+        << ", renders with read-back " << fixed3(median(phase_ms_[1])) << ", textures and drawing "
+        << fixed3(median(phase_ms_[2])) << ", swap " << fixed3(median(phase_ms_[3])) << "\n";
   }
   if (!session_.gl().error.empty()) err << "gfxlab view: " << session_.gl().error << "\n";
   if (!session_.cpu().error.empty()) err << "gfxlab view: " << session_.cpu().error << "\n";
@@ -169,12 +172,18 @@ void ViewerApp::frame(bool automated, bool benchmark) {
   if (automated) replay_script(layout);
   choose_buffer();
   session_.set_record_writes(settings_.step_through);
+  session_.set_shown(shows_cpu(settings_.mode), shows_gl(settings_.mode));
   const bool force_cpu = benchmark && shows_cpu(settings_.mode);
   const bool force_gl = benchmark && shows_gl(settings_.mode);
+  const double ui_done = watch.elapsed_ms();
   session_.render(gl_, force_cpu, force_gl);
   window_.make_current();
+  const double render_done = watch.elapsed_ms();
   update_step_through(recent_frames_.empty() ? 0.0 : recent_frames_.back() / 1000.0);
-  textures_->gl.update(session_.gl().image, session_.gl().generation);
+  // Shown alone, the GL version is drawn from its render target into the window (no read-back).
+  const RenderTarget* gl_target = session_.gl().on_gpu ? gl_.last_target() : nullptr;
+  textures_->gl_blitted = gl_target != nullptr;
+  if (!gl_target) textures_->gl.update(session_.gl().image, session_.gl().generation);
   textures_->difference.update(session_.difference(), session_.difference_generation());
   textures_->cpu_buffer.update(session_.cpu().buffer, session_.cpu().generation);
   textures_->gl_buffer.update(session_.gl().buffer, session_.gl().generation);
@@ -189,6 +198,8 @@ void ViewerApp::frame(bool automated, bool benchmark) {
   glViewport(0, 0, fb_width, fb_height);
   glClearColor(0.16f, 0.16f, 0.18f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
+  if (gl_target && !layout.panes.empty())
+    blit_to_window(*gl_target, layout.panes.front(), fb_height, ImGui::GetIO().DisplayFramebufferScale.x);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   if (screenshot_requested_) {
     screenshot_requested_ = false;
@@ -206,6 +217,8 @@ void ViewerApp::frame(bool automated, bool benchmark) {
     save_window(screenshot_path_);  // --screenshot: a failure to write is the command's failure
     screenshot_path_.clear();
   }
+  glFinish();
+  const double display_done = watch.elapsed_ms();
   glfwSwapBuffers(window_.window());
   glFinish();
 
@@ -215,6 +228,10 @@ void ViewerApp::frame(bool automated, bool benchmark) {
   status_.frame_ms = median(std::vector<double>(recent_frames_.begin(), recent_frames_.end()));
   if (benchmark) {
     frame_ms_.push_back(ms);
+    phase_ms_[0].push_back(ui_done);
+    phase_ms_[1].push_back(render_done - ui_done);
+    phase_ms_[2].push_back(display_done - render_done);
+    phase_ms_[3].push_back(ms - display_done);
     if (force_cpu) cpu_ms_.push_back(session_.cpu().milliseconds);
     if (force_gl) gl_ms_.push_back(session_.gl().milliseconds);
   }

@@ -3,6 +3,7 @@
 // when something changed, images, grid, inspector), shader hot reload, screenshots and the frame-time
 // benchmark.
 
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -112,6 +113,8 @@ class ViewerApp {
   std::deque<double> recent_frames_;
   double last_play_tick_ = 0;                      ///< glfwGetTime() at the last frame (play_animation)
   std::vector<double> frame_ms_, cpu_ms_, gl_ms_;  ///< benchmark samples
+  /// Benchmark: each frame's input and panels, renders (with any read-back), textures and drawing, swap.
+  std::array<std::vector<double>, 4> phase_ms_;
   ViewLayout last_layout_;
   bool automated_ = false;            ///< screenshot or benchmark: no waiting for input, the mouse is ignored
   std::optional<OrbitCamera> orbit_;  ///< the camera being moved; empty: the scene's own

@@ -59,6 +59,13 @@ void ViewerSession::set_buffer(const std::string& name) {
   invalidate();
 }
 
+void ViewerSession::set_shown(bool cpu, bool gl) {
+  const bool read_back_changes = (cpu && gl) != (show_cpu_ && show_gl_) || cpu != show_cpu_;
+  show_cpu_ = cpu;
+  show_gl_ = gl;
+  if (read_back_changes && gl) gl_stale_ = true;  // read back now, or stop reading back
+}
+
 void ViewerSession::set_record_writes(bool on) {
   if (on == record_writes_) return;
   record_writes_ = on;
@@ -127,10 +134,15 @@ void ViewerSession::reload_shaders(GlSession& gl) {
 
 void ViewerSession::render(GlSession& gl, bool force_cpu, bool force_gl) {
   if (width_ < 1 || height_ < 1) return;
-  const bool due = pending();
-  if (cpu_stale_ || force_cpu) render_cpu_version();
-  if (gl_stale_ || force_gl) render_gl_version(gl);
-  cpu_stale_ = gl_stale_ = false;
+  const bool due = (cpu_stale_ && show_cpu_) || (gl_stale_ && show_gl_);
+  if (show_cpu_ && (cpu_stale_ || force_cpu)) {
+    render_cpu_version();
+    cpu_stale_ = false;
+  }
+  if (show_gl_ && (gl_stale_ || force_gl)) {
+    render_gl_version(gl);
+    gl_stale_ = false;
+  }
   if (due) update_comparison();
 }
 
@@ -141,6 +153,7 @@ namespace {
 void keep(RenderOutput&& out, const std::optional<BufferRequest>& buffer, RenderedVersion& version) {
   version.buffer = buffer && buffer->picture() ? *buffer->picture() : Image();
   version.writes = std::move(out.writes);
+  version.on_gpu = out.image.empty();
   version.image = std::move(out.image);
   version.depth = std::move(out.depth);
   version.milliseconds = out.milliseconds;
@@ -167,8 +180,9 @@ void ViewerSession::render_gl_version(GlSession& gl) {
   try {
     std::optional<BufferRequest> buffer;
     if (!buffer_.empty()) buffer.emplace(buffer_);
-    RenderOutput out =
-        gfxlab::render_gl(module(), staged_, width_, height_, *parameters_, gl, buffer ? &*buffer : nullptr);
+    const GlReadBack read_back = show_cpu_ ? GlReadBack::Image : GlReadBack::None;
+    RenderOutput out = gfxlab::render_gl(module(), staged_, width_, height_, *parameters_, gl,
+                                         buffer ? &*buffer : nullptr, read_back);
     keep(std::move(out), buffer, gl_);
   } catch (const std::exception& e) {
     // A failed render can leave its FBO or program bound; the window draws into the default framebuffer.

@@ -27,6 +27,9 @@ struct RenderedVersion {
   StageLog log;                  ///< what the render that made `image` set up and ran
   Image buffer;                  ///< the picture of the buffer asked for (set_buffer), with `image`
   std::vector<PixelWrite> writes;  ///< CPU with set_record_writes: the render's writes, in order
+  /// GL without read-back (set_shown with only the GL version): `image` is empty and the image is in
+  /// the session's GlSession::last_target(), for the display to copy on the GPU.
+  bool on_gpu = false;
 };
 
 /// Module, scene, parameters and the two versions' renders.
@@ -110,10 +113,15 @@ class ViewerSession {
   /// True when some version is out of date.
   bool pending() const { return cpu_stale_ || gl_stale_; }
 
-  /// Renders the versions that are out of date, and with `force_cpu` / `force_gl` those too even when
-  /// they are not (the viewer's frame-time benchmark). A failed render keeps the last good image and sets
-  /// the version's error. The comparison is recomputed after a render that was due, not after a forced one
-  /// (its inputs did not change).
+  /// Which versions the display shows. A version not shown is not rendered (it stays out of date until
+  /// it is shown again), and with only the GL version shown its image is not read back (on_gpu): a live
+  /// GL frame then costs the render and a copy on the GPU. Default: both.
+  void set_shown(bool cpu, bool gl);
+
+  /// Renders the shown versions that are out of date, and with `force_cpu` / `force_gl` those too even
+  /// when they are not (the viewer's frame-time benchmark). A failed render keeps the last good image and
+  /// sets the version's error. The comparison is recomputed after a render that was due, not after a forced
+  /// one (its inputs did not change).
   void render(GlSession& gl, bool force_cpu = false, bool force_gl = false);
 
   /// The CPU version's latest render.
@@ -142,6 +150,7 @@ class ViewerSession {
   ViewOverride view_;
   std::string buffer_;  ///< the buffer view asked for; empty: none
   bool record_writes_ = false;
+  bool show_cpu_ = true, show_gl_ = true;
   std::string scene_path_;
   std::unique_ptr<ParameterValues> parameters_;
   int width_ = 0, height_ = 0;

@@ -206,6 +206,32 @@ TEST(ViewerSession, RendersOnlyWhenSomethingChanged) {
   EXPECT_EQ(session.gl().generation, 3u);
 }
 
+// Only the versions shown are rendered, and the GL version shown alone stays on the GPU (no read-back):
+// the window then draws it from its render target.
+TEST(ViewerSession, RendersOnlyTheShownVersionsAndLeavesALoneGlImageOnTheGpu) {
+  GlSession gl;
+  viewer::ViewerSession session(all_modules());
+  session.set_render_size(64, 48);
+  session.set_shown(false, true);
+  session.render(gl);
+  EXPECT_EQ(session.cpu().generation, 0u) << "the CPU version is not shown";
+  EXPECT_EQ(session.gl().generation, 1u);
+  EXPECT_TRUE(session.gl().on_gpu);
+  EXPECT_TRUE(session.gl().image.empty());
+  ASSERT_NE(gl.last_target(), nullptr);
+  EXPECT_EQ(gl.last_target()->spec().width, 64);
+  EXPECT_FALSE(session.error().has_value());
+
+  session.set_shown(true, true);
+  session.render(gl);
+  EXPECT_EQ(session.cpu().generation, 1u);
+  EXPECT_EQ(session.gl().generation, 2u) << "read back now that both are compared";
+  EXPECT_FALSE(session.gl().on_gpu);
+  EXPECT_EQ(gl.last_target()->read_color().width(), session.gl().image.width());
+  EXPECT_EQ(compare_images(gl.last_target()->read_color(), session.gl().image).max_abs_any(), 0);
+  EXPECT_TRUE(session.error().has_value());
+}
+
 /// Play (Space) advances an animated module's `time` parameter and wraps it at its max; a module
 /// without one has nothing to play.
 TEST(ViewerSession, PlayAdvancesTheTimeParameterAndWrapsAtItsEnd) {
