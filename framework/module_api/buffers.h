@@ -18,6 +18,8 @@ namespace gfxlab {
 struct BufferView {
   std::string name;         ///< "depth", "shadow_map", ...: the name --buffer takes
   std::string description;  ///< one line: what the picture shows and how it is coloured
+  bool cpu = true;          ///< the CPU version provides it
+  bool gl = true;           ///< the GL version provides it
 };
 
 /// The buffer every module with 3D scenes has: the depth buffer, linearised (see depth_picture).

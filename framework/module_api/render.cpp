@@ -34,9 +34,16 @@ void finish_buffer(const Module& module, const RenderRequest& request,
   if (buffer == nullptr) return;
   if (buffer->wants("depth") && depth && !buffer->picture())
     buffer->keep(depth_picture(*depth, scene_camera(request.scene), depth_direction(module, request)));
-  if (!buffer->picture())
+  if (!buffer->picture()) {
+    const bool gl = std::string(version) == "the GL";
+    for (const BufferView& view : module.info().buffers)
+      if (view.name == buffer->name() && !(gl ? view.gl : view.cpu))
+        throw std::runtime_error(std::string(version) + " version of module " + module.info().number +
+                                 " does not provide buffer " + buffer->name() + " (" + view.description +
+                                 ")");
     throw std::runtime_error(std::string(version) + " version of module " + module.info().number +
                              " has no picture of buffer " + buffer->name() + " for this scene");
+  }
   request.log.stage(std::string(version) + " buffer view: " + buffer->name());
 }
 

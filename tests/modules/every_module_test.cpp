@@ -3,6 +3,7 @@
 // their files exist, its scenes load, and its student folder has a TODO for every task and no other.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -144,10 +145,26 @@ TEST_P(EveryModule, EveryBufferViewHasANonBlankPictureInBothVersionsAndTheyAgree
     for (const std::string& path : info.scenes)
       if (view.name == "depth" && !scene.needs().depth) scene = load_scene(resolve_path(path));
     BufferRequest cpu(view.name), on_gl(view.name);
+    ASSERT_TRUE(view.cpu) << view.name << ": every buffer so far is the CPU version's too";
     render_cpu(*module, scene, 64, 48, params, &cpu);
-    render_gl(*module, scene, 64, 48, params, gl, &on_gl);
-    ASSERT_TRUE(cpu.picture() && on_gl.picture()) << view.name;
+    ASSERT_TRUE(cpu.picture()) << view.name;
     EXPECT_GT(drawn_share(*cpu.picture()), 0.05) << view.name << ": the CPU picture is blank";
+    std::set<std::array<int, 3>> colours;
+    for (const Color& c : cpu.picture()->pixels())
+      colours.insert({quantize_channel(c.r), quantize_channel(c.g), quantize_channel(c.b)});
+    EXPECT_GE(colours.size(), 8u) << view.name << ": a buffer's picture shows its values, not one colour";
+    if (!view.gl) {  // a buffer only the CPU version has: the GL version says so
+      try {
+        render_gl(*module, scene, 64, 48, params, gl, &on_gl);
+        ADD_FAILURE() << view.name << ": the GL version should say it does not provide it";
+      } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("does not provide buffer " + view.name), std::string::npos)
+            << e.what();
+      }
+      continue;
+    }
+    render_gl(*module, scene, 64, 48, params, gl, &on_gl);
+    ASSERT_TRUE(on_gl.picture()) << view.name;
     EXPECT_GT(drawn_share(*on_gl.picture()), 0.05) << view.name << ": the GL picture is blank";
     ASSERT_EQ(cpu.picture()->width(), on_gl.picture()->width()) << view.name;
     ASSERT_EQ(cpu.picture()->height(), on_gl.picture()->height()) << view.name;

@@ -63,11 +63,14 @@ glm::vec2 texture_uv(const Material& material, const SceneTexture* texture, glm:
 /// The CPU version's fragment shader for one object: kd * texel, mixed with the environment.
 class CpuShader {
  public:
+  /// With `show_level`, the fragment's colour is its mip level λ (06.5) through the buffer views' ramp
+  /// (level 0 dark blue, the coarsest yellow) instead of its shaded colour: the mip_level buffer view.
   CpuShader(const PreparedObject& object, const std::vector<Image>* levels, const TexturingSetup& setup,
-            glm::vec3 eye)
-      : object_(object), levels_(levels), setup_(setup), eye_(eye) {}
+            glm::vec3 eye, bool show_level = false)
+      : object_(object), levels_(levels), setup_(setup), eye_(eye), show_level_(show_level) {}
 
   Color operator()(const software::Fragment& f) const {
+    if (show_level_) return level_colour(f);
     const Material& material = object_.object->material;
     Color color = f.varyings[kVertexColor];
     if (levels_ && !levels_->empty()) color *= texel(f);
@@ -107,17 +110,30 @@ class CpuShader {
     if (setup_.filter == Filter::Nearest) return sample_nearest(base, uv, setup_.wrap);    // 06.3
     if (setup_.filter == Filter::Bilinear) return sample_bilinear(base, uv, setup_.wrap);  // 06.3
     // Derivatives as llvmpipe takes them: differences within the pixel's 2x2 quad, one level per quad.
-    const int x0 = f.x & ~1, y0 = f.y & ~1;
+    return sample_trilinear(*levels_, uv, level(r, f.x, f.y), setup_.wrap);  // 06.5
+  }
+
+  /// The mip level λ of pixel (x, y), from the uv differences within its 2x2 quad (06.5).
+  float level(const software::RasterTriangle& r, int x, int y) const {
+    const Image& base = levels_->front();
+    const int x0 = x & ~1, y0 = y & ~1;
     const glm::vec2 a = uv_at(r, x0, y0), dx = uv_at(r, x0 + 1, y0) - a, dy = uv_at(r, x0, y0 + 1) - a;
-    const float lambda = level_of_detail(dx.x, dx.y, dy.x, dy.y, base.width(), base.height(),
-                                         static_cast<int>(levels_->size()));  // 06.5
-    return sample_trilinear(*levels_, uv, lambda, setup_.wrap);               // 06.5
+    return level_of_detail(dx.x, dx.y, dy.x, dy.y, base.width(), base.height(),
+                           static_cast<int>(levels_->size()));  // 06.5
+  }
+
+  /// The mip_level view: λ over the pyramid's levels through the ramp; untextured surfaces dark grey.
+  Color level_colour(const software::Fragment& f) const {
+    if (!levels_ || levels_->empty()) return Color(0.15f, 0.15f, 0.15f, 1);
+    const float top = std::max(1.0f, static_cast<float>(levels_->size() - 1));
+    return ramp_colour(level(*f.raster, f.x, f.y) / top);
   }
 
   const PreparedObject& object_;
   const std::vector<Image>* levels_;
   TexturingSetup setup_;
   glm::vec3 eye_;
+  bool show_level_ = false;
 };
 
 std::string setup_text(const TexturingSetup& setup) {
@@ -174,7 +190,12 @@ class TexturingModule final : public Module {
     };
     info_.quality_knob = "filter";
     info_.sweep_series = "supersampling";
-    info_.buffers = {depth_buffer_view()};
+    info_.buffers = {depth_buffer_view(),
+                     {"mip_level",
+                      "the level of detail λ each pixel's texture lookup takes (06.5, from its 2x2 quad's uv "
+                      "differences), level 0 dark blue to the coarsest yellow; untextured surfaces grey. CPU "
+                      "only: the GL version's λ is computed inside your shader",
+                      true, false}};
     const std::string dir = "data/scenes/06_texturing/";
     info_.scenes = {dir + "grazing_checker_plane.json", dir + "projections.json",
                     dir + "perspective_quad.json",      dir + "wrap_modes.json",
@@ -189,17 +210,23 @@ class TexturingModule final : public Module {
     const int scale = setup.scale();
     const int width = request.width * scale, height = request.height * scale;
     const PreparedScene prepared = prepare_texturing(request.scene, width, height, request.log);
-    const auto levels = texture_levels(prepared, setup.filter);
+    const bool show_level = request.buffer && request.buffer->wants("mip_level");
+    // The mip_level view shows λ over the whole pyramid, whatever the filter samples.
+    const auto levels = texture_levels(prepared, show_level ? Filter::Trilinear : setup.filter);
     Framebuffer target(width, height, true, request.scene.background);
     software::DrawSettings settings;  // unorm24, less, perspective-correct varyings (06.2 does the uv)
     software::DrawStats stats;
     for (const PreparedObject& object : prepared.objects) {
       const std::vector<Image>* object_levels = object.texture ? &levels.at(object.texture->name) : nullptr;
-      const CpuShader shader(object, object_levels, setup, prepared.eye);
+      const CpuShader shader(object, object_levels, setup, prepared.eye, show_level);
       software::draw(object.vertices, object.indices, prepared.viewport, settings, std::cref(shader), target,
                      &stats);
     }
     request.log.stage("cpu texturing: " + setup_text(setup) + "; " + stats.describe());
+    if (show_level) {  // the picture is the pass drawn with λ as colour; the image is that picture too
+      request.buffer->keep(box_downsample(target.color, scale));
+      request.log.stage("cpu mip_level view: each pixel's level of detail (06.5) through the ramp");
+    }
     framebuffer.color = box_downsample(target.color, scale);
     if (scale == 1) framebuffer.depth = std::move(target.depth);  // the depth buffer view (GL: the same)
   }
