@@ -1,8 +1,10 @@
 // The `gfxlab` command, run as a separate process: output, exit status, files written.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -301,6 +303,21 @@ TEST(CliBuffer, RenderWritesTheBuffersPictureInsteadOfTheImage) {
                                   "shadow_map", "--out", map.string()});
   ASSERT_EQ(m.exit_code, 0) << show(m);
   EXPECT_EQ(read_png(map).width(), 256) << "the shadow map at its own size";
+
+  // 02's coverage at 16 samples: edge pixels partly covered, so the ramp shows many shares.
+  const fs::path coverage = dir / "coverage.png";
+  const CommandResult c =
+      gfxlab({"render", "02", "--set", "samples=16", "--buffer", "coverage", "--out", coverage.string()});
+  ASSERT_EQ(c.exit_code, 0) << show(c);
+  std::set<std::array<int, 3>> shares;
+  const Image coverage_picture = read_png(coverage);
+  for (const Color& px : coverage_picture.pixels())
+    shares.insert({quantize_channel(px.r), quantize_channel(px.g), quantize_channel(px.b)});
+  EXPECT_GE(shares.size(), 8u) << "none, all, and partial shares at the edges";
+  const CommandResult gl_coverage =
+      gfxlab({"render", "02", "--backend", "gl", "--buffer", "coverage", "--out", (dir / "x.png").string()});
+  EXPECT_EQ(gl_coverage.exit_code, 1) << show(gl_coverage);
+  EXPECT_TRUE(contains(gl_coverage.err, "does not provide buffer coverage")) << show(gl_coverage);
 
   const CommandResult none = gfxlab({"render", "01", "--buffer", "depth", "--out", (dir / "x.png").string()});
   EXPECT_EQ(none.exit_code, 2) << show(none);

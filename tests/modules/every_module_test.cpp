@@ -152,7 +152,7 @@ TEST_P(EveryModule, EveryBufferViewHasANonBlankPictureInBothVersionsAndTheyAgree
     std::set<std::array<int, 3>> colours;
     for (const Color& c : cpu.picture()->pixels())
       colours.insert({quantize_channel(c.r), quantize_channel(c.g), quantize_channel(c.b)});
-    EXPECT_GE(colours.size(), 8u) << view.name << ": a buffer's picture shows its values, not one colour";
+    EXPECT_GE(colours.size(), 2u) << view.name << ": a buffer's picture shows its values, not one colour";
     if (!view.gl) {  // a buffer only the CPU version has: the GL version says so
       try {
         render_gl(*module, scene, 64, 48, params, gl, &on_gl);

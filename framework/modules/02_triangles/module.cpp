@@ -45,6 +45,11 @@ class TrianglesModule final : public Module {
         "samples", {"1", "4", "16"}, "1",
         "samples per pixel (GL: 4 = 4x MSAA, 16 = 4x MSAA at twice the size box-filtered 2x2)")};
     info_.quality_knob = "samples";
+    info_.buffers = {{"coverage",
+                      "the samples of each pixel your rasterizer covers (02.1-02.4), as a share: none black, "
+                      "1 of N dark blue ... all N yellow. CPU only: GL's coverage masks stay inside its "
+                      "multisample buffer",
+                      true, false}};
     const std::string dir = "data/scenes/02_triangles/";
     info_.scenes = {dir + "basic.json",        dir + "fan.json",     dir + "grid.json",
                     dir + "axis_aligned.json", dir + "slivers.json", dir + "big.json"};
@@ -73,6 +78,32 @@ class TrianglesModule final : public Module {
     }
     request.log.stage("cpu box resolve: " + std::to_string(samples) + " sample(s) per pixel");
     triangles::resolve(buffer, framebuffer);
+    if (request.buffer && request.buffer->wants("coverage")) request.buffer->keep(coverage_picture(request));
+  }
+
+  /// The coverage buffer view: every triangle drawn again by the student's 02.1-02.4 in white into a
+  /// black sample buffer, and each pixel's share of covered samples through the ramp (none: black).
+  Image coverage_picture(const RenderRequest& request) const {
+    const int samples = samples_of(request);
+    const PreparedTriangles prepared = prepare(request);
+    const SamplePattern pattern = sample_pattern(samples);
+    SampleBuffer covered(request.width, request.height, samples, Color(0, 0, 0, 1));
+    for (std::size_t t = 0; t < prepared.mesh.triangle_count(); ++t) {
+      const triangles::TriangleSetup setup = triangles::setup_triangle(
+          triangles::fixed_triangle(prepared.mesh, t, prepared.viewport), request.width, request.height);
+      triangles::draw_triangle(setup, pattern, Color(1, 1, 1, 1), covered);
+    }
+    Image picture(request.width, request.height, Color(0, 0, 0, 1));
+    for (int y = 0; y < request.height; ++y)
+      for (int x = 0; x < request.width; ++x) {
+        int count = 0;
+        for (int s = 0; s < samples; ++s) count += covered.at(x, y, s).r > 0.5f;
+        if (count > 0)
+          picture.at(x, y) = ramp_colour(static_cast<float>(count) / static_cast<float>(samples));
+      }
+    request.log.stage(
+        "cpu coverage view: the triangles drawn again, white on black, samples counted per pixel");
+    return picture;
   }
 
   void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) override {
