@@ -226,3 +226,16 @@ set(FRAMEWORK_OBJECTS \"${module_objects};$<TARGET_OBJECTS:gfxlab_module_api>;$<
   add_custom_target(${student}_symbols DEPENDS "${stamp}")
 endfunction()
 gfxlab_student_symbols(gfxlab_student)
+
+# The sanitizer build (CI's second compile of the framework, clang) precompiles the standard, GLM and JSON
+# headers once per library: measured 221 s -> 184 s for these libraries from cold at -j2. Not the Release
+# build: its units are shared through ccache with the handout's and the Gradescope tests' trees, and a
+# precompiled header is a file of one tree that every unit of that tree would then depend on.
+if(GFXLAB_SANITIZE)
+  set(GFXLAB_FRAMEWORK_PCH <algorithm> <functional> <map> <memory> <optional> <string> <vector> <glm/glm.hpp>
+                           <nlohmann/json.hpp>)
+  foreach(lib gfxlab_scene gfxlab_geometry gfxlab_gl gfxlab_module_api gfxlab_modules gfxlab_check_runs
+              gfxlab_check_judges gfxlab_grade gfxlab_viewer gfxlab_cli)
+    target_precompile_headers(${lib} PRIVATE ${GFXLAB_FRAMEWORK_PCH})
+  endforeach()
+endif()
