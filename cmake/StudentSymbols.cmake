@@ -9,6 +9,9 @@
 # scene, geometry, gl) stay callable. Symbols of namespace gfxlab are compared mangled (one word each),
 # demangled only for the message.
 include("${LISTS}")
+# Objects only: a library's object list also names its precompiled header (the sanitizer build's).
+list(FILTER FRAMEWORK_OBJECTS INCLUDE REGEX "\\.o$")
+list(FILTER STUDENT_OBJECTS INCLUDE REGEX "\\.o$")
 
 # One nm for all the framework's objects, one for all the student's (-A: each line names its object).
 execute_process(COMMAND "${NM}" -A --defined-only ${FRAMEWORK_OBJECTS} OUTPUT_VARIABLE out RESULT_VARIABLE rc)

@@ -27,24 +27,28 @@ DepthDirection depth_direction(const Module& module, const RenderRequest& reques
                                                                                 : DepthDirection::Standard;
 }
 
+/// The two versions, as a buffer view's messages name them.
+enum class Version { Cpu, Gl };
+
 /// After a render with a buffer request: the depth buffer's picture, or that the module kept its own.
+/// Throws std::runtime_error when there is none: the version does not provide that buffer (the module
+/// declares which), or not for this scene.
 void finish_buffer(const Module& module, const RenderRequest& request,
-                   const std::optional<DepthBuffer>& depth, const char* version) {
+                   const std::optional<DepthBuffer>& depth, Version version) {
   BufferRequest* buffer = request.buffer;
   if (buffer == nullptr) return;
   if (buffer->wants("depth") && depth && !buffer->picture())
     buffer->keep(depth_picture(*depth, scene_camera(request.scene), depth_direction(module, request)));
+  const std::string name = version == Version::Gl ? "the GL version" : "the CPU version";
   if (!buffer->picture()) {
-    const bool gl = std::string(version) == "the GL";
     for (const BufferView& view : module.info().buffers)
-      if (view.name == buffer->name() && !(gl ? view.gl : view.cpu))
-        throw std::runtime_error(std::string(version) + " version of module " + module.info().number +
-                                 " does not provide buffer " + buffer->name() + " (" + view.description +
-                                 ")");
-    throw std::runtime_error(std::string(version) + " version of module " + module.info().number +
-                             " has no picture of buffer " + buffer->name() + " for this scene");
+      if (view.name == buffer->name() && !(version == Version::Gl ? view.gl : view.cpu))
+        throw std::runtime_error(name + " of module " + module.info().number + " does not provide buffer " +
+                                 buffer->name() + " (" + view.description + ")");
+    throw std::runtime_error(name + " of module " + module.info().number + " has no picture of buffer " +
+                             buffer->name() + " for this scene");
   }
-  request.log.stage(std::string(version) + " buffer view: " + buffer->name());
+  request.log.stage(name + ": buffer view " + buffer->name());
 }
 
 }  // namespace
@@ -79,7 +83,7 @@ RenderOutput render_cpu(Module& module, const Scene& scene, int width, int heigh
   Stopwatch watch;
   module.render_cpu(request, framebuffer);
   out.milliseconds = watch.elapsed_ms();
-  finish_buffer(module, request, framebuffer.depth, "the CPU");
+  finish_buffer(module, request, framebuffer.depth, Version::Cpu);
 
   out.out_of_bounds_writes = framebuffer.out_of_bounds_writes();
   if (const auto first = framebuffer.first_out_of_bounds()) {
@@ -145,7 +149,7 @@ RenderOutput render_gl(Module& module, const Scene& scene, int width, int height
     out.depth = target.read_depth();  // the depth buffer view needs it
   }
   glDisable(GL_DEPTH_TEST);
-  finish_buffer(module, request, out.depth, "the GL");
+  finish_buffer(module, request, out.depth, Version::Gl);
   return out;
 }
 

@@ -293,7 +293,7 @@ TEST(CliBuffer, RenderWritesTheBuffersPictureInsteadOfTheImage) {
                                   "--verbose", "--out", depth.string()});
   ASSERT_EQ(r.exit_code, 0) << show(r);
   EXPECT_TRUE(contains(r.out, "(buffer depth)")) << show(r);
-  EXPECT_TRUE(contains(r.out, "buffer view: depth")) << show(r);
+  EXPECT_TRUE(contains(r.out, "the CPU version: buffer view depth")) << show(r);
   const Image picture = read_png(depth);
   EXPECT_EQ(picture.width(), 64);
   // The sphere covers about a third of the image; the background stays black.

@@ -59,7 +59,10 @@ class ShadingModule final : public Module {
     };
     info_.quality_knob = "shading";
     info_.sweep_series = "tessellation";
-    info_.buffers = {depth_buffer_view()};
+    info_.buffers = {depth_buffer_view(),
+                     {"normals",
+                      "the unit world normal each pixel is lit with (05.5's normal matrix, "
+                      "interpolated) as the colour n / 2 + 1/2: x red, y green, z blue"}};
     const std::string dir = "data/scenes/05_shading/";
     info_.scenes = {dir + "sphere_point.json",        dir + "lights_all_types.json",
                     dir + "non_uniform_scale.json",   dir + "torus_specular.json",
@@ -75,6 +78,8 @@ class ShadingModule final : public Module {
     request.log.stage("cpu vertex stage: " + std::to_string(prepared.mesh.triangle_count()) +
                       " triangles; normal matrix (05.5) per object");
     render_shaded_cpu(prepared, setup, framebuffer, request.log);
+    if (request.buffer && request.buffer->wants("normals"))
+      request.buffer->keep(normals_picture_cpu(prepared, request.width, request.height));
   }
 
   void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) override {
@@ -112,9 +117,36 @@ class ShadingModule final : public Module {
                       " specular: program shading.vert + shading.frag (" + student_directory().string() +
                       "), " + std::to_string(prepared.mesh.triangle_count()) + " triangles un-indexed, " +
                       std::to_string(prepared.lights.size()) + " lights, back faces culled");
+    if (request.buffer && request.buffer->wants("normals"))
+      request.buffer->keep(normals_picture_gl(gl, prepared, width, height));
     glDisable(GL_CULL_FACE);
     glUseProgram(0);
     glViewport(0, 0, width, height);
+    target.bind();
+  }
+
+  /// The normals buffer view, GL version: the framework's normals shaders over the same vertex data,
+  /// into a target of its own (the image stays the shaded one), read back. Leaves culling on.
+  static Image normals_picture_gl(GlSession& gl, const PreparedScene& prepared, int width, int height) {
+    RenderTarget normals(RenderTargetSpec{width, height, true});
+    normals.bind();
+    glClearColor(0, 0, 0, 1);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    const PipelineViewport& vp = prepared.viewport;
+    glViewport(vp.x, vp.y, vp.width, vp.height);
+    ShaderProgram& program = gl.program("shaders/05_shading/normals.vert", "shaders/05_shading/normals.frag");
+    program.use();
+    const std::vector<VertexAttribute> attributes = {{0, 4, 0}, {1, 3, 4}, {2, 3, 7}, {3, 3, 10}, {4, 3, 13}};
+    for (const PreparedObject& part : prepared.parts) {
+      if (part.triangle_count == 0) continue;
+      glUniformMatrix4fv(program.uniform("u_model"), 1, GL_FALSE, &part.object->model[0][0]);
+      std::vector<std::uint32_t> indices(part.triangle_count * 3);
+      for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = static_cast<std::uint32_t>(i);
+      VertexBuffer buffer(gl_vertex_data(prepared, part), 16, attributes, indices);
+      buffer.draw_triangles();
+    }
+    return normals.read_color();
   }
 
   /// Per-pixel shading of the exact sphere (shading_truth.h) for scenes with one uv_sphere.

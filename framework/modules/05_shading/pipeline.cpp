@@ -206,6 +206,23 @@ void render_shaded_cpu(const PreparedScene& prepared, const ShadingSetup& setup,
             " lights, back faces culled: " + stats.describe());
 }
 
+Image normals_picture_cpu(const PreparedScene& prepared, int width, int height) {
+  Framebuffer framebuffer(width, height, true, Color(0, 0, 0, 1));
+  std::vector<software::Vertex> vertices(prepared.world_position.size());
+  for (std::size_t v = 0; v < vertices.size(); ++v) {
+    vertices[v].clip = prepared.mesh.vertices[v].position;
+    vertices[v].varyings[0] = glm::vec4(safe_normalize(prepared.world_normal[v]), 0.0f);
+  }
+  software::DrawSettings settings;
+  settings.culling = software::Culling::Back;
+  settings.varying_count = 1;
+  const software::FragmentShader shader = [](const software::Fragment& f) {
+    return opaque(safe_normalize(glm::vec3(f.varyings[0])) * 0.5f + 0.5f);
+  };
+  software::draw(vertices, prepared.mesh.indices, prepared.viewport, settings, shader, framebuffer, nullptr);
+  return std::move(framebuffer.color);
+}
+
 std::vector<float> gl_vertex_data(const PreparedScene& prepared, const PreparedObject& part) {
   std::vector<float> data;
   data.reserve(part.triangle_count * 3 * 16);

@@ -105,6 +105,11 @@ SurfacePoint surface_at(const PreparedScene& prepared, const PreparedObject& par
 void render_shaded_cpu(const PreparedScene& prepared, const ShadingSetup& setup, Framebuffer& framebuffer,
                        StageLog& log);
 
+/// The normals buffer view, CPU version: the Phong path's interpolated world normal at each pixel
+/// (05.5's normal matrix per object, made unit) as the colour n / 2 + 1/2, back faces culled and
+/// depth-tested as the image is; black where nothing was drawn.
+Image normals_picture_cpu(const PreparedScene& prepared, int width, int height);
+
 /// The GL vertex data of one part: un-indexed, 16 floats a vertex (clip 4, object position 3, object
 /// normal 3, object face normal 3, kd 3), the attributes of shading.h.
 std::vector<float> gl_vertex_data(const PreparedScene& prepared, const PreparedObject& part);
