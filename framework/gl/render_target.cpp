@@ -165,17 +165,18 @@ void RenderTarget::bind() const {
   glViewport(0, 0, spec_.width, spec_.height);
 }
 
+GLuint RenderTarget::resolved_color() const {
+  if (spec_.samples <= 1) return fbo_;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+  glBlitFramebuffer(0, 0, spec_.width, spec_.height, 0, 0, spec_.width, spec_.height, GL_COLOR_BUFFER_BIT,
+                    GL_NEAREST);
+  return resolve_fbo_;
+}
+
 Image RenderTarget::read_color() const {
   const BindingGuard guard;
-  GLuint source = fbo_;
-  if (spec_.samples > 1) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-    glBlitFramebuffer(0, 0, spec_.width, spec_.height, 0, 0, spec_.width, spec_.height, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
-    source = resolve_fbo_;
-  }
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_color());
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   std::vector<std::uint8_t> rgba(static_cast<std::size_t>(spec_.width) * spec_.height * 4);
@@ -185,15 +186,7 @@ Image RenderTarget::read_color() const {
 
 void RenderTarget::blit_color(GLuint destination, int x0, int y0, int x1, int y1) const {
   const BindingGuard guard;
-  GLuint source = fbo_;
-  if (spec_.samples > 1) {  // a multisampled source may not be scaled or mirrored: resolve first
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-    glBlitFramebuffer(0, 0, spec_.width, spec_.height, 0, 0, spec_.width, spec_.height, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
-    source = resolve_fbo_;
-  }
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_color());
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, destination);
   glBlitFramebuffer(0, 0, spec_.width, spec_.height, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);

@@ -57,6 +57,11 @@ class RenderTarget {
   GLuint framebuffer() const { return fbo_; }
 
  private:
+  /// The FBO whose colour is this target's one sample per pixel: the target's own, or (multisampled,
+  /// which may be neither read nor scaled nor mirrored) its resolve FBO after resolving into it.
+  /// Changes the framebuffer bindings; callers hold a BindingGuard.
+  GLuint resolved_color() const;
+
   RenderTargetSpec spec_;
   GLuint fbo_ = 0;
   GLuint color_ = 0;

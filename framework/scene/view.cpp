@@ -36,12 +36,13 @@ void apply_named_view(Scene& scene, const std::string& name) {
   for (const auto& [key, value] : found->items()) (*scene.camera)[key] = value;
 }
 
-void move_light(Scene& scene, const LightMove& move) {
+/// Moves one of `scene`'s lights; `parsed` are its lights as scene_lights gives them (for their types).
+void move_light(Scene& scene, const std::vector<Light>& parsed, const LightMove& move) {
   nlohmann::json& lights = *scene.lights;
-  if (move.index >= lights.size())
+  if (move.index >= parsed.size())
     throw UsageError("light " + std::to_string(move.index) + ": " + scene.file + " has " +
-                     std::to_string(lights.size()) + " light(s)");
-  const Light light = scene_lights(scene).at(move.index);
+                     std::to_string(parsed.size()) + " light(s)");
+  const Light& light = parsed[move.index];
   const bool positioned = light.type == LightType::Point || light.type == LightType::Spot;
   const bool aimed = light.type == LightType::Directional || light.type == LightType::Spot;
   const std::string which =
@@ -90,7 +91,10 @@ Scene staged_scene(const Scene& scene, const ViewOverride& view) {
     if (view.eye) (*staged.camera)["eye"] = to_json(*view.eye);
     if (view.target) (*staged.camera)["target"] = to_json(*view.target);
   }
-  for (const LightMove& move : view.lights) move_light(staged, move);
+  if (!view.lights.empty()) {
+    const std::vector<Light> parsed = scene_lights(scene);
+    for (const LightMove& move : view.lights) move_light(staged, parsed, move);
+  }
   if (moves_camera) scene_camera(staged);          // throws InputError for a camera that cannot be
   if (!view.lights.empty()) scene_lights(staged);  // and for a light that cannot be
   staged.staging = view.describe();

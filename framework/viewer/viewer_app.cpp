@@ -392,11 +392,12 @@ void ViewerApp::draw_viewport(const ViewLayout& layout) {
   // A buffer's picture has its own size (a shadow map's), so the image's grid, lines and handles do not fit
   // it.
   const bool over_image = settings_.mode != DisplayMode::Buffer;
-  for (const ImagePlacement& p : layout.panes) {
-    if (!over_image) break;
-    if (settings_.grid) draw_pixel_grid(background, p, w, h);
-    if (settings_.overlay) draw_ideal_primitives(background, p, h, session_.scene());
-    if (settings_.gizmos) draw_light_gizmos(front, p, w, h, session_, settings_.light);
+  if (over_image) {
+    for (const ImagePlacement& p : layout.panes) {
+      if (settings_.grid) draw_pixel_grid(background, p, w, h);
+      if (settings_.overlay) draw_ideal_primitives(background, p, h, session_.scene());
+      if (settings_.gizmos) draw_light_gizmos(front, p, w, h, session_, settings_.light);
+    }
   }
   if (settings_.step_through) draw_step_marker(layout);
   if (automated_) {
@@ -526,12 +527,13 @@ void ViewerApp::update_step_through(double seconds) {
     if (settings_.step >= total) settings_.step_playing = false;
   }
   const bool replay = settings_.step_through && !cpu.image.empty();
-  if (replay != shown_replay_ || cpu.generation != cpu_source_ || (replay && settings_.step != shown_step_)) {
-    shown_replay_ = replay;
-    cpu_source_ = cpu.generation;
-    shown_step_ = settings_.step;
-    ++cpu_shown_;
-  }
+  // The replay is made and uploaded only when what the CPU texture should show changed.
+  if (replay == shown_replay_ && cpu.generation == cpu_source_ && (!replay || settings_.step == shown_step_))
+    return;
+  shown_replay_ = replay;
+  cpu_source_ = cpu.generation;
+  shown_step_ = settings_.step;
+  ++cpu_shown_;
   if (replay)
     textures_->cpu.update(session_.replay(settings_.step), cpu_shown_);
   else

@@ -60,10 +60,11 @@ void ViewerSession::set_buffer(const std::string& name) {
 }
 
 void ViewerSession::set_shown(bool cpu, bool gl) {
-  const bool read_back_changes = (cpu && gl) != (show_cpu_ && show_gl_) || cpu != show_cpu_;
   show_cpu_ = cpu;
   show_gl_ = gl;
-  if (read_back_changes && gl) gl_stale_ = true;  // read back now, or stop reading back
+  // The GL image is read back exactly when the CPU one is shown beside it: render again when the last
+  // render's read-back (on_gpu: none) is not the one needed now.
+  if (gl && gl_.on_gpu == cpu) gl_stale_ = true;
 }
 
 void ViewerSession::set_record_writes(bool on) {
