@@ -3,6 +3,7 @@
 // depth test) against the GL version on llvmpipe (render_gl: upload, draw, glFinish), in one run.
 //
 //   <version>/<mesh>/<size>   version cpu | gl (Mesa's default threads) | gl1 (LP_NUM_THREADS=1)
+//   cpu_shadow_depth_pass/torus100k/<map size>: module 07's depth pass alone (07.1 render_shadow_map)
 //   meshes: torus10k, torus100k, torus1m (a torus of 10k / 100k / 1M triangles filling a 1280x720
 //   view), sphere2500 (a 2,500-triangle sphere at 800x800); sizes 640x360, 1280x720, 2560x1440.
 // Times are the module's render call only (as `gfxlab compare` reports them), not image allocation
@@ -27,10 +28,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "contracts/shadow_maps.h"
 #include "module_api/gl_session.h"
 #include "module_api/render.h"
 #include "modules/registry.h"
 #include "scene/scene.h"
+#include "scene/shapes.h"
 
 namespace gfxlab {
 namespace {
@@ -78,7 +83,26 @@ void render(benchmark::State& state, bool gl, const MeshCase* mesh, int width, i
   state.counters["pixels"] = static_cast<double>(width) * height;
 }
 
+/// Module 07's depth pass (07.1 render_shadow_map: software::draw, depth only) of the 100k-triangle
+/// torus filling a map of `size` x `size` texels, seen by an orthographic light.
+void shadow_depth_pass(benchmark::State& state, int size) {
+  const Mesh torus = make_torus(1.0f, 0.45f, 500, 100);
+  const glm::mat4 view_projection = glm::ortho(-1.5f, 1.5f, -1.5f, 1.5f, 1.0f, 5.0f) *
+                                    glm::lookAt(glm::vec3(1, 2, 2), glm::vec3(0), glm::vec3(0, 1, 0));
+  for (auto _ : state) {
+    const shadow_maps::ShadowMap map =
+        shadow_maps::render_shadow_map(torus.positions, torus.indices, view_projection, size);
+    benchmark::DoNotOptimize(map.depth.data());
+  }
+  state.counters["texels"] = static_cast<double>(size) * size;
+}
+
 void register_all(bool gl_only, const char* gl_prefix) {
+  if (!gl_only)
+    for (int size : {512, 2048})
+      benchmark::RegisterBenchmark(("cpu_shadow_depth_pass/torus100k/" + std::to_string(size)).c_str(),
+                                   shadow_depth_pass, size)
+          ->Unit(benchmark::kMillisecond);
   struct Case {
     const MeshCase* mesh;
     int width, height;

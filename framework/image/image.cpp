@@ -1,5 +1,7 @@
 #include "image/image.h"
 
+#include "image/sample_buffer.h"
+
 #include <stb_image.h>
 #include <stb_image_write.h>
 
@@ -89,20 +91,95 @@ Framebuffer::Framebuffer(int width, int height, bool with_depth, Color clear_col
   if (with_depth) depth.emplace(width, height);
 }
 
-bool Framebuffer::set_pixel(int x, int y, Color c) {
-  if (!color.contains(x, y)) {
-    if (out_of_bounds_writes_++ == 0) first_out_of_bounds_ = std::make_pair(x, y);
-    return false;
-  }
-  color.at(x, y) = c;
-  if (writes_) writes_->push_back({x, y, c});
-  return true;
+Framebuffer Framebuffer::depth_only(int width, int height) {
+  if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide)
+    throw InputError("depth buffer size " + std::to_string(width) + "x" + std::to_string(height) +
+                     " is out of range (1.." + std::to_string(kMaxImageSide) + " per side)");
+  Framebuffer framebuffer;
+  framebuffer.depth.emplace(width, height);
+  framebuffer.has_color_ = false;
+  return framebuffer;
+}
+
+bool Framebuffer::drop_write(int x, int y) {
+  const bool inside = x >= 0 && y >= 0 && x < width() && y < height();
+  if (!inside && out_of_bounds_writes_++ == 0) first_out_of_bounds_ = std::make_pair(x, y);
+  return false;
+}
+
+void WriteLog::settle_sample() {
+  if (!pending_buffer_) return;
+  const SampleBuffer& buffer = *pending_buffer_;
+  Color sum(0);
+  for (int s = 0; s < buffer.samples(); ++s) sum += buffer.at(pending_sample_.x, pending_sample_.y, s);
+  pending_sample_.color = sum / static_cast<float>(buffer.samples());
+  writes_.push_back(pending_sample_);
+  pending_buffer_ = nullptr;
+}
+
+void WriteLog::settle_depth() {
+  if (pending_depth_ && *pending_stored_ == pending_depth_->depth) writes_.push_back(*pending_depth_);
+  pending_depth_.reset();
+  pending_stored_ = nullptr;
+}
+
+void WriteLog::pixel(int x, int y, Color c) {
+  settle_sample();
+  if (pending_depth_ && pending_depth_->x == x && pending_depth_->y == y) pending_depth_.reset();  // passed
+  settle_depth();
+  writes_.push_back({x, y, c});
+}
+
+void WriteLog::depth_access(int x, int y, const float& stored) {
+  settle_sample();
+  settle_depth();
+  PixelWrite access;
+  access.x = x;
+  access.y = y;
+  access.kind = WriteKind::DepthRejected;
+  access.depth = stored;
+  pending_depth_ = access;
+  pending_stored_ = &stored;
+}
+
+void WriteLog::sample_access(const SampleBuffer& buffer, int x, int y, int s) {
+  settle_sample();
+  pending_buffer_ = &buffer;
+  pending_sample_ = PixelWrite{};
+  pending_sample_.x = x;
+  pending_sample_.y = y;
+  pending_sample_.kind = WriteKind::Sample;
+  pending_sample_.sample = s;
+}
+
+void WriteLog::flush() {
+  settle_sample();
+  settle_depth();
+}
+
+std::vector<PixelWrite> WriteLog::take() {
+  flush();
+  return std::move(writes_);
+}
+
+void Framebuffer::record_writes() {
+  log_ = std::make_shared<WriteLog>();
+  if (depth) depth->record_into(log_);
+}
+
+std::vector<PixelWrite> Framebuffer::take_writes() {
+  if (!log_) return {};
+  if (depth) depth->record_into(nullptr);
+  std::vector<PixelWrite> writes = log_->take();
+  log_.reset();
+  return writes;
 }
 
 Image replay_writes(const Image& cleared, const std::vector<PixelWrite>& writes, std::size_t count) {
   Image image = cleared;
   const std::size_t n = std::min(count, writes.size());
-  for (std::size_t i = 0; i < n; ++i) image.at(writes[i].x, writes[i].y) = writes[i].color;
+  for (std::size_t i = 0; i < n; ++i)
+    if (writes[i].kind != WriteKind::DepthRejected) image.at(writes[i].x, writes[i].y) = writes[i].color;
   return image;
 }
 

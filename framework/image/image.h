@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -78,27 +79,84 @@ enum class DepthFormat {
 /// "unorm16", "unorm24", "float32" or "reversed_float32".
 const char* depth_format_name(DepthFormat format);
 
+/// What one recorded write of a CPU render did (the viewer's step-through).
+enum class WriteKind {
+  Pixel,         ///< set_pixel: the pixel took `color`
+  Sample,        ///< sample `sample` of a sample buffer (02) was written; `color`: the pixel's samples
+                 ///< averaged just after
+  DepthRejected  ///< the depth buffer was read at the pixel and no colour followed there: the depth
+                 ///< test failed (04); `depth` is what was stored. The image is left alone.
+};
+
+/// One write of a CPU render, in the order the code made it (the viewer's step-through).
+struct PixelWrite {
+  int x = 0;
+  int y = 0;
+  Color color{0, 0, 0, 1};
+  WriteKind kind = WriteKind::Pixel;
+  int sample = -1;  ///< Sample: which sample
+  float depth = 0;  ///< DepthRejected: the stored depth that won
+};
+
+class SampleBuffer;
+
+/// The ordered record of a render's writes, shared by a recording framebuffer, its depth buffer
+/// and any sample buffer drawn for it (Framebuffer::record_writes). Reads through a non-const
+/// at() count as accesses: a sample access becomes a Sample write once its value is known (at the
+/// next event). A depth access is one fragment's depth test: passed when a set_pixel at the same
+/// pixel follows (or the stored depth changed), else DepthRejected. So a second access for the
+/// depth write, storing exactly the depth already there, reads as a rejection.
+class WriteLog {
+ public:
+  /// set_pixel landed at (x, y).
+  void pixel(int x, int y, Color c);
+  /// The depth buffer was accessed at (x, y) (`stored` is the value there, read again at the next
+  /// event: a fragment that changed it without colour was a depth-only write, not a rejection).
+  void depth_access(int x, int y, const float& stored);
+  /// Sample s of pixel (x, y) of `buffer` was accessed (its new value is read at the next event).
+  void sample_access(const SampleBuffer& buffer, int x, int y, int s);
+  /// Settles an access of `buffer` still pending (the buffer is going away).
+  void release(const SampleBuffer& buffer) {
+    if (pending_buffer_ == &buffer) settle_sample();
+  }
+  /// Turns what is still pending into writes (the sample's value now; a depth access: rejected).
+  void flush();
+  /// Flushes and moves the writes out.
+  std::vector<PixelWrite> take();
+  /// The writes so far (what is pending not included).
+  const std::vector<PixelWrite>& writes() const { return writes_; }
+
+ private:
+  void settle_sample();
+  void settle_depth();
+  std::vector<PixelWrite> writes_;
+  std::optional<PixelWrite> pending_depth_;
+  const float* pending_stored_ = nullptr;
+  const SampleBuffer* pending_buffer_ = nullptr;
+  PixelWrite pending_sample_;
+};
+
 /// A depth buffer: one float per pixel, bottom-left origin, cleared to `clear_depth` (1 = far).
 class DepthBuffer {
  public:
   DepthBuffer(int width, int height, float clear_depth = 1.0f);
   int width() const { return width_; }
   int height() const { return height_; }
-  float& at(int x, int y) { return depth_[static_cast<std::size_t>(y) * width_ + x]; }
+  float& at(int x, int y) {
+    float& stored = depth_[static_cast<std::size_t>(y) * width_ + x];
+    if (log_) log_->depth_access(x, y, stored);
+    return stored;
+  }
   float at(int x, int y) const { return depth_[static_cast<std::size_t>(y) * width_ + x]; }
   void clear(float depth);
+  /// Accesses through the non-const at() go into `log` from now on (null: no longer).
+  void record_into(std::shared_ptr<WriteLog> log) { log_ = std::move(log); }
 
  private:
   int width_;
   int height_;
   std::vector<float> depth_;
-};
-
-/// One pixel write of a CPU render, in the order the code made it (the viewer's step-through).
-struct PixelWrite {
-  int x = 0;
-  int y = 0;
-  Color color{0, 0, 0, 1};
+  std::shared_ptr<WriteLog> log_;
 };
 
 /// What a CPU render writes into: a colour image and, only when the scene needs one, a depth buffer.
@@ -110,35 +168,55 @@ class Framebuffer {
   /// A framebuffer of the given size; `with_depth` allocates a depth buffer (3D scenes only).
   Framebuffer(int width, int height, bool with_depth, Color clear_color = Color(0, 0, 0, 1));
 
-  int width() const { return color.width(); }
-  int height() const { return color.height(); }
+  /// A depth pass's framebuffer: a width x height depth buffer (cleared to 1) and no colour image,
+  /// as a GL framebuffer with only a depth attachment. set_pixel() stores nothing there.
+  static Framebuffer depth_only(int width, int height);
 
-  /// Writes pixel (x, y); a write outside the framebuffer is dropped and counted. Returns whether it landed.
-  bool set_pixel(int x, int y, Color c);
+  int width() const { return has_color_ ? color.width() : depth->width(); }
+  int height() const { return has_color_ ? color.height() : depth->height(); }
+  /// False for a depth_only() framebuffer.
+  bool has_color() const { return has_color_; }
+
+  /// Writes pixel (x, y); a write outside the framebuffer is dropped and counted. Returns whether it
+  /// landed (never in a depth_only() framebuffer). Inline: it is called once per fragment.
+  bool set_pixel(int x, int y, Color c) {
+    if (!color.contains(x, y)) return drop_write(x, y);
+    color.at(x, y) = c;
+    if (log_) log_->pixel(x, y, c);
+    return true;
+  }
 
   /// Number of writes that fell outside the framebuffer, and the first such pixel (if any).
   std::size_t out_of_bounds_writes() const { return out_of_bounds_writes_; }
   std::optional<std::pair<int, int>> first_out_of_bounds() const { return first_out_of_bounds_; }
 
-  /// From now on, records every write that lands, in order (step-through). Off unless asked for, so
-  /// the grader and the benchmarks pay one test per write.
-  void record_writes() { writes_.emplace(); }
-  /// The writes recorded since record_writes(); null when not recording.
-  const std::vector<PixelWrite>* writes() const { return writes_ ? &*writes_ : nullptr; }
-  /// Moves the recorded writes out (empty when not recording).
-  std::vector<PixelWrite> take_writes() { return writes_ ? std::move(*writes_) : std::vector<PixelWrite>(); }
+  /// From now on, records every write that lands, in order, with the depth buffer's accesses
+  /// (step-through; WriteLog). Off unless asked for, so the grader and the benchmarks pay one test
+  /// per write.
+  void record_writes();
+  /// The log while recording (a module hands it to a sample buffer it draws for this framebuffer:
+  /// SampleBuffer::record_into); null otherwise.
+  const std::shared_ptr<WriteLog>& write_log() const { return log_; }
+  /// Stops recording and moves the recorded writes out (empty when not recording).
+  std::vector<PixelWrite> take_writes();
 
   Image color;
   std::optional<DepthBuffer> depth;
 
  private:
+  Framebuffer() = default;  // depth_only()
+  /// set_pixel's rare case: a write outside the framebuffer (counted) or into one without colour.
+  bool drop_write(int x, int y);
+
+  bool has_color_ = true;
   std::size_t out_of_bounds_writes_ = 0;
   std::optional<std::pair<int, int>> first_out_of_bounds_;
-  std::optional<std::vector<PixelWrite>> writes_;
+  std::shared_ptr<WriteLog> log_;
 };
 
 /// `cleared` with the first `count` of `writes` made again, in order: a CPU render's image part way
-/// through (the step-through). `count` past the end gives every write.
+/// through (the step-through). A Sample write sets its pixel to the samples' average it recorded; a
+/// DepthRejected one changes nothing. `count` past the end gives every write.
 Image replay_writes(const Image& cleared, const std::vector<PixelWrite>& writes, std::size_t count);
 
 /// Averages each scale x scale block of `image` into one pixel, every channel (the box resolve of

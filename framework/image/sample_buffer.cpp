@@ -17,6 +17,14 @@ SampleBuffer::SampleBuffer(int width, int height, int samples, Color clear)
   samples_data_.assign(static_cast<std::size_t>(width) * height * samples, clear);
 }
 
+SampleBuffer::~SampleBuffer() {
+  if (log_) log_->release(*this);
+}
+
+void SampleBuffer::record_into(std::shared_ptr<WriteLog> log) {
+  log_ = std::move(log);
+}
+
 void SampleBuffer::throw_outside(int x, int y, int s) const {
   throw std::out_of_range("sample (" + std::to_string(x) + ", " + std::to_string(y) + ") #" +
                           std::to_string(s) + " is outside the " + std::to_string(width_) + "x" +

@@ -3,6 +3,7 @@
 // colour per pixel by a filter (module 02's box resolve).
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "image/image.h"
@@ -22,8 +23,22 @@ class SampleBuffer {
 
   /// Sample `s` of pixel (x, y). Checked: outside the buffer (or s outside [0, samples)) throws
   /// std::out_of_range naming the pixel and sample.
-  Color& at(int x, int y, int s) { return samples_data_[index(x, y, s)]; }
+  Color& at(int x, int y, int s) {
+    Color& sample = samples_data_[index(x, y, s)];
+    if (log_) log_->sample_access(*this, x, y, s);
+    return sample;
+  }
   const Color& at(int x, int y, int s) const { return samples_data_[index(x, y, s)]; }
+
+  /// Accesses through the non-const at() go into `log` from now on, as writes of the pixel's
+  /// samples' average (step-through; Framebuffer::write_log). Null: no longer.
+  void record_into(std::shared_ptr<WriteLog> log);
+  SampleBuffer(const SampleBuffer&) = default;
+  SampleBuffer(SampleBuffer&&) = default;
+  SampleBuffer& operator=(const SampleBuffer&) = default;
+  SampleBuffer& operator=(SampleBuffer&&) = default;
+  /// Settles a recorded access still pending, while this buffer can still be read.
+  ~SampleBuffer();
 
  private:
   std::size_t index(int x, int y, int s) const {
@@ -36,6 +51,7 @@ class SampleBuffer {
   int height_ = 0;
   int samples_ = 1;
   std::vector<Color> samples_data_;
+  std::shared_ptr<WriteLog> log_;
 };
 
 }  // namespace gfxlab

@@ -554,13 +554,21 @@ void ViewerApp::draw_step_marker(const ViewLayout& layout) {
     const auto [sx, sy] =
         image_to_screen(p, session_.height(), static_cast<float>(w.x), static_cast<float>(w.y + 1));
     const float size = std::max(3.0f, p.zoom);
-    list.AddRect(ImVec2(sx - 1, sy - 1), ImVec2(sx + size + 1, sy + size + 1), IM_COL32(255, 60, 200, 255), 0,
-                 0, 2);
-    std::snprintf(text, sizeof text, "write %zu of %zu: pixel (%d, %d) rgba %d %d %d %d",
-                  std::min(settings_.step, writes.size()), writes.size(), w.x, w.y,
-                  quantize_channel(w.color.r), quantize_channel(w.color.g), quantize_channel(w.color.b),
-                  quantize_channel(w.color.a));
-    if (p.zoom >= 16) list.AddText(ImVec2(sx + size + 4, sy), IM_COL32(255, 60, 200, 255), text + 6);
+    const bool rejected = w.kind == WriteKind::DepthRejected;
+    const ImU32 marker = rejected ? IM_COL32(255, 70, 40, 255) : IM_COL32(255, 60, 200, 255);
+    list.AddRect(ImVec2(sx - 1, sy - 1), ImVec2(sx + size + 1, sy + size + 1), marker, 0, 0, 2);
+    const int prefix = std::snprintf(
+        text, sizeof text, "write %zu of %zu: ", std::min(settings_.step, writes.size()), writes.size());
+    const std::size_t rest = sizeof text - static_cast<std::size_t>(prefix);
+    if (rejected)
+      std::snprintf(text + prefix, rest, "depth test failed at (%d, %d): stored depth %.6f kept", w.x, w.y,
+                    static_cast<double>(w.depth));
+    else
+      std::snprintf(text + prefix, rest, "%s (%d, %d)%s rgba %d %d %d %d",
+                    w.kind == WriteKind::Sample ? "sample of pixel" : "pixel", w.x, w.y,
+                    w.kind == WriteKind::Sample ? ", its samples' mean now" : "", quantize_channel(w.color.r),
+                    quantize_channel(w.color.g), quantize_channel(w.color.b), quantize_channel(w.color.a));
+    if (p.zoom >= 16) list.AddText(ImVec2(sx + size + 4, sy), marker, text + prefix);
   }
   const ImVec2 at(p.pane.x + 8, p.pane.y + p.pane.height - 24);
   const ImVec2 extent = ImGui::CalcTextSize(text);

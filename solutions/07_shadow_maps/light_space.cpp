@@ -42,12 +42,12 @@ ShadowMap render_shadow_map(const std::vector<glm::vec3>& world_positions,
   std::vector<software::Vertex> vertices(world_positions.size());
   for (std::size_t i = 0; i < world_positions.size(); ++i)
     vertices[i].clip = to_pipeline_clip(view_projection * glm::vec4(world_positions[i], 1.0f), viewport);
-  // Depth only: both faces, no varyings; the colour is never looked at.
+  // Depth only: both faces, no varyings, no colour buffer (so the fragment shader never runs).
   software::DrawSettings settings;
   settings.culling = software::Culling::None;
   settings.varying_count = 0;
-  Framebuffer framebuffer(size, size, true);
-  framebuffer.depth->clear(1.0f);
+  settings.color_writes = false;
+  Framebuffer framebuffer = Framebuffer::depth_only(size, size);
   software::draw(
       vertices, indices, viewport, settings, [](const software::Fragment&) { return Color(0, 0, 0, 1); },
       framebuffer);

@@ -71,6 +71,21 @@ TEST(Framebuffer, OutOfBoundsWritesAreDroppedAndTheFirstIsNamed) {
   EXPECT_EQ(fb.first_out_of_bounds()->first, 4);
 }
 
+TEST(Framebuffer, DepthOnlyHasADepthBufferAndNoColourAndStoresNoWrites) {
+  Framebuffer fb = Framebuffer::depth_only(6, 3);
+  EXPECT_FALSE(fb.has_color());
+  EXPECT_TRUE(fb.color.empty());
+  EXPECT_EQ(fb.width(), 6);
+  EXPECT_EQ(fb.height(), 3);
+  ASSERT_TRUE(fb.depth.has_value());
+  EXPECT_FLOAT_EQ(fb.depth->at(5, 2), 1.0f);
+  EXPECT_FALSE(fb.set_pixel(1, 1, Color(1)));  // inside: masked, not out of bounds
+  EXPECT_EQ(fb.out_of_bounds_writes(), 0u);
+  EXPECT_FALSE(fb.set_pixel(6, 0, Color(1)));  // outside: counted as in any framebuffer
+  EXPECT_EQ(fb.out_of_bounds_writes(), 1u);
+  EXPECT_THROW(Framebuffer::depth_only(0, 4), InputError);
+}
+
 }  // namespace
 }  // namespace gfxlab
 

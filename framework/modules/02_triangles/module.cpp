@@ -64,6 +64,10 @@ class TrianglesModule final : public Module {
     SampleBuffer buffer(request.width, request.height, samples, request.scene.background);
     request.log.buffer("cpu sample buffer RGBA32F " + std::to_string(request.width) + "x" +
                        std::to_string(request.height) + ", " + std::to_string(samples) + " per pixel");
+    if (framebuffer.write_log()) {
+      buffer.record_into(framebuffer.write_log());
+      request.log.state("cpu sample writes: recorded in order (step-through), then the resolve's pixels");
+    }
     const std::size_t count = prepared.mesh.triangle_count();
     request.log.stage("cpu triangle rasterization: " + std::to_string(count) + " triangles, " +
                       std::to_string(samples) + " sample(s) per pixel, 8 sub-pixel bits");

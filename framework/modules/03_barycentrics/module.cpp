@@ -2,6 +2,7 @@
 #include <glad/gl.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -28,6 +29,15 @@ bool is_drawn(const Image& image, int x, int y, const Color& background) {
   return false;
 }
 
+/// The barycentrics buffer view's scene: every triangle's corners coloured red, green and blue, so
+/// each pixel shows its weights (l0, l1, l2) as RGB, interpolated as the chosen mode interpolates
+/// (a clipped triangle's new corners get their weights from the clipper).
+ClipScene with_corner_colours(ClipScene scene) {
+  static constexpr std::array<Color, 3> kCorner = {Color(1, 0, 0, 1), Color(0, 1, 0, 1), Color(0, 0, 1, 1)};
+  for (std::size_t i = 0; i < scene.vertices.size(); ++i) scene.vertices[i].color = kCorner[i % 3];
+  return scene;
+}
+
 int max_viewport_dims() {
   GLint dims[2] = {0, 0};
   glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
@@ -52,6 +62,9 @@ class BarycentricsModule final : public Module {
                          "how attributes are interpolated: perspective-correct (GLSL smooth) or "
                          "linear in the window (GLSL noperspective)")};
     info_.quality_knob = "interpolation";
+    info_.buffers = {{"barycentrics",
+                      "each pixel's barycentric weights (l0, l1, l2) as red, green and blue: every "
+                      "triangle drawn again with its corners pure red, green and blue"}};
     const std::string dir = "data/scenes/03_barycentrics/";
     info_.scenes = {dir + "rgb_triangle.json", dir + "perspective_plane.json", dir + "near_clip.json",
                     dir + "torus.json", dir + "stability.json"};
@@ -72,6 +85,13 @@ class BarycentricsModule final : public Module {
                       (mode == Interpolation::Perspective ? "perspective-correct" : "screen-space") +
                       ", one sample per pixel, 8 sub-pixel bits, no depth test");
     for (const WindowTriangle& triangle : triangles) barycentrics::draw_triangle(triangle, mode, framebuffer);
+    if (request.buffer && request.buffer->wants("barycentrics")) {
+      Framebuffer weights(request.width, request.height, false, Color(0, 0, 0, 1));
+      for (const WindowTriangle& triangle :
+           barycentrics::window_triangles(with_corner_colours(scene), mode, &barycentrics::clip_polygon))
+        barycentrics::draw_triangle(triangle, mode, weights);
+      request.buffer->keep(std::move(weights.color));
+    }
   }
 
   void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) override {
@@ -94,6 +114,16 @@ class BarycentricsModule final : public Module {
                       "interpolation.frag (" +
                       qualifier + ")");
     barycentrics::draw_clip_triangles_gl(scene.vertices);
+    if (request.buffer && request.buffer->wants("barycentrics")) {
+      RenderTarget weights(RenderTargetSpec{width, height, false});
+      weights.bind();
+      glViewport(vp.x, vp.y, vp.width, vp.height);
+      glClearColor(0, 0, 0, 1);
+      glClear(GL_COLOR_BUFFER_BIT);
+      barycentrics::draw_clip_triangles_gl(with_corner_colours(scene).vertices);
+      request.buffer->keep(weights.read_color());
+      target.bind();
+    }
     glUseProgram(0);
     glBindVertexArray(0);
     glViewport(0, 0, width, height);

@@ -1,6 +1,8 @@
 #include "modules/software_pipeline/pipeline.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "geometry/fixed_point.h"
 #include "modules/03_barycentrics/pipeline.h"
@@ -67,40 +69,73 @@ Varyings interpolate_all(const RasterTriangle& r, const glm::dvec3& weights) {
   return out;
 }
 
+/// floor(a / b) and ceil(a / b) for b > 0, also for negative a (C++ division truncates towards zero).
+std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+  return a >= 0 ? a / b : -((-a + b - 1) / b);
+}
+std::int64_t ceil_div(std::int64_t a, std::int64_t b) {
+  return -floor_div(-a, b);
+}
+
+/// The pixels of one row inside all three edges: k in [first, end] counted from the box's left
+/// pixel, where `row` holds the edge values at that pixel and E_i + k per_pixel_i >= inside_from_i.
+/// Computed rather than searched, so the box's pixels outside the triangle cost nothing; the
+/// covered pixels (02.2's tie rule included) are exactly those the per-pixel edge test finds.
+std::pair<std::int64_t, std::int64_t> covered_span(const triangles::TriangleSetup& s,
+                                                   const std::array<std::int64_t, 3>& row,
+                                                   const std::array<std::int64_t, 3>& per_pixel) {
+  std::int64_t first = 0, end = s.box.x1 - s.box.x0;
+  for (int i = 0; i < 3; ++i) {
+    const std::int64_t need = s.inside_from[i] - row[i];
+    if (per_pixel[i] > 0)
+      first = std::max(first, ceil_div(need, per_pixel[i]));
+    else if (per_pixel[i] < 0)
+      end = std::min(end, floor_div(-need, -per_pixel[i]));
+    else if (need > 0)
+      end = -1;  // parallel to the row and outside it
+  }
+  return {first, end};
+}
+
 void rasterize(const RasterTriangle& r, const DrawSettings& settings, const FragmentShader& shade,
                Framebuffer& framebuffer, DrawStats& stats) {
   const triangles::TriangleSetup& s = r.setup;
   std::array<std::int64_t, 3> row = s.edge_at_box_origin, per_pixel{};
   for (int i = 0; i < 3; ++i) per_pixel[i] = kFixedOne * s.step_x[i];
+  const bool shaded = settings.color_writes && framebuffer.has_color();
   Fragment fragment;
   fragment.front_facing = r.front_facing;
   fragment.triangle = r.source;
   fragment.raster = &r;
   for (int y = s.box.y0; y <= s.box.y1; ++y) {
-    std::array<std::int64_t, 3> e = row;
-    for (int x = s.box.x0; x <= s.box.x1; ++x) {
-      if (e[0] >= s.inside_from[0] && e[1] >= s.inside_from[1] && e[2] >= s.inside_from[2]) {
-        const glm::dvec3 lambda = barycentrics::barycentric_from_edges(e, s.twice_area);  // 03.1
-        float incoming = 0;
-        bool passed = true;
-        if (settings.depth_test) {
-          const double z = lambda.x * r.depth.x + lambda.y * r.depth.y + lambda.z * r.depth.z;
-          incoming = zbuffer::quantize_depth(static_cast<float>(z), settings.depth.format);  // 04.4
-          passed =
-              zbuffer::depth_test(incoming, framebuffer.depth->at(x, y), settings.depth.compare);  // 04.1
-        }
-        if (passed) {
+    const auto [first, end] = covered_span(s, row, per_pixel);
+    std::array<std::int64_t, 3> e{};
+    for (int i = 0; i < 3; ++i) e[i] = row[i] + first * per_pixel[i];
+    for (std::int64_t k = first; k <= end; ++k) {
+      const int x = s.box.x0 + static_cast<int>(k);
+      const glm::dvec3 lambda = barycentrics::barycentric_from_edges(e, s.twice_area);  // 03.1
+      float incoming = 0;
+      float* stored = nullptr;  // one access a fragment (the step-through's WriteLog counts them)
+      bool passed = true;
+      if (settings.depth_test) {
+        const double z = lambda.x * r.depth.x + lambda.y * r.depth.y + lambda.z * r.depth.z;
+        incoming = zbuffer::quantize_depth(static_cast<float>(z), settings.depth.format);  // 04.4
+        stored = &framebuffer.depth->at(x, y);
+        passed = zbuffer::depth_test(incoming, *stored, settings.depth.compare);  // 04.1
+      }
+      if (passed) {
+        if (shaded) {
           fragment.x = x;
           fragment.y = y;
           fragment.depth = incoming;
           fragment.weights = weights_for(r, lambda);
           fragment.varyings = interpolate_all(r, fragment.weights);
           framebuffer.set_pixel(x, y, shade(fragment));
-          if (settings.depth_test && settings.depth.write) framebuffer.depth->at(x, y) = incoming;
-          ++stats.fragments;
-        } else {
-          ++stats.depth_failed;
         }
+        if (stored && settings.depth.write) *stored = incoming;
+        ++stats.fragments;
+      } else {
+        ++stats.depth_failed;
       }
       for (int i = 0; i < 3; ++i) e[i] += per_pixel[i];
     }

@@ -56,6 +56,9 @@ struct DrawSettings {
   barycentrics::Interpolation interpolation = barycentrics::Interpolation::Perspective;
   Culling culling = Culling::None;
   int varying_count = kMaxVaryings;  ///< only the first varying_count are interpolated
+  /// glColorMask: false draws depth only (a depth pass): no varyings, no fragment shader, no colour
+  /// writes. A framebuffer without colour (Framebuffer::depth_only) is drawn depth only anyway.
+  bool color_writes = true;
 };
 
 /// A window-space triangle ready for fragments: its setup (02.2) and its corners' varyings, in the
@@ -97,7 +100,7 @@ struct DrawStats {
   std::size_t dropped_non_finite = 0;  ///< a corner with a NaN or infinite coordinate or varying
   std::size_t window_triangles = 0;    ///< after clipping and fanning
   std::size_t culled = 0;
-  std::size_t fragments = 0;  ///< covered samples that passed the depth test and were shaded
+  std::size_t fragments = 0;  ///< covered samples that passed the depth test (shaded unless depth only)
   std::size_t depth_failed = 0;
   /// "12 triangles -> 14 window triangles, 2 culled, 3,400 fragments shaded, 120 failed the depth test"
   std::string describe() const;

@@ -45,6 +45,16 @@ Color colour_of(const software::Fragment& f) {
   return f.varyings[0];
 }
 
+/// The scene through the software pipeline with its colours as the one varying, as module 04 draws it.
+software::DrawStats draw_coloured(const Scene& scene, Framebuffer& framebuffer) {
+  const Prepared p = prepare(scene, framebuffer.width(), framebuffer.height());
+  software::DrawSettings settings;
+  settings.varying_count = 1;
+  software::DrawStats stats;
+  software::draw(p.vertices, p.indices, p.viewport, settings, colour_of, framebuffer, &stats);
+  return stats;
+}
+
 TEST(SoftwarePipeline, DrawsWhatModule04Draws) {
   for (const char* name : {"interpenetrating", "cyclic", "far_range"}) {
     SCOPED_TRACE(name);
@@ -54,12 +64,8 @@ TEST(SoftwarePipeline, DrawsWhatModule04Draws) {
     ParameterValues params(zbuffer->info().parameters);
     const RenderOutput reference = render_cpu(*zbuffer, scene, w, h, params);
 
-    const Prepared p = prepare(scene, w, h);
     Framebuffer framebuffer(w, h, true, scene.background);
-    software::DrawSettings settings;
-    settings.varying_count = 1;
-    software::DrawStats stats;
-    software::draw(p.vertices, p.indices, p.viewport, settings, colour_of, framebuffer, &stats);
+    const software::DrawStats stats = draw_coloured(scene, framebuffer);
     EXPECT_GT(stats.fragments, 0u);
     const ImageDiff diff = compare_images(reference.image, framebuffer.color, 1);
     EXPECT_EQ(diff.differing_pixels, 0u) << stats.describe();
@@ -77,6 +83,72 @@ std::vector<software::Vertex> two_triangles(const PipelineViewport& vp) {
   const Color red(1, 0, 0, 1), green(0, 1, 0, 1);
   return {at(2, 2, red),    at(14, 2, red),    at(2, 14, red),
           at(18, 2, green), at(18, 14, green), at(30, 2, green)};
+}
+
+// A depth pass (07's shadow map) stores exactly the depths a shaded draw stores, in a framebuffer
+// without colour, and never runs the fragment shader.
+TEST(SoftwarePipeline, DepthOnlyDrawStoresTheShadedDrawsDepthsWithoutShading) {
+  for (const char* name : {"interpenetrating", "cyclic", "far_range"}) {
+    SCOPED_TRACE(name);
+    const Scene scene = load_scene(resolve_path(std::string("data/scenes/04_zbuffer/") + name + ".json"));
+    const int w = scene.width, h = scene.height;
+    const Prepared p = prepare(scene, w, h);
+    software::DrawSettings settings;
+    settings.varying_count = 1;
+    Framebuffer shaded(w, h, true, scene.background);
+    software::DrawStats shaded_stats;
+    software::draw(p.vertices, p.indices, p.viewport, settings, colour_of, shaded, &shaded_stats);
+
+    settings.color_writes = false;
+    Framebuffer depth_only = Framebuffer::depth_only(w, h);
+    ASSERT_FALSE(depth_only.has_color());
+    EXPECT_EQ(depth_only.width(), w);
+    EXPECT_EQ(depth_only.height(), h);
+    std::size_t shader_calls = 0;
+    software::DrawStats depth_stats;
+    software::draw(
+        p.vertices, p.indices, p.viewport, settings,
+        [&](const software::Fragment& f) {
+          ++shader_calls;
+          return colour_of(f);
+        },
+        depth_only, &depth_stats);
+    EXPECT_EQ(shader_calls, 0u);
+    EXPECT_EQ(depth_stats.fragments, shaded_stats.fragments);
+    EXPECT_EQ(depth_stats.depth_failed, shaded_stats.depth_failed);
+    std::size_t differing = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) differing += depth_only.depth->at(x, y) != shaded.depth->at(x, y) ? 1 : 0;
+    EXPECT_EQ(differing, 0u);
+    EXPECT_GT(depth_stats.fragments, 0u);
+  }
+}
+
+// The step-through's z-test rejections (WriteLog): module 04's CPU version recorded gives one
+// DepthRejected write for every fragment the software pipeline's own depth test fails on the same
+// scene, and the replay of every write is still the image.
+TEST(SoftwarePipeline, Module04sRecordedDepthRejectionsAreTheFragmentsThatFailTheDepthTest) {
+  for (const char* name : {"interpenetrating", "cyclic"}) {
+    SCOPED_TRACE(name);
+    const Scene scene = load_scene(resolve_path(std::string("data/scenes/04_zbuffer/") + name + ".json"));
+    const int w = scene.width, h = scene.height;
+    const std::unique_ptr<Module> zbuffer = find_module("04");
+    ParameterValues params(zbuffer->info().parameters);
+    const RenderOutput recorded = render_cpu(*zbuffer, scene, w, h, params, nullptr, true);
+    std::size_t rejected = 0, pixels = 0;
+    for (const PixelWrite& write : recorded.writes) {
+      rejected += write.kind == WriteKind::DepthRejected ? 1 : 0;
+      pixels += write.kind == WriteKind::Pixel ? 1 : 0;
+    }
+    Framebuffer framebuffer(w, h, true, scene.background);
+    const software::DrawStats stats = draw_coloured(scene, framebuffer);
+    EXPECT_GT(rejected, 0u);
+    EXPECT_EQ(rejected, stats.depth_failed);
+    EXPECT_EQ(pixels, stats.fragments);
+    const Image replayed =
+        replay_writes(Image(w, h, scene.background), recorded.writes, recorded.writes.size());
+    EXPECT_EQ(compare_images(replayed, recorded.image, 1).differing_pixels, 0u);
+  }
 }
 
 TEST(SoftwarePipeline, CullsByWindingAndReportsFacing) {
