@@ -41,9 +41,18 @@ fs::path resolve_user_path(const fs::path& path) {
 std::string read_text_file(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) {  // not a regular file (a pipe): read it as a stream
+    std::ostringstream text;
+    text << in.rdbuf();
+    return std::move(text).str();
+  }
+  // One read into a string of the file's size (a 40 MB OBJ: no regrowing, no second copy).
+  std::string text(static_cast<std::size_t>(size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return text;
 }
 
 fs::path current_executable() {

@@ -19,6 +19,12 @@ std::string size_text(int width, int height) {
 void log_needs(const Scene& scene, StageLog& log) {
   log.state("scene needs: " + scene.needs().describe());
   if (!scene.staging.empty()) log.state("camera and lights moved: " + scene.staging);
+  if (!scene.needs().depth) return;
+  for (const SceneObject& object : *cached_scene_objects(scene)) {
+    if (!object.obj_material.empty())
+      log.state("scene " + object.name + ": OBJ material " + object.obj_material);
+    if (!object.normals_computed.empty()) log.stage("scene " + object.name + ": " + object.normals_computed);
+  }
 }
 
 /// Whether the module stores depth reversed (near 1) for this request: its declared depth format.

@@ -119,8 +119,9 @@ const char* uv_projection_name(UvProjection projection) {
   return "?";
 }
 
-Material parse_material(const nlohmann::json& material, const std::string& file, const std::string& path) {
-  Material m;
+Material parse_material(const nlohmann::json& material, const std::string& file, const std::string& path,
+                        const Material& base) {
+  Material m = base;
   if (material.is_null()) return m;
   const JsonNode node(material, file, path);
   node.check_keys({"ambient", "specular", "shininess", "texture", "uv_projection", "uv_scale", "environment",

@@ -10,6 +10,7 @@
 //  - A spot is fully on inside `inner_degrees` from its axis, off outside `outer_degrees`, and goes
 //    smoothly between (smoothstep of the cosines, as the notes).
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -60,14 +61,18 @@ struct Material {
   glm::vec3 specular{0, 0, 0};  ///< ks
   float shininess = 32;         ///< the Phong / Blinn-Phong exponent, >= 0
   std::string texture;          ///< a name from the scene's `textures`, or empty for none
+  std::filesystem::path
+      texture_file;  ///< an OBJ material's map_Kd image (module 06), when `texture` is empty
   UvProjection uv_projection = UvProjection::Mesh;
   glm::vec2 uv_scale{1, 1};  ///< texture coordinates are multiplied by this (tiling)
   std::string environment;   ///< a cube map name from `textures`, or empty (module 06.6)
   float reflectivity = 0;    ///< in [0, 1]: how much of the environment is mixed in
 };
 
-/// Parses one object's `material` (a JSON object; null gives the defaults). `file` and `path` name
-/// it in messages. Throws InputError for unknown keys and bad values.
-Material parse_material(const nlohmann::json& material, const std::string& file, const std::string& path);
+/// Parses one object's `material` (a JSON object; null gives `base`) over `base` (the defaults, or
+/// what an OBJ's .mtl says): each key given replaces base's value. `file` and `path` name it in
+/// messages. Throws InputError for unknown keys and bad values.
+Material parse_material(const nlohmann::json& material, const std::string& file, const std::string& path,
+                        const Material& base = {});
 
 }  // namespace gfxlab

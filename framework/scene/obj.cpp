@@ -5,12 +5,13 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <functional>
 #include <limits>
 #include <map>
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include <tiny_obj_loader.h>
@@ -29,9 +30,10 @@ namespace fs = std::filesystem;
 // most a warning that names the file's last line. So before handing the text to tinyobjloader we check
 // the statements it would accept silently, line by line: v / vt / vn coordinates and f corners.
 
-// The words of one OBJ statement (comments are already cut off).
-std::vector<std::string_view> words_of(std::string_view line) {
-  std::vector<std::string_view> words;
+// The words of one OBJ statement (comments are already cut off), into `words` (cleared first: one
+// vector serves every line of a big file).
+void words_of(std::string_view line, std::vector<std::string_view>& words) {
+  words.clear();
   std::size_t i = 0;
   while (i < line.size()) {
     while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
@@ -40,18 +42,18 @@ std::vector<std::string_view> words_of(std::string_view line) {
     while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
     words.push_back(line.substr(start, i - start));
   }
-  return words;
 }
 
 // Calls visit(line_number, words) for every non-empty statement of the file.
-void for_each_statement(std::string_view text,
-                        const std::function<void(int, const std::vector<std::string_view>&)>& visit) {
+template <class Visit>
+void for_each_statement(std::string_view text, Visit visit) {
   int line_number = 0;
   std::size_t start = 0;
+  std::vector<std::string_view> words;
   while (start <= text.size()) {
     const std::size_t end = std::min(text.find('\n', start), text.size());
     ++line_number;
-    const std::vector<std::string_view> words = words_of(text.substr(start, end - start));
+    words_of(text.substr(start, end - start), words);
     if (!words.empty()) visit(line_number, words);
     start = end + 1;
   }
@@ -191,16 +193,23 @@ long long check_obj_text(std::string_view text, const std::string& file) {
 
 // The text with every '#' comment cut off its line (lines stay where they are). tinyobjloader skips only
 // whole-line comments and would read "f 1 2 3 # note" as a fourth, invalid corner.
-std::string without_comments(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  bool in_comment = false;
-  for (char c : text) {
-    if (c == '\n') in_comment = false;
-    if (c == '#') in_comment = true;
-    if (!in_comment) out.push_back(c);
+std::string without_comments(std::string text) {
+  std::size_t out = text.find('#');
+  if (out == std::string::npos) return text;
+  for (std::size_t in = out; in < text.size();) {
+    if (text[in] == '#') {
+      in = std::min(text.find('\n', in), text.size());  // drop the comment, keep its newline
+      continue;
+    }
+    const std::size_t next = std::min(text.find('#', in), text.size());
+    std::copy(text.begin() + static_cast<std::ptrdiff_t>(in),
+              text.begin() + static_cast<std::ptrdiff_t>(next),
+              text.begin() + static_cast<std::ptrdiff_t>(out));  // moves left: a forward copy is safe
+    out += next - in;
+    in = next;
   }
-  return out;
+  text.resize(out);
+  return text;
 }
 
 // tinyobjloader's warnings about geometry mean a broken mesh; those about materials (which gfxlab does not
@@ -231,18 +240,38 @@ int checked_index(int index, std::size_t count, const char* what, const std::str
   return index;
 }
 
+struct CornerHash {
+  std::size_t operator()(const std::array<int, 3>& k) const {
+    std::uint64_t h = 1469598103934665603ull;
+    for (int i : k) h = (h ^ static_cast<std::uint32_t>(i)) * 1099511628211ull;
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+
 // One vertex per distinct (position, uv, normal) triple that a face corner names.
+/// deindex's material filter: every face, whatever its material.
+constexpr int kEveryMaterial = -2;
+
 Mesh deindex(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::shape_t>& shapes,
-             const std::string& file) {
+             const std::string& file, int material = kEveryMaterial) {
   const std::size_t position_count = attrib.vertices.size() / 3;
   const std::size_t uv_count = attrib.texcoords.size() / 2;
   const std::size_t normal_count = attrib.normals.size() / 3;
 
   Mesh mesh;
-  std::map<std::array<int, 3>, std::uint32_t> vertex_of_corner;
+  std::size_t corners = 0;
+  for (const tinyobj::shape_t& shape : shapes) corners += shape.mesh.indices.size();
+  mesh.indices.reserve(corners);
+  // One vertex per distinct corner: by its position alone when the file has no uvs and normals (a
+  // table), else by the triple (a hash map).
+  constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> vertex_of_position;
+  std::unordered_map<std::array<int, 3>, std::uint32_t, CornerHash> vertex_of_corner;
   bool first = true, with_uvs = false, with_normals = false;
   for (const tinyobj::shape_t& shape : shapes) {
-    for (const tinyobj::index_t& corner : shape.mesh.indices) {
+    for (std::size_t c = 0; c < shape.mesh.indices.size(); ++c) {
+      const tinyobj::index_t& corner = shape.mesh.indices[c];
+      if (material != kEveryMaterial && shape.mesh.material_ids[c / 3] != material) continue;
       if (first) {
         with_uvs = corner.texcoord_index >= 0;
         with_normals = corner.normal_index >= 0;
@@ -257,9 +286,17 @@ Mesh deindex(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::shape_t
           checked_index(corner.vertex_index, position_count, "vertex", file),
           with_uvs ? checked_index(corner.texcoord_index, uv_count, "uv", file) : -1,
           with_normals ? checked_index(corner.normal_index, normal_count, "normal", file) : -1};
-      auto [it, is_new] =
-          vertex_of_corner.try_emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
-      if (is_new) {
+      const auto next = static_cast<std::uint32_t>(mesh.positions.size());
+      std::uint32_t vertex = next;
+      if (!with_uvs && !with_normals) {
+        if (vertex_of_position.empty()) vertex_of_position.assign(position_count, kNone);
+        std::uint32_t& slot = vertex_of_position[static_cast<std::size_t>(key[0])];
+        if (slot == kNone) slot = next;
+        vertex = slot;
+      } else {
+        vertex = vertex_of_corner.try_emplace(key, next).first->second;
+      }
+      if (vertex == next) {
         if (mesh.positions.size() >= std::numeric_limits<std::uint32_t>::max()) {
           throw InputError(file + ": too many vertices for 32-bit indices");
         }
@@ -279,7 +316,7 @@ Mesh deindex(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::shape_t
                                     static_cast<float>(attrib.normals[3 * n + 2]));
         }
       }
-      mesh.indices.push_back(it->second);
+      mesh.indices.push_back(vertex);
     }
   }
   return mesh;
@@ -287,32 +324,171 @@ Mesh deindex(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::shape_t
 
 }  // namespace
 
-Mesh load_obj(const std::filesystem::path& path) {
+namespace {
+
+/// An OBJ as tinyobjloader parsed it (after gfxlab's own checks), with its mtllib and usemtl lines.
+struct ParsedObj {
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
+  std::vector<std::pair<int, std::string>> mtllibs;  ///< (line, file name as written)
+  std::vector<std::pair<int, std::string>> usemtls;  ///< (line, material name)
+};
+
+/// The rest of a statement after its keyword, trimmed (a file or material name may hold spaces).
+std::string rest_of(std::string_view line, std::string_view keyword) {
+  std::string_view rest = line.substr(line.find(keyword) + keyword.size());
+  while (!rest.empty() && (rest.front() == ' ' || rest.front() == '\t')) rest.remove_prefix(1);
+  while (!rest.empty() && (rest.back() == ' ' || rest.back() == '\t' || rest.back() == '\r'))
+    rest.remove_suffix(1);
+  return std::string(rest);
+}
+
+/// The mtllib and usemtl statements of the text, with their lines.
+void material_statements(std::string_view text, ParsedObj& out) {
+  std::size_t start = 0;
+  for (int line = 1; start <= text.size(); ++line) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::string_view statement = text.substr(start, end - start);
+    std::vector<std::string_view> words;
+    if (statement.find("mtl") != std::string_view::npos) {
+      words_of(statement, words);
+      if (words.size() >= 2 && words[0] == "mtllib")
+        out.mtllibs.emplace_back(line, rest_of(statement, "mtllib"));
+      if (words.size() >= 2 && words[0] == "usemtl")
+        out.usemtls.emplace_back(line, rest_of(statement, "usemtl"));
+    }
+    start = end + 1;
+  }
+}
+
+ParsedObj parse_obj(const fs::path& path, bool with_materials) {
   const std::string file = path.string();
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(file + ": OBJ file not found");
   if (!fs::is_regular_file(path, ec)) throw InputError(file + ": not a regular file");
-  const std::string text = without_comments(read_text_file(path));
-
+  std::string text = without_comments(read_text_file(path));
   if (check_obj_text(text, file) == 0) throw InputError(file + ": no faces (an OBJ mesh needs f lines)");
 
-  tinyobj::attrib_t attrib;
-  std::vector<tinyobj::shape_t> shapes;
-  std::vector<tinyobj::material_t> materials;
+  ParsedObj out;
+  const fs::path folder = path.parent_path();
+  if (with_materials) {
+    material_statements(text, out);
+    for (const auto& [line, name] : out.mtllibs)
+      if (!fs::is_regular_file(folder / name, ec))
+        throw InputError(file + ":" + std::to_string(line) + ": mtllib " + name +
+                         ": no such file (looked for " + (folder / name).string() + ")");
+  }
   std::string warnings, errors;
-  std::istringstream stream(text);
-  const bool ok =
-      tinyobj::LoadObj(&attrib, &shapes, &materials, &warnings, &errors, &stream,
-                       /*readMatFn=*/nullptr, /*triangulate=*/true, /*default_vcols_fallback=*/false);
+  std::istringstream stream(std::move(text));  // (C++20: the text is moved in, not copied)
+  tinyobj::MaterialFileReader reader(folder.empty() ? std::string("./") : folder.string() + "/");
+  const bool ok = tinyobj::LoadObj(&out.attrib, &out.shapes, &out.materials, &warnings, &errors, &stream,
+                                   with_materials ? &reader : nullptr, /*triangulate=*/true,
+                                   /*default_vcols_fallback=*/false);
   if (!ok || !errors.empty()) {
     throw InputError(file + ": tinyobjloader: " + (errors.empty() ? "cannot parse" : trimmed(errors)));
   }
   check_warnings(warnings, file);
+  return out;
+}
 
-  Mesh mesh = deindex(attrib, shapes, file);
+/// Which of an .mtl file's materials give Ks and Ns (tinyobjloader fills in defaults without saying).
+void mark_given(const fs::path& mtl, std::vector<ObjMaterial>& materials) {
+  std::string current;
+  for_each_statement(read_text_file(mtl), [&](int, const std::vector<std::string_view>& words) {
+    if (words[0] == "newmtl" && words.size() >= 2) current = std::string(words[1]);
+    for (ObjMaterial& m : materials) {
+      if (m.name != current) continue;
+      if (words[0] == "Ks") m.has_ks = true;
+      if (words[0] == "Ns") m.has_ns = true;
+    }
+  });
+}
+
+/// The used material `id` as gfxlab reads it, its texture looked for beside each mtllib file.
+ObjMaterial obj_material(const ParsedObj& obj, int id, const fs::path& path, int used_line) {
+  const tinyobj::material_t& m = obj.materials[static_cast<std::size_t>(id)];
+  ObjMaterial out;
+  out.name = m.name;
+  out.kd = {m.diffuse[0], m.diffuse[1], m.diffuse[2]};
+  out.ks = {m.specular[0], m.specular[1], m.specular[2]};
+  out.ns = m.shininess;
+  out.used_at = path.string() + ":" + std::to_string(used_line);
+  if (!m.diffuse_texname.empty()) {
+    std::vector<std::string> looked;
+    for (const auto& [line, mtl] : obj.mtllibs) {
+      const fs::path candidate = (path.parent_path() / mtl).parent_path() / m.diffuse_texname;
+      looked.push_back(candidate.string());
+      std::error_code ec;
+      if (out.map_kd.empty() && fs::is_regular_file(candidate, ec)) out.map_kd = candidate;
+    }
+    if (out.map_kd.empty()) {
+      std::string where;
+      for (const std::string& l : looked) where += (where.empty() ? "" : ", ") + l;
+      throw InputError(out.used_at + ": usemtl " + m.name + ": its map_Kd " + m.diffuse_texname +
+                       " is not found (looked for " + where + ")");
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+Mesh load_obj(const std::filesystem::path& path) {
+  const ParsedObj obj = parse_obj(path, false);
+  const std::string file = path.string();
+  Mesh mesh = deindex(obj.attrib, obj.shapes, file);
   if (mesh.indices.empty()) throw InputError(file + ": no faces left after triangulation (all degenerate)");
   validate_mesh(mesh, file);
   return mesh;
+}
+
+std::vector<ObjPart> load_obj_parts(const std::filesystem::path& path) {
+  const ParsedObj obj = parse_obj(path, true);
+  const std::string file = path.string();
+  std::map<std::string, int> id_of;
+  for (std::size_t i = 0; i < obj.materials.size(); ++i)
+    id_of.emplace(obj.materials[i].name, static_cast<int>(i));
+  std::map<int, int> first_use;  // material id -> its first usemtl line
+  for (const auto& [line, name] : obj.usemtls) {
+    const auto it = id_of.find(name);
+    if (it == id_of.end()) {
+      std::string known;
+      for (const auto& [n, id] : id_of) known += (known.empty() ? "" : ", ") + n;
+      throw InputError(file + ":" + std::to_string(line) + ": usemtl " + name + ": no mtllib defines it" +
+                       (known.empty() ? std::string(" (none is loaded)") : " (defined: " + known + ")"));
+    }
+    first_use.emplace(it->second, line);
+  }
+
+  std::vector<ObjMaterial> materials;
+  std::vector<int> order;  // material ids in the order of first use (-1: faces before any usemtl)
+  for (const tinyobj::shape_t& shape : obj.shapes)
+    for (int id : shape.mesh.material_ids)
+      if (std::find(order.begin(), order.end(), id) == order.end()) order.push_back(id);
+  std::vector<ObjPart> parts;
+  for (int id : order) {
+    ObjPart part;
+    part.mesh = deindex(obj.attrib, obj.shapes, file, id);
+    if (part.mesh.indices.empty()) continue;
+    validate_mesh(part.mesh, file);
+    if (id >= 0) part.material = obj_material(obj, id, path, first_use.count(id) ? first_use.at(id) : 0);
+    parts.push_back(std::move(part));
+  }
+  if (parts.empty()) throw InputError(file + ": no faces left after triangulation (all degenerate)");
+  for (const auto& [line, mtl] : obj.mtllibs) {
+    std::vector<ObjMaterial> used;
+    for (const ObjPart& part : parts)
+      if (part.material) used.push_back(*part.material);
+    mark_given(path.parent_path() / mtl, used);
+    for (ObjPart& part : parts)
+      for (const ObjMaterial& u : used)
+        if (part.material && part.material->name == u.name) {
+          part.material->has_ks = part.material->has_ks || u.has_ks;
+          part.material->has_ns = part.material->has_ns || u.has_ns;
+        }
+  }
+  return parts;
 }
 
 }  // namespace gfxlab

@@ -3,12 +3,14 @@
 #include <cmath>
 #include <deque>
 #include <mutex>
+#include <optional>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/errors.h"
 #include "core/paths.h"
 #include "scene/json_reader.h"
+#include "scene/normals.h"
 #include "scene/obj.h"
 #include "scene/shapes.h"
 
@@ -45,13 +47,7 @@ Mesh inline_mesh(const JsonNode& node) {
   return mesh;
 }
 
-Mesh object_mesh(const JsonNode& node, const Scene& scene) {
-  if (node.has("mesh")) {
-    const std::filesystem::path relative = node["mesh"].string();
-    std::filesystem::path path = std::filesystem::path(scene.file).parent_path() / relative;
-    if (!std::filesystem::exists(path)) path = resolve_path(relative);
-    return load_obj(path);
-  }
+Mesh shape_mesh(const JsonNode& node) {
   const std::string shape = node["shape"].string();
   try {
     if (shape == "plane") return make_plane(number_or(node, "size", 2), integer_or(node, "subdivisions", 1));
@@ -72,17 +68,69 @@ Mesh object_mesh(const JsonNode& node, const Scene& scene) {
                      "\" (known: plane, cube, uv_sphere, icosphere, torus, triangles)");
 }
 
-/// Per-vertex colours: `color` (one for all), `colors` (one per vertex) or `color_by` ("position": the
-/// object-space position mapped from the bounding box to [0, 1]^3; "normal": n / 2 + 1/2; "uv": (u, v, 0.5)).
-std::vector<Color> object_colors(const JsonNode& node, const Mesh& mesh) {
+/// The object's meshes: a shape's one, or an OBJ's faces split by the material they use
+/// (obj.h load_obj_parts; one part when it has no materials).
+std::vector<ObjPart> object_parts(const JsonNode& node, const Scene& scene) {
+  if (!node.has("mesh")) return {ObjPart{shape_mesh(node), std::nullopt}};
+  const std::filesystem::path relative = node["mesh"].string();
+  std::filesystem::path path = std::filesystem::path(scene.file).parent_path() / relative;
+  if (!std::filesystem::exists(path)) path = resolve_path(relative);
+  return load_obj_parts(path);
+}
+
+/// What an OBJ material gives a scene material: Ks, Ns and map_Kd where the .mtl has them (Kd is the
+/// vertex colour). Ns must be >= 0.
+Material material_of(const std::optional<ObjMaterial>& obj) {
+  Material m;
+  if (!obj) return m;
+  if (obj->has_ks) m.specular = glm::max(obj->ks, glm::vec3(0));
+  if (obj->has_ns) {
+    if (!(obj->ns >= 0)) throw InputError(obj->used_at + ": usemtl " + obj->name + ": Ns must be >= 0");
+    m.shininess = obj->ns;
+  }
+  m.texture_file = obj->map_kd;
+  return m;
+}
+
+/// The object's normals: `normals` "file" (the default: the mesh's own) or "computed"
+/// (scene/normals.h, angle-weighted), with `crease_degrees` in (0, 180] for computed ones. A mesh
+/// without normals gets computed ones when the scene needs normals (it is lit) or `color_by` is
+/// "normal"; otherwise it is left without. Returns what was computed, if anything.
+std::optional<NormalReport> object_normals(const JsonNode& node, const Scene& scene, Mesh& mesh) {
+  const std::string mode = node.has("normals") ? node["normals"].string() : "file";
+  if (mode != "file" && mode != "computed") node["normals"].fail("expected \"file\" or \"computed\"");
+  const bool coloured_by_normal = node.has("color_by") && node["color_by"].string() == "normal";
+  const bool wanted = scene.needs().normals || coloured_by_normal || mode == "computed";
+  const bool compute = mode == "computed" || (!mesh.has_normals() && wanted);
+  NormalOptions options;
+  if (node.has("crease_degrees")) {
+    const JsonNode crease = node["crease_degrees"];
+    if (mesh.has_normals() && mode != "computed")
+      crease.fail(
+          "the mesh has normals of its own: add \"normals\": \"computed\" to compute them with a crease");
+    options.crease_degrees = crease.number();
+    if (!(options.crease_degrees > 0 && options.crease_degrees <= 180))
+      crease.fail("expected an angle in degrees in (0, 180]");
+  }
+  if (!compute) return std::nullopt;
+  return compute_normals(mesh, options);
+}
+
+/// Per-vertex colours: `color` (one for all), `colors` (one per vertex of the file; vertices added at
+/// creases, `copy_of`, take their original's) or `color_by` ("position": the object-space position
+/// mapped from the bounding box to [0, 1]^3; "normal": n / 2 + 1/2; "uv": (u, v, 0.5)).
+std::vector<Color> object_colors(const JsonNode& node, const Mesh& mesh,
+                                 const std::vector<std::uint32_t>& copy_of) {
   const std::size_t n = mesh.positions.size();
   if (node.has("colors")) {
     const JsonNode list = node["colors"];
-    if (list.array_size() != n)
-      list.fail("expected one colour per vertex (" + std::to_string(n) + "), got " +
+    const std::size_t given = n - copy_of.size();
+    if (list.array_size() != given)
+      list.fail("expected one colour per vertex (" + std::to_string(given) + "), got " +
                 std::to_string(list.array_size()));
     std::vector<Color> colors;
-    for (std::size_t i = 0; i < n; ++i) colors.push_back(list.at(i).color());
+    for (std::size_t i = 0; i < given; ++i) colors.push_back(list.at(i).color());
+    for (std::uint32_t original : copy_of) colors.push_back(colors[original]);
     return colors;
   }
   if (node.has("color_by")) {
@@ -132,20 +180,34 @@ std::vector<SceneObject> scene_objects(const Scene& scene) {
   const JsonNode list(scene.objects, scene.file, "objects");
   for (std::size_t i = 0; i < list.array_size(); ++i) {
     const JsonNode node = list.at(i);
-    node.check_keys({"name",           "shape",          "mesh",         "size",           "radius",
-                     "slices",         "stacks",         "subdivisions", "major_radius",   "minor_radius",
-                     "major_segments", "minor_segments", "positions",    "indices",        "color",
-                     "colors",         "color_by",       "translate",    "rotate_degrees", "scale",
-                     "material"});
-    SceneObject object;
-    object.name = node.has("name") ? node["name"].string() : "objects[" + std::to_string(i) + "]";
-    object.mesh = object_mesh(node, scene);
-    validate_mesh(object.mesh, scene.file + ": " + node.path());
-    object.colors = object_colors(node, object.mesh);
-    object.model = object_model(node);
-    if (node.has("material"))
-      object.material = parse_material(node["material"].value(), scene.file, node.path() + ".material");
-    objects.push_back(std::move(object));
+    node.check_keys({"name",           "shape",          "mesh",          "size",           "radius",
+                     "slices",         "stacks",         "subdivisions",  "major_radius",   "minor_radius",
+                     "major_segments", "minor_segments", "positions",     "indices",        "color",
+                     "colors",         "color_by",       "translate",     "rotate_degrees", "scale",
+                     "material",       "normals",        "crease_degrees"});
+    std::vector<ObjPart> parts = object_parts(node, scene);
+    const std::string name = node.has("name") ? node["name"].string() : "objects[" + std::to_string(i) + "]";
+    const bool scene_colours = node.has("color") || node.has("colors") || node.has("color_by");
+    if (parts.size() > 1 && node.has("colors"))
+      node["colors"].fail("one colour per vertex does not fit an OBJ with " + std::to_string(parts.size()) +
+                          " materials (its faces are split by material): use color or color_by");
+    for (ObjPart& part : parts) {
+      SceneObject object;
+      object.name = parts.size() == 1 ? name : name + "/" + (part.material ? part.material->name : "(none)");
+      object.mesh = std::move(part.mesh);
+      validate_mesh(object.mesh, scene.file + ": " + node.path());
+      const std::optional<NormalReport> normals = object_normals(node, scene, object.mesh);
+      if (normals) object.normals_computed = normals->describe();
+      const std::vector<std::uint32_t> no_copies;
+      object.colors = part.material && !scene_colours
+                          ? std::vector<Color>(object.mesh.positions.size(), Color(part.material->kd, 1.0f))
+                          : object_colors(node, object.mesh, normals ? normals->copy_of : no_copies);
+      object.model = object_model(node);
+      object.material = parse_material(node.has("material") ? node["material"].value() : nlohmann::json(),
+                                       scene.file, node.path() + ".material", material_of(part.material));
+      if (part.material) object.obj_material = part.material->name + " (" + part.material->used_at + ")";
+      objects.push_back(std::move(object));
+    }
   }
   return objects;
 }

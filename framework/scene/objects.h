@@ -16,13 +16,18 @@
 
 namespace gfxlab {
 
-/// One object of a scene: a mesh in object space, one colour per vertex, and its model matrix.
+/// One object of a scene: a mesh in object space, one colour per vertex, and its model matrix. An
+/// OBJ whose faces use several materials (usemtl) gives one object per material, named
+/// "NAME/MATERIAL", each with Kd as its colour and Ks, Ns and map_Kd in its material unless the
+/// scene's own keys (`color`, `color_by`, `material`) say otherwise.
 struct SceneObject {
-  std::string name;           ///< from the file, or "objects[i]"
-  Mesh mesh;                  ///< validated
-  std::vector<Color> colors;  ///< one per mesh vertex
-  glm::mat4 model{1.0f};      ///< object -> world: translate * rotate (X, then Y, then Z) * scale
-  Material material;          ///< `material` (modules 05-07); defaults when absent
+  std::string name;              ///< from the file, or "objects[i]"
+  Mesh mesh;                     ///< validated
+  std::vector<Color> colors;     ///< one per mesh vertex
+  glm::mat4 model{1.0f};         ///< object -> world: translate * rotate (X, then Y, then Z) * scale
+  Material material;             ///< `material` (modules 05-07); defaults when absent
+  std::string normals_computed;  ///< empty: the mesh's own normals (or none); else what was computed
+  std::string obj_material;      ///< the OBJ material its faces use ("skin (head.obj:12)"), or empty
 };
 
 /// Parses the scene's `objects`. Throws InputError naming the scene file, the JSON path and the bad

@@ -34,7 +34,7 @@ Scene line_scene() {
 
 /// A 3D scene: one (empty) object, so it needs a depth buffer.
 Scene object_scene() {
-  return parse_scene(json::parse(R"({"size": [8, 6], "objects": [{}]})"), "object.json");
+  return parse_scene(json::parse(R"({"size": [8, 6], "objects": [{"shape": "cube"}]})"), "object.json");
 }
 
 std::string log_text(const StageLog& log) {

@@ -79,9 +79,22 @@ PreparedScene prepare_texturing(const Scene& scene, int width, int height, Stage
   out.view_projection = camera.exact_view_projection(static_cast<double>(aspect));
   out.scene_objects = cached_scene_objects(scene);
   out.textures = scene_textures(scene);
+  // An OBJ material's map_Kd: a 2D texture named by its file, read once (stb_image: PNG, TGA, JPEG).
+  for (const SceneObject& object : *out.scene_objects) {
+    const std::string file = object.material.texture_file.string();
+    if (object.material.texture.empty() && !file.empty() && !out.textures.find(file)) {
+      SceneTexture texture;
+      texture.name = file;
+      texture.image = read_png(object.material.texture_file);
+      out.textures.entries.push_back(std::move(texture));
+      log.state("texture " + file + ": the map_Kd of OBJ material " + object.obj_material);
+    }
+  }
   for (const SceneObject& object : *out.scene_objects) {
     PreparedObject prepared = prepare_object(object, view_projection, out.viewport, out.dropped);
-    prepared.texture = material_texture(out, scene, object, object.material.texture, false);
+    const std::string& texture =
+        object.material.texture.empty() ? object.material.texture_file.string() : object.material.texture;
+    prepared.texture = material_texture(out, scene, object, texture, false);
     prepared.environment = material_texture(out, scene, object, object.material.environment, true);
     out.objects.push_back(std::move(prepared));
   }

@@ -1,12 +1,16 @@
 // Module 08: the `animation` section, the analytic motions and the parameters (see keyframing_scene.h).
 #include "modules/08_keyframing/scene.h"
 
+#include "modules/08_keyframing/bvh.h"
+
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 #include <glm/geometric.hpp>
 
 #include "core/errors.h"
+#include "core/paths.h"
 #include "scene/json_reader.h"
 
 namespace gfxlab::keyframing {
@@ -263,11 +267,53 @@ bool motion_rotates(const Motion& motion) {
   return motion.kind == Motion::Kind::SpinningTop;
 }
 
+namespace {
+
+/// `"animation": {"bvh": FILE or {"generated": "walk", "frames": N}, "mesh": OBJECT, "scale": S}`:
+/// the motion capture's joints as nodes, each drawn with the object named `mesh`, lengths times S.
+Animation bvh_scene_animation(const JsonNode& root, const Scene& scene,
+                              const std::vector<SceneObject>& objects) {
+  root.check_keys({"bvh", "mesh", "scale"});
+  const JsonNode source = root["bvh"];
+  BvhClip clip;
+  std::string file;
+  if (source.value().is_object()) {
+    source.check_keys({"generated", "frames"});
+    if (source["generated"].string() != "walk") source["generated"].fail("expected \"walk\"");
+    const int frames = source.has("frames") ? source["frames"].integer(1, static_cast<int>(kMaxKeys)) : 32;
+    file = scene.file + ": the generated walk";
+    clip = parse_bvh(walk_bvh(frames), file);
+  } else {
+    const std::filesystem::path relative = source.string();
+    std::filesystem::path path = std::filesystem::path(scene.file).parent_path() / relative;
+    if (!std::filesystem::exists(path)) path = resolve_path(relative);
+    file = path.string();
+    clip = load_bvh(file);
+  }
+  if (clip.frames.size() > static_cast<std::size_t>(kMaxKeys))
+    source.fail(std::to_string(clip.frames.size()) + " frames, a track takes at most " +
+                std::to_string(kMaxKeys));
+  int mesh = -1;
+  const std::string name = root["mesh"].string();
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    if (objects[i].name == name) mesh = static_cast<int>(i);
+  if (mesh < 0) root["mesh"].fail("the scene has no object named \"" + name + "\"");
+  const double scale = root.has("scale") ? root["scale"].number() : 1.0;
+  if (!(scale > 0) || scale > 1e6) root["scale"].fail("expected a scale > 0");
+  return bvh_animation(clip, mesh, scale, file);
+}
+
+}  // namespace
+
 SceneAnimation parse_animation(const Scene& scene, const std::vector<SceneObject>& objects,
                                int keys_per_second) {
   SceneAnimation out;
   if (scene.animation->is_null()) return out;
   const JsonNode root(scene.animation, scene.file, "animation");
+  if (root.has("bvh")) {
+    out.animation = bvh_scene_animation(root, scene, objects);
+    return out;
+  }
   root.check_keys({"duration", "nodes", "tracks", "motions"});
   Animation& animation = out.animation;
   if (root.has("duration")) {

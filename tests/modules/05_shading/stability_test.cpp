@@ -1,6 +1,6 @@
-// Module 05 stability suite: zero-length and NaN normals, a singular model matrix, a point light on
-// the surface (d -> 0), lights behind the surface, shininess 0, 1 and 1e4, lights bright enough to
-// overflow, back faces, too many lights. No crash, no NaN pixel, no write outside, the stated rule.
+// Module 05 stability suite: zero-length and NaN normals, a mesh without normals, a singular model matrix, a
+// point light on the surface (d -> 0), lights behind the surface, shininess 0, 1 and 1e4, lights bright
+// enough to overflow, back faces, too many lights. No crash, no NaN pixel, no write outside, the stated rule.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -112,8 +112,10 @@ TEST(ShadingStability, BackFacesAreCulled) {
   EXPECT_GT(lit(render(upright, "phong").cpu.image), 500u);  // the test can fail: the front face is drawn
 }
 
-TEST(ShadingStability, ZeroNormalsAndSingularModelAreAmbientOnly) {
-  // Inline triangles have no normals; a plane scaled by 0 in y has a singular model matrix.
+TEST(ShadingStability, ASingularModelIsAmbientOnlyAndAMeshWithoutNormalsIsLit) {
+  // A plane scaled by 0 in y has a singular model matrix: its normals are zero, so ambient only.
+  // Inline triangles have no normals: they are computed at load (scene/normals.h) and lit as the
+  // face normal lights them, in every mode: 0.5 ka + kd = (1.2 -> 1, 0.6, 0.3).
   const std::string lights =
       R"([{"type": "ambient", "intensity": 0.5}, {"type": "directional", "direction": [0, -1, 0], "intensity": 1}])";
   const Scene no_normals = inline_scene(
@@ -121,26 +123,26 @@ TEST(ShadingStability, ZeroNormalsAndSingularModelAreAmbientOnly) {
       R"([{"shape": "triangles", "positions": [[-1, 0, -1], [-1, 0, 1], [1, 0, 1]], "color": [0.8, 0.4, 0.2]}])");
   const Scene singular = inline_scene(
       lights, R"([{"shape": "plane", "size": 2, "color": [0.8, 0.4, 0.2], "scale": [1, 0, 1]}])");
-  for (const Scene* scene : {&no_normals, &singular})
-    for (const char* mode : {"gouraud", "phong"}) {
+  for (const char* mode : {"flat", "gouraud", "phong"}) {
+    std::size_t ambient_only = 0, lit_by_the_light = 0;
+    for (const Scene* scene : {&no_normals, &singular}) {
       const Both out = render(*scene, mode);
-      std::size_t ambient_only = 0;
       for (const Image* image : {&out.cpu.image, &out.gl.image})
         for (const Color& c : image->pixels()) {
           ASSERT_TRUE(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b));
-          if (quantize_channel(c.r) == quantize_channel(0.4f) &&
+          if (scene == &singular && quantize_channel(c.r) == quantize_channel(0.4f) &&
               quantize_channel(c.g) == quantize_channel(0.2f))
             ++ambient_only;
+          if (scene == &no_normals && quantize_channel(c.r) == 255 &&
+              quantize_channel(c.g) == quantize_channel(0.6f))
+            ++lit_by_the_light;
         }
+    }
+    if (std::string(mode) != "flat") {
       EXPECT_GT(ambient_only, 500u) << mode;
     }
-  // Flat mode uses the face normal: the triangle is lit by the directional light too,
-  // 0.5 ka + kd = (1.2 -> 1, 0.6, 0.3).
-  std::size_t lit_flat = 0;
-  const Both flat = render(no_normals, "flat");
-  for (const Color& c : flat.cpu.image.pixels())
-    if (quantize_channel(c.r) == 255 && quantize_channel(c.g) == quantize_channel(0.6f)) ++lit_flat;
-  EXPECT_GT(lit_flat, 500u);
+    EXPECT_GT(lit_by_the_light, 1000u) << mode << ": both versions, lit";
+  }
 }
 
 TEST(ShadingStability, PointLightOnTheSurfaceAndLightsBehind) {
