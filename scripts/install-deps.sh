@@ -14,6 +14,7 @@ packages=(
   libstb-dev            # stb_image / stb_image_write
   python3-glad          # glad 2: generates the GL loader at configure time
   libtinyobjloader-dev  # OBJ meshes
+  libtinygltf-dev       # glTF 2.0 meshes
   nlohmann-json3-dev    # scene files
   libcli11-dev          # command line
   libgtest-dev libgmock-dev  # tests

@@ -21,8 +21,8 @@ void log_needs(const Scene& scene, StageLog& log) {
   if (!scene.staging.empty()) log.state("camera and lights moved: " + scene.staging);
   if (!scene.needs().depth) return;
   for (const SceneObject& object : *cached_scene_objects(scene)) {
-    if (!object.obj_material.empty())
-      log.state("scene " + object.name + ": OBJ material " + object.obj_material);
+    if (!object.file_material.empty())
+      log.state("scene " + object.name + ": material " + object.file_material);
     if (!object.normals_computed.empty()) log.stage("scene " + object.name + ": " + object.normals_computed);
   }
 }

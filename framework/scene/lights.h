@@ -56,13 +56,13 @@ const char* uv_projection_name(UvProjection projection);
 /// An object's surface for the lit and textured modules. The diffuse colour kd is the object's
 /// vertex colour (`color`, `colors`, `color_by`); the material adds the rest.
 struct Material {
-  bool has_ambient = false;     ///< when false, ka = kd (the vertex colour)
-  glm::vec3 ambient{0, 0, 0};   ///< ka, when has_ambient
-  glm::vec3 specular{0, 0, 0};  ///< ks
-  float shininess = 32;         ///< the Phong / Blinn-Phong exponent, >= 0
-  std::string texture;          ///< a name from the scene's `textures`, or empty for none
-  std::filesystem::path
-      texture_file;  ///< an OBJ material's map_Kd image (module 06), when `texture` is empty
+  bool has_ambient = false;            ///< when false, ka = kd (the vertex colour)
+  glm::vec3 ambient{0, 0, 0};          ///< ka, when has_ambient
+  glm::vec3 specular{0, 0, 0};         ///< ks
+  float shininess = 32;                ///< the Phong / Blinn-Phong exponent, >= 0
+  std::string texture;                 ///< a name from the scene's `textures`, or empty for none
+  std::filesystem::path texture_file;  ///< a mesh file material's base colour texture (map_Kd) for module 06,
+                                       ///< when `texture` is empty
   UvProjection uv_projection = UvProjection::Mesh;
   glm::vec2 uv_scale{1, 1};  ///< texture coordinates are multiplied by this (tiling)
   std::string environment;   ///< a cube map name from `textures`, or empty (module 06.6)

@@ -393,11 +393,11 @@ ParsedObj parse_obj(const fs::path& path, bool with_materials) {
 }
 
 /// Which of an .mtl file's materials give Ks and Ns (tinyobjloader fills in defaults without saying).
-void mark_given(const fs::path& mtl, std::vector<ObjMaterial>& materials) {
+void mark_given(const fs::path& mtl, std::vector<MeshFileMaterial>& materials) {
   std::string current;
   for_each_statement(read_text_file(mtl), [&](int, const std::vector<std::string_view>& words) {
     if (words[0] == "newmtl" && words.size() >= 2) current = std::string(words[1]);
-    for (ObjMaterial& m : materials) {
+    for (MeshFileMaterial& m : materials) {
       if (m.name != current) continue;
       if (words[0] == "Ks") m.has_ks = true;
       if (words[0] == "Ns") m.has_ns = true;
@@ -406,9 +406,9 @@ void mark_given(const fs::path& mtl, std::vector<ObjMaterial>& materials) {
 }
 
 /// The used material `id` as gfxlab reads it, its texture looked for beside each mtllib file.
-ObjMaterial obj_material(const ParsedObj& obj, int id, const fs::path& path, int used_line) {
+MeshFileMaterial file_material(const ParsedObj& obj, int id, const fs::path& path, int used_line) {
   const tinyobj::material_t& m = obj.materials[static_cast<std::size_t>(id)];
-  ObjMaterial out;
+  MeshFileMaterial out;
   out.name = m.name;
   out.kd = {m.diffuse[0], m.diffuse[1], m.diffuse[2]};
   out.ks = {m.specular[0], m.specular[1], m.specular[2]};
@@ -443,7 +443,7 @@ Mesh load_obj(const std::filesystem::path& path) {
   return mesh;
 }
 
-std::vector<ObjPart> load_obj_parts(const std::filesystem::path& path) {
+std::vector<MeshFilePart> load_obj_parts(const std::filesystem::path& path) {
   const ParsedObj obj = parse_obj(path, true);
   const std::string file = path.string();
   std::map<std::string, int> id_of;
@@ -461,28 +461,28 @@ std::vector<ObjPart> load_obj_parts(const std::filesystem::path& path) {
     first_use.emplace(it->second, line);
   }
 
-  std::vector<ObjMaterial> materials;
+  std::vector<MeshFileMaterial> materials;
   std::vector<int> order;  // material ids in the order of first use (-1: faces before any usemtl)
   for (const tinyobj::shape_t& shape : obj.shapes)
     for (int id : shape.mesh.material_ids)
       if (std::find(order.begin(), order.end(), id) == order.end()) order.push_back(id);
-  std::vector<ObjPart> parts;
+  std::vector<MeshFilePart> parts;
   for (int id : order) {
-    ObjPart part;
+    MeshFilePart part;
     part.mesh = deindex(obj.attrib, obj.shapes, file, id);
     if (part.mesh.indices.empty()) continue;
     validate_mesh(part.mesh, file);
-    if (id >= 0) part.material = obj_material(obj, id, path, first_use.count(id) ? first_use.at(id) : 0);
+    if (id >= 0) part.material = file_material(obj, id, path, first_use.count(id) ? first_use.at(id) : 0);
     parts.push_back(std::move(part));
   }
   if (parts.empty()) throw InputError(file + ": no faces left after triangulation (all degenerate)");
   for (const auto& [line, mtl] : obj.mtllibs) {
-    std::vector<ObjMaterial> used;
-    for (const ObjPart& part : parts)
+    std::vector<MeshFileMaterial> used;
+    for (const MeshFilePart& part : parts)
       if (part.material) used.push_back(*part.material);
     mark_given(path.parent_path() / mtl, used);
-    for (ObjPart& part : parts)
-      for (const ObjMaterial& u : used)
+    for (MeshFilePart& part : parts)
+      for (const MeshFileMaterial& u : used)
         if (part.material && part.material->name == u.name) {
           part.material->has_ks = part.material->has_ks || u.has_ks;
           part.material->has_ns = part.material->has_ns || u.has_ns;

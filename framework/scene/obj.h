@@ -9,25 +9,9 @@
 #include <glm/vec3.hpp>
 
 #include "scene/mesh.h"
+#include "scene/mesh_file.h"
 
 namespace gfxlab {
-
-/// What gfxlab reads of one material of an OBJ's .mtl file (`mtllib` / `usemtl`).
-struct ObjMaterial {
-  std::string name;
-  glm::vec3 kd{1, 1, 1};                ///< Kd, the diffuse colour (default white)
-  glm::vec3 ks{0, 0, 0};                ///< Ks, the specular colour (default black)
-  float ns = 32;                        ///< Ns, the specular exponent (default 32, as a scene's material)
-  bool has_ks = false, has_ns = false;  ///< the .mtl gave Ks / Ns
-  std::filesystem::path map_kd;         ///< map_Kd resolved against the .mtl's folder; empty: none
-  std::string used_at;                  ///< "head.obj:12": the first usemtl line naming it (for messages)
-};
-
-/// The faces of an OBJ that use one material (or none: `material` empty), as one triangle mesh.
-struct ObjPart {
-  Mesh mesh;
-  std::optional<ObjMaterial> material;
-};
 
 /// Loads an OBJ file split by material: one part for each material its faces use (in the order of
 /// first use), plus one for faces before any usemtl. Each part's mesh is built as load_obj builds the
@@ -36,7 +20,7 @@ struct ObjPart {
 /// Besides load_obj's errors, throws InputError naming the OBJ line when an mtllib file is missing, a
 /// usemtl names a material no mtllib defines, or a used material's map_Kd texture file is missing
 /// (with the .mtl that names it and where it was looked for).
-std::vector<ObjPart> load_obj_parts(const std::filesystem::path& path);
+std::vector<MeshFilePart> load_obj_parts(const std::filesystem::path& path);
 
 /// Loads the faces of an OBJ file as one triangle mesh.
 ///

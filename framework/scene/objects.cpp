@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "core/paths.h"
+#include "scene/gltf.h"
 #include "scene/json_reader.h"
 #include "scene/normals.h"
 #include "scene/obj.h"
@@ -68,19 +69,19 @@ Mesh shape_mesh(const JsonNode& node) {
                      "\" (known: plane, cube, uv_sphere, icosphere, torus, triangles)");
 }
 
-/// The object's meshes: a shape's one, or an OBJ's faces split by the material they use
-/// (obj.h load_obj_parts; one part when it has no materials).
-std::vector<ObjPart> object_parts(const JsonNode& node, const Scene& scene) {
-  if (!node.has("mesh")) return {ObjPart{shape_mesh(node), std::nullopt}};
+/// The object's meshes: a shape's one, or a mesh file's faces split by the material they use (an OBJ:
+/// obj.h load_obj_parts, one part when it has no materials; a glTF: gltf.h, one part a primitive).
+std::vector<MeshFilePart> object_parts(const JsonNode& node, const Scene& scene) {
+  if (!node.has("mesh")) return {MeshFilePart{shape_mesh(node), std::nullopt}};
   const std::filesystem::path relative = node["mesh"].string();
   std::filesystem::path path = std::filesystem::path(scene.file).parent_path() / relative;
   if (!std::filesystem::exists(path)) path = resolve_path(relative);
-  return load_obj_parts(path);
+  return is_gltf_path(path) ? load_gltf_parts(path) : load_obj_parts(path);
 }
 
-/// What an OBJ material gives a scene material: Ks, Ns and map_Kd where the .mtl has them (Kd is the
+/// What a mesh file's material gives a scene material: Ks, Ns and map_Kd where the file has them (Kd is the
 /// vertex colour). Ns must be >= 0.
-Material material_of(const std::optional<ObjMaterial>& obj) {
+Material material_of(const std::optional<MeshFileMaterial>& obj) {
   Material m;
   if (!obj) return m;
   if (obj->has_ks) m.specular = glm::max(obj->ks, glm::vec3(0));
@@ -185,15 +186,17 @@ std::vector<SceneObject> scene_objects(const Scene& scene) {
                      "major_segments", "minor_segments", "positions",     "indices",        "color",
                      "colors",         "color_by",       "translate",     "rotate_degrees", "scale",
                      "material",       "normals",        "crease_degrees"});
-    std::vector<ObjPart> parts = object_parts(node, scene);
+    std::vector<MeshFilePart> parts = object_parts(node, scene);
     const std::string name = node.has("name") ? node["name"].string() : "objects[" + std::to_string(i) + "]";
     const bool scene_colours = node.has("color") || node.has("colors") || node.has("color_by");
     if (parts.size() > 1 && node.has("colors"))
       node["colors"].fail("one colour per vertex does not fit an OBJ with " + std::to_string(parts.size()) +
                           " materials (its faces are split by material): use color or color_by");
-    for (ObjPart& part : parts) {
+    for (MeshFilePart& part : parts) {
       SceneObject object;
-      object.name = parts.size() == 1 ? name : name + "/" + (part.material ? part.material->name : "(none)");
+      object.name = parts.size() == 1 ? name : name + "/" + part_name(part);
+      for (const SceneObject& earlier : objects)  // two glTF primitives with one material: number them
+        if (earlier.name == object.name) object.name.append(1, '#').append(std::to_string(objects.size()));
       object.mesh = std::move(part.mesh);
       validate_mesh(object.mesh, scene.file + ": " + node.path());
       const std::optional<NormalReport> normals = object_normals(node, scene, object.mesh);
@@ -205,7 +208,7 @@ std::vector<SceneObject> scene_objects(const Scene& scene) {
       object.model = object_model(node);
       object.material = parse_material(node.has("material") ? node["material"].value() : nlohmann::json(),
                                        scene.file, node.path() + ".material", material_of(part.material));
-      if (part.material) object.obj_material = part.material->name + " (" + part.material->used_at + ")";
+      if (part.material) object.file_material = part.material->name + " (" + part.material->used_at + ")";
       objects.push_back(std::move(object));
     }
   }

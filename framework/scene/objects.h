@@ -27,7 +27,7 @@ struct SceneObject {
   glm::mat4 model{1.0f};         ///< object -> world: translate * rotate (X, then Y, then Z) * scale
   Material material;             ///< `material` (modules 05-07); defaults when absent
   std::string normals_computed;  ///< empty: the mesh's own normals (or none); else what was computed
-  std::string obj_material;      ///< the OBJ material its faces use ("skin (head.obj:12)"), or empty
+  std::string file_material;     ///< the mesh file's material its faces use ("skin (head.obj:12)"), or empty
 };
 
 /// Parses the scene's `objects`. Throws InputError naming the scene file, the JSON path and the bad

@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
 fs::path folder() {
-  const fs::path dir = fs::path(testing::test_tmp()) / "obj_materials";
+  const fs::path dir = fs::path(testing::test_tmp()) / "file_materials";
   fs::create_directories(dir);
   return dir;
 }
@@ -79,12 +79,12 @@ std::string parts_error(const fs::path& path) {
   return "no error";
 }
 
-TEST(ObjMaterials, EachMaterialIsAPartWithItsKdKsNsAndTexture) {
+TEST(MeshFileMaterials, EachMaterialIsAPartWithItsKdKsNsAndTexture) {
   write_fixture();
-  const std::vector<ObjPart> parts = load_obj_parts(folder() / "two.obj");
+  const std::vector<MeshFilePart> parts = load_obj_parts(folder() / "two.obj");
   ASSERT_EQ(parts.size(), 2u);
   ASSERT_TRUE(parts[0].material && parts[1].material);
-  const ObjMaterial& red = *parts[0].material;
+  const MeshFileMaterial& red = *parts[0].material;
   EXPECT_EQ(red.name, "shiny_red");
   EXPECT_EQ(red.kd, glm::vec3(0.8f, 0.1f, 0.1f));
   EXPECT_TRUE(red.has_ks && red.has_ns);
@@ -92,17 +92,17 @@ TEST(ObjMaterials, EachMaterialIsAPartWithItsKdKsNsAndTexture) {
   EXPECT_FLOAT_EQ(red.ns, 64.0f);
   EXPECT_TRUE(red.map_kd.empty());
   EXPECT_THAT(red.used_at, HasSubstr("two.obj:12"));
-  const ObjMaterial& textured = *parts[1].material;
+  const MeshFileMaterial& textured = *parts[1].material;
   EXPECT_FALSE(textured.has_ks || textured.has_ns);
   EXPECT_EQ(textured.map_kd, folder() / "checker.tga");
-  for (const ObjPart& part : parts) {
+  for (const MeshFilePart& part : parts) {
     EXPECT_EQ(part.mesh.triangle_count(), 2u) << "one quad each, triangulated";
     EXPECT_TRUE(part.mesh.has_uvs());
   }
   EXPECT_EQ(load_obj(folder() / "two.obj").triangle_count(), 4u) << "load_obj: the whole file, as before";
 }
 
-TEST(ObjMaterials, AMissingMtlOrTextureOrAnUndefinedMaterialNamesTheObjLine) {
+TEST(MeshFileMaterials, AMissingMtlOrTextureOrAnUndefinedMaterialNamesTheObjLine) {
   write_fixture();
   std::string text = kObj;
   write("no_mtl.obj", std::string(text).replace(0, 14, "mtllib gone.mtl"));
@@ -123,7 +123,7 @@ Scene scene_with(const std::string& object) {
                      (folder() / "scene.json").string());
 }
 
-TEST(ObjMaterials, BecomeObjectsWithThoseColoursAndMaterialsThatTheSceneOverrides) {
+TEST(MeshFileMaterials, BecomeObjectsWithThoseColoursAndMaterialsThatTheSceneOverrides) {
   write_fixture();
   const std::vector<SceneObject> objects =
       scene_objects(scene_with(R"({"mesh": "two.obj", "name": "quads"})"));

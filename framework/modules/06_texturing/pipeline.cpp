@@ -79,7 +79,8 @@ PreparedScene prepare_texturing(const Scene& scene, int width, int height, Stage
   out.view_projection = camera.exact_view_projection(static_cast<double>(aspect));
   out.scene_objects = cached_scene_objects(scene);
   out.textures = scene_textures(scene);
-  // An OBJ material's map_Kd: a 2D texture named by its file, read once (stb_image: PNG, TGA, JPEG).
+  // A mesh file material's base colour texture (an OBJ's map_Kd, a glTF's baseColorTexture): a 2D texture
+  // named by its file, read once (stb_image: PNG, TGA, JPEG).
   for (const SceneObject& object : *out.scene_objects) {
     const std::string file = object.material.texture_file.string();
     if (object.material.texture.empty() && !file.empty() && !out.textures.find(file)) {
@@ -87,7 +88,7 @@ PreparedScene prepare_texturing(const Scene& scene, int width, int height, Stage
       texture.name = file;
       texture.image = read_png(object.material.texture_file);
       out.textures.entries.push_back(std::move(texture));
-      log.state("texture " + file + ": the map_Kd of OBJ material " + object.obj_material);
+      log.state("texture " + file + ": the base colour texture (map_Kd) of material " + object.file_material);
     }
   }
   for (const SceneObject& object : *out.scene_objects) {

@@ -45,8 +45,8 @@ void write_tga(const fs::path& path, int size, std::uint8_t r, std::uint8_t g, s
     out << static_cast<char>(b) << static_cast<char>(g) << static_cast<char>(r);
 }
 
-TEST(TexturingObjMaterial, MapKdTexturesItsFacesAndKdColoursTheOthersInBothVersions) {
-  const fs::path dir = fs::path(testing::test_tmp()) / "obj_material_06";
+TEST(TexturingMeshFileMaterial, MapKdTexturesItsFacesAndKdColoursTheOthersInBothVersions) {
+  const fs::path dir = fs::path(testing::test_tmp()) / "file_material_06";
   fs::create_directories(dir);
   write_tga(dir / "green.tga", 8, 51, 204, 102);  // (0.2, 0.8, 0.4)
   std::ofstream(dir / "quads.mtl")
@@ -71,7 +71,7 @@ TEST(TexturingObjMaterial, MapKdTexturesItsFacesAndKdColoursTheOthersInBothVersi
     EXPECT_EQ(quantize_channel(right.b), 102);
     EXPECT_EQ(quantize_channel(left.r), quantize_channel(0.8f)) << "Kd, no texture";
     EXPECT_EQ(quantize_channel(left.g), quantize_channel(0.2f));
-    EXPECT_TRUE(out->log.mentions("the map_Kd of OBJ material skin")) << "--verbose names the texture";
+    EXPECT_TRUE(out->log.mentions("(map_Kd) of material skin")) << "--verbose names the texture";
   }
 }
 

@@ -1,0 +1,291 @@
+#include "scene/gltf.h"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <cstring>
+#include <string>
+
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/errors.h"
+
+namespace gfxlab {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Reads one file's elements, naming the file and the element in every error.
+class GltfReader {
+ public:
+  GltfReader(const tinygltf::Model& model, std::string file) : model_(model), file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& element, const std::string& message) const {
+    throw InputError(file_ + ": " + element + ": " + message);
+  }
+
+  /// Accessor `index`'s elements as `components` floats each (FLOAT only), for attribute `what`.
+  std::vector<float> floats(int index, int components, const std::string& what) const {
+    const tinygltf::Accessor& a = accessor(index, what);
+    const int type = components == 2 ? TINYGLTF_TYPE_VEC2 : TINYGLTF_TYPE_VEC3;
+    if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.type != type || a.normalized)
+      fail(name(index), what + " must be " + (components == 2 ? "VEC2" : "VEC3") + " of FLOAT");
+    const auto [data, stride] = elements(a, index, static_cast<std::size_t>(components) * 4);
+    std::vector<float> out(a.count * static_cast<std::size_t>(components));
+    for (std::size_t i = 0; i < a.count; ++i)
+      std::memcpy(&out[i * static_cast<std::size_t>(components)], data + i * stride,
+                  static_cast<std::size_t>(components) * 4);
+    for (float v : out)
+      if (!std::isfinite(v)) fail(name(index), what + " has a value that is not a finite number");
+    return out;
+  }
+
+  /// Accessor `index`'s indices (SCALAR, unsigned byte, short or int).
+  std::vector<std::uint32_t> indices(int index) const {
+    const tinygltf::Accessor& a = accessor(index, "indices");
+    std::size_t size = 0;
+    switch (a.componentType) {
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        size = 1;
+        break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        size = 2;
+        break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+        size = 4;
+        break;
+      default:
+        fail(name(index), "indices must be unsigned byte, short or int");
+    }
+    if (a.type != TINYGLTF_TYPE_SCALAR) fail(name(index), "indices must be SCALAR");
+    const auto [data, stride] = elements(a, index, size);
+    std::vector<std::uint32_t> out(a.count);
+    for (std::size_t i = 0; i < a.count; ++i) {
+      const unsigned char* p = data + i * stride;
+      std::uint32_t v = 0;
+      if (size == 1) v = p[0];
+      if (size == 2) v = static_cast<std::uint32_t>(p[0] | (p[1] << 8));
+      if (size == 4) std::memcpy(&v, p, 4);
+      out[i] = v;
+    }
+    return out;
+  }
+
+  static std::string name(int accessor) { return "accessors[" + std::to_string(accessor) + "]"; }
+
+ private:
+  const tinygltf::Accessor& accessor(int index, const std::string& what) const {
+    if (index < 0 || static_cast<std::size_t>(index) >= model_.accessors.size())
+      fail(what, "names accessor " + std::to_string(index) + ", the file has " +
+                     std::to_string(model_.accessors.size()));
+    const tinygltf::Accessor& a = model_.accessors[static_cast<std::size_t>(index)];
+    if (a.sparse.isSparse) fail(name(index), "sparse accessors are not supported");
+    return a;
+  }
+
+  /// The first element's bytes and the stride between elements, all checked to lie in the buffer.
+  std::pair<const unsigned char*, std::size_t> elements(const tinygltf::Accessor& a, int index,
+                                                        std::size_t element_size) const {
+    if (a.bufferView < 0 || static_cast<std::size_t>(a.bufferView) >= model_.bufferViews.size())
+      fail(name(index), "names buffer view " + std::to_string(a.bufferView) + ", the file has " +
+                            std::to_string(model_.bufferViews.size()));
+    const tinygltf::BufferView& view = model_.bufferViews[static_cast<std::size_t>(a.bufferView)];
+    const std::string view_name = "bufferViews[" + std::to_string(a.bufferView) + "]";
+    if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model_.buffers.size())
+      fail(view_name, "names buffer " + std::to_string(view.buffer) + ", the file has " +
+                          std::to_string(model_.buffers.size()));
+    const std::vector<unsigned char>& buffer = model_.buffers[static_cast<std::size_t>(view.buffer)].data;
+    const std::size_t stride = view.byteStride > 0 ? view.byteStride : element_size;
+    const std::size_t start = view.byteOffset + a.byteOffset;
+    const std::size_t end = a.count == 0 ? start : start + stride * (a.count - 1) + element_size;
+    if (end > view.byteOffset + view.byteLength || view.byteOffset + view.byteLength > buffer.size())
+      fail(name(index), std::to_string(a.count) + " elements reach byte " + std::to_string(end) +
+                            ", past the end of " + view_name + " or its buffer (" +
+                            std::to_string(buffer.size()) + " bytes)");
+    return {buffer.data() + start, stride};
+  }
+
+  const tinygltf::Model& model_;
+  std::string file_;
+};
+
+glm::dmat4 local_matrix(const tinygltf::Node& node) {
+  if (node.matrix.size() == 16) return glm::make_mat4(node.matrix.data());  // column-major, as glTF
+  glm::dmat4 m(1.0);
+  if (node.translation.size() == 3)
+    m = glm::translate(m, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
+  if (node.rotation.size() == 4)
+    m *= glm::mat4_cast(glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]));
+  if (node.scale.size() == 3) m = glm::scale(m, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
+  return m;
+}
+
+/// The primitive's material as a mesh file material (base colour factor and texture file).
+std::optional<MeshFileMaterial> primitive_material(const tinygltf::Model& model, int index,
+                                                   const fs::path& path, const GltfReader& reader) {
+  if (index < 0) return std::nullopt;
+  const std::string element = "materials[" + std::to_string(index) + "]";
+  if (static_cast<std::size_t>(index) >= model.materials.size())
+    reader.fail("a primitive",
+                "names " + element + ", the file has " + std::to_string(model.materials.size()));
+  const tinygltf::Material& m = model.materials[static_cast<std::size_t>(index)];
+  MeshFileMaterial out;
+  out.name = m.name.empty() ? element : m.name;
+  out.used_at = path.string() + ": " + element;
+  const std::vector<double>& f = m.pbrMetallicRoughness.baseColorFactor;
+  if (f.size() >= 3)
+    out.kd = glm::vec3(static_cast<float>(f[0]), static_cast<float>(f[1]), static_cast<float>(f[2]));
+  const int texture = m.pbrMetallicRoughness.baseColorTexture.index;
+  if (texture >= 0) {
+    if (static_cast<std::size_t>(texture) >= model.textures.size())
+      reader.fail(element, "names textures[" + std::to_string(texture) + "], the file has " +
+                               std::to_string(model.textures.size()));
+    const int source = model.textures[static_cast<std::size_t>(texture)].source;
+    if (source < 0 || static_cast<std::size_t>(source) >= model.images.size())
+      reader.fail("textures[" + std::to_string(texture) + "]", "names image " + std::to_string(source));
+    const tinygltf::Image& image = model.images[static_cast<std::size_t>(source)];
+    const std::string image_name = "images[" + std::to_string(source) + "]";
+    if (image.bufferView >= 0 || image.uri.rfind("data:", 0) == 0)
+      reader.fail(image_name,
+                  "an embedded image (buffer view or data URI) is not supported: refer to a PNG, "
+                  "TGA or JPEG file beside the glTF");
+    out.map_kd = path.parent_path() / image.uri;
+    std::error_code ec;
+    if (!fs::is_regular_file(out.map_kd, ec)) reader.fail(image_name, "no such file " + out.map_kd.string());
+  }
+  return out;
+}
+
+/// One primitive as a part: its triangles in world space.
+MeshFilePart primitive_part(const tinygltf::Model& model, const tinygltf::Primitive& p,
+                            const glm::dmat4& world, const std::string& element, const fs::path& path,
+                            const GltfReader& reader) {
+  if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES)
+    reader.fail(element, "mode " + std::to_string(p.mode) + " is not supported (triangles only, mode 4)");
+  const auto attribute = [&](const char* key) {
+    const auto it = p.attributes.find(key);
+    return it == p.attributes.end() ? -1 : it->second;
+  };
+  if (attribute("POSITION") < 0) reader.fail(element, "has no POSITION");
+  MeshFilePart part;
+  Mesh& mesh = part.mesh;
+  const std::vector<float> positions = reader.floats(attribute("POSITION"), 3, element + " POSITION");
+  const std::size_t n = positions.size() / 3;
+  const glm::dmat3 normal_matrix = glm::inverseTranspose(glm::dmat3(world));
+  for (std::size_t i = 0; i < n; ++i)
+    mesh.positions.push_back(
+        glm::vec3(world * glm::dvec4(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2], 1)));
+  if (attribute("NORMAL") >= 0) {
+    const std::vector<float> normals = reader.floats(attribute("NORMAL"), 3, element + " NORMAL");
+    if (normals.size() != positions.size()) reader.fail(element, "NORMAL and POSITION counts differ");
+    for (std::size_t i = 0; i < n; ++i) {
+      const glm::dvec3 normal =
+          normal_matrix * glm::dvec3(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]);
+      const double length = glm::length(normal);
+      mesh.normals.push_back(length > 0 ? glm::vec3(normal / length) : glm::vec3(0, 0, 1));
+    }
+  }
+  if (attribute("TEXCOORD_0") >= 0) {
+    const std::vector<float> uvs = reader.floats(attribute("TEXCOORD_0"), 2, element + " TEXCOORD_0");
+    if (uvs.size() / 2 != n) reader.fail(element, "TEXCOORD_0 and POSITION counts differ");
+    // glTF's uv origin is the image's top left; gfxlab's textures (as GL's) start at the bottom row.
+    for (std::size_t i = 0; i < n; ++i) mesh.uvs.emplace_back(uvs[2 * i], 1.0f - uvs[2 * i + 1]);
+  }
+  if (p.indices >= 0) {
+    mesh.indices = reader.indices(p.indices);
+    for (std::uint32_t index : mesh.indices)
+      if (index >= n)
+        reader.fail(GltfReader::name(p.indices),
+                    "index " + std::to_string(index) + " is past the " + std::to_string(n) + " vertices");
+  } else {
+    for (std::uint32_t i = 0; i < n; ++i) mesh.indices.push_back(i);
+  }
+  if (mesh.indices.size() % 3 != 0) reader.fail(element, "the index count is not a multiple of 3");
+  if (glm::determinant(glm::dmat3(world)) < 0)  // a mirror: keep the front faces counter-clockwise
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+      std::swap(mesh.indices[t + 1], mesh.indices[t + 2]);
+  part.material = primitive_material(model, p.material, path, reader);
+  return part;
+}
+
+}  // namespace
+
+bool is_gltf_path(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".gltf" || ext == ".glb";
+}
+
+std::vector<MeshFilePart> load_gltf_parts(const fs::path& path) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw InputError(file + ": glTF file not found");
+  tinygltf::TinyGLTF loader;
+  // Images are not decoded here: module 06 reads a base colour texture from its file when it draws.
+  loader.SetImageLoader([](tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                           const unsigned char*, int, void*) { return true; },
+                        nullptr);
+  tinygltf::Model model;
+  std::string errors, warnings;
+  const bool binary = path.extension() == ".glb" || path.extension() == ".GLB";
+  const bool ok = binary ? loader.LoadBinaryFromFile(&model, &errors, &warnings, file)
+                         : loader.LoadASCIIFromFile(&model, &errors, &warnings, file);
+  if (!ok || !errors.empty()) {
+    while (!errors.empty() && (errors.back() == '\n' || errors.back() == ' ')) errors.pop_back();
+    throw InputError(file + ": tinygltf: " + (errors.empty() ? "cannot read the file" : errors));
+  }
+  const GltfReader reader(model, file);
+  if (!model.extensionsRequired.empty()) {
+    std::string list;
+    for (const std::string& e : model.extensionsRequired) list += (list.empty() ? "" : ", ") + e;
+    reader.fail("extensionsRequired", "not supported: " + list);
+  }
+
+  std::vector<MeshFilePart> parts;
+  const auto visit = [&](auto&& self, int index, const glm::dmat4& parent, int depth) -> void {
+    if (index < 0 || static_cast<std::size_t>(index) >= model.nodes.size())
+      reader.fail("a scene or node", "names nodes[" + std::to_string(index) + "], the file has " +
+                                         std::to_string(model.nodes.size()));
+    if (depth > 64)
+      reader.fail("nodes[" + std::to_string(index) + "]", "the node tree is deeper than 64 (a cycle?)");
+    const tinygltf::Node& node = model.nodes[static_cast<std::size_t>(index)];
+    const glm::dmat4 world = parent * local_matrix(node);
+    if (node.mesh >= 0) {
+      if (static_cast<std::size_t>(node.mesh) >= model.meshes.size())
+        reader.fail("nodes[" + std::to_string(index) + "]",
+                    "names meshes[" + std::to_string(node.mesh) + "]");
+      const tinygltf::Mesh& mesh = model.meshes[static_cast<std::size_t>(node.mesh)];
+      for (std::size_t k = 0; k < mesh.primitives.size(); ++k) {
+        const std::string element =
+            "meshes[" + std::to_string(node.mesh) + "].primitives[" + std::to_string(k) + "]";
+        MeshFilePart part = primitive_part(model, mesh.primitives[k], world, element, path, reader);
+        if (part.mesh.indices.empty()) continue;
+        parts.push_back(std::move(part));
+      }
+    }
+    for (int child : node.children) self(self, child, world, depth + 1);
+  };
+  if (!model.scenes.empty()) {
+    const std::size_t scene = model.defaultScene >= 0 ? static_cast<std::size_t>(model.defaultScene) : 0;
+    if (scene >= model.scenes.size()) reader.fail("scene", "names scenes[" + std::to_string(scene) + "]");
+    for (int root : model.scenes[scene].nodes) visit(visit, root, glm::dmat4(1.0), 0);
+  } else {  // no scenes: every node that is no node's child is a root
+    std::vector<bool> child(model.nodes.size(), false);
+    for (const tinygltf::Node& node : model.nodes)
+      for (int c : node.children)
+        if (c >= 0 && static_cast<std::size_t>(c) < child.size()) child[static_cast<std::size_t>(c)] = true;
+    for (std::size_t i = 0; i < model.nodes.size(); ++i)
+      if (!child[i]) visit(visit, static_cast<int>(i), glm::dmat4(1.0), 0);
+  }
+  if (parts.empty()) throw InputError(file + ": no triangles (no node of the scene has a mesh)");
+  return parts;
+}
+
+}  // namespace gfxlab

@@ -1,0 +1,38 @@
+#pragma once
+// A mesh file's parts: the faces that share one material, with what gfxlab reads of that material
+// (scene/obj.h and scene/gltf.h make them; scene/objects.cpp turns each into a scene object).
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <glm/vec3.hpp>
+
+#include "scene/mesh.h"
+
+namespace gfxlab {
+
+/// What gfxlab reads of one material of a mesh file: an OBJ's .mtl (`mtllib` / `usemtl`) or a glTF
+/// material (its base colour factor as kd, its base colour texture as map_kd).
+struct MeshFileMaterial {
+  std::string name;
+  glm::vec3 kd{1, 1, 1};                ///< Kd, the diffuse colour (default white)
+  glm::vec3 ks{0, 0, 0};                ///< Ks, the specular colour (default black)
+  float ns = 32;                        ///< Ns, the specular exponent (default 32, as a scene's material)
+  bool has_ks = false, has_ns = false;  ///< the file gave Ks / Ns
+  std::filesystem::path map_kd;         ///< map_Kd (glTF: the base colour texture), resolved; empty: none
+  std::string used_at;                  ///< where it is used: "head.obj:12", "robot.gltf: materials[0]"
+};
+
+/// The faces of a mesh file that use one material (or none: `material` empty), as one triangle mesh.
+struct MeshFilePart {
+  Mesh mesh;
+  std::optional<MeshFileMaterial> material;
+};
+
+/// A part's name in a scene: "(none)" for faces without a material, else the material's name.
+inline std::string part_name(const MeshFilePart& part) {
+  return part.material ? part.material->name : "(none)";
+}
+
+}  // namespace gfxlab

@@ -1,0 +1,122 @@
+// glTF 2.0 meshes (issue 17): small files the test writes itself (JSON with a base64 buffer, and the
+// same as a .glb) load with their node transforms, normals, uvs and base colour; bad files are
+// errors naming the file and the element.
+#include "scene/gltf.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/errors.h"
+#include "scene/objects.h"
+#include "scene/scene.h"
+#include "support/build_paths.h"
+#include "support/gltf_fixture.h"
+
+namespace gfxlab {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using json = nlohmann::json;
+using testing::quad_document;
+using testing::write_glb;
+using testing::write_gltf;
+
+fs::path folder() {
+  const fs::path dir = fs::path(testing::test_tmp()) / "gltf";
+  fs::create_directories(dir);
+  return dir;
+}
+
+void expect_quad_parts(const std::vector<MeshFilePart>& parts) {
+  ASSERT_EQ(parts.size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    const Mesh& mesh = parts[static_cast<std::size_t>(k)].mesh;
+    const float size = k == 0 ? 1.0f : 2.0f;  // node 1 is node 0's child, scaled 2
+    ASSERT_EQ(mesh.positions.size(), 4u);
+    EXPECT_EQ(mesh.positions[2], glm::vec3(1 + size, size, 0)) << "part " << k;
+    ASSERT_TRUE(mesh.has_normals() && mesh.has_uvs());
+    EXPECT_EQ(mesh.normals[0], glm::vec3(0, 0, 1)) << "unit after the scale";
+    EXPECT_EQ(mesh.uvs[0], glm::vec2(0, 1)) << "glTF's v runs down the image: flipped";
+    EXPECT_EQ(mesh.indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3}));
+    ASSERT_TRUE(parts[static_cast<std::size_t>(k)].material.has_value());
+    EXPECT_EQ(parts[static_cast<std::size_t>(k)].material->name, "paint");
+    EXPECT_EQ(parts[static_cast<std::size_t>(k)].material->kd, glm::vec3(0.2f, 0.4f, 0.6f));
+  }
+}
+
+TEST(Gltf, LoadsMeshesWithTheirNodeTransformsNormalsUvsAndBaseColour) {
+  expect_quad_parts(load_gltf_parts(write_gltf(folder() / "quad.gltf", quad_document())));
+  expect_quad_parts(load_gltf_parts(write_glb(folder() / "quad.glb")));
+}
+
+TEST(Gltf, ASceneObjectTakesAGltfMeshAsOneObjectAPrimitive) {
+  write_gltf(folder() / "scene_quad.gltf", quad_document());
+  const Scene scene =
+      parse_scene(json::parse(R"({"size": [16, 16], "objects": [{"mesh": "scene_quad.gltf"}]})"),
+                  (folder() / "scene.json").string());
+  const std::vector<SceneObject> objects = scene_objects(scene);
+  ASSERT_EQ(objects.size(), 2u);
+  EXPECT_EQ(objects[0].name, "objects[0]/paint");
+  EXPECT_EQ(objects[1].name, "objects[0]/paint#1");
+  EXPECT_EQ(objects[1].colors[3], Color(0.2f, 0.4f, 0.6f, 1));
+}
+
+std::string error_of(const json& doc) {
+  try {
+    load_gltf_parts(write_gltf(folder() / "bad.gltf", doc));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Gltf, BadFilesAreErrorsNamingTheFileAndTheElement) {
+  json doc = quad_document();
+  doc["meshes"][0]["primitives"][0]["indices"] = 9;
+  EXPECT_THAT(error_of(doc), HasSubstr("bad.gltf: tinygltf: primitive indices accessor out of bounds"));
+  doc = quad_document();
+  doc["accessors"][0]["count"] = 40;
+  EXPECT_THAT(error_of(doc), HasSubstr("accessors[0]: 40 elements reach byte 480, past the end"));
+  doc = quad_document();
+  doc["accessors"][2]["componentType"] = 5123;
+  EXPECT_THAT(error_of(doc),
+              HasSubstr("accessors[2]: meshes[0].primitives[0] TEXCOORD_0 must be VEC2 of FLOAT"));
+  doc = quad_document();
+  doc["meshes"][0]["primitives"][0]["mode"] = 1;
+  EXPECT_THAT(error_of(doc), HasSubstr("meshes[0].primitives[0]: mode 1 is not supported"));
+  doc = quad_document();
+  doc["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+  doc["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+  EXPECT_THAT(error_of(doc), HasSubstr("KHR_draco_mesh_compression"));
+  doc = quad_document();
+  doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
+  doc["textures"] = json::parse(R"([{"source": 0}])");
+  doc["images"] = json::parse(R"([{"uri": "lost.png"}])");
+  EXPECT_THAT(error_of(doc), HasSubstr("lost.png"));
+
+  json missing = quad_document();
+  missing["buffers"][0]["uri"] = "missing.bin";
+  const fs::path path = folder() / "missing_buffer.gltf";
+  std::ofstream(path) << missing.dump();
+  try {
+    load_gltf_parts(path);
+    ADD_FAILURE() << "a missing buffer must be an error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("missing_buffer.gltf: tinygltf: "));
+    EXPECT_THAT(e.what(), HasSubstr("missing.bin"));
+  }
+}
+
+}  // namespace
+}  // namespace gfxlab

@@ -1,0 +1,95 @@
+#pragma once
+// Small glTF files the tests write themselves (no asset is bundled): a unit quad drawn by two nodes,
+// as a .gltf with a base64 buffer or as a .glb.
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace gfxlab::testing {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+inline std::string base64(const std::vector<std::uint8_t>& bytes) {
+  static const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::uint32_t n = (std::uint32_t{bytes[i]} << 16) | (i + 1 < bytes.size() ? bytes[i + 1] << 8 : 0) |
+                            (i + 2 < bytes.size() ? bytes[i + 2] : 0);
+    out += kDigits[(n >> 18) & 63];
+    out += kDigits[(n >> 12) & 63];
+    out += i + 1 < bytes.size() ? kDigits[(n >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? kDigits[n & 63] : '=';
+  }
+  return out;
+}
+
+template <class T>
+inline void append(std::vector<std::uint8_t>& bytes, const std::vector<T>& values) {
+  const std::size_t at = bytes.size();
+  bytes.resize(at + values.size() * sizeof(T));
+  std::memcpy(bytes.data() + at, values.data(), values.size() * sizeof(T));
+}
+
+/// A unit quad in z = 0 (positions, +z normals, uvs, six unsigned short indices): 140 bytes.
+inline std::vector<std::uint8_t> quad_buffer() {
+  std::vector<std::uint8_t> bytes;
+  append<float>(bytes, {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0});
+  append<float>(bytes, {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1});
+  append<float>(bytes, {0, 0, 1, 0, 1, 1, 0, 1});
+  append<std::uint16_t>(bytes, {0, 1, 2, 0, 2, 3});
+  return bytes;
+}
+
+/// Node 0 moves the quad by (1, 0, 0); its child, node 1, draws it again twice the size.
+inline json quad_document() {
+  return json::parse(R"({
+    "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+    "nodes": [{"translation": [1, 0, 0], "children": [1], "mesh": 0}, {"scale": [2, 2, 2], "mesh": 0}],
+    "meshes": [{"name": "quad", "primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2},
+                                                "indices": 3, "material": 0}]}],
+    "materials": [{"name": "paint", "pbrMetallicRoughness": {"baseColorFactor": [0.2, 0.4, 0.6, 1]}}],
+    "buffers": [{"byteLength": 140}],
+    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 128}, {"buffer": 0, "byteOffset": 128, "byteLength": 12}],
+    "accessors": [
+      {"bufferView": 0, "byteOffset": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+      {"bufferView": 0, "byteOffset": 48, "componentType": 5126, "count": 4, "type": "VEC3"},
+      {"bufferView": 0, "byteOffset": 96, "componentType": 5126, "count": 4, "type": "VEC2"},
+      {"bufferView": 1, "byteOffset": 0, "componentType": 5123, "count": 6, "type": "SCALAR"}]})");
+}
+
+inline fs::path write_gltf(const fs::path& path, json doc) {
+  doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64(quad_buffer());
+  std::ofstream(path) << doc.dump();
+  return path;
+}
+
+/// The same document as a binary glTF: header, JSON chunk (padded with spaces), BIN chunk.
+inline fs::path write_glb(const fs::path& path) {
+  std::string text = quad_document().dump();
+  while (text.size() % 4 != 0) text += ' ';
+  std::vector<std::uint8_t> bin = quad_buffer();
+  const auto u32 = [](std::vector<std::uint8_t>& out, std::uint32_t v) {
+    for (int k = 0; k < 4; ++k) out.push_back(static_cast<std::uint8_t>(v >> (8 * k)));
+  };
+  std::vector<std::uint8_t> file;
+  u32(file, 0x46546C67);  // "glTF"
+  u32(file, 2);
+  u32(file, static_cast<std::uint32_t>(12 + 8 + text.size() + 8 + bin.size()));
+  u32(file, static_cast<std::uint32_t>(text.size()));
+  u32(file, 0x4E4F534A);  // "JSON"
+  file.insert(file.end(), text.begin(), text.end());
+  u32(file, static_cast<std::uint32_t>(bin.size()));
+  u32(file, 0x004E4942);  // "BIN"
+  file.insert(file.end(), bin.begin(), bin.end());
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(file.data()), static_cast<std::streamsize>(file.size()));
+  return path;
+}
+
+}  // namespace gfxlab::testing
