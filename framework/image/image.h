@@ -226,7 +226,8 @@ Image box_downsample(const Image& image, int scale);
 /// Writes `image` as an 8-bit RGBA PNG (top row first). Throws InputError naming the file on failure.
 void write_png(const std::filesystem::path& path, const Image& image);
 
-/// Reads a PNG (any channel count) into a linear float image. Throws InputError naming the file.
+/// Reads an image file into a linear float image: a PNG (any channel count), or any other format
+/// stb_image reads (TGA, JPEG, BMP: an OBJ's map_Kd). Throws InputError naming the file.
 Image read_png(const std::filesystem::path& path);
 
 }  // namespace gfxlab
