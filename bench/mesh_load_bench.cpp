@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "recorder.h"
 #include "scene/normals.h"
 #include "scene/obj.h"
 
@@ -122,16 +123,6 @@ double peak_mib(const std::function<std::size_t()>& work) {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;  // kilobytes on Linux
 }
 
-class Recorder : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs)
-      if (run.run_type == Run::RT_Iteration) times[run.benchmark_name()] = run.GetAdjustedRealTime();
-    ConsoleReporter::ReportRuns(runs);
-  }
-  std::map<std::string, double> times;
-};
-
 /// Each mesh's peak memory for each way of loading it, measured before the timings (while this
 /// process is still small, so that a child's peak is its own work's); `empty` is a child doing nothing.
 struct Peaks {
@@ -189,7 +180,7 @@ int main(int argc, char** argv) {
   }
   benchmark::Initialize(&argc, argv);
   const gfxlab::Peaks peaks = gfxlab::measure_peaks();
-  gfxlab::Recorder recorder;
+  gfxlab::bench::Recorder recorder;
   benchmark::RunSpecifiedBenchmarks(&recorder);
   gfxlab::print_summary(recorder.times, peaks);
   benchmark::Shutdown();

@@ -34,6 +34,7 @@
 #include "module_api/gl_session.h"
 #include "module_api/render.h"
 #include "modules/registry.h"
+#include "recorder.h"
 #include "scene/scene.h"
 #include "scene/shapes.h"
 
@@ -125,26 +126,6 @@ void register_all(bool gl_only, const char* gl_prefix) {
   }
 }
 
-/// "cpu/torus100k/1280x720/manual_time" -> "cpu/torus100k/1280x720".
-std::string without_suffix(std::string name) {
-  const std::string suffix = "/manual_time";
-  if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
-    name.resize(name.size() - suffix.size());
-  return name;
-}
-
-/// Keeps each benchmark's real time (ms) while printing as usual.
-class Recorder : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs)
-      if (run.run_type == Run::RT_Iteration)
-        times[without_suffix(run.benchmark_name())] = run.GetAdjustedRealTime();
-    ConsoleReporter::ReportRuns(runs);
-  }
-  std::map<std::string, double> times;
-};
-
 /// Runs this binary again with LP_NUM_THREADS=1, GL benchmarks only, and reads their times (ms).
 std::map<std::string, double> single_thread_gl_times(const char* self, const std::vector<std::string>& args) {
   int pipe_fds[2];
@@ -182,7 +163,7 @@ std::map<std::string, double> single_thread_gl_times(const char* self, const std
   }
   for (const auto& b : doc["benchmarks"])
     if (b.value("run_type", "") == "iteration")
-      times[without_suffix(b["name"].get<std::string>())] = b["real_time"].get<double>();
+      times[bench::without_suffix(b["name"].get<std::string>())] = b["real_time"].get<double>();
   return times;
 }
 
@@ -223,7 +204,7 @@ int main(int argc, char** argv) {
     benchmark::RunSpecifiedBenchmarks();
     return 0;
   }
-  gfxlab::Recorder recorder;
+  gfxlab::bench::Recorder recorder;
   benchmark::RunSpecifiedBenchmarks(&recorder);
   gfxlab::print_ratios(recorder.times, gl1);
   benchmark::Shutdown();

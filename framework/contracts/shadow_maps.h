@@ -135,9 +135,9 @@ glm::mat4 light_view_projection(const Light& light, const ShadowBounds& bounds);
 /// 07.1 — The depth pass: draws the triangles (`indices`, three a triangle, into `world_positions`)
 /// seen through `view_projection` into a size x size shadow map with the software pipeline
 /// (software::draw with the pipeline viewport of a size x size framebuffer, geometry/pipeline.h
-/// to_pipeline_clip; depth test LESS, Unorm24, no culling, no varyings, depth only: a
-/// Framebuffer::depth_only(size, size) and DrawSettings::color_writes false), and returns the depth
-/// buffer as the map (every texel 1 where nothing was drawn). size >= 1.
+/// to_pipeline_clip; depth test LESS, Unorm24, no culling, no varyings, depth only: into a
+/// Framebuffer::depth_only(size, size)), and returns the depth buffer as the map (every texel 1
+/// where nothing was drawn). size >= 1.
 ShadowMap render_shadow_map(const std::vector<glm::vec3>& world_positions,
                             const std::vector<std::uint32_t>& indices, const glm::mat4& view_projection,
                             int size);

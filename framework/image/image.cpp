@@ -20,6 +20,14 @@ constexpr int kMaxImageSide = 16384;
 float channel_from_8bit(std::uint8_t q) {
   return static_cast<float>(q) / 255.0f;
 }
+
+/// Throws InputError for a buffer side <= 0 or over kMaxImageSide; `what` names the buffer.
+void check_size(int width, int height, const char* what) {
+  if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide) {
+    throw InputError(std::string(what) + " size " + std::to_string(width) + "x" + std::to_string(height) +
+                     " is out of range (1.." + std::to_string(kMaxImageSide) + " per side)");
+  }
+}
 }  // namespace
 
 std::uint8_t quantize_channel(float c) {
@@ -29,10 +37,7 @@ std::uint8_t quantize_channel(float c) {
 }
 
 Image::Image(int width, int height, Color fill) : width_(width), height_(height) {
-  if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide) {
-    throw InputError("image size " + std::to_string(width) + "x" + std::to_string(height) +
-                     " is out of range (1.." + std::to_string(kMaxImageSide) + " per side)");
-  }
+  check_size(width, height, "image");
   pixels_.assign(static_cast<std::size_t>(width) * height, fill);
 }
 
@@ -92,9 +97,7 @@ Framebuffer::Framebuffer(int width, int height, bool with_depth, Color clear_col
 }
 
 Framebuffer Framebuffer::depth_only(int width, int height) {
-  if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide)
-    throw InputError("depth buffer size " + std::to_string(width) + "x" + std::to_string(height) +
-                     " is out of range (1.." + std::to_string(kMaxImageSide) + " per side)");
+  check_size(width, height, "depth buffer");
   Framebuffer framebuffer;
   framebuffer.depth.emplace(width, height);
   framebuffer.has_color_ = false;

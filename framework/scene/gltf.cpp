@@ -214,12 +214,18 @@ MeshFilePart primitive_part(const tinygltf::Model& model, const tinygltf::Primit
   return part;
 }
 
-}  // namespace
-
-bool is_gltf_path(const fs::path& path) {
+/// ".gltf", ".glb", ...: the path's extension in lower case.
+std::string lower_extension(const fs::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace
+
+bool is_gltf_path(const fs::path& path) {
+  const std::string ext = lower_extension(path);
   return ext == ".gltf" || ext == ".glb";
 }
 
@@ -234,7 +240,7 @@ std::vector<MeshFilePart> load_gltf_parts(const fs::path& path) {
                         nullptr);
   tinygltf::Model model;
   std::string errors, warnings;
-  const bool binary = path.extension() == ".glb" || path.extension() == ".GLB";
+  const bool binary = lower_extension(path) == ".glb";
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &errors, &warnings, file)
                          : loader.LoadASCIIFromFile(&model, &errors, &warnings, file);
   if (!ok || !errors.empty()) {

@@ -9,13 +9,12 @@
 #include <vector>
 
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 #include <glm/vec3.hpp>
 
 namespace gfxlab {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// One face's unit normal and its angle at each corner; `proper` is false for a face of zero area
 /// or with a non-finite corner (no normal, weight 0).
@@ -150,7 +149,7 @@ NormalReport compute_normals(Mesh& mesh, const NormalOptions& options) {
 
   // Creases: each corner's own normal from the faces within the crease angle of its face; a vertex
   // whose corners disagree gets a copy for each further normal.
-  const double min_cos = std::cos(options.crease_degrees * kPi / 180.0);
+  const double min_cos = std::cos(glm::radians(options.crease_degrees));
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> copies;  // vertex -> its copies
   const bool uvs = mesh.has_uvs();
   for (std::size_t c = 0; c < mesh.indices.size(); ++c) {

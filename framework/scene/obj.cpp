@@ -162,11 +162,29 @@ void check_face(const std::vector<std::string_view>& words, const AttributeCount
   }
 }
 
-// Checks what tinyobjloader would accept silently; returns the number of faces.
-long long check_obj_text(std::string_view text, const std::string& file) {
+// An OBJ's mtllib and usemtl statements: (line, the name as written; a name may hold spaces).
+struct MaterialStatements {
+  std::vector<std::pair<int, std::string>> mtllibs;  ///< (line, .mtl file name)
+  std::vector<std::pair<int, std::string>> usemtls;  ///< (line, material name)
+};
+
+// The words after the first, joined by single spaces.
+std::string rest_of(const std::vector<std::string_view>& words) {
+  std::string rest;
+  for (std::size_t i = 1; i < words.size(); ++i) rest.append(i > 1 ? " " : "").append(words[i]);
+  return rest;
+}
+
+// Checks what tinyobjloader would accept silently; returns the number of faces. Collects the material
+// statements into `materials` when given.
+long long check_obj_text(std::string_view text, const std::string& file, MaterialStatements* materials) {
   AttributeCounts in_file;
   for_each_statement(text, [&](int line, const std::vector<std::string_view>& words) {
     const Where where{file, line};
+    if (materials && words.size() >= 2 && words[0] == "mtllib")
+      materials->mtllibs.emplace_back(line, rest_of(words));
+    if (materials && words.size() >= 2 && words[0] == "usemtl")
+      materials->usemtls.emplace_back(line, rest_of(words));
     if (words[0] == "v") {
       check_coordinates(words, 3, 6, where);  // x y z [w], or x y z r g b with a vertex colour
       ++in_file.positions;
@@ -322,45 +340,13 @@ Mesh deindex(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::shape_t
   return mesh;
 }
 
-}  // namespace
-
-namespace {
-
 /// An OBJ as tinyobjloader parsed it (after gfxlab's own checks), with its mtllib and usemtl lines.
 struct ParsedObj {
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
-  std::vector<std::pair<int, std::string>> mtllibs;  ///< (line, file name as written)
-  std::vector<std::pair<int, std::string>> usemtls;  ///< (line, material name)
+  MaterialStatements statements;
 };
-
-/// The rest of a statement after its keyword, trimmed (a file or material name may hold spaces).
-std::string rest_of(std::string_view line, std::string_view keyword) {
-  std::string_view rest = line.substr(line.find(keyword) + keyword.size());
-  while (!rest.empty() && (rest.front() == ' ' || rest.front() == '\t')) rest.remove_prefix(1);
-  while (!rest.empty() && (rest.back() == ' ' || rest.back() == '\t' || rest.back() == '\r'))
-    rest.remove_suffix(1);
-  return std::string(rest);
-}
-
-/// The mtllib and usemtl statements of the text, with their lines.
-void material_statements(std::string_view text, ParsedObj& out) {
-  std::size_t start = 0;
-  for (int line = 1; start <= text.size(); ++line) {
-    const std::size_t end = std::min(text.find('\n', start), text.size());
-    const std::string_view statement = text.substr(start, end - start);
-    std::vector<std::string_view> words;
-    if (statement.find("mtl") != std::string_view::npos) {
-      words_of(statement, words);
-      if (words.size() >= 2 && words[0] == "mtllib")
-        out.mtllibs.emplace_back(line, rest_of(statement, "mtllib"));
-      if (words.size() >= 2 && words[0] == "usemtl")
-        out.usemtls.emplace_back(line, rest_of(statement, "usemtl"));
-    }
-    start = end + 1;
-  }
-}
 
 ParsedObj parse_obj(const fs::path& path, bool with_materials) {
   const std::string file = path.string();
@@ -368,13 +354,13 @@ ParsedObj parse_obj(const fs::path& path, bool with_materials) {
   if (!fs::exists(path, ec)) throw InputError(file + ": OBJ file not found");
   if (!fs::is_regular_file(path, ec)) throw InputError(file + ": not a regular file");
   std::string text = without_comments(read_text_file(path));
-  if (check_obj_text(text, file) == 0) throw InputError(file + ": no faces (an OBJ mesh needs f lines)");
-
   ParsedObj out;
+  if (check_obj_text(text, file, with_materials ? &out.statements : nullptr) == 0)
+    throw InputError(file + ": no faces (an OBJ mesh needs f lines)");
+
   const fs::path folder = path.parent_path();
   if (with_materials) {
-    material_statements(text, out);
-    for (const auto& [line, name] : out.mtllibs)
+    for (const auto& [line, name] : out.statements.mtllibs)
       if (!fs::is_regular_file(folder / name, ec))
         throw InputError(file + ":" + std::to_string(line) + ": mtllib " + name +
                          ": no such file (looked for " + (folder / name).string() + ")");
@@ -392,15 +378,16 @@ ParsedObj parse_obj(const fs::path& path, bool with_materials) {
   return out;
 }
 
-/// Which of an .mtl file's materials give Ks and Ns (tinyobjloader fills in defaults without saying).
-void mark_given(const fs::path& mtl, std::vector<MeshFileMaterial>& materials) {
+/// Marks the parts whose material an .mtl file gives Ks or Ns (tinyobjloader fills in defaults
+/// without saying).
+void mark_given(const fs::path& mtl, std::vector<MeshFilePart>& parts) {
   std::string current;
   for_each_statement(read_text_file(mtl), [&](int, const std::vector<std::string_view>& words) {
-    if (words[0] == "newmtl" && words.size() >= 2) current = std::string(words[1]);
-    for (MeshFileMaterial& m : materials) {
-      if (m.name != current) continue;
-      if (words[0] == "Ks") m.has_ks = true;
-      if (words[0] == "Ns") m.has_ns = true;
+    if (words[0] == "newmtl") current = rest_of(words);
+    for (MeshFilePart& part : parts) {
+      if (!part.material || part.material->name != current) continue;
+      if (words[0] == "Ks") part.material->has_ks = true;
+      if (words[0] == "Ns") part.material->has_ns = true;
     }
   });
 }
@@ -416,7 +403,7 @@ MeshFileMaterial file_material(const ParsedObj& obj, int id, const fs::path& pat
   out.used_at = path.string() + ":" + std::to_string(used_line);
   if (!m.diffuse_texname.empty()) {
     std::vector<std::string> looked;
-    for (const auto& [line, mtl] : obj.mtllibs) {
+    for (const auto& [line, mtl] : obj.statements.mtllibs) {
       const fs::path candidate = (path.parent_path() / mtl).parent_path() / m.diffuse_texname;
       looked.push_back(candidate.string());
       std::error_code ec;
@@ -450,7 +437,7 @@ std::vector<MeshFilePart> load_obj_parts(const std::filesystem::path& path) {
   for (std::size_t i = 0; i < obj.materials.size(); ++i)
     id_of.emplace(obj.materials[i].name, static_cast<int>(i));
   std::map<int, int> first_use;  // material id -> its first usemtl line
-  for (const auto& [line, name] : obj.usemtls) {
+  for (const auto& [line, name] : obj.statements.usemtls) {
     const auto it = id_of.find(name);
     if (it == id_of.end()) {
       std::string known;
@@ -461,7 +448,6 @@ std::vector<MeshFilePart> load_obj_parts(const std::filesystem::path& path) {
     first_use.emplace(it->second, line);
   }
 
-  std::vector<MeshFileMaterial> materials;
   std::vector<int> order;  // material ids in the order of first use (-1: faces before any usemtl)
   for (const tinyobj::shape_t& shape : obj.shapes)
     for (int id : shape.mesh.material_ids)
@@ -476,18 +462,7 @@ std::vector<MeshFilePart> load_obj_parts(const std::filesystem::path& path) {
     parts.push_back(std::move(part));
   }
   if (parts.empty()) throw InputError(file + ": no faces left after triangulation (all degenerate)");
-  for (const auto& [line, mtl] : obj.mtllibs) {
-    std::vector<MeshFileMaterial> used;
-    for (const MeshFilePart& part : parts)
-      if (part.material) used.push_back(*part.material);
-    mark_given(path.parent_path() / mtl, used);
-    for (MeshFilePart& part : parts)
-      for (const MeshFileMaterial& u : used)
-        if (part.material && part.material->name == u.name) {
-          part.material->has_ks = part.material->has_ks || u.has_ks;
-          part.material->has_ns = part.material->has_ns || u.has_ns;
-        }
-  }
+  for (const auto& [line, mtl] : obj.statements.mtllibs) mark_given(path.parent_path() / mtl, parts);
   return parts;
 }
 

@@ -81,15 +81,15 @@ std::vector<MeshFilePart> object_parts(const JsonNode& node, const Scene& scene)
 
 /// What a mesh file's material gives a scene material: Ks, Ns and map_Kd where the file has them (Kd is the
 /// vertex colour). Ns must be >= 0.
-Material material_of(const std::optional<MeshFileMaterial>& obj) {
+Material material_of(const std::optional<MeshFileMaterial>& file) {
   Material m;
-  if (!obj) return m;
-  if (obj->has_ks) m.specular = glm::max(obj->ks, glm::vec3(0));
-  if (obj->has_ns) {
-    if (!(obj->ns >= 0)) throw InputError(obj->used_at + ": usemtl " + obj->name + ": Ns must be >= 0");
-    m.shininess = obj->ns;
+  if (!file) return m;
+  if (file->has_ks) m.specular = glm::max(file->ks, glm::vec3(0));
+  if (file->has_ns) {
+    if (!(file->ns >= 0)) throw InputError(file->used_at + ": material " + file->name + ": Ns must be >= 0");
+    m.shininess = file->ns;
   }
-  m.texture_file = obj->map_kd;
+  m.texture_file = file->map_kd;
   return m;
 }
 
@@ -190,8 +190,8 @@ std::vector<SceneObject> scene_objects(const Scene& scene) {
     const std::string name = node.has("name") ? node["name"].string() : "objects[" + std::to_string(i) + "]";
     const bool scene_colours = node.has("color") || node.has("colors") || node.has("color_by");
     if (parts.size() > 1 && node.has("colors"))
-      node["colors"].fail("one colour per vertex does not fit an OBJ with " + std::to_string(parts.size()) +
-                          " materials (its faces are split by material): use color or color_by");
+      node["colors"].fail("one colour per vertex does not fit a mesh file split into " +
+                          std::to_string(parts.size()) + " parts by material: use color or color_by");
     for (MeshFilePart& part : parts) {
       SceneObject object;
       object.name = parts.size() == 1 ? name : name + "/" + part_name(part);

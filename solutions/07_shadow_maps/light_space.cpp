@@ -46,7 +46,6 @@ ShadowMap render_shadow_map(const std::vector<glm::vec3>& world_positions,
   software::DrawSettings settings;
   settings.culling = software::Culling::None;
   settings.varying_count = 0;
-  settings.color_writes = false;
   Framebuffer framebuffer = Framebuffer::depth_only(size, size);
   software::draw(
       vertices, indices, viewport, settings, [](const software::Fragment&) { return Color(0, 0, 0, 1); },

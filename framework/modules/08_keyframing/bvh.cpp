@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string_view>
 
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
@@ -17,8 +18,6 @@
 namespace gfxlab::keyframing {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct Token {
   std::string_view text;
@@ -153,26 +152,12 @@ void joint_pose(const BvhClip& clip, std::size_t joint, std::size_t frame, glm::
   std::size_t k = first_channel(clip, joint);
   for (BvhChannel c : j.channels) {
     const double v = values[k++];
-    switch (c) {
-      case BvhChannel::Xposition:
-        translation.x += v;
-        break;
-      case BvhChannel::Yposition:
-        translation.y += v;
-        break;
-      case BvhChannel::Zposition:
-        translation.z += v;
-        break;
-      case BvhChannel::Xrotation:
-        rotation = rotation * glm::angleAxis(v * kPi / 180, glm::dvec3(1, 0, 0));
-        break;
-      case BvhChannel::Yrotation:
-        rotation = rotation * glm::angleAxis(v * kPi / 180, glm::dvec3(0, 1, 0));
-        break;
-      case BvhChannel::Zrotation:
-        rotation = rotation * glm::angleAxis(v * kPi / 180, glm::dvec3(0, 0, 1));
-        break;
-    }
+    glm::dvec3 axis(0.0);
+    axis[static_cast<int>(c) % 3] = 1;  // X, Y, Z (the enum lists positions, then rotations, in that order)
+    if (is_rotation(c))
+      rotation = rotation * glm::angleAxis(glm::radians(v), axis);
+    else
+      translation += v * axis;
   }
 }
 
@@ -247,17 +232,6 @@ Animation bvh_animation(const BvhClip& clip, int mesh, double scale, const std::
   animation.duration = static_cast<float>(clip.frame_time * static_cast<double>(clip.frames.size() - 1));
   for (std::size_t j = 0; j < clip.joints.size(); ++j) {
     const BvhJoint& joint = clip.joints[j];
-    Node node;
-    node.name = joint.name;
-    node.parent = joint.parent;
-    node.mesh = mesh;
-    glm::dvec3 translation;
-    glm::dquat rotation;
-    joint_pose(clip, j, 0, translation, rotation);
-    node.translation = glm::vec3(translation * scale);
-    node.rotation = glm::vec4(rotation.x, rotation.y, rotation.z, rotation.w);
-    animation.nodes.push_back(node);
-
     bool rotates = false, moves = false;
     for (BvhChannel c : joint.channels) (is_rotation(c) ? rotates : moves) = true;
     Track rotations, translations;
@@ -267,6 +241,8 @@ Animation bvh_animation(const BvhClip& clip, int mesh, double scale, const std::
     translations.path = Path::Translation;
     glm::dquat previous(1, 0, 0, 0);
     for (std::size_t f = 0; f < clip.frames.size(); ++f) {
+      glm::dvec3 translation;
+      glm::dquat rotation;
       joint_pose(clip, j, f, translation, rotation);
       if (glm::dot(rotation, previous) < 0) rotation = -rotation;  // the short way for slerp
       previous = rotation;
@@ -276,6 +252,13 @@ Animation bvh_animation(const BvhClip& clip, int mesh, double scale, const std::
       translations.times.push_back(time);
       translations.values.push_back(glm::vec4(glm::vec3(translation * scale), 0.0f));
     }
+    Node node;  // its rest pose: the first frame's
+    node.name = joint.name;
+    node.parent = joint.parent;
+    node.mesh = mesh;
+    node.translation = glm::vec3(translations.values.front());
+    node.rotation = rotations.values.front();
+    animation.nodes.push_back(node);
     for (Track* track : {&rotations, &translations}) {
       track->node = static_cast<int>(j);
       track->interpolation = Interpolation::Linear;
@@ -302,8 +285,10 @@ std::string walk_bvh(int frames) {
   constexpr int kCount = sizeof kLimbs / sizeof kLimbs[0];
   std::string text = "HIERARCHY\n";
   char line[256];
+  std::vector<int> order;  // the joints in the order written: their channels' order in a frame
   // Writes joint i and its children, indented by depth.
   const auto write = [&](auto&& self, int i, int depth) -> void {
+    order.push_back(i);
     const std::string pad(static_cast<std::size_t>(2 * depth), ' ');
     std::snprintf(line, sizeof line, "%s%s %s\n%s{\n%s  OFFSET %g %g %g\n", pad.c_str(),
                   i == 0 ? "ROOT" : "JOINT", kLimbs[i].name, pad.c_str(), pad.c_str(), kLimbs[i].x,
@@ -320,16 +305,8 @@ std::string walk_bvh(int frames) {
   write(write, 0, 0);
   std::snprintf(line, sizeof line, "MOTION\nFrames: %d\nFrame Time: %.8f\n", frames, 1.0 / 30.0);
   text += line;
-  // The channels in the order the hierarchy was written (depth first, children in table order).
-  std::vector<int> order;
-  const auto visit = [&](auto&& self, int i) -> void {
-    order.push_back(i);
-    for (int c = 0; c < kCount; ++c)
-      if (kLimbs[c].parent == i) self(self, c);
-  };
-  visit(visit, 0);
   for (int f = 0; f < frames; ++f) {
-    const double phase = 2 * kPi * f / frames;  // one stride
+    const double phase = glm::two_pi<double>() * f / frames;  // one stride
     const double swing = 30 * std::sin(phase), knee = 25 * (1 - std::cos(phase));
     for (int i : order) {
       const std::string name = kLimbs[i].name;
@@ -346,7 +323,7 @@ std::string walk_bvh(int frames) {
       } else if (name == "LeftShin") {
         x = std::max(0.0, knee * std::sin(phase + 1));
       } else if (name == "RightShin") {
-        x = std::max(0.0, knee * std::sin(phase + 1 + kPi));
+        x = std::max(0.0, knee * std::sin(phase + 1 + glm::pi<double>()));
       } else if (name == "LeftUpperArm") {
         z = 75, x = 0.6 * swing;
       } else if (name == "RightUpperArm") {

@@ -26,7 +26,7 @@
 
 namespace gfxlab::keyframing {
 
-/// One BVH channel.
+/// One BVH channel (in this order: each kind's X, Y, Z; bvh.cpp reads the axis from it).
 enum class BvhChannel { Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation };
 
 /// A joint of the hierarchy (parents first).

@@ -102,7 +102,7 @@ void rasterize(const RasterTriangle& r, const DrawSettings& settings, const Frag
   const triangles::TriangleSetup& s = r.setup;
   std::array<std::int64_t, 3> row = s.edge_at_box_origin, per_pixel{};
   for (int i = 0; i < 3; ++i) per_pixel[i] = kFixedOne * s.step_x[i];
-  const bool shaded = settings.color_writes && framebuffer.has_color();
+  const bool shaded = framebuffer.has_color();  // a depth-only framebuffer: a depth pass
   Fragment fragment;
   fragment.front_facing = r.front_facing;
   fragment.triangle = r.source;

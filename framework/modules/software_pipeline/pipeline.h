@@ -56,9 +56,6 @@ struct DrawSettings {
   barycentrics::Interpolation interpolation = barycentrics::Interpolation::Perspective;
   Culling culling = Culling::None;
   int varying_count = kMaxVaryings;  ///< only the first varying_count are interpolated
-  /// glColorMask: false draws depth only (a depth pass): no varyings, no fragment shader, no colour
-  /// writes. A framebuffer without colour (Framebuffer::depth_only) is drawn depth only anyway.
-  bool color_writes = true;
 };
 
 /// A window-space triangle ready for fragments: its setup (02.2) and its corners' varyings, in the
@@ -106,7 +103,8 @@ struct DrawStats {
   std::string describe() const;
 };
 
-/// Draws the indexed triangles (three indices each) into `framebuffer` with `shade`. `viewport` is
+/// Draws the indexed triangles (three indices each) into `framebuffer` with `shade`; into a
+/// Framebuffer::depth_only one, depth only (no varyings, no fragment shader). `viewport` is
 /// the pipeline viewport the clip positions were made for. Triangles with a non-finite corner are
 /// dropped and counted. Adds to `stats` when given.
 void draw(const std::vector<Vertex>& vertices, const std::vector<std::uint32_t>& indices,

@@ -99,7 +99,6 @@ TEST(SoftwarePipeline, DepthOnlyDrawStoresTheShadedDrawsDepthsWithoutShading) {
     software::DrawStats shaded_stats;
     software::draw(p.vertices, p.indices, p.viewport, settings, colour_of, shaded, &shaded_stats);
 
-    settings.color_writes = false;
     Framebuffer depth_only = Framebuffer::depth_only(w, h);
     ASSERT_FALSE(depth_only.has_color());
     EXPECT_EQ(depth_only.width(), w);
