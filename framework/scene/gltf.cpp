@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -30,12 +31,15 @@ class GltfReader {
     throw InputError(file_ + ": " + element + ": " + message);
   }
 
-  /// Accessor `index`'s elements as `components` floats each (FLOAT only), for attribute `what`.
+  /// Accessor `index`'s elements as `components` (1 to 4) floats each (FLOAT only), for `what`.
   std::vector<float> floats(int index, int components, const std::string& what) const {
     const tinygltf::Accessor& a = accessor(index, what);
-    const int type = components == 2 ? TINYGLTF_TYPE_VEC2 : TINYGLTF_TYPE_VEC3;
-    if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.type != type || a.normalized)
-      fail(name(index), what + " must be " + (components == 2 ? "VEC2" : "VEC3") + " of FLOAT");
+    static const int kTypes[] = {TINYGLTF_TYPE_SCALAR, TINYGLTF_TYPE_VEC2, TINYGLTF_TYPE_VEC3,
+                                 TINYGLTF_TYPE_VEC4};
+    static const char* kTypeNames[] = {"SCALAR", "VEC2", "VEC3", "VEC4"};
+    const auto k = static_cast<std::size_t>(components - 1);
+    if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.type != kTypes[k] || a.normalized)
+      fail(name(index), what + " must be " + kTypeNames[k] + " of FLOAT");
     const auto [data, stride] = elements(a, index, static_cast<std::size_t>(components) * 4);
     std::vector<float> out(a.count * static_cast<std::size_t>(components));
     for (std::size_t i = 0; i < a.count; ++i)
@@ -126,9 +130,11 @@ glm::dmat4 local_matrix(const tinygltf::Node& node) {
   return m;
 }
 
-/// The primitive's material as a mesh file material (base colour factor and texture file).
+/// The primitive's material as a mesh file material (base colour factor and, with `textures`, the
+/// texture file).
 std::optional<MeshFileMaterial> primitive_material(const tinygltf::Model& model, int index,
-                                                   const fs::path& path, const GltfReader& reader) {
+                                                   const fs::path& path, const GltfReader& reader,
+                                                   bool textures) {
   if (index < 0) return std::nullopt;
   const std::string element = "materials[" + std::to_string(index) + "]";
   if (static_cast<std::size_t>(index) >= model.materials.size())
@@ -142,7 +148,7 @@ std::optional<MeshFileMaterial> primitive_material(const tinygltf::Model& model,
   if (f.size() >= 3)
     out.kd = glm::vec3(static_cast<float>(f[0]), static_cast<float>(f[1]), static_cast<float>(f[2]));
   const int texture = m.pbrMetallicRoughness.baseColorTexture.index;
-  if (texture >= 0) {
+  if (textures && texture >= 0) {
     if (static_cast<std::size_t>(texture) >= model.textures.size())
       reader.fail(element, "names textures[" + std::to_string(texture) + "], the file has " +
                                std::to_string(model.textures.size()));
@@ -162,10 +168,10 @@ std::optional<MeshFileMaterial> primitive_material(const tinygltf::Model& model,
   return out;
 }
 
-/// One primitive as a part: its triangles in world space.
+/// One primitive as a part: its triangles taken to `world` (the identity: the mesh's own space).
 MeshFilePart primitive_part(const tinygltf::Model& model, const tinygltf::Primitive& p,
                             const glm::dmat4& world, const std::string& element, const fs::path& path,
-                            const GltfReader& reader) {
+                            const GltfReader& reader, bool textures = true) {
   if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES)
     reader.fail(element, "mode " + std::to_string(p.mode) + " is not supported (triangles only, mode 4)");
   const auto attribute = [&](const char* key) {
@@ -210,7 +216,7 @@ MeshFilePart primitive_part(const tinygltf::Model& model, const tinygltf::Primit
   if (glm::determinant(glm::dmat3(world)) < 0)  // a mirror: keep the front faces counter-clockwise
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
       std::swap(mesh.indices[t + 1], mesh.indices[t + 2]);
-  part.material = primitive_material(model, p.material, path, reader);
+  part.material = primitive_material(model, p.material, path, reader, textures);
   return part;
 }
 
@@ -222,19 +228,13 @@ std::string lower_extension(const fs::path& path) {
   return ext;
 }
 
-}  // namespace
-
-bool is_gltf_path(const fs::path& path) {
-  const std::string ext = lower_extension(path);
-  return ext == ".gltf" || ext == ".glb";
-}
-
-std::vector<MeshFilePart> load_gltf_parts(const fs::path& path) {
+/// Reads a .gltf or .glb file with tinygltf (images are not decoded: module 06 reads a base colour
+/// texture from its file when it draws) and rejects files that require extensions.
+tinygltf::Model read_model(const fs::path& path) {
   const std::string file = path.string();
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw InputError(file + ": glTF file not found");
   tinygltf::TinyGLTF loader;
-  // Images are not decoded here: module 06 reads a base colour texture from its file when it draws.
   loader.SetImageLoader([](tinygltf::Image*, const int, std::string*, std::string*, int, int,
                            const unsigned char*, int, void*) { return true; },
                         nullptr);
@@ -247,51 +247,241 @@ std::vector<MeshFilePart> load_gltf_parts(const fs::path& path) {
     while (!errors.empty() && (errors.back() == '\n' || errors.back() == ' ')) errors.pop_back();
     throw InputError(file + ": tinygltf: " + (errors.empty() ? "cannot read the file" : errors));
   }
-  const GltfReader reader(model, file);
   if (!model.extensionsRequired.empty()) {
     std::string list;
     for (const std::string& e : model.extensionsRequired) list += (list.empty() ? "" : ", ") + e;
-    reader.fail("extensionsRequired", "not supported: " + list);
+    GltfReader(model, file).fail("extensionsRequired", "not supported: " + list);
   }
+  return model;
+}
 
-  std::vector<MeshFilePart> parts;
-  const auto visit = [&](auto&& self, int index, const glm::dmat4& parent, int depth) -> void {
-    if (index < 0 || static_cast<std::size_t>(index) >= model.nodes.size())
-      reader.fail("a scene or node", "names nodes[" + std::to_string(index) + "], the file has " +
-                                         std::to_string(model.nodes.size()));
-    if (depth > 64)
-      reader.fail("nodes[" + std::to_string(index) + "]", "the node tree is deeper than 64 (a cycle?)");
-    const tinygltf::Node& node = model.nodes[static_cast<std::size_t>(index)];
-    const glm::dmat4 world = parent * local_matrix(node);
-    if (node.mesh >= 0) {
-      if (static_cast<std::size_t>(node.mesh) >= model.meshes.size())
-        reader.fail("nodes[" + std::to_string(index) + "]",
-                    "names meshes[" + std::to_string(node.mesh) + "]");
-      const tinygltf::Mesh& mesh = model.meshes[static_cast<std::size_t>(node.mesh)];
-      for (std::size_t k = 0; k < mesh.primitives.size(); ++k) {
-        const std::string element =
-            "meshes[" + std::to_string(node.mesh) + "].primitives[" + std::to_string(k) + "]";
-        MeshFilePart part = primitive_part(model, mesh.primitives[k], world, element, path, reader);
-        if (part.mesh.indices.empty()) continue;
-        parts.push_back(std::move(part));
-      }
-    }
-    for (int child : node.children) self(self, child, world, depth + 1);
-  };
+std::string node_element(int index) {
+  return "nodes[" + std::to_string(index) + "]";
+}
+
+/// Visits the default scene's nodes depth first, each after its parent: visit(node index, parent
+/// index or -1). Without scenes, every node that is no node's child is a root. A node index out of
+/// range, or a node reached twice (two parents, a cycle), is an error.
+template <class Visit>
+void walk_scene(const tinygltf::Model& model, const GltfReader& reader, Visit visit) {
+  std::vector<int> roots;
   if (!model.scenes.empty()) {
     const std::size_t scene = model.defaultScene >= 0 ? static_cast<std::size_t>(model.defaultScene) : 0;
     if (scene >= model.scenes.size()) reader.fail("scene", "names scenes[" + std::to_string(scene) + "]");
-    for (int root : model.scenes[scene].nodes) visit(visit, root, glm::dmat4(1.0), 0);
-  } else {  // no scenes: every node that is no node's child is a root
+    roots = model.scenes[scene].nodes;
+  } else {
     std::vector<bool> child(model.nodes.size(), false);
     for (const tinygltf::Node& node : model.nodes)
       for (int c : node.children)
         if (c >= 0 && static_cast<std::size_t>(c) < child.size()) child[static_cast<std::size_t>(c)] = true;
     for (std::size_t i = 0; i < model.nodes.size(); ++i)
-      if (!child[i]) visit(visit, static_cast<int>(i), glm::dmat4(1.0), 0);
+      if (!child[i]) roots.push_back(static_cast<int>(i));
   }
-  if (parts.empty()) throw InputError(file + ": no triangles (no node of the scene has a mesh)");
+  std::vector<bool> seen(model.nodes.size(), false);
+  const auto descend = [&](auto&& self, int index, int parent) -> void {
+    if (index < 0 || static_cast<std::size_t>(index) >= model.nodes.size())
+      reader.fail(
+          parent < 0 ? "scene" : node_element(parent),
+          "names nodes[" + std::to_string(index) + "], the file has " + std::to_string(model.nodes.size()));
+    if (seen[static_cast<std::size_t>(index)])
+      reader.fail(node_element(index), "is reached twice (a second parent or a cycle)");
+    seen[static_cast<std::size_t>(index)] = true;
+    visit(index, parent);
+    for (int child : model.nodes[static_cast<std::size_t>(index)].children) self(self, child, index);
+  };
+  for (int root : roots) descend(descend, root, -1);
+}
+
+/// Node `index`'s mesh, checked to be in range (nullptr: none).
+const tinygltf::Mesh* node_mesh(const tinygltf::Model& model, const GltfReader& reader, int index) {
+  const int mesh = model.nodes[static_cast<std::size_t>(index)].mesh;
+  if (mesh < 0) return nullptr;
+  if (static_cast<std::size_t>(mesh) >= model.meshes.size())
+    reader.fail(node_element(index), "names meshes[" + std::to_string(mesh) + "], the file has " +
+                                         std::to_string(model.meshes.size()));
+  return &model.meshes[static_cast<std::size_t>(mesh)];
+}
+
+/// Mesh `mesh`'s primitives as parts taken to `world` (primitives without triangles left out).
+std::vector<MeshFilePart> mesh_parts(const tinygltf::Model& model, int mesh, const glm::dmat4& world,
+                                     const fs::path& path, const GltfReader& reader, bool textures) {
+  std::vector<MeshFilePart> parts;
+  const tinygltf::Mesh& m = model.meshes[static_cast<std::size_t>(mesh)];
+  for (std::size_t k = 0; k < m.primitives.size(); ++k) {
+    const std::string element = "meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(k) + "]";
+    MeshFilePart part = primitive_part(model, m.primitives[k], world, element, path, reader, textures);
+    if (!part.mesh.indices.empty()) parts.push_back(std::move(part));
+  }
   return parts;
+}
+
+/// A node's rest pose as T, R, S: its own, or its matrix split into them (an error for a matrix with
+/// shear or perspective, which T R S cannot give).
+void rest_pose(const tinygltf::Node& node, GltfNode& out, const GltfReader& reader) {
+  if (node.matrix.size() != 16) {
+    if (node.translation.size() == 3)
+      out.translation = glm::vec3(glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
+    if (node.rotation.size() == 4) {
+      const glm::dvec4 q(node.rotation[0], node.rotation[1], node.rotation[2], node.rotation[3]);
+      const double length = glm::length(q);
+      if (!(length > 1e-10)) reader.fail(node_element(out.index), "the zero quaternion is no rotation");
+      out.rotation = glm::vec4(q / length);
+    }
+    if (node.scale.size() == 3)
+      out.scale = glm::vec3(glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
+    return;
+  }
+  const glm::dmat4 m = glm::make_mat4(node.matrix.data());
+  glm::dvec3 scale(glm::length(glm::dvec3(m[0])), glm::length(glm::dvec3(m[1])),
+                   glm::length(glm::dvec3(m[2])));
+  if (glm::determinant(glm::dmat3(m)) < 0) scale.x = -scale.x;
+  if (!(scale.x != 0 && scale.y != 0 && scale.z != 0))
+    reader.fail(node_element(out.index), "a matrix with a zero scale cannot be split into T R S");
+  const glm::dmat3 rotation{glm::dvec3(m[0]) / scale.x, glm::dvec3(m[1]) / scale.y,
+                            glm::dvec3(m[2]) / scale.z};
+  const glm::dquat q = glm::normalize(glm::quat_cast(rotation));
+  out.translation = glm::vec3(glm::dvec3(m[3]));
+  out.rotation = glm::vec4(glm::dvec4(q.x, q.y, q.z, q.w));
+  out.scale = glm::vec3(scale);
+  const glm::dmat4 trs =
+      glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(m[3])) * glm::mat4_cast(q), scale);
+  double error = 0, size = 0;
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) {
+      error = std::max(error, std::abs(trs[c][r] - m[c][r]));
+      size = std::max(size, std::abs(m[c][r]));
+    }
+  if (!(error <= 1e-5 * std::max(size, 1.0)))
+    reader.fail(node_element(out.index),
+                "the matrix is not translation * rotation * scale (it shears or projects)");
+}
+
+/// What a channel's target path can be (morph target weights are not read).
+const char* channel_path(const tinygltf::AnimationChannel& channel, const std::string& element,
+                         const GltfReader& reader) {
+  for (const char* path : {"translation", "rotation", "scale"})
+    if (channel.target_path == path) return path;
+  if (channel.target_path == "weights") reader.fail(element, "morph target weights are not supported");
+  reader.fail(element, "unknown target path \"" + channel.target_path + "\"");
+}
+
+/// Animation `a`'s channels with their samplers' keys; `node_of` maps a file node index to its place
+/// in GltfScene::nodes (-1: not in the default scene).
+GltfAnimation read_animation(const tinygltf::Model& model, std::size_t a, const std::vector<int>& node_of,
+                             const GltfReader& reader) {
+  const tinygltf::Animation& animation = model.animations[a];
+  const std::string name = "animations[" + std::to_string(a) + "]";
+  GltfAnimation out;
+  out.name = animation.name.empty() ? name : animation.name;
+  for (std::size_t c = 0; c < animation.channels.size(); ++c) {
+    const tinygltf::AnimationChannel& channel = animation.channels[c];
+    GltfChannel ch;
+    ch.element = name + ".channels[" + std::to_string(c) + "]";
+    ch.path = channel_path(channel, ch.element, reader);
+    const int node = channel.target_node;
+    if (node < 0 || static_cast<std::size_t>(node) >= model.nodes.size())
+      reader.fail(ch.element, "targets nodes[" + std::to_string(node) + "], the file has " +
+                                  std::to_string(model.nodes.size()));
+    ch.node = node_of[static_cast<std::size_t>(node)];
+    if (ch.node < 0)
+      reader.fail(ch.element, "targets " + node_element(node) + ", which is not in the default scene");
+    if (model.nodes[static_cast<std::size_t>(node)].matrix.size() == 16)
+      reader.fail(ch.element,
+                  "targets " + node_element(node) + ", which has a matrix (glTF: animated nodes have T R S)");
+    if (channel.sampler < 0 || static_cast<std::size_t>(channel.sampler) >= animation.samplers.size())
+      reader.fail(ch.element, "names samplers[" + std::to_string(channel.sampler) + "], the animation has " +
+                                  std::to_string(animation.samplers.size()));
+    const tinygltf::AnimationSampler& sampler = animation.samplers[static_cast<std::size_t>(channel.sampler)];
+    const std::string sampler_name = name + ".samplers[" + std::to_string(channel.sampler) + "]";
+    ch.interpolation = sampler.interpolation.empty() ? "LINEAR" : sampler.interpolation;
+    if (ch.interpolation != "STEP" && ch.interpolation != "LINEAR" && ch.interpolation != "CUBICSPLINE")
+      reader.fail(sampler_name,
+                  "unknown interpolation \"" + ch.interpolation + "\" (STEP, LINEAR or CUBICSPLINE)");
+    ch.times = reader.floats(sampler.input, 1, sampler_name + " input (key times)");
+    const int components = ch.path == std::string("rotation") ? 4 : 3;
+    const std::vector<float> output =
+        reader.floats(sampler.output, components, sampler_name + " output (" + ch.path + ")");
+    const bool cubic = ch.interpolation == "CUBICSPLINE";
+    const std::size_t keys = ch.times.size(), per_key = cubic ? 3 : 1;
+    if (keys == 0) reader.fail(sampler_name, "has no keys");
+    if (output.size() != keys * per_key * static_cast<std::size_t>(components))
+      reader.fail(sampler_name, std::to_string(output.size() / static_cast<std::size_t>(components)) +
+                                    " output values for " + std::to_string(keys) + " key times (expected " +
+                                    std::to_string(keys * per_key) +
+                                    (cubic ? ": in-tangent, value and out-tangent a key)" : ")"));
+    const auto value = [&](std::size_t i) {
+      glm::vec4 v(0.0f);
+      for (int k = 0; k < components; ++k)
+        v[k] = output[i * static_cast<std::size_t>(components) + static_cast<std::size_t>(k)];
+      return v;
+    };
+    for (std::size_t k = 0; k < keys; ++k) {
+      if (!cubic) {
+        ch.values.push_back(value(k));
+        continue;
+      }
+      ch.in_tangents.push_back(value(3 * k));
+      ch.values.push_back(value(3 * k + 1));
+      ch.out_tangents.push_back(value(3 * k + 2));
+    }
+    out.channels.push_back(std::move(ch));
+  }
+  return out;
+}
+
+}  // namespace
+
+bool is_gltf_path(const fs::path& path) {
+  const std::string ext = lower_extension(path);
+  return ext == ".gltf" || ext == ".glb";
+}
+
+std::vector<MeshFilePart> load_gltf_parts(const fs::path& path) {
+  const tinygltf::Model model = read_model(path);
+  const GltfReader reader(model, path.string());
+  std::vector<glm::dmat4> world(model.nodes.size(), glm::dmat4(1.0));
+  std::vector<MeshFilePart> parts;
+  walk_scene(model, reader, [&](int index, int parent) {
+    const tinygltf::Node& node = model.nodes[static_cast<std::size_t>(index)];
+    const glm::dmat4 above = parent < 0 ? glm::dmat4(1.0) : world[static_cast<std::size_t>(parent)];
+    world[static_cast<std::size_t>(index)] = above * local_matrix(node);
+    if (!node_mesh(model, reader, index)) return;
+    for (MeshFilePart& part :
+         mesh_parts(model, node.mesh, world[static_cast<std::size_t>(index)], path, reader, true))
+      parts.push_back(std::move(part));
+  });
+  if (parts.empty()) throw InputError(path.string() + ": no triangles (no node of the scene has a mesh)");
+  return parts;
+}
+
+GltfScene load_gltf_scene(const fs::path& path) {
+  const tinygltf::Model model = read_model(path);
+  const GltfReader reader(model, path.string());
+  GltfScene out;
+  std::vector<int> node_of(model.nodes.size(), -1), mesh_of(model.meshes.size(), -1);
+  walk_scene(model, reader, [&](int index, int parent) {
+    const tinygltf::Node& node = model.nodes[static_cast<std::size_t>(index)];
+    GltfNode n;
+    n.index = index;
+    n.name = node.name.empty() ? node_element(index) : node.name;
+    n.parent = parent < 0 ? -1 : node_of[static_cast<std::size_t>(parent)];
+    rest_pose(node, n, reader);
+    if (node_mesh(model, reader, index)) {
+      int& mesh = mesh_of[static_cast<std::size_t>(node.mesh)];
+      if (mesh < 0) {  // each mesh once, however many nodes draw it
+        mesh = static_cast<int>(out.meshes.size());
+        out.meshes.push_back(mesh_parts(model, node.mesh, glm::dmat4(1.0), path, reader, false));
+        const std::string& name = model.meshes[static_cast<std::size_t>(node.mesh)].name;
+        out.mesh_names.push_back(name.empty() ? "meshes[" + std::to_string(node.mesh) + "]" : name);
+      }
+      n.mesh = mesh;
+    }
+    node_of[static_cast<std::size_t>(index)] = static_cast<int>(out.nodes.size());
+    out.nodes.push_back(std::move(n));
+  });
+  for (std::size_t a = 0; a < model.animations.size(); ++a)
+    out.animations.push_back(read_animation(model, a, node_of, reader));
+  return out;
 }
 
 }  // namespace gfxlab

@@ -180,7 +180,8 @@ SceneNeeds Scene::needs() const {
   SceneNeeds n;
   n.lines = !lines.empty();
   n.triangles = !triangles.empty();
-  n.depth = !objects->empty();
+  // 3D objects: the scene's own, or the meshes a glTF animation brings (module 08).
+  n.depth = !objects->empty() || (animation->is_object() && animation->contains("gltf"));
   n.lights = !lights->empty();
   n.normals = n.depth && n.lights;
   for (const auto& light : *lights) {

@@ -44,7 +44,7 @@ struct Triangle2D {
 struct SceneNeeds {
   bool lines = false;      ///< 2D line primitives
   bool triangles = false;  ///< 2D triangles (window coordinates)
-  bool depth = false;      ///< 3D objects: a depth buffer and the depth test
+  bool depth = false;      ///< 3D objects (or a glTF animation's meshes): a depth buffer and the depth test
   bool normals = false;    ///< lit 3D objects: vertex normals
   bool uvs = false;        ///< textured objects: texture coordinates
   bool textures = false;   ///< texture images to decode and upload

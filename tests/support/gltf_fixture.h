@@ -92,4 +92,49 @@ inline fs::path write_glb(const fs::path& path) {
   return path;
 }
 
+/// Builds a glTF document around one buffer: each add_* call appends the values to the buffer as a
+/// buffer view of their own with one accessor, and returns the accessor's index.
+class GltfBuilder {
+ public:
+  json doc = {{"asset", {{"version", "2.0"}}}, {"accessors", json::array()}, {"bufferViews", json::array()}};
+
+  /// `values.size() / components` elements of FLOAT, as SCALAR, VEC2, VEC3 or VEC4.
+  int add_floats(const std::vector<float>& values, int components) {
+    static const char* kTypes[] = {"SCALAR", "VEC2", "VEC3", "VEC4"};
+    json accessor = {{"componentType", 5126},
+                     {"count", values.size() / static_cast<std::size_t>(components)},
+                     {"type", kTypes[components - 1]}};
+    if (components == 1 && !values.empty())  // glTF asks for min and max of animation inputs
+      accessor.update({{"min", {values.front()}}, {"max", {values.back()}}});
+    return add(values, accessor);
+  }
+
+  /// Triangle indices as unsigned int.
+  int add_indices(const std::vector<std::uint32_t>& values) {
+    return add(values, {{"componentType", 5125}, {"count", values.size()}, {"type", "SCALAR"}});
+  }
+
+  /// Writes the document with its buffer as a base64 data URI.
+  fs::path write(const fs::path& path) {
+    if (!bytes_.empty())  // glTF allows no empty buffer
+      doc["buffers"] = {
+          {{"byteLength", bytes_.size()}, {"uri", "data:application/octet-stream;base64," + base64(bytes_)}}};
+    std::ofstream(path) << doc.dump();
+    return path;
+  }
+
+ private:
+  template <class T>
+  int add(const std::vector<T>& values, json accessor) {
+    doc["bufferViews"].push_back(
+        {{"buffer", 0}, {"byteOffset", bytes_.size()}, {"byteLength", values.size() * sizeof(T)}});
+    append(bytes_, values);
+    accessor["bufferView"] = doc["bufferViews"].size() - 1;
+    doc["accessors"].push_back(accessor);
+    return static_cast<int>(doc["accessors"].size()) - 1;
+  }
+
+  std::vector<std::uint8_t> bytes_;
+};
+
 }  // namespace gfxlab::testing

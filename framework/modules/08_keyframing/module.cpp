@@ -56,6 +56,15 @@ std::vector<Pose> gl_poses(const PreparedAnimation& prepared, const std::vector<
   return poses;
 }
 
+/// For --verbose: where the nodes and tracks came from, when not from the scene file itself.
+void log_source(const PreparedAnimation& prepared, StageLog& log) {
+  const SceneAnimation& a = prepared.animation;
+  if (a.source.empty()) return;
+  log.stage("animation from " + a.source + ": " + std::to_string(a.animation.nodes.size()) + " node(s), " +
+            std::to_string(a.animation.tracks.size()) + " track(s), " + std::to_string(a.objects.size()) +
+            " mesh(es), duration " + time_text(a.animation.duration) + " s");
+}
+
 class KeyframingModule final : public Module {
  public:
   KeyframingModule() {
@@ -97,6 +106,7 @@ class KeyframingModule final : public Module {
     const KeyframingSetup setup = keyframing_setup(request.parameters);
     const PreparedAnimation prepared = prepare_animation(request.scene, setup.keys_per_second);
     const Animation& animation = prepared.animation.animation;
+    log_source(prepared, request.log);
     if (animation.nodes.empty())
       request.log.skip("pose evaluation: the scene has no animation nodes (objects drawn as placed)");
     const Pose pose = evaluate_pose(animation, setup.time, setup.method);  // 08.6
@@ -109,6 +119,7 @@ class KeyframingModule final : public Module {
   void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) override {
     const KeyframingSetup setup = keyframing_setup(request.parameters);
     const PreparedAnimation prepared = prepare_animation(request.scene, setup.keys_per_second);
+    log_source(prepared, request.log);
     draw_gl(prepared, setup.time, setup.method, target.spec().width, target.spec().height, gl, info_.folder(),
             request.log);
   }

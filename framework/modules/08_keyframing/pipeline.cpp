@@ -16,6 +16,11 @@ PreparedAnimation prepare_animation(const Scene& scene, int keys_per_second) {
   out.objects = cached_scene_objects(scene);
   out.camera = scene_camera(scene);
   out.animation = parse_animation(scene, *out.objects, keys_per_second);
+  if (!out.animation.objects.empty()) {  // a glTF file's meshes follow the scene's objects
+    auto objects = std::make_shared<std::vector<SceneObject>>(*out.objects);
+    objects->insert(objects->end(), out.animation.objects.begin(), out.animation.objects.end());
+    out.objects = std::move(objects);
+  }
   std::vector<bool> drawn(out.objects->size(), false);
   for (std::size_t i = 0; i < out.animation.animation.nodes.size(); ++i) {
     const int mesh = out.animation.animation.nodes[i].mesh;

@@ -6,12 +6,16 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <memory>
+#include <mutex>
 
 #include <glm/geometric.hpp>
 
 #include "core/errors.h"
 #include "core/paths.h"
+#include "scene/gltf.h"
 #include "scene/json_reader.h"
+#include "scene/normals.h"
 
 namespace gfxlab::keyframing {
 
@@ -109,25 +113,39 @@ std::vector<glm::vec4> key_values(const JsonNode& node, Path path, bool tangent,
   return out;
 }
 
-/// Key times: finite, strictly increasing; a duplicate or an unsorted key names the track and key.
-std::vector<float> key_times(const JsonNode& node, const std::string& track) {
-  const std::size_t n = node.array_size();
-  if (n == 0) node.fail("track \"" + track + "\" has no keys");
-  if (n > kMaxKeys) node.fail("track \"" + track + "\" has more than " + std::to_string(kMaxKeys) + " keys");
+/// Key times checked: at least one, at most kMaxKeys, within +-1e30 seconds, strictly increasing once
+/// rounded to float. `fail(key, message)` throws (key: the offending key, or kAllKeys for the list).
+constexpr std::size_t kAllKeys = static_cast<std::size_t>(-1);
+template <class Fail>
+std::vector<float> checked_key_times(const std::vector<double>& seconds, const std::string& track,
+                                     Fail fail) {
+  const std::size_t n = seconds.size();
+  if (n == 0) fail(kAllKeys, "track \"" + track + "\" has no keys");
+  if (n > kMaxKeys)
+    fail(kAllKeys, "track \"" + track + "\" has more than " + std::to_string(kMaxKeys) + " keys");
   std::vector<float> times;
   for (std::size_t i = 0; i < n; ++i) {
-    const double seconds = node.at(i).number();
-    if (std::abs(seconds) > 1e30) node.at(i).fail("track \"" + track + "\": key time outside +-1e30 seconds");
-    const float t = static_cast<float>(seconds);
+    if (!(std::abs(seconds[i]) <= 1e30)) fail(i, "track \"" + track + "\": key time outside +-1e30 seconds");
+    const float t = static_cast<float>(seconds[i]);
     if (i > 0 && t == times.back())
-      node.at(i).fail("track \"" + track + "\": key " + std::to_string(i) + " has the same time as key " +
-                      std::to_string(i - 1) + " (duplicate key time)");
+      fail(i, "track \"" + track + "\": key " + std::to_string(i) + " has the same time as key " +
+                  std::to_string(i - 1) + " (duplicate key time)");
     if (i > 0 && t < times.back())
-      node.at(i).fail("track \"" + track + "\": key " + std::to_string(i) + " is earlier than key " +
-                      std::to_string(i - 1) + " (key times must increase)");
+      fail(i, "track \"" + track + "\": key " + std::to_string(i) + " is earlier than key " +
+                  std::to_string(i - 1) + " (key times must increase)");
     times.push_back(t);
   }
   return times;
+}
+
+/// A JSON list of key times (checked_key_times; errors name the key's JSON path).
+std::vector<float> key_times(const JsonNode& node, const std::string& track) {
+  std::vector<double> seconds;
+  for (std::size_t i = 0; i < node.array_size(); ++i) seconds.push_back(node.at(i).number());
+  return checked_key_times(seconds, track, [&node](std::size_t key, const std::string& message) {
+    if (key == kAllKeys) node.fail(message);
+    node.at(key).fail(message);
+  });
 }
 
 int node_index(const JsonNode& node, const std::map<std::string, int>& names, const std::string& what) {
@@ -303,6 +321,153 @@ Animation bvh_scene_animation(const JsonNode& root, const Scene& scene,
   return bvh_animation(clip, mesh, scale, file);
 }
 
+/// The node names of a glTF file made unique (a repeated name gets "#" and its node index).
+std::vector<std::string> unique_node_names(const GltfScene& file) {
+  std::vector<std::string> names;
+  std::map<std::string, int> seen;
+  for (const GltfNode& node : file.nodes)
+    names.push_back(seen[node.name]++ == 0 ? node.name : node.name + "#" + std::to_string(node.index));
+  return names;
+}
+
+/// A glTF mesh's primitives as one scene object in the mesh's own space: each primitive's vertices
+/// coloured with its base colour factor (white without a material), normals computed where a
+/// primitive has none.
+SceneObject gltf_mesh_object(std::vector<MeshFilePart> parts, const std::string& name) {
+  SceneObject object;
+  object.name = name;
+  Mesh& mesh = object.mesh;
+  bool normals = true;
+  for (const MeshFilePart& part : parts) normals = normals && part.mesh.has_normals();
+  for (const MeshFilePart& part : parts) {
+    const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+    mesh.positions.insert(mesh.positions.end(), part.mesh.positions.begin(), part.mesh.positions.end());
+    if (normals) mesh.normals.insert(mesh.normals.end(), part.mesh.normals.begin(), part.mesh.normals.end());
+    for (std::uint32_t index : part.mesh.indices) mesh.indices.push_back(base + index);
+    const Color kd(part.material ? part.material->kd : glm::vec3(1.0f), 1.0f);
+    object.colors.insert(object.colors.end(), part.mesh.positions.size(), kd);
+  }
+  validate_mesh(mesh, name);
+  if (!normals) object.normals_computed = compute_normals(mesh).describe();
+  object.colors.resize(mesh.positions.size(), object.colors.empty() ? Color(1.0f) : object.colors.back());
+  return object;
+}
+
+/// The file's animation `clip` (a name or an index; default the first), or none when the file has none
+/// and the scene names none.
+const GltfAnimation* gltf_clip(const GltfScene& file, const JsonNode& root) {
+  if (!root.has("clip")) return file.animations.empty() ? nullptr : &file.animations[0];
+  const JsonNode clip = root["clip"];
+  if (clip.value().is_number()) {
+    const int count = static_cast<int>(file.animations.size());
+    if (count == 0) clip.fail("the glTF file has no animations");
+    return &file.animations[static_cast<std::size_t>(clip.integer(0, count - 1))];
+  }
+  const std::string name = clip.string();
+  std::string names;
+  for (const GltfAnimation& a : file.animations) {
+    if (a.name == name) return &a;
+    names += (names.empty() ? "" : ", ") + ("\"" + a.name + "\"");
+  }
+  clip.fail("the glTF file has no animation \"" + name + "\" (it has " + (names.empty() ? "none" : names) +
+            ")");
+}
+
+/// A glTF channel as a track on node `channel.node` named `name`; errors name the file and channel.
+Track gltf_track(const GltfChannel& channel, const std::string& name, const std::string& file) {
+  const auto fail = [&](const std::string& message) -> void {
+    throw InputError(file + ": " + channel.element + ": " + message);
+  };
+  Track track;
+  track.node = channel.node;
+  track.path = channel.path == "rotation" ? Path::Rotation
+               : channel.path == "scale"  ? Path::Scale
+                                          : Path::Translation;
+  track.name = name + "." + path_name(track.path);
+  track.interpolation = channel.interpolation == "STEP"          ? Interpolation::Step
+                        : channel.interpolation == "CUBICSPLINE" ? Interpolation::CubicSpline
+                                                                 : Interpolation::Linear;
+  track.times = checked_key_times(std::vector<double>(channel.times.begin(), channel.times.end()), track.name,
+                                  [&](std::size_t, const std::string& message) { fail(message); });
+  track.values = channel.values;
+  if (track.path == Path::Rotation)
+    for (std::size_t k = 0; k < track.values.size(); ++k) {
+      const glm::dvec4 q(track.values[k]);
+      const double length = std::sqrt(glm::dot(q, q));
+      if (!(length > 1e-10)) fail("key " + std::to_string(k) + ": the zero quaternion is no rotation");
+      track.values[k] = glm::vec4(q / length);
+    }
+  track.in_tangents = channel.in_tangents;
+  track.out_tangents = channel.out_tangents;
+  return track;
+}
+
+/// The glTF file `gltf_path` (cached: the viewer asks each frame) as a scene graph.
+std::shared_ptr<const GltfScene> cached_gltf_scene(const std::filesystem::path& gltf_path) {
+  static std::mutex mutex;
+  static std::string key;
+  static std::shared_ptr<const GltfScene> cached;
+  std::error_code ec;
+  const auto stamp = std::filesystem::last_write_time(gltf_path, ec).time_since_epoch().count();
+  const std::string now = gltf_path.string() + "\n" + std::to_string(stamp);
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (cached && key == now) return cached;
+  }
+  auto loaded = std::make_shared<const GltfScene>(load_gltf_scene(gltf_path));
+  const std::lock_guard<std::mutex> lock(mutex);
+  key = now;
+  cached = loaded;
+  return loaded;
+}
+
+/// `"animation": {"gltf": FILE, "clip": NAME or INDEX}`: the file's default scene as 08's nodes (at
+/// most kMaxNodes), its meshes as objects the nodes draw, its animation's channels as tracks; the
+/// duration is the last key time.
+SceneAnimation gltf_scene_animation(const JsonNode& root, const Scene& scene, std::size_t scene_objects) {
+  root.check_keys({"gltf", "clip"});
+  const std::filesystem::path relative = root["gltf"].string();
+  std::filesystem::path path = std::filesystem::path(scene.file).parent_path() / relative;
+  if (!std::filesystem::exists(path)) path = resolve_path(relative);
+  const std::string file = path.string();
+  const std::shared_ptr<const GltfScene> gltf = cached_gltf_scene(path);
+  if (gltf->nodes.size() > static_cast<std::size_t>(kMaxNodes))
+    throw InputError(file + ": " + std::to_string(gltf->nodes.size()) +
+                     " nodes in the default scene, module 08 takes at most " + std::to_string(kMaxNodes));
+  SceneAnimation out;
+  const std::vector<std::string> names = unique_node_names(*gltf);
+  for (std::size_t m = 0; m < gltf->meshes.size(); ++m)
+    out.objects.push_back(
+        gltf_mesh_object(gltf->meshes[m], path.filename().string() + "/" + gltf->mesh_names[m]));
+  for (std::size_t i = 0; i < gltf->nodes.size(); ++i) {
+    const GltfNode& g = gltf->nodes[i];
+    Node node;
+    node.name = names[i];
+    node.parent = g.parent;
+    node.translation = g.translation;
+    node.rotation = g.rotation;
+    node.scale = g.scale;
+    const bool drawn = g.mesh >= 0 && !out.objects[static_cast<std::size_t>(g.mesh)].mesh.indices.empty();
+    node.mesh = drawn ? static_cast<int>(scene_objects) + g.mesh : -1;
+    out.animation.nodes.push_back(std::move(node));
+  }
+  out.source = "glTF " + file;
+  const GltfAnimation* clip = gltf_clip(*gltf, root);
+  if (!clip) return out;
+  out.source += ", animation \"" + clip->name + "\"";
+  std::map<std::pair<int, Path>, std::string> animated;
+  for (const GltfChannel& channel : clip->channels) {
+    Track track = gltf_track(channel, names[static_cast<std::size_t>(channel.node)], file);
+    const auto [it, fresh] = animated.emplace(std::pair{track.node, track.path}, channel.element);
+    if (!fresh)
+      throw InputError(file + ": " + channel.element + ": a second " + channel.path + " channel for node \"" +
+                       names[static_cast<std::size_t>(track.node)] + "\" (the first is " + it->second + ")");
+    out.animation.duration = std::max(out.animation.duration, track.times.back());
+    out.animation.tracks.push_back(std::move(track));
+  }
+  return out;
+}
+
 }  // namespace
 
 SceneAnimation parse_animation(const Scene& scene, const std::vector<SceneObject>& objects,
@@ -314,6 +479,7 @@ SceneAnimation parse_animation(const Scene& scene, const std::vector<SceneObject
     out.animation = bvh_scene_animation(root, scene, objects);
     return out;
   }
+  if (root.has("gltf")) return gltf_scene_animation(root, scene, objects.size());
   root.check_keys({"duration", "nodes", "tracks", "motions"});
   Animation& animation = out.animation;
   if (root.has("duration")) {

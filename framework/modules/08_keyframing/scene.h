@@ -7,6 +7,8 @@
 //     "tracks": [ { "node", "path", "interpolation", "easing", "times", "values",
 //                   "in_tangents", "out_tangents" } ],
 //     "motions": [ { "node", "kind": "circle" | "helix" | "spinning_top", ... } ] }
+//   "animation": { "bvh": FILE | { "generated": "walk", "frames": N }, "mesh": OBJECT, "scale": S }
+//   "animation": { "gltf": FILE, "clip": NAME | INDEX }
 //
 // A motion is an analytic pose the framework samples at keys_per_second into a track (with exact
 // tangents for CUBICSPLINE); the sweep rebuilds it with each method and measures the error.
@@ -51,11 +53,16 @@ bool motion_rotates(const Motion& motion);
 struct SceneAnimation {
   Animation animation;
   std::vector<Motion> motions;
+  /// Objects the animation brings with it (a glTF file's meshes, one object a mesh): a node's `mesh`
+  /// at or past the scene's object count names objects[mesh - scene object count].
+  std::vector<SceneObject> objects;
+  std::string source;  ///< where the nodes and tracks come from, for --verbose ("" : the scene file)
 };
 
 /// Parses `scene.animation` against the scene's objects (a node's `mesh` names one). Motions become
 /// tracks with keys at i / keys_per_second, i = 0 .. ceil(duration * keys_per_second). Throws
-/// InputError naming the scene file and the JSON path: unknown keys, a parent that is not an earlier
+/// InputError naming the scene file and the JSON path (a BVH or glTF file's errors name that file and
+/// its line or element): unknown keys, a parent that is not an earlier
 /// node, a mesh the scene has no object for, a track's duplicate or unsorted key times (naming the
 /// track and the key), counts that differ, a zero quaternion, CUBICSPLINE without tangents, more
 /// than kMaxNodes nodes.
