@@ -10,3 +10,7 @@ foreach(src ${BENCH_SOURCES})
   gfxlab_warnings(${name})
   add_dependencies(gfxlab_benchmarks ${name})
 endforeach()
+
+# ray_bench measures module 09's BVH against Embree 3 (Debian's libembree-dev, from install-deps).
+find_package(embree 3 REQUIRED)
+target_link_libraries(ray_bench PRIVATE embree)

@@ -208,7 +208,8 @@ find_program(GFXLAB_CXXFILT NAMES c++filt llvm-cxxfilt)
 function(gfxlab_student_symbols student)
   set(module_objects
       "$<FILTER:$<TARGET_OBJECTS:gfxlab_modules>,EXCLUDE,/(software_pipeline/[^/]*|[^/]*/given)\\.cpp\\.o$>")
-  set(clipper "$<FILTER:$<TARGET_OBJECTS:gfxlab_geometry>,INCLUDE,/polygon_clip\\.cpp\\.o$>")
+  # The framework's own clipper and ray-triangle test (module 09's task): geometry student code may not call.
+  set(clipper "$<FILTER:$<TARGET_OBJECTS:gfxlab_geometry>,INCLUDE,/(polygon_clip|ray)\\.cpp\\.o$>")
   set(lists "${CMAKE_BINARY_DIR}/student_symbols/${student}.cmake")
   file(GENERATE OUTPUT "${lists}"
        CONTENT "set(STUDENT_OBJECTS \"$<TARGET_OBJECTS:${student}>\")

@@ -19,6 +19,7 @@ packages=(
   libcli11-dev          # command line
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev      # benchmarks
+  libembree-dev         # Embree 3: the ray-tracing benchmark's anchor (bench/ray_bench)
   xvfb xauth            # viewer tests under a virtual X server
   bubblewrap            # grader sandbox
   ccache                # compiler cache: rebuilds reuse what was compiled

@@ -84,12 +84,12 @@ step "every test, under the sanitizers (the handout and Gradescope builds reuse 
 
 step "student stubs (assignments): the module checks must fail cleanly"
 set +e
-./build-asan/tests/gfxlab_stub_tests --gtest_filter='DdaLines*:Triangles*:Barycentrics*:Zbuffer*:Shading*:Texturing*:ShadowMaps*:Keyframing*' --gtest_brief=1 >build-asan/stub-checks.log 2>&1
+./build-asan/tests/gfxlab_stub_tests --gtest_filter='DdaLines*:Triangles*:Barycentrics*:Zbuffer*:Shading*:Texturing*:ShadowMaps*:Keyframing*:RayTracing*' --gtest_brief=1 >build-asan/stub-checks.log 2>&1
 status=$?
 set -e
 tail -n 3 build-asan/stub-checks.log
 if [ "$status" -ne 1 ]; then
-  echo "FAIL: the stub build's module checks (01-08) should fail cleanly (exit 1), got exit $status" >&2
+  echo "FAIL: the stub build's module checks (01-09) should fail cleanly (exit 1), got exit $status" >&2
   exit 1
 fi
 echo "ok: stub checks failed cleanly, as they should before the student's work"

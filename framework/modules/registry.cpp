@@ -16,6 +16,7 @@ const ModuleList& module_registry() {
       {"06", "06_texturing", "Texturing", GFXLAB_RUNS(make_texturing_module), texturing_checks},
       {"07", "07_shadow_maps", "Shadow maps", GFXLAB_RUNS(make_shadow_maps_module), shadow_maps_checks},
       {"08", "08_keyframing", "Keyframing", GFXLAB_RUNS(make_keyframing_module), keyframing_checks},
+      {"09", "09_ray_tracing", "Ray tracing", GFXLAB_RUNS(make_ray_tracing_module), ray_tracing_checks},
   };
   return table;
 }

@@ -173,6 +173,7 @@ std::string SceneNeeds::describe() const {
   add(lights, "lights");
   add(shadows, "shadows");
   add(animation, "animation");
+  add(rays, "ray tracing primitives");
   return out.empty() ? "nothing" : out;
 }
 
@@ -192,13 +193,14 @@ SceneNeeds Scene::needs() const {
   n.textures = !textures->empty();
   n.uvs = n.depth && n.textures;
   n.animation = !animation->is_null();
+  n.rays = !ray_tracing->is_null();
   return n;
 }
 
 Scene parse_scene(const nlohmann::json& document, const std::string& file) {
   const JsonNode root(document, file, "");
   root.check_keys({"description", "size", "background", "lines", "triangles", "objects", "lights", "textures",
-                   "camera", "animation", "views"});
+                   "camera", "animation", "ray_tracing", "views"});
   Scene scene;
   scene.file = file;
   scene.name = std::filesystem::path(file).stem().string();
@@ -227,6 +229,10 @@ Scene parse_scene(const nlohmann::json& document, const std::string& file) {
   if (root.has("textures")) scene.textures = root["textures"].value();
   if (root.has("camera")) scene.camera = root["camera"].value();
   if (root.has("animation")) scene.animation = root["animation"].value();
+  if (root.has("ray_tracing")) {
+    if (!root["ray_tracing"].value().is_object()) root["ray_tracing"].fail("expected an object");
+    scene.ray_tracing = root["ray_tracing"].value();
+  }
   if (root.has("views")) parse_views(root["views"], scene);
   return scene;
 }

@@ -51,6 +51,7 @@ struct SceneNeeds {
   bool lights = false;     ///< light sources
   bool shadows = false;    ///< a light with `casts_shadows`: a shadow map per such light (module 07)
   bool animation = false;  ///< keyframed animation
+  bool rays = false;       ///< the `ray_tracing` section (module 09): analytic primitives, generated meshes
 
   /// "lines" / "depth, normals, lights" ..., or "nothing" — for --verbose.
   std::string describe() const;
@@ -102,6 +103,9 @@ struct Scene {
   JsonSection textures = JsonSection::array();
   JsonSection camera;
   JsonSection animation;
+  /// Module 09's section: analytic spheres and planes, a generated mesh, the epsilon (module 09's
+  /// scene.h); null when the file has none.
+  JsonSection ray_tracing;
   /// Named cameras beside `camera` (`views`: name -> camera keys that replace the file's), for
   /// `--view NAME` and the viewer's view list; null when the file names none.
   JsonSection views;

@@ -1,0 +1,778 @@
+// Module 09's graded checks: which task each tests, its points, what it runs (GFXLAB_RUNS: the
+// check runner's side) and what it expects (GFXLAB_EXPECTS: the grader's side); see module_api/check.h.
+//
+// The grader never links student code, so what it expects comes from the framework's own references
+// (truth.h: double-precision camera rays, intersections and brute-force nearest hits, a median BVH
+// of its own) or is a property every right answer has (a valid tree: 1). The traversal checks run
+// on the framework's BVH, so 09.4 is graded apart from 09.3.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "contracts/ray_tracing.h"
+#include "geometry/ray.h"
+#include "module_api/check_kinds.h"
+#include "modules/09_ray_tracing/truth.h"
+#include "scene/shapes.h"
+
+namespace gfxlab::ray_tracing {
+
+namespace {
+
+using Values = NamedValues;
+
+const float kNan = std::numeric_limits<float>::quiet_NaN();
+
+Check values_check(const CheckHeader& h, std::function<Values()> compute, Values expected,
+                   ValueTolerance tolerance = {1e-5, 1e-5}) {
+  return named_values_check(h, std::move(compute), std::move(expected), tolerance);
+}
+
+/// A float result as it is reported: -1 for "none" (kInfinity).
+[[maybe_unused]] double reported(float t) {
+  return t < kInfinity ? static_cast<double>(t) : -1.0;
+}
+
+// ---- The test geometry: meshes in world space, and rays the same on both sides.
+
+std::vector<Triangle> triangles_of(const Mesh& mesh, glm::vec3 offset) {
+  std::vector<Triangle> out;
+  for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
+    out.push_back({mesh.positions[mesh.indices[i]] + offset, mesh.positions[mesh.indices[i + 1]] + offset,
+                   mesh.positions[mesh.indices[i + 2]] + offset});
+  return out;
+}
+
+/// An icosphere, a torus beside it and a large floor: 1,300 triangles of three sizes.
+std::vector<Triangle> test_triangles() {
+  std::vector<Triangle> out = triangles_of(make_icosphere(0.8f, 3), {-0.9f, 0.2f, 0.0f});
+  const std::vector<Triangle> torus = triangles_of(make_torus(0.6f, 0.2f, 24, 12), {1.0f, 0.0f, 0.3f});
+  out.insert(out.end(), torus.begin(), torus.end());
+  out.push_back({{-6, -1, -6}, {6, -1, -6}, {6, -1, 6}});
+  out.push_back({{-6, -1, -6}, {6, -1, 6}, {-6, -1, 6}});
+  return out;
+}
+
+[[maybe_unused]] std::vector<Aabb> boxes_of(const std::vector<Triangle>& triangles) {
+  std::vector<Aabb> boxes;
+  for (const Triangle& t : triangles) boxes.push_back(enclose(enclose(enclose(Aabb{}, t.a), t.b), t.c));
+  return boxes;
+}
+
+/// splitmix64 in [0, 1): the same numbers in the grader and in the child.
+class Numbers {
+ public:
+  float next() {
+    state_ += 0x9E3779B97F4A7C15ull;
+    std::uint64_t z = state_;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return static_cast<float>(static_cast<double>(z ^ (z >> 31)) / 18446744073709551616.0);
+  }
+
+ private:
+  std::uint64_t state_ = 42;
+};
+
+/// `count` rays from points around the scene towards random points inside it, plus rays aimed at
+/// triangle centroids (their nearest hit is unambiguous) and the odd ones: axis-parallel, from inside
+/// the sphere, NaN and zero directions.
+std::vector<Ray> test_rays(const std::vector<Triangle>& triangles, int count) {
+  Numbers n;
+  std::vector<Ray> rays;
+  for (int i = 0; i < count; ++i) {
+    Ray r;
+    r.origin = glm::vec3(8 * n.next() - 4, 3 * n.next() + 0.5f, 8 * n.next() - 4);
+    const glm::vec3 target(3 * n.next() - 1.5f, 2 * n.next() - 1.2f, 2 * n.next() - 1);
+    r.direction = glm::normalize(target - r.origin);
+    rays.push_back(r);
+  }
+  for (std::size_t k = 0; k < triangles.size(); k += 37) {
+    const Triangle& t = triangles[k];
+    Ray r;
+    r.origin = {0.3f, 4.0f, 5.0f};
+    r.direction = glm::normalize((t.a + t.b + t.c) / 3.0f - r.origin);
+    rays.push_back(r);
+  }
+  rays.push_back({{-0.9f, 0.2f, 0.0f}, {1, 0, 0}, 0.0f, kInfinity});  // from inside the sphere
+  rays.push_back({{-5.0f, 0.2f, 0.0f}, {1, 0, 0}, 0.0f, kInfinity});  // along x, in a slab plane of some box
+  rays.push_back({{0.0f, 5.0f, 0.0f}, {0, -1, 0}, 0.0f, 3.0f});       // straight down, stopped short
+  rays.push_back({{0.0f, 5.0f, 0.0f}, {kNan, -1, 0}, 0.0f, kInfinity});  // NaN direction
+  rays.push_back({{0.0f, 5.0f, 0.0f}, {0, 0, 0}, 0.0f, kInfinity});      // zero direction
+  return rays;
+}
+
+std::string ray_name(std::size_t i) {
+  return "ray " + std::to_string(i);
+}
+
+/// The reference's t (or -1) for each ray, and the primitive for the rays aimed at centroids.
+[[maybe_unused]] Values expected_hits(const std::vector<Triangle>& triangles, const std::vector<Ray>& rays,
+                                      const std::string& function, int random_rays) {
+  Values out;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const Ray& r = rays[i];
+    const bool valid = glm::dot(r.direction, r.direction) > 0.0f && std::isfinite(r.direction.x);
+    const ReferenceHit h =
+        valid ? reference_nearest_triangle(triangles, glm::dvec3(r.origin), glm::dvec3(r.direction), r.t_min,
+                                           r.t_max < kInfinity ? double{r.t_max} : 1e300)
+              : ReferenceHit{};
+    out.push_back({function + "(" + ray_name(i) + ").t", h.primitive >= 0 ? h.t : -1.0});
+    if (static_cast<int>(i) >= random_rays && h.primitive >= 0)
+      out.push_back({function + "(" + ray_name(i) + ").primitive", h.primitive});
+  }
+  return out;
+}
+
+/// What a traversal reported, named as expected_hits names it (only the names `expected` has are graded).
+[[maybe_unused]] Values reported_hits(const std::vector<Ray>& rays, const std::string& function,
+                                      int random_rays, const std::function<Hit(const Ray&)>& nearest) {
+  Values out;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const Hit h = nearest(rays[i]);
+    out.push_back({function + "(" + ray_name(i) + ").t", h.found() ? static_cast<double>(h.t) : -1.0});
+    if (static_cast<int>(i) >= random_rays)
+      out.push_back({function + "(" + ray_name(i) + ").primitive", h.primitive});
+  }
+  return out;
+}
+
+// ---- 09.1
+
+Check camera_check(double points) {
+  struct Case {
+    std::string label;
+    RayCamera camera;
+    int width, height;
+  };
+  RayCamera perspective;
+  perspective.eye = {1, 2, 5};
+  perspective.forward = glm::normalize(glm::vec3(-1, -2, -5));
+  perspective.right = glm::normalize(glm::cross(perspective.forward, glm::vec3(0, 1, 0)));
+  perspective.up = glm::cross(perspective.right, perspective.forward);
+  perspective.tan_half_fov_y = std::tan(0.4f);
+  perspective.near_plane = 0.25f;
+  RayCamera orthographic = perspective;
+  orthographic.orthographic = true;
+  orthographic.half_height = 1.5f;
+  const std::vector<Case> cases = {{"perspective 64x48", perspective, 64, 48},
+                                   {"perspective 7x13", perspective, 7, 13},
+                                   {"orthographic 64x48", orthographic, 64, 48}};
+  const std::vector<std::pair<int, int>> pixels = {{0, 0}, {63, 47}, {31, 23}, {6, 12}, {3, 40}};
+  const auto name = [](const Case& c, int x, int y) {
+    return "camera_ray(" + c.label + ", pixel (" + std::to_string(x) + ", " + std::to_string(y) + "))";
+  };
+  Values expected;
+  GFXLAB_EXPECTS({
+    for (const Case& c : cases)
+      for (auto [x, y] : pixels) {
+        if (x >= c.width || y >= c.height) continue;
+        glm::dvec3 o, d;
+        double t_min = 0;
+        reference_camera_ray(c.camera, x, y, c.width, c.height, o, d, t_min);
+        for (int k = 0; k < 3; ++k) {
+          expected.push_back({name(c, x, y) + ".origin[" + std::to_string(k) + "]", o[k]});
+          expected.push_back({name(c, x, y) + ".direction[" + std::to_string(k) + "]", d[k]});
+        }
+        expected.push_back({name(c, x, y) + ".t_min", t_min});
+      }
+  });
+  return values_check(
+      check_header("09.1", points, "camera_ray: pixel centres, perspective and orthographic"),
+      GFXLAB_RUNS([cases, pixels, name] {
+        Values out;
+        for (const Case& c : cases)
+          for (auto [x, y] : pixels) {
+            if (x >= c.width || y >= c.height) continue;
+            const Ray r = camera_ray(c.camera, static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f,
+                                     c.width, c.height);
+            for (int k = 0; k < 3; ++k) {
+              out.push_back({name(c, x, y) + ".origin[" + std::to_string(k) + "]", r.origin[k]});
+              out.push_back({name(c, x, y) + ".direction[" + std::to_string(k) + "]", r.direction[k]});
+            }
+            out.push_back({name(c, x, y) + ".t_min", r.t_min});
+          }
+        return out;
+      }),
+      expected);
+}
+
+// ---- 09.2
+
+struct SphereCase {
+  std::string label;
+  Ray ray;
+  RtSphere sphere;
+};
+
+/// Spheres small and far, huge, from inside, tangent, behind, and rays that cannot hit.
+std::vector<SphereCase> sphere_cases() {
+  const glm::vec3 down(0, 0, -1);
+  return {
+      {"unit sphere ahead", {{0, 0, 5}, down, 0, kInfinity}, {{0, 0, 0}, 1, 0}},
+      {"from inside", {{0, 0, 0.2f}, down, 0, kInfinity}, {{0, 0, 0}, 1, 0}},
+      {"behind the origin", {{0, 0, -5}, down, 0, kInfinity}, {{0, 0, 0}, 1, 0}},
+      {"off to the side", {{2, 0, 5}, down, 0, kInfinity}, {{0, 0, 0}, 1, 0}},
+      {"radius 1e-3 at 1e4", {{0, 0, 0}, {0, 0, -1}, 0, kInfinity}, {{0, 2e-4f, -1e4f}, 1e-3f, 0}},
+      {"radius 1e3", {{0, 0, 5e3f}, down, 0, kInfinity}, {{0, 300, 0}, 1e3f, 0}},
+      {"unnormalised direction", {{0, 0, 5}, {0, 0, -4}, 0, kInfinity}, {{0, 0, 0}, 1, 0}},
+      {"t_max before it", {{0, 0, 5}, down, 0, 3.5f}, {{0, 0, 0}, 1, 0}},
+      {"NaN direction", {{0, 0, 5}, {kNan, 0, -1}, 0, kInfinity}, {{0, 0, 0}, 1, 0}},
+      {"zero direction", {{0, 0, 5}, {0, 0, 0}, 0, kInfinity}, {{0, 0, 0}, 1, 0}},
+  };
+}
+
+struct PlaneCase {
+  std::string label;
+  Ray ray;
+  RtPlane plane;
+};
+
+std::vector<PlaneCase> plane_cases() {
+  return {
+      {"floor from above",
+       {{0, 3, 0}, glm::normalize(glm::vec3(1, -1, 0)), 0, kInfinity},
+       {{0, -1, 0}, {0, 1, 0}, 0}},
+      {"floor from below", {{0, -3, 0}, {0, 1, 0}, 0, kInfinity}, {{0, -1, 0}, {0, 1, 0}, 0}},
+      {"parallel", {{0, 3, 0}, {1, 0, 0}, 0, kInfinity}, {{0, -1, 0}, {0, 1, 0}, 0}},
+      {"in the plane", {{0, -1, 0}, {1, 0, 0}, 0, kInfinity}, {{0, -1, 0}, {0, 1, 0}, 0}},
+      {"tilted, far",
+       {{1e5f, 1e5f, 0}, glm::normalize(glm::vec3(-1, -1, -0.5f)), 0, kInfinity},
+       {{0, 0, 0}, glm::normalize(glm::vec3(1, 2, 3)), 0}},
+      {"pointing away", {{0, 3, 0}, {0, 1, 0}, 0, kInfinity}, {{0, -1, 0}, {0, 1, 0}, 0}},
+  };
+}
+
+Check plane_sphere_check(double points) {
+  const std::vector<SphereCase> spheres = sphere_cases();
+  const std::vector<PlaneCase> planes = plane_cases();
+  Values expected;
+  GFXLAB_EXPECTS({
+    for (const SphereCase& c : spheres) {
+      const bool valid = glm::dot(c.ray.direction, c.ray.direction) > 0 && std::isfinite(c.ray.direction.x);
+      expected.push_back(
+          {"intersect_sphere(" + c.label + ")",
+           valid ? reference_sphere_t(c.sphere, glm::dvec3(c.ray.origin), glm::dvec3(c.ray.direction),
+                                      c.ray.t_min, c.ray.t_max < kInfinity ? c.ray.t_max : 1e300)
+                 : -1.0});
+    }
+    for (const PlaneCase& c : planes)
+      expected.push_back({"intersect_plane(" + c.label + ")",
+                          reference_plane_t(c.plane, glm::dvec3(c.ray.origin), glm::dvec3(c.ray.direction),
+                                            c.ray.t_min, 1e300)});
+  });
+  return values_check(
+      check_header("09.2", points,
+                   "intersect_sphere (stable at radius 1e-3 from 1e4 away) and intersect_plane"),
+      GFXLAB_RUNS([spheres, planes] {
+        Values out;
+        for (const SphereCase& c : spheres)
+          out.push_back({"intersect_sphere(" + c.label + ")",
+                         reported(intersect_sphere(c.ray, c.sphere.center, c.sphere.radius))});
+        for (const PlaneCase& c : planes)
+          out.push_back({"intersect_plane(" + c.label + ")",
+                         reported(intersect_plane(c.ray, c.plane.point, c.plane.normal))});
+        return out;
+      }),
+      expected, {1e-4, 2e-5});
+}
+
+struct TriangleCase {
+  std::string label;
+  Ray ray;
+  Triangle triangle;
+};
+
+/// Hits inside, misses outside, through a corner and an edge, parallel, edge-on, degenerate, far
+/// from the origin, behind, with NaN and zero directions.
+std::vector<TriangleCase> triangle_cases() {
+  const Triangle t{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const glm::vec3 down(0, 0, -1);
+  const float far = 1e5f;
+  return {
+      {"inside", {{0.2f, 0.3f, 2}, down, 0, kInfinity}, t},
+      {"inside, from behind", {{0.2f, 0.3f, -2}, {0, 0, 1}, 0, kInfinity}, t},
+      {"oblique", {{-1, -1, 3}, glm::normalize(glm::vec3(1.3f, 1.4f, -3)), 0, kInfinity}, t},
+      {"outside", {{0.8f, 0.8f, 2}, down, 0, kInfinity}, t},
+      {"through corner b", {{1, 0, 2}, down, 0, kInfinity}, t},
+      {"through the middle of edge bc", {{0.5f, 0.5f, 2}, down, 0, kInfinity}, t},
+      {"parallel, in the plane", {{-1, 0.2f, 0}, {1, 0, 0}, 0, kInfinity}, t},
+      {"edge-on", {{0.3f, -2, 1e-3f}, {0, 1, 0}, 0, kInfinity}, t},
+      {"degenerate (a line)", {{0.5f, 0, 2}, down, 0, kInfinity}, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}},
+      {"behind the origin", {{0.2f, 0.3f, -2}, down, 0, kInfinity}, t},
+      {"t_min past it", {{0.2f, 0.3f, 2}, down, 2.5f, kInfinity}, t},
+      {"1e5 from the origin",
+       {{far + 0.25f, far + 0.25f, 3}, down, 0, kInfinity},
+       {{far, far, 0}, {far + 1, far, 0}, {far, far + 1, 0}}},
+      {"NaN direction", {{0.2f, 0.3f, 2}, {0, kNan, -1}, 0, kInfinity}, t},
+      {"zero direction", {{0.2f, 0.3f, 2}, {0, 0, 0}, 0, kInfinity}, t},
+  };
+}
+
+/// The reference for a triangle case: t, b1, b2 (or -1 for a miss).
+[[maybe_unused]] void expect_triangle(Values& out, const std::string& name, const TriangleCase& c) {
+  const bool valid = glm::dot(c.ray.direction, c.ray.direction) > 0 && std::isfinite(c.ray.direction.y);
+  const ReferenceHit h = valid ? reference_nearest_triangle({c.triangle}, glm::dvec3(c.ray.origin),
+                                                            glm::dvec3(c.ray.direction), c.ray.t_min, 1e300)
+                               : ReferenceHit{};
+  out.push_back({name + ".t", h.primitive >= 0 ? h.t : -1.0});
+  if (h.primitive < 0) return;
+  const std::optional<RayHit> r = gfxlab::intersect_triangle(
+      glm::dvec3(c.ray.origin), glm::dvec3(c.ray.direction), glm::dvec3(c.triangle.a),
+      glm::dvec3(c.triangle.b), glm::dvec3(c.triangle.c));
+  out.push_back({name + ".b1", r->b1});
+  out.push_back({name + ".b2", r->b2});
+}
+
+[[maybe_unused]] void report_triangle(Values& out, const std::string& name, const TriangleHit& h) {
+  out.push_back({name + ".t", h.hit ? static_cast<double>(h.t) : -1.0});
+  out.push_back({name + ".b1", h.b1});
+  out.push_back({name + ".b2", h.b2});
+}
+
+Check triangle_check(double points, bool watertight) {
+  const std::vector<TriangleCase> cases = triangle_cases();
+  const std::string function = watertight ? "intersect_triangle_watertight" : "intersect_triangle";
+  Values expected;
+  GFXLAB_EXPECTS({
+    for (const TriangleCase& c : cases)
+      if (c.label.rfind("edge-on", 0) != 0 || watertight)
+        expect_triangle(expected, function + "(" + c.label + ")", c);
+  });
+  return values_check(
+      check_header("09.2", points,
+                   function + ": t and barycentrics; corners, edges, parallel, degenerate, far, NaN"),
+      GFXLAB_RUNS([cases, function, watertight] {
+        Values out;
+        for (const TriangleCase& c : cases) {
+          const TriangleHit h =
+              watertight ? intersect_triangle_watertight(c.ray, c.triangle.a, c.triangle.b, c.triangle.c)
+                         : intersect_triangle(c.ray, c.triangle.a, c.triangle.b, c.triangle.c);
+          report_triangle(out, function + "(" + c.label + ")", h);
+        }
+        return out;
+      }),
+      expected, {1e-5, 2e-5});
+}
+
+/// Rays from inside a closed icosphere through every vertex and every edge's midpoint: with the
+/// watertight test every one hits the mesh (no leaks).
+Check leak_check(double points) {
+  const std::vector<Triangle> mesh = triangles_of(make_icosphere(1.0f, 2), {0.3f, -0.2f, 0.1f});
+  Values expected;
+  GFXLAB_EXPECTS({ expected.push_back({"rays through vertices and edges that leak (watertight)", 0}); });
+  return values_check(
+      check_header("09.2", points, "watertight: rays through a closed mesh's edges and vertices never leak"),
+      GFXLAB_RUNS([mesh] {
+        std::size_t leaks = 0;
+        const glm::vec3 inside(0.3f, -0.2f, 0.1f);
+        for (const Triangle& t : mesh)
+          for (const glm::vec3 target : {t.a, 0.5f * (t.a + t.b), 0.5f * (t.b + t.c)}) {
+            const Ray ray{inside, target - inside, 0.0f, kInfinity};
+            bool hit = false;
+            for (const Triangle& u : mesh) hit = hit || intersect_triangle_watertight(ray, u.a, u.b, u.c).hit;
+            leaks += hit ? 0 : 1;
+          }
+        return Values{{"rays through vertices and edges that leak (watertight)", static_cast<double>(leaks)}};
+      }),
+      expected, {0, 0});
+}
+
+// ---- 09.3
+
+/// Whether `bvh` is a valid flattened BVH over `boxes` (every rule of BvhNode and build_bvh), with
+/// its depth, largest leaf and SAH cost; `problem` says what is wrong.
+struct BvhReport {
+  bool valid = true;
+  std::string problem;
+  int depth = 0;
+  int largest_leaf = 0;
+  double sah_cost = 0;
+};
+
+[[maybe_unused]] bool contains(const Aabb& outer, const Aabb& inner) {
+  return outer.lo.x <= inner.lo.x && outer.lo.y <= inner.lo.y && outer.lo.z <= inner.lo.z &&
+         outer.hi.x >= inner.hi.x && outer.hi.y >= inner.hi.y && outer.hi.z >= inner.hi.z;
+}
+
+[[maybe_unused]] BvhReport inspect(const Bvh& bvh, const std::vector<Aabb>& boxes, float traversal_cost) {
+  BvhReport r;
+  const auto fail = [&r](const std::string& why) {
+    if (r.valid) r.problem = why;
+    r.valid = false;
+  };
+  if (boxes.empty()) {
+    if (!bvh.nodes.empty() || !bvh.order.empty()) fail("zero primitives must give no nodes");
+    return r;
+  }
+  if (bvh.nodes.empty()) return fail("no nodes"), r;
+  std::vector<int> seen(boxes.size(), 0);
+  if (bvh.order.size() != boxes.size()) fail("order does not hold every primitive once");
+  for (int p : bvh.order)
+    if (p < 0 || static_cast<std::size_t>(p) >= boxes.size() || seen[static_cast<std::size_t>(p)]++)
+      fail("order does not hold every primitive once");
+  const double root_area = std::max(1e-30, static_cast<double>(surface_area(bvh.nodes[0].bounds)));
+  std::vector<int> visits(bvh.nodes.size(), 0);
+  std::vector<std::pair<int, int>> stack = {{0, 0}};
+  std::size_t covered = 0;
+  while (!stack.empty() && r.valid) {
+    const auto [index, depth] = stack.back();
+    stack.pop_back();
+    if (index < 0 || static_cast<std::size_t>(index) >= bvh.nodes.size() ||
+        visits[static_cast<std::size_t>(index)]++)
+      return fail("a child index outside the nodes, or a node reached twice"), r;
+    const BvhNode& node = bvh.nodes[static_cast<std::size_t>(index)];
+    r.depth = std::max(r.depth, depth);
+    const double share = surface_area(node.bounds) / root_area;
+    if (node.count > 0) {
+      if (node.first < 0 ||
+          static_cast<std::size_t>(node.first) + static_cast<std::size_t>(node.count) > bvh.order.size())
+        return fail("a leaf's primitives reach past order"), r;
+      for (int k = node.first; k < node.first + node.count; ++k)
+        if (static_cast<std::size_t>(bvh.order[static_cast<std::size_t>(k)]) < boxes.size() &&
+            !contains(node.bounds, boxes[static_cast<std::size_t>(bvh.order[static_cast<std::size_t>(k)])]))
+          fail("a leaf's box does not contain its primitives' boxes");
+      covered += static_cast<std::size_t>(node.count);
+      r.largest_leaf = std::max(r.largest_leaf, node.count);
+      r.sah_cost += share * node.count;
+      continue;
+    }
+    if (node.count < 0) return fail("a negative count"), r;
+    const int second = node.first;
+    if (second <= index + 1) return fail("an interior node's second child is not after its first"), r;
+    for (int child : {index + 1, second})
+      if (static_cast<std::size_t>(child) < bvh.nodes.size() &&
+          !contains(node.bounds, bvh.nodes[static_cast<std::size_t>(child)].bounds))
+        fail("a node's box does not contain its children's");
+    r.sah_cost += share * traversal_cost;
+    stack.push_back({second, depth + 1});
+    stack.push_back({index + 1, depth + 1});
+  }
+  if (r.valid && covered != boxes.size()) fail("the leaves do not hold every primitive exactly once");
+  if (r.valid && std::count(visits.begin(), visits.end(), 0) > 0) fail("nodes no path from the root reaches");
+  if (r.depth > kMaxBvhDepth) fail("deeper than kMaxBvhDepth");
+  return r;
+}
+
+Check bvh_build_check(double points, BvhSplit split) {
+  const std::vector<Aabb> boxes = boxes_of(test_triangles());
+  const std::string label = split == BvhSplit::Median ? "median" : "sah";
+  Values expected;
+  GFXLAB_EXPECTS({
+    expected.push_back({"build_bvh(" + label + ").valid", 1});
+    expected.push_back({"build_bvh(" + label + ").leaves hold at most max_leaf (4)", 1});
+    if (split == BvhSplit::Median)
+      expected.push_back({"build_bvh(median).depth is ceil(log2(n / 4)) at most", 1});
+    else
+      expected.push_back({"build_bvh(sah).cost below 0.9 times the median tree's", 1});
+  });
+  return values_check(
+      check_header("09.3", points,
+                   "build_bvh (" + label + "): a valid flattened tree" +
+                       (split == BvhSplit::Sah ? ", cheaper by SAH than a median split" : ", balanced")),
+      GFXLAB_RUNS([boxes, split, label] {
+        const BvhSettings settings{split, 16, 4, 1.0f};
+        const BvhReport r = inspect(build_bvh(boxes, settings), boxes, 1.0f);
+        Values out = {
+            {"build_bvh(" + label + ").valid", r.valid ? 1 : 0},
+            {"build_bvh(" + label + ").leaves hold at most max_leaf (4)", r.largest_leaf <= 4 ? 1 : 0}};
+        if (split == BvhSplit::Median) {
+          const int balanced =
+              static_cast<int>(std::ceil(std::log2(static_cast<double>(boxes.size()) / 4.0)));
+          out.push_back(
+              {"build_bvh(median).depth is ceil(log2(n / 4)) at most", r.depth <= balanced ? 1 : 0});
+        } else {
+          const BvhReport median = inspect(build_bvh(boxes, {BvhSplit::Median, 16, 4, 1.0f}), boxes, 1.0f);
+          out.push_back({"build_bvh(sah).cost below 0.9 times the median tree's",
+                         r.sah_cost < 0.9 * median.sah_cost ? 1 : 0});
+        }
+        if (!r.valid) out.push_back({"problem: " + r.problem, 1});
+        return out;
+      }),
+      expected, {0, 0});
+}
+
+/// Zero, one, a thousand identical and 200,000 nearly coincident primitives: valid trees that end.
+Check bvh_guard_check(double points) {
+  Values expected;
+  const std::vector<std::string> cases = {"zero primitives", "one primitive", "1000 identical boxes",
+                                          "200000 nearly coincident boxes"};
+  GFXLAB_EXPECTS({
+    for (const std::string& c : cases)
+      for (const char* split : {"median", "sah"})
+        expected.push_back({"build_bvh(" + std::string(split) + ", " + c + ").valid", 1});
+  });
+  return values_check(
+      check_header("09.3", points, "build_bvh: zero, one, identical and 200,000 coincident primitives"),
+      GFXLAB_RUNS([cases] {
+        Numbers n;
+        const Aabb unit{{0, 0, 0}, {1, 1, 1}};
+        std::vector<std::vector<Aabb>> inputs = {{}, {unit}, std::vector<Aabb>(1000, unit), {}};
+        for (int i = 0; i < 200000; ++i) {
+          const glm::vec3 p = 1e-6f * glm::vec3(n.next(), n.next(), n.next());
+          inputs[3].push_back({p, p + 1e-3f});
+        }
+        Values out;
+        for (std::size_t k = 0; k < cases.size(); ++k)
+          for (BvhSplit split : {BvhSplit::Median, BvhSplit::Sah}) {
+            const BvhReport r = inspect(build_bvh(inputs[k], {split, 16, 4, 1.0f}), inputs[k], 1.0f);
+            out.push_back({"build_bvh(" + std::string(split == BvhSplit::Median ? "median" : "sah") + ", " +
+                               cases[k] + ").valid",
+                           r.valid ? 1 : 0});
+          }
+        return out;
+      }),
+      expected, {0, 0});
+}
+
+// ---- 09.4 (on the framework's own median BVH)
+
+constexpr int kRandomRays = 240;
+
+Check bvh_nearest_check(double points) {
+  const std::vector<Triangle> triangles = test_triangles();
+  const std::vector<Ray> rays = test_rays(triangles, kRandomRays);
+  Values expected;
+  GFXLAB_EXPECTS({ expected = expected_hits(triangles, rays, "bvh_closest_hit", kRandomRays); });
+  return values_check(
+      check_header("09.4", points, "bvh_closest_hit: the nearest hit of 280 rays through a given BVH"),
+      GFXLAB_RUNS([triangles, rays] {
+        const Bvh bvh = reference_median_bvh(boxes_of(triangles), 4);
+        return reported_hits(rays, "bvh_closest_hit", kRandomRays,
+                             [&](const Ray& r) { return bvh_closest_hit(bvh, triangles, r, true, nullptr); });
+      }),
+      expected, {1e-4, 1e-5});
+}
+
+Check bvh_any_hit_check(double points) {
+  const std::vector<Triangle> triangles = test_triangles();
+  std::vector<Ray> rays = test_rays(triangles, kRandomRays);
+  for (Ray& r : rays) r.t_max = std::min(r.t_max, 4.0f);  // segments: some reach a surface, some not
+  Values expected;
+  GFXLAB_EXPECTS({
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const Ray& r = rays[i];
+      const bool valid = glm::dot(r.direction, r.direction) > 0.0f && std::isfinite(r.direction.x);
+      const bool hit = valid && reference_nearest_triangle(triangles, glm::dvec3(r.origin),
+                                                           glm::dvec3(r.direction), r.t_min, r.t_max)
+                                        .primitive >= 0;
+      expected.push_back({"bvh_any_hit(" + ray_name(i) + ", t_max 4)", hit ? 1 : 0});
+    }
+  });
+  return values_check(
+      check_header("09.4", points, "bvh_any_hit: shadow segments of 280 rays through a given BVH"),
+      GFXLAB_RUNS([triangles, rays] {
+        const Bvh bvh = reference_median_bvh(boxes_of(triangles), 4);
+        Values out;
+        for (std::size_t i = 0; i < rays.size(); ++i)
+          out.push_back({"bvh_any_hit(" + ray_name(i) + ", t_max 4)",
+                         bvh_any_hit(bvh, triangles, rays[i], true, nullptr) ? 1 : 0});
+        return out;
+      }),
+      expected, {0, 0});
+}
+
+/// Near child first and pruning by the nearest t: a traversal that tests every box fails.
+Check bvh_pruning_check(double points) {
+  const std::vector<Triangle> triangles = test_triangles();
+  const std::vector<Ray> rays = test_rays(triangles, kRandomRays);
+  Values expected;
+  GFXLAB_EXPECTS({
+    expected.push_back({"bvh_closest_hit: boxes tested per ray below a fifth of the nodes", 1});
+    expected.push_back({"bvh_closest_hit: triangle tests per ray below a tenth of the triangles", 1});
+  });
+  return values_check(
+      check_header("09.4", points,
+                   "bvh_closest_hit: pruned (near child first, boxes beyond the nearest hit skipped)"),
+      GFXLAB_RUNS([triangles, rays] {
+        const Bvh bvh = reference_median_bvh(boxes_of(triangles), 4);
+        TraversalStats stats;
+        for (const Ray& r : rays) bvh_closest_hit(bvh, triangles, r, true, &stats);
+        const double n = static_cast<double>(rays.size());
+        return Values{
+            {"bvh_closest_hit: boxes tested per ray below a fifth of the nodes",
+             static_cast<double>(stats.nodes) / n < static_cast<double>(bvh.nodes.size()) / 5 ? 1 : 0},
+            {"bvh_closest_hit: triangle tests per ray below a tenth of the triangles",
+             static_cast<double>(stats.primitives) / n < static_cast<double>(triangles.size()) / 10 ? 1 : 0},
+            {"boxes tested per ray", static_cast<double>(stats.nodes) / n},
+            {"triangle tests per ray", static_cast<double>(stats.primitives) / n}};
+      }),
+      expected, {0, 0});
+}
+
+// ---- 09.5
+
+Check kdtree_check(double points) {
+  const std::vector<Triangle> triangles = test_triangles();
+  const std::vector<Ray> rays = test_rays(triangles, kRandomRays);
+  Values expected;
+  GFXLAB_EXPECTS({ expected = expected_hits(triangles, rays, "kdtree_closest_hit", kRandomRays); });
+  return values_check(
+      check_header("09.5", points, "build_kdtree + kdtree_closest_hit: the nearest hit of 280 rays"),
+      GFXLAB_RUNS([triangles, rays] {
+        const KdTree tree = build_kdtree(boxes_of(triangles), KdSettings{});
+        return reported_hits(rays, "kdtree_closest_hit", kRandomRays, [&](const Ray& r) {
+          return kdtree_closest_hit(tree, triangles, r, true, nullptr);
+        });
+      }),
+      expected, {1e-4, 1e-5});
+}
+
+Check kdtree_guard_check(double points) {
+  Values expected;
+  GFXLAB_EXPECTS({
+    expected.push_back({"k-d tree: nodes visited per ray below a fifth of the nodes", 1});
+    expected.push_back({"k-d tree over zero primitives: no hit", -1});
+    expected.push_back({"k-d tree over 1000 identical boxes: the nearest of them", 0});
+  });
+  return values_check(
+      check_header("09.5", points, "k-d tree: pruned front to back; zero and 1000 identical primitives"),
+      GFXLAB_RUNS([] {
+        const std::vector<Triangle> triangles = test_triangles();
+        const std::vector<Ray> rays = test_rays(triangles, kRandomRays);
+        const KdTree tree = build_kdtree(boxes_of(triangles), KdSettings{});
+        TraversalStats stats;
+        for (const Ray& r : rays) kdtree_closest_hit(tree, triangles, r, true, &stats);
+        const double per_ray = static_cast<double>(stats.nodes) / static_cast<double>(rays.size());
+        const Ray down{{0.2f, 0.2f, 3}, {0, 0, -1}, 0, kInfinity};
+        const KdTree empty = build_kdtree({}, KdSettings{});
+        const std::vector<Triangle> same(1000, Triangle{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+        const KdTree stacked = build_kdtree(boxes_of(same), KdSettings{});
+        return Values{{"k-d tree: nodes visited per ray below a fifth of the nodes",
+                       per_ray < static_cast<double>(tree.nodes.size()) / 5 ? 1 : 0},
+                      {"nodes visited per ray", per_ray},
+                      {"k-d tree over zero primitives: no hit",
+                       kdtree_closest_hit(empty, {}, down, true, nullptr).primitive},
+                      {"k-d tree over 1000 identical boxes: the nearest of them",
+                       kdtree_closest_hit(stacked, same, down, true, nullptr).primitive}};
+      }),
+      expected, {0, 0});
+}
+
+// ---- 09.6
+
+Check secondary_ray_check(double points) {
+  SurfaceHit s;
+  s.found = true;
+  s.point = {1, 2, 3};
+  s.normal = glm::normalize(glm::vec3(0, 1, 1));
+  struct Case {
+    std::string label;
+    glm::vec3 direction;
+    float t_max;
+    SelfIntersection guard;
+  };
+  const glm::vec3 up = glm::normalize(glm::vec3(0.3f, 1, 0.2f));
+  const std::vector<Case> cases = {{"offset, towards the light", up, 5, SelfIntersection::Offset},
+                                   {"offset, into the surface", -up, kInfinity, SelfIntersection::Offset},
+                                   {"t_min", up, 5, SelfIntersection::TMin},
+                                   {"none", up, 5, SelfIntersection::None}};
+  const float eps = 0.01f;
+  Values expected;
+  GFXLAB_EXPECTS({
+    for (const Case& c : cases) {
+      const glm::dvec3 n(glm::dot(s.normal, c.direction) >= 0 ? s.normal : -s.normal);
+      const bool offset = c.guard == SelfIntersection::Offset;
+      const glm::dvec3 o = glm::dvec3(s.point) + (offset ? double{eps} * n : glm::dvec3(0.0));
+      const std::string name = "secondary_ray(" + c.label + ")";
+      for (int k = 0; k < 3; ++k) expected.push_back({name + ".origin[" + std::to_string(k) + "]", o[k]});
+      expected.push_back({name + ".t_min", c.guard == SelfIntersection::TMin ? eps : 0.0});
+      expected.push_back({name + ".t_max", c.t_max < kInfinity ? c.t_max - (offset ? eps : 0.0f) : -1.0});
+    }
+  });
+  return values_check(
+      check_header("09.6", points, "secondary_ray: offset along the facing normal, t_min, none"),
+      GFXLAB_RUNS([s, cases, eps] {
+        Values out;
+        for (const Case& c : cases) {
+          TraceSettings settings;
+          settings.guard = c.guard;
+          settings.epsilon = eps;
+          const Ray r = secondary_ray(s, c.direction, c.t_max, settings);
+          const std::string name = "secondary_ray(" + c.label + ")";
+          for (int k = 0; k < 3; ++k)
+            out.push_back({name + ".origin[" + std::to_string(k) + "]", r.origin[k]});
+          out.push_back({name + ".t_min", r.t_min});
+          out.push_back({name + ".t_max", reported(r.t_max)});
+        }
+        return out;
+      }),
+      expected, {1e-6, 1e-6});
+}
+
+/// Module 09's image checks: each version against its golden.
+ImageCheckTable image_table() {
+  return {"data/scenes/09_ray_tracing/",
+          {2, 0.002},
+          {2, 0.01},
+          {
+              {"09.6",
+               4,
+               "Whitted: spheres, shadows and a mirror (cpu)",
+               "cpu",
+               "whitted_spheres",
+               {},
+               "whitted_spheres-cpu"},
+              {"09.6",
+               3,
+               "mirrors facing each other, stopped at max_depth (cpu)",
+               "cpu",
+               "mirror_corridor",
+               {},
+               "mirror_corridor-cpu"},
+              {"09.7",
+               7,
+               "Whitted: spheres, shadows and a mirror (gl)",
+               "gl",
+               "whitted_spheres",
+               {},
+               "whitted_spheres-gl"},
+              {"09.7", 7, "Cornell box through the BVH (gl)", "gl", "cornell_box", {}, "cornell_box-gl"},
+              {"09.7",
+               6,
+               "torus knot, 10000 triangles, through the BVH (gl)",
+               "gl",
+               "torus_knot",
+               {"triangles=10000"},
+               "torus_knot-gl-10000"},
+          }};
+}
+
+/// Every check, in task order.
+std::vector<Check> all_checks() {
+  std::vector<Check> checks = {
+      camera_check(10),
+      plane_sphere_check(6),
+      triangle_check(5, false),
+      triangle_check(5, true),
+      leak_check(4),
+      bvh_build_check(5, BvhSplit::Median),
+      bvh_build_check(6, BvhSplit::Sah),
+      bvh_guard_check(4),
+      bvh_nearest_check(8),
+      bvh_any_hit_check(4),
+      bvh_pruning_check(3),
+      kdtree_check(6),
+      kdtree_guard_check(4),
+      secondary_ray_check(3),
+  };
+  append(checks, image_checks(image_table()));
+  return in_task_order(std::move(checks));
+}
+
+}  // namespace
+
+}  // namespace gfxlab::ray_tracing
+
+namespace gfxlab {
+
+std::vector<Check> ray_tracing_checks() {
+  return ray_tracing::all_checks();
+}
+
+}  // namespace gfxlab

@@ -1,0 +1,244 @@
+// Module 09 — Ray tracing and spatial acceleration: the wiring between the framework and the
+// student's functions and shader.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "contracts/ray_tracing.h"
+#include "gl/render_target.h"
+#include "module_api/gl_session.h"
+#include "module_api/module.h"
+#include "modules/09_ray_tracing/gl.h"
+#include "modules/09_ray_tracing/pipeline.h"
+#include "modules/09_ray_tracing/truth.h"
+
+namespace gfxlab {
+
+namespace {
+
+using namespace ray_tracing;
+
+const char* kNodesBuffer = "nodes_visited";
+
+/// For --verbose: the stages the scene needs and those it leaves out.
+void log_needs(const TracedScene& scene, const RayTracingSetup& setup, StageLog& log) {
+  bool shadows = false, mirrors = false;
+  for (const Light& light : scene.lights) shadows = shadows || light.type != LightType::Ambient;
+  for (const RtMaterial& m : scene.materials) mirrors = mirrors || m.reflectivity > 0.0f;
+  log.stage("scene: " + std::to_string(scene.triangles.size()) + " triangles, " +
+            std::to_string(scene.spheres.size()) + " spheres, " + std::to_string(scene.planes.size()) +
+            " planes" + (scene.generated.empty() ? "" : " (generated: " + scene.generated + ")") + ", " +
+            (setup.watertight ? "watertight" : "Moller-Trumbore") + " triangle test");
+  if (shadows)
+    log.stage("shadow rays: towards " + std::to_string(scene.lights.size()) + " light(s), guard " +
+              (setup.trace.guard == SelfIntersection::Offset ? "offset"
+               : setup.trace.guard == SelfIntersection::TMin ? "t_min"
+                                                             : "none") +
+              ", epsilon " + std::to_string(scene.epsilon));
+  else
+    log.skip("shadow rays: none (the scene has no light that casts them)");
+  if (mirrors && setup.trace.max_depth > 0)
+    log.stage("reflection rays: up to " + std::to_string(setup.trace.max_depth) + " bounces");
+  else
+    log.skip(mirrors ? "reflection rays: none (max_depth = 0)"
+                     : "reflection rays: none (no reflective material)");
+}
+
+/// The accelerator for a scene and setup, remembered for the last few (the viewer renders each frame).
+std::shared_ptr<const Accelerator> cached_accelerator(const std::shared_ptr<const TracedScene>& scene,
+                                                      const RayTracingSetup& setup) {
+  struct Entry {
+    std::shared_ptr<const TracedScene> scene;
+    std::string key;
+    std::shared_ptr<const Accelerator> accel;
+  };
+  static std::mutex mutex;
+  static std::vector<Entry> cache;
+  const std::string key = std::string(accel_name(setup.accel)) + "/" + std::to_string(setup.bvh.bins) + "/" +
+                          std::to_string(setup.bvh.max_leaf);
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    for (const Entry& e : cache)
+      if (e.scene == scene && e.key == key) return e.accel;
+  }
+  auto accel = std::make_shared<const Accelerator>(build_accelerator(*scene, setup));
+  const std::lock_guard<std::mutex> lock(mutex);
+  cache.insert(cache.begin(), {scene, key, accel});
+  if (cache.size() > 6) cache.pop_back();
+  return accel;
+}
+
+/// The reference image of a request, remembered (the sweep asks for each triangle count).
+Image cached_reference(const Scene& scene, const RayTracingSetup& setup, int width, int height) {
+  static std::mutex mutex;
+  static std::map<std::string, Image> cache;
+  const std::shared_ptr<const TracedScene> traced = traced_scene(scene, setup.triangles);
+  const std::string key = scene.file + "/" + std::to_string(reinterpret_cast<std::uintptr_t>(traced.get())) +
+                          "/" + std::to_string(width) + "x" + std::to_string(height) + "/" +
+                          std::to_string(setup.trace.max_depth);
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    const auto it = cache.find(key);
+    if (it != cache.end()) return it->second;
+  }
+  Image image = reference_image(*traced, width, height, setup.trace.max_depth);
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (cache.size() > 8) cache.clear();
+  cache.emplace(key, image);
+  return image;
+}
+
+/// Pixels whose largest channel difference is over `steps` 8-bit steps, the largest, and the mean.
+std::vector<Metric> image_difference(const Image& a, const Image& b, const std::string& prefix, int steps) {
+  std::size_t over = 0;
+  int worst = 0;
+  double sum = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) {
+      int d = 0;
+      for (int k = 0; k < 3; ++k) {
+        const int diff =
+            std::abs(int{quantize_channel(a.at(x, y)[k])} - int{quantize_channel(b.at(x, y)[k])});
+        d = std::max(d, diff);
+        sum += diff;
+      }
+      worst = std::max(worst, d);
+      over += d > steps ? 1 : 0;
+    }
+  const double n = 3.0 * a.width() * a.height();
+  return {{prefix + "pixels_over_" + std::to_string(steps), static_cast<double>(over), "pixels"},
+          {prefix + "max_abs", static_cast<double>(worst), "8-bit steps"},
+          {prefix + "mean_abs", n > 0 ? sum / n : 0.0, "8-bit steps"}};
+}
+
+class RayTracingModule final : public Module {
+ public:
+  RayTracingModule() {
+    info_.number = "09";
+    info_.slug = "ray_tracing";
+    info_.title = "Ray tracing";
+    info_.tasks = {
+        {"09.1", 10, "camera rays through pixel centres, perspective and orthographic"},
+        {"09.2", 20,
+         "ray-plane, ray-sphere (the stable quadratic), ray-triangle (Moller-Trumbore and watertight)"},
+        {"09.3", 15, "BVH build: median split and binned SAH, flattened depth first"},
+        {"09.4", 15, "BVH traversal: the slab test, nearest hit near child first, any hit"},
+        {"09.5", 10, "k-d tree: binned SAH build and front-to-back traversal"},
+        {"09.6", 10, "Whitted ray tracing: shadow rays with a self-intersection guard, mirrors to a depth"},
+        {"09.7", 20, "GL version: the traversal and shading in a fragment shader, from buffer textures"},
+    };
+    info_.parameters = {
+        choice_parameter("accel", {"none", "bvh_median", "bvh_sah", "kdtree_sah"}, "bvh_sah",
+                         "the acceleration structure (none: every triangle for every ray)"),
+        choice_parameter("triangles", {"1000", "10000", "100000", "1000000"}, "1000",
+                         "a generated mesh's triangle count (scenes with ray_tracing.generated)"),
+        choice_parameter("triangle_test", {"watertight", "moller_trumbore"}, "watertight",
+                         "the ray-triangle test (09.2)"),
+        number_parameter("max_depth", Parameter::Type::Int, 0, 16, "4",
+                         "mirror bounces after the camera ray"),
+        choice_parameter("guard", {"offset", "t_min", "none"}, "offset",
+                         "how secondary rays avoid their own surface (none shows the acne)"),
+        number_parameter("bins", Parameter::Type::Int, 2, 64, "16", "SAH bins along each axis (BVH)"),
+        number_parameter("max_leaf", Parameter::Type::Int, 1, 16, "4", "primitives a BVH leaf may hold"),
+        bool_parameter("checked_reads", "false",
+                       "GL: every buffer read bounds-checked (magenta where one fell outside its buffer)"),
+    };
+    info_.quality_knob = "triangles";
+    info_.sweep_series = "accel";
+    info_.buffers = {
+        {kNodesBuffer,
+         "boxes tested for each pixel's camera ray: black none, the ramp up to the most in the image "
+         "(what the acceleration structure costs where)"}};
+    const std::string dir = "data/scenes/09_ray_tracing/";
+    info_.scenes = {dir + "cornell_box.json",   dir + "whitted_spheres.json", dir + "torus_knot.json",
+                    dir + "triangle_soup.json", dir + "mirror_corridor.json", dir + "far_from_origin.json"};
+  }
+
+  const ModuleInfo& info() const override { return info_; }
+
+  void render_cpu(const RenderRequest& request, Framebuffer& framebuffer) override {
+    const RayTracingSetup setup = ray_tracing_setup(request.parameters);
+    const std::shared_ptr<const TracedScene> scene = traced_scene(request.scene, setup.triangles);
+    log_needs(*scene, setup, request.log);
+    const std::shared_ptr<const Accelerator> accel = cached_accelerator(scene, setup);
+    (accel->kind == Accel::None ? request.log.skip(accel->describe) : request.log.stage(accel->describe));
+    const CpuTrace trace = render_traced_cpu(*scene, *accel, setup, framebuffer, request.log);
+    if (request.buffer && request.buffer->wants(kNodesBuffer))
+      request.buffer->keep(nodes_picture(trace.nodes, framebuffer.width(), framebuffer.height()));
+  }
+
+  void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) override {
+    const RayTracingSetup setup = ray_tracing_setup(request.parameters);
+    const std::shared_ptr<const TracedScene> scene = traced_scene(request.scene, setup.triangles);
+    log_needs(*scene, setup, request.log);
+    const int width = target.spec().width, height = target.spec().height;
+    const GlTraceInput input = gl_trace_input(*scene, setup, request.log);
+    draw_gl(*scene, input, setup, width, height, false, gl, info_.folder(), request.log);
+    if (request.buffer && request.buffer->wants(kNodesBuffer)) {
+      request.buffer->keep(gl_nodes_picture(*scene, input, setup, width, height, gl, info_.folder()));
+      target.bind();
+    }
+  }
+
+  /// The scene traced brute force in double precision (truth.h), for this request's triangle count.
+  std::optional<Image> ground_truth(const RenderRequest& request) const override {
+    return cached_reference(request.scene, ray_tracing_setup(request.parameters), request.width,
+                            request.height);
+  }
+
+  /// Pixels more than 2 steps from the double-precision brute force of this request's triangle count
+  /// (the sweep's truth is the base request's, so it is made again for each count).
+  Metric truth_error(const RenderRequest& request, const Image& image, const Image& truth) const override {
+    (void)truth;
+    const Image reference =
+        cached_reference(request.scene, ray_tracing_setup(request.parameters), request.width, request.height);
+    return image_difference(image, reference, "truth_", 2).front();
+  }
+
+  /// For the CPU version: the build and the camera rays alone, timed, with the boxes and triangles
+  /// tested per ray, and the camera-ray hits that differ from brute force over the same triangle test
+  /// (any is a defect).
+  std::vector<Metric> truth_details(const RenderRequest& request, const Image& image, const Image& truth,
+                                    GlSession* gl) const override {
+    (void)image, (void)truth;
+    if (gl) return {};
+    const RayTracingSetup setup = ray_tracing_setup(request.parameters);
+    const std::shared_ptr<const TracedScene> scene = traced_scene(request.scene, setup.triangles);
+    const Accelerator accel = build_accelerator(*scene, setup);
+    const PrimaryHits hits = primary_hits(*scene, accel, setup.watertight, request.width, request.height);
+    const PrimaryHits brute =
+        primary_hits(*scene, Accelerator{}, setup.watertight, request.width, request.height);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < hits.hits.size(); ++i)
+      differ +=
+          hits.hits[i].primitive != brute.hits[i].primitive || hits.hits[i].t != brute.hits[i].t ? 1 : 0;
+    const double rays = static_cast<double>(std::max<std::size_t>(hits.hits.size(), 1));
+    return {{"build_ms", accel.build_ms, "ms"},
+            {"trace_ms", hits.ms, "ms (camera rays)"},
+            {"rays_per_second", hits.ms > 0 ? rays / (hits.ms / 1000.0) : 0.0, "rays/s"},
+            {"nodes_per_ray", static_cast<double>(hits.stats.nodes) / rays, "boxes"},
+            {"triangles_per_ray", static_cast<double>(hits.stats.primitives) / rays, "tests"},
+            {"hits_unlike_brute_force", static_cast<double>(differ), "pixels"}};
+  }
+
+  /// CPU against GL: pixels more than 2 steps apart, the largest difference, the mean.
+  std::vector<Metric> metrics(const RenderRequest& request, const Image& cpu,
+                              const Image& gl) const override {
+    (void)request;
+    return image_difference(cpu, gl, "cpu_gl_", 2);
+  }
+
+ private:
+  ModuleInfo info_;
+};
+
+}  // namespace
+
+std::unique_ptr<Module> make_ray_tracing_module() {
+  return std::make_unique<RayTracingModule>();
+}
+
+}  // namespace gfxlab

@@ -1,0 +1,213 @@
+// Module 09's ground truth (see truth.h).
+#include "modules/09_ray_tracing/truth.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "contracts/ray_tracing.h"
+#include "geometry/ray.h"
+
+namespace gfxlab::ray_tracing {
+
+double reference_sphere_t(const RtSphere& s, const glm::dvec3& o, const glm::dvec3& d, double t_min,
+                          double t_max) {
+  const glm::dvec3 oc = o - glm::dvec3(s.center);
+  const double a = glm::dot(d, d), b = glm::dot(d, oc), r = s.radius;
+  const double c = glm::dot(oc, oc) - r * r;
+  const glm::dvec3 l = oc - (b / a) * d;
+  const double discriminant = a * (r * r - glm::dot(l, l));
+  if (!(discriminant >= 0) || !(a > 0)) return -1;
+  const double q = -(b + std::copysign(std::sqrt(discriminant), b));
+  double t0 = q / a, t1 = q != 0 ? c / q : t0;
+  if (t0 > t1) std::swap(t0, t1);
+  if (t0 > t_min && t0 < t_max) return t0;
+  return t1 > t_min && t1 < t_max ? t1 : -1;
+}
+
+double reference_plane_t(const RtPlane& p, const glm::dvec3& o, const glm::dvec3& d, double t_min,
+                         double t_max) {
+  const glm::dvec3 n(p.normal);
+  const double d_dot_n = glm::dot(d, n);
+  if (!(std::abs(d_dot_n) > 1e-12 * glm::length(d))) return -1;
+  const double t = glm::dot(glm::dvec3(p.point) - o, n) / d_dot_n;
+  return t > t_min && t < t_max ? t : -1;
+}
+
+namespace {
+
+/// The surface at a reference hit, for light_sample (given) and the mirror direction.
+SurfaceHit reference_surface(const TracedScene& scene, const ReferenceHit& hit, const glm::dvec3& o,
+                             const glm::dvec3& d) {
+  SurfaceHit s;
+  s.found = true;
+  const glm::dvec3 point = o + hit.t * d;
+  const std::size_t i = static_cast<std::size_t>(hit.primitive);
+  const std::size_t triangles = scene.triangles.size(), spheres = scene.spheres.size();
+  int material = 0;
+  glm::dvec3 normal;
+  if (i < triangles) {
+    const Triangle& t = scene.triangles[i];
+    const std::optional<RayHit> h = gfxlab::intersect_triangle(o, d, t.a, t.b, t.c);
+    const double b1 = h ? h->b1 : 0, b2 = h ? h->b2 : 0;
+    const auto& n = scene.normals[i];
+    normal = (1 - b1 - b2) * glm::dvec3(n[0]) + b1 * glm::dvec3(n[1]) + b2 * glm::dvec3(n[2]);
+    material = scene.triangle_material[i];
+  } else if (i < triangles + spheres) {
+    normal = point - glm::dvec3(scene.spheres[i - triangles].center);
+    material = scene.spheres[i - triangles].material;
+  } else {
+    normal = glm::dvec3(scene.planes[i - triangles - spheres].normal);
+    material = scene.planes[i - triangles - spheres].material;
+  }
+  s.point = glm::vec3(point);
+  s.normal = glm::vec3(glm::length(normal) > 0 ? glm::normalize(normal) : glm::dvec3(0, 0, 1));
+  const RtMaterial& m = scene.materials[static_cast<std::size_t>(material)];
+  s.kd = m.kd;
+  s.ks = m.ks;
+  s.shininess = m.shininess;
+  s.reflectivity = m.reflectivity;
+  return s;
+}
+
+glm::dvec3 reference_trace(const TracedScene& scene, const glm::dvec3& o, const glm::dvec3& d, double t_min,
+                           int depth, int max_depth) {
+  const ReferenceHit hit = reference_nearest(scene, o, d, t_min, 1e300);
+  if (hit.primitive < 0) return glm::clamp(glm::dvec3(scene.background), 0.0, 1.0);
+  const SurfaceHit s = reference_surface(scene, hit, o, d);
+  const glm::dvec3 to_eye = -glm::normalize(d);
+  const double eps = scene.epsilon;
+  glm::dvec3 local(0.0);
+  for (const Light& light : scene.lights) {
+    const LightSample sample = light_sample(light, s, glm::vec3(to_eye));
+    const glm::dvec3 l(sample.to_light);
+    if (l == glm::dvec3(0.0)) {
+      local += glm::dvec3(sample.color);
+      continue;
+    }
+    const glm::dvec3 n(glm::dot(glm::dvec3(s.normal), l) >= 0 ? s.normal : -s.normal);
+    const double reach = std::isinf(sample.distance) ? 1e300 : double{sample.distance} - eps;
+    if (reference_nearest(scene, glm::dvec3(s.point) + eps * n, l, 0, reach).primitive < 0)
+      local += glm::dvec3(sample.color);
+  }
+  const double k = std::min(double{s.reflectivity}, 1.0);
+  if (!(k > 0) || depth >= max_depth) return glm::clamp(local, 0.0, 1.0);
+  const glm::dvec3 u = glm::normalize(d), n(s.normal);
+  const glm::dvec3 r = u - 2 * glm::dot(u, n) * n;
+  const glm::dvec3 nf = glm::dot(n, r) >= 0 ? n : -n;
+  const glm::dvec3 mirrored =
+      reference_trace(scene, glm::dvec3(s.point) + eps * nf, r, 0, depth + 1, max_depth);
+  return glm::clamp((1 - k) * local + k * mirrored, 0.0, 1.0);
+}
+
+}  // namespace
+
+void reference_camera_ray(const RayCamera& c, int x, int y, int width, int height, glm::dvec3& o,
+                          glm::dvec3& d, double& t_min) {
+  const double s = 2.0 * (x + 0.5) / width - 1, r = 2.0 * (y + 0.5) / height - 1;
+  const double aspect = static_cast<double>(width) / height;
+  if (c.orthographic) {
+    o = glm::dvec3(c.eye) + s * aspect * c.half_height * glm::dvec3(c.right) +
+        r * c.half_height * glm::dvec3(c.up);
+    d = glm::dvec3(c.forward);
+    t_min = c.near_plane;
+    return;
+  }
+  const double h = c.tan_half_fov_y;
+  o = glm::dvec3(c.eye);
+  d = glm::normalize(glm::dvec3(c.forward) + s * aspect * h * glm::dvec3(c.right) + r * h * glm::dvec3(c.up));
+  t_min = c.near_plane / glm::dot(d, glm::dvec3(c.forward));
+}
+
+ReferenceHit reference_nearest_triangle(const std::vector<Triangle>& triangles, const glm::dvec3& origin,
+                                        const glm::dvec3& direction, double t_min, double t_max) {
+  ReferenceHit best{-1, t_max};
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    const Triangle& t = triangles[i];
+    const std::optional<RayHit> h = gfxlab::intersect_triangle(origin, direction, t.a, t.b, t.c);
+    if (h && h->t > t_min && h->t < best.t) best = {static_cast<int>(i), h->t};
+  }
+  return best;
+}
+
+Bvh reference_median_bvh(const std::vector<Aabb>& boxes, int max_leaf) {
+  Bvh bvh;
+  if (boxes.empty()) return bvh;
+  for (std::size_t i = 0; i < boxes.size(); ++i) bvh.order.push_back(static_cast<int>(i));
+  const auto build = [&](auto&& self, std::size_t begin, std::size_t end, int depth) -> void {
+    const std::size_t index = bvh.nodes.size();
+    bvh.nodes.emplace_back();
+    Aabb bounds, centers;
+    for (std::size_t i = begin; i < end; ++i) {
+      bounds = enclose(bounds, boxes[static_cast<std::size_t>(bvh.order[i])]);
+      centers = enclose(centers, centroid(boxes[static_cast<std::size_t>(bvh.order[i])]));
+    }
+    bvh.nodes[index].bounds = bounds;
+    const glm::vec3 extent = centers.hi - centers.lo;
+    const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
+    if (end - begin <= static_cast<std::size_t>(max_leaf) || !(extent[axis] > 0) || depth >= kMaxBvhDepth) {
+      bvh.nodes[index].first = static_cast<int>(begin);
+      bvh.nodes[index].count = static_cast<int>(end - begin);
+      return;
+    }
+    const std::size_t mid = begin + (end - begin) / 2;
+    std::nth_element(bvh.order.begin() + static_cast<std::ptrdiff_t>(begin),
+                     bvh.order.begin() + static_cast<std::ptrdiff_t>(mid),
+                     bvh.order.begin() + static_cast<std::ptrdiff_t>(end), [&](int a, int b) {
+                       return centroid(boxes[static_cast<std::size_t>(a)])[axis] <
+                              centroid(boxes[static_cast<std::size_t>(b)])[axis];
+                     });
+    bvh.nodes[index].axis = axis;
+    self(self, begin, mid, depth + 1);
+    bvh.nodes[index].first = static_cast<int>(bvh.nodes.size());
+    self(self, mid, end, depth + 1);
+  };
+  build(build, 0, boxes.size(), 0);
+  return bvh;
+}
+
+ReferenceHit reference_nearest(const TracedScene& scene, const glm::dvec3& origin,
+                               const glm::dvec3& direction, double t_min, double t_max) {
+  ReferenceHit best = reference_nearest_triangle(scene.triangles, origin, direction, t_min, t_max);
+  const int first_sphere = static_cast<int>(scene.triangles.size());
+  for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+    const double t = reference_sphere_t(scene.spheres[i], origin, direction, t_min, best.t);
+    if (t > t_min) best = {first_sphere + static_cast<int>(i), t};
+  }
+  const int first_plane = first_sphere + static_cast<int>(scene.spheres.size());
+  for (std::size_t i = 0; i < scene.planes.size(); ++i) {
+    const double t = reference_plane_t(scene.planes[i], origin, direction, t_min, best.t);
+    if (t > t_min) best = {first_plane + static_cast<int>(i), t};
+  }
+  return best;
+}
+
+std::vector<ReferenceHit> reference_primary_hits(const TracedScene& scene, int width, int height) {
+  const RayCamera camera = ray_camera(scene.camera);
+  std::vector<ReferenceHit> hits;
+  hits.reserve(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      glm::dvec3 o, d;
+      double t_min = 0;
+      reference_camera_ray(camera, x, y, width, height, o, d, t_min);
+      hits.push_back(reference_nearest(scene, o, d, t_min, 1e300));
+    }
+  return hits;
+}
+
+Image reference_image(const TracedScene& scene, int width, int height, int max_depth) {
+  const RayCamera camera = ray_camera(scene.camera);
+  Image image(width, height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      glm::dvec3 o, d;
+      double t_min = 0;
+      reference_camera_ray(camera, x, y, width, height, o, d, t_min);
+      image.at(x, y) = Color(glm::vec3(reference_trace(scene, o, d, t_min, 0, max_depth)), 1.0f);
+    }
+  return image;
+}
+
+}  // namespace gfxlab::ray_tracing
