@@ -42,7 +42,9 @@
 //   defines: MAX_SPHERES 8, MAX_PLANES 4, MAX_LIGHTS 8, STACK_SIZE 64, CHECKED_READS 0 or 1,
 //     NODES_VIEW 0 or 1.
 //   you write: vec3 trace_pixel(vec2 window_position) (the colour, clamped to [0, 1]). A triangle's
-//     index for the tie rule is its place in u_triangles (BVH order).
+//     index for the tie rule is its place in u_triangles (BVH order). Follow the tree: the buffers
+//     hold nodes and triangles that only a traversal ignoring the boxes reaches (the framework's
+//     guard against a shader that tests every triangle or every leaf).
 //
 // The acceleration structures (09.3-09.5) hold primitive indices, not triangles: a build sees one
 // bounding box per primitive, and a traversal calls the triangle test on the indices of each leaf

@@ -104,8 +104,11 @@ double score_of(const Graded& g, const std::string& task = "") {
 
 TEST(Grader, ReferenceSolutionsReproduceEveryGoldenAndScoreFullMarks) {
   // A generous limit: this is about scores, and sanitizer builds run several times slower.
-  const Graded g = grade_with(testing::runner_binary(), "reference-all",
-                              {"--modules", "01,02,03,04,05,06,07,08", "--timeout", "60"});
+  std::string every_module;
+  for (const ModuleEntry& entry : module_registry())
+    every_module += (every_module.empty() ? "" : ",") + entry.number;
+  const Graded g =
+      grade_with(testing::runner_binary(), "reference-all", {"--modules", every_module, "--timeout", "60"});
   ASSERT_EQ(g.command.exit_code, 0) << g.command.err << g.command.out;
   ASSERT_TRUE(g.results.contains("tests")) << g.command.out;
   std::map<std::string, double> per_module;

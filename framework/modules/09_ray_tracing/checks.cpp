@@ -142,6 +142,21 @@ std::string ray_name(std::size_t i) {
   return out;
 }
 
+/// `triangles` with a decoy for each ray appended, just in front of its origin: no tree built over
+/// (or given) boxes of `triangles` holds them, so only a traversal that ignores the tree hits them.
+[[maybe_unused]] std::vector<Triangle> with_decoys(std::vector<Triangle> triangles,
+                                                   const std::vector<Ray>& rays) {
+  for (const Ray& r : rays) {
+    if (!(std::isfinite(r.direction.x) && glm::length(r.direction) > 0)) continue;
+    const glm::vec3 d = glm::normalize(r.direction);
+    const glm::vec3 side =
+        glm::normalize(glm::cross(d, std::abs(d.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
+    const glm::vec3 up = glm::cross(side, d), p = r.origin + 1e-2f * d;
+    triangles.push_back({p - side - up, p + side - up, p + 2.0f * up});
+  }
+  return triangles;
+}
+
 // ---- 09.1
 
 Check camera_check(double points) {
@@ -543,8 +558,9 @@ Check bvh_nearest_check(double points) {
       check_header("09.4", points, "bvh_closest_hit: the nearest hit of 280 rays through a given BVH"),
       GFXLAB_RUNS([triangles, rays] {
         const Bvh bvh = reference_median_bvh(boxes_of(triangles), 4);
+        const std::vector<Triangle> decoyed = with_decoys(triangles, rays);
         return reported_hits(rays, "bvh_closest_hit", kRandomRays,
-                             [&](const Ray& r) { return bvh_closest_hit(bvh, triangles, r, true, nullptr); });
+                             [&](const Ray& r) { return bvh_closest_hit(bvh, decoyed, r, true, nullptr); });
       }),
       expected, {1e-4, 1e-5});
 }
@@ -577,32 +593,49 @@ Check bvh_any_hit_check(double points) {
       expected, {0, 0});
 }
 
-/// Near child first and pruning by the nearest t: a traversal that tests every box fails.
+/// A BVH that lies, to tell a pruned near-first traversal from one that is not without trusting the
+/// student's own counts: the root's first child holds triangle 0 (hit at t = 5 by a ray down -z from
+/// the origin); its second child claims a box at z in [-9, -8] (entered at t = 8) but holds triangle
+/// 1, which lies nearer (t = 3). Near first and pruned, the second box is entered beyond the nearest
+/// hit and skipped: triangle 0. Far first, unpruned or brute force: triangle 1. Triangle 2, which no
+/// leaf holds, lies nearer still (t = 2): only a traversal that ignores the tree finds it.
+struct LyingBvh {
+  Bvh bvh;
+  std::vector<Triangle> triangles;
+};
+
+[[maybe_unused]] LyingBvh lying_bvh() {
+  const auto square = [](float z) { return Triangle{{-1, -1, z}, {2, -1, z}, {-1, 2, z}}; };
+  LyingBvh out;
+  out.triangles = {square(-5), square(-3), square(-2)};
+  const Aabb all{{-1, -1, -9}, {2, 2, -2}};
+  const Aabb near_box{{-1, -1, -5}, {2, 2, -5}}, claimed{{-1, -1, -9}, {2, 2, -8}};
+  out.bvh.nodes = {{all, 2, 0, 2}, {near_box, 0, 1, 0}, {claimed, 1, 1, 0}};
+  out.bvh.order = {0, 1};
+  return out;
+}
+
 Check bvh_pruning_check(double points) {
-  const std::vector<Triangle> triangles = test_triangles();
-  const std::vector<Ray> rays = test_rays(triangles, kRandomRays);
+  const std::string down = "bvh_closest_hit(ray down -z, the far box pruned)";
+  const std::string up = "bvh_closest_hit(ray up +z, behind everything)";
   Values expected;
-  GFXLAB_EXPECTS({
-    expected.push_back({"bvh_closest_hit: boxes tested per ray below a fifth of the nodes", 1});
-    expected.push_back({"bvh_closest_hit: triangle tests per ray below a tenth of the triangles", 1});
-  });
+  GFXLAB_EXPECTS({ expected = {{down + ".primitive", 0}, {down + ".t", 5}, {up + ".primitive", -1}}; });
   return values_check(
-      check_header("09.4", points,
-                   "bvh_closest_hit: pruned (near child first, boxes beyond the nearest hit skipped)"),
-      GFXLAB_RUNS([triangles, rays] {
-        const Bvh bvh = reference_median_bvh(boxes_of(triangles), 4);
-        TraversalStats stats;
-        for (const Ray& r : rays) bvh_closest_hit(bvh, triangles, r, true, &stats);
-        const double n = static_cast<double>(rays.size());
-        return Values{
-            {"bvh_closest_hit: boxes tested per ray below a fifth of the nodes",
-             static_cast<double>(stats.nodes) / n < static_cast<double>(bvh.nodes.size()) / 5 ? 1 : 0},
-            {"bvh_closest_hit: triangle tests per ray below a tenth of the triangles",
-             static_cast<double>(stats.primitives) / n < static_cast<double>(triangles.size()) / 10 ? 1 : 0},
-            {"boxes tested per ray", static_cast<double>(stats.nodes) / n},
-            {"triangle tests per ray", static_cast<double>(stats.primitives) / n}};
+      check_header(
+          "09.4", points,
+          "bvh_closest_hit: near child first, a box entered beyond the nearest hit skipped, only the "
+          "tree's triangles"),
+      GFXLAB_RUNS([down, up] {
+        const LyingBvh lying = lying_bvh();
+        const Hit d =
+            bvh_closest_hit(lying.bvh, lying.triangles, {{0, 0, 0}, {0, 0, -1}, 0, kInfinity}, true, nullptr);
+        const Hit u =
+            bvh_closest_hit(lying.bvh, lying.triangles, {{0, 0, 0}, {0, 0, 1}, 0, kInfinity}, true, nullptr);
+        return Values{{down + ".primitive", d.primitive},
+                      {down + ".t", d.found() ? static_cast<double>(d.t) : -1.0},
+                      {up + ".primitive", u.primitive}};
       }),
-      expected, {0, 0});
+      expected, {1e-6, 0});
 }
 
 // ---- 09.5
@@ -616,36 +649,46 @@ Check kdtree_check(double points) {
       check_header("09.5", points, "build_kdtree + kdtree_closest_hit: the nearest hit of 280 rays"),
       GFXLAB_RUNS([triangles, rays] {
         const KdTree tree = build_kdtree(boxes_of(triangles), KdSettings{});
+        const std::vector<Triangle> decoyed = with_decoys(triangles, rays);
         return reported_hits(rays, "kdtree_closest_hit", kRandomRays, [&](const Ray& r) {
-          return kdtree_closest_hit(tree, triangles, r, true, nullptr);
+          return kdtree_closest_hit(tree, decoyed, r, true, nullptr);
         });
       }),
       expected, {1e-4, 1e-5});
 }
 
+/// A k-d tree that lies: its root splits z at -6; the near cell (z > -6, for a ray down -z from the
+/// origin) holds triangle 0 (t = 5), the far cell claims triangle 1, which lies at t = 3. Front to
+/// back with the early exit (t = 5 is within the near cell), the answer is triangle 0; back to
+/// front, without the exit, or brute force, triangle 1.
+[[maybe_unused]] KdTree lying_kdtree() {
+  KdTree tree;
+  tree.bounds = {{-1, -1, -9}, {2, 2, -2}};
+  tree.nodes = {{2, -6.0f, 2, 0}, {3, 0.0f, 0, 1}, {3, 0.0f, 1, 1}};
+  tree.indices = {1, 0};
+  return tree;
+}
+
 Check kdtree_guard_check(double points) {
   Values expected;
   GFXLAB_EXPECTS({
-    expected.push_back({"k-d tree: nodes visited per ray below a fifth of the nodes", 1});
+    expected.push_back({"kdtree_closest_hit(a given tree, ray down -z): the near cell's triangle", 0});
     expected.push_back({"k-d tree over zero primitives: no hit", -1});
     expected.push_back({"k-d tree over 1000 identical boxes: the nearest of them", 0});
   });
   return values_check(
-      check_header("09.5", points, "k-d tree: pruned front to back; zero and 1000 identical primitives"),
+      check_header("09.5", points,
+                   "k-d tree: front to back with the early exit; zero and 1000 identical primitives"),
       GFXLAB_RUNS([] {
-        const std::vector<Triangle> triangles = test_triangles();
-        const std::vector<Ray> rays = test_rays(triangles, kRandomRays);
-        const KdTree tree = build_kdtree(boxes_of(triangles), KdSettings{});
-        TraversalStats stats;
-        for (const Ray& r : rays) kdtree_closest_hit(tree, triangles, r, true, &stats);
-        const double per_ray = static_cast<double>(stats.nodes) / static_cast<double>(rays.size());
+        const auto square = [](float z) { return Triangle{{-1, -1, z}, {2, -1, z}, {-1, 2, z}}; };
+        const std::vector<Triangle> lying = {square(-5), square(-3)};
+        const Ray origin_down{{0, 0, 0}, {0, 0, -1}, 0, kInfinity};
         const Ray down{{0.2f, 0.2f, 3}, {0, 0, -1}, 0, kInfinity};
         const KdTree empty = build_kdtree({}, KdSettings{});
         const std::vector<Triangle> same(1000, Triangle{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
         const KdTree stacked = build_kdtree(boxes_of(same), KdSettings{});
-        return Values{{"k-d tree: nodes visited per ray below a fifth of the nodes",
-                       per_ray < static_cast<double>(tree.nodes.size()) / 5 ? 1 : 0},
-                      {"nodes visited per ray", per_ray},
+        return Values{{"kdtree_closest_hit(a given tree, ray down -z): the near cell's triangle",
+                       kdtree_closest_hit(lying_kdtree(), lying, origin_down, true, nullptr).primitive},
                       {"k-d tree over zero primitives: no hit",
                        kdtree_closest_hit(empty, {}, down, true, nullptr).primitive},
                       {"k-d tree over 1000 identical boxes: the nearest of them",

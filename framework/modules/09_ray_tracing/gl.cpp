@@ -64,13 +64,42 @@ struct GlBuffers {
   std::vector<float> nodes, triangles, normals, materials;
 };
 
+/// `bvh` under a new root whose second child is a decoy: a leaf holding a "veil" triangle across the
+/// camera's view just past the near plane, whose box is a point at 1e30 no ray meets. A traversal
+/// that follows the tree never tests the veil; one that loops over every triangle or every leaf draws
+/// the veil instead of the scene, and fails the image checks (the GL version's guard against a
+/// shader that brute-forces; contracts/ray_tracing.h says the buffers may hold such triangles).
+Bvh with_veil(const Bvh& bvh) {
+  if (bvh.nodes.empty()) return bvh;
+  Bvh out;
+  const Aabb decoy{glm::vec3(1e30f), glm::vec3(1e30f)};
+  out.nodes.push_back({enclose(bvh.nodes[0].bounds, decoy), static_cast<int>(bvh.nodes.size()) + 1, 0, 0});
+  for (BvhNode node : bvh.nodes) {
+    if (node.count == 0) ++node.first;  // an interior node's second child moved down by one
+    out.nodes.push_back(node);
+  }
+  out.nodes.push_back({decoy, static_cast<int>(bvh.order.size()), 1, 0});
+  out.order = bvh.order;
+  out.order.push_back(-1);  // the veil
+  return out;
+}
+
 GlBuffers gl_buffers(const TracedScene& scene, const Bvh& bvh) {
   GlBuffers out;
   for (const BvhNode& node : bvh.nodes) {
     put(out.nodes, node.bounds.lo, static_cast<float>(node.first));
     put(out.nodes, node.bounds.hi, static_cast<float>(node.count));
   }
+  const RayCamera camera = ray_camera(scene.camera);
+  const glm::vec3 veil = camera.eye + 1.01f * camera.near_plane * camera.forward;
   for (int index : bvh.order) {  // BVH order: a leaf's triangles are first .. first + count - 1
+    if (index < 0) {
+      put(out.triangles, veil - 1e3f * (camera.right + camera.up), 0.0f);
+      put(out.triangles, veil + 1e3f * (2.0f * camera.right - camera.up), 0.0f);
+      put(out.triangles, veil + 1e3f * (2.0f * camera.up - camera.right), 0.0f);
+      for (int k = 0; k < 3; ++k) put(out.normals, -camera.forward, 0.0f);
+      continue;
+    }
     const auto i = static_cast<std::size_t>(index);
     const Triangle& t = scene.triangles[i];
     put(out.triangles, t.a, static_cast<float>(scene.triangle_material[i]));
@@ -159,15 +188,16 @@ void draw_gl(const TracedScene& scene, const GlTraceInput& input, const RayTraci
                                       student_file(module_folder, "ray_tracing.frag").string(), defines,
                                       {"shaders/09_ray_tracing/ray_tracing_given.glsl"});
   program.use();
-  const GlBuffers buffers = gl_buffers(scene, input.bvh);
+  const Bvh uploaded = with_veil(input.bvh);
+  const GlBuffers buffers = gl_buffers(scene, uploaded);
   const BufferTexture nodes(buffers.nodes), triangles(buffers.triangles), normals(buffers.normals),
       materials(buffers.materials);
   nodes.bind(program, "u_nodes", 0);
   triangles.bind(program, "u_triangles", 1);
   normals.bind(program, "u_normals", 2);
   materials.bind(program, "u_materials", 3);
-  glUniform1i(program.uniform("u_node_count"), static_cast<GLint>(input.bvh.nodes.size()));
-  glUniform1i(program.uniform("u_triangle_count"), static_cast<GLint>(input.bvh.order.size()));
+  glUniform1i(program.uniform("u_node_count"), static_cast<GLint>(uploaded.nodes.size()));
+  glUniform1i(program.uniform("u_triangle_count"), static_cast<GLint>(uploaded.order.size()));
   glUniform1i(program.uniform("u_material_count"), static_cast<GLint>(scene.materials.size()));
   set_camera_uniforms(program, ray_camera(scene.camera), width, height);
   set_primitive_uniforms(program, scene);
