@@ -408,6 +408,8 @@ int run_sweep_command(const SweepCliOptions& o, std::ostream& out, std::ostream&
   const fs::path dir = o.out_dir;
   fs::create_directories(dir);
   write_text(dir / "sweep.svg", sweep_svg(r));
+  const std::optional<std::string> cost = sweep_cost_svg(r);
+  if (cost) write_text(dir / "sweep-cost.svg", *cost);
   write_text(dir / "sweep.csv", sweep_csv(r));
   const nlohmann::json j = sweep_json(r, dir);
   write_text(dir / "sweep.json", j.dump(2) + "\n");
@@ -453,8 +455,8 @@ int run_sweep_command(const SweepCliOptions& o, std::ostream& out, std::ostream&
     if (r.gl) print_details(out, "gl", p.gl_details);
   }
   out << "  (cpu vs gl: mean abs difference in 8-bit steps)\n";
-  out << "  wrote " << (dir / "sweep.svg").string() << ", sweep.csv, sweep.json and the images to "
-      << dir.string() << "\n";
+  out << "  wrote " << (dir / "sweep.svg").string() << (sweep_cost_svg(r) ? ", sweep-cost.svg" : "")
+      << ", sweep.csv, sweep.json and the images to " << dir.string() << "\n";
   return 0;
 }
 

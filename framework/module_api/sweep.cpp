@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -198,6 +199,61 @@ std::string sweep_svg(const SweepResult& result) {
       plot.series.push_back(std::move(line));
     }
   }
+  return plot_svg(plot);
+}
+
+std::optional<std::string> sweep_cost_svg(const SweepResult& result) {
+  std::vector<double> knob;
+  for (const SweepPoint& p : result.points) {
+    char* end = nullptr;
+    const double v = std::strtod(p.value.c_str(), &end);
+    if (p.value.empty() || *end != '\0' || !(v > 0)) return std::nullopt;
+    knob.push_back(v);
+  }
+  if (knob.empty()) return std::nullopt;
+  Plot plot;
+  plot.title = result.module + " " + result.slug + ": " + shown_scene_path(result.scene) +
+               ", run time against " + result.knob + (result.series.empty() ? "" : " x " + result.series);
+  const auto spans = [](const std::vector<double>& v) {
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    return *hi > 20 * *lo;
+  };
+  std::vector<double> times;
+  for (const SweepPoint& p : result.points) {
+    times.push_back(std::max(p.cpu_ms, 1e-3));
+    if (result.gl) times.push_back(std::max(p.gl_ms, 1e-3));
+  }
+  plot.x.log = spans(knob);
+  plot.x.title = result.knob + (plot.x.log ? " (log scale)" : "");
+  plot.y.log = spans(times);
+  plot.y.title = std::string("run time (ms") + (plot.y.log ? ", log scale)" : ")");
+  plot.width = 800;
+  plot.height = 440;
+  static const char* const cpu_colours[] = {"#e67e22", "#c0392b", "#f1c40f", "#8e5b2a", "#d35400", "#e84393"};
+  static const char* const gl_colours[] = {"#2e86de", "#16a085", "#6c5ce7", "#00cec9", "#2d3436", "#0984e3"};
+  std::vector<std::string> series_values;
+  for (const SweepPoint& p : result.points)
+    if (std::find(series_values.begin(), series_values.end(), p.series) == series_values.end())
+      series_values.push_back(p.series);
+  for (std::size_t i = 0; i < series_values.size(); ++i)
+    for (const bool cpu : {true, false}) {
+      if (!cpu && !result.gl) continue;
+      PlotSeries line;
+      line.name = std::string(cpu ? "cpu" : "gl") +
+                  (result.series.empty() ? "" : " " + result.series + "=" + series_values[i]);
+      line.colour = (cpu ? cpu_colours : gl_colours)[i % 6];
+      line.connect = true;
+      line.marker_class = cpu ? "point cpu" : "point gl";
+      for (std::size_t k = 0; k < result.points.size(); ++k) {
+        const SweepPoint& p = result.points[k];
+        if (p.series != series_values[i]) continue;
+        const double ms = std::max(cpu ? p.cpu_ms : p.gl_ms, 1e-3);
+        line.points.push_back(
+            {knob[k], ms, "",
+             line.name + ", " + result.knob + "=" + p.value + ": " + number_text(ms) + " ms"});
+      }
+      plot.series.push_back(std::move(line));
+    }
   return plot_svg(plot);
 }
 

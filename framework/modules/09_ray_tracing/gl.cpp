@@ -155,25 +155,23 @@ void set_primitive_uniforms(const ShaderProgram& program, const TracedScene& sce
 
 }  // namespace
 
-GlTraceInput gl_trace_input(const TracedScene& scene, const RayTracingSetup& setup, StageLog& log) {
+GlTraceInput gl_trace_input(const std::shared_ptr<const TracedScene>& scene, const RayTracingSetup& setup,
+                            StageLog& log) {
   GlTraceInput input;
-  const std::size_t n = scene.triangles.size();
+  const std::size_t n = scene->triangles.size();
   if (setup.accel == Accel::None || n <= kBruteForceLimit) {
-    input.bvh = single_leaf(n, scene.bounds);
+    input.leaf = single_leaf(n, scene->bounds);
     log.skip("gl acceleration structure: none, one leaf of all " + std::to_string(n) +
              " triangles (brute force)");
     return input;
   }
   RayTracingSetup bvh_setup = setup;
-  if (setup.accel == Accel::KdTreeSah) bvh_setup.bvh.split = BvhSplit::Sah;  // GLSL traverses BVHs only
-  std::vector<Aabb> boxes(n);
-  for (std::size_t i = 0; i < n; ++i)
-    boxes[i] =
-        enclose(enclose(enclose(Aabb{}, scene.triangles[i].a), scene.triangles[i].b), scene.triangles[i].c);
-  input.bvh = build_bvh(boxes, bvh_setup.bvh);  // 09.3
-  log.stage("gl acceleration structure: " +
-            std::string(bvh_setup.bvh.split == BvhSplit::Sah ? "bvh_sah" : "bvh_median") +
-            " (build_bvh, 09.3), " + std::to_string(input.bvh.nodes.size()) + " nodes" +
+  if (setup.accel == Accel::KdTreeSah) {  // GLSL traverses BVHs only
+    bvh_setup.accel = Accel::BvhSah;
+    bvh_setup.bvh.split = BvhSplit::Sah;
+  }
+  input.accel = cached_accelerator(scene, bvh_setup);  // 09.3
+  log.stage("gl acceleration structure: " + input.accel->describe +
             (setup.accel == Accel::KdTreeSah ? " (the GL version traverses BVHs, not k-d trees)" : ""));
   return input;
 }
@@ -188,7 +186,7 @@ void draw_gl(const TracedScene& scene, const GlTraceInput& input, const RayTraci
                                       student_file(module_folder, "ray_tracing.frag").string(), defines,
                                       {"shaders/09_ray_tracing/ray_tracing_given.glsl"});
   program.use();
-  const Bvh uploaded = with_veil(input.bvh);
+  const Bvh uploaded = with_veil(input.bvh());
   const GlBuffers buffers = gl_buffers(scene, uploaded);
   const BufferTexture nodes(buffers.nodes), triangles(buffers.triangles), normals(buffers.normals),
       materials(buffers.materials);
@@ -222,8 +220,9 @@ void draw_gl(const TracedScene& scene, const GlTraceInput& input, const RayTraci
   glUseProgram(0);
   log.stage(std::string("gl trace: program ray_tracing.frag (") + student_directory().string() +
             "), one triangle over the viewport, buffer textures of " +
-            std::to_string(input.bvh.nodes.size()) + " nodes and " + std::to_string(input.bvh.order.size()) +
-            " triangles" + (nodes_view ? ", counting boxes tested" : ""));
+            std::to_string(input.bvh().nodes.size()) + " nodes and " +
+            std::to_string(input.bvh().order.size()) + " triangles" +
+            (nodes_view ? ", counting boxes tested" : ""));
 }
 
 Image gl_nodes_picture(const TracedScene& scene, const GlTraceInput& input, const RayTracingSetup& setup,

@@ -47,30 +47,6 @@ void log_needs(const TracedScene& scene, const RayTracingSetup& setup, StageLog&
                      : "reflection rays: none (no reflective material)");
 }
 
-/// The accelerator for a scene and setup, remembered for the last few (the viewer renders each frame).
-std::shared_ptr<const Accelerator> cached_accelerator(const std::shared_ptr<const TracedScene>& scene,
-                                                      const RayTracingSetup& setup) {
-  struct Entry {
-    std::shared_ptr<const TracedScene> scene;
-    std::string key;
-    std::shared_ptr<const Accelerator> accel;
-  };
-  static std::mutex mutex;
-  static std::vector<Entry> cache;
-  const std::string key = std::string(accel_name(setup.accel)) + "/" + std::to_string(setup.bvh.bins) + "/" +
-                          std::to_string(setup.bvh.max_leaf);
-  {
-    const std::lock_guard<std::mutex> lock(mutex);
-    for (const Entry& e : cache)
-      if (e.scene == scene && e.key == key) return e.accel;
-  }
-  auto accel = std::make_shared<const Accelerator>(build_accelerator(*scene, setup));
-  const std::lock_guard<std::mutex> lock(mutex);
-  cache.insert(cache.begin(), {scene, key, accel});
-  if (cache.size() > 6) cache.pop_back();
-  return accel;
-}
-
 /// The reference image of a request, remembered (the sweep asks for each triangle count).
 Image cached_reference(const Scene& scene, const RayTracingSetup& setup, int width, int height) {
   static std::mutex mutex;
@@ -150,8 +126,8 @@ class RayTracingModule final : public Module {
     info_.sweep_series = "accel";
     info_.buffers = {
         {kNodesBuffer,
-         "boxes tested for each pixel's camera ray: black none, the ramp up to the most in the image "
-         "(what the acceleration structure costs where)"}};
+         "boxes tested for each pixel (its camera ray and the shadow and mirror rays it spawns): black none, "
+         "the ramp up to the most in the image (what the acceleration structure costs where)"}};
     const std::string dir = "data/scenes/09_ray_tracing/";
     info_.scenes = {dir + "cornell_box.json",   dir + "whitted_spheres.json", dir + "torus_knot.json",
                     dir + "triangle_soup.json", dir + "mirror_corridor.json", dir + "far_from_origin.json"};
@@ -175,7 +151,7 @@ class RayTracingModule final : public Module {
     const std::shared_ptr<const TracedScene> scene = traced_scene(request.scene, setup.triangles);
     log_needs(*scene, setup, request.log);
     const int width = target.spec().width, height = target.spec().height;
-    const GlTraceInput input = gl_trace_input(*scene, setup, request.log);
+    const GlTraceInput input = gl_trace_input(scene, setup, request.log);
     draw_gl(*scene, input, setup, width, height, false, gl, info_.folder(), request.log);
     if (request.buffer && request.buffer->wants(kNodesBuffer)) {
       request.buffer->keep(gl_nodes_picture(*scene, input, setup, width, height, gl, info_.folder()));

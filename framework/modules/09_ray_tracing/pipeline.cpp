@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include <glm/geometric.hpp>
 
@@ -56,6 +57,29 @@ Accelerator build_accelerator(const TracedScene& scene, const RayTracingSetup& s
   out.describe = std::string(accel_name(setup.accel)) + " over " + std::to_string(n) +
                  " triangles: " + std::to_string(nodes) + " nodes, built in " + ms + " ms";
   return out;
+}
+
+std::shared_ptr<const Accelerator> cached_accelerator(const std::shared_ptr<const TracedScene>& scene,
+                                                      const RayTracingSetup& setup) {
+  struct Entry {
+    std::shared_ptr<const TracedScene> scene;
+    std::string key;
+    std::shared_ptr<const Accelerator> accel;
+  };
+  static std::mutex mutex;
+  static std::vector<Entry> cache;
+  const std::string key = std::string(accel_name(setup.accel)) + "/" + std::to_string(setup.bvh.bins) + "/" +
+                          std::to_string(setup.bvh.max_leaf);
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    for (const Entry& e : cache)
+      if (e.scene == scene && e.key == key) return e.accel;
+  }
+  auto accel = std::make_shared<const Accelerator>(build_accelerator(*scene, setup));
+  const std::lock_guard<std::mutex> lock(mutex);
+  cache.insert(cache.begin(), {scene, key, accel});
+  if (cache.size() > 6) cache.pop_back();
+  return accel;
 }
 
 Bvh single_leaf(std::size_t triangles, const Aabb& bounds) {

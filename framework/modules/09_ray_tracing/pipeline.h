@@ -38,6 +38,11 @@ struct Accelerator {
 /// kBruteForceLimit triangles), timed.
 Accelerator build_accelerator(const TracedScene& scene, const RayTracingSetup& setup);
 
+/// build_accelerator's result for a scene and setup, remembered for the last few (the viewer renders
+/// each frame, the sweep each point several times).
+std::shared_ptr<const Accelerator> cached_accelerator(const std::shared_ptr<const TracedScene>& scene,
+                                                      const RayTracingSetup& setup);
+
 /// One leaf over every triangle in index order: the GL version's brute force.
 Bvh single_leaf(std::size_t triangles, const Aabb& bounds);
 
@@ -72,10 +77,9 @@ class TracedRayScene final : public RayScene {
 /// What the CPU render measured.
 struct CpuTrace {
   double trace_ms = 0;
-  std::uint64_t rays = 0;  ///< camera rays
-  TraversalStats primary;  ///< of the camera rays' nearest hits
-  std::vector<std::uint32_t>
-      nodes;  ///< per pixel (row-major from the bottom): boxes tested for its camera ray
+  std::uint64_t rays = 0;            ///< camera rays
+  TraversalStats primary;            ///< of the camera rays' nearest hits
+  std::vector<std::uint32_t> nodes;  ///< per pixel (row-major from the bottom): boxes tested, all its rays
 };
 
 /// The CPU version: trace() (09.6) of each pixel centre's camera ray (09.1) into `framebuffer`.

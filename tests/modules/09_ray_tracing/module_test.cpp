@@ -137,6 +137,15 @@ TEST(RayTracing, TheSweepReportsBuildTraceAndVisitsAndNoPointDiffersFromBruteFor
                                 << ": pixels over 2 steps from the double truth";
     if (p.value == "10000") visits_at_10k[p.series] = m["triangles_per_ray"];
   }
+  // The cost plot: run time against the triangle count, one line per structure.
+  const std::optional<std::string> cost = sweep_cost_svg(result);
+  ASSERT_TRUE(cost);
+  std::size_t lines = 0;
+  for (std::size_t at = cost->find("<polyline"); at != std::string::npos;
+       at = cost->find("<polyline", at + 1))
+    ++lines;
+  EXPECT_EQ(lines, 4u);
+  EXPECT_NE(cost->find("triangles"), std::string::npos);
   EXPECT_GT(visits_at_10k["none"], 9000);
   for (const char* tree : {"bvh_median", "bvh_sah", "kdtree_sah"})
     EXPECT_LT(visits_at_10k[tree], 100) << tree << ": triangle tests per camera ray";
