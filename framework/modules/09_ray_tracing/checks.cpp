@@ -521,9 +521,15 @@ Check bvh_guard_check(double points) {
     for (const std::string& c : cases)
       for (const char* split : {"median", "sah"})
         expected.push_back({"build_bvh(" + std::string(split) + ", " + c + ").valid", 1});
+    // The centroids differ (by 1e-6): the tree must still split them, to leaves of at most 16.
+    for (const char* split : {"median", "sah"})
+      expected.push_back(
+          {"build_bvh(" + std::string(split) + ", " + cases[3] + ").largest leaf <= 4 max_leaf", 1});
   });
   return values_check(
-      check_header("09.3", points, "build_bvh: zero, one, identical and 200,000 coincident primitives"),
+      check_header("09.3", points,
+                   "build_bvh: zero, one, identical and 200,000 nearly coincident primitives (split, to "
+                   "small leaves)"),
       GFXLAB_RUNS([cases] {
         Numbers n;
         const Aabb unit{{0, 0, 0}, {1, 1, 1}};
@@ -536,9 +542,11 @@ Check bvh_guard_check(double points) {
         for (std::size_t k = 0; k < cases.size(); ++k)
           for (BvhSplit split : {BvhSplit::Median, BvhSplit::Sah}) {
             const BvhReport r = inspect(build_bvh(inputs[k], {split, 16, 4, 1.0f}), inputs[k], 1.0f);
-            out.push_back({"build_bvh(" + std::string(split == BvhSplit::Median ? "median" : "sah") + ", " +
-                               cases[k] + ").valid",
-                           r.valid ? 1 : 0});
+            const std::string name = "build_bvh(" +
+                                     std::string(split == BvhSplit::Median ? "median" : "sah") + ", " +
+                                     cases[k] + ")";
+            out.push_back({name + ".valid", r.valid ? 1 : 0});
+            out.push_back({name + ".largest leaf <= 4 max_leaf", r.largest_leaf <= 16 ? 1 : 0});
           }
         return out;
       }),
