@@ -455,7 +455,7 @@ int run_sweep_command(const SweepCliOptions& o, std::ostream& out, std::ostream&
     if (r.gl) print_details(out, "gl", p.gl_details);
   }
   out << "  (cpu vs gl: mean abs difference in 8-bit steps)\n";
-  out << "  wrote " << (dir / "sweep.svg").string() << (sweep_cost_svg(r) ? ", sweep-cost.svg" : "")
+  out << "  wrote " << (dir / "sweep.svg").string() << (cost ? ", sweep-cost.svg" : "")
       << ", sweep.csv, sweep.json and the images to " << dir.string() << "\n";
   return 0;
 }

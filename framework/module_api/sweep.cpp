@@ -162,6 +162,47 @@ SweepResult run_sweep(Module& module, const Scene& scene, int width, int height,
   return result;
 }
 
+namespace {
+
+/// The sweep's series values, in the order they first appear ({""} without a series).
+std::vector<std::string> series_in(const SweepResult& result) {
+  std::vector<std::string> values;
+  for (const SweepPoint& p : result.points)
+    if (std::find(values.begin(), values.end(), p.series) == values.end()) values.push_back(p.series);
+  return values;
+}
+
+/// The empty polyline of one version in series number `i` (value `value`): the series of one version
+/// share its hue.
+PlotSeries version_line(const SweepResult& result, std::size_t i, const std::string& value, bool cpu) {
+  static const char* const cpu_colours[] = {"#e67e22", "#c0392b", "#f1c40f", "#8e5b2a", "#d35400", "#e84393"};
+  static const char* const gl_colours[] = {"#2e86de", "#16a085", "#6c5ce7", "#00cec9", "#2d3436", "#0984e3"};
+  PlotSeries line;
+  line.name =
+      (cpu ? "cpu" : "gl") + (result.series.empty() ? std::string() : " " + result.series + "=" + value);
+  line.colour = (cpu ? cpu_colours : gl_colours)[i % 6];
+  line.connect = true;
+  line.marker_class = cpu ? "point cpu" : "point gl";
+  return line;
+}
+
+/// One polyline per version and series, its points made by point(p, cpu) (none: left out).
+template <class PointOf>
+void add_version_lines(Plot& plot, const SweepResult& result, PointOf point) {
+  const std::vector<std::string> series = series_in(result);
+  for (std::size_t i = 0; i < series.size(); ++i)
+    for (const bool cpu : {true, false}) {
+      if (!cpu && !result.gl) continue;
+      PlotSeries line = version_line(result, i, series[i], cpu);
+      for (const SweepPoint& p : result.points)
+        if (p.series == series[i])
+          if (const std::optional<PlotPoint> at = point(p, cpu, line.name)) line.points.push_back(*at);
+      plot.series.push_back(std::move(line));
+    }
+}
+
+}  // namespace
+
 std::string sweep_svg(const SweepResult& result) {
   Plot plot;
   plot.title = result.module + " " + result.slug + ": " + shown_scene_path(result.scene) + ", knob " +
@@ -172,88 +213,47 @@ std::string sweep_svg(const SweepResult& result) {
   plot.y.min = 0;
   plot.width = 800;
   plot.height = 440;
-  // One line per version and series; the series of one version share its hue.
-  static const char* const cpu_colours[] = {"#e67e22", "#c0392b", "#f1c40f", "#8e5b2a", "#d35400", "#e84393"};
-  static const char* const gl_colours[] = {"#2e86de", "#16a085", "#6c5ce7", "#00cec9", "#2d3436", "#0984e3"};
-  std::vector<std::string> series_values;
-  for (const SweepPoint& p : result.points)
-    if (std::find(series_values.begin(), series_values.end(), p.series) == series_values.end())
-      series_values.push_back(p.series);
-  for (std::size_t i = 0; i < series_values.size(); ++i) {
-    const std::string suffix = result.series.empty() ? "" : " " + result.series + "=" + series_values[i];
-    for (const bool cpu : {true, false}) {
-      if (!cpu && !result.gl) continue;
-      PlotSeries line;
-      line.name = (cpu ? "cpu" : "gl") + suffix;
-      line.colour = (cpu ? cpu_colours : gl_colours)[i % 6];
-      line.connect = true;
-      line.marker_class = cpu ? "point cpu" : "point gl";
-      for (const SweepPoint& p : result.points) {
-        const std::optional<double> e = cpu ? p.cpu_error : p.gl_error;
-        if (p.series != series_values[i] || !e) continue;
-        const double ms = cpu ? p.cpu_ms : p.gl_ms;
-        line.points.push_back({std::max(ms, 1e-3), *e, p.value,
-                               line.name + ", " + result.knob + "=" + p.value + ": " + number_text(ms) +
-                                   " ms, error " + number_text(*e)});
-      }
-      plot.series.push_back(std::move(line));
-    }
-  }
+  add_version_lines(plot, result, [&](const SweepPoint& p, bool cpu, const std::string& name) {
+    const std::optional<double> e = cpu ? p.cpu_error : p.gl_error;
+    if (!e) return std::optional<PlotPoint>();
+    const double ms = cpu ? p.cpu_ms : p.gl_ms;
+    return std::optional<PlotPoint>(PlotPoint{std::max(ms, 1e-3), *e, p.value,
+                                              name + ", " + result.knob + "=" + p.value + ": " +
+                                                  number_text(ms) + " ms, error " + number_text(*e)});
+  });
   return plot_svg(plot);
 }
 
 std::optional<std::string> sweep_cost_svg(const SweepResult& result) {
-  std::vector<double> knob;
+  std::vector<double> knob, times;
   for (const SweepPoint& p : result.points) {
     char* end = nullptr;
     const double v = std::strtod(p.value.c_str(), &end);
     if (p.value.empty() || *end != '\0' || !(v > 0)) return std::nullopt;
     knob.push_back(v);
+    times.push_back(std::max(p.cpu_ms, 1e-3));
+    if (result.gl) times.push_back(std::max(p.gl_ms, 1e-3));
   }
   if (knob.empty()) return std::nullopt;
-  Plot plot;
-  plot.title = result.module + " " + result.slug + ": " + shown_scene_path(result.scene) +
-               ", run time against " + result.knob + (result.series.empty() ? "" : " x " + result.series);
   const auto spans = [](const std::vector<double>& v) {
     const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
     return *hi > 20 * *lo;
   };
-  std::vector<double> times;
-  for (const SweepPoint& p : result.points) {
-    times.push_back(std::max(p.cpu_ms, 1e-3));
-    if (result.gl) times.push_back(std::max(p.gl_ms, 1e-3));
-  }
+  Plot plot;
+  plot.title = result.module + " " + result.slug + ": " + shown_scene_path(result.scene) +
+               ", run time against " + result.knob + (result.series.empty() ? "" : " x " + result.series);
   plot.x.log = spans(knob);
   plot.x.title = result.knob + (plot.x.log ? " (log scale)" : "");
   plot.y.log = spans(times);
   plot.y.title = std::string("run time (ms") + (plot.y.log ? ", log scale)" : ")");
   plot.width = 800;
   plot.height = 440;
-  static const char* const cpu_colours[] = {"#e67e22", "#c0392b", "#f1c40f", "#8e5b2a", "#d35400", "#e84393"};
-  static const char* const gl_colours[] = {"#2e86de", "#16a085", "#6c5ce7", "#00cec9", "#2d3436", "#0984e3"};
-  std::vector<std::string> series_values;
-  for (const SweepPoint& p : result.points)
-    if (std::find(series_values.begin(), series_values.end(), p.series) == series_values.end())
-      series_values.push_back(p.series);
-  for (std::size_t i = 0; i < series_values.size(); ++i)
-    for (const bool cpu : {true, false}) {
-      if (!cpu && !result.gl) continue;
-      PlotSeries line;
-      line.name = std::string(cpu ? "cpu" : "gl") +
-                  (result.series.empty() ? "" : " " + result.series + "=" + series_values[i]);
-      line.colour = (cpu ? cpu_colours : gl_colours)[i % 6];
-      line.connect = true;
-      line.marker_class = cpu ? "point cpu" : "point gl";
-      for (std::size_t k = 0; k < result.points.size(); ++k) {
-        const SweepPoint& p = result.points[k];
-        if (p.series != series_values[i]) continue;
-        const double ms = std::max(cpu ? p.cpu_ms : p.gl_ms, 1e-3);
-        line.points.push_back(
-            {knob[k], ms, "",
-             line.name + ", " + result.knob + "=" + p.value + ": " + number_text(ms) + " ms"});
-      }
-      plot.series.push_back(std::move(line));
-    }
+  add_version_lines(plot, result, [&](const SweepPoint& p, bool cpu, const std::string& name) {
+    const double ms = std::max(cpu ? p.cpu_ms : p.gl_ms, 1e-3);
+    return std::optional<PlotPoint>(
+        PlotPoint{std::strtod(p.value.c_str(), nullptr), ms, "",
+                  name + ", " + result.knob + "=" + p.value + ": " + number_text(ms) + " ms"});
+  });
   return plot_svg(plot);
 }
 

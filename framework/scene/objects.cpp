@@ -1,14 +1,13 @@
 #include "scene/objects.h"
 
 #include <cmath>
-#include <deque>
-#include <mutex>
 #include <optional>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/errors.h"
 #include "core/paths.h"
+#include "core/recent_cache.h"
 #include "scene/gltf.h"
 #include "scene/json_reader.h"
 #include "scene/normals.h"
@@ -216,24 +215,8 @@ std::vector<SceneObject> scene_objects(const Scene& scene) {
 }
 
 std::shared_ptr<const std::vector<SceneObject>> cached_scene_objects(const Scene& scene) {
-  struct Entry {
-    std::string key;
-    std::shared_ptr<const std::vector<SceneObject>> objects;
-  };
-  static std::mutex mutex;
-  static std::deque<Entry> cache;  // most recent first
-  constexpr std::size_t kCapacity = 4;
-  const std::string key = scene.file + "\n" + scene.objects->dump();
-  {
-    const std::lock_guard<std::mutex> lock(mutex);
-    for (const Entry& e : cache)
-      if (e.key == key) return e.objects;
-  }
-  auto objects = std::make_shared<const std::vector<SceneObject>>(scene_objects(scene));
-  const std::lock_guard<std::mutex> lock(mutex);
-  cache.push_front({key, objects});
-  if (cache.size() > kCapacity) cache.pop_back();
-  return objects;
+  static RecentCache<std::vector<SceneObject>> cache(4);
+  return cache.get(scene.file + "\n" + scene.objects->dump(), [&scene] { return scene_objects(scene); });
 }
 
 Camera scene_camera(const Scene& scene) {

@@ -7,12 +7,12 @@
 #include <filesystem>
 #include <map>
 #include <memory>
-#include <mutex>
 
 #include <glm/geometric.hpp>
 
 #include "core/errors.h"
 #include "core/paths.h"
+#include "core/recent_cache.h"
 #include "scene/gltf.h"
 #include "scene/json_reader.h"
 #include "scene/normals.h"
@@ -404,21 +404,11 @@ Track gltf_track(const GltfChannel& channel, const std::string& name, const std:
 
 /// The glTF file `gltf_path` (cached: the viewer asks each frame) as a scene graph.
 std::shared_ptr<const GltfScene> cached_gltf_scene(const std::filesystem::path& gltf_path) {
-  static std::mutex mutex;
-  static std::string key;
-  static std::shared_ptr<const GltfScene> cached;
+  static RecentCache<GltfScene> cache(2);
   std::error_code ec;
   const auto stamp = std::filesystem::last_write_time(gltf_path, ec).time_since_epoch().count();
-  const std::string now = gltf_path.string() + "\n" + std::to_string(stamp);
-  {
-    const std::lock_guard<std::mutex> lock(mutex);
-    if (cached && key == now) return cached;
-  }
-  auto loaded = std::make_shared<const GltfScene>(load_gltf_scene(gltf_path));
-  const std::lock_guard<std::mutex> lock(mutex);
-  key = now;
-  cached = loaded;
-  return loaded;
+  return cache.get(gltf_path.string() + "\n" + std::to_string(stamp),
+                   [&] { return load_gltf_scene(gltf_path); });
 }
 
 /// `"animation": {"gltf": FILE, "clip": NAME or INDEX}`: the file's default scene as 08's nodes (at

@@ -607,15 +607,19 @@ Check bvh_any_hit_check(double points) {
 /// 1, which lies nearer (t = 3). Near first and pruned, the second box is entered beyond the nearest
 /// hit and skipped: triangle 0. Far first, unpruned or brute force: triangle 1. Triangle 2, which no
 /// leaf holds, lies nearer still (t = 2): only a traversal that ignores the tree finds it.
+/// A triangle in the plane z = `z` covering (0, 0): the lying trees' primitives.
+[[maybe_unused]] Triangle square_at(float z) {
+  return {{-1, -1, z}, {2, -1, z}, {-1, 2, z}};
+}
+
 struct LyingBvh {
   Bvh bvh;
   std::vector<Triangle> triangles;
 };
 
 [[maybe_unused]] LyingBvh lying_bvh() {
-  const auto square = [](float z) { return Triangle{{-1, -1, z}, {2, -1, z}, {-1, 2, z}}; };
   LyingBvh out;
-  out.triangles = {square(-5), square(-3), square(-2)};
+  out.triangles = {square_at(-5), square_at(-3), square_at(-2)};
   const Aabb all{{-1, -1, -9}, {2, 2, -2}};
   const Aabb near_box{{-1, -1, -5}, {2, 2, -5}}, claimed{{-1, -1, -9}, {2, 2, -8}};
   out.bvh.nodes = {{all, 2, 0, 2}, {near_box, 0, 1, 0}, {claimed, 1, 1, 0}};
@@ -688,8 +692,7 @@ Check kdtree_guard_check(double points) {
       check_header("09.5", points,
                    "k-d tree: front to back with the early exit; zero and 1000 identical primitives"),
       GFXLAB_RUNS([] {
-        const auto square = [](float z) { return Triangle{{-1, -1, z}, {2, -1, z}, {-1, 2, z}}; };
-        const std::vector<Triangle> lying = {square(-5), square(-3)};
+        const std::vector<Triangle> lying = {square_at(-5), square_at(-3)};
         const Ray origin_down{{0, 0, 0}, {0, 0, -1}, 0, kInfinity};
         const Ray down{{0.2f, 0.2f, 3}, {0, 0, -1}, 0, kInfinity};
         const KdTree empty = build_kdtree({}, KdSettings{});

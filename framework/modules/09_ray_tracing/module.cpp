@@ -2,13 +2,13 @@
 // student's functions and shader.
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <memory>
-#include <mutex>
 #include <string>
 
 #include "contracts/ray_tracing.h"
+#include "core/recent_cache.h"
 #include "gl/render_target.h"
+#include "image/compare.h"
 #include "module_api/gl_session.h"
 #include "module_api/module.h"
 #include "modules/09_ray_tracing/gl.h"
@@ -49,45 +49,20 @@ void log_needs(const TracedScene& scene, const RayTracingSetup& setup, StageLog&
 
 /// The reference image of a request, remembered (the sweep asks for each triangle count).
 Image cached_reference(const Scene& scene, const RayTracingSetup& setup, int width, int height) {
-  static std::mutex mutex;
-  static std::map<std::string, Image> cache;
+  static RecentCache<Image> cache(8);
   const std::shared_ptr<const TracedScene> traced = traced_scene(scene, setup.triangles);
-  const std::string key = scene.file + "/" + std::to_string(reinterpret_cast<std::uintptr_t>(traced.get())) +
-                          "/" + std::to_string(width) + "x" + std::to_string(height) + "/" +
+  const std::string key = traced->key + "\n" + std::to_string(width) + "x" + std::to_string(height) + "/" +
                           std::to_string(setup.trace.max_depth);
-  {
-    const std::lock_guard<std::mutex> lock(mutex);
-    const auto it = cache.find(key);
-    if (it != cache.end()) return it->second;
-  }
-  Image image = reference_image(*traced, width, height, setup.trace.max_depth);
-  const std::lock_guard<std::mutex> lock(mutex);
-  if (cache.size() > 8) cache.clear();
-  cache.emplace(key, image);
-  return image;
+  return *cache.get(key, [&] { return reference_image(*traced, width, height, setup.trace.max_depth); });
 }
 
 /// Pixels whose largest channel difference is over `steps` 8-bit steps, the largest, and the mean.
 std::vector<Metric> image_difference(const Image& a, const Image& b, const std::string& prefix, int steps) {
-  std::size_t over = 0;
-  int worst = 0;
-  double sum = 0;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x) {
-      int d = 0;
-      for (int k = 0; k < 3; ++k) {
-        const int diff =
-            std::abs(int{quantize_channel(a.at(x, y)[k])} - int{quantize_channel(b.at(x, y)[k])});
-        d = std::max(d, diff);
-        sum += diff;
-      }
-      worst = std::max(worst, d);
-      over += d > steps ? 1 : 0;
-    }
-  const double n = 3.0 * a.width() * a.height();
-  return {{prefix + "pixels_over_" + std::to_string(steps), static_cast<double>(over), "pixels"},
-          {prefix + "max_abs", static_cast<double>(worst), "8-bit steps"},
-          {prefix + "mean_abs", n > 0 ? sum / n : 0.0, "8-bit steps"}};
+  const ImageDiff diff = compare_images(a, b, steps);
+  return {
+      {prefix + "pixels_over_" + std::to_string(steps), static_cast<double>(diff.differing_pixels), "pixels"},
+      {prefix + "max_abs", static_cast<double>(diff.max_abs_any()), "8-bit steps"},
+      {prefix + "mean_abs", diff.mean_abs_rgb(), "8-bit steps"}};
 }
 
 class RayTracingModule final : public Module {

@@ -3,10 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 
 #include <glm/geometric.hpp>
 
+#include "core/recent_cache.h"
 #include "core/timing.h"
 #include "module_api/buffers.h"
 
@@ -61,25 +61,10 @@ Accelerator build_accelerator(const TracedScene& scene, const RayTracingSetup& s
 
 std::shared_ptr<const Accelerator> cached_accelerator(const std::shared_ptr<const TracedScene>& scene,
                                                       const RayTracingSetup& setup) {
-  struct Entry {
-    std::shared_ptr<const TracedScene> scene;
-    std::string key;
-    std::shared_ptr<const Accelerator> accel;
-  };
-  static std::mutex mutex;
-  static std::vector<Entry> cache;
-  const std::string key = std::string(accel_name(setup.accel)) + "/" + std::to_string(setup.bvh.bins) + "/" +
-                          std::to_string(setup.bvh.max_leaf);
-  {
-    const std::lock_guard<std::mutex> lock(mutex);
-    for (const Entry& e : cache)
-      if (e.scene == scene && e.key == key) return e.accel;
-  }
-  auto accel = std::make_shared<const Accelerator>(build_accelerator(*scene, setup));
-  const std::lock_guard<std::mutex> lock(mutex);
-  cache.insert(cache.begin(), {scene, key, accel});
-  if (cache.size() > 6) cache.pop_back();
-  return accel;
+  static RecentCache<Accelerator> cache(6);
+  const std::string key = scene->key + "\n" + accel_name(setup.accel) + "/" + std::to_string(setup.bvh.bins) +
+                          "/" + std::to_string(setup.bvh.max_leaf);
+  return cache.get(key, [&] { return build_accelerator(*scene, setup); });
 }
 
 Bvh single_leaf(std::size_t triangles, const Aabb& bounds) {

@@ -3,8 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
-#include <mutex>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
@@ -12,6 +10,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "core/errors.h"
+#include "core/recent_cache.h"
 #include "scene/json_reader.h"
 #include "scene/lights.h"
 #include "scene/objects.h"
@@ -234,26 +233,16 @@ TracedScene build(const Scene& scene, int generated_triangles) {
 }  // namespace
 
 std::shared_ptr<const TracedScene> traced_scene(const Scene& scene, int generated_triangles) {
-  struct Entry {
-    std::string key;
-    std::shared_ptr<const TracedScene> traced;
-  };
-  static std::mutex mutex;
-  static std::deque<Entry> cache;  // most recent first
+  static RecentCache<TracedScene> cache(4);
   const std::string key = scene.file + "\n" + scene.objects->dump() + scene.ray_tracing->dump() +
                           scene.lights->dump() + scene.camera->dump() + std::to_string(generated_triangles) +
                           std::to_string(scene.background.r) + std::to_string(scene.background.g) +
                           std::to_string(scene.background.b);
-  {
-    const std::lock_guard<std::mutex> lock(mutex);
-    for (const Entry& e : cache)
-      if (e.key == key) return e.traced;
-  }
-  auto traced = std::make_shared<const TracedScene>(build(scene, generated_triangles));
-  const std::lock_guard<std::mutex> lock(mutex);
-  cache.push_front({key, traced});
-  if (cache.size() > 4) cache.pop_back();
-  return traced;
+  return cache.get(key, [&] {
+    TracedScene traced = build(scene, generated_triangles);
+    traced.key = key;
+    return traced;
+  });
 }
 
 RayCamera ray_camera(const Camera& camera) {

@@ -64,6 +64,7 @@ struct TracedScene {
   float epsilon = 1e-4f;  ///< secondary rays' offset or t_min
   Aabb bounds;            ///< of the triangles and spheres
   std::string generated;  ///< for --verbose: "torus knot, 10000 triangles", or empty
+  std::string key;        ///< what it was made from (traced_scene's cache key), for the caches built on it
 };
 
 /// The scene's tracer view: its objects' triangles, the `ray_tracing` section and the lights, with
