@@ -154,21 +154,23 @@ std::string format_shader_log(const std::vector<std::string>& files, const std::
 ShaderProgram ShaderProgram::from_files(const std::filesystem::path& vertex,
                                         const std::filesystem::path& fragment,
                                         const std::map<std::string, std::string>& defines,
-                                        const std::vector<std::filesystem::path>& preludes) {
+                                        const std::vector<std::filesystem::path>& preludes,
+                                        const std::vector<std::string>& feedback) {
   const std::string vertex_source = read_text_file(resolve_path(vertex));
   const std::string fragment_source = read_text_file(resolve_path(fragment));
   std::vector<ShaderSource> prelude_sources;
   for (const std::filesystem::path& prelude : preludes)
     prelude_sources.push_back({prelude.string(), read_text_file(resolve_path(prelude))});
   return from_sources(vertex.string(), vertex_source, fragment.string(), fragment_source, defines,
-                      prelude_sources);
+                      prelude_sources, feedback);
 }
 
 ShaderProgram ShaderProgram::from_sources(const std::string& vertex_name, const std::string& vertex_source,
                                           const std::string& fragment_name,
                                           const std::string& fragment_source,
                                           const std::map<std::string, std::string>& defines,
-                                          const std::vector<ShaderSource>& preludes) {
+                                          const std::vector<ShaderSource>& preludes,
+                                          const std::vector<std::string>& feedback) {
   const std::string vertex_text = assemble_stage(vertex_name, vertex_source, defines, preludes);
   const std::string fragment_text = assemble_stage(fragment_name, fragment_source, defines, preludes);
   std::vector<std::string> vertex_files{vertex_name}, fragment_files{fragment_name};
@@ -191,6 +193,12 @@ ShaderProgram ShaderProgram::from_sources(const std::string& vertex_name, const 
   result.program_ = glCreateProgram();
   glAttachShader(result.program_, vertex_shader);
   glAttachShader(result.program_, fragment_shader);
+  if (!feedback.empty()) {
+    std::vector<const char*> names;
+    for (const std::string& name : feedback) names.push_back(name.c_str());
+    glTransformFeedbackVaryings(result.program_, static_cast<GLsizei>(names.size()), names.data(),
+                                GL_INTERLEAVED_ATTRIBS);
+  }
   glLinkProgram(result.program_);
   glDetachShader(result.program_, vertex_shader);
   glDetachShader(result.program_, fragment_shader);

@@ -41,16 +41,20 @@ class ShaderProgram {
   /// path as passed. Both stages are compiled before an error is thrown, so what() lists every error.
   /// `preludes` (e.g. a module's lighting.glsl) are put into both stages after the defines, in order;
   /// messages about their lines name the prelude's file and its own line.
+  /// `feedback` names the vertex shader outputs transform feedback captures, interleaved into one
+  /// buffer in this order (glTransformFeedbackVaryings before the link; empty: none).
   /// Throws ShaderError (`file:line: message`; link errors `vertex + fragment: link: message`) or
   /// InputError (missing file).
   static ShaderProgram from_files(const std::filesystem::path& vertex, const std::filesystem::path& fragment,
                                   const std::map<std::string, std::string>& defines = {},
-                                  const std::vector<std::filesystem::path>& preludes = {});
+                                  const std::vector<std::filesystem::path>& preludes = {},
+                                  const std::vector<std::string>& feedback = {});
   /// The same from source strings; `vertex_name` and `fragment_name` are used in messages.
   static ShaderProgram from_sources(const std::string& vertex_name, const std::string& vertex_source,
                                     const std::string& fragment_name, const std::string& fragment_source,
                                     const std::map<std::string, std::string>& defines = {},
-                                    const std::vector<ShaderSource>& preludes = {});
+                                    const std::vector<ShaderSource>& preludes = {},
+                                    const std::vector<std::string>& feedback = {});
   /// Deletes the program (if any); needs the context it was made in to be current.
   ~ShaderProgram();
   /// Takes over `other`'s program; `other` is left empty (not valid()).

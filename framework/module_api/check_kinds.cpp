@@ -250,13 +250,21 @@ Check image_check(const CheckHeader& header, const std::string& backend, const s
 
 Check named_values_check(const CheckHeader& h, std::function<NamedValues()> compute, NamedValues expected,
                          ValueTolerance tolerance) {
-  Check check = check_with_header(h, "cpu");
+  std::function<NamedValues(ProduceContext&)> with_context;
+  if (compute) with_context = [compute](ProduceContext&) { return compute(); };
+  return named_values_check(h, "cpu", std::move(with_context), std::move(expected), tolerance);
+}
+
+Check named_values_check(const CheckHeader& h, const std::string& backend,
+                         std::function<NamedValues(ProduceContext&)> compute, NamedValues expected,
+                         ValueTolerance tolerance) {
+  Check check = check_with_header(h, backend);
 #if defined(GFXLAB_CHECK_RUNNER)
   (void)expected, (void)tolerance;
-  check.produce = [compute](ProduceContext&) {
+  check.produce = [compute](ProduceContext& context) {
     Artifact a;
     Stopwatch watch;
-    for (const auto& [name, value] : compute()) a.values[name] = travelling_value(value);
+    for (const auto& [name, value] : compute(context)) a.values[name] = travelling_value(value);
     a.values["ms"] = watch.elapsed_ms();
     return a;
   };

@@ -125,6 +125,12 @@ struct ValueTolerance {
 Check named_values_check(const CheckHeader& header, std::function<NamedValues()> compute,
                          NamedValues expected, ValueTolerance tolerance);
 
+/// The same for `backend` ("cpu" or "gl"), with `compute` given the child's ProduceContext (its GL
+/// session: a GL version's numbers, e.g. a transform feedback run read back).
+Check named_values_check(const CheckHeader& header, const std::string& backend,
+                         std::function<NamedValues(ProduceContext&)> compute, NamedValues expected,
+                         ValueTolerance tolerance);
+
 /// Splits an ASCII-art block into rows (blank lines and indentation ignored).
 std::vector<std::string> art_rows(const std::string& block);
 

@@ -23,14 +23,17 @@ RenderTarget& GlSession::render_target(const RenderTargetSpec& spec) {
 
 ShaderProgram& GlSession::program(const std::string& vertex, const std::string& fragment,
                                   const std::map<std::string, std::string>& defines,
-                                  const std::vector<std::string>& preludes) {
+                                  const std::vector<std::string>& preludes,
+                                  const std::vector<std::string>& feedback) {
   std::string key = vertex + "|" + fragment;
   for (const auto& [name, value] : defines) key += "|" + name + "=" + value;
   for (const std::string& prelude : preludes) key += "|prelude " + prelude;
+  for (const std::string& output : feedback) key += "|feedback " + output;
   auto it = programs_.find(key);
   if (it == programs_.end()) {
     const std::vector<std::filesystem::path> prelude_paths(preludes.begin(), preludes.end());
-    it = programs_.emplace(key, ShaderProgram::from_files(vertex, fragment, defines, prelude_paths)).first;
+    it = programs_.emplace(key, ShaderProgram::from_files(vertex, fragment, defines, prelude_paths, feedback))
+             .first;
   }
   return it->second;
 }

@@ -27,11 +27,13 @@ class GlSession {
   GlContext& context() { return *context_; }
 
   /// The program built from these shader files (paths relative to the project root), defines and
-  /// preludes put into both stages (ShaderProgram::from_files); compiled on first use. Throws
+  /// preludes put into both stages and the transform feedback outputs (ShaderProgram::from_files);
+  /// compiled on first use. Throws
   /// ShaderError / InputError as ShaderProgram::from_files does.
   ShaderProgram& program(const std::string& vertex, const std::string& fragment,
                          const std::map<std::string, std::string>& defines = {},
-                         const std::vector<std::string>& preludes = {});
+                         const std::vector<std::string>& preludes = {},
+                         const std::vector<std::string>& feedback = {});
   /// Drops every cached program (shader hot reload).
   void clear_programs() { programs_.clear(); }
 

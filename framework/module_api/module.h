@@ -37,6 +37,8 @@ struct ModuleInfo {
   /// A second parameter `gfxlab sweep` also turns (empty: none): each of its values is one series of
   /// the sweep (one line per version in the plot), e.g. the tessellation beside the shading mode.
   std::string sweep_series;
+  /// The series values `gfxlab sweep` turns by default (empty: every value of sweep_series).
+  std::vector<std::string> sweep_series_values;
   /// Parameter values `gfxlab sweep` starts from ("name=value"; `--set` overrides them), e.g. the view
   /// in which the module's ground truth can be compared.
   std::vector<std::string> sweep_sets;
@@ -54,6 +56,19 @@ struct Metric {
   std::string name;  ///< snake_case, used as the JSON key
   double value = 0;
   std::string unit;  ///< "px", "pixels", ...
+};
+
+/// How an animated module's time runs for a scene: where it ends and the viewer's single step.
+struct TimeSpan {
+  double end = 0;   ///< the viewer's play wraps here (s)
+  double step = 0;  ///< the single-step button advances by this (s)
+};
+
+/// A sequence of numbers the viewer plots in its panel (e.g. a simulation's energy against time).
+struct PanelSeries {
+  std::string name;           ///< "energy, cpu rk4"
+  std::string unit;           ///< "J"
+  std::vector<float> values;  ///< in order of time
 };
 
 /// How a request's GL render target is laid out beyond what the scene needs.
@@ -109,6 +124,18 @@ class Module {
   virtual std::vector<Metric> truth_details(const RenderRequest& request, const Image& image,
                                             const Image& truth, GlSession* gl) const {
     (void)request, (void)image, (void)truth, (void)gl;
+    return {};
+  }
+  /// For an animated module (a `time` parameter): how time runs in this scene, or nothing for the
+  /// parameter's whole range and the viewer's default step (a 60th of a second).
+  virtual std::optional<TimeSpan> time_span(const Scene& scene, const ParameterValues& parameters) const {
+    (void)scene, (void)parameters;
+    return std::nullopt;
+  }
+  /// Series the viewer plots in its panel for the latest render of `request` (e.g. the energy
+  /// against time). Default: none.
+  virtual std::vector<PanelSeries> panel_series(const RenderRequest& request) const {
+    (void)request;
     return {};
   }
   /// Module-specific error measures of a CPU image against the GL image of the same request.

@@ -24,7 +24,9 @@ std::vector<std::string> series_of(const ModuleInfo& info, const SweepOptions& o
     if (s.rfind(info.sweep_series + "=", 0) == 0) return {""};
   for (const Parameter& p : info.parameters)
     if (p.name == info.sweep_series)
-      return options.series_values.empty() ? knob_values(p) : options.series_values;
+      return !options.series_values.empty()      ? options.series_values
+             : !info.sweep_series_values.empty() ? info.sweep_series_values
+                                                 : knob_values(p);
   throw UsageError("module " + info.number + ": sweep_series names no parameter: " + info.sweep_series);
 }
 

@@ -17,6 +17,7 @@ const ModuleList& module_registry() {
       {"07", "07_shadow_maps", "Shadow maps", GFXLAB_RUNS(make_shadow_maps_module), shadow_maps_checks},
       {"08", "08_keyframing", "Keyframing", GFXLAB_RUNS(make_keyframing_module), keyframing_checks},
       {"09", "09_ray_tracing", "Ray tracing", GFXLAB_RUNS(make_ray_tracing_module), ray_tracing_checks},
+      {"10", "10_particles", "Particles and springs", GFXLAB_RUNS(make_particles_module), particles_checks},
   };
   return table;
 }

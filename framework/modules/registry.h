@@ -36,6 +36,7 @@ std::unique_ptr<Module> make_texturing_module();
 std::unique_ptr<Module> make_shadow_maps_module();
 std::unique_ptr<Module> make_keyframing_module();
 std::unique_ptr<Module> make_ray_tracing_module();
+std::unique_ptr<Module> make_particles_module();
 std::vector<Check> dda_lines_checks();
 std::vector<Check> triangles_checks();
 std::vector<Check> barycentrics_checks();
@@ -45,5 +46,6 @@ std::vector<Check> texturing_checks();
 std::vector<Check> shadow_maps_checks();
 std::vector<Check> keyframing_checks();
 std::vector<Check> ray_tracing_checks();
+std::vector<Check> particles_checks();
 
 }  // namespace gfxlab

@@ -174,6 +174,7 @@ std::string SceneNeeds::describe() const {
   add(shadows, "shadows");
   add(animation, "animation");
   add(rays, "ray tracing primitives");
+  add(simulation, "simulation");
   return out.empty() ? "nothing" : out;
 }
 
@@ -182,7 +183,8 @@ SceneNeeds Scene::needs() const {
   n.lines = !lines.empty();
   n.triangles = !triangles.empty();
   // 3D objects: the scene's own, or the meshes a glTF animation brings (module 08).
-  n.depth = !objects->empty() || (animation->is_object() && animation->contains("gltf"));
+  n.depth =
+      !objects->empty() || (animation->is_object() && animation->contains("gltf")) || !simulation->is_null();
   n.lights = !lights->empty();
   n.normals = n.depth && n.lights;
   for (const auto& light : *lights) {
@@ -194,13 +196,14 @@ SceneNeeds Scene::needs() const {
   n.uvs = n.depth && n.textures;
   n.animation = !animation->is_null();
   n.rays = !ray_tracing->is_null();
+  n.simulation = !simulation->is_null();
   return n;
 }
 
 Scene parse_scene(const nlohmann::json& document, const std::string& file) {
   const JsonNode root(document, file, "");
   root.check_keys({"description", "size", "background", "lines", "triangles", "objects", "lights", "textures",
-                   "camera", "animation", "ray_tracing", "views"});
+                   "camera", "animation", "ray_tracing", "simulation", "views"});
   Scene scene;
   scene.file = file;
   scene.name = std::filesystem::path(file).stem().string();
@@ -232,6 +235,10 @@ Scene parse_scene(const nlohmann::json& document, const std::string& file) {
   if (root.has("ray_tracing")) {
     if (!root["ray_tracing"].value().is_object()) root["ray_tracing"].fail("expected an object");
     scene.ray_tracing = root["ray_tracing"].value();
+  }
+  if (root.has("simulation")) {
+    if (!root["simulation"].value().is_object()) root["simulation"].fail("expected an object");
+    scene.simulation = root["simulation"].value();
   }
   if (root.has("views")) parse_views(root["views"], scene);
   return scene;

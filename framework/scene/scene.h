@@ -44,14 +44,15 @@ struct Triangle2D {
 struct SceneNeeds {
   bool lines = false;      ///< 2D line primitives
   bool triangles = false;  ///< 2D triangles (window coordinates)
-  bool depth = false;      ///< 3D objects (or a glTF animation's meshes): a depth buffer and the depth test
-  bool normals = false;    ///< lit 3D objects: vertex normals
-  bool uvs = false;        ///< textured objects: texture coordinates
-  bool textures = false;   ///< texture images to decode and upload
-  bool lights = false;     ///< light sources
-  bool shadows = false;    ///< a light with `casts_shadows`: a shadow map per such light (module 07)
-  bool animation = false;  ///< keyframed animation
-  bool rays = false;       ///< the `ray_tracing` section (module 09): analytic primitives, generated meshes
+  bool depth = false;     ///< 3D objects (a glTF animation's meshes, a simulation's): a depth buffer and test
+  bool normals = false;   ///< lit 3D objects: vertex normals
+  bool uvs = false;       ///< textured objects: texture coordinates
+  bool textures = false;  ///< texture images to decode and upload
+  bool lights = false;    ///< light sources
+  bool shadows = false;   ///< a light with `casts_shadows`: a shadow map per such light (module 07)
+  bool animation = false;   ///< keyframed animation
+  bool rays = false;        ///< the `ray_tracing` section (module 09): analytic primitives, generated meshes
+  bool simulation = false;  ///< the `simulation` section (module 10): particles, springs, colliders
 
   /// "lines" / "depth, normals, lights" ..., or "nothing" — for --verbose.
   std::string describe() const;
@@ -106,6 +107,9 @@ struct Scene {
   /// Module 09's section: analytic spheres and planes, a generated mesh, the epsilon (module 09's
   /// scene.h); null when the file has none.
   JsonSection ray_tracing;
+  /// Module 10's section: particles, springs, a cloth, colliders, forces, the integrator and its step
+  /// (module 10's scene.h); null when the file has none.
+  JsonSection simulation;
   /// Named cameras beside `camera` (`views`: name -> camera keys that replace the file's), for
   /// `--view NAME` and the viewer's view list; null when the file names none.
   JsonSection views;

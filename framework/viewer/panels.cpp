@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <exception>
 #include <filesystem>
@@ -229,6 +230,36 @@ void camera_controls(const ViewerSession& session, ViewSettings& settings, Panel
   ImGui::TextDisabled("Shift-drag: move the light; Ctrl: zoom/pan the image");
 }
 
+/// Play and pause, one step, back to the start.
+void time_controls(ViewerSession& session, ViewSettings& settings, PanelRequests& requests) {
+  ImGui::Checkbox("play (Space)", &settings.playing);
+  ImGui::SameLine();
+  try {
+    if (ImGui::Button("step")) {
+      settings.playing = false;
+      session.step_time();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("reset")) session.reset_time();
+  } catch (const std::exception& e) {
+    requests.error = e.what();
+  }
+}
+
+/// The module's series (e.g. the energy against time), one line plot each.
+void series_plots(const ViewerSession& session, float width) {
+  for (const PanelSeries& series : session.panel_series()) {
+    if (series.values.empty()) continue;
+    const auto [lo, hi] = std::minmax_element(series.values.begin(), series.values.end());
+    const std::string overlay = number_text(static_cast<double>(*lo)) + " .. " +
+                                number_text(static_cast<double>(*hi)) + " " + series.unit;
+    ImGui::TextUnformatted(series.name.c_str());
+    ImGui::PlotLines(("##" + series.name).c_str(), series.values.data(),
+                     static_cast<int>(series.values.size()), 0, overlay.c_str(), FLT_MAX, FLT_MAX,
+                     ImVec2(width, 70.0f));
+  }
+}
+
 void figures(const ViewerSession& session, const PanelStatus& status) {
   ImGui::Text("render %dx%d", session.width(), session.height());
   ImGui::Text("CPU version  %9.3f ms", session.cpu().milliseconds);
@@ -266,13 +297,14 @@ PanelRequests draw_control_panel(ViewerSession& session, ViewSettings& settings,
   ImGui::Separator();
   ImGui::Text("parameters");
   parameter_widgets(session, requests);
-  if (session.animated()) ImGui::Checkbox("play (Space)", &settings.playing);
+  if (session.animated()) time_controls(session, settings, requests);
   ImGui::Separator();
   display_controls(settings, session);
   step_controls(session, settings);
   camera_controls(session, settings, requests);
   ImGui::Separator();
   figures(session, status);
+  series_plots(session, width * 0.9f);
   ImGui::Separator();
   ImGui::SliderFloat("UI scale", &settings.ui_scale, 0.75f, 3.0f, "%.2f");
   requests.reload_shaders = ImGui::Button("reload shaders (R)");

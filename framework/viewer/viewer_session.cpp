@@ -106,17 +106,49 @@ bool ViewerSession::animated() const {
   return time_parameter(parameters_->declared()) != nullptr;
 }
 
-bool ViewerSession::advance_time(double seconds) {
-  const Parameter* time = time_parameter(parameters_->declared());
-  if (!time || !std::isfinite(seconds)) return false;
-  const double span = time->max - time->min;
-  double t = parameters_->number("time") + seconds;
-  if (span > 0 && t > time->max) t = time->min + std::fmod(t - time->min, span);
-  t = std::clamp(t, time->min, time->max);
+namespace {
+
+/// Sets the `time` parameter to t.
+void set_time(ViewerSession& session, double t) {
   std::ostringstream text;
   text.precision(6);
   text << std::fixed << t;
-  set_parameter("time", text.str());
+  session.set_parameter("time", text.str());
+}
+
+}  // namespace
+
+double ViewerSession::time_end() {
+  const Parameter* time = time_parameter(parameters_->declared());
+  const std::optional<TimeSpan> span = module().time_span(staged_, *parameters_);
+  return span ? std::clamp(span->end, time->min, time->max) : time->max;
+}
+
+bool ViewerSession::advance_time(double seconds) {
+  const Parameter* time = time_parameter(parameters_->declared());
+  if (!time || !std::isfinite(seconds)) return false;
+  const double end = time_end();
+  const double span = end - time->min;
+  double t = std::min(parameters_->number("time"), end) + seconds;
+  if (span > 0 && t > end) t = time->min + std::fmod(t - time->min, span);
+  set_time(*this, std::clamp(t, time->min, end));
+  return true;
+}
+
+bool ViewerSession::step_time() {
+  const Parameter* time = time_parameter(parameters_->declared());
+  if (!time) return false;
+  const std::optional<TimeSpan> span = module().time_span(staged_, *parameters_);
+  const double step = span && span->step > 0 ? span->step : 1.0 / 60.0;
+  set_time(*this,
+           std::clamp(std::min(parameters_->number("time"), time_end()) + step, time->min, time_end()));
+  return true;
+}
+
+bool ViewerSession::reset_time() {
+  const Parameter* time = time_parameter(parameters_->declared());
+  if (!time) return false;
+  set_time(*this, time->min);
   return true;
 }
 
@@ -145,6 +177,15 @@ void ViewerSession::render(GlSession& gl, bool force_cpu, bool force_gl) {
     gl_stale_ = false;
   }
   if (due) update_comparison();
+  if (due) {
+    try {
+      StageLog quiet;
+      const RenderRequest request{staged_, width_, height_, *parameters_, quiet};
+      panel_series_ = module().panel_series(request);
+    } catch (const std::exception&) {
+      panel_series_.clear();  // the plot is optional; the images stand
+    }
+  }
 }
 
 namespace {

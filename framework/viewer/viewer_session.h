@@ -84,6 +84,13 @@ class ViewerSession {
   /// Advances the `time` parameter by `seconds`, wrapping from its max back to its min, and marks both
   /// versions out of date. Returns false, changing nothing, when the module is not animated().
   bool advance_time(double seconds);
+  /// Advances `time` by one step of the module's TimeSpan (a 60th of a second without one), stopping
+  /// at the span's end. Returns false, changing nothing, when the module is not animated().
+  bool step_time();
+  /// Sets `time` to its minimum (the start of the animation or simulation).
+  bool reset_time();
+  /// The series the module plots for the latest render (Module::panel_series).
+  const std::vector<PanelSeries>& panel_series() const { return panel_series_; }
 
   /// Sets the render size; marks both versions out of date when it changed.
   void set_render_size(int width, int height);
@@ -160,6 +167,10 @@ class ViewerSession {
   Image difference_;
   std::uint64_t difference_generation_ = 0;
   std::vector<Metric> metrics_;
+  std::vector<PanelSeries> panel_series_;
+
+  /// Where `time` wraps: the module's TimeSpan end within the parameter's range, or its max.
+  double time_end();
 };
 
 }  // namespace gfxlab::viewer

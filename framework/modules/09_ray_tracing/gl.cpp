@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "contracts/shading.h"
+#include "gl/buffer_texture.h"
 #include "gl/render_target.h"
 #include "module_api/implementation.h"
 #include "modules/05_shading/pipeline.h"
@@ -19,40 +20,6 @@ namespace gfxlab::ray_tracing {
 namespace {
 
 constexpr int kStackSize = 64;
-
-/// A buffer texture of RGBA32F texels: the buffer object and the texture that reads it.
-class BufferTexture {
- public:
-  explicit BufferTexture(const std::vector<float>& texels) {
-    glGenBuffers(1, &buffer_);
-    glBindBuffer(GL_TEXTURE_BUFFER, buffer_);
-    // An empty buffer still needs one texel: a texture buffer of zero bytes is incomplete.
-    const std::vector<float> one(4, 0.0f);
-    const std::vector<float>& data = texels.empty() ? one : texels;
-    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
-                 GL_STATIC_DRAW);
-    glGenTextures(1, &texture_);
-    glBindTexture(GL_TEXTURE_BUFFER, texture_);
-    glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, buffer_);
-    glBindTexture(GL_TEXTURE_BUFFER, 0);
-    glBindBuffer(GL_TEXTURE_BUFFER, 0);
-  }
-  ~BufferTexture() {
-    glDeleteTextures(1, &texture_);
-    glDeleteBuffers(1, &buffer_);
-  }
-  BufferTexture(const BufferTexture&) = delete;
-  BufferTexture& operator=(const BufferTexture&) = delete;
-  /// Binds it to texture unit `unit` and points `uniform` there.
-  void bind(const ShaderProgram& program, const char* uniform, int unit) const {
-    glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
-    glBindTexture(GL_TEXTURE_BUFFER, texture_);
-    glUniform1i(program.uniform(uniform), unit);
-  }
-
- private:
-  GLuint buffer_ = 0, texture_ = 0;
-};
 
 void put(std::vector<float>& out, glm::vec3 v, float w) {
   out.insert(out.end(), {v.x, v.y, v.z, w});

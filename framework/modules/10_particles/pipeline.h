@@ -1,0 +1,88 @@
+#pragma once
+// Module 10's framework side, shared by its CPU and GL versions, its checks and tests.
+//
+//   scene --sim_scene (the `simulation` section; the cloth's springs by your 10.5)--> system, start
+//   CPU: each step, the integrator (10.2 on system_acceleration, your 10.1; or 10.3's backward Euler),
+//        then resolve_collisions (10.4) when the scene has colliders; after each step the state is
+//        checked against its bounds (a blow-up stops the run at the last finite state)
+//   GL:  particles.vert (10.6, your GLSL) advances every particle by transform feedback, one draw per
+//        stage; the state is read back every kGlCheckEvery steps and checked the same way
+//   both: the state's picture -- particles, springs, the cloth shaded with your vertex normals (10.5),
+//        the colliders -- drawn by the software pipeline (your 02-04) or by GL, fixed lighting
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/stage_log.h"
+#include "image/image.h"
+#include "modules/10_particles/scene.h"
+
+namespace gfxlab::particles {
+
+/// Where and why a run stopped early.
+struct BlowUp {
+  long long step = 0;    ///< the step whose result left the bounds (1 = the first step)
+  std::string quantity;  ///< e.g. "speed of particle 3 (2.1e+05 m/s, bound 1e+04)"
+};
+
+/// A simulation run to some time.
+struct Trajectory {
+  State state;                      ///< the state reached (after a blow-up: the last finite one)
+  long long steps = 0;              ///< steps taken
+  double h = 0;                     ///< the step
+  std::optional<BlowUp> blow_up;    ///< set when the run left its bounds
+  std::vector<float> energy_times;  ///< energy samples (s, J): the start, then every few steps
+  std::vector<float> energy;
+  double step_ms = 0;            ///< run time of all steps taken (for the time per step)
+  int cg_iterations = 0;         ///< backward Euler: the most CG iterations a step took
+  long long cg_unconverged = 0;  ///< backward Euler: steps whose solve stopped at max_iterations
+};
+
+/// The bounds a state must stay in: every coordinate finite, positions within `reach` of the start's
+/// bounding box centre, speeds at most `speed` (1000 start extents, at least 1 m, plus how far and
+/// fast gravity and the starting speeds carry a particle in the scene's end time).
+struct StateBounds {
+  Vec3 center{0.0};
+  double reach = 1e3;
+  double speed = 1e3;
+};
+StateBounds state_bounds(const SimScene& scene);
+
+/// The first quantity of `state` that is outside `bounds`, or nothing.
+std::optional<std::string> out_of_bounds(const State& state, const StateBounds& bounds);
+
+/// Steps to simulate `time` (clamped to [0, end_time]) at step h: round(time / h).
+long long steps_for(const SimScene& scene, double h, double time);
+
+/// The CPU run of `integrator` at step h to `time`, continued from the last run of the same scene,
+/// integrator and h when that one ended earlier (the viewer plays forward one frame at a time).
+/// Logs which passes ran (springs, collisions, CG) and what a blow-up was.
+std::shared_ptr<const Trajectory> simulate_cpu(const SimScene& scene, Integrator integrator, double h,
+                                               double time, StageLog& log);
+
+/// The same without the cache and the log (tests, checks).
+Trajectory run_cpu(const SimScene& scene, Integrator integrator, double h, long long steps);
+
+/// The picture of `state`: particles (pinned ones darker), springs, the cloth and the colliders, as
+/// world-space triangles with per-vertex normals and colours.
+struct DrawMesh {
+  std::vector<glm::vec3> positions, normals, colors;
+  std::vector<std::uint32_t> indices;
+};
+DrawMesh state_mesh(const SimScene& scene, const State& state);
+
+/// The fixed lighting of both versions for a colour and a world normal (two-sided).
+glm::vec3 sim_lighting(glm::vec3 color, glm::vec3 normal);
+
+/// Draws `mesh` with the software pipeline into `framebuffer` (its depth buffer is cleared here).
+void draw_mesh_cpu(const SimScene& scene, const DrawMesh& mesh, Framebuffer& framebuffer, StageLog& log);
+
+/// For --verbose: the passes a scene needs (springs, collisions, CG) and those it leaves out.
+void log_passes(const SimScene& scene, Integrator integrator, StageLog& log);
+
+/// The step the parameters ask for: the scene's h / 2^halvings.
+double step_of(const SimScene& scene, const SimSetup& setup);
+
+}  // namespace gfxlab::particles

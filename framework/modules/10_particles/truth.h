@@ -1,0 +1,74 @@
+#pragma once
+// Module 10's own references, in double precision, for the grader, the sweep and the tests. They use
+// none of the student's code (the grader links none): the forces, the four explicit integrators and
+// a dense backward Euler written again here, the closed-form motions, and the energy.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "contracts/particles.h"
+
+namespace gfxlab::particles {
+
+/// The integrators, in the order of the `integrator` parameter and of the GL version's u_integrator.
+enum class Integrator {
+  ExplicitEuler = 0,
+  SymplecticEuler = 1,
+  VelocityVerlet = 2,
+  Rk4 = 3,
+  BackwardEuler = 4
+};
+
+/// "explicit_euler", "symplectic_euler", "velocity_verlet", "rk4", "backward_euler".
+const char* integrator_name(Integrator integrator);
+
+/// The integrator named `name`, or nothing.
+std::optional<Integrator> parse_integrator(const std::string& name);
+
+/// The order of accuracy the lecture states: 1, 1, 2, 4, 1.
+int expected_order(Integrator integrator);
+
+/// Draws of the GL version for one step (1, 1, 2, 4; 0 for backward Euler: CPU only).
+int gl_stages(Integrator integrator);
+
+/// The framework's forces (as 10.1 states them) and accelerations (pinned: zero).
+std::vector<Vec3> reference_forces(const System& system, const State& state);
+std::vector<Vec3> reference_accelerations(const System& system, const State& state);
+
+/// The framework's spring Jacobian (as 10.3 states it).
+SpringJacobian reference_spring_jacobian(const Spring& spring, Vec3 xa, Vec3 xb, Vec3 va = Vec3(0.0),
+                                         Vec3 vb = Vec3(0.0));
+
+/// One step of `integrator` by the framework's code: the explicit ones on reference_accelerations,
+/// backward Euler by a dense Cholesky solve of the 10.3 system (exact, no iteration).
+void reference_step(Integrator integrator, const System& system, State& state, double h);
+
+/// The total energy: kinetic, gravitational (-m g.x) and elastic (k (l - L)^2 / 2 a spring).
+double energy(const System& system, const State& state);
+
+/// A motion the framework knows in closed form, when the system is one of:
+///  - particles under gravity and linear drag only (no springs): the projectile with drag;
+///  - one free particle on one spring to a pinned one, no gravity, no drag, moving along the spring
+///    (velocity parallel to it): the (damped) harmonic oscillator along the spring's line.
+/// The closed form holds as long as the spring stays longer than kCoincident (no collider may act:
+/// the caller checks that).
+struct AnalyticMotion {
+  std::string name;  ///< "projectile with drag", "harmonic oscillator", "damped oscillator"
+  /// The state at time t.
+  std::function<State(double t)> at;
+};
+
+/// The closed-form motion of `system` from `start`, or nothing when it is none of the above.
+std::optional<AnalyticMotion> analytic_motion(const System& system, const State& start);
+
+/// The state at `time` from `start` by the framework's RK4 in double at step h (the cloth's
+/// reference is this at the scene's h / 64), with colliders resolved after each step as 10.4 says.
+State reference_trajectory(const System& system, const std::vector<Collider>& colliders, const State& start,
+                           double h, double time);
+
+/// The framework's collision response (as 10.4 states it).
+void reference_collisions(const std::vector<Collider>& colliders, const System& system,
+                          const std::vector<Vec3>& previous, State& state);
+
+}  // namespace gfxlab::particles
