@@ -84,7 +84,7 @@ step "every test, under the sanitizers (the handout and Gradescope builds reuse 
 
 step "student stubs (assignments): the module checks must fail cleanly"
 set +e
-./build-asan/tests/gfxlab_stub_tests --gtest_filter='DdaLines*:Triangles*:Barycentrics*:Zbuffer*:Shading*:Texturing*:ShadowMaps*:Keyframing*:RayTracing*' --gtest_brief=1 >build-asan/stub-checks.log 2>&1
+./build-asan/tests/gfxlab_stub_tests --gtest_filter='DdaLines*:Triangles*:Barycentrics*:Zbuffer*:Shading*:Texturing*:ShadowMaps*:Keyframing*:RayTracing*:Particles*' --gtest_brief=1 >build-asan/stub-checks.log 2>&1
 status=$?
 set -e
 tail -n 3 build-asan/stub-checks.log

@@ -133,6 +133,13 @@ std::string fixed(double v, int digits) {
   return s.str();
 }
 
+/// `v` to `digits` significant digits: errors and measures span many decades (1e-11 m is not 0).
+std::string significant(double v, int digits = 6) {
+  std::ostringstream s;
+  s << std::setprecision(digits) << v;
+  return s.str();
+}
+
 // ---- list ----------------------------------------------------------------------------------------
 
 int run_list(std::ostream& out) {
@@ -276,7 +283,7 @@ int run_compare(const CompareOptions& o, std::ostream& out, std::ostream& err) {
       << o.tolerance << "), PSNR "
       << (std::isfinite(diff.psnr) ? fixed(diff.psnr, 2) + " dB" : std::string("inf (identical)")) << "\n";
   for (const Metric& metric : metrics)
-    out << "  " << metric.name << " " << fixed(metric.value, 4) << " " << metric.unit << "\n";
+    out << "  " << metric.name << " " << significant(metric.value) << " " << metric.unit << "\n";
   out << "  wrote " << (dir / "cpu.png").string() << ", " << (dir / "gl.png").string() << ", "
       << (dir / "diff.png").string() << "\n";
   if (o.scene.verbose) {
@@ -347,10 +354,10 @@ std::string sweep_csv(const SweepResult& r) {
   if (r.gl)
     for (const Metric& m : details) csv << ",gl_" << m.name;
   csv << "\n";
-  auto cell = [](const std::optional<double>& v) { return v ? fixed(*v, 6) : std::string(); };
+  auto cell = [](const std::optional<double>& v) { return v ? significant(*v, 9) : std::string(); };
   auto detail_cells = [&](const std::vector<Metric>& values) {
     for (std::size_t k = 0; k < details.size(); ++k)
-      csv << "," << (k < values.size() ? fixed(values[k].value, 6) : std::string());
+      csv << "," << (k < values.size() ? significant(values[k].value, 9) : std::string());
   };
   for (const SweepPoint& p : r.points) {
     if (!r.series.empty()) csv << p.series << ",";
@@ -385,7 +392,8 @@ void print_details(std::ostream& out, const char* version, const std::vector<Met
   if (details.empty()) return;
   out << "      " << version << ":";
   for (std::size_t k = 0; k < details.size(); ++k)
-    out << (k ? ", " : " ") << details[k].name << " " << fixed(details[k].value, 4) << " " << details[k].unit;
+    out << (k ? ", " : " ") << details[k].name << " " << significant(details[k].value, 4) << " "
+        << details[k].unit;
   out << "\n";
 }
 
@@ -435,7 +443,7 @@ int run_sweep_command(const SweepCliOptions& o, std::ostream& out, std::ostream&
         << fixed(r.truth_ms, 1) << " ms)\n";
   else
     out << "  error: this module has no ground truth; only CPU vs GL is reported\n";
-  auto cell = [](const std::optional<double>& v) { return v ? fixed(*v, 4) : std::string("-"); };
+  auto cell = [](const std::optional<double>& v) { return v ? significant(*v, 4) : std::string("-"); };
   out << "  ";
   if (!r.series.empty()) out << std::left << std::setw(14) << r.series;
   out << std::left << std::setw(18) << r.knob << std::right << std::setw(11) << "cpu ms" << std::setw(12)

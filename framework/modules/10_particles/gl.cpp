@@ -241,7 +241,7 @@ std::shared_ptr<const Trajectory> simulate_gl(const SimScene& scene, Integrator 
                                               StageLog& log) {
   static std::mutex mutex;
   static std::vector<std::pair<std::string, std::shared_ptr<const Trajectory>>> recent;
-  const std::string key = scene.key + "\n" + integrator_name(integrator) + "/" + std::to_string(h) + "/" +
+  const std::string key = scene.key + "\n" + integrator_name(integrator) + "/" + exact_text(h) + "/" +
                           student_file(module_folder, "particles.vert").string();
   const long long target = steps_for(scene, h, time);
   std::shared_ptr<const Trajectory> earlier;

@@ -46,12 +46,13 @@ std::vector<Pane> panes_of(const SimScene& scene, const SimSetup& setup, int wid
   return {{main, 0, width / 2}, {*setup.beside, width / 2, width - width / 2}};
 }
 
-/// The truth at `time`: the closed form when the system has one and no collider, else the
-/// framework's RK4 in double at the scene's h / 64.
+/// The truth at `time` (a run's steps times its h: within half a step of the end time): the closed
+/// form when the system has one and no collider, else the framework's RK4 in double at the scene's
+/// h / 64.
 State truth_state(const SimScene& scene, double time) {
   static RecentCache<State> cache(8);
-  const double t = std::clamp(time, 0.0, scene.end_time);
-  return *cache.get(scene.key + "\n" + std::to_string(t), [&] {
+  const double t = std::max(time, 0.0);
+  return *cache.get(scene.key + "\n" + exact_text(t), [&] {
     if (scene.colliders.empty())
       if (const std::optional<AnalyticMotion> motion = analytic_motion(scene.system, scene.start))
         return motion->at(t);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -201,6 +202,12 @@ std::optional<std::string> out_of_bounds(const State& state, const StateBounds& 
 long long steps_for(const SimScene& scene, double h, double time) {
   const double t = std::clamp(time, 0.0, scene.end_time);
   return static_cast<long long>(std::llround(t / h));
+}
+
+std::string exact_text(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
 }
 
 double step_of(const SimScene& scene, const SimSetup& setup) {

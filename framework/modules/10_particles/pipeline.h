@@ -82,6 +82,9 @@ void draw_mesh_cpu(const SimScene& scene, const DrawMesh& mesh, Framebuffer& fra
 /// For --verbose: the passes a scene needs (springs, collisions, CG) and those it leaves out.
 void log_passes(const SimScene& scene, Integrator integrator, StageLog& log);
 
+/// `v` in full precision ("%.17g"), for cache keys (std::to_string keeps six decimals only).
+std::string exact_text(double v);
+
 /// The step the parameters ask for: the scene's h / 2^halvings.
 double step_of(const SimScene& scene, const SimSetup& setup);
 

@@ -164,8 +164,8 @@ TEST(ParticlesStability, EachIntegratorConvergesAtItsOrderOnTheHarmonicOscillato
     EXPECT_GT(finest_error, 1e-11) << integrator_name(integrator) << ": kept well above round-off";
     const double slope = fitted_slope(log_h, log_error);
     EXPECT_NEAR(slope, expected_order(integrator), 0.25) << integrator_name(integrator);
-    line += " " + std::string(integrator_name(integrator)) + " " + fixed(slope, 2) + " (finest error " +
-            scientific(finest_error, 1) + ")";
+    line.append(" ").append(integrator_name(integrator)).append(" ").append(fixed(slope, 2));
+    line.append(" (finest error ").append(scientific(finest_error, 1)).append(")");
   }
   std::cout << line << "\n";
 }
@@ -219,7 +219,7 @@ TEST(ParticlesStability, EachIntegratorIsStableUpToTheLecturesLimitOfOmegaH) {
       }
       limit = lo;
     }
-    line += " " + std::string(integrator_name(integrator)) + " " + fixed(limit, 3);
+    line.append(" ").append(integrator_name(integrator)).append(" ").append(fixed(limit, 3));
     switch (integrator) {
       case Integrator::ExplicitEuler:
         // |amplification| = sqrt(1 + (omega h)^2): at 0.01 the orbit grows by 1.09 over 1800 steps.
@@ -250,7 +250,7 @@ TEST(ParticlesStability, AStiffnessSweepBlowsUpWhereTheStabilityLimitsSay) {
                        fixed(std::sqrt(10.0) * h, 4) + ".." + fixed(std::sqrt(1e7) * h, 1) +
                        "; B bounded, x blew up):";
     for (Integrator integrator : kIntegrators) {
-      line += " " + std::string(integrator_name(integrator)) + " ";
+      line.append(" ").append(integrator_name(integrator)).append(" ");
       for (int decade = 1; decade <= 7; ++decade) {
         const double k = std::pow(10.0, decade), omega_h = std::sqrt(k) * h;
         const System system = oscillator(k);
@@ -606,7 +606,7 @@ TEST(ParticlesStability, ConjugateGradientsSolveARandomSpdSystemInAtMostNIterati
     y.assign(x.size(), Vec3(0.0));
     for (std::size_t i = 0; i < kN && i / 3 < x.size(); ++i)
       for (std::size_t j = 0; j < kN && j / 3 < x.size(); ++j)
-        y[i / 3][i % 3] += M[i * kN + j] * x[j / 3][j % 3];
+        y[i / 3][static_cast<int>(i % 3)] += M[i * kN + j] * x[j / 3][static_cast<int>(j % 3)];
   };
   std::vector<Vec3> b(kN / 3);
   for (Vec3& entry : b) entry = Vec3(uniform(), uniform(), uniform());
