@@ -654,10 +654,10 @@ ImageCheckTable image_table() {
                "cloth_drape-gl"},
               {"10.6",
                4,
-               "the stiff chain: explicit Euler beside RK4 (gl)",
+               "the stiff chain at h / 8: symplectic Euler beside RK4 (gl)",
                "gl",
                "stiff_chain",
-               {"integrator=explicit_euler", "beside=rk4"},
+               {"integrator=symplectic_euler", "beside=rk4", "h_halvings=3"},
                "stiff_chain-gl"},
           }};
 }
