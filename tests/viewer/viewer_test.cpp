@@ -258,6 +258,36 @@ TEST(ViewerSession, PlayAdvancesTheTimeParameterAndWrapsAtItsEnd) {
   EXPECT_NEAR(session.parameters().number("time"), start + 0.25, 1e-5);
 }
 
+/// A simulation (module 10) plays up to its scene's end time and wraps there, steps by its own h,
+/// resets to 0, and plots the energy of what it drew in the panel.
+TEST(ViewerSession, ASimulationPlaysToItsEndStepsByItsStepResetsAndPlotsItsEnergy) {
+  GlSession gl;
+  viewer::ViewerSession session(all_modules());
+  std::size_t particles = session.module_count();
+  for (std::size_t i = 0; i < session.module_count(); ++i)
+    if (session.info(i).slug == "particles") particles = i;
+  ASSERT_LT(particles, session.module_count()) << "module 10 particles is not registered";
+  session.select_module(particles);  // its first scene: cloth_drape, h = 1/600 s, end 1.5 s
+  session.set_render_size(64, 48);
+  ASSERT_TRUE(session.animated());
+  ASSERT_TRUE(session.reset_time());
+  EXPECT_EQ(session.parameters().number("time"), 0.0);
+  ASSERT_TRUE(session.step_time());
+  EXPECT_NEAR(session.parameters().number("time"), 1.0 / 600.0, 1e-6);
+  ASSERT_TRUE(session.advance_time(1.0));
+  EXPECT_NEAR(session.parameters().number("time"), 1.0 + 1.0 / 600.0, 1e-6);
+  ASSERT_TRUE(session.advance_time(0.6));  // past the end (1.5 s): wraps to the start
+  EXPECT_NEAR(session.parameters().number("time"), 0.1 + 1.0 / 600.0, 1e-5);
+  session.render(gl);
+  ASSERT_TRUE(session.cpu().error.empty()) << session.cpu().error;
+  ASSERT_TRUE(session.gl().error.empty()) << session.gl().error;
+  ASSERT_EQ(session.panel_series().size(), 2u) << "the energy of each version";
+  for (const PanelSeries& series : session.panel_series()) {
+    EXPECT_EQ(series.unit, "J");
+    EXPECT_GT(series.values.size(), 10u) << series.name;
+  }
+}
+
 TEST(ViewerSession, ABrokenShaderKeepsTheLastGoodImageAndNamesFileAndLine) {
   TemporaryRoot root("broken_shader");
   const fs::path frag = root.dir() / "shaders/01_dda_lines/lines.frag";

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <string>
 
+#include <glad/gl.h>
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
@@ -24,6 +25,9 @@ namespace gfxlab {
 namespace {
 
 using namespace particles;
+
+/// The line between the two halves of a split view.
+const Color kDivider(0.6f, 0.6f, 0.6f, 1.0f);
 
 /// The integrators' names with a first choice in front ("scene" or "none").
 std::vector<std::string> integrator_choices(const std::string& first) {
@@ -143,6 +147,8 @@ class ParticlesModule final : public Module {
       draw_mesh_cpu(*scene, mesh, half, request.log);
       for (int y = 0; y < height; ++y)
         for (int x = 0; x < pane.width; ++x) framebuffer.set_pixel(pane.x + x, y, half.color.at(x, y));
+      if (pane.x > 0)  // the divider
+        for (int y = 0; y < height; ++y) framebuffer.set_pixel(pane.x, y, kDivider);
     }
     remember(request, runs, false);
   }
@@ -167,6 +173,13 @@ class ParticlesModule final : public Module {
       runs.push_back(run);
       target.bind();
       draw_mesh_gl(*scene, state_mesh(*scene, run->state), pane.x, 0, pane.width, height, gl);
+      if (pane.x > 0) {  // the divider
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(pane.x, 0, 1, height);
+        glClearColor(kDivider.r, kDivider.g, kDivider.b, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glDisable(GL_SCISSOR_TEST);
+      }
     }
     glViewport(0, 0, width, height);
     request.log.stage("gl picture: particles_draw shaders, fixed lighting");

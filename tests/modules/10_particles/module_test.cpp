@@ -236,7 +236,7 @@ TEST(Particles, TheSplitViewDrawsEachIntegratorInItsOwnHalf) {
   for (int y = 0; y < 48; ++y)
     for (int x = 0; x < 48; ++x) {
       differ += same_pixel(split.at(x, y), left.at(x, y)) ? 0 : 1;
-      differ += same_pixel(split.at(48 + x, y), right.at(x, y)) ? 0 : 1;
+      if (x > 0) differ += same_pixel(split.at(48 + x, y), right.at(x, y)) ? 0 : 1;  // x = 0: the divider
     }
   EXPECT_EQ(differ, 0u);
   EXPECT_GT(compare_images(left, right, 0).differing_pixels, 10u) << "the two integrators differ visibly";
