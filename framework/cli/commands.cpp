@@ -362,7 +362,9 @@ std::string sweep_csv(const SweepResult& r) {
   for (const SweepPoint& p : r.points) {
     if (!r.series.empty()) csv << p.series << ",";
     csv << p.value << "," << fixed(p.cpu_ms, 4) << "," << cell(p.cpu_error) << ",";
-    if (r.gl)
+    if (r.gl && !p.gl_refused.empty())
+      csv << ",,,";  // not run
+    else if (r.gl)
       csv << fixed(p.gl_ms, 4) << "," << cell(p.gl_error) << "," << fixed(p.cpu_vs_gl_mean_abs, 4) << ","
           << p.cpu_vs_gl_differing;
     else
@@ -426,7 +428,7 @@ int run_sweep_command(const SweepCliOptions& o, std::ostream& out, std::ostream&
     const std::string name =
         (p.series.empty() ? "" : file_part(p.series) + "-") + file_part(p.value) + ".png";
     write_png(dir / ("cpu-" + name), p.cpu_image);
-    if (r.gl) write_png(dir / ("gl-" + name), p.gl_image);
+    if (r.gl && p.gl_refused.empty()) write_png(dir / ("gl-" + name), p.gl_image);
   }
   (void)err;
   if (o.json) {
@@ -445,22 +447,23 @@ int run_sweep_command(const SweepCliOptions& o, std::ostream& out, std::ostream&
     out << "  error: this module has no ground truth; only CPU vs GL is reported\n";
   auto cell = [](const std::optional<double>& v) { return v ? significant(*v, 4) : std::string("-"); };
   out << "  ";
-  if (!r.series.empty()) out << std::left << std::setw(14) << r.series;
+  if (!r.series.empty()) out << std::left << std::setw(18) << r.series;
   out << std::left << std::setw(18) << r.knob << std::right << std::setw(11) << "cpu ms" << std::setw(12)
       << "cpu error";
   if (r.gl) out << std::setw(11) << "gl ms" << std::setw(12) << "gl error" << std::setw(14) << "cpu vs gl";
   out << "\n";
   for (const SweepPoint& p : r.points) {
     out << "  ";
-    if (!r.series.empty()) out << std::left << std::setw(14) << p.series;
+    if (!r.series.empty()) out << std::left << std::setw(18) << p.series;
     out << std::left << std::setw(18) << p.value << std::right << std::setw(11) << fixed(p.cpu_ms, 3)
         << std::setw(12) << cell(p.cpu_error);
-    if (r.gl)
+    if (r.gl && p.gl_refused.empty())
       out << std::setw(11) << fixed(p.gl_ms, 3) << std::setw(12) << cell(p.gl_error) << std::setw(14)
           << fixed(p.cpu_vs_gl_mean_abs, 4);
     out << "\n";
     print_details(out, "cpu", p.cpu_details);
     if (r.gl) print_details(out, "gl", p.gl_details);
+    if (r.gl && !p.gl_refused.empty()) out << "      gl: not run (" << p.gl_refused << ")\n";
   }
   out << "  (cpu vs gl: mean abs difference in 8-bit steps)\n";
   out << "  wrote " << (dir / "sweep.svg").string() << (cost ? ", sweep-cost.svg" : "")

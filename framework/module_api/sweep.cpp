@@ -147,8 +147,14 @@ SweepResult run_sweep(Module& module, const Scene& scene, int width, int height,
         result.error_unit = m.unit;
       }
       if (result.gl) {
-        const RenderOutput glr =
-            median_of(options.runs, [&] { return render_gl(module, scene, width, height, params, *gl); });
+        RenderOutput glr;
+        try {
+          glr = median_of(options.runs, [&] { return render_gl(module, scene, width, height, params, *gl); });
+        } catch (const UsageError& e) {  // a setting the GL version does not run (module 10's backward Euler)
+          point.gl_refused = e.what();
+          result.points.push_back(std::move(point));
+          continue;
+        }
         point.gl_ms = glr.milliseconds;
         point.gl_image = glr.image;
         if (result.truth) {
@@ -199,7 +205,7 @@ void add_version_lines(Plot& plot, const SweepResult& result, PointOf point) {
       for (const SweepPoint& p : result.points)
         if (p.series == series[i])
           if (const std::optional<PlotPoint> at = point(p, cpu, line.name)) line.points.push_back(*at);
-      plot.series.push_back(std::move(line));
+      if (!line.points.empty()) plot.series.push_back(std::move(line));  // e.g. a GL version not run
     }
 }
 
@@ -215,6 +221,17 @@ std::string sweep_svg(const SweepResult& result) {
   plot.y.min = 0;
   plot.width = 800;
   plot.height = 440;
+  // Errors spanning many decades (an integrator's convergence) are drawn on a log scale.
+  std::vector<double> errors;
+  for (const SweepPoint& p : result.points)
+    for (const std::optional<double>& e : {p.cpu_error, p.gl_error})
+      if (e) errors.push_back(*e);
+  const auto [lo, hi] = std::minmax_element(errors.begin(), errors.end());
+  plot.y.log = !errors.empty() && *lo > 0 && *hi > 100 * *lo;
+  if (plot.y.log) {
+    plot.y.min.reset();
+    plot.y.title += ", log scale";
+  }
   add_version_lines(plot, result, [&](const SweepPoint& p, bool cpu, const std::string& name) {
     const std::optional<double> e = cpu ? p.cpu_error : p.gl_error;
     if (!e) return std::optional<PlotPoint>();
@@ -234,7 +251,7 @@ std::optional<std::string> sweep_cost_svg(const SweepResult& result) {
     if (p.value.empty() || *end != '\0' || !(v > 0)) return std::nullopt;
     knob.push_back(v);
     times.push_back(std::max(p.cpu_ms, 1e-3));
-    if (result.gl) times.push_back(std::max(p.gl_ms, 1e-3));
+    if (result.gl && p.gl_refused.empty()) times.push_back(std::max(p.gl_ms, 1e-3));
   }
   if (knob.empty()) return std::nullopt;
   const auto spans = [](const std::vector<double>& v) {
@@ -251,6 +268,7 @@ std::optional<std::string> sweep_cost_svg(const SweepResult& result) {
   plot.width = 800;
   plot.height = 440;
   add_version_lines(plot, result, [&](const SweepPoint& p, bool cpu, const std::string& name) {
+    if (!cpu && !p.gl_refused.empty()) return std::optional<PlotPoint>();
     const double ms = std::max(cpu ? p.cpu_ms : p.gl_ms, 1e-3);
     return std::optional<PlotPoint>(
         PlotPoint{std::strtod(p.value.c_str(), nullptr), ms, "",

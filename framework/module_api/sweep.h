@@ -37,6 +37,7 @@ struct SweepPoint {
   std::size_t cpu_vs_gl_differing = 0;  ///< pixels differing by more than one step
   Image cpu_image;
   Image gl_image;
+  std::string gl_refused;  ///< why the GL version does not run this point (UsageError); empty: it ran
 };
 
 /// A whole sweep.
