@@ -14,7 +14,7 @@ struct Shortcut {
 
 /// Every shortcut, in the order the help overlay shows them.
 inline constexpr std::array<Shortcut, 17> kShortcuts = {{
-    {"1-9", "choose module 1-9"},
+    {"1-9, 0", "choose module 1-9, 0 for 10"},
     {"Tab", "next display mode (CPU, GL, side by side, difference, wipe, buffer)"},
     {"G", "pixel grid on / off"},
     {"R", "reload the shaders"},

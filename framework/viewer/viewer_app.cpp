@@ -240,8 +240,8 @@ void ViewerApp::frame(bool automated, bool benchmark) {
 void ViewerApp::handle_shortcuts() {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantCaptureKeyboard || io.WantTextInput) return;
-  for (int k = 0; k < 9; ++k) {
-    if (!ImGui::IsKeyPressed(GLFW_KEY_1 + k, false)) continue;
+  for (int k = 0; k < 10; ++k) {  // keys 1 .. 9 choose modules 01 .. 09, key 0 module 10
+    if (!ImGui::IsKeyPressed(k < 9 ? GLFW_KEY_1 + k : GLFW_KEY_0, false)) continue;
     if (static_cast<std::size_t>(k) < session_.module_count()) {
       PanelRequests r;
       r.module = static_cast<std::size_t>(k);

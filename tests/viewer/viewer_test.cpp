@@ -267,17 +267,17 @@ TEST(ViewerSession, ASimulationPlaysToItsEndStepsByItsStepResetsAndPlotsItsEnerg
   for (std::size_t i = 0; i < session.module_count(); ++i)
     if (session.info(i).slug == "particles") particles = i;
   ASSERT_LT(particles, session.module_count()) << "module 10 particles is not registered";
-  session.select_module(particles);  // its first scene: cloth_drape, h = 1/600 s, end 1.5 s
+  session.select_module(particles);  // its first scene: damped_oscillator, h = 1/60 s, end 2 s
   session.set_render_size(64, 48);
   ASSERT_TRUE(session.animated());
   ASSERT_TRUE(session.reset_time());
   EXPECT_EQ(session.parameters().number("time"), 0.0);
   ASSERT_TRUE(session.step_time());
-  EXPECT_NEAR(session.parameters().number("time"), 1.0 / 600.0, 1e-6);
+  EXPECT_NEAR(session.parameters().number("time"), 1.0 / 60.0, 1e-6);
   ASSERT_TRUE(session.advance_time(1.0));
-  EXPECT_NEAR(session.parameters().number("time"), 1.0 + 1.0 / 600.0, 1e-6);
-  ASSERT_TRUE(session.advance_time(0.6));  // past the end (1.5 s): wraps to the start
-  EXPECT_NEAR(session.parameters().number("time"), 0.1 + 1.0 / 600.0, 1e-5);
+  EXPECT_NEAR(session.parameters().number("time"), 1.0 + 1.0 / 60.0, 1e-6);
+  ASSERT_TRUE(session.advance_time(1.2));  // past the end (2 s): wraps to the start
+  EXPECT_NEAR(session.parameters().number("time"), 0.2 + 1.0 / 60.0, 1e-5);
   session.render(gl);
   ASSERT_TRUE(session.cpu().error.empty()) << session.cpu().error;
   ASSERT_TRUE(session.gl().error.empty()) << session.gl().error;

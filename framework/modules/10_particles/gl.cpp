@@ -238,7 +238,7 @@ Trajectory run_gl(const SimScene& scene, Integrator integrator, double h, long l
 
 std::shared_ptr<const Trajectory> simulate_gl(const SimScene& scene, Integrator integrator, double h,
                                               double time, GlSession& gl, const std::string& module_folder,
-                                              StageLog& log) {
+                                              StageLog& log, bool reuse) {
   static std::mutex mutex;
   static std::vector<std::pair<std::string, std::shared_ptr<const Trajectory>>> recent;
   const std::string key = scene.key + "\n" + integrator_name(integrator) + "/" + exact_text(h) + "/" +
@@ -248,7 +248,7 @@ std::shared_ptr<const Trajectory> simulate_gl(const SimScene& scene, Integrator 
   {
     const std::lock_guard<std::mutex> lock(mutex);
     for (const auto& [k, run] : recent)
-      if (k == key && run->steps <= target) earlier = run;
+      if (reuse && k == key && run->steps <= target) earlier = run;
   }
   auto run =
       std::make_shared<Trajectory>(run_gl(scene, integrator, h, target, earlier.get(), gl, module_folder));

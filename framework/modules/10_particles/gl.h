@@ -21,11 +21,11 @@ inline constexpr long long kGlCheckEvery = 16;
 Trajectory run_gl(const SimScene& scene, Integrator integrator, double h, long long steps,
                   const Trajectory* from, GlSession& gl, const std::string& module_folder);
 
-/// run_gl to `time`, continued from the last GL run of the same scene, integrator and h when that
-/// ended earlier. Logs what ran.
+/// run_gl to `time`; with `reuse`, continued from the last GL run of the same scene, integrator and
+/// h when that ended earlier (as simulate_cpu). Logs what ran.
 std::shared_ptr<const Trajectory> simulate_gl(const SimScene& scene, Integrator integrator, double h,
                                               double time, GlSession& gl, const std::string& module_folder,
-                                              StageLog& log);
+                                              StageLog& log, bool reuse = true);
 
 /// Draws `mesh` with the framework's particles_draw shaders into the bound target's viewport
 /// (x, y, width, height) with the depth test.

@@ -120,9 +120,10 @@ class ParticlesModule final : public Module {
     info_.sweep_series_values.erase(info_.sweep_series_values.begin());
     info_.sweep_sets = {"reuse_runs=false"};
     const std::string dir = "data/scenes/10_particles/";
-    info_.scenes = {dir + "cloth_drape.json",       dir + "harmonic_oscillator.json",
-                    dir + "damped_oscillator.json", dir + "projectile_drag.json",
-                    dir + "spring_pendulum.json",   dir + "stiff_chain.json",
+    // The first is the default: the sweep's closed-form scene (a cloth's truth is RK4 at h / 64, seconds).
+    info_.scenes = {dir + "damped_oscillator.json",   dir + "cloth_drape.json",
+                    dir + "harmonic_oscillator.json", dir + "projectile_drag.json",
+                    dir + "spring_pendulum.json",     dir + "stiff_chain.json",
                     dir + "bouncing_particles.json"};
   }
 
@@ -136,7 +137,8 @@ class ParticlesModule final : public Module {
     std::vector<std::shared_ptr<const Trajectory>> runs;
     for (const Pane& pane : panes_of(*scene, setup, width)) {
       log_passes(*scene, pane.integrator, request.log);
-      const std::shared_ptr<const Trajectory> run = cpu_run(*scene, pane.integrator, h, setup.time, request);
+      const std::shared_ptr<const Trajectory> run =
+          simulate_cpu(*scene, pane.integrator, h, setup.time, request.log, setup.reuse_runs);
       runs.push_back(run);
       const DrawMesh mesh = state_mesh(*scene, run->state);
       if (pane.width == width) {
@@ -161,15 +163,8 @@ class ParticlesModule final : public Module {
     std::vector<std::shared_ptr<const Trajectory>> runs;
     for (const Pane& pane : panes_of(*scene, setup, width)) {
       log_passes(*scene, pane.integrator, request.log);
-      std::shared_ptr<const Trajectory> run;
-      if (request.parameters.flag("reuse_runs")) {
-        run = simulate_gl(*scene, pane.integrator, h, setup.time, gl, info_.folder(), request.log);
-      } else {
-        run = std::make_shared<Trajectory>(run_gl(
-            *scene, pane.integrator, h, steps_for(*scene, h, setup.time), nullptr, gl, info_.folder()));
-        request.log.stage(std::string("gl ") + integrator_name(pane.integrator) + ": " +
-                          std::to_string(run->steps) + " steps by transform feedback, from the start");
-      }
+      const std::shared_ptr<const Trajectory> run = simulate_gl(
+          *scene, pane.integrator, h, setup.time, gl, info_.folder(), request.log, setup.reuse_runs);
       runs.push_back(run);
       target.bind();
       draw_mesh_gl(*scene, state_mesh(*scene, run->state), pane.x, 0, pane.width, height, gl);
@@ -269,25 +264,12 @@ class ParticlesModule final : public Module {
     return request.scene.file + "\n" + request.scene.simulation->dump() + request.parameters.summary();
   }
 
-  std::shared_ptr<const Trajectory> cpu_run(const SimScene& scene, Integrator integrator, double h,
-                                            double time, const RenderRequest& request) const {
-    if (request.parameters.flag("reuse_runs")) return simulate_cpu(scene, integrator, h, time, request.log);
-    auto run = std::make_shared<Trajectory>(run_cpu(scene, integrator, h, steps_for(scene, h, time)));
-    request.log.stage(std::string("cpu ") + integrator_name(integrator) + ": " + std::to_string(run->steps) +
-                      " steps, from the start");
-    return run;
-  }
-
   void remember(const RenderRequest& request, const std::vector<std::shared_ptr<const Trajectory>>& runs,
                 bool gl) {
     const SimSetup setup = sim_setup(request.parameters);
     const std::shared_ptr<const SimScene> scene = sim_scene(request.scene);
     Remembered r{request_key(request), runs, {}};
     for (const Pane& pane : panes_of(*scene, setup, 2)) r.names.push_back(integrator_name(pane.integrator));
-    for (std::size_t i = 0; i < runs.size(); ++i)
-      if (runs[i]->blow_up)
-        request.log.stage(std::string(gl ? "gl " : "cpu ") + r.names[i] + " blew up at step " +
-                          std::to_string(runs[i]->blow_up->step) + ": " + runs[i]->blow_up->quantity);
     const std::lock_guard<std::mutex> lock(mutex_);
     (gl ? last_gl_ : last_cpu_) = std::move(r);
     last_was_gl_ = gl;

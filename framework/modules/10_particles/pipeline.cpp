@@ -223,7 +223,7 @@ Trajectory run_cpu(const SimScene& scene, Integrator integrator, double h, long 
 }
 
 std::shared_ptr<const Trajectory> simulate_cpu(const SimScene& scene, Integrator integrator, double h,
-                                               double time, StageLog& log) {
+                                               double time, StageLog& log, bool reuse) {
   static std::mutex mutex;
   static std::vector<std::pair<std::string, std::shared_ptr<const Trajectory>>> recent;
   const std::string key =
@@ -233,7 +233,8 @@ std::shared_ptr<const Trajectory> simulate_cpu(const SimScene& scene, Integrator
   {
     const std::lock_guard<std::mutex> lock(mutex);
     for (const auto& [k, run] : recent)
-      if (k == key && (run->steps <= target || (run->blow_up && run->blow_up->step <= target))) earlier = run;
+      if (reuse && k == key && (run->steps <= target || (run->blow_up && run->blow_up->step <= target)))
+        earlier = run;
   }
   auto run = std::make_shared<Trajectory>();
   if (earlier && (earlier->steps == target || earlier->blow_up)) {

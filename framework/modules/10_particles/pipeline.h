@@ -56,11 +56,11 @@ std::optional<std::string> out_of_bounds(const State& state, const StateBounds& 
 /// Steps to simulate `time` (clamped to [0, end_time]) at step h: round(time / h).
 long long steps_for(const SimScene& scene, double h, double time);
 
-/// The CPU run of `integrator` at step h to `time`, continued from the last run of the same scene,
-/// integrator and h when that one ended earlier (the viewer plays forward one frame at a time).
-/// Logs which passes ran (springs, collisions, CG) and what a blow-up was.
+/// The CPU run of `integrator` at step h to `time`. With `reuse`, continued from the last run of the
+/// same scene, integrator and h when that one ended earlier (the viewer plays forward one frame at a
+/// time); without, from the start (timed runs). Logs the steps, the time a step and a blow-up.
 std::shared_ptr<const Trajectory> simulate_cpu(const SimScene& scene, Integrator integrator, double h,
-                                               double time, StageLog& log);
+                                               double time, StageLog& log, bool reuse = true);
 
 /// The same without the cache and the log (tests, checks).
 Trajectory run_cpu(const SimScene& scene, Integrator integrator, double h, long long steps);

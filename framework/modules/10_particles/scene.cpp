@@ -214,6 +214,7 @@ SimSetup sim_setup(const ParameterValues& parameters) {
   setup.beside = parse_integrator(parameters.text("beside"));
   setup.halvings = parameters.integer("h_halvings");
   setup.time = parameters.number("time");
+  setup.reuse_runs = parameters.flag("reuse_runs");
   return setup;
 }
 

@@ -91,9 +91,10 @@ struct SimSetup {
   std::optional<Integrator> beside;      ///< a second simulation drawn in the right half
   int halvings = 0;                      ///< h = the scene's h / 2^halvings
   double time = 1e9;                     ///< clamped to the scene's end time
+  bool reuse_runs = true;                ///< continue the last run (simulate_cpu / simulate_gl)
 };
 
-/// The setup from the parameters integrator, beside, h_halvings, time.
+/// The setup from the parameters integrator, beside, h_halvings, time, reuse_runs.
 SimSetup sim_setup(const ParameterValues& parameters);
 
 }  // namespace gfxlab::particles

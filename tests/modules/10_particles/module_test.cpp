@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 
@@ -95,6 +96,17 @@ TEST(Particles, BadSimulationInputIsAnErrorNamingTheJsonPath) {
          s["particles"][0]["velocity"] = {1, 0, 0};
        },
        "simulation.particles[0].velocity"},
+      {"a NaN position",
+       [](nlohmann::json& s) { s["particles"][1]["position"][0] = std::numeric_limits<double>::quiet_NaN(); },
+       "simulation.particles[1].position[0]"},
+      {"an infinite velocity",
+       [](nlohmann::json& s) {
+         s["particles"][1]["velocity"] = {0, std::numeric_limits<double>::infinity(), 0};
+       },
+       "simulation.particles[1].velocity[1]"},
+      {"an infinite stiffness",
+       [](nlohmann::json& s) { s["springs"][0]["stiffness"] = std::numeric_limits<double>::infinity(); },
+       "simulation.springs[0].stiffness"},
       {"a string position", [](nlohmann::json& s) { s["particles"][1]["position"][0] = "abc"; },
        "simulation.particles[1].position[0]"},
       {"too many steps",
