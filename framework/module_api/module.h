@@ -58,6 +58,12 @@ struct Metric {
   std::string unit;  ///< "px", "pixels", ...
 };
 
+/// `a` against `b` as the later modules report it: the pixels whose largest channel difference is
+/// over `steps` 8-bit steps ("<prefix>pixels_over_<steps>"), the largest difference
+/// ("<prefix>max_abs") and the mean over RGB ("<prefix>mean_abs"), by compare_images.
+std::vector<Metric> image_difference_metrics(const Image& a, const Image& b, const std::string& prefix,
+                                             int steps);
+
 /// How an animated module's time runs for a scene: where it ends and the viewer's single step.
 struct TimeSpan {
   double end = 0;   ///< the viewer's play wraps here (s)

@@ -209,6 +209,13 @@ void add_version_lines(Plot& plot, const SweepResult& result, PointOf point) {
     }
 }
 
+/// True when every value is positive and the largest is over `factor` times the smallest: a log axis.
+bool spans(const std::vector<double>& values, double factor) {
+  if (values.empty()) return false;
+  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  return *lo > 0 && *hi > factor * *lo;
+}
+
 }  // namespace
 
 std::string sweep_svg(const SweepResult& result) {
@@ -226,8 +233,7 @@ std::string sweep_svg(const SweepResult& result) {
   for (const SweepPoint& p : result.points)
     for (const std::optional<double>& e : {p.cpu_error, p.gl_error})
       if (e) errors.push_back(*e);
-  const auto [lo, hi] = std::minmax_element(errors.begin(), errors.end());
-  plot.y.log = !errors.empty() && *lo > 0 && *hi > 100 * *lo;
+  plot.y.log = spans(errors, 100);
   if (plot.y.log) {
     plot.y.min.reset();
     plot.y.title += ", log scale";
@@ -254,16 +260,12 @@ std::optional<std::string> sweep_cost_svg(const SweepResult& result) {
     if (result.gl && p.gl_refused.empty()) times.push_back(std::max(p.gl_ms, 1e-3));
   }
   if (knob.empty()) return std::nullopt;
-  const auto spans = [](const std::vector<double>& v) {
-    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
-    return *hi > 20 * *lo;
-  };
   Plot plot;
   plot.title = result.module + " " + result.slug + ": " + shown_scene_path(result.scene) +
                ", run time against " + result.knob + (result.series.empty() ? "" : " x " + result.series);
-  plot.x.log = spans(knob);
+  plot.x.log = spans(knob, 20);
   plot.x.title = result.knob + (plot.x.log ? " (log scale)" : "");
-  plot.y.log = spans(times);
+  plot.y.log = spans(times, 20);
   plot.y.title = std::string("run time (ms") + (plot.y.log ? ", log scale)" : ")");
   plot.width = 800;
   plot.height = 440;

@@ -8,7 +8,6 @@
 #include "contracts/ray_tracing.h"
 #include "core/recent_cache.h"
 #include "gl/render_target.h"
-#include "image/compare.h"
 #include "module_api/gl_session.h"
 #include "module_api/module.h"
 #include "modules/09_ray_tracing/gl.h"
@@ -54,15 +53,6 @@ Image cached_reference(const Scene& scene, const RayTracingSetup& setup, int wid
   const std::string key = traced->key + "\n" + std::to_string(width) + "x" + std::to_string(height) + "/" +
                           std::to_string(setup.trace.max_depth);
   return *cache.get(key, [&] { return reference_image(*traced, width, height, setup.trace.max_depth); });
-}
-
-/// Pixels whose largest channel difference is over `steps` 8-bit steps, the largest, and the mean.
-std::vector<Metric> image_difference(const Image& a, const Image& b, const std::string& prefix, int steps) {
-  const ImageDiff diff = compare_images(a, b, steps);
-  return {
-      {prefix + "pixels_over_" + std::to_string(steps), static_cast<double>(diff.differing_pixels), "pixels"},
-      {prefix + "max_abs", static_cast<double>(diff.max_abs_any()), "8-bit steps"},
-      {prefix + "mean_abs", diff.mean_abs_rgb(), "8-bit steps"}};
 }
 
 class RayTracingModule final : public Module {
@@ -146,7 +136,7 @@ class RayTracingModule final : public Module {
     (void)truth;
     const Image reference =
         cached_reference(request.scene, ray_tracing_setup(request.parameters), request.width, request.height);
-    return image_difference(image, reference, "truth_", 2).front();
+    return image_difference_metrics(image, reference, "truth_", 2).front();
   }
 
   /// For the CPU version: the build and the camera rays alone, timed, with the boxes and triangles
@@ -179,7 +169,7 @@ class RayTracingModule final : public Module {
   std::vector<Metric> metrics(const RenderRequest& request, const Image& cpu,
                               const Image& gl) const override {
     (void)request;
-    return image_difference(cpu, gl, "cpu_gl_", 2);
+    return image_difference_metrics(cpu, gl, "cpu_gl_", 2);
   }
 
  private:

@@ -78,31 +78,6 @@ State chain_state() {
   return [&system](const State& state, std::vector<Vec3>& a) { a = reference_accelerations(system, state); };
 }
 
-using StudentStep = void (*)(const Acceleration&, State&, double);
-
-/// The student's step function of an explicit integrator (runner side only).
-[[maybe_unused]] StudentStep student_step(Integrator integrator) {
-  StudentStep step = nullptr;
-  GFXLAB_RUNS({
-    switch (integrator) {
-      case Integrator::ExplicitEuler:
-        step = explicit_euler_step;
-        break;
-      case Integrator::SymplecticEuler:
-        step = symplectic_euler_step;
-        break;
-      case Integrator::VelocityVerlet:
-        step = velocity_verlet_step;
-        break;
-      default:
-        step = rk4_step;
-        break;
-    }
-  });
-  (void)integrator;
-  return step;
-}
-
 // ---- 10.1
 
 Check spring_force_check(double points) {
@@ -183,14 +158,14 @@ Check one_step_check(Integrator integrator, double points) {
                         const System system = chain_system();
                         const Acceleration a = framework_acceleration(system);
                         State s = chain_state();
-                        for (int k = 0; k < kSteps; ++k) student_step(integrator)(a, s, kH);
+                        for (int k = 0; k < kSteps; ++k) explicit_step(integrator)(a, s, kH);
                         return state_values(name + " after 3 steps", s);
                       }),
                       expected, {1e-10, 1e-9});
 }
 
 /// The harmonic oscillator of the convergence check: x'' = -x (omega = 1), from x = 1 at rest.
-[[maybe_unused]] double oscillator_error(StudentStep step, double h) {
+[[maybe_unused]] double oscillator_error(ExplicitStep step, double h) {
   System system;
   system.mass = {1.0, 1.0};
   system.pinned = {1, 0};
@@ -223,7 +198,7 @@ Check order_check(double points) {
           for (int k = 0; k < n; ++k) {
             const double h = 0.05 / std::ldexp(1.0, k);
             const double x = std::log(h),
-                         y = std::log(std::max(oscillator_error(student_step(i), h), 1e-300));
+                         y = std::log(std::max(oscillator_error(explicit_step(i), h), 1e-300));
             sx += x, sy += y, sxx += x * x, sxy += x * y;
           }
           out.push_back({std::string("fitted order of ") + integrator_name(i),
@@ -544,18 +519,9 @@ Check normals_check(double points) {
     const std::vector<int> triangles = cloth_triangles(kColumns, kRows);
     for (const auto& [label, x] :
          {std::pair{std::string("bent grid"), bent()}, std::pair{std::string("collapsed grid"), flat_line}}) {
-      std::vector<Vec3> sum(x.size(), Vec3(0.0));
-      for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
-        const auto a = static_cast<std::size_t>(triangles[t]), b = static_cast<std::size_t>(triangles[t + 1]),
-                   c = static_cast<std::size_t>(triangles[t + 2]);
-        const Vec3 face = glm::cross(x[b] - x[a], x[c] - x[a]);
-        sum[a] += face, sum[b] += face, sum[c] += face;
-      }
-      for (std::size_t i = 0; i < x.size(); ++i) {
-        const double l = glm::length(sum[i]);
-        add_vec(expected, "vertex_normals(" + label + ")" + index_text(i),
-                l > 0.0 ? sum[i] / l : Vec3(0, 0, 1));
-      }
+      const std::vector<Vec3> normals = reference_vertex_normals(x, triangles);
+      for (std::size_t i = 0; i < normals.size(); ++i)
+        add_vec(expected, "vertex_normals(" + label + ")" + index_text(i), normals[i]);
     }
   });
   return values_check(

@@ -5,8 +5,6 @@
 
 #include <algorithm>
 #include <array>
-#include <mutex>
-#include <sstream>
 
 #include "core/errors.h"
 #include "core/timing.h"
@@ -20,13 +18,6 @@ namespace {
 
 constexpr int kFloatsPerParticle = 16;  ///< four vec4: x (w: 1 / mass), v, sum x, sum v
 const std::vector<std::string> kFeedback = {"tf_x", "tf_v", "tf_sum_x", "tf_sum_v"};
-
-std::string number_text(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
-}
 
 /// The state's texels in the transform feedback layout.
 std::vector<float> state_floats(const SimScene& scene, const State& state) {
@@ -239,31 +230,20 @@ Trajectory run_gl(const SimScene& scene, Integrator integrator, double h, long l
 std::shared_ptr<const Trajectory> simulate_gl(const SimScene& scene, Integrator integrator, double h,
                                               double time, GlSession& gl, const std::string& module_folder,
                                               StageLog& log, bool reuse) {
-  static std::mutex mutex;
-  static std::vector<std::pair<std::string, std::shared_ptr<const Trajectory>>> recent;
-  const std::string key = scene.key + "\n" + integrator_name(integrator) + "/" + exact_text(h) + "/" +
-                          student_file(module_folder, "particles.vert").string();
+  static RecentRuns recent;
+  const std::string key =
+      RecentRuns::key(scene, integrator, h, student_file(module_folder, "particles.vert").string());
   const long long target = steps_for(scene, h, time);
-  std::shared_ptr<const Trajectory> earlier;
-  {
-    const std::lock_guard<std::mutex> lock(mutex);
-    for (const auto& [k, run] : recent)
-      if (reuse && k == key && run->steps <= target) earlier = run;
-  }
+  const std::shared_ptr<const Trajectory> earlier = reuse ? recent.earlier(key, target) : nullptr;
   auto run =
       std::make_shared<Trajectory>(run_gl(scene, integrator, h, target, earlier.get(), gl, module_folder));
-  {
-    const std::lock_guard<std::mutex> lock(mutex);
-    std::erase_if(recent, [&](const auto& entry) { return entry.first == key; });
-    recent.insert(recent.begin(), {key, run});
-    if (recent.size() > 6) recent.pop_back();
-  }
+  recent.keep(key, run);
   const double taken = static_cast<double>(run->steps);
   log.stage(
       std::string("gl ") + integrator_name(integrator) + ": particles.vert by transform feedback, " +
       std::to_string(gl_stages(integrator)) + " draw(s) a step, " + std::to_string(run->steps) +
-      " steps of h = " + number_text(h) + " s" +
-      (run->steps > 0 ? ", " + number_text(run->step_ms * 1000.0 / taken) + " us a step" : std::string()) +
+      " steps of h = " + rounded_text(h) + " s" +
+      (run->steps > 0 ? ", " + rounded_text(run->step_ms * 1000.0 / taken) + " us a step" : std::string()) +
       (scene.system.springs.empty() ? ", no spring topology" : ", spring topology in a buffer texture"));
   if (run->blow_up)
     log.stage("blow-up found at step " + std::to_string(run->blow_up->step) + " (checked every " +

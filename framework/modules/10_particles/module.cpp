@@ -13,7 +13,6 @@
 #include "contracts/particles.h"
 #include "core/recent_cache.h"
 #include "gl/render_target.h"
-#include "image/compare.h"
 #include "module_api/gl_session.h"
 #include "module_api/module.h"
 #include "modules/10_particles/gl.h"
@@ -77,13 +76,6 @@ double position_error(const State& a, const State& b) {
   double worst = 0.0;
   for (std::size_t i = 0; i < a.x.size(); ++i) worst = std::max(worst, glm::length(a.x[i] - b.x[i]));
   return worst;
-}
-
-std::vector<Metric> image_difference(const Image& a, const Image& b, const std::string& prefix, int steps) {
-  const ImageDiff diff = compare_images(a, b, steps);
-  return {
-      {prefix + "pixels_over_" + std::to_string(steps), static_cast<double>(diff.differing_pixels), "pixels"},
-      {prefix + "max_abs", static_cast<double>(diff.max_abs_any()), "8-bit steps"}};
 }
 
 class ParticlesModule final : public Module {
@@ -243,7 +235,7 @@ class ParticlesModule final : public Module {
   /// CPU against GL: the pictures, and the largest distance between the two runs' particles.
   std::vector<Metric> metrics(const RenderRequest& request, const Image& cpu,
                               const Image& gl) const override {
-    std::vector<Metric> out = image_difference(cpu, gl, "cpu_gl_", 2);
+    std::vector<Metric> out = image_difference_metrics(cpu, gl, "cpu_gl_", 2);
     const std::lock_guard<std::mutex> lock(mutex_);
     const std::string key = request_key(request);
     if (last_cpu_.key == key && last_gl_.key == key && !last_cpu_.runs.empty() && !last_gl_.runs.empty())

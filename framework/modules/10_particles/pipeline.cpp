@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
@@ -24,36 +23,16 @@ constexpr float kAmbient = 0.25f;
 const glm::vec3 kPinnedColor(0.25f), kSpringColor(0.7f), kPlaneColor(0.55f, 0.55f, 0.5f),
     kSphereColor(0.35f, 0.5f, 0.8f);
 
-std::string number_text(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
-}
-
 /// One step of `integrator` on the student's code; throws when the step changed the particle count.
 void student_step(const SimScene& scene, Integrator integrator, const Acceleration& acceleration,
                   State& state, double h, Trajectory& run) {
   const std::size_t n = state.x.size();
-  switch (integrator) {
-    case Integrator::ExplicitEuler:
-      explicit_euler_step(acceleration, state, h);
-      break;
-    case Integrator::SymplecticEuler:
-      symplectic_euler_step(acceleration, state, h);
-      break;
-    case Integrator::VelocityVerlet:
-      velocity_verlet_step(acceleration, state, h);
-      break;
-    case Integrator::Rk4:
-      rk4_step(acceleration, state, h);
-      break;
-    case Integrator::BackwardEuler: {
-      const CgResult cg = backward_euler_step(scene.system, state, h, scene.cg);
-      run.cg_iterations = std::max(run.cg_iterations, cg.iterations);
-      run.cg_unconverged += cg.converged ? 0 : 1;
-      break;
-    }
+  if (const ExplicitStep step = explicit_step(integrator)) {
+    step(acceleration, state, h);
+  } else {
+    const CgResult cg = backward_euler_step(scene.system, state, h, scene.cg);
+    run.cg_iterations = std::max(run.cg_iterations, cg.iterations);
+    run.cg_unconverged += cg.converged ? 0 : 1;
   }
   if (state.x.size() != n || state.v.size() != n)
     throw std::runtime_error(std::string(integrator_name(integrator)) +
@@ -191,10 +170,10 @@ std::optional<std::string> out_of_bounds(const State& state, const StateBounds& 
     if (!std::isfinite(v.x + v.y + v.z)) return "velocity" + who + " (not finite)";
     const double distance = glm::length(x - bounds.center), speed = glm::length(v);
     if (!(distance <= bounds.reach))
-      return "position" + who + " (" + number_text(distance) + " m from the start, bound " +
-             number_text(bounds.reach) + ")";
+      return "position" + who + " (" + rounded_text(distance) + " m from the start, bound " +
+             rounded_text(bounds.reach) + ")";
     if (!(speed <= bounds.speed))
-      return "speed" + who + " (" + number_text(speed) + " m/s, bound " + number_text(bounds.speed) + ")";
+      return "speed" + who + " (" + rounded_text(speed) + " m/s, bound " + rounded_text(bounds.speed) + ")";
   }
   return std::nullopt;
 }
@@ -202,6 +181,13 @@ std::optional<std::string> out_of_bounds(const State& state, const StateBounds& 
 long long steps_for(const SimScene& scene, double h, double time) {
   const double t = std::clamp(time, 0.0, scene.end_time);
   return static_cast<long long>(std::llround(t / h));
+}
+
+std::string rounded_text(double v) {
+  std::ostringstream s;
+  s.precision(3);
+  s << v;
+  return s.str();
 }
 
 std::string exact_text(double v) {
@@ -222,43 +208,59 @@ Trajectory run_cpu(const SimScene& scene, Integrator integrator, double h, long 
   return run;
 }
 
+ExplicitStep explicit_step(Integrator integrator) {
+  switch (integrator) {
+    case Integrator::ExplicitEuler:
+      return explicit_euler_step;
+    case Integrator::SymplecticEuler:
+      return symplectic_euler_step;
+    case Integrator::VelocityVerlet:
+      return velocity_verlet_step;
+    case Integrator::Rk4:
+      return rk4_step;
+    case Integrator::BackwardEuler:
+      break;
+  }
+  return nullptr;
+}
+
+std::string RecentRuns::key(const SimScene& scene, Integrator integrator, double h,
+                            const std::string& extra) {
+  return scene.key + "\n" + integrator_name(integrator) + "/" + exact_text(h) + "/" + extra;
+}
+
+std::shared_ptr<const Trajectory> RecentRuns::earlier(const std::string& key, long long steps) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& [k, run] : runs_)
+    if (k == key && (run->steps <= steps || (run->blow_up && run->blow_up->step <= steps))) return run;
+  return nullptr;
+}
+
+void RecentRuns::keep(const std::string& key, std::shared_ptr<const Trajectory> run) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  std::erase_if(runs_, [&](const auto& entry) { return entry.first == key; });
+  runs_.insert(runs_.begin(), {key, std::move(run)});
+  if (runs_.size() > 6) runs_.pop_back();
+}
+
 std::shared_ptr<const Trajectory> simulate_cpu(const SimScene& scene, Integrator integrator, double h,
                                                double time, StageLog& log, bool reuse) {
-  static std::mutex mutex;
-  static std::vector<std::pair<std::string, std::shared_ptr<const Trajectory>>> recent;
-  const std::string key =
-      scene.key + "\n" + integrator_name(integrator) + "/" + number_text(h) + "/" + std::to_string(h);
+  static RecentRuns recent;
+  const std::string key = RecentRuns::key(scene, integrator, h);
   const long long target = steps_for(scene, h, time);
-  std::shared_ptr<const Trajectory> earlier;
-  {
-    const std::lock_guard<std::mutex> lock(mutex);
-    for (const auto& [k, run] : recent)
-      if (reuse && k == key && (run->steps <= target || (run->blow_up && run->blow_up->step <= target)))
-        earlier = run;
+  const std::shared_ptr<const Trajectory> earlier = reuse ? recent.earlier(key, target) : nullptr;
+  auto run = std::make_shared<Trajectory>(earlier ? *earlier : Trajectory{});
+  if (!earlier) {
+    run->state = scene.start;
+    run->h = h;
   }
-  auto run = std::make_shared<Trajectory>();
-  if (earlier && (earlier->steps == target || earlier->blow_up)) {
-    *run = *earlier;
-  } else {
-    if (earlier)
-      *run = *earlier;
-    else {
-      run->state = scene.start;
-      run->h = h;
-    }
-    advance(scene, integrator, *run, target);
-  }
-  {
-    const std::lock_guard<std::mutex> lock(mutex);
-    std::erase_if(recent, [&](const auto& entry) { return entry.first == key; });
-    recent.insert(recent.begin(), {key, run});
-    if (recent.size() > 6) recent.pop_back();
-  }
+  advance(scene, integrator, *run, target);  // nothing to do when it already ended there or blew up
+  recent.keep(key, run);
   const double taken = static_cast<double>(run->steps);
   log.stage(
       std::string("cpu ") + integrator_name(integrator) + ": " + std::to_string(run->steps) +
-      " steps of h = " + number_text(h) + " s to t = " + number_text(taken * h) + " s" +
-      (run->steps > 0 ? ", " + number_text(run->step_ms * 1000.0 / taken) + " us a step" : std::string()));
+      " steps of h = " + rounded_text(h) + " s to t = " + rounded_text(taken * h) + " s" +
+      (run->steps > 0 ? ", " + rounded_text(run->step_ms * 1000.0 / taken) + " us a step" : std::string()));
   if (run->blow_up)
     log.stage("blow-up at step " + std::to_string(run->blow_up->step) + ": " + run->blow_up->quantity +
               "; showing the last finite state (step " + std::to_string(run->steps) + ")");
@@ -281,7 +283,7 @@ void log_passes(const SimScene& scene, Integrator integrator, StageLog& log) {
   else
     log.stage("collisions: " + std::to_string(scene.colliders.size()) + " colliders after each step");
   if (integrator == Integrator::BackwardEuler)
-    log.stage("backward Euler: a CG solve a step (tolerance " + number_text(scene.cg.tolerance) +
+    log.stage("backward Euler: a CG solve a step (tolerance " + rounded_text(scene.cg.tolerance) +
               ", at most " + std::to_string(scene.cg.max_iterations) + " iterations)");
   else
     log.skip(std::string("CG solver: none (") + integrator_name(integrator) + " is explicit)");
@@ -325,16 +327,11 @@ void draw_mesh_cpu(const SimScene& scene, const DrawMesh& mesh, Framebuffer& fra
   if (!framebuffer.depth) framebuffer.depth.emplace(width, height);
   framebuffer.depth->clear(1.0f);
   const PipelineViewport viewport = pipeline_viewport(width, height);
-  const float aspect = static_cast<float>(width) / static_cast<float>(height);
-  glm::mat4 adjust(1.0f);  // to_pipeline_clip as a matrix
-  adjust[0][0] = viewport.clip_scale.x;
-  adjust[1][1] = viewport.clip_scale.y;
-  adjust[3][0] = viewport.clip_offset.x;
-  adjust[3][1] = viewport.clip_offset.y;
-  const glm::mat4 to_clip = adjust * scene.camera.view_projection(aspect);
+  const glm::mat4 to_clip =
+      scene.camera.view_projection(static_cast<float>(width) / static_cast<float>(height));
   std::vector<software::Vertex> vertices(mesh.positions.size());
   for (std::size_t v = 0; v < vertices.size(); ++v) {
-    vertices[v].clip = to_clip * glm::vec4(mesh.positions[v], 1.0f);
+    vertices[v].clip = to_pipeline_clip(to_clip * glm::vec4(mesh.positions[v], 1.0f), viewport);
     vertices[v].varyings[0] = glm::vec4(mesh.normals[v], 0.0f);
     vertices[v].varyings[1] = glm::vec4(mesh.colors[v], 1.0f);
   }

@@ -11,6 +11,7 @@
 //        the colliders -- drawn by the software pipeline (your 02-04) or by GL, fixed lighting
 
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,6 +57,28 @@ std::optional<std::string> out_of_bounds(const State& state, const StateBounds& 
 /// Steps to simulate `time` (clamped to [0, end_time]) at step h: round(time / h).
 long long steps_for(const SimScene& scene, double h, double time);
 
+/// The student's step function of an explicit integrator (10.2; the table the CPU loop and the
+/// checks share), or null for backward Euler (10.3 takes the system itself).
+using ExplicitStep = void (*)(const Acceleration& acceleration, State& state, double h);
+ExplicitStep explicit_step(Integrator integrator);
+
+/// The last few runs of the CPU or the GL version, by what they were made from, so that a render
+/// to a later time continues one (the viewer plays forward one frame at a time). Thread-safe.
+class RecentRuns {
+ public:
+  /// The key of a run: the scene, the integrator, the step (in full) and `extra` (e.g. the shader).
+  static std::string key(const SimScene& scene, Integrator integrator, double h,
+                         const std::string& extra = "");
+  /// The run kept under `key` that ended (or blew up) at or before `steps`, or null.
+  std::shared_ptr<const Trajectory> earlier(const std::string& key, long long steps) const;
+  /// Keeps `run` under `key` (replacing the one there), forgetting the oldest beyond six.
+  void keep(const std::string& key, std::shared_ptr<const Trajectory> run);
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<std::pair<std::string, std::shared_ptr<const Trajectory>>> runs_;
+};
+
 /// The CPU run of `integrator` at step h to `time`. With `reuse`, continued from the last run of the
 /// same scene, integrator and h when that one ended earlier (the viewer plays forward one frame at a
 /// time); without, from the start (timed runs). Logs the steps, the time a step and a blow-up.
@@ -84,6 +107,9 @@ void log_passes(const SimScene& scene, Integrator integrator, StageLog& log);
 
 /// `v` in full precision ("%.17g"), for cache keys (std::to_string keeps six decimals only).
 std::string exact_text(double v);
+
+/// `v` to three significant digits, for logs and messages.
+std::string rounded_text(double v);
 
 /// The step the parameters ask for: the scene's h / 2^halvings.
 double step_of(const SimScene& scene, const SimSetup& setup);

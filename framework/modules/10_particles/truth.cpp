@@ -239,6 +239,21 @@ void reference_step(Integrator integrator, const System& system, State& state, d
   }
 }
 
+std::vector<Vec3> reference_vertex_normals(const std::vector<Vec3>& x, const std::vector<int>& triangles) {
+  std::vector<Vec3> sum(x.size(), Vec3(0.0));
+  for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
+    const auto a = static_cast<std::size_t>(triangles[t]), b = static_cast<std::size_t>(triangles[t + 1]),
+               c = static_cast<std::size_t>(triangles[t + 2]);
+    const Vec3 face = glm::cross(x[b] - x[a], x[c] - x[a]);
+    sum[a] += face, sum[b] += face, sum[c] += face;
+  }
+  for (Vec3& n : sum) {
+    const double l = glm::length(n);
+    n = l > 0.0 ? n / l : Vec3(0.0, 0.0, 1.0);
+  }
+  return sum;
+}
+
 double energy(const System& system, const State& state) {
   double e = 0.0;
   for (std::size_t i = 0; i < state.x.size(); ++i)

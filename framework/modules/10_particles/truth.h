@@ -44,6 +44,9 @@ SpringJacobian reference_spring_jacobian(const Spring& spring, Vec3 xa, Vec3 xb,
 /// backward Euler by a dense Cholesky solve of the 10.3 system (exact, no iteration).
 void reference_step(Integrator integrator, const System& system, State& state, double h);
 
+/// The framework's vertex normals (as 10.5 states them), in double.
+std::vector<Vec3> reference_vertex_normals(const std::vector<Vec3>& x, const std::vector<int>& triangles);
+
 /// The total energy: kinetic, gravitational (-m g.x) and elastic (k (l - L)^2 / 2 a spring).
 double energy(const System& system, const State& state);
 

@@ -42,15 +42,6 @@ ParameterValues params_with(const Module& module, const std::vector<std::string>
   return p;
 }
 
-bool all_finite(const Image& image) {
-  for (int y = 0; y < image.height(); ++y)
-    for (int x = 0; x < image.width(); ++x) {
-      const Color c = image.at(x, y);
-      if (!std::isfinite(c.r + c.g + c.b + c.a)) return false;
-    }
-  return true;
-}
-
 /// True when the log has an entry of `kind` ("stage", "skip") containing `text`.
 bool logged(const StageLog& log, const std::string& kind, const std::string& text) {
   for (const StageEntry& e : log.entries())
@@ -172,7 +163,7 @@ TEST(Particles, DegenerateInputHasADefinedFiniteResult) {
       const Scene scene = parse_scene(d, "degenerate.json");
       const RenderOutput out = render_cpu(
           *module, scene, 48, 36, params_with(*module, {"integrator=" + integrator, "reuse_runs=false"}));
-      EXPECT_TRUE(all_finite(out.image)) << integrator << " h = " << h;
+      EXPECT_FALSE(has_non_finite(out.image)) << integrator << " h = " << h;
       const Trajectory run = run_cpu(*sim_scene(scene), *parse_integrator(integrator), h, 120);
       EXPECT_TRUE(all_finite(run.state)) << integrator << " h = " << h;
     }
@@ -198,7 +189,7 @@ TEST(Particles, ABlowUpIsFoundWithItsStepAndQuantityAndTheLastFiniteStateIsShown
   const std::unique_ptr<Module> module = find_module("10");
   const RenderOutput out =
       render_cpu(*module, scene, 64, 48, params_with(*module, {"integrator=explicit_euler"}));
-  EXPECT_TRUE(all_finite(out.image));
+  EXPECT_FALSE(has_non_finite(out.image));
   EXPECT_TRUE(out.log.mentions("blow-up at step " + std::to_string(run.blow_up->step)));
   EXPECT_TRUE(out.log.mentions("showing the last finite state"));
 }
