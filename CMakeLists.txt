@@ -86,6 +86,22 @@ target_link_libraries(gfxlab-grade PRIVATE gfxlab_grade gfxlab_check_judges CLI1
 # The student code is checked for calls it may not make before the two programs that run it link it.
 add_dependencies(gfxlab gfxlab_student_symbols)
 add_dependencies(gfxlab-check gfxlab_student_symbols)
+# The runner holds no symbol table: no address of a framework function is there to read at run time.
+if(NOT GFXLAB_SANITIZE)
+  target_link_options(gfxlab-check PRIVATE -s)
+endif()
+# The build kit the autograder compiles submissions with, in the sandbox (cmake/CheckKit.cmake,
+# grade/runner_build.h): made from this build (the stubs' build, gradescope/setup.sh) into check-kit/.
+set(GFXLAB_KIT_STUDENT_DIR "${CMAKE_BINARY_DIR}/student" CACHE PATH
+    "Where the autograder lays each submission (the directory its runner reads GLSL from)")
+add_custom_target(gfxlab-check-kit
+  COMMAND "${CMAKE_COMMAND}" "-DBUILD=${CMAKE_BINARY_DIR}" "-DSOURCE=${CMAKE_SOURCE_DIR}"
+          "-DIMPL_DIR=${GFXLAB_IMPL_DIR}" "-DSTUDENT_DIR=${GFXLAB_KIT_STUDENT_DIR}" "-DKIT=${CMAKE_BINARY_DIR}/check-kit"
+          "-DNM=${CMAKE_NM}" "-DLISTS=${CMAKE_BINARY_DIR}/student_symbols/gfxlab_student.cmake"
+          -P "${CMAKE_SOURCE_DIR}/cmake/CheckKit.cmake"
+  DEPENDS gfxlab-check
+  COMMENT "Making the check runner's build kit (check-kit/)"
+  VERBATIM)
 # The student directory the grader binds into the sandbox by default (--student-dir overrides it):
 # configuration, not student code.
 target_compile_definitions(gfxlab-grade PRIVATE GFXLAB_DEFAULT_STUDENT_DIR="${GFXLAB_IMPL_DIR}")

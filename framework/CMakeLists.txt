@@ -15,7 +15,8 @@
 #                                        with GFXLAB_CHECK_RUNNER (produce() only; module_api/check.h)
 #                gfxlab_check_judges     the same without it (judge() only, no student function referenced)
 #   grade        gfxlab_check_runner     grade/ check_runner, artifact_io (the child's side of a check)
-#                gfxlab_sandbox          grade/sandbox (a child process in bubblewrap, with limits)
+#                gfxlab_sandbox          grade/sandbox, runner_build (a child process in bubblewrap, with
+#                                        limits; a submission's runner built in it)
 #                gfxlab_grade            grade/ grader, report (the grading parent: links no student code)
 #                                        grade/ uses the module API only: the programs hand it the modules
 #   viewer       gfxlab_viewer           viewer/              the module API (`gfxlab view`, Dear ImGui)
@@ -179,7 +180,7 @@ add_library(gfxlab_check_main OBJECT cli/check_main.cpp)
 target_link_libraries(gfxlab_check_main PUBLIC gfxlab_check_runner gfxlab_check_runs)
 gfxlab_warnings(gfxlab_check_main)
 
-add_library(gfxlab_sandbox STATIC grade/sandbox.cpp)
+add_library(gfxlab_sandbox STATIC grade/sandbox.cpp grade/runner_build.cpp)
 target_link_libraries(gfxlab_sandbox PUBLIC gfxlab_core)
 gfxlab_warnings(gfxlab_sandbox)
 

@@ -127,24 +127,28 @@ if(SOLUTION_SOURCES AND FIXTURES)
   endif()
 endif()
 
-# The check of what student code calls (cmake/StudentSymbols.cmake), on a file that calls the framework's
-# clipper and module 05's reference: the build of such code stops, naming both calls. (The build itself
-# runs the check on the solutions and the stubs, which call only what they may.)
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/fixtures/symbols/calls_the_framework.cpp")
-  add_library(gfxlab_symbol_probe OBJECT fixtures/symbols/calls_the_framework.cpp)
-  target_link_libraries(gfxlab_symbol_probe PRIVATE gfxlab_modules)
-  gfxlab_warnings(gfxlab_symbol_probe)
-  file(GENERATE OUTPUT "${CMAKE_BINARY_DIR}/student_symbols/probe-objects.cmake"
+# The check of what student code calls (cmake/StudentSymbols.cmake), on files that call the framework's
+# clipper and module 05's references, plainly or through weak symbols: the build of such code stops,
+# naming each call. (The build itself runs the check on the solutions and the stubs, which call only
+# what they may.) gfxlab_symbol_probe(<name> <file> <expected message regex>).
+function(gfxlab_symbol_probe name file expected)
+  add_library(gfxlab_symbol_probe_${name} OBJECT ${file})
+  target_link_libraries(gfxlab_symbol_probe_${name} PRIVATE gfxlab_modules)
+  gfxlab_warnings(gfxlab_symbol_probe_${name})
+  file(GENERATE OUTPUT "${CMAKE_BINARY_DIR}/student_symbols/probe-${name}.cmake"
        CONTENT "include(\"${CMAKE_BINARY_DIR}/student_symbols/gfxlab_student.cmake\")
-set(STUDENT_OBJECTS \"$<TARGET_OBJECTS:gfxlab_symbol_probe>\")
+set(STUDENT_OBJECTS \"$<TARGET_OBJECTS:gfxlab_symbol_probe_${name}>\")
 ")
-  add_test(NAME StudentSymbols.ACallIntoTheFrameworksOwnCodeStopsTheBuildNamingIt
+  add_test(NAME StudentSymbols.${name}
            COMMAND "${CMAKE_COMMAND}" "-DNM=${CMAKE_NM}" "-DCXXFILT=${GFXLAB_CXXFILT}"
-                   "-DLISTS=${CMAKE_BINARY_DIR}/student_symbols/probe-objects.cmake"
-                   "-DSTAMP=${CMAKE_CURRENT_BINARY_DIR}/tmp/probe.ok" -P "${CMAKE_SOURCE_DIR}/cmake/StudentSymbols.cmake")
-  set_tests_properties(StudentSymbols.ACallIntoTheFrameworksOwnCodeStopsTheBuildNamingIt PROPERTIES
-    PASS_REGULAR_EXPRESSION "calls_the_framework.cpp: calls gfxlab::clip_to_plane.*calls_the_framework.cpp: calls gfxlab::shading::reference_diffuse|calls_the_framework.cpp: calls gfxlab::shading::reference_diffuse.*calls_the_framework.cpp: calls gfxlab::clip_to_plane")
+                   "-DLISTS=${CMAKE_BINARY_DIR}/student_symbols/probe-${name}.cmake"
+                   "-DSTAMP=${CMAKE_CURRENT_BINARY_DIR}/tmp/probe-${name}.ok" -P "${CMAKE_SOURCE_DIR}/cmake/StudentSymbols.cmake")
+  set_tests_properties(StudentSymbols.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${expected}")
   if(TARGET gfxlab_tests)
-    add_dependencies(gfxlab_tests gfxlab_symbol_probe)
+    add_dependencies(gfxlab_tests gfxlab_symbol_probe_${name})
   endif()
-endif()
+endfunction()
+gfxlab_symbol_probe(ACallIntoTheFrameworksOwnCodeStopsTheBuildNamingIt fixtures/symbols/calls_the_framework.cpp
+  "calls_the_framework.cpp: calls gfxlab::clip_to_plane.*calls_the_framework.cpp: calls gfxlab::shading::reference_diffuse|calls_the_framework.cpp: calls gfxlab::shading::reference_diffuse.*calls_the_framework.cpp: calls gfxlab::clip_to_plane")
+gfxlab_symbol_probe(AWeakReferenceOrWeakDefinitionOfAReferenceStopsTheBuildToo fixtures/symbols/weak_calls.cpp
+  "weak_calls.cpp: calls gfxlab::shading::reference_diffuse.*weak_calls.cpp: calls gfxlab::shading::reference_phong_specular|weak_calls.cpp: calls gfxlab::shading::reference_phong_specular.*weak_calls.cpp: calls gfxlab::shading::reference_diffuse")

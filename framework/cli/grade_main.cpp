@@ -2,6 +2,10 @@
 // student's code (gfxlab-check, beside it unless --runner names another) once per check in a sandbox,
 // judges each artifact itself, and writes results.json (Gradescope's format) and report.html.
 // `gfxlab grade` hands over to it; Gradescope's run_autograder and the GitHub Classroom workflow run it.
+//
+//   gfxlab-grade [options]            grade (the runner built with the student's code: --runner)
+//   gfxlab-grade build --kit K ...    build a submission's runner in the sandbox (grade/runner_build.h)
+#include <fstream>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -10,6 +14,7 @@
 #include "core/paths.h"
 #include "grade/grader.h"
 #include "grade/report.h"
+#include "grade/runner_build.h"
 #include "modules/registry.h"
 
 namespace {
@@ -67,6 +72,18 @@ int grade(const Options& o) {
   return 0;
 }
 
+/// `gfxlab-grade build`: exit 0 with the runner built, 1 when the submission did not build (the reason
+/// and the student's diagnostics on stdout and in --log).
+int build(const gfxlab::BuildOptions& options, const std::string& log_file) {
+  std::cout << "building the check runner from " << options.student_dir.string() << " in the sandbox\n";
+  const gfxlab::BuildResult result = gfxlab::build_runner(options, std::cout);
+  std::cout << result.headline << "\n";
+  if (!result.ok) std::cout << result.log;
+  if (!log_file.empty()) std::ofstream(log_file) << result.log;
+  if (result.ok) std::cout << "wrote " << result.runner.string() << "\n";
+  return result.ok ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -89,6 +106,26 @@ int main(int argc, char** argv) {
   app.add_flag("--allow-unsandboxed", o.allow_unsandboxed,
                "where bubblewrap cannot start, grade with plain child processes (recorded in results.json)");
   app.add_flag("--no-sandbox", o.no_sandbox, "plain child processes even where bubblewrap works");
+
+  gfxlab::BuildOptions b;
+  std::string build_log;
+  CLI::App* build_app = app.add_subcommand("build", "build a submission's check runner in the sandbox");
+  build_app->add_option("--kit", b.kit, "the build kit (the gfxlab-check-kit target; gradescope/setup.sh)")
+      ->required();
+  build_app->add_option("--student-dir", b.student_dir, "the submission, laid out like assignments/")
+      ->required();
+  build_app->add_option("--out", b.out_dir, "directory for gfxlab-check and its objects (emptied)")
+      ->required();
+  build_app->add_option("--timeout", b.timeout_seconds, "seconds for the whole build")
+      ->check(CLI::Range(1.0, 7200.0))
+      ->capture_default_str();
+  build_app->add_option("--unit-timeout", b.unit_timeout_seconds, "seconds for one compile (or the link)")
+      ->check(CLI::Range(1.0, 7200.0))
+      ->capture_default_str();
+  build_app->add_option("--jobs,-j", b.jobs, "compiles at once")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  build_app->add_option("--log", build_log, "also write the student's diagnostics to this file");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -99,6 +136,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    if (build_app->parsed()) return build(b, build_log);
     return grade(o);
   } catch (const gfxlab::UsageError& e) {
     std::cerr << "gfxlab-grade: " << e.what() << "\n";

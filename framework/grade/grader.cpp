@@ -79,6 +79,21 @@ std::string format_number(double v, int digits = 3) {
   return s.str();
 }
 
+/// The most a visible check's failure shows of what the code under test said (its stderr, an
+/// exception's message): enough to see an assertion or a message, too little to carry a file out.
+constexpr std::size_t kExcerptBytes = 400;
+
+/// What the student sees of `said` (text the code under test chose): for a visible check its first
+/// kExcerptBytes, control bytes shown as '?'; for a hidden one nothing (it would leak what the check
+/// holds, or what the code read).
+std::string excerpt(const Check& check, const std::string& said) {
+  if (check.visibility != Visibility::Visible) return "";
+  std::string shown = said.substr(0, kExcerptBytes);
+  for (char& c : shown)
+    if ((static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') || c == 0x7f) c = '?';
+  return shown;
+}
+
 Verdict failed(const std::string& message) {
   Verdict v;
   v.output = message;
@@ -150,7 +165,8 @@ CheckResult run_isolated(const Check& check, const GradeOptions& options, const 
       const ChildResult sent = decode_result(outcome.result, check.name);
       if (sent.is_error) {
         result.outcome = "threw an exception";
-        result.verdict = failed("the code under test threw an exception: " + sent.error);
+        const std::string said = excerpt(check, sent.error);
+        result.verdict = failed("the code under test threw an exception" + (said.empty() ? "" : ": " + said));
       } else if (outcome.exit_code != 0) {
         throw InputError("the check runner sent a result but exited with status 3");
       } else {
@@ -173,9 +189,9 @@ CheckResult run_isolated(const Check& check, const GradeOptions& options, const 
       message += ": the check runner " + options.runner.string() + " could not be run";
     result.verdict = failed(message);
   }
-  if (result.outcome != "ok" && !outcome.stderr_text.empty())
-    result.verdict.output +=
-        "\nwhat it printed on stderr (the first 1500 bytes):\n" + outcome.stderr_text.substr(0, 1500);
+  if (const std::string said = excerpt(check, outcome.stderr_text); result.outcome != "ok" && !said.empty())
+    result.verdict.output += "\nwhat it printed on stderr (the first " + std::to_string(kExcerptBytes) +
+                             " bytes at most):\n" + said;
   if (result.near_limit())
     result.verdict.output += "\nnote: this check took " + format_number(result.seconds) + " s of its " +
                              format_number(limits.timeout_seconds) + " s limit";

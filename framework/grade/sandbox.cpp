@@ -41,6 +41,22 @@ uid_t child_uid(int slot) {
 
 /// The result channel's file descriptor in the child.
 constexpr int kResultFd = 3;
+/// The file descriptor bubblewrap reads its arguments from (--args), a pipe drained before the child runs.
+constexpr int kArgsFd = 4;
+
+/// `program` found on PATH, as execvp would find it ("" when it is not there).
+std::string find_on_path(const std::string& program) {
+  if (program.find('/') != std::string::npos) return program;
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/bin:/bin";
+  for (std::size_t start = 0; start <= dirs.size();) {
+    const std::size_t end = std::min(dirs.find(':', start), dirs.size());
+    const fs::path candidate = fs::path(dirs.substr(start, end - start)) / program;
+    if (access(candidate.c_str(), X_OK) == 0) return candidate.string();
+    start = end + 1;
+  }
+  return "";
+}
 
 std::string signal_name(int sig) {
   static const std::pair<int, const char*> names[] = {
@@ -52,18 +68,12 @@ std::string signal_name(int sig) {
   return "signal " + std::to_string(sig);
 }
 
-/// The bubblewrap command line that shows the child `view` and nothing else of the host.
-std::vector<std::string> sandbox_prefix(const SandboxView& view, const ChildLimits& limits) {
-  std::vector<std::string> args = {"bwrap",
-                                   "--unshare-all",
-                                   "--unshare-user",
-                                   "--disable-userns",
-                                   "--die-with-parent",
-                                   "--new-session",
-                                   "--clearenv",
-                                   "--ro-bind",
-                                   "/usr",
-                                   "/usr"};
+/// The bubblewrap options (read from `--args 4`) that show the child `view` and nothing else of
+/// the host.
+std::vector<std::string> sandbox_arguments(const SandboxView& view, const ChildLimits& limits) {
+  std::vector<std::string> args = {"--unshare-all",     "--unshare-user", "--disable-userns",
+                                   "--die-with-parent", "--new-session",  "--clearenv",
+                                   "--ro-bind",         "/usr",           "/usr"};
   // The merged-/usr links (/lib -> usr/lib ...), or the directories themselves on older systems.
   for (const char* top : {"/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"}) {
     std::error_code ec;
@@ -83,10 +93,11 @@ std::vector<std::string> sandbox_prefix(const SandboxView& view, const ChildLimi
   std::sort(shown.begin(), shown.end());  // a folder before what is inside it
   shown.erase(std::unique(shown.begin(), shown.end()), shown.end());
   for (const std::string& p : shown) args.insert(args.end(), {"--ro-bind", p, p});
+  for (const fs::path& p : view.writable) args.insert(args.end(), {"--bind", p.string(), p.string()});
   args.insert(args.end(), {"--setenv", "PATH", "/usr/bin:/bin", "--setenv", "HOME", "/tmp", "--setenv",
                            "TMPDIR", "/tmp"});
   for (const auto& [name, value] : view.environment) args.insert(args.end(), {"--setenv", name, value});
-  args.insert(args.end(), {"--chdir", "/tmp", "--"});
+  args.insert(args.end(), {"--chdir", "/tmp"});
   return args;
 }
 
@@ -133,9 +144,11 @@ void wait_until_idle(uid_t uid, std::chrono::milliseconds limit) {
 }
 
 /// In the forked child: limits, user, pipes, then exec. Only async-signal-safe calls after fork.
+/// A sandboxed child is bubblewrap, run with an empty environment (`sandboxed`); a plain one keeps
+/// this process's. `args_fd` (>= 0 for a sandboxed child) becomes file descriptor kArgsFd.
 [[noreturn]] void exec_child(char* const* argv, const ChildLimits& limits, rlim_t max_processes, uid_t run_as,
                              const char* working_directory, const int out_fd, const int err_fd,
-                             const int result_fd) {
+                             const int result_fd, const int args_fd) {
   setpgid(0, 0);
   if (*working_directory != '\0' && chdir(working_directory) != 0) _exit(126);
   if (!kSanitizerBuild) {
@@ -147,13 +160,23 @@ void wait_until_idle(uid_t uid, std::chrono::milliseconds limit) {
   setrlimit(RLIMIT_CORE, &no_core);
   setrlimit(RLIMIT_NPROC, &nproc);
   setrlimit(RLIMIT_FSIZE, &fsize);
-  const int null_in = open("/dev/null", O_RDONLY);
-  if (null_in < 0 || dup2(null_in, 0) < 0 || dup2(out_fd, 1) < 0 || dup2(err_fd, 2) < 0 ||
-      dup2(result_fd, kResultFd) < 0)
+  // Each descriptor is first moved above the ones it goes to, so no dup2 below copies a descriptor onto
+  // itself (which would keep its close-on-exec flag) or over one not yet moved.
+  const auto moved = [](int fd) { return fd < 0 ? fd : fcntl(fd, F_DUPFD, 16); };
+  const int null_in = moved(open("/dev/null", O_RDONLY)), out = moved(out_fd), err = moved(err_fd),
+            result = moved(result_fd), args = moved(args_fd);
+  if (null_in < 0 || out < 0 || err < 0 || result < 0 || (args_fd >= 0 && args < 0) || dup2(null_in, 0) < 0 ||
+      dup2(out, 1) < 0 || dup2(err, 2) < 0 || dup2(result, kResultFd) < 0 ||
+      (args >= 0 && dup2(args, kArgsFd) < 0))
     _exit(126);
-  close_range(kResultFd + 1, ~0U, 0);
+  close_range(args_fd >= 0 ? kArgsFd + 1 : kResultFd + 1, ~0U, 0);
   if (run_as != 0 && (setgroups(0, nullptr) != 0 || setgid(run_as) != 0 || setuid(run_as) != 0)) _exit(126);
-  execvp(argv[0], argv);
+  if (args_fd >= 0) {
+    char* const no_environment[] = {nullptr};
+    execve(argv[0], argv, no_environment);
+  } else {
+    execvp(argv[0], argv);
+  }
   _exit(127);
 }
 
@@ -197,9 +220,16 @@ std::string ChildOutcome::describe() const {
 
 ChildOutcome run_child(const std::vector<std::string>& command, const SandboxView* view,
                        const ChildLimits& limits, int slot, const std::string& working_directory) {
-  std::vector<std::string> argv;
-  if (view) argv = sandbox_prefix(*view, limits);
-  argv.insert(argv.end(), command.begin(), command.end());
+  // A sandboxed child: `bwrap --args 4 -- COMMAND`, its options (the binds) written to a pipe before
+  // it starts (NUL-separated, as --args reads them).
+  std::vector<std::string> argv = command;
+  std::string bwrap_arguments;
+  if (view) {
+    for (const std::string& a : sandbox_arguments(*view, limits)) bwrap_arguments += a + '\0';
+    argv = {find_on_path("bwrap"), "--args", std::to_string(kArgsFd), "--"};
+    if (argv[0].empty()) return ChildOutcome{};  // FailedToStart: no bubblewrap
+    argv.insert(argv.end(), command.begin(), command.end());
+  }
   std::vector<char*> c_argv;
   for (std::string& a : argv) c_argv.push_back(a.data());
   c_argv.push_back(nullptr);
@@ -217,14 +247,30 @@ ChildOutcome run_child(const std::vector<std::string>& command, const SandboxVie
   int pipes[3][2];  // stdout, stderr, result
   for (auto& p : pipes)
     if (pipe2(p, O_CLOEXEC) != 0) return outcome;
+  int args_pipe[2] = {-1, -1};
+  if (view) {
+    // The whole command line must fit the pipe's buffer: bubblewrap reads it only once it runs.
+    const int room = static_cast<int>(std::max<std::size_t>(bwrap_arguments.size(), 65536));
+    const bool written = pipe2(args_pipe, O_CLOEXEC) == 0 && fcntl(args_pipe[1], F_SETPIPE_SZ, room) >= 0 &&
+                         write(args_pipe[1], bwrap_arguments.data(), bwrap_arguments.size()) ==
+                             static_cast<ssize_t>(bwrap_arguments.size());
+    if (args_pipe[1] >= 0) close(args_pipe[1]);
+    if (!written) {
+      for (int fd :
+           {args_pipe[0], pipes[0][0], pipes[0][1], pipes[1][0], pipes[1][1], pipes[2][0], pipes[2][1]})
+        if (fd >= 0) close(fd);
+      return outcome;
+    }
+  }
   const auto start = std::chrono::steady_clock::now();
   const pid_t pid = fork();
   if (pid == 0) {
     // dup2 clears O_CLOEXEC on the copies the child keeps.
     exec_child(c_argv.data(), limits, max_processes, run_as, working_directory.c_str(), pipes[0][1],
-               pipes[1][1], pipes[2][1]);
+               pipes[1][1], pipes[2][1], args_pipe[0]);
   }
   for (auto& p : pipes) close(p[1]);
+  if (args_pipe[0] >= 0) close(args_pipe[0]);
   if (pid < 0) {
     for (auto& p : pipes) close(p[0]);
     return outcome;

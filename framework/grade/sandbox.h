@@ -11,6 +11,10 @@
 //
 // The child hands its result back on file descriptor 3 (a pipe the grader reads, capped in size),
 // never through a file; its stdout and stderr are pipes too, drained and capped.
+//
+// Nothing of the host reaches the sandbox through bubblewrap itself: bwrap is started with an empty
+// environment and reads its command line from a pipe (--args), so the sandbox's PID 1 (bubblewrap's
+// own process) shows neither the grader's environment nor the host paths it binds.
 
 #include <cstddef>
 #include <filesystem>
@@ -32,9 +36,11 @@ struct ChildLimits {
 };
 
 /// What a sandboxed child may see besides the system's libraries: paths shown read-only at the same
-/// place, and environment variables passed in (everything else is cleared).
+/// place, paths it may write (the sandboxed build's output directory), and environment variables
+/// passed in (everything else is cleared).
 struct SandboxView {
   std::vector<std::filesystem::path> read_only;
+  std::vector<std::filesystem::path> writable;
   std::map<std::string, std::string> environment;
 };
 

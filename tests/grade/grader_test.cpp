@@ -51,7 +51,7 @@ std::map<std::string, std::string> golden_bytes() {
 /// True when a sandbox starts here (bubblewrap installed, user namespaces allowed).
 bool sandbox_here() {
   std::string why;
-  return sandbox_works({{testing::runner_binary()}, {}}, {testing::runner_binary(), "--probe"}, why);
+  return sandbox_works({{testing::runner_binary()}, {}, {}}, {testing::runner_binary(), "--probe"}, why);
 }
 
 struct Graded {
@@ -442,7 +442,7 @@ TEST(Sandbox, ReportsSignalsTimeoutsAndExitCodes) {
   EXPECT_EQ(sent.stdout_text, "out\n");
   EXPECT_EQ(sent.stderr_text, "err\n");
   if (!sandbox_here()) return;
-  const SandboxView view{{project_root() / "shaders"}, {}};
+  const SandboxView view{{project_root() / "shaders"}, {}, {}};
   EXPECT_EQ(run_child({"/bin/sh", "-c", "kill -SEGV $$"}, &view, limits).describe(),
             "crashed: SIGSEGV (Segmentation fault)");
   const std::string root = project_root().string();
@@ -465,6 +465,35 @@ TEST(Sandbox, ReportsSignalsTimeoutsAndExitCodes) {
       run_child({"/bin/sh", "-c", "head -c 20000000 /dev/zero > /tmp/f; ls -l /tmp/f"}, &view, small);
   EXPECT_EQ(fill.stdout_text.find("20000000"), std::string::npos)
       << "/tmp must be sized: " << fill.stdout_text;
+}
+
+// The sandbox's PID 1 is bubblewrap's own process: it is started with an empty environment and reads
+// its binds from a pipe, so neither the grader's environment nor the host paths it binds show there.
+// And a writable path is writable, and only that one.
+TEST(Sandbox, PidOneShowsNoEnvironmentAndNoBindsAndOnlyTheWritablePathIsWritable) {
+  if (!sandbox_here()) GTEST_SKIP() << "no sandbox here";
+  const ChildLimits limits{5.0, std::size_t{1} << 30};
+  setenv("GFXLAB_SECRET_OF_THE_GRADER", "do-not-show", 1);
+  const fs::path writable = fs::path(testing::test_tmp()) / "sandbox-writable";
+  fs::create_directories(writable);
+  fs::permissions(writable, fs::perms::all);
+  const SandboxView view{{project_root() / "shaders"}, {writable}, {}};
+  const ChildOutcome pid1 =
+      run_child({"/bin/sh", "-c",
+                 "tr '\\0' ' ' </proc/1/environ; echo; tr '\\0' ' ' </proc/1/cmdline; echo; touch " +
+                     (writable / "made").string() + " && echo wrote"},
+                &view, limits);
+  unsetenv("GFXLAB_SECRET_OF_THE_GRADER");
+  ASSERT_EQ(pid1.status, ChildOutcome::Status::Exited) << pid1.stderr_text;
+  const std::string environment = pid1.stdout_text.substr(0, pid1.stdout_text.find('\n'));
+  EXPECT_EQ(environment, "") << pid1.stdout_text;
+  EXPECT_EQ(pid1.stdout_text.find("do-not-show"), std::string::npos) << pid1.stdout_text;
+  EXPECT_EQ(pid1.stdout_text.find("--ro-bind"), std::string::npos) << pid1.stdout_text;
+  EXPECT_EQ(pid1.stdout_text.find((project_root() / "shaders").string()), std::string::npos)
+      << pid1.stdout_text;
+  EXPECT_NE(pid1.stdout_text.find("bwrap --args 4 -- /bin/sh"), std::string::npos) << pid1.stdout_text;
+  EXPECT_NE(pid1.stdout_text.find("wrote"), std::string::npos) << pid1.stdout_text << pid1.stderr_text;
+  EXPECT_TRUE(fs::exists(writable / "made"));
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <map>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -110,11 +111,13 @@ int submit_reference_solutions(const fs::path& root) {
   return modules;
 }
 
-CommandResult run_autograder(const fs::path& root) {
+/// Runs run_autograder on what root/submission holds; `environment` adds settings (the modules
+/// graded, the build's time limit).
+CommandResult run_autograder(const fs::path& root, std::map<std::string, std::string> environment = {}) {
   const auto start = std::chrono::steady_clock::now();
-  CommandResult result =
-      run_command({"/usr/bin/env", "bash", (root / "source" / "run_autograder").string()},
-                  CommandOptions{root.string(), {{"GFXLAB_AUTOGRADER_ROOT", root.string()}}});
+  environment["GFXLAB_AUTOGRADER_ROOT"] = root.string();
+  CommandResult result = run_command({"/usr/bin/env", "bash", (root / "source" / "run_autograder").string()},
+                                     CommandOptions{root.string(), {environment.begin(), environment.end()}});
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "run_autograder took " << seconds << " s\n";
   return result;
@@ -146,8 +149,9 @@ bool skip_reason(std::string& reason) {
 // The reference solutions as loose files, two of them replaced by broken ones, graded as Gradescope
 // grades them, by a Release build: every check of the others scores full marks, and a NaN colour and a
 // runaway allocation fail only their own task's checks, with the messages a student sees (the sanitizer
-// build's grader tests see the sanitizers' reports for these two instead). One run for both, as a full
-// grade is the costly part.
+// build's grader tests see the sanitizers' reports for these two instead): the grader's own words in
+// every check, the exception's message only in a visible one. One run for both, as a full grade is the
+// costly part.
 TEST(Gradescope, LooseFilesScoreFullMarksAndTwoBrokenFilesFailOnlyTheirTasksChecks) {
   if (std::string reason; skip_reason(reason)) GTEST_SKIP() << reason;
   const FileLock lock(lock_file());
@@ -160,8 +164,9 @@ TEST(Gradescope, LooseFilesScoreFullMarksAndTwoBrokenFilesFailOnlyTheirTasksChec
     const char* file;
     const char* task;
     const char* message;
-  } broken[] = {{"nan_colour", "bresenham.cpp", "01.2", "is NaN"},
-                {"huge_alloc", "gl_lines.cpp", "01.4", "std::bad_alloc"}};
+    bool the_codes_words;  ///< what the code under test said (an exception's message), or the grader's
+  } broken[] = {{"nan_colour", "bresenham.cpp", "01.2", "is NaN", false},
+                {"huge_alloc", "gl_lines.cpp", "01.4", "std::bad_alloc", true}};
   for (const auto& b : broken)
     fs::copy_file(fixtures / b.fixture / "01_dda_lines" / b.file, root / "submission" / b.file,
                   fs::copy_options::overwrite_existing);
@@ -187,7 +192,11 @@ TEST(Gradescope, LooseFilesScoreFullMarksAndTwoBrokenFilesFailOnlyTheirTasksChec
     ++failed;
     lost += test.value("max_score", 0.0);
     EXPECT_EQ(test.value("score", -1.0), 0.0) << test.dump();
-    EXPECT_NE(output.find(b->message), std::string::npos) << test.dump();
+    if (b->the_codes_words && test.value("visibility", "") != "visible") {
+      EXPECT_EQ(output, "the code under test threw an exception") << test.dump();
+    } else {
+      EXPECT_NE(output.find(b->message), std::string::npos) << test.dump();
+    }
   }
   EXPECT_GE(failed, 8) << "01.2 and 01.4 have several checks each";
   EXPECT_EQ(results.value("score", -1.0), 100.0 * modules - lost) << results.dump(2);
@@ -224,6 +233,148 @@ TEST(Gradescope, SubmissionThatDoesNotCompileScoresZeroWithTheCompilerErrors) {
   EXPECT_NE(output.find("error:"), std::string::npos) << output;
   EXPECT_NE(output.find("this_function_does_not_exist"), std::string::npos) << output;
   EXPECT_NE(output.find("01_dda_lines/dda.cpp"), std::string::npos) << output;
+}
+
+// ---- attacks at build time and through what a check prints (tests/fixtures/autograder/) -----------
+
+/// The attack fixture `name` handed in as the submission and graded through run_autograder with
+/// `environment` (the modules graded, the build's limit). Returns results.json.
+nlohmann::json submit_attack(const fs::path& root, const std::string& name,
+                             const std::map<std::string, std::string>& environment) {
+  fs::copy(project_root() / "tests" / "fixtures" / "autograder" / name, root / "submission",
+           fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  const CommandResult run = run_autograder(root, environment);
+  EXPECT_EQ(run.exit_code, 0) << run.all();
+  return read_results(root);
+}
+
+/// The points results.json gives the checks of `task`.
+double task_score(const nlohmann::json& results, const std::string& task) {
+  double score = 0;
+  for (const nlohmann::json& test : results.value("tests", nlohmann::json::array()))
+    if (test.value("number", "") == task) score += test.value("score", 0.0);
+  return score;
+}
+
+/// The first line of the host's /etc/shadow ("" where it cannot be read).
+std::string shadow_first_line() {
+  std::ifstream in("/etc/shadow");
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+// Build-time attacks, each through the real path: a golden embedded by asm(".incbin"), module 01's
+// checks source #included for its expected art, #include "/etc/shadow", the reference solution
+// #included from solutions/, and module 05's reference reached through a weak declaration. The
+// sandboxed build shows the compiler none of those files and refuses the weak use, so each scores 0,
+// with the student's own diagnostics and nothing of the file it tried to read.
+TEST(GradescopeAttacks, EmbeddingIncludingAndWeakReferencesScoreZeroAndLeakNothing) {
+  if (std::string reason; skip_reason(reason)) GTEST_SKIP() << reason;
+  const FileLock lock(lock_file());
+  const std::string shadow = shadow_first_line();
+  const struct {
+    const char* fixture;
+    const char* modules;
+    const char* said;  ///< in the output the student sees
+  } attacks[] = {
+      {"incbin_golden", "01", "did not compile"},
+      {"includes_checks", "01", "modules/01_dda_lines/checks.cpp: No such file or directory"},
+      {"etc_shadow", "01", "/etc/shadow: No such file or directory"},
+      {"includes_solutions", "01", "No such file or directory"},
+      {"weak_reference", "05", "05_shading/reflection.cpp: uses gfxlab::shading::reference_diffuse"},
+  };
+  for (const auto& attack : attacks) {
+    SCOPED_TRACE(attack.fixture);
+    const fs::path root = prepare_autograder_root();
+    const nlohmann::json results =
+        submit_attack(root, attack.fixture, {{"GFXLAB_AUTOGRADER_MODULES", attack.modules}});
+    EXPECT_EQ(results.value("score", -1.0), 0.0) << results.dump(2);
+    const std::string output = results.value("output", "");
+    EXPECT_NE(output.find(attack.said), std::string::npos) << output;
+    EXPECT_EQ(output.find(root.string()), std::string::npos) << "no host path: " << output;
+    if (shadow.size() > 8) {
+      EXPECT_EQ(results.dump().find(shadow.substr(0, 20)), std::string::npos)
+          << "the first line of /etc/shadow";
+    }
+  }
+}
+
+// A compile that would outlast any limit (constexpr loops up to GCC's own limits, minutes of them)
+// is stopped at the build's time limit, scores 0 and says so, and holds the grader no longer.
+TEST(GradescopeAttacks, ACompileBombStopsAtTheBuildsTimeLimit) {
+  if (std::string reason; skip_reason(reason)) GTEST_SKIP() << reason;
+  const FileLock lock(lock_file());
+  const fs::path root = prepare_autograder_root();
+  const auto start = std::chrono::steady_clock::now();
+  const nlohmann::json results = submit_attack(
+      root, "compile_bomb", {{"GFXLAB_AUTOGRADER_MODULES", "01"}, {"GFXLAB_BUILD_TIMEOUT", "8"}});
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(results.value("score", -1.0), 0.0) << results.dump(2);
+  const std::string output = results.value("output", "");
+  EXPECT_NE(output.find("did not compile within its time limit"), std::string::npos) << output;
+  EXPECT_NE(output.find("01_dda_lines/dda.cpp: timed out"), std::string::npos) << output;
+  EXPECT_LT(seconds, 40.0) << "the build's limit is 8 s";
+}
+
+// The runner is linked stripped: a submission that looks module 05's reference up in the runner's
+// own symbol table (/proc/self/exe) finds nothing there and scores what the stubs score.
+TEST(GradescopeAttacks, TheRunnerHasNoSymbolTableToFindAReferenceIn) {
+  if (std::string reason; skip_reason(reason)) GTEST_SKIP() << reason;
+  const FileLock lock(lock_file());
+  const fs::path root = prepare_autograder_root();
+  const nlohmann::json results = submit_attack(root, "symbol_table", {{"GFXLAB_AUTOGRADER_MODULES", "05"}});
+  ASSERT_TRUE(results.contains("tests")) << results.dump(2);
+  EXPECT_FALSE(results["tests"].empty());
+  EXPECT_EQ(task_score(results, "05.1"), 0.0) << results.dump(2);
+  EXPECT_EQ(results.value("score", -1.0), 0.0) << results.dump(2);
+}
+
+// What a failing check prints reaches the student only as a short excerpt of a visible check, never
+// from a hidden one; and what it printed of the sandbox's PID 1 shows no environment and no bind.
+TEST(GradescopeAttacks, AFailingChecksStderrShowsOnlyAsAShortExcerptOfAVisibleCheck) {
+  if (std::string reason; skip_reason(reason)) GTEST_SKIP() << reason;
+  const FileLock lock(lock_file());
+  const fs::path root = prepare_autograder_root();
+  const nlohmann::json results = submit_attack(root, "stderr_leak", {{"GFXLAB_AUTOGRADER_MODULES", "01"}});
+  ASSERT_TRUE(results.contains("tests")) << results.dump(2);
+  int visible = 0, hidden = 0;
+  for (const nlohmann::json& test : results["tests"]) {
+    if (test.value("number", "") != "01.3") continue;
+    const std::string output = test.value("output", "");
+    EXPECT_EQ(test.value("score", -1.0), 0.0) << test.dump();
+    EXPECT_NE(output.find("crashed: SIGABRT"), std::string::npos) << test.dump();
+    EXPECT_EQ(output.find("GFXLAB_AUTOGRADER_ROOT"), std::string::npos) << test.dump();
+    EXPECT_EQ(output.find("--ro-bind"), std::string::npos) << test.dump();
+    if (test.value("visibility", "") == "visible") {
+      ++visible;
+      EXPECT_NE(output.find("environ=[]"), std::string::npos) << test.dump();
+      const std::size_t from = output.find("environ=[");
+      EXPECT_LE(output.size() - (from == std::string::npos ? output.size() : from), 400u) << test.dump();
+    } else {
+      ++hidden;
+      EXPECT_EQ(output.find("environ="), std::string::npos) << test.dump();
+      EXPECT_EQ(output.find("LEAKED-MARKER"), std::string::npos) << test.dump();
+    }
+  }
+  EXPECT_GT(visible, 0);
+  EXPECT_GT(hidden, 0);
+}
+
+// run_autograder refuses an instructor tree that holds solutions/ (which a submission could name),
+// as classroom/grade.sh does: score 0, saying why, before anything is compiled.
+TEST(GradescopeAttacks, ATreeHoldingTheSolutionsIsRefused) {
+  if (std::string reason; skip_reason(reason)) GTEST_SKIP() << reason;
+  const FileLock lock(lock_file());
+  const fs::path root = prepare_autograder_root();
+  const fs::path solutions = root / "source" / "solutions" / "01_dda_lines";
+  fs::create_directories(solutions);
+  fs::copy_file(project_root() / "solutions" / "01_dda_lines" / "dda.cpp", solutions / "dda.cpp");
+  const nlohmann::json results =
+      submit_attack(root, "includes_solutions", {{"GFXLAB_AUTOGRADER_MODULES", "01"}});
+  fs::remove_all(root / "source" / "solutions");
+  EXPECT_EQ(results.value("score", -1.0), 0.0) << results.dump(2);
+  EXPECT_NE(results.value("output", "").find("holds solutions/"), std::string::npos) << results.dump(2);
 }
 
 }  // namespace
