@@ -18,6 +18,8 @@ cmake_minimum_required(VERSION 3.25)
 #                   kit is: it is copied out of the build directory before use)
 #   link.args       the linker's command line (@STUDENT_OBJECTS@, @OUTPUT@), stripping the runner (-s)
 #   forbidden.txt   the names student objects may not use (cmake/StudentSymbols.cmake's list)
+#   nm, student_dir the symbol lister's real path; the directory submissions are laid in (compiled into
+#                   implementation_name.cpp.o: the runner reads the student's GLSL from there)
 # Every path in the two command lines is an absolute path in /usr or in the kit, so the build in the
 # sandbox needs nothing else.
 foreach(var BUILD SOURCE IMPL_DIR STUDENT_DIR KIT NM LISTS)
@@ -198,5 +200,6 @@ if(NOT rc EQUAL 0)
 endif()
 file(REAL_PATH "${NM}" nm)
 file(WRITE "${KIT}/nm" "${nm}\n")
+file(WRITE "${KIT}/student_dir" "${STUDENT_DIR}\n")  # the runner reads the student's GLSL from there
 list(LENGTH closure headers)
 message(STATUS "CheckKit: wrote ${KIT}")

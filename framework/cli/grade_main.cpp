@@ -73,10 +73,17 @@ int grade(const Options& o) {
 }
 
 /// `gfxlab-grade build`: exit 0 with the runner built, 1 when the submission did not build (the reason
-/// and the student's diagnostics on stdout and in --log).
+/// and the student's diagnostics on stdout and in --log), 2 when the kit is missing or wrong (the
+/// instructor's error, not the submission's).
 int build(const gfxlab::BuildOptions& options, const std::string& log_file) {
   std::cout << "building the check runner from " << options.student_dir.string() << " in the sandbox\n";
-  const gfxlab::BuildResult result = gfxlab::build_runner(options, std::cout);
+  gfxlab::BuildResult result;
+  try {
+    result = gfxlab::build_runner(options, std::cout);
+  } catch (const gfxlab::InputError& e) {
+    std::cerr << "gfxlab-grade build: " << e.what() << "\n";
+    return 2;
+  }
   std::cout << result.headline << "\n";
   if (!result.ok) std::cout << result.log;
   if (!log_file.empty()) std::ofstream(log_file) << result.log;

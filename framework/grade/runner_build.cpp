@@ -176,6 +176,11 @@ BuildResult build_runner(const BuildOptions& options, std::ostream& progress) {
   const std::vector<std::string> link_args = kit_lines(kit, "link.args");
   const std::vector<std::string> forbidden = kit_lines(kit, "forbidden.txt");
   const std::vector<std::string> nm = kit_lines(kit, "nm");
+  // The runner reads the student's GLSL from the directory compiled into the kit.
+  if (const std::vector<std::string> laid = kit_lines(kit, "student_dir");
+      fs::path(laid.front()) != student_dir)
+    throw InputError("the build kit " + kit.string() + " was made for submissions in " + laid.front() +
+                     ", not " + student_dir.string() + " (remake it with -DGFXLAB_KIT_STUDENT_DIR)");
 
   fs::remove_all(options.out_dir);
   const fs::path object_dir = fs::absolute(options.out_dir) / "obj";
@@ -199,6 +204,10 @@ BuildResult build_runner(const BuildOptions& options, std::ostream& progress) {
   SandboxView view;
   view.read_only = {kit, student_dir};
   view.writable = {object_dir};
+  // The compiler runs in the sandbox at all (bubblewrap, user namespaces, the kit's paths): else the
+  // autograder is broken, which is not the submission's fault.
+  if (std::string why; !sandbox_works(view, {compile_args.front(), "--version"}, why))
+    throw InputError("cannot build in a sandbox here: " + why);
   const auto finish = [&](bool ok, std::string headline) {
     result.ok = ok;
     result.headline = std::move(headline);

@@ -44,7 +44,8 @@ struct BuildResult {
 
 /// Builds the check runner from `options.student_dir` (see the file comment). Progress lines go to
 /// `progress`. A submission that does not build gives ok = false with the reason, never an exception;
-/// a kit that is missing or broken throws InputError naming the file.
+/// a kit that is missing or broken, or made for another student directory, throws InputError naming
+/// the file.
 BuildResult build_runner(const BuildOptions& options, std::ostream& progress);
 
 /// The compiler's messages as a student may see them: only the diagnostics whose location is one of

@@ -212,8 +212,6 @@ TEST(Gradescope, SubmissionThatDoesNotCompileScoresZeroWithTheCompilerErrors) {
   if (std::string reason; skip_reason(reason)) GTEST_SKIP() << reason;
   const FileLock lock(lock_file());
   const fs::path root = prepare_autograder_root();
-  submit_reference_solutions(root);
-  fs::remove(root / "submission" / "dda.cpp");
   fs::create_directories(root / "submission" / "01_dda_lines");
   std::ofstream(root / "submission" / "01_dda_lines" / "dda.cpp")
       << "#include \"contracts/dda_lines.h\"\n"
