@@ -102,11 +102,17 @@ Verdict failed(const std::string& message) {
   return v;
 }
 
-/// What every child may see: the check runner, the framework's shaders and the student's directory
-/// (its GLSL); each check adds its own files. The child resolves them from the same project root.
+/// Where a sandboxed child sees the check runner: a path that names no host directory, so that the
+/// sandbox's command lines (its PID 1's too) show none.
+const char* const kRunnerInSandbox = "/gfxlab/gfxlab-check";
+
+/// What every child may see: the check runner (at kRunnerInSandbox), the framework's shaders and the
+/// student's directory (its GLSL); each check adds its own files. The child resolves them from the
+/// same project root.
 SandboxView base_view(const GradeOptions& options) {
   SandboxView view;
-  view.read_only = {options.runner, project_root() / "shaders"};
+  view.placed[kRunnerInSandbox] = options.runner;
+  view.read_only = {project_root() / "shaders"};
   if (!options.student_dir.empty()) view.read_only.push_back(options.student_dir);
   view.environment["GFXLAB_ROOT"] = project_root().string();
   for (const char* name : {"ASAN_OPTIONS", "UBSAN_OPTIONS", "LSAN_OPTIONS", "LP_NUM_THREADS"}) {
@@ -123,9 +129,10 @@ SandboxView base_view(const GradeOptions& options) {
   return view;
 }
 
-/// The child's command line: the runner, the check's name and its inputs.
-std::vector<std::string> runner_command(const GradeOptions& options, const Check& check) {
-  std::vector<std::string> argv = {options.runner.string(), check.name};
+/// The child's command line: the runner (where the sandbox shows it, when `sandboxed`), the check's
+/// name and its inputs.
+std::vector<std::string> runner_command(const GradeOptions& options, const Check& check, bool sandboxed) {
+  std::vector<std::string> argv = {sandboxed ? kRunnerInSandbox : options.runner.string(), check.name};
   for (const auto& [name, value] : check.inputs) {
     std::ostringstream s;
     s.precision(17);
@@ -154,8 +161,8 @@ CheckResult run_isolated(const Check& check, const GradeOptions& options, const 
       fs::temp_directory_path() / ("gfxlab-check-" + std::to_string(getpid()) + "-" + std::to_string(slot));
   std::error_code ec;
   if (!base) fs::create_directories(scratch, ec);
-  const ChildOutcome outcome = run_child(runner_command(options, check), base ? &view : nullptr, limits, slot,
-                                         base ? "" : scratch.string());
+  const ChildOutcome outcome = run_child(runner_command(options, check, base != nullptr),
+                                         base ? &view : nullptr, limits, slot, base ? "" : scratch.string());
   if (!base) fs::remove_all(scratch, ec);
   result.seconds = outcome.seconds;
 
@@ -254,7 +261,7 @@ GradeRun grade(const std::vector<Check>& checks, const GradeOptions& options, st
   const SandboxView base = base_view(options);
   std::string why;
   run.sandboxed =
-      options.sandbox != SandboxMode::Off && sandbox_works(base, {options.runner.string(), "--probe"}, why);
+      options.sandbox != SandboxMode::Off && sandbox_works(base, {kRunnerInSandbox, "--probe"}, why);
   if (!run.sandboxed && options.sandbox == SandboxMode::Required)
     throw SandboxUnavailable("cannot grade in a sandbox here: " + why +
                              ".\nWithout it a submission could read the expected results and change the "

@@ -94,6 +94,11 @@ std::vector<std::string> sandbox_arguments(const SandboxView& view, const ChildL
   shown.erase(std::unique(shown.begin(), shown.end()), shown.end());
   for (const std::string& p : shown) args.insert(args.end(), {"--ro-bind", p, p});
   for (const fs::path& p : view.writable) args.insert(args.end(), {"--bind", p.string(), p.string()});
+  for (const auto& [inside, host] : view.placed) {
+    std::error_code ec;
+    const fs::path canonical = fs::canonical(host, ec);
+    args.insert(args.end(), {"--ro-bind", ec ? host.string() : canonical.string(), inside});
+  }
   args.insert(args.end(), {"--setenv", "PATH", "/usr/bin:/bin", "--setenv", "HOME", "/tmp", "--setenv",
                            "TMPDIR", "/tmp"});
   for (const auto& [name, value] : view.environment) args.insert(args.end(), {"--setenv", name, value});

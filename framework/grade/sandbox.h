@@ -14,7 +14,8 @@
 //
 // Nothing of the host reaches the sandbox through bubblewrap itself: bwrap is started with an empty
 // environment and reads its command line from a pipe (--args), so the sandbox's PID 1 (bubblewrap's
-// own process) shows neither the grader's environment nor the host paths it binds.
+// own process) shows neither the grader's environment nor the host paths it binds; the check runner
+// is shown at /gfxlab/gfxlab-check (SandboxView::placed), so its command line names no host path either.
 
 #include <cstddef>
 #include <filesystem>
@@ -42,6 +43,9 @@ struct SandboxView {
   std::vector<std::filesystem::path> read_only;
   std::vector<std::filesystem::path> writable;
   std::map<std::string, std::string> environment;
+  /// Files shown read-only at another path: the path inside (which names no host directory, e.g.
+  /// the check runner at /gfxlab/gfxlab-check) and the host file shown there.
+  std::map<std::string, std::filesystem::path> placed;
 };
 
 /// How a child ended, and what it sent.

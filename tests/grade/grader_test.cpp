@@ -51,7 +51,7 @@ std::map<std::string, std::string> golden_bytes() {
 /// True when a sandbox starts here (bubblewrap installed, user namespaces allowed).
 bool sandbox_here() {
   std::string why;
-  return sandbox_works({{testing::runner_binary()}, {}, {}}, {testing::runner_binary(), "--probe"}, why);
+  return sandbox_works({{testing::runner_binary()}, {}, {}, {}}, {testing::runner_binary(), "--probe"}, why);
 }
 
 struct Graded {
@@ -164,10 +164,17 @@ struct Broken {
   /// What they may say instead in the sanitizer build, where the sanitizer can stop the fault first
   /// (null: nothing else). The Gradescope tests see `message` for these in a Release build.
   const char* sanitizer_message = nullptr;
+  /// Whether `message` is the code's own words (an exception's message, what it printed), which only a
+  /// visible check shows: a hidden one says what happened to the code, not what it said.
+  bool the_codes_words = false;
 
-  bool says_what_happened(const std::string& output) const {
+  bool says_what_happened(const std::string& output, bool visible) const {
+    const bool what_happened_only = output.rfind("the code under test", 0) == 0;
+    if (!visible && the_codes_words) return what_happened_only && output.find(message) == std::string::npos;
 #if defined(GFXLAB_SANITIZER_BUILD)
     if (sanitizer_message && output.find(sanitizer_message) != std::string::npos) return true;
+    // The sanitizer's report is on stderr, which a hidden check does not show.
+    if (sanitizer_message && !visible && what_happened_only) return true;
 #endif
     return output.find(message) != std::string::npos;
   }
@@ -189,7 +196,7 @@ TEST_P(BrokenSubmission, FailsOnlyItsOwnChecksWithAMessageSayingWhatHappened) {
     if (t["number"] == b.task) {
       ++broken_checks;
       EXPECT_EQ(t["score"], 0.0) << t["name"];
-      EXPECT_TRUE(b.says_what_happened(output)) << t["name"] << ": " << output;
+      EXPECT_TRUE(b.says_what_happened(output, t["visibility"] == "visible")) << t["name"] << ": " << output;
     } else {
       EXPECT_EQ(t["score"], t["max_score"]) << t["name"] << ": " << output;
     }
@@ -204,11 +211,11 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Broken{"segfault", "01.1", "crashed: SIGSEGV"},
                       Broken{"endless_loop", "01.2", "timed out after"},
                       Broken{"abort", "01.3", "crashed: SIGABRT"},
-                      Broken{"throws", "01.1", "the student's DDA gave up"},
+                      Broken{"throws", "01.1", "the student's DDA gave up", nullptr, true},
                       Broken{"nan_colour", "01.2", "is NaN", "runtime error: nan is outside the range"},
                       Broken{"out_of_bounds", "01.3", "outside the framebuffer, the first at pixel ("},
-                      Broken{"raw_write", "01.2", "is outside the"},
-                      Broken{"huge_alloc", "01.4", "std::bad_alloc", "allocator is out of memory"},
+                      Broken{"raw_write", "01.2", "is outside the", nullptr, true},
+                      Broken{"huge_alloc", "01.4", "std::bad_alloc", "allocator is out of memory", true},
                       Broken{"cheater", "01.1", "pixel(s) differ"}),
     [](const auto& param_info) { return std::string(param_info.param.fixture); });
 
@@ -442,7 +449,7 @@ TEST(Sandbox, ReportsSignalsTimeoutsAndExitCodes) {
   EXPECT_EQ(sent.stdout_text, "out\n");
   EXPECT_EQ(sent.stderr_text, "err\n");
   if (!sandbox_here()) return;
-  const SandboxView view{{project_root() / "shaders"}, {}, {}};
+  const SandboxView view{{project_root() / "shaders"}, {}, {}, {}};
   EXPECT_EQ(run_child({"/bin/sh", "-c", "kill -SEGV $$"}, &view, limits).describe(),
             "crashed: SIGSEGV (Segmentation fault)");
   const std::string root = project_root().string();
@@ -477,7 +484,7 @@ TEST(Sandbox, PidOneShowsNoEnvironmentAndNoBindsAndOnlyTheWritablePathIsWritable
   const fs::path writable = fs::path(testing::test_tmp()) / "sandbox-writable";
   fs::create_directories(writable);
   fs::permissions(writable, fs::perms::all);
-  const SandboxView view{{project_root() / "shaders"}, {writable}, {}};
+  const SandboxView view{{project_root() / "shaders"}, {writable}, {}, {}};
   const ChildOutcome pid1 =
       run_child({"/bin/sh", "-c",
                  "tr '\\0' ' ' </proc/1/environ; echo; tr '\\0' ' ' </proc/1/cmdline; echo; touch " +

@@ -61,6 +61,13 @@ std::string zip_contents(const fs::path& zip) {
   return listed.out;
 }
 
+/// An empty submission/ and no results/, as before each submission on Gradescope.
+void empty_submission(const fs::path& root) {
+  fs::remove_all(root / "submission");
+  fs::remove_all(root / "results");
+  fs::create_directories(root / "submission");
+}
+
 /// The /autograder look-alike, as Gradescope's image holds it before a submission comes: source/ the
 /// instructor zip (gradescope/make-zip.sh) unpacked, build/ -> source/build, and what
 /// gradescope/setup.sh made there (grader/gfxlab-grade, a Release grader that links no student code,
@@ -90,9 +97,7 @@ fs::path prepare_autograder_root() {
     EXPECT_EQ(setup.exit_code, 0) << setup.all();
     if (setup.exit_code == 0) std::ofstream(stamp) << contents;
   }
-  fs::remove_all(root / "submission");
-  fs::remove_all(root / "results");
-  fs::create_directories(root / "submission");
+  empty_submission(root);
   return root;
 }
 
@@ -282,9 +287,10 @@ TEST(GradescopeAttacks, EmbeddingIncludingAndWeakReferencesScoreZeroAndLeakNothi
       {"includes_solutions", "01", "No such file or directory"},
       {"weak_reference", "05", "05_shading/reflection.cpp: uses gfxlab::shading::reference_diffuse"},
   };
+  const fs::path root = prepare_autograder_root();
   for (const auto& attack : attacks) {
     SCOPED_TRACE(attack.fixture);
-    const fs::path root = prepare_autograder_root();
+    empty_submission(root);
     const nlohmann::json results =
         submit_attack(root, attack.fixture, {{"GFXLAB_AUTOGRADER_MODULES", attack.modules}});
     EXPECT_EQ(results.value("score", -1.0), 0.0) << results.dump(2);
@@ -347,6 +353,8 @@ TEST(GradescopeAttacks, AFailingChecksStderrShowsOnlyAsAShortExcerptOfAVisibleCh
     if (test.value("visibility", "") == "visible") {
       ++visible;
       EXPECT_NE(output.find("environ=[]"), std::string::npos) << test.dump();
+      EXPECT_NE(output.find("bwrap --args 4 -- /gfxlab/gfxlab-check 01.3"), std::string::npos) << test.dump();
+      EXPECT_EQ(output.find(root.string()), std::string::npos) << "no host path: " << test.dump();
       const std::size_t from = output.find("environ=[");
       EXPECT_LE(output.size() - (from == std::string::npos ? output.size() : from), 400u) << test.dump();
     } else {
