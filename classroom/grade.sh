@@ -41,7 +41,7 @@ fi
 ln -sfn "$SOURCE" "$ROOT/source"
 
 export GFXLAB_AUTOGRADER_ROOT="$ROOT"
-if [ ! -x "$ROOT/grader/gfxlab-grade" ]; then
+if [ ! -x "$ROOT/grader/gfxlab-grade" ] || [ ! -f "$ROOT/kit/compile.args" ]; then
   bash "$SOURCE/gradescope/setup.sh"
 fi
 bash "$SOURCE/gradescope/run_autograder"

@@ -201,12 +201,20 @@ BuildResult build_runner(const BuildOptions& options, std::ostream& progress) {
     }
   }
 
-  SandboxView view;
-  view.read_only = {kit, student_dir};
-  view.writable = {object_dir};
+  // The compiler sees the kit's headers and the student's files, not the framework's objects (so no
+  // .incbin can copy their code into a submission); the symbol listing sees only the objects made;
+  // the linker sees the kit too.
+  SandboxView compile_view;
+  compile_view.read_only = {kit / "include", kit / "glad", student_dir};
+  compile_view.writable = {object_dir};
+  SandboxView list_view;
+  list_view.read_only = {object_dir};
+  SandboxView link_view;
+  link_view.read_only = {kit, student_dir};
+  link_view.writable = {object_dir};
   // The compiler runs in the sandbox at all (bubblewrap, user namespaces, the kit's paths): else the
   // autograder is broken, which is not the submission's fault.
-  if (std::string why; !sandbox_works(view, {compile_args.front(), "--version"}, why))
+  if (std::string why; !sandbox_works(compile_view, {compile_args.front(), "--version"}, why))
     throw InputError("cannot build in a sandbox here: " + why);
   const auto finish = [&](bool ok, std::string headline) {
     result.ok = ok;
@@ -229,7 +237,7 @@ BuildResult build_runner(const BuildOptions& options, std::ostream& progress) {
       }
       std::vector<std::string> argv = substitute(compile_args, "@SOURCE@", {unit.source.string()});
       argv = substitute(argv, "@OUTPUT@", {unit.object.string()});
-      const ChildOutcome outcome = run_child(argv, &view, step_limits(left), slot);
+      const ChildOutcome outcome = run_child(argv, &compile_view, step_limits(left), slot);
       unit.diagnostics = outcome.stderr_text;
       if (outcome.status != ChildOutcome::Status::Exited || outcome.exit_code != 0) {
         unit.failed = true;
@@ -267,7 +275,7 @@ BuildResult build_runner(const BuildOptions& options, std::ostream& progress) {
     for (const Unit* unit : to_compile) argv.push_back(unit->object.string());
     ChildLimits limits = step_limits(std::min(options.unit_timeout_seconds, seconds_left()));
     limits.kept_output_bytes = std::size_t{16} << 20;
-    const ChildOutcome listed = run_child(argv, &view, limits);
+    const ChildOutcome listed = run_child(argv, &list_view, limits);
     if (listed.status != ChildOutcome::Status::Exited || listed.exit_code != 0)
       return finish(false,
                     "could not list the symbols of the compiled files (nm " + step_failure(listed) + ")");
@@ -286,7 +294,7 @@ BuildResult build_runner(const BuildOptions& options, std::ostream& progress) {
   std::vector<std::string> argv = substitute(link_args, "@STUDENT_OBJECTS@", objects);
   argv = substitute(argv, "@OUTPUT@", {linked.string()});
   const ChildOutcome link =
-      run_child(argv, &view, step_limits(std::min(options.unit_timeout_seconds, seconds_left())));
+      run_child(argv, &link_view, step_limits(std::min(options.unit_timeout_seconds, seconds_left())));
   if (link.status != ChildOutcome::Status::Exited || link.exit_code != 0) {
     result.log =
         replace_all(replace_all(link.stderr_text, object_dir.string() + "/", ""), kit.string(), "<kit>");

@@ -269,7 +269,8 @@ std::string shadow_first_line() {
 
 // Build-time attacks, each through the real path: a golden embedded by asm(".incbin"), module 01's
 // checks source #included for its expected art, #include "/etc/shadow", the reference solution
-// #included from solutions/, and module 05's reference reached through a weak declaration. The
+// #included from solutions/, the kit's compiled modules #included (an .incbin of them would copy the
+// references' code), and module 05's reference reached through a weak declaration. The
 // sandboxed build shows the compiler none of those files and refuses the weak use, so each scores 0,
 // with the student's own diagnostics and nothing of the file it tried to read.
 TEST(GradescopeAttacks, EmbeddingIncludingAndWeakReferencesScoreZeroAndLeakNothing) {
@@ -285,6 +286,7 @@ TEST(GradescopeAttacks, EmbeddingIncludingAndWeakReferencesScoreZeroAndLeakNothi
       {"includes_checks", "01", "modules/01_dda_lines/checks.cpp: No such file or directory"},
       {"etc_shadow", "01", "/etc/shadow: No such file or directory"},
       {"includes_solutions", "01", "No such file or directory"},
+      {"includes_kit_objects", "01", "framework-libgfxlab_modules.a: No such file or directory"},
       {"weak_reference", "05", "05_shading/reflection.cpp: uses gfxlab::shading::reference_diffuse"},
   };
   const fs::path root = prepare_autograder_root();
