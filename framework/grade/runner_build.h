@@ -6,12 +6,12 @@
 //
 // The compiler sees read-only /usr, the build kit's headers (cmake/CheckKit.cmake: the framework
 // headers the contracts reach, the generated GL loader's) and the student's directory, and writes only
-// the build's object directory; the linker alone also sees the kit's objects (the runner's others). No golden, check source, reference source, solution or
-// grader is in its view. Each compile runs with a time, memory, process and file-size limit and the
-// whole build with a time limit (BuildOptions). A file with the same bytes as the kit's prebuilt copy
-// (an unchanged stub) is not compiled again. The student's objects are then checked against the
-// kit's list of framework names they may not use (cmake/StudentSymbols.cmake: a plain, weak or
-// weakly defined use alike), and the runner is linked stripped.
+// the build's object directory; the linker alone also sees the kit's objects (the runner's others). No
+// golden, check source, reference source, solution or grader is in its view. Each compile runs with a time,
+// memory, process and file-size limit and the whole build with a time limit (BuildOptions). A file with the
+// same bytes as the kit's prebuilt copy (an unchanged stub) is not compiled again. The student's objects are
+// then checked against the kit's list of framework names they may not use (cmake/StudentSymbols.cmake: a
+// plain, weak or weakly defined use alike), and the runner is linked stripped.
 
 #include <filesystem>
 #include <ostream>
