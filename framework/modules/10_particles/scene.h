@@ -32,7 +32,7 @@
 
 #include "contracts/particles.h"
 #include "module_api/parameters.h"
-#include "modules/10_particles/truth.h"
+#include "modules/10_particles/integrators.h"
 #include "scene/camera.h"
 #include "scene/scene.h"
 

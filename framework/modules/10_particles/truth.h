@@ -1,36 +1,17 @@
 #pragma once
 // Module 10's own references, in double precision, for the grader, the sweep and the tests. They use
 // none of the student's code (the grader links none): the forces, the four explicit integrators and
-// a dense backward Euler written again here, the closed-form motions, and the energy.
+// a dense backward Euler written again here, and the closed-form motions. (The integrators' table and
+// the energy, which the simulation uses too, are in integrators.h.)
 
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "contracts/particles.h"
+#include "modules/10_particles/integrators.h"
 
 namespace gfxlab::particles {
-
-/// The integrators, in the order of the `integrator` parameter and of the GL version's u_integrator.
-enum class Integrator {
-  ExplicitEuler = 0,
-  SymplecticEuler = 1,
-  VelocityVerlet = 2,
-  Rk4 = 3,
-  BackwardEuler = 4
-};
-
-/// "explicit_euler", "symplectic_euler", "velocity_verlet", "rk4", "backward_euler".
-const char* integrator_name(Integrator integrator);
-
-/// The integrator named `name`, or nothing.
-std::optional<Integrator> parse_integrator(const std::string& name);
-
-/// The order of accuracy the lecture states: 1, 1, 2, 4, 1.
-int expected_order(Integrator integrator);
-
-/// Draws of the GL version for one step (1, 1, 2, 4; 0 for backward Euler: CPU only).
-int gl_stages(Integrator integrator);
 
 /// The framework's forces (as 10.1 states them) and accelerations (pinned: zero).
 std::vector<Vec3> reference_forces(const System& system, const State& state);
@@ -46,9 +27,6 @@ void reference_step(Integrator integrator, const System& system, State& state, d
 
 /// The framework's vertex normals (as 10.5 states them), in double.
 std::vector<Vec3> reference_vertex_normals(const std::vector<Vec3>& x, const std::vector<int>& triangles);
-
-/// The total energy: kinetic, gravitational (-m g.x) and elastic (k (l - L)^2 / 2 a spring).
-double energy(const System& system, const State& state);
 
 /// A motion the framework knows in closed form, when the system is one of:
 ///  - particles under gravity and linear drag only (no springs): the projectile with drag;
