@@ -201,5 +201,4 @@ endif()
 file(REAL_PATH "${NM}" nm)
 file(WRITE "${KIT}/nm" "${nm}\n")
 file(WRITE "${KIT}/student_dir" "${STUDENT_DIR}\n")  # the runner reads the student's GLSL from there
-list(LENGTH closure headers)
 message(STATUS "CheckKit: wrote ${KIT}")

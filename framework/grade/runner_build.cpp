@@ -16,6 +16,7 @@
 #include <unordered_set>
 
 #include "core/errors.h"
+#include "core/paths.h"
 #include "grade/sandbox.h"
 
 namespace gfxlab {
@@ -24,11 +25,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-std::string read_bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return in ? std::string(std::istreambuf_iterator<char>(in), {}) : std::string();
-}
 
 /// `text` with every `from` replaced by `to`.
 std::string replace_all(std::string text, const std::string& from, const std::string& to) {
@@ -74,11 +70,6 @@ ChildLimits step_limits(double seconds) {
   limits.tmp_bytes = std::size_t{256} << 20;
   limits.kept_output_bytes = std::size_t{256} << 10;
   return limits;
-}
-
-/// "timed out after 120 s", "crashed: SIGKILL ...", "exited with status 1".
-std::string step_failure(const ChildOutcome& outcome) {
-  return outcome.describe();
 }
 
 struct Unit {
@@ -170,6 +161,8 @@ BuildResult build_runner(const BuildOptions& options, std::ostream& progress) {
   const auto start = Clock::now();
   const auto deadline = start + std::chrono::duration<double>(options.timeout_seconds);
   const auto seconds_left = [&] { return std::chrono::duration<double>(deadline - Clock::now()).count(); };
+  // One step (a compile, the symbol listing, the link) gets its own limit, or what is left of the build's.
+  const auto step_seconds = [&] { return std::min(options.unit_timeout_seconds, seconds_left()); };
   const fs::path kit = fs::canonical(options.kit);
   const fs::path student_dir = fs::canonical(options.student_dir);
   const std::vector<std::string> compile_args = kit_lines(kit, "compile.args");
@@ -191,7 +184,7 @@ BuildResult build_runner(const BuildOptions& options, std::ostream& progress) {
   std::vector<Unit*> to_compile;
   for (Unit& unit : units) {
     const fs::path prebuilt = kit / "prebuilt" / unit.relative;
-    if (fs::exists(prebuilt) && read_bytes(prebuilt) == read_bytes(unit.source)) {
+    if (fs::exists(prebuilt) && read_text_file(prebuilt) == read_text_file(unit.source)) {
       objects.push_back((kit / "prebuilt" / (unit.relative + ".o")).string());
       ++result.reused;
     } else {
@@ -210,7 +203,7 @@ BuildResult build_runner(const BuildOptions& options, std::ostream& progress) {
   SandboxView list_view;
   list_view.read_only = {object_dir};
   SandboxView link_view;
-  link_view.read_only = {kit, student_dir};
+  link_view.read_only = {kit};
   link_view.writable = {object_dir};
   // The compiler runs in the sandbox at all (bubblewrap, user namespaces, the kit's paths): else the
   // autograder is broken, which is not the submission's fault.
@@ -229,7 +222,7 @@ BuildResult build_runner(const BuildOptions& options, std::ostream& progress) {
   auto worker = [&](int slot) {
     for (std::size_t i = next++; i < to_compile.size(); i = next++) {
       Unit& unit = *to_compile[i];
-      const double left = std::min(options.unit_timeout_seconds, seconds_left());
+      const double left = step_seconds();
       if (left <= 0) {
         unit.failed = true;
         unit.why = "not compiled: the build's time limit was reached";
@@ -241,7 +234,7 @@ BuildResult build_runner(const BuildOptions& options, std::ostream& progress) {
       unit.diagnostics = outcome.stderr_text;
       if (outcome.status != ChildOutcome::Status::Exited || outcome.exit_code != 0) {
         unit.failed = true;
-        unit.why = outcome.status == ChildOutcome::Status::Exited ? "did not compile" : step_failure(outcome);
+        unit.why = outcome.status == ChildOutcome::Status::Exited ? "did not compile" : outcome.describe();
       }
       std::lock_guard<std::mutex> lock(print);
       progress << "  compiled " << unit.relative << (unit.failed ? ": " + unit.why : "") << " (" << std::fixed
@@ -262,23 +255,23 @@ BuildResult build_runner(const BuildOptions& options, std::ostream& progress) {
     result.log += "== " + unit->relative + ": " + unit->why + "\n" +
                   student_diagnostics(unit->diagnostics, student_dir, kit);
   }
+  if (any_failed && !out_of_time) return finish(false, "did not compile");
   if (any_failed) {
     std::ostringstream headline;
-    headline << (out_of_time ? "did not compile within its time limit (" : "did not compile (")
-             << options.unit_timeout_seconds << " s a file, " << options.timeout_seconds << " s in all)";
-    return finish(false, out_of_time ? headline.str() : "did not compile");
+    headline << "did not compile within its time limit (" << options.unit_timeout_seconds << " s a file, "
+             << options.timeout_seconds << " s in all)";
+    return finish(false, headline.str());
   }
 
   // ---- what the student's objects use of the framework --------------------------------------------
   if (!to_compile.empty()) {
     std::vector<std::string> argv = {nm.front(), "-A"};
     for (const Unit* unit : to_compile) argv.push_back(unit->object.string());
-    ChildLimits limits = step_limits(std::min(options.unit_timeout_seconds, seconds_left()));
+    ChildLimits limits = step_limits(step_seconds());
     limits.kept_output_bytes = std::size_t{16} << 20;
     const ChildOutcome listed = run_child(argv, &list_view, limits);
     if (listed.status != ChildOutcome::Status::Exited || listed.exit_code != 0)
-      return finish(false,
-                    "could not list the symbols of the compiled files (nm " + step_failure(listed) + ")");
+      return finish(false, "could not list the symbols of the compiled files (nm " + listed.describe() + ")");
     const std::vector<std::string> uses = forbidden_uses(listed.stdout_text, forbidden, object_dir);
     if (!uses.empty()) {
       for (const std::string& use : uses) result.log += "  " + use + "\n";
@@ -293,12 +286,11 @@ BuildResult build_runner(const BuildOptions& options, std::ostream& progress) {
   const fs::path linked = object_dir / "gfxlab-check";
   std::vector<std::string> argv = substitute(link_args, "@STUDENT_OBJECTS@", objects);
   argv = substitute(argv, "@OUTPUT@", {linked.string()});
-  const ChildOutcome link =
-      run_child(argv, &link_view, step_limits(std::min(options.unit_timeout_seconds, seconds_left())));
+  const ChildOutcome link = run_child(argv, &link_view, step_limits(step_seconds()));
   if (link.status != ChildOutcome::Status::Exited || link.exit_code != 0) {
     result.log =
         replace_all(replace_all(link.stderr_text, object_dir.string() + "/", ""), kit.string(), "<kit>");
-    return finish(false, "did not link (" + step_failure(link) + ")");
+    return finish(false, "did not link (" + link.describe() + ")");
   }
   // The runner the grader starts is a fresh file of the grader's, not the build user's.
   result.runner = fs::absolute(options.out_dir) / "gfxlab-check";

@@ -149,8 +149,8 @@ void wait_until_idle(uid_t uid, std::chrono::milliseconds limit) {
 }
 
 /// In the forked child: limits, user, pipes, then exec. Only async-signal-safe calls after fork.
-/// A sandboxed child is bubblewrap, run with an empty environment (`sandboxed`); a plain one keeps
-/// this process's. `args_fd` (>= 0 for a sandboxed child) becomes file descriptor kArgsFd.
+/// A sandboxed child (`args_fd` >= 0, which becomes file descriptor kArgsFd) is bubblewrap, run with an
+/// empty environment; a plain one keeps this process's.
 [[noreturn]] void exec_child(char* const* argv, const ChildLimits& limits, rlim_t max_processes, uid_t run_as,
                              const char* working_directory, const int out_fd, const int err_fd,
                              const int result_fd, const int args_fd) {
