@@ -5,7 +5,7 @@ add_custom_target(gfxlab_benchmarks)
 foreach(src ${BENCH_SOURCES})
   get_filename_component(name "${src}" NAME_WE)
   add_executable(${name} "${src}")
-  target_link_libraries(${name} PRIVATE gfxlab_check_runs gfxlab_student benchmark::benchmark
+  target_link_libraries(${name} PRIVATE gfxlab_registry_tools gfxlab_student benchmark::benchmark
                                         tinyobjloader::tinyobjloader)
   gfxlab_warnings(${name})
   add_dependencies(gfxlab_benchmarks ${name})

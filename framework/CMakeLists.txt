@@ -9,11 +9,15 @@
 #   module API   gfxlab_module_api       module_api/          core scene geometry gl (the Module interface,
 #                                                             render, sweep, check kinds, the module list)
 #   modules      gfxlab_modules          contracts/ modules/  the above (one folder per module: wiring,
-#                                                             pipeline, truth, GL host code, scene sections;
-#                                                             the shared software pipeline; the registry)
-#                gfxlab_check_runs       each module's checks.cpp, the registry and the check kinds compiled
-#                                        with GFXLAB_CHECK_RUNNER (produce() only; module_api/check.h)
+#                                                             pipeline, GL host code, scene sections; the
+#                                                             shared software pipeline)
+#                gfxlab_truth            modules/*/truth.cpp and ground_truth.cpp, 04's precision table,
+#                                        geometry's clipper and double ray test: the references, which the
+#                                        check runner never links (module_api/ground_truth.h)
+#                gfxlab_check_runs       each module's checks.cpp and the check kinds compiled with
+#                                        GFXLAB_CHECK_RUNNER (produce() only; module_api/check.h)
 #                gfxlab_check_judges     the same without it (judge() only, no student function referenced)
+#                gfxlab_registry_*       the registry: the runner's, the tools' (with the truths), the judges' 
 #   grade        gfxlab_check_runner     grade/ check_runner, artifact_io (the child's side of a check)
 #                gfxlab_sandbox          grade/sandbox, runner_build (a child process in bubblewrap, with
 #                                        limits; a submission's runner built in it)
@@ -24,8 +28,8 @@
 # gfxlab_student is the student code chosen by GFXLAB_IMPL (assignments/, solutions/ or a submission), an
 # object library linked into each executable that runs student code.
 # Executables (top-level CMakeLists.txt): gfxlab (the student's tools: cli + student code),
-# gfxlab-check (the check runner: check_runs + student code, started by the grader in the sandbox) and
-# gfxlab-grade (the grader: grade + check_judges, no student code).
+# gfxlab-check (the check runner: check_runs + student code, no reference, started by the grader in the
+# sandbox) and gfxlab-grade (the grader: grade + check_judges + the references, no student code).
 set(GFXLAB_FRAMEWORK_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 # gfxlab_layer(<name> DIRS <dir>... USES <dir>...): stops the configure when a file under one of
@@ -70,6 +74,16 @@ foreach(file ${module_files})
   endif()
 endforeach()
 
+# The sources of the references (gfxlab_truth below), which no other library compiles.
+set(GFXLAB_TRUTH_REGEX "/(modules/[^/]*/(truth|ground_truth)|modules/04_zbuffer/precision|geometry/(polygon_clip_reference|ray))\\.cpp$")
+
+# gfxlab_glob_matching(<out> <regex> <dir>...): the .cpp files under the dirs whose path matches regex.
+function(gfxlab_glob_matching out regex)
+  gfxlab_glob(files ${ARGN})
+  list(FILTER files INCLUDE REGEX "${regex}")
+  set(${out} ${files} PARENT_SCOPE)
+endfunction()
+
 function(gfxlab_glob out)
   set(files)
   foreach(dir ${ARGN})
@@ -96,6 +110,7 @@ target_link_libraries(gfxlab_scene PUBLIC gfxlab_core nlohmann_json::nlohmann_js
 gfxlab_warnings(gfxlab_scene)
 
 gfxlab_glob(GEOMETRY_SOURCES geometry)
+list(FILTER GEOMETRY_SOURCES EXCLUDE REGEX "${GFXLAB_TRUTH_REGEX}")
 add_library(gfxlab_geometry STATIC ${GEOMETRY_SOURCES})
 target_link_libraries(gfxlab_geometry PUBLIC gfxlab_scene)
 gfxlab_warnings(gfxlab_geometry)
@@ -151,22 +166,44 @@ gfxlab_add_student(gfxlab_student "${GFXLAB_IMPL}" "${GFXLAB_IMPL_DIR}" ${STUDEN
 
 gfxlab_glob(MODULE_SOURCES modules)
 list(FILTER MODULE_SOURCES EXCLUDE REGEX "/modules/(.*/checks|registry)\\.cpp$")
+list(FILTER MODULE_SOURCES EXCLUDE REGEX "${GFXLAB_TRUTH_REGEX}")
 add_library(gfxlab_modules STATIC ${MODULE_SOURCES})
+# The references (module_api/ground_truth.h): each module's truth.cpp and ground_truth.cpp, module
+# 04's precision table, and geometry's clipper and double ray-triangle test. The student's tools and the
+# grader link them; the check runner never does (issue 29: no submission finds a reference of its tasks
+# in its own process).
+gfxlab_glob_matching(TRUTH_SOURCES "${GFXLAB_TRUTH_REGEX}" modules geometry)
+add_library(gfxlab_truth STATIC ${TRUTH_SOURCES})
+target_link_libraries(gfxlab_truth PUBLIC gfxlab_modules PRIVATE nlohmann_json::nlohmann_json)
+gfxlab_warnings(gfxlab_truth)
 target_link_libraries(gfxlab_modules PUBLIC gfxlab_module_api PRIVATE nlohmann_json::nlohmann_json)
 gfxlab_warnings(gfxlab_modules)
 
 # Every check is written once and compiled twice (module_api/check.h): GFXLAB_RUNS(...) survives only
-# in the runner's compilation, GFXLAB_EXPECTS(...) only in the grader's. The registry is compiled the
-# same way: the grader's has no Module factories.
+# in the runner's compilation, GFXLAB_EXPECTS(...) only in the grader's. The judges' side links the
+# references; the runner's side does not.
 file(GLOB CHECK_SOURCES CONFIGURE_DEPENDS "modules/*/checks.cpp")
-list(APPEND CHECK_SOURCES modules/registry.cpp module_api/check_kinds.cpp)
+list(APPEND CHECK_SOURCES module_api/check_kinds.cpp)
 add_library(gfxlab_check_runs STATIC ${CHECK_SOURCES})
 target_compile_definitions(gfxlab_check_runs PUBLIC GFXLAB_CHECK_RUNNER)
 target_link_libraries(gfxlab_check_runs PUBLIC gfxlab_modules PRIVATE nlohmann_json::nlohmann_json)
 gfxlab_warnings(gfxlab_check_runs)
 add_library(gfxlab_check_judges STATIC ${CHECK_SOURCES})
-target_link_libraries(gfxlab_check_judges PUBLIC gfxlab_modules PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(gfxlab_check_judges PUBLIC gfxlab_truth PRIVATE nlohmann_json::nlohmann_json)
 gfxlab_warnings(gfxlab_check_judges)
+
+# The registry is compiled three times: the check runner's (the Module factories, no truth), the
+# student tools' (factories and truth factories, GFXLAB_WITH_TRUTH) and the grader's (neither).
+add_library(gfxlab_registry_runner STATIC modules/registry.cpp)
+target_link_libraries(gfxlab_registry_runner PUBLIC gfxlab_check_runs)
+add_library(gfxlab_registry_tools STATIC modules/registry.cpp)
+target_compile_definitions(gfxlab_registry_tools PRIVATE GFXLAB_WITH_TRUTH)
+target_link_libraries(gfxlab_registry_tools PUBLIC gfxlab_check_runs gfxlab_truth)
+add_library(gfxlab_registry_judges STATIC modules/registry.cpp)
+target_link_libraries(gfxlab_registry_judges PUBLIC gfxlab_check_judges)
+foreach(registry gfxlab_registry_runner gfxlab_registry_tools gfxlab_registry_judges)
+  gfxlab_warnings(${registry})
+endforeach()
 
 add_library(gfxlab_artifacts STATIC grade/artifact_io.cpp)
 target_link_libraries(gfxlab_artifacts PUBLIC gfxlab_module_api PRIVATE nlohmann_json::nlohmann_json)
@@ -177,7 +214,7 @@ target_link_libraries(gfxlab_check_runner PUBLIC gfxlab_artifacts)
 gfxlab_warnings(gfxlab_check_runner)
 # The runner's main(), compiled once for gfxlab-check and the grader tests' fixture runners.
 add_library(gfxlab_check_main OBJECT cli/check_main.cpp)
-target_link_libraries(gfxlab_check_main PUBLIC gfxlab_check_runner gfxlab_check_runs)
+target_link_libraries(gfxlab_check_main PUBLIC gfxlab_check_runner gfxlab_registry_runner)
 gfxlab_warnings(gfxlab_check_main)
 
 add_library(gfxlab_sandbox STATIC grade/sandbox.cpp grade/runner_build.cpp)
@@ -196,12 +233,12 @@ target_link_libraries(gfxlab_viewer PUBLIC gfxlab_module_api PRIVATE glfw PkgCon
 gfxlab_warnings(gfxlab_viewer)
 
 add_library(gfxlab_cli STATIC cli/commands.cpp cli/handout.cpp)
-target_link_libraries(gfxlab_cli PUBLIC gfxlab_check_runner gfxlab_check_runs gfxlab_viewer CLI11::CLI11
+target_link_libraries(gfxlab_cli PUBLIC gfxlab_check_runner gfxlab_registry_tools gfxlab_viewer CLI11::CLI11
                       PRIVATE nlohmann_json::nlohmann_json)
 gfxlab_warnings(gfxlab_cli)
 
 # What student code may call, held at build time (cmake/StudentSymbols.cmake): a call into the modules'
-# own code (their references, wiring, checks), the module API or the framework's clipper stops the build
+# own code (their wiring, checks, references), the module API or the framework's clipper stops the build
 # naming the file and the call. What the contracts give (modules/NN_x/given.cpp, the software pipeline)
 # and the lower layers stay callable. gfxlab_student_symbols(<student object library>) makes the target
 # <library>_symbols, which the executables that link that student code depend on.
@@ -209,19 +246,17 @@ find_program(GFXLAB_CXXFILT NAMES c++filt llvm-cxxfilt)
 function(gfxlab_student_symbols student)
   set(module_objects
       "$<FILTER:$<TARGET_OBJECTS:gfxlab_modules>,EXCLUDE,/(software_pipeline/[^/]*|[^/]*/given)\\.cpp\\.o$>")
-  # The framework's own clipper and ray-triangle test (module 09's task): geometry student code may not call.
-  set(clipper "$<FILTER:$<TARGET_OBJECTS:gfxlab_geometry>,INCLUDE,/(polygon_clip|ray)\\.cpp\\.o$>")
   set(lists "${CMAKE_BINARY_DIR}/student_symbols/${student}.cmake")
   file(GENERATE OUTPUT "${lists}"
        CONTENT "set(STUDENT_OBJECTS \"$<TARGET_OBJECTS:${student}>\")
-set(FRAMEWORK_OBJECTS \"${module_objects};$<TARGET_OBJECTS:gfxlab_module_api>;$<TARGET_OBJECTS:gfxlab_check_runs>;${clipper}\")
+set(FRAMEWORK_OBJECTS \"${module_objects};$<TARGET_OBJECTS:gfxlab_module_api>;$<TARGET_OBJECTS:gfxlab_check_runs>;$<TARGET_OBJECTS:gfxlab_truth>\")
 ")
   set(stamp "${CMAKE_BINARY_DIR}/student_symbols/${student}.ok")
   add_custom_command(
     OUTPUT "${stamp}"
     COMMAND "${CMAKE_COMMAND}" "-DNM=${CMAKE_NM}" "-DCXXFILT=${GFXLAB_CXXFILT}" "-DLISTS=${lists}" "-DSTAMP=${stamp}"
             -P "${CMAKE_SOURCE_DIR}/cmake/StudentSymbols.cmake"
-    DEPENDS ${student} $<TARGET_OBJECTS:${student}> gfxlab_modules gfxlab_module_api gfxlab_check_runs gfxlab_geometry
+    DEPENDS ${student} $<TARGET_OBJECTS:${student}> gfxlab_modules gfxlab_module_api gfxlab_check_runs gfxlab_truth
             "${lists}"
             "${CMAKE_SOURCE_DIR}/cmake/StudentSymbols.cmake"
     COMMENT "Checking what ${student}'s code calls"
@@ -237,7 +272,7 @@ gfxlab_student_symbols(gfxlab_student)
 if(GFXLAB_SANITIZE)
   set(GFXLAB_FRAMEWORK_PCH <algorithm> <functional> <map> <memory> <optional> <string> <vector> <glm/glm.hpp>
                            <nlohmann/json.hpp>)
-  foreach(lib gfxlab_scene gfxlab_geometry gfxlab_gl gfxlab_module_api gfxlab_modules gfxlab_check_runs
+  foreach(lib gfxlab_scene gfxlab_geometry gfxlab_gl gfxlab_module_api gfxlab_modules gfxlab_truth gfxlab_check_runs
               gfxlab_check_judges gfxlab_grade gfxlab_viewer gfxlab_cli)
     target_precompile_headers(${lib} PRIVATE ${GFXLAB_FRAMEWORK_PCH})
   endforeach()

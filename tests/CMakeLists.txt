@@ -116,8 +116,7 @@ if(SOLUTION_SOURCES AND FIXTURES)
     target_compile_options(fixture_${fixture}_student PRIVATE -Wno-unused-parameter -Wno-unreachable-code)
     target_link_libraries(fixture_${fixture}_student PUBLIC gfxlab_check_runs)
     add_executable(gfxlab_fixture_${fixture} ${kept_objects})
-    target_link_libraries(gfxlab_fixture_${fixture} PRIVATE gfxlab_check_main gfxlab_check_runs
-                                                           fixture_${fixture}_student)
+    target_link_libraries(gfxlab_fixture_${fixture} PRIVATE gfxlab_check_main fixture_${fixture}_student)
     add_dependencies(gfxlab_fixture_${fixture} ${solution_objects})
     list(APPEND FIXTURE_BINARIES gfxlab_fixture_${fixture})
   endforeach()
@@ -152,3 +151,10 @@ gfxlab_symbol_probe(ACallIntoTheFrameworksOwnCodeStopsTheBuildNamingIt fixtures/
   "calls_the_framework.cpp: calls gfxlab::clip_to_plane.*calls_the_framework.cpp: calls gfxlab::shading::reference_diffuse|calls_the_framework.cpp: calls gfxlab::shading::reference_diffuse.*calls_the_framework.cpp: calls gfxlab::clip_to_plane")
 gfxlab_symbol_probe(AWeakReferenceOrWeakDefinitionOfAReferenceStopsTheBuildToo fixtures/symbols/weak_calls.cpp
   "weak_calls.cpp: calls gfxlab::shading::reference_diffuse.*weak_calls.cpp: calls gfxlab::shading::reference_phong_specular|weak_calls.cpp: calls gfxlab::shading::reference_phong_specular.*weak_calls.cpp: calls gfxlab::shading::reference_diffuse")
+
+# The check runner holds no reference (issue 29): nothing its link line names defines a function of the
+# references' library, or one named like a reference (tests/grade/runner_holds_no_reference.cmake).
+add_test(NAME Runner.HoldsNoReference
+         COMMAND "${CMAKE_COMMAND}" "-DNM=${CMAKE_NM}" "-DLINK_TXT=${CMAKE_BINARY_DIR}/CMakeFiles/gfxlab-check.dir/link.txt"
+                 "-DTRUTH=$<TARGET_FILE:gfxlab_truth>" -P "${CMAKE_CURRENT_SOURCE_DIR}/grade/runner_holds_no_reference.cmake"
+         WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")

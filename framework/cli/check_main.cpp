@@ -1,8 +1,11 @@
 // gfxlab-check: the check runner. The only binary that holds student code and is run for grading,
-// always by the grader (gfxlab-grade), in its sandbox; it holds no judge and no expected value
-// (module_api/check.h). It runs one check and sends the artifact to the grader on file descriptor 3.
+// always by the grader (gfxlab-grade), in its sandbox; it holds no judge, no expected value
+// (module_api/check.h) and no reference (module_api/ground_truth.h). It runs one check and sends
+// the artifact to the grader on file descriptor 3.
 //
-//   gfxlab-check CHECK-NAME [INPUT=VALUE]...   run one check (inputs: numbers the grader passes)
+//   gfxlab-check CHECK-NAME [--given=FILE] [INPUT=VALUE]...
+//                                              run one check (inputs: numbers the grader passes; the
+//                                              file: what the grader made for it, Check::given)
 //   gfxlab-check --probe                       exit 0: the grader's test that the sandbox can run it
 #include <fcntl.h>
 
@@ -10,6 +13,8 @@
 #include <iostream>
 #include <string>
 
+#include "core/paths.h"
+#include "grade/artifact_io.h"
 #include "grade/check_runner.h"
 #include "modules/registry.h"
 
@@ -20,8 +25,21 @@ int main(int argc, char** argv) {
     return 2;
   }
   gfxlab::CheckInputs inputs;
+  gfxlab::Artifact given;
+  const std::string given_option = "--given=";
   for (int i = 2; i < argc; ++i) {
     const std::string assignment = argv[i];
+    if (assignment.rfind(given_option, 0) == 0) {
+      try {
+        const gfxlab::ChildResult made =
+            gfxlab::decode_result(gfxlab::read_text_file(assignment.substr(given_option.size())), argv[1]);
+        given = made.artifact;
+      } catch (const std::exception& e) {
+        std::cerr << "gfxlab-check: the grader's input file: " << e.what() << "\n";
+        return 2;
+      }
+      continue;
+    }
     const std::size_t eq = assignment.find('=');
     char* end = nullptr;
     const double value = eq == std::string::npos ? 0 : std::strtod(assignment.c_str() + eq + 1, &end);
@@ -31,5 +49,5 @@ int main(int argc, char** argv) {
     }
     inputs[assignment.substr(0, eq)] = value;
   }
-  return gfxlab::produce_check(gfxlab::module_registry(), argv[1], inputs, 3);
+  return gfxlab::produce_check(gfxlab::module_registry(), argv[1], inputs, given, 3);
 }

@@ -49,6 +49,7 @@ struct SceneOptions {
 /// A module, a scene (with --view, --eye and --target applied) and parameters, resolved from SceneOptions.
 struct Job {
   std::unique_ptr<Module> module;
+  std::unique_ptr<GroundTruth> truth;  ///< null for a module without one
   Scene scene;
   int width = 0, height = 0;
   std::unique_ptr<ParameterValues> params;
@@ -98,6 +99,7 @@ Job make_job(const SceneOptions& o) {
   Job job;
   // Usage is checked before any file is read, so a usage error is reported as one (exit 2).
   job.module = find_module(o.module);
+  job.truth = find_entry(module_registry(), o.module).truth();
   const ModuleInfo& info = job.module->info();
   job.params = std::make_unique<ParameterValues>(info.parameters);
   for (const std::string& s : o.sets) job.params->set_assignment(s);
@@ -238,7 +240,8 @@ int run_compare(const CompareOptions& o, std::ostream& out, std::ostream& err) {
   const ImageDiff diff = compare_images(cpu.image, glr.image, o.tolerance);
   StageLog quiet;
   const RenderRequest request{job.scene, job.width, job.height, *job.params, quiet};
-  const std::vector<Metric> metrics = job.module->metrics(request, cpu.image, glr.image);
+  const std::vector<Metric> metrics =
+      cpu_gl_metrics(*job.module, job.truth.get(), request, cpu.image, glr.image);
 
   const fs::path dir = o.out_dir;
   write_png(dir / "cpu.png", cpu.image);
@@ -413,7 +416,8 @@ int run_sweep_command(const SweepCliOptions& o, std::ostream& out, std::ostream&
     if (!item.empty()) options.series_values.push_back(item);
   std::unique_ptr<GlSession> gl;
   if (options.gl) gl = std::make_unique<GlSession>();
-  const SweepResult r = run_sweep(*job.module, job.scene, job.width, job.height, options, gl.get());
+  const SweepResult r =
+      run_sweep(*job.module, job.truth.get(), job.scene, job.width, job.height, options, gl.get());
 
   const fs::path dir = o.out_dir;
   fs::create_directories(dir);

@@ -59,4 +59,10 @@ fs::path current_executable() {
   return fs::read_symlink("/proc/self/exe");
 }
 
+void write_text_file(const fs::path& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!out) throw InputError(path.string() + ": cannot write file");
+}
+
 }  // namespace gfxlab

@@ -27,4 +27,8 @@ std::filesystem::path current_executable();
 /// Reads a whole text file; throws InputError naming the file when it cannot be read.
 std::string read_text_file(const std::filesystem::path& path);
 
+/// Writes `bytes` as the whole of file `path` (replacing it); throws InputError naming the file when
+/// it cannot be written.
+void write_text_file(const std::filesystem::path& path, const std::string& bytes);
+
 }  // namespace gfxlab

@@ -20,7 +20,8 @@ namespace fs = std::filesystem;
 /// A GL session created only when a check's produce() asks for one, and the grader's inputs.
 class RunnerContext final : public ProduceContext {
  public:
-  RunnerContext(CheckInputs inputs, ModuleFactory make) : inputs_(std::move(inputs)), make_(make) {}
+  RunnerContext(CheckInputs inputs, Artifact given, ModuleFactory make)
+      : inputs_(std::move(inputs)), given_(std::move(given)), make_(make) {}
   GlSession& gl() override {
     if (!session_) session_ = std::make_unique<GlSession>();
     return *session_;
@@ -34,9 +35,11 @@ class RunnerContext final : public ProduceContext {
     if (it == inputs_.end()) throw InputError("the grader passed no input '" + name + "'");
     return it->second;
   }
+  const Artifact& given() const override { return given_; }
 
  private:
   CheckInputs inputs_;
+  Artifact given_;
   ModuleFactory make_;
   std::unique_ptr<GlSession> session_;
   std::unique_ptr<Module> module_;
@@ -59,14 +62,14 @@ bool selected(const std::vector<std::string>& modules, const std::string& number
 }  // namespace
 
 int produce_check(const ModuleList& modules, const std::string& name, const CheckInputs& inputs,
-                  int result_fd) {
+                  const Artifact& given, int result_fd) {
   std::string error;
   try {
     for (const ModuleEntry& module : modules) {
       if (name.rfind(module.number + ".", 0) != 0) continue;  // "01.2 ...": only module 01's list is built
       for (const Check& check : module.checks()) {
         if (check.name != name) continue;
-        RunnerContext context(inputs, module.make);
+        RunnerContext context(inputs, given, module.make);
         write_all(result_fd, encode_artifact(name, check.produce(context)));
         return 0;
       }
@@ -96,7 +99,7 @@ std::vector<fs::path> update_goldens(const ModuleList& all, const std::vector<st
   std::vector<fs::path> written;
   for (const ModuleEntry& module : all) {
     if (!selected(modules, module.number)) continue;
-    RunnerContext context({}, module.make);
+    RunnerContext context({}, {}, module.make);
     for (const Check& check : module.checks()) {
       if (check.goldens.size() != 1) continue;
       if (backend != "both" && check.backend != backend) continue;

@@ -11,11 +11,12 @@
 
 namespace gfxlab {
 
-/// Runs the check named `name` of `modules` with `inputs` and writes its artifact, or the message of the
-/// exception the code under test threw, to file descriptor `result_fd` (the grader's pipe). Returns the
-/// process exit status: 0 after an artifact, 3 after an error message.
+/// Runs the check named `name` of `modules` with `inputs` and `given` (what the grader made for it,
+/// Check::given) and writes its artifact, or the message of the exception the code under test threw,
+/// to file descriptor `result_fd` (the grader's pipe). Returns the process exit status: 0 after an
+/// artifact, 3 after an error message.
 int produce_check(const ModuleList& modules, const std::string& name, const CheckInputs& inputs,
-                  int result_fd);
+                  const Artifact& given, int result_fd);
 
 /// The reason a binary built with `implementation` may not write goldens, or "" for the reference
 /// solutions ("solutions").

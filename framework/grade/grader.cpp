@@ -129,10 +129,16 @@ SandboxView base_view(const GradeOptions& options) {
   return view;
 }
 
+/// Where a sandboxed child sees the file of what the grader made for its check (Check::given).
+const char* const kGivenInSandbox = "/gfxlab/given";
+
 /// The child's command line: the runner (where the sandbox shows it, when `sandboxed`), the check's
-/// name and its inputs.
-std::vector<std::string> runner_command(const GradeOptions& options, const Check& check, bool sandboxed) {
+/// name, the file of what the grader made for it (`given`, or none when empty) and its inputs.
+std::vector<std::string> runner_command(const GradeOptions& options, const Check& check, bool sandboxed,
+                                        const fs::path& given) {
   std::vector<std::string> argv = {sandboxed ? kRunnerInSandbox : options.runner.string(), check.name};
+  if (!given.empty())
+    argv.push_back("--given=" + (sandboxed ? std::string(kGivenInSandbox) : given.string()));
   for (const auto& [name, value] : check.inputs) {
     std::ostringstream s;
     s.precision(17);
@@ -161,9 +167,25 @@ CheckResult run_isolated(const Check& check, const GradeOptions& options, const 
       fs::temp_directory_path() / ("gfxlab-check-" + std::to_string(getpid()) + "-" + std::to_string(slot));
   std::error_code ec;
   if (!base) fs::create_directories(scratch, ec);
-  const ChildOutcome outcome = run_child(runner_command(options, check, base != nullptr),
+  // What the grader makes for the check with the references, in a file the child reads.
+  fs::path given;
+  if (check.given) {
+    try {
+      given = fs::temp_directory_path() /
+              ("gfxlab-given-" + std::to_string(getpid()) + "-" + std::to_string(slot) + ".bin");
+      write_text_file(given, encode_artifact(check.name, check.given()));
+      if (base) view.placed[kGivenInSandbox] = given;
+    } catch (const std::exception& e) {
+      if (!base) fs::remove_all(scratch, ec);
+      result.outcome = "no input";
+      result.verdict = failed(std::string("the grader could not make this check's input: ") + e.what());
+      return result;
+    }
+  }
+  const ChildOutcome outcome = run_child(runner_command(options, check, base != nullptr, given),
                                          base ? &view : nullptr, limits, slot, base ? "" : scratch.string());
   if (!base) fs::remove_all(scratch, ec);
+  if (!given.empty()) fs::remove(given, ec);
   result.seconds = outcome.seconds;
 
   const bool exited = outcome.status == ChildOutcome::Status::Exited;

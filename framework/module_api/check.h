@@ -88,6 +88,8 @@ class ProduceContext {
   virtual Module& module() = 0;
   /// The input `name` the grader passed (Check::inputs); throws InputError when it is missing.
   virtual double input(const std::string& name) const = 0;
+  /// What the grader made for this check with the references (Check::given); empty when none.
+  virtual const Artifact& given() const = 0;
 };
 
 /// What judge() may use: golden images, read by the grader before any child ran.
@@ -117,6 +119,11 @@ struct Check {
   /// Golden images judge() reads, by name in its module's golden folder (golden_path).
   std::vector<std::string> goldens;
   CheckInputs inputs;  ///< set by the grader's side, passed to the child (see CheckInputs)
+  /// The grader's side only (GFXLAB_EXPECTS): an input of produce() that only a reference can make
+  /// (a light's matrix and depth map for a test of the lookups that follow it), made by the grader
+  /// before the child starts and handed to it as a file (ProduceContext::given). The runner, which
+  /// holds no reference, cannot make it; null for most checks.
+  std::function<Artifact()> given;
   /// Project files the child reads (its scene), made visible in its sandbox; shaders/ always is.
   std::vector<std::string> files;
 };

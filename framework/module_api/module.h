@@ -114,24 +114,6 @@ class Module {
     (void)request;
     return {};
   }
-  /// The module's ground truth for this request, for `gfxlab sweep` (analytic coverage, the exact
-  /// attribute, the true visible surface), or nothing when the module has none.
-  virtual std::optional<Image> ground_truth(const RenderRequest& request) const {
-    (void)request;
-    return std::nullopt;
-  }
-  /// The error of one version's `image` against `truth` (from ground_truth). The default is the mean
-  /// absolute difference over all pixels and channels, in 8-bit steps.
-  virtual Metric truth_error(const RenderRequest& request, const Image& image, const Image& truth) const;
-  /// Further error measures of one version's `image` against `truth`, reported by `gfxlab sweep`
-  /// beside truth_error's (e.g. wrongly lit and wrongly shadowed pixels counted apart). `gl` is the
-  /// GL session when `image` is the GL version's (a module may measure more with it, e.g. the pose
-  /// its shaders evaluate), null for the CPU version's. Default: none.
-  virtual std::vector<Metric> truth_details(const RenderRequest& request, const Image& image,
-                                            const Image& truth, GlSession* gl) const {
-    (void)request, (void)image, (void)truth, (void)gl;
-    return {};
-  }
   /// For an animated module (a `time` parameter): how time runs in this scene, or nothing for the
   /// parameter's whole range and the viewer's default step (a 60th of a second).
   virtual std::optional<TimeSpan> time_span(const Scene& scene, const ParameterValues& parameters) const {

@@ -7,7 +7,18 @@
 #include <vector>
 
 #include "module_api/check.h"
+#include "module_api/ground_truth.h"
 #include "module_api/module.h"
+
+// GFXLAB_TRUTH(...) keeps a registry line's truth factory only in the student tools' compilation of
+// the registry (GFXLAB_WITH_TRUTH, framework/CMakeLists.txt): the check runner's and the grader's
+// registries have none, so the runner links no reference (module_api/ground_truth.h).
+#if defined(GFXLAB_WITH_TRUTH)
+#define GFXLAB_TRUTH(...) __VA_ARGS__
+#else
+#define GFXLAB_TRUTH(...) \
+  {}
+#endif
 
 namespace gfxlab {
 
@@ -15,7 +26,7 @@ namespace gfxlab {
 using ModuleFactory = std::unique_ptr<Module> (*)();
 
 /// One module: its number, folder and title (the same as its ModuleInfo's; a test holds them equal),
-/// how to make it, and the function that builds its checks in task order.
+/// how to make it, the function that builds its checks in task order, and how to make its truth.
 struct ModuleEntry {
   std::string number;  ///< "01"
   std::string folder;  ///< "01_dda_lines"
@@ -23,10 +34,15 @@ struct ModuleEntry {
   /// Null in the grader's compilation of the registry, which links no student code (module_api/check.h).
   ModuleFactory make = nullptr;
   std::vector<Check> (*make_checks)() = nullptr;
+  /// Makes its ground truth, or null: null in the check runner's and the grader's registries, and
+  /// for a module without one.
+  GroundTruthFactory make_truth = nullptr;
 
   /// Its checks in task order, each knowing its module's folder (Check::folder).
   std::vector<Check> checks() const;
 
+  /// Its ground truth, or null where this registry has none (see make_truth).
+  std::unique_ptr<GroundTruth> truth() const { return make_truth ? make_truth() : nullptr; }
   /// "dda_lines": the folder without its number.
   std::string slug() const { return folder.substr(number.size() + 1); }
 };

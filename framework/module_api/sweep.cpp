@@ -92,8 +92,8 @@ std::vector<std::string> knob_values(const Parameter& parameter) {
   return {};
 }
 
-SweepResult run_sweep(Module& module, const Scene& scene, int width, int height, const SweepOptions& options,
-                      GlSession* gl) {
+SweepResult run_sweep(Module& module, const GroundTruth* truth, const Scene& scene, int width, int height,
+                      const SweepOptions& options, GlSession* gl) {
   const ModuleInfo& info = module.info();
   const Parameter& knob = knob_of(info);
   SweepResult result;
@@ -121,7 +121,7 @@ SweepResult run_sweep(Module& module, const Scene& scene, int width, int height,
     StageLog quiet;
     const RenderRequest request{scene, width, height, base, quiet};
     Stopwatch watch;
-    result.truth = module.ground_truth(request);
+    if (truth) result.truth = truth->image(request);
     result.truth_ms = watch.elapsed_ms();
   }
 
@@ -140,9 +140,9 @@ SweepResult run_sweep(Module& module, const Scene& scene, int width, int height,
       StageLog quiet;
       const RenderRequest request{scene, width, height, params, quiet};
       if (result.truth) {
-        const Metric m = module.truth_error(request, cpu.image, *result.truth);
+        const Metric m = truth->error(request, cpu.image, *result.truth);
         point.cpu_error = m.value;
-        point.cpu_details = module.truth_details(request, cpu.image, *result.truth, nullptr);
+        point.cpu_details = truth->details(request, cpu.image, *result.truth, nullptr);
         result.error_name = m.name;
         result.error_unit = m.unit;
       }
@@ -158,8 +158,8 @@ SweepResult run_sweep(Module& module, const Scene& scene, int width, int height,
         point.gl_ms = glr.milliseconds;
         point.gl_image = glr.image;
         if (result.truth) {
-          point.gl_error = module.truth_error(request, glr.image, *result.truth).value;
-          point.gl_details = module.truth_details(request, glr.image, *result.truth, gl);
+          point.gl_error = truth->error(request, glr.image, *result.truth).value;
+          point.gl_details = truth->details(request, glr.image, *result.truth, gl);
         }
         const ImageDiff diff = compare_images(cpu.image, glr.image, 1);
         point.cpu_vs_gl_mean_abs = diff.mean_abs_rgb();

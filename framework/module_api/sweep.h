@@ -8,6 +8,7 @@
 
 #include "image/image.h"
 #include "module_api/gl_session.h"
+#include "module_api/ground_truth.h"
 #include "module_api/module.h"
 
 namespace gfxlab {
@@ -31,7 +32,7 @@ struct SweepPoint {
   double gl_ms = 0;
   std::optional<double> cpu_error;  ///< against the ground truth (when the module has one)
   std::optional<double> gl_error;
-  std::vector<Metric> cpu_details;      ///< Module::truth_details of the CPU image (when there is a truth)
+  std::vector<Metric> cpu_details;      ///< GroundTruth::details of the CPU image (when there is a truth)
   std::vector<Metric> gl_details;       ///< ... and of the GL image
   double cpu_vs_gl_mean_abs = 0;        ///< mean abs difference CPU vs GL, 8-bit steps (RGB)
   std::size_t cpu_vs_gl_differing = 0;  ///< pixels differing by more than one step
@@ -63,10 +64,11 @@ struct SweepResult {
 std::vector<std::string> knob_values(const Parameter& parameter);
 
 /// Runs the sweep of `module`'s quality knob on `scene` at width x height, once for each value of its
-/// sweep_series parameter (if it has one), series by series. `gl` is used when options.gl. Throws
-/// UsageError when the module has no quality knob or a value is not allowed.
-SweepResult run_sweep(Module& module, const Scene& scene, int width, int height, const SweepOptions& options,
-                      GlSession* gl);
+/// sweep_series parameter (if it has one), series by series, each version's error measured against
+/// `truth` (null: none). `gl` is used when options.gl. Throws UsageError when the module has no quality
+/// knob or a value is not allowed.
+SweepResult run_sweep(Module& module, const GroundTruth* truth, const Scene& scene, int width, int height,
+                      const SweepOptions& options, GlSession* gl);
 
 /// The error-against-run-time plot as an SVG document: x = run time (ms, log scale), y = error,
 /// one polyline for the CPU and one for GL in each series, each point labelled with its knob value.

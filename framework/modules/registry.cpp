@@ -5,19 +5,27 @@
 namespace gfxlab {
 
 const ModuleList& module_registry() {
-  // A new module adds its line here (and its two declarations in registry.h).
+  // A new module adds its line here (and its declarations in registry.h).
   static const ModuleList table = {
       {"01", "01_dda_lines", "DDA lines", GFXLAB_RUNS(make_dda_lines_module), dda_lines_checks},
-      {"02", "02_triangles", "Triangle rasterization", GFXLAB_RUNS(make_triangles_module), triangles_checks},
+      {"02", "02_triangles", "Triangle rasterization", GFXLAB_RUNS(make_triangles_module), triangles_checks,
+       GFXLAB_TRUTH(make_triangles_truth)},
       {"03", "03_barycentrics", "Barycentric interpolation", GFXLAB_RUNS(make_barycentrics_module),
-       barycentrics_checks},
-      {"04", "04_zbuffer", "Z-buffer", GFXLAB_RUNS(make_zbuffer_module), zbuffer_checks},
-      {"05", "05_shading", "Shading", GFXLAB_RUNS(make_shading_module), shading_checks},
-      {"06", "06_texturing", "Texturing", GFXLAB_RUNS(make_texturing_module), texturing_checks},
-      {"07", "07_shadow_maps", "Shadow maps", GFXLAB_RUNS(make_shadow_maps_module), shadow_maps_checks},
-      {"08", "08_keyframing", "Keyframing", GFXLAB_RUNS(make_keyframing_module), keyframing_checks},
-      {"09", "09_ray_tracing", "Ray tracing", GFXLAB_RUNS(make_ray_tracing_module), ray_tracing_checks},
-      {"10", "10_particles", "Particles and springs", GFXLAB_RUNS(make_particles_module), particles_checks},
+       barycentrics_checks, GFXLAB_TRUTH(make_barycentrics_truth)},
+      {"04", "04_zbuffer", "Z-buffer", GFXLAB_RUNS(make_zbuffer_module), zbuffer_checks,
+       GFXLAB_TRUTH(make_zbuffer_truth)},
+      {"05", "05_shading", "Shading", GFXLAB_RUNS(make_shading_module), shading_checks,
+       GFXLAB_TRUTH(make_shading_truth)},
+      {"06", "06_texturing", "Texturing", GFXLAB_RUNS(make_texturing_module), texturing_checks,
+       GFXLAB_TRUTH(make_texturing_truth)},
+      {"07", "07_shadow_maps", "Shadow maps", GFXLAB_RUNS(make_shadow_maps_module), shadow_maps_checks,
+       GFXLAB_TRUTH(make_shadow_maps_truth)},
+      {"08", "08_keyframing", "Keyframing", GFXLAB_RUNS(make_keyframing_module), keyframing_checks,
+       GFXLAB_TRUTH(make_keyframing_truth)},
+      {"09", "09_ray_tracing", "Ray tracing", GFXLAB_RUNS(make_ray_tracing_module), ray_tracing_checks,
+       GFXLAB_TRUTH(make_ray_tracing_truth)},
+      {"10", "10_particles", "Particles and springs", GFXLAB_RUNS(make_particles_module), particles_checks,
+       GFXLAB_TRUTH(make_particles_truth)},
   };
   return table;
 }
@@ -40,6 +48,10 @@ std::vector<std::unique_ptr<Module>> all_modules() {
   std::vector<std::unique_ptr<Module>> modules;
   for (const ModuleEntry& entry : module_registry()) modules.push_back(make(entry));
   return modules;
+}
+
+std::unique_ptr<GroundTruth> find_truth(const std::string& name) {
+  return find_entry(module_registry(), name).truth();
 }
 
 std::vector<Check> module_checks(const std::string& name) {

@@ -2,8 +2,10 @@
 // The registry: every module, one line each (modules/registry.cpp). The programs hand this list to
 // the layers above the module API (the grader, the check runner, the viewer, the CLI).
 //
-// registry.cpp is compiled twice, as the checks are (module_api/check.h): the check runner's and the
-// student tools' registry can make each Module; the grader's has no factories and links no student code.
+// registry.cpp is compiled three times (framework/CMakeLists.txt): the check runner's and the student
+// tools' registry can make each Module, the grader's has no factories and links no student code
+// (GFXLAB_RUNS, module_api/check.h); only the tools' has the truth factories (GFXLAB_TRUTH,
+// module_api/module_list.h), so the check runner links no reference.
 
 #include <memory>
 #include <string>
@@ -23,10 +25,14 @@ std::unique_ptr<Module> find_module(const std::string& name);
 /// Every module's Module object, in number order. The check runner's side only.
 std::vector<std::unique_ptr<Module>> all_modules();
 
+/// Module `name`'s ground truth, or null when it has none or this registry holds no truths (only the
+/// student tools' registry does: module_list.h GFXLAB_TRUTH).
+std::unique_ptr<GroundTruth> find_truth(const std::string& name);
 /// The checks of module `name` (number, folder or slug), in task order.
 std::vector<Check> module_checks(const std::string& name);
 
-// What each module folder defines: modules/NN_x/module.cpp its factory, modules/NN_x/checks.cpp its checks.
+// What each module folder defines: modules/NN_x/module.cpp its factory, modules/NN_x/checks.cpp its
+// checks, modules/NN_x/ground_truth.cpp its truth (modules 03 on).
 std::unique_ptr<Module> make_dda_lines_module();
 std::unique_ptr<Module> make_triangles_module();
 std::unique_ptr<Module> make_barycentrics_module();
@@ -47,5 +53,14 @@ std::vector<Check> shadow_maps_checks();
 std::vector<Check> keyframing_checks();
 std::vector<Check> ray_tracing_checks();
 std::vector<Check> particles_checks();
+std::unique_ptr<GroundTruth> make_triangles_truth();
+std::unique_ptr<GroundTruth> make_barycentrics_truth();
+std::unique_ptr<GroundTruth> make_zbuffer_truth();
+std::unique_ptr<GroundTruth> make_shading_truth();
+std::unique_ptr<GroundTruth> make_texturing_truth();
+std::unique_ptr<GroundTruth> make_shadow_maps_truth();
+std::unique_ptr<GroundTruth> make_keyframing_truth();
+std::unique_ptr<GroundTruth> make_ray_tracing_truth();
+std::unique_ptr<GroundTruth> make_particles_truth();
 
 }  // namespace gfxlab

@@ -85,8 +85,12 @@ int run_viewer(const ModuleList& modules, const ViewerOptions& options, std::ost
   const std::string number = find_entry(modules, options.module).number;
   const viewer::ViewSettings settings = settings_from(options);
   std::vector<std::unique_ptr<Module>> made;
-  for (const ModuleEntry& entry : modules) made.push_back(entry.make());
-  viewer::ViewerSession session(std::move(made));
+  std::vector<std::unique_ptr<GroundTruth>> truths;
+  for (const ModuleEntry& entry : modules) {
+    made.push_back(entry.make());
+    truths.push_back(entry.truth());
+  }
+  viewer::ViewerSession session(std::move(made), std::move(truths));
   session.select_module(session.index_of(number).value());
   for (const std::string& s : options.sets) {
     const auto eq = s.find('=');

@@ -14,7 +14,9 @@
 
 namespace gfxlab::viewer {
 
-ViewerSession::ViewerSession(std::vector<std::unique_ptr<Module>> modules) : modules_(std::move(modules)) {
+ViewerSession::ViewerSession(std::vector<std::unique_ptr<Module>> modules,
+                             std::vector<std::unique_ptr<GroundTruth>> truths)
+    : modules_(std::move(modules)), truths_(std::move(truths)) {
   if (modules_.empty()) throw std::logic_error("ViewerSession: no modules");
   select_module(0);
 }
@@ -247,7 +249,8 @@ void ViewerSession::update_comparison() {
   try {
     StageLog quiet;
     const RenderRequest request{staged_, a.width(), a.height(), *parameters_, quiet};
-    metrics_ = module().metrics(request, a, b);
+    const GroundTruth* truth = module_index_ < truths_.size() ? truths_[module_index_].get() : nullptr;
+    metrics_ = cpu_gl_metrics(module(), truth, request, a, b);
   } catch (const std::exception&) {
     metrics_.clear();  // a module's extra measures are optional; the image comparison stands
   }

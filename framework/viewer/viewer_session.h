@@ -12,6 +12,7 @@
 
 #include "image/compare.h"
 #include "module_api/gl_session.h"
+#include "module_api/ground_truth.h"
 #include "module_api/module.h"
 #include "scene/view.h"
 
@@ -37,7 +38,9 @@ class ViewerSession {
  public:
   /// A session over `modules` (all_modules()), starting on the first one with its default scene.
   /// Throws InputError when that scene cannot be loaded.
-  explicit ViewerSession(std::vector<std::unique_ptr<Module>> modules);
+  /// `truths[i]` is module i's ground truth (or null; none at all: no truth measures).
+  explicit ViewerSession(std::vector<std::unique_ptr<Module>> modules,
+                         std::vector<std::unique_ptr<GroundTruth>> truths = {});
 
   /// Number of modules to choose from.
   std::size_t module_count() const { return modules_.size(); }
@@ -141,7 +144,7 @@ class ViewerSession {
   const Image& difference() const { return difference_; }
   /// Counts the heat maps made, as RenderedVersion::generation does.
   std::uint64_t difference_generation() const { return difference_generation_; }
-  /// The module's own error measures of the CPU image against the GL image.
+  /// The module's own error measures of the CPU image against the GL image, then its truth's.
   const std::vector<Metric>& metrics() const { return metrics_; }
 
  private:
@@ -151,6 +154,7 @@ class ViewerSession {
   void update_comparison();
 
   std::vector<std::unique_ptr<Module>> modules_;
+  std::vector<std::unique_ptr<GroundTruth>> truths_;  ///< by module index, or empty
   std::size_t module_index_ = 0;
   Scene scene_;   ///< as loaded
   Scene staged_;  ///< scene_ with view_ applied: what renders

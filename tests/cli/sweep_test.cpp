@@ -136,7 +136,8 @@ TEST(SweepModules, ASecondKnobMakesOneSeriesPerValue) {
     options.gl = false;
     options.values = {knob[0], knob[1]};
     options.series_values = {series[0], series[1]};
-    const SweepResult r = run_sweep(*module, scene, 48, 48, options, nullptr);
+    const SweepResult r =
+        run_sweep(*module, find_truth(module->info().number).get(), scene, 48, 48, options, nullptr);
     EXPECT_EQ(r.series, info.sweep_series);
     ASSERT_EQ(r.points.size(), 4u);
     EXPECT_EQ(r.points[0].series, series[0]);
@@ -147,7 +148,8 @@ TEST(SweepModules, ASecondKnobMakesOneSeriesPerValue) {
     EXPECT_TRUE(contains(svg, "cpu " + info.sweep_series + "=" + series[1]));
 
     options.sets = {info.sweep_series + "=" + series[1]};
-    const SweepResult fixed = run_sweep(*module, scene, 48, 48, options, nullptr);
+    const SweepResult fixed =
+        run_sweep(*module, find_truth(module->info().number).get(), scene, 48, 48, options, nullptr);
     EXPECT_TRUE(fixed.series.empty());
     EXPECT_EQ(fixed.points.size(), 2u);
   }
@@ -167,7 +169,8 @@ TEST(SweepModules, EveryModuleWithAGroundTruthGivesFiniteErrorsForBothVersions) 
     SweepOptions options;
     options.runs = 1;
     if (!info.sweep_series.empty()) options.sets = {info.sweep_series + "=" + series_values(info).front()};
-    const SweepResult r = run_sweep(*module, scene, w, h, options, &gl);
+    const SweepResult r =
+        run_sweep(*module, find_truth(module->info().number).get(), scene, w, h, options, &gl);
     if (!r.truth) continue;
     ++swept;
     ASSERT_FALSE(r.points.empty()) << info.number;

@@ -150,13 +150,6 @@ class TrianglesModule final : public Module {
     }
   }
 
-  std::optional<Image> ground_truth(const RenderRequest& request) const override {
-    const PreparedTriangles prepared = prepare(request);
-    request.log.stage("ground truth: 256 samples per pixel (16x16 grid), double precision, box average");
-    return triangles::coverage_ground_truth(prepared, request.width, request.height,
-                                            request.scene.background);
-  }
-
   std::vector<Metric> metrics(const RenderRequest& request, const Image& cpu,
                               const Image& gl) const override {
     const Color& bg = request.scene.background;

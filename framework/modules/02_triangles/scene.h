@@ -43,9 +43,4 @@ std::vector<Triangle2D> clip_to_band(const Triangle2D& triangle, const Rect& ban
 /// Triangle t of `mesh` in fixed point, as the CPU rasterizes it (to_window, then to_fixed).
 FixedTriangle fixed_triangle(const ClipMesh& mesh, std::size_t t, const PipelineViewport& viewport);
 
-/// The framework's ground truth: 256 samples per pixel on a 16 x 16 grid, in double precision, the
-/// last triangle covering a sample giving its colour (its last corner's), box-averaged per pixel.
-Image coverage_ground_truth(const PreparedTriangles& prepared, int width, int height,
-                            const Color& background);
-
 }  // namespace gfxlab::triangles

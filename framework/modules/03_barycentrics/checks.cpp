@@ -14,6 +14,7 @@
 #include "contracts/triangles.h"
 #include "module_api/check_kinds.h"
 #include "modules/03_barycentrics/pipeline.h"
+#include "modules/03_barycentrics/truth.h"
 
 namespace gfxlab {
 

@@ -129,16 +129,6 @@ class BarycentricsModule final : public Module {
     glViewport(0, 0, width, height);
   }
 
-  std::optional<Image> ground_truth(const RenderRequest& request) const override {
-    const ClipScene scene =
-        barycentrics::clip_scene(request.scene, request.width, request.height, request.log);
-    request.log.stage(
-        "ground truth: exact coverage of each pixel centre and the perspective-correct colour from "
-        "homogeneous "
-        "barycentric coordinates, double precision, unsnapped corners");
-    return barycentrics::exact_image(scene, request.width, request.height, request.scene.background);
-  }
-
   std::vector<Metric> metrics(const RenderRequest& request, const Image& cpu,
                               const Image& gl) const override {
     const Color& bg = request.scene.background;

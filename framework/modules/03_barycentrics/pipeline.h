@@ -77,14 +77,4 @@ void window_triangles(const std::array<ClipVertex, 3>& triangle, std::size_t sou
 /// Every triangle of `scene` through window_triangles.
 std::vector<WindowTriangle> window_triangles(const ClipScene& scene, Interpolation mode, ClipFunction clip);
 
-/// A reference Sutherland–Hodgman clip with the 03.4 contract and Mesa's crossing rule, for
-/// framework code that must not depend on the student's (ground truth, tests).
-ClipPolygon reference_clip_polygon(const ClipPolygon& polygon, glm::vec4 plane);
-
-/// The exact image: for each pixel centre, the last triangle (scene order, no depth test, as both
-/// versions draw) whose exact clip-space triangle covers it between near and far, and there the
-/// perspective-correct colour, from the homogeneous barycentric coordinates in double precision;
-/// the background elsewhere. The coverage uses unsnapped corners and counts edges as inside.
-Image exact_image(const ClipScene& scene, int width, int height, Color background);
-
 }  // namespace gfxlab::barycentrics

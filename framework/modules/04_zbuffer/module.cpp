@@ -10,7 +10,6 @@
 #include "module_api/gl_session.h"
 #include "module_api/module.h"
 #include "modules/04_zbuffer/pipeline.h"
-#include "modules/04_zbuffer/truth.h"
 
 namespace gfxlab {
 
@@ -180,43 +179,6 @@ class ZbufferModule final : public Module {
     TargetLayout layout;
     layout.depth_format = depth_format_from_name(request.parameters.text("depth_format"));
     return layout;
-  }
-
-  /// The truly visible surface's colour at every pixel centre (zbuffer_truth.h), whatever `method` says.
-  std::optional<Image> ground_truth(const RenderRequest& request) const override {
-    return true_visibility(request.scene, request.width, request.height, depth_setup(request.parameters))
-        .color;
-  }
-
-  /// The share of pixels showing another surface than the true one: some RGB channel more than
-  /// kWrongPixelSteps 8-bit steps from the truth's colour. Unit: % of the image's pixels.
-  Metric truth_error(const RenderRequest& request, const Image& image, const Image& truth) const override {
-    (void)request;
-    std::size_t wrong = 0;
-    for (int y = 0; y < image.height(); ++y)
-      for (int x = 0; x < image.width(); ++x)
-        for (int k = 0; k < 3; ++k)
-          if (std::abs(int{quantize_channel(image.at(x, y)[k])} - int{quantize_channel(truth.at(x, y)[k])}) >
-              kWrongPixelSteps) {
-            ++wrong;
-            break;
-          }
-    const double total = static_cast<double>(image.width()) * image.height();
-    return {"wrong_pixels", total > 0 ? 100.0 * static_cast<double>(wrong) / total : 0.0, "% of pixels"};
-  }
-
-  /// Against the truth: wrong pixels of each version; CPU against GL: differing pixels at ties
-  /// (allowed) and elsewhere (should be none), and the number of tie pixels.
-  std::vector<Metric> metrics(const RenderRequest& request, const Image& cpu,
-                              const Image& gl) const override {
-    const TrueVisibility truth =
-        true_visibility(request.scene, request.width, request.height, depth_setup(request.parameters));
-    const Agreement agreement = cpu_gl_agreement(truth, cpu, gl);
-    return {{"cpu_wrong_pixels", static_cast<double>(wrong_pixels(truth, cpu)), "pixels"},
-            {"gl_wrong_pixels", static_cast<double>(wrong_pixels(truth, gl)), "pixels"},
-            {"tie_pixels", static_cast<double>(agreement.ties), "pixels"},
-            {"cpu_gl_differing_at_ties", static_cast<double>(agreement.differing_at_ties), "pixels"},
-            {"cpu_gl_differing_elsewhere", static_cast<double>(agreement.differing_elsewhere), "pixels"}};
   }
 
  private:

@@ -70,10 +70,6 @@ DepthSetup depth_setup(const ParameterValues& parameters) {
   return setup;
 }
 
-ClipPolygon reference_clip_polygon(const ClipPolygon& polygon, glm::vec4 plane) {
-  return clip_to_plane(polygon, plane, CrossingRule::FromFirstCorner);
-}
-
 PreparedScene prepare_scene(const Scene& scene, int width, int height, const DepthSetup& setup,
                             ClipFunction clip, StageLog& log,
                             const std::function<void(const WindowTriangle&)>& sink) {

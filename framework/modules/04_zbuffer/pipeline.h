@@ -52,10 +52,6 @@ DepthSetup depth_setup(const ParameterValues& parameters);
 /// A clipping function of the 03.4 contract (clip_polygon).
 using ClipFunction = ClipPolygon (*)(const ClipPolygon&, glm::vec4);
 
-/// A reference Sutherland–Hodgman clip with the 03.4 contract, for framework code that must not
-/// depend on the student's (ground truth, tests).
-ClipPolygon reference_clip_polygon(const ClipPolygon& polygon, glm::vec4 plane);
-
 /// The scene's geometry for one request.
 struct PreparedScene {
   PipelineViewport viewport;

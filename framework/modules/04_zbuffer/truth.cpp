@@ -9,9 +9,14 @@
 #include <glm/matrix.hpp>
 
 #include "geometry/fixed_point.h"
+#include "geometry/polygon_clip.h"
 #include "scene/objects.h"
 
 namespace gfxlab::zbuffer {
+
+ClipPolygon reference_clip_polygon(const ClipPolygon& polygon, glm::vec4 plane) {
+  return clip_to_plane(polygon, plane, CrossingRule::FromFirstCorner);
+}
 
 namespace {
 

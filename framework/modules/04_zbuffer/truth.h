@@ -33,6 +33,10 @@
 
 namespace gfxlab::zbuffer {
 
+/// A reference Sutherland–Hodgman clip with the 03.4 contract, for framework code that must not
+/// depend on the student's (ground truth, tests).
+ClipPolygon reference_clip_polygon(const ClipPolygon& polygon, glm::vec4 plane);
+
 /// The truly visible surface of a scene at one image size and depth setup.
 struct TrueVisibility {
   int width = 0, height = 0;

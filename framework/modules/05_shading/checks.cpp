@@ -50,8 +50,9 @@ struct TermCase {
   glm::vec3 n{0}, l{0}, v{0}, radiance{0};
 };
 
+/// `v` at unit length: a case's input, the same on the runner's side and the grader's.
 glm::vec3 unit(glm::vec3 v) {
-  return glm::vec3(reference_normalize(glm::dvec3(v)));
+  return glm::normalize(v);
 }
 
 std::vector<TermCase> term_cases() {

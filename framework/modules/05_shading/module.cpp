@@ -11,7 +11,6 @@
 #include "module_api/implementation.h"
 #include "module_api/module.h"
 #include "modules/05_shading/pipeline.h"
-#include "modules/05_shading/truth.h"
 
 namespace gfxlab {
 
@@ -26,13 +25,6 @@ void set_object_uniforms(const ShaderProgram& program, const PreparedObject& par
   glUniform1f(program.uniform("u_shininess"), part.shininess);
   glUniform1i(program.uniform("u_has_ambient"), part.has_ambient ? 1 : 0);
 }
-
-/// Mean absolute 8-bit difference over the pixels where either image is not the background.
-struct CoveredDifference {
-  double mean = 0;
-  int max = 0;
-  std::size_t pixels = 0;
-};
 
 class ShadingModule final : public Module {
  public:
@@ -74,7 +66,7 @@ class ShadingModule final : public Module {
   void render_cpu(const RenderRequest& request, Framebuffer& framebuffer) override {
     const ShadingSetup setup = shading_setup(request.parameters);
     const PreparedScene prepared =
-        prepare_scene(request.scene, request.width, request.height, setup.tessellation, true);
+        prepare_scene(request.scene, request.width, request.height, setup.tessellation);
     request.log.stage("cpu vertex stage: " + std::to_string(prepared.mesh.triangle_count()) +
                       " triangles; normal matrix (05.5) per object");
     render_shaded_cpu(prepared, setup, framebuffer, request.log);
@@ -85,7 +77,7 @@ class ShadingModule final : public Module {
   void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) override {
     const ShadingSetup setup = shading_setup(request.parameters);
     const int width = target.spec().width, height = target.spec().height;
-    const PreparedScene prepared = prepare_scene(request.scene, width, height, setup.tessellation, false);
+    const PreparedScene prepared = prepare_scene(request.scene, width, height, setup.tessellation);
     const std::map<std::string, std::string> defines = {
         {"MAX_LIGHTS", std::to_string(kMaxLights)},
         {"SHADING_MODE", std::to_string(static_cast<int>(setup.mode))},
@@ -149,24 +141,6 @@ class ShadingModule final : public Module {
     return normals.read_color();
   }
 
-  /// Per-pixel shading of the exact sphere (shading_truth.h) for scenes with one uv_sphere.
-  std::optional<Image> ground_truth(const RenderRequest& request) const override {
-    return exact_sphere_image(request.scene, request.width, request.height,
-                              shading_setup(request.parameters).specular);
-  }
-
-  /// Mean absolute 8-bit error (RGB) over the pixels covered by the exact sphere or by the image
-  /// (a pixel not equal to the background).
-  Metric truth_error(const RenderRequest& request, const Image& image, const Image& truth) const override {
-    std::vector<bool> covered;
-    exact_sphere_image(request.scene, request.width, request.height,
-                       shading_setup(request.parameters).specular, &covered);
-    const bool sphere = covered.size() == static_cast<std::size_t>(image.width()) * image.height();
-    const CoveredDifference d =
-        covered_difference(request.scene.background, image, truth, sphere ? &covered : nullptr);
-    return {"mean_abs_error_covered", d.mean, "8-bit steps"};
-  }
-
   /// CPU against GL: the mean and largest 8-bit difference over covered pixels.
   std::vector<Metric> metrics(const RenderRequest& request, const Image& cpu,
                               const Image& gl) const override {
@@ -177,31 +151,6 @@ class ShadingModule final : public Module {
   }
 
  private:
-  static CoveredDifference covered_difference(const Color& background, const Image& a, const Image& b,
-                                              const std::vector<bool>* covered) {
-    CoveredDifference d;
-    double sum = 0;
-    const auto is_background = [&background](const Color& c) {
-      for (int k = 0; k < 3; ++k)
-        if (quantize_channel(c[k]) != quantize_channel(background[k])) return false;
-      return true;
-    };
-    for (int y = 0; y < a.height(); ++y)
-      for (int x = 0; x < a.width(); ++x) {
-        const bool in_truth = covered && (*covered)[static_cast<std::size_t>(y) * a.width() + x];
-        if (!in_truth && is_background(a.at(x, y)) && is_background(b.at(x, y))) continue;
-        ++d.pixels;
-        for (int k = 0; k < 3; ++k) {
-          const int diff =
-              std::abs(int{quantize_channel(a.at(x, y)[k])} - int{quantize_channel(b.at(x, y)[k])});
-          sum += diff;
-          d.max = std::max(d.max, diff);
-        }
-      }
-    d.mean = d.pixels > 0 ? sum / (3.0 * static_cast<double>(d.pixels)) : 0.0;
-    return d;
-  }
-
   ModuleInfo info_;
 };
 

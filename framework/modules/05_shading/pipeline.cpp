@@ -63,18 +63,7 @@ std::vector<Light> checked_lights(const Scene& scene) {
   return lights;
 }
 
-glm::vec3 reference_face_normal(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
-  return safe_normalize(glm::cross(b - a, c - a));
-}
-
 namespace {
-
-glm::mat3 reference_normal_matrix(const glm::mat4& model) {
-  const glm::mat3 upper(model);
-  const float det = glm::determinant(upper);
-  if (det == 0.0f || !std::isfinite(det)) return glm::mat3(0.0f);
-  return glm::transpose(glm::inverse(upper));
-}
 
 glm::vec3 to_vec3(const Color& c) {
   return {c.r, c.g, c.b};
@@ -82,8 +71,7 @@ glm::vec3 to_vec3(const Color& c) {
 
 }  // namespace
 
-PreparedScene prepare_scene(const Scene& scene, int width, int height, int tessellation,
-                            bool student_normals) {
+PreparedScene prepare_scene(const Scene& scene, int width, int height, int tessellation) {
   PreparedScene out;
   out.scene = tessellated(scene, tessellation);
   out.objects = cached_scene_objects(out.scene);
@@ -96,8 +84,7 @@ PreparedScene prepare_scene(const Scene& scene, int width, int height, int tesse
   for (const SceneObject& object : *out.objects) {
     PreparedObject part;
     part.object = &object;
-    part.normal_matrix =
-        student_normals ? normal_matrix(object.model) : reference_normal_matrix(object.model);  // 05.5
+    part.normal_matrix = normal_matrix(object.model);  // 05.5
     part.first_vertex = static_cast<std::uint32_t>(out.world_position.size());
     part.first_triangle = out.triangle_object.size();
     part.triangle_count = object.mesh.triangle_count();
@@ -229,8 +216,8 @@ std::vector<float> gl_vertex_data(const PreparedScene& prepared, const PreparedO
   for (std::size_t t = part.first_triangle; t < part.first_triangle + part.triangle_count; ++t) {
     const std::uint32_t* corner = &prepared.mesh.indices[3 * t];
     const glm::vec3 face =
-        reference_face_normal(prepared.object_position[corner[0]], prepared.object_position[corner[1]],
-                              prepared.object_position[corner[2]]);
+        face_normal(prepared.object_position[corner[0]], prepared.object_position[corner[1]],
+                    prepared.object_position[corner[2]]);  // 05.5
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t v = corner[k];
       const glm::vec4 clip = prepared.mesh.vertices[v].position;
@@ -268,6 +255,31 @@ void set_light_uniforms(const ShaderProgram& program, const std::vector<Light>& 
   glUniform3fv(program.uniform("u_light_direction"), count, directions.data());
   glUniform1fv(program.uniform("u_light_inner_degrees"), count, inner.data());
   glUniform1fv(program.uniform("u_light_outer_degrees"), count, outer.data());
+}
+
+CoveredDifference covered_difference(const Color& background, const Image& a, const Image& b,
+                                     const std::vector<bool>* covered) {
+  CoveredDifference d;
+  double sum = 0;
+  const auto is_background = [&background](const Color& c) {
+    for (int k = 0; k < 3; ++k)
+      if (quantize_channel(c[k]) != quantize_channel(background[k])) return false;
+    return true;
+  };
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) {
+      const bool in_truth = covered && (*covered)[static_cast<std::size_t>(y) * a.width() + x];
+      if (!in_truth && is_background(a.at(x, y)) && is_background(b.at(x, y))) continue;
+      ++d.pixels;
+      for (int k = 0; k < 3; ++k) {
+        const int diff =
+            std::abs(int{quantize_channel(a.at(x, y)[k])} - int{quantize_channel(b.at(x, y)[k])});
+        sum += diff;
+        d.max = std::max(d.max, diff);
+      }
+    }
+  d.mean = d.pixels > 0 ? sum / (3.0 * static_cast<double>(d.pixels)) : 0.0;
+  return d;
 }
 
 }  // namespace gfxlab::shading

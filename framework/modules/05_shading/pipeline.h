@@ -61,13 +61,10 @@ Scene tessellated(const Scene& scene, int tessellation);
 /// The scene's lights; throws InputError naming the scene when it has more than kMaxLights.
 std::vector<Light> checked_lights(const Scene& scene);
 
-/// The framework's own face normal (the rule of 05.5's face_normal), for the GL vertex data and tests.
-glm::vec3 reference_face_normal(glm::vec3 a, glm::vec3 b, glm::vec3 c);
-
 /// One object's range of the prepared geometry.
 struct PreparedObject {
   const SceneObject* object = nullptr;
-  glm::mat3 normal_matrix{1.0f};  ///< the student's 05.5 (CPU), or the reference (for GL data)
+  glm::mat3 normal_matrix{1.0f};  ///< the student's 05.5
   std::uint32_t first_vertex = 0;
   std::size_t first_triangle = 0, triangle_count = 0;
   glm::vec3 ka{0}, ks{0};
@@ -91,10 +88,10 @@ struct PreparedScene {
   glm::vec3 eye{0};
 };
 
-/// Runs the vertex stage above for a width x height image. `student_normals` picks the student's
-/// 05.5 normal_matrix (CPU) or the framework's reference (GL data needs only object space).
-PreparedScene prepare_scene(const Scene& scene, int width, int height, int tessellation,
-                            bool student_normals);
+/// Runs the vertex stage above for a width x height image, each object's normals through the
+/// student's 05.5 normal_matrix (the GL version's data needs only object space, and its face normals
+/// are the student's 05.5 face_normal: the check runner holds no reference, module_api/ground_truth.h).
+PreparedScene prepare_scene(const Scene& scene, int width, int height, int tessellation);
 
 /// The surface at vertex `v` of part `p` with normal `normal` (world).
 SurfacePoint surface_at(const PreparedScene& prepared, const PreparedObject& part, std::uint32_t v,
@@ -117,5 +114,18 @@ std::vector<float> gl_vertex_data(const PreparedScene& prepared, const PreparedO
 /// Sets the light uniforms of shading.h (u_light_count, u_light_type[] ... u_light_outer_degrees[])
 /// on `program`, which is in use. Module 07's shaders take the same ones.
 void set_light_uniforms(const ShaderProgram& program, const std::vector<Light>& lights);
+
+/// The 8-bit RGB difference of two images over the pixels where either is not the background (or
+/// where `covered` says, as well): its mean, its largest value and the pixels counted.
+struct CoveredDifference {
+  double mean = 0;
+  int max = 0;
+  std::size_t pixels = 0;
+};
+
+/// covered_difference of `a` against `b` on `background`; `covered` (or null) adds pixels by index
+/// y * width + x.
+CoveredDifference covered_difference(const Color& background, const Image& a, const Image& b,
+                                     const std::vector<bool>* covered);
 
 }  // namespace gfxlab::shading

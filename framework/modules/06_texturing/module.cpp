@@ -15,7 +15,6 @@
 #include "module_api/module.h"
 #include "modules/06_texturing/gl.h"
 #include "modules/06_texturing/pipeline.h"
-#include "modules/06_texturing/truth.h"
 
 namespace gfxlab {
 
@@ -282,13 +281,6 @@ class TexturingModule final : public Module {
     TargetLayout layout;
     layout.scale = texturing_setup(request.parameters).scale();
     return layout;
-  }
-
-  /// 64 samples per pixel of the exact texture on the exact surface (texturing_truth.h), for scenes
-  /// it can ray-cast (few triangles, no environment).
-  std::optional<Image> ground_truth(const RenderRequest& request) const override {
-    return true_texture_image(request.scene, request.width, request.height,
-                              texturing_setup(request.parameters));
   }
 
   /// CPU against GL: the largest channel difference and the share of pixels more than one step apart.

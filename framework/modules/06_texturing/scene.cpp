@@ -230,4 +230,27 @@ const char* wrap_name(WrapMode wrap) {
   return names[static_cast<int>(wrap)];
 }
 
+ChannelAgreement channel_agreement(const Image& a, const Image& b) {
+  ChannelAgreement out;
+  if (a.width() != b.width() || a.height() != b.height() || a.empty()) return out;
+  double over1 = 0, over4 = 0, sum = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) {
+      int m = 0;
+      for (int k = 0; k < 3; ++k) {
+        const int d = std::abs(int{quantize_channel(a.at(x, y)[k])} - int{quantize_channel(b.at(x, y)[k])});
+        m = std::max(m, d);
+        sum += d;
+      }
+      out.max_steps = std::max(out.max_steps, m);
+      over1 += m > 1;
+      over4 += m > 4;
+    }
+  const double n = static_cast<double>(a.width()) * a.height();
+  out.over_one = over1 / n;
+  out.over_four = over4 / n;
+  out.mean = sum / (3 * n);
+  return out;
+}
+
 }  // namespace gfxlab::texturing

@@ -66,4 +66,15 @@ Image quantized(const Image& image);
 /// A checkerboard of `size` texels with `squares` squares across, `first` in the bottom-left square.
 Image checkerboard(glm::ivec2 size, glm::ivec2 squares, Color first, Color second);
 
+/// How far two images are apart, in 8-bit steps.
+struct ChannelAgreement {
+  int max_steps = 0;     ///< the largest RGB channel difference
+  double over_one = 0;   ///< the share of pixels with some channel more than 1 step apart
+  double over_four = 0;  ///< ... more than 4 steps apart
+  double mean = 0;       ///< the mean absolute difference over pixels and RGB channels
+};
+
+/// The agreement of two images of the same size (empty measures for different sizes).
+ChannelAgreement channel_agreement(const Image& a, const Image& b);
+
 }  // namespace gfxlab::texturing

@@ -1,5 +1,5 @@
 #pragma once
-// Module 06's ground truth and agreement measures, computed by the framework alone (no student code).
+// Module 06's ground truth, computed by the framework alone (no student code).
 //
 // The truth: at 8 x 8 stratified samples per pixel, a ray in double from the eye through the sample,
 // the nearest scene triangle it hits (exact world-space barycentrics, so perspective is exact), the
@@ -23,17 +23,6 @@ inline constexpr std::size_t kTruthMaxTriangles = 64;
 /// triangles or with an environment map.
 std::optional<Image> true_texture_image(const Scene& scene, int width, int height,
                                         const TexturingSetup& setup);
-
-/// How far two images are apart, in 8-bit steps.
-struct ChannelAgreement {
-  int max_steps = 0;     ///< the largest RGB channel difference
-  double over_one = 0;   ///< the share of pixels with some channel more than 1 step apart
-  double over_four = 0;  ///< ... more than 4 steps apart
-  double mean = 0;       ///< the mean absolute difference over pixels and RGB channels
-};
-
-/// The agreement of two images of the same size (empty measures for different sizes).
-ChannelAgreement channel_agreement(const Image& a, const Image& b);
 
 /// The framework's own nearest texel lookup (the truth's texture function), independent of 06.3.
 Color reference_nearest(const Image& texture, double u, double v, WrapMode wrap);

@@ -9,6 +9,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "contracts/shadow_maps.h"
+#include "core/errors.h"
 #include "module_api/check_kinds.h"
 #include "modules/07_shadow_maps/pipeline.h"
 #include "modules/07_shadow_maps/truth.h"
@@ -75,6 +76,39 @@ void put4(Values& out, const std::string& name, glm::dvec4 v) {
   out.push_back({name + ".w", v.w});
 }
 
+/// A check whose produce() reads what the grader made with the references (Check::given): the
+/// lights' matrices and depth maps the lookups after 07.1 are tested on, which the check runner
+/// cannot make (it holds no reference: issue 29).
+Check given_values_check(const CheckHeader& h, std::function<Values(const Artifact&)> compute,
+                         std::function<Artifact()> given, Values expected) {
+  std::function<Values(ProduceContext&)> with_given;
+  if (compute) with_given = [compute](ProduceContext& context) { return compute(context.given()); };
+  Check check = named_values_check(h, "cpu", std::move(with_given), std::move(expected),
+                                   ValueTolerance{kAbsolute, kRelative});
+  check.given = std::move(given);
+  return check;
+}
+
+/// `m` into a given artifact, as the 16 values "<name>[c][r]".
+[[maybe_unused]] void give_matrix(Artifact& given, const std::string& name, const glm::dmat4& m) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      given.values[name + "[" + std::to_string(c) + "][" + std::to_string(r) + "]"] = m[c][r];
+}
+
+/// The matrix give_matrix put under `name`; throws InputError when the grader gave none.
+[[maybe_unused]] glm::mat4 given_matrix(const Artifact& given, const std::string& name) {
+  glm::mat4 m(0.0f);
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) {
+      const std::string key = name + "[" + std::to_string(c) + "][" + std::to_string(r) + "]";
+      const auto it = given.values.find(key);
+      if (it == given.values.end()) throw InputError("the grader gave no " + key);
+      m[c][r] = static_cast<float>(it->second);
+    }
+  return m;
+}
+
 // ---- 07.1
 
 Check matrix_check(double points) {
@@ -104,21 +138,26 @@ Check matrix_check(double points) {
       expected);
 }
 
-/// A floor quad and a raised quad (a table top) with a tilted triangle: the depth pass's test scene.
+/// A floor quad and a raised quad (a table top) with a tilted triangle: the depth pass's test scene,
+/// seen from `light` (its matrix is the grader's, given: reference_light_view_projection).
 struct DepthScene {
+  Light light;
   std::vector<glm::vec3> positions;
   std::vector<std::uint32_t> indices;
-  glm::mat4 view_projection{1.0f};
   int size = 24;
+  /// The framework's matrix of the light over the scene (the grader's side).
+  glm::dmat4 reference_matrix() const {
+    return reference_light_view_projection(light, shadow_bounds(positions));
+  }
 };
 
 DepthScene depth_scene(const Light& light, int size) {
   DepthScene s;
+  s.light = light;
   s.positions = {{-1, 0, -1},          {1, 0, -1},          {1, 0, 1},          {-1, 0, 1},
                  {-0.4f, 0.5f, -0.4f}, {0.4f, 0.5f, -0.4f}, {0.4f, 0.5f, 0.4f}, {-0.4f, 0.5f, 0.4f},
                  {0.5f, 0.1f, 0.6f},   {0.9f, 0.6f, 0.6f},  {0.7f, 0.3f, 0.9f}};
   s.indices = {0, 2, 1, 0, 3, 2, 4, 6, 5, 4, 7, 6, 8, 9, 10};
-  s.view_projection = glm::mat4(reference_light_view_projection(light, shadow_bounds(s.positions)));
   s.size = size;
   return s;
 }
@@ -130,8 +169,8 @@ Check depth_pass_check(double points, const std::string& label, const Light& lig
   };
   Values expected;
   GFXLAB_EXPECTS({
-    const ReferenceDepthMap truth =
-        reference_depth_map(scene.positions, scene.indices, glm::dmat4(scene.view_projection), size);
+    const ReferenceDepthMap truth = reference_depth_map(
+        scene.positions, scene.indices, glm::dmat4(glm::mat4(scene.reference_matrix())), size);
     expected.push_back({"render_shadow_map(" + label + ").size", size});
     // Only texels whose 3 x 3 neighbourhood sees one triangle (or nothing): away from every edge, so
     // the rasterized depth must equal the ray-cast one up to float rounding.
@@ -145,12 +184,12 @@ Check depth_pass_check(double points, const std::string& label, const Light& lig
         if (same) expected.push_back({name(x, y), truth.depth[static_cast<std::size_t>(y) * size + x]});
       }
   });
-  return values_check(
+  return given_values_check(
       check_header("07.1", points, "render_shadow_map: the depth pass from the light (" + label + ")"),
       // Every texel: which ones are judged follows from the ray-cast truth, the grader's alone.
-      GFXLAB_RUNS([scene, name, label] {
+      GFXLAB_RUNS([scene, name, label](const Artifact& given) {
         const ShadowMap map =
-            render_shadow_map(scene.positions, scene.indices, scene.view_projection, scene.size);
+            render_shadow_map(scene.positions, scene.indices, given_matrix(given, "light"), scene.size);
         const bool complete =
             map.size == scene.size && map.depth.size() == static_cast<std::size_t>(map.size) * map.size;
         Values out;
@@ -161,37 +200,53 @@ Check depth_pass_check(double points, const std::string& label, const Light& lig
                                                 : kNotFiniteValue});
         return out;
       }),
+      GFXLAB_EXPECTS([scene] {
+        Artifact given;
+        give_matrix(given, "light", glm::dmat4(glm::mat4(scene.reference_matrix())));
+        return given;
+      }),
       expected);
 }
 
 // ---- 07.2
 
+/// The 07.2 cases' lights' matrices, the grader's (the runner holds no 07.1 reference).
+[[maybe_unused]] Artifact light_space_matrices() {
+  Artifact given;
+  give_matrix(given, "sun",
+              glm::dmat4(glm::mat4(reference_light_view_projection(directional({-1, -2, -0.5f}), kBounds))));
+  give_matrix(given, "cone",
+              glm::dmat4(glm::mat4(reference_light_view_projection(
+                  spot({1, 3, 0.5f}, {-0.2f, -1, 0.1f}, 30, 0.2f, 20), kBounds))));
+  return given;
+}
+
 Check light_space_check(double points) {
-  const glm::mat4 sun(reference_light_view_projection(directional({-1, -2, -0.5f}), kBounds));
-  const glm::mat4 cone(
-      reference_light_view_projection(spot({1, 3, 0.5f}, {-0.2f, -1, 0.1f}, 30, 0.2f, 20), kBounds));
-  const std::vector<std::tuple<std::string, glm::mat4, glm::vec3>> cases = {
-      {"sun, bounds centre", sun, kBounds.center},
-      {"sun, off centre", sun, {1.5f, -0.5f, 0.2f}},
-      {"sun, outside the bounds", sun, {6, 1, -4}},
-      {"spot, on its axis", cone, glm::vec3(1, 3, 0.5f) + 2.0f * glm::normalize(glm::vec3(-0.2f, -1, 0.1f))},
-      {"spot, off axis", cone, {0.3f, 0.2f, 0.1f}},
-      {"spot, behind the light (w < 0)", cone, {1.2f, 4, 0.4f}},
+  const std::vector<std::tuple<std::string, std::string, glm::vec3>> cases = {
+      {"sun, bounds centre", "sun", kBounds.center},
+      {"sun, off centre", "sun", {1.5f, -0.5f, 0.2f}},
+      {"sun, outside the bounds", "sun", {6, 1, -4}},
+      {"spot, on its axis", "cone",
+       glm::vec3(1, 3, 0.5f) + 2.0f * glm::normalize(glm::vec3(-0.2f, -1, 0.1f))},
+      {"spot, off axis", "cone", {0.3f, 0.2f, 0.1f}},
+      {"spot, behind the light (w < 0)", "cone", {1.2f, 4, 0.4f}},
   };
   Values expected;
   GFXLAB_EXPECTS({
-    for (const auto& [label, m, p] : cases)
+    const Artifact given = light_space_matrices();
+    for (const auto& [label, light, p] : cases)
       put4(expected, "to_light_space(" + label + ", p = " + text(p) + ")",
-           reference_to_light_space(glm::dmat4(m), glm::dvec3(p)));
+           reference_to_light_space(glm::dmat4(given_matrix(given, light)), glm::dvec3(p)));
   });
-  return values_check(
-      check_header("07.2", points, "to_light_space: map coordinates, depth and w"), GFXLAB_RUNS([cases] {
-        Values out;
-        for (const auto& [label, m, p] : cases)
-          put4(out, "to_light_space(" + label + ", p = " + text(p) + ")", glm::dvec4(to_light_space(m, p)));
-        return out;
-      }),
-      expected);
+  return given_values_check(check_header("07.2", points, "to_light_space: map coordinates, depth and w"),
+                            GFXLAB_RUNS([cases](const Artifact& given) {
+                              Values out;
+                              for (const auto& [label, light, p] : cases)
+                                put4(out, "to_light_space(" + label + ", p = " + text(p) + ")",
+                                     glm::dvec4(to_light_space(given_matrix(given, light), p)));
+                              return out;
+                            }),
+                            GFXLAB_EXPECTS(light_space_matrices), expected);
 }
 
 Check texel_check(double points) {
@@ -452,24 +507,57 @@ Check border_check(double points) {
       expected);
 }
 
-/// A caster over the depth scene with the framework's own map (ray-cast, stored as floats).
-ShadowCaster reference_caster(const Light& light, int size) {
+/// The 07.5 casters' lights: the sun and the spot over the depth scene, 64 x 64 maps.
+const Light kVisibilitySun = directional({0.3f, -1, 0.2f});
+const Light kVisibilitySpot = spot({0.2f, 2.5f, 0.1f}, {0, -1, 0}, 35, 0.5f, 6);
+constexpr int kVisibilityMap = 64;
+
+/// A caster over the depth scene with the framework's own matrix and map (ray-cast, stored as
+/// floats): the grader's side.
+[[maybe_unused]] ShadowCaster reference_caster(const Light& light, int size) {
   const DepthScene scene = depth_scene(light, size);
   ShadowCaster caster;
   caster.light = light;
   caster.bounds = shadow_bounds(scene.positions);
-  caster.view_projection = scene.view_projection;
+  caster.view_projection = glm::mat4(scene.reference_matrix());
   const ReferenceDepthMap truth =
-      reference_depth_map(scene.positions, scene.indices, glm::dmat4(scene.view_projection), size);
+      reference_depth_map(scene.positions, scene.indices, glm::dmat4(caster.view_projection), size);
   caster.map.size = size;
   for (double d : truth.depth) caster.map.depth.push_back(static_cast<float>(d));
   return caster;
 }
 
+/// The two reference casters as the grader gives them: "<name>" a matrix, "<name>_map" the depths
+/// (in red, texel (x, y) at pixel (x, y)).
+[[maybe_unused]] Artifact visibility_casters() {
+  Artifact given;
+  for (const auto& [name, light] : {std::pair{"sun", kVisibilitySun}, std::pair{"cone", kVisibilitySpot}}) {
+    const ShadowCaster c = reference_caster(light, kVisibilityMap);
+    give_matrix(given, name, glm::dmat4(c.view_projection));
+    Image map(c.map.size, c.map.size);
+    for (int y = 0; y < c.map.size; ++y)
+      for (int x = 0; x < c.map.size; ++x)
+        map.at(x, y) = Color(c.map.depth[static_cast<std::size_t>(y) * c.map.size + x], 0, 0, 1);
+    given.images[std::string(name) + "_map"] = map;
+  }
+  return given;
+}
+
+/// The caster `name` of visibility_casters, as the runner reads it from what the grader gave.
+[[maybe_unused]] ShadowCaster given_caster(const Artifact& given, const std::string& name) {
+  const auto it = given.images.find(name + "_map");
+  if (it == given.images.end()) throw InputError("the grader gave no " + name + "_map");
+  ShadowCaster caster;
+  caster.light = name == "sun" ? kVisibilitySun : kVisibilitySpot;
+  caster.bounds = shadow_bounds(depth_scene(caster.light, kVisibilityMap).positions);
+  caster.view_projection = given_matrix(given, name);
+  caster.map.size = it->second.width();
+  for (int y = 0; y < it->second.height(); ++y)
+    for (int x = 0; x < it->second.width(); ++x) caster.map.depth.push_back(it->second.at(x, y).r);
+  return caster;
+}
+
 Check visibility_check(double points) {
-  const auto sun = std::make_shared<const ShadowCaster>(reference_caster(directional({0.3f, -1, 0.2f}), 64));
-  const auto cone = std::make_shared<const ShadowCaster>(
-      reference_caster(spot({0.2f, 2.5f, 0.1f}, {0, -1, 0}, 35, 0.5f, 6), 64));
   ShadowSettings plain;
   plain.bias = BiasMode::Constant;
   plain.bias_amount = 0.004f;
@@ -481,43 +569,46 @@ Check visibility_check(double points) {
   const glm::vec3 up(0, 1, 0);
   struct Case {
     std::string label;
-    std::shared_ptr<const ShadowCaster> caster;
+    std::string caster;  ///< "sun" or "cone" (visibility_casters)
     glm::vec3 p, n;
     ShadowSettings settings;
   };
   const std::vector<Case> cases = {
-      {"sun, floor under the table", sun, {-0.1f, 0, 0.05f}, up, plain},
-      {"sun, floor in the open", sun, {-0.8f, 0, 0.8f}, up, plain},
-      {"sun, table top", sun, {0, 0.5f, 0}, up, plain},
-      {"sun, shadow edge, pcf 2", sun, {-0.2f, 0, -0.48f}, up, filtered},
-      {"sun, floor under the table, normal offset", sun, {-0.1f, 0, 0.05f}, up, offset},
-      {"sun, table top, normal offset", sun, {0.1f, 0.5f, 0.1f}, {0, 3, 0}, offset},
-      {"sun, outside the bounds", sun, {9, 0, 9}, up, plain},
-      {"spot, floor under the table", cone, {0.1f, 0, 0.05f}, up, plain},
-      {"spot, floor in the light", cone, {0.85f, 0, -0.2f}, up, filtered},
-      {"spot, behind the light", cone, {0.2f, 4, 0.1f}, up, plain},
-      {"spot, beyond its far plane", cone, {0.2f, -5, 0.1f}, up, plain},
-      {"NaN point", sun, {kNan, 0, 0}, up, plain},
-      {"infinite point", cone, {0, -kInf, 0}, up, filtered},
-      {"NaN normal", sun, {-0.1f, 0, 0.05f}, {kNan, 1, 0}, offset},
+      {"sun, floor under the table", "sun", {-0.1f, 0, 0.05f}, up, plain},
+      {"sun, floor in the open", "sun", {-0.8f, 0, 0.8f}, up, plain},
+      {"sun, table top", "sun", {0, 0.5f, 0}, up, plain},
+      {"sun, shadow edge, pcf 2", "sun", {-0.2f, 0, -0.48f}, up, filtered},
+      {"sun, floor under the table, normal offset", "sun", {-0.1f, 0, 0.05f}, up, offset},
+      {"sun, table top, normal offset", "sun", {0.1f, 0.5f, 0.1f}, {0, 3, 0}, offset},
+      {"sun, outside the bounds", "sun", {9, 0, 9}, up, plain},
+      {"spot, floor under the table", "cone", {0.1f, 0, 0.05f}, up, plain},
+      {"spot, floor in the light", "cone", {0.85f, 0, -0.2f}, up, filtered},
+      {"spot, behind the light", "cone", {0.2f, 4, 0.1f}, up, plain},
+      {"spot, beyond its far plane", "cone", {0.2f, -5, 0.1f}, up, plain},
+      {"NaN point", "sun", {kNan, 0, 0}, up, plain},
+      {"infinite point", "cone", {0, -kInf, 0}, up, filtered},
+      {"NaN normal", "sun", {-0.1f, 0, 0.05f}, {kNan, 1, 0}, offset},
   };
   Values expected;
   GFXLAB_EXPECTS({
+    const Artifact given = visibility_casters();
+    const ShadowCaster sun = given_caster(given, "sun"), cone = given_caster(given, "cone");
     for (const Case& c : cases)
-      expected.push_back(
-          {"shadow_visibility(" + c.label + ")",
-           reference_shadow_visibility(*c.caster, glm::dvec3(c.p), glm::dvec3(c.n), c.settings)});
+      expected.push_back({"shadow_visibility(" + c.label + ")",
+                          reference_shadow_visibility(c.caster == "sun" ? sun : cone, glm::dvec3(c.p),
+                                                      glm::dvec3(c.n), c.settings)});
   });
-  return values_check(
+  return given_values_check(
       check_header("07.5", points, "shadow_visibility: bias, offset, PCF; outside the frustum and NaN lit"),
-      GFXLAB_RUNS([cases] {
+      GFXLAB_RUNS([cases](const Artifact& given) {
+        const ShadowCaster sun = given_caster(given, "sun"), cone = given_caster(given, "cone");
         Values out;
         for (const Case& c : cases)
-          out.push_back(
-              {"shadow_visibility(" + c.label + ")", shadow_visibility(*c.caster, c.p, c.n, c.settings)});
+          out.push_back({"shadow_visibility(" + c.label + ")",
+                         shadow_visibility(c.caster == "sun" ? sun : cone, c.p, c.n, c.settings)});
         return out;
       }),
-      expected);
+      GFXLAB_EXPECTS(visibility_casters), expected);
 }
 
 /// Module 07's image checks: each version's shadows against its golden.

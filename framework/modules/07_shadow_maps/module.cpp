@@ -16,7 +16,6 @@
 #include "module_api/module.h"
 #include "modules/07_shadow_maps/gl.h"
 #include "modules/07_shadow_maps/pipeline.h"
-#include "modules/07_shadow_maps/truth.h"
 
 namespace gfxlab {
 
@@ -50,9 +49,11 @@ void set_shadow_uniforms(const ShaderProgram& program, const std::vector<ShadowC
   glUniform1f(program.uniform("u_normal_offset_texels"), setup.settings.normal_offset_texels);
   for (std::size_t j = 0; j < casters.size(); ++j) {
     const Light& light = casters[j].light;
+    // The world size of a texel (directional: the student's 07.3) or of a texel per unit of distance
+    // along the spot's axis (the shader multiplies by the distance).
     const double texel =
         light.type == LightType::Directional
-            ? reference_texel_world_size(light, casters[j].bounds, glm::dvec3(0), setup.map_size)
+            ? texel_world_size(light, casters[j].bounds, glm::vec3(0), setup.map_size)  // 07.3
             : 2.0 *
                   std::tan(glm::radians(std::clamp(double{light.outer_degrees}, double{kMinSpotHalfDegrees},
                                                    double{kMaxSpotHalfDegrees}))) /
@@ -122,7 +123,7 @@ class ShadowMapsModule final : public Module {
   void render_cpu(const RenderRequest& request, Framebuffer& framebuffer) override {
     const ShadowSetup setup = shadow_setup(request.parameters);
     const shading::PreparedScene prepared =
-        shading::prepare_scene(request.scene, request.width, request.height, 0, true);
+        shading::prepare_scene(request.scene, request.width, request.height, 0);
     const std::vector<std::size_t> shadow_lights = shadow_light_indices(prepared.scene, prepared.lights);
     const std::vector<ShadowCaster> casters = shadow_casters(prepared, setup.map_size, true, request.log);
     if (request.buffer && request.buffer->wants("shadow_map") && !casters.empty())
@@ -133,7 +134,7 @@ class ShadowMapsModule final : public Module {
   void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) override {
     const ShadowSetup setup = shadow_setup(request.parameters);
     const int width = target.spec().width, height = target.spec().height;
-    const shading::PreparedScene prepared = shading::prepare_scene(request.scene, width, height, 0, false);
+    const shading::PreparedScene prepared = shading::prepare_scene(request.scene, width, height, 0);
     const std::vector<std::size_t> shadow_lights = shadow_light_indices(prepared.scene, prepared.lights);
     const std::vector<ShadowCaster> casters = shadow_casters(prepared, setup.map_size, false, request.log);
     std::vector<std::unique_ptr<GlShadowMap>> maps;
@@ -189,29 +190,6 @@ class ShadowMapsModule final : public Module {
     glDisable(GL_CULL_FACE);
     glUseProgram(0);
     glViewport(0, 0, width, height);
-  }
-
-  /// The ray-cast visibility of the first shadow-casting light (shadow_maps_truth.h), for the
-  /// visibility view only (a shaded image cannot be classified lit or shadowed).
-  std::optional<Image> ground_truth(const RenderRequest& request) const override {
-    if (shadow_setup(request.parameters).view != View::Visibility) return std::nullopt;
-    return shadow_truth_image(request.scene, request.width, request.height);
-  }
-
-  /// Wrongly lit plus wrongly shadowed pixels.
-  Metric truth_error(const RenderRequest& request, const Image& image, const Image& truth) const override {
-    const ShadowErrors e = shadow_errors(image, truth, request.scene.background);
-    return {"wrong_pixels", static_cast<double>(e.wrongly_lit + e.wrongly_shadowed), "pixels"};
-  }
-
-  /// The two kinds of wrong pixel apart, and how many pixels were counted.
-  std::vector<Metric> truth_details(const RenderRequest& request, const Image& image, const Image& truth,
-                                    GlSession* gl) const override {
-    (void)gl;
-    const ShadowErrors e = shadow_errors(image, truth, request.scene.background);
-    return {{"wrongly_lit", static_cast<double>(e.wrongly_lit), "pixels"},
-            {"wrongly_shadowed", static_cast<double>(e.wrongly_shadowed), "pixels"},
-            {"counted", static_cast<double>(e.counted), "pixels"}};
   }
 
   /// CPU against GL: pixels differing by more than 2 steps, the largest difference, the mean.

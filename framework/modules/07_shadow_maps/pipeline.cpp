@@ -7,7 +7,6 @@
 #include <glm/geometric.hpp>
 
 #include "core/errors.h"
-#include "modules/07_shadow_maps/truth.h"
 #include "modules/software_pipeline/pipeline.h"
 
 namespace gfxlab::shadow_maps {
@@ -49,7 +48,7 @@ std::vector<std::size_t> shadow_light_indices(const Scene& scene, const std::vec
   return out;
 }
 
-std::vector<ShadowCaster> shadow_casters(const shading::PreparedScene& prepared, int map_size, bool student,
+std::vector<ShadowCaster> shadow_casters(const shading::PreparedScene& prepared, int map_size, bool cpu_map,
                                          StageLog& log) {
   std::vector<ShadowCaster> casters;
   const std::vector<std::size_t> indices = shadow_light_indices(prepared.scene, prepared.lights);
@@ -62,10 +61,9 @@ std::vector<ShadowCaster> shadow_casters(const shading::PreparedScene& prepared,
     ShadowCaster caster;
     caster.light = prepared.lights[i];
     caster.bounds = bounds;
-    caster.view_projection = student ? light_view_projection(caster.light, bounds)  // 07.1
-                                     : glm::mat4(reference_light_view_projection(caster.light, bounds));
+    caster.view_projection = light_view_projection(caster.light, bounds);  // 07.1
     const std::string frustum = caster.light.type == LightType::Directional ? "orthographic" : "perspective";
-    if (student) {
+    if (cpu_map) {
       caster.map = render_shadow_map(prepared.world_position, prepared.mesh.indices, caster.view_projection,
                                      map_size);  // 07.1
       log.buffer("cpu shadow map " + std::to_string(map_size) + "x" + std::to_string(map_size) +

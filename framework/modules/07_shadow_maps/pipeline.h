@@ -44,10 +44,11 @@ ShadowSetup shadow_setup(const ParameterValues& parameters);
 /// the scene when there are more than kMaxShadowMaps.
 std::vector<std::size_t> shadow_light_indices(const Scene& scene, const std::vector<Light>& lights);
 
-/// The shadow casters of a prepared scene. `student` picks the student's 07.1 (the CPU version: the
-/// matrix and render_shadow_map) or the framework's reference matrix and no map (the GL version
-/// renders its own). Logs the frustum and the map of each, or that no shadow pass was set up.
-std::vector<ShadowCaster> shadow_casters(const shading::PreparedScene& prepared, int map_size, bool student,
+/// The shadow casters of a prepared scene, each light's matrix the student's 07.1
+/// light_view_projection (both versions: the check runner holds no reference), and with `cpu_map`
+/// its map by the student's render_shadow_map (the CPU version; the GL version renders its own).
+/// Logs the frustum and the map of each, or that no shadow pass was set up.
+std::vector<ShadowCaster> shadow_casters(const shading::PreparedScene& prepared, int map_size, bool cpu_map,
                                          StageLog& log);
 
 /// The CPU version: the shaded pass of `prepared` with `casters` into `framebuffer` (its depth

@@ -6,7 +6,6 @@
 
 #include <glm/geometric.hpp>
 
-#include "modules/08_keyframing/truth.h"
 #include "modules/software_pipeline/pipeline.h"
 
 namespace gfxlab::keyframing {
@@ -52,7 +51,7 @@ glm::vec3 fixed_lighting(glm::vec3 kd, glm::vec3 normal) {
 }
 
 void draw_pose_cpu(const PreparedAnimation& prepared, const Pose& pose, Framebuffer& framebuffer,
-                   StageLog& log, bool student_normals) {
+                   StageLog& log, NormalMatrixOf normal_matrix_of) {
   const int width = framebuffer.width(), height = framebuffer.height();
   if (!framebuffer.depth) framebuffer.depth.emplace(width, height);
   framebuffer.depth->clear(1.0f);
@@ -70,9 +69,7 @@ void draw_pose_cpu(const PreparedAnimation& prepared, const Pose& pose, Framebuf
     const bool animated = item.node >= 0 && static_cast<std::size_t>(item.node) < pose.nodes.size();
     const NodePose rest;
     const NodePose& node = animated ? pose.nodes[static_cast<std::size_t>(item.node)] : rest;
-    const glm::mat3 model_normals = student_normals
-                                        ? normal_matrix(object.model)  // 08.6
-                                        : glm::mat3(reference_normal_matrix(glm::dmat4(object.model)));
+    const glm::mat3 model_normals = normal_matrix_of(object.model);  // 08.6
     const glm::mat3 normals = node.normal * model_normals;
     const bool normals_given = object.mesh.has_normals();
     std::vector<software::Vertex> vertices(object.mesh.positions.size());

@@ -51,11 +51,14 @@ glm::mat4 clip_from_world(const Camera& camera, int width, int height, const Pip
 /// The fixed lighting of keyframing.h for kd and a world normal of any length.
 glm::vec3 fixed_lighting(glm::vec3 kd, glm::vec3 normal);
 
+/// A model matrix's normal matrix: the student's 08.6 normal_matrix, or the truth's own.
+using NormalMatrixOf = glm::mat3 (*)(const glm::mat4& model);
+
 /// The CPU version: draws `pose` (one NodePose per node) into `framebuffer` (its depth buffer is
-/// cleared here). `student_normals` uses the student's 08.6 normal_matrix for the objects' model
-/// matrices (the truth uses the framework's). Logs what ran.
+/// cleared here), the objects' model matrices' normals by `normal_matrix_of` (the student's 08.6 unless the
+/// truth passes its own). Logs what ran.
 void draw_pose_cpu(const PreparedAnimation& prepared, const Pose& pose, Framebuffer& framebuffer,
-                   StageLog& log, bool student_normals = true);
+                   StageLog& log, NormalMatrixOf normal_matrix_of = normal_matrix);
 
 /// The GL version: draws the scene at `time` with the student's keyframing.vert / .frag into the bound
 /// target of width x height. Logs what ran.

@@ -2,9 +2,9 @@
 // check runner's side) and what it expects (GFXLAB_EXPECTS: the grader's side); see module_api/check.h.
 //
 // The grader never links student code, so what it expects comes from the framework's own references
-// (truth.h: double-precision camera rays, intersections and brute-force nearest hits, a median BVH
-// of its own) or is a property every right answer has (a valid tree: 1). The traversal checks run
-// on the framework's BVH, so 09.4 is graded apart from 09.3.
+// (truth.h: double-precision camera rays, intersections and brute-force nearest hits) or is a
+// property every right answer has (a valid tree: 1). The traversal checks run on a BVH the check
+// gives (given_bvh, not 09.3's build: the runner holds no reference), so 09.4 is graded apart from 09.3.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -553,7 +553,33 @@ Check bvh_guard_check(double points) {
       expected, {0, 0});
 }
 
-// ---- 09.4 (on the framework's own median BVH)
+// ---- 09.4 (on a BVH the check gives)
+
+/// The BVH the traversal checks walk: the primitives in their own order, each node's range halved
+/// (no spatial split, so boxes overlap: a traversal must test every child its ray enters), each
+/// node's axis its depth mod 3. Not 09.3's build: the check runner holds no reference (issue 29).
+[[maybe_unused]] Bvh given_bvh(const std::vector<Aabb>& boxes, int max_leaf) {
+  Bvh bvh;
+  for (std::size_t i = 0; i < boxes.size(); ++i) bvh.order.push_back(static_cast<int>(i));
+  const auto build = [&](auto&& self, std::size_t begin, std::size_t end, int depth) -> void {
+    const std::size_t index = bvh.nodes.size();
+    bvh.nodes.emplace_back();
+    for (std::size_t i = begin; i < end; ++i)
+      bvh.nodes[index].bounds = enclose(bvh.nodes[index].bounds, boxes[i]);
+    if (end - begin <= static_cast<std::size_t>(max_leaf) || depth >= kMaxBvhDepth) {
+      bvh.nodes[index].first = static_cast<int>(begin);
+      bvh.nodes[index].count = static_cast<int>(end - begin);
+      return;
+    }
+    const std::size_t mid = begin + (end - begin) / 2;
+    bvh.nodes[index].axis = depth % 3;
+    self(self, begin, mid, depth + 1);
+    bvh.nodes[index].first = static_cast<int>(bvh.nodes.size());
+    self(self, mid, end, depth + 1);
+  };
+  if (!boxes.empty()) build(build, 0, boxes.size(), 0);
+  return bvh;
+}
 
 constexpr int kRandomRays = 240;
 
@@ -565,7 +591,7 @@ Check bvh_nearest_check(double points) {
   return values_check(
       check_header("09.4", points, "bvh_closest_hit: the nearest hit of 280 rays through a given BVH"),
       GFXLAB_RUNS([triangles, rays] {
-        const Bvh bvh = reference_median_bvh(boxes_of(triangles), 4);
+        const Bvh bvh = given_bvh(boxes_of(triangles), 4);
         const std::vector<Triangle> decoyed = with_decoys(triangles, rays);
         return reported_hits(rays, "bvh_closest_hit", kRandomRays,
                              [&](const Ray& r) { return bvh_closest_hit(bvh, decoyed, r, true, nullptr); });
@@ -591,7 +617,7 @@ Check bvh_any_hit_check(double points) {
   return values_check(
       check_header("09.4", points, "bvh_any_hit: shadow segments of 280 rays through a given BVH"),
       GFXLAB_RUNS([triangles, rays] {
-        const Bvh bvh = reference_median_bvh(boxes_of(triangles), 4);
+        const Bvh bvh = given_bvh(boxes_of(triangles), 4);
         Values out;
         for (std::size_t i = 0; i < rays.size(); ++i)
           out.push_back({"bvh_any_hit(" + ray_name(i) + ", t_max 4)",

@@ -131,42 +131,6 @@ ReferenceHit reference_nearest_triangle(const std::vector<Triangle>& triangles, 
   return best;
 }
 
-Bvh reference_median_bvh(const std::vector<Aabb>& boxes, int max_leaf) {
-  Bvh bvh;
-  if (boxes.empty()) return bvh;
-  for (std::size_t i = 0; i < boxes.size(); ++i) bvh.order.push_back(static_cast<int>(i));
-  const auto build = [&](auto&& self, std::size_t begin, std::size_t end, int depth) -> void {
-    const std::size_t index = bvh.nodes.size();
-    bvh.nodes.emplace_back();
-    Aabb bounds, centers;
-    for (std::size_t i = begin; i < end; ++i) {
-      bounds = enclose(bounds, boxes[static_cast<std::size_t>(bvh.order[i])]);
-      centers = enclose(centers, centroid(boxes[static_cast<std::size_t>(bvh.order[i])]));
-    }
-    bvh.nodes[index].bounds = bounds;
-    const glm::vec3 extent = centers.hi - centers.lo;
-    const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
-    if (end - begin <= static_cast<std::size_t>(max_leaf) || !(extent[axis] > 0) || depth >= kMaxBvhDepth) {
-      bvh.nodes[index].first = static_cast<int>(begin);
-      bvh.nodes[index].count = static_cast<int>(end - begin);
-      return;
-    }
-    const std::size_t mid = begin + (end - begin) / 2;
-    std::nth_element(bvh.order.begin() + static_cast<std::ptrdiff_t>(begin),
-                     bvh.order.begin() + static_cast<std::ptrdiff_t>(mid),
-                     bvh.order.begin() + static_cast<std::ptrdiff_t>(end), [&](int a, int b) {
-                       return centroid(boxes[static_cast<std::size_t>(a)])[axis] <
-                              centroid(boxes[static_cast<std::size_t>(b)])[axis];
-                     });
-    bvh.nodes[index].axis = axis;
-    self(self, begin, mid, depth + 1);
-    bvh.nodes[index].first = static_cast<int>(bvh.nodes.size());
-    self(self, mid, end, depth + 1);
-  };
-  build(build, 0, boxes.size(), 0);
-  return bvh;
-}
-
 ReferenceHit reference_nearest(const TracedScene& scene, const glm::dvec3& origin,
                                const glm::dvec3& direction, double t_min, double t_max) {
   ReferenceHit best = reference_nearest_triangle(scene.triangles, origin, direction, t_min, t_max);

@@ -34,10 +34,6 @@ double reference_plane_t(const RtPlane& plane, const glm::dvec3& origin, const g
 ReferenceHit reference_nearest_triangle(const std::vector<Triangle>& triangles, const glm::dvec3& origin,
                                         const glm::dvec3& direction, double t_min, double t_max);
 
-/// A median-split BVH (the framework's, for the traversal checks: 09.4 is graded on a tree the
-/// student's 09.3 did not build), leaves of at most `max_leaf`.
-Bvh reference_median_bvh(const std::vector<Aabb>& boxes, int max_leaf);
-
 /// The brute-force nearest hit of origin + t direction, t in (t_min, t_max).
 ReferenceHit reference_nearest(const TracedScene& scene, const glm::dvec3& origin,
                                const glm::dvec3& direction, double t_min, double t_max);

@@ -73,9 +73,37 @@ State chain_state() {
   return s;
 }
 
-/// The framework's accelerations of `system`, as the integrators see the student's.
-[[maybe_unused]] Acceleration framework_acceleration(const System& system) {
-  return [&system](const State& state, std::vector<Vec3>& a) { a = reference_accelerations(system, state); };
+/// The integrator checks' force law, given by the check (not 10.1's springs: the check runner holds
+/// no reference, issue 29): each particle not pinned is pulled towards its neighbours in the chain
+/// (k = 40 per unit of distance, no rest length), damped (c = 0.6 per unit of speed) and falls under
+/// gravity, a = (k sum_j (x_j - x_i) - c v_i) / m_i + g.
+[[maybe_unused]] void chain_field(const State& state, std::vector<Vec3>& a) {
+  const System system = chain_system();
+  const std::size_t n = state.x.size();
+  a.assign(n, Vec3(0.0));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i < system.pinned.size() && system.pinned[i]) continue;
+    Vec3 pull(0.0);
+    if (i > 0) pull += state.x[i - 1] - state.x[i];
+    if (i + 1 < n) pull += state.x[i + 1] - state.x[i];
+    a[i] = (40.0 * pull - 0.6 * state.v[i]) / system.mass[i] + system.gravity;
+  }
+}
+
+/// The harmonic oscillator's force law: particle 1 pulled towards x = (1, 0, 0) by x'' = -(x - 1)
+/// (omega = 1); particle 0 pinned.
+[[maybe_unused]] void oscillator_field(const State& state, std::vector<Vec3>& a) {
+  a.assign(state.x.size(), Vec3(0.0));
+  if (state.x.size() > 1) a[1] = Vec3(1.0, 0.0, 0.0) - state.x[1];
+}
+
+/// `field` as the framework's explicit integrators take it (the grader's side).
+[[maybe_unused]] ReferenceAcceleration reference_field(void (*field)(const State&, std::vector<Vec3>&)) {
+  return [field](const State& state) {
+    std::vector<Vec3> a;
+    field(state, a);
+    return a;
+  };
 }
 
 // ---- 10.1
@@ -148,15 +176,13 @@ Check one_step_check(Integrator integrator, double points) {
   constexpr double kH = 0.01;
   Values expected;
   GFXLAB_EXPECTS({
-    const System system = chain_system();
     State s = chain_state();
-    for (int k = 0; k < kSteps; ++k) reference_step(integrator, system, s, kH);
+    for (int k = 0; k < kSteps; ++k) reference_explicit_step(integrator, reference_field(chain_field), s, kH);
     expected = state_values(name + " after 3 steps", s);
   });
   return values_check(check_header("10.2", points, name + ": three steps of a damped chain, one end pinned"),
                       GFXLAB_RUNS([integrator, name] {
-                        const System system = chain_system();
-                        const Acceleration a = framework_acceleration(system);
+                        const Acceleration a = chain_field;
                         State s = chain_state();
                         for (int k = 0; k < kSteps; ++k) explicit_step(integrator)(a, s, kH);
                         return state_values(name + " after 3 steps", s);
@@ -164,15 +190,11 @@ Check one_step_check(Integrator integrator, double points) {
                       expected, {1e-10, 1e-9});
 }
 
-/// The harmonic oscillator of the convergence check: x'' = -x (omega = 1), from x = 1 at rest.
+/// The harmonic oscillator of the convergence check (oscillator_field), from x = 2 at rest: the
+/// error against x(t) = 1 + cos t at t = 2 s.
 [[maybe_unused]] double oscillator_error(ExplicitStep step, double h) {
-  System system;
-  system.mass = {1.0, 1.0};
-  system.pinned = {1, 0};
-  system.springs = {{0, 1, 1.0, 1.0, 0.0}};
-  system.gravity = Vec3(0.0);
   State s{{Vec3(0.0), Vec3(2.0, 0.0, 0.0)}, {Vec3(0.0), Vec3(0.0)}};
-  const Acceleration a = framework_acceleration(system);
+  const Acceleration a = oscillator_field;
   const auto steps = static_cast<int>(std::lround(2.0 / h));
   for (int k = 0; k < steps; ++k) step(a, s, h);
   return std::abs(s.x[1].x - (1.0 + std::cos(2.0)));

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <mutex>
 #include <string>
 
 #include <glad/gl.h>
@@ -17,7 +16,6 @@
 #include "module_api/module.h"
 #include "modules/10_particles/gl.h"
 #include "modules/10_particles/pipeline.h"
-#include "modules/10_particles/truth.h"
 
 namespace gfxlab {
 
@@ -47,35 +45,6 @@ std::vector<Pane> panes_of(const SimScene& scene, const SimSetup& setup, int wid
   const Integrator main = setup.integrator.value_or(scene.integrator);
   if (!setup.beside) return {{main, 0, width}};
   return {{main, 0, width / 2}, {*setup.beside, width / 2, width - width / 2}};
-}
-
-/// The truth at `time` (a run's steps times its h: within half a step of the end time): the closed
-/// form when the system has one and no collider, else the framework's RK4 in double at the scene's
-/// h / 64.
-State truth_state(const SimScene& scene, double time) {
-  static RecentCache<State> cache(8);
-  const double t = std::max(time, 0.0);
-  return *cache.get(scene.key + "\n" + exact_text(t), [&] {
-    if (scene.colliders.empty())
-      if (const std::optional<AnalyticMotion> motion = analytic_motion(scene.system, scene.start))
-        return motion->at(t);
-    return reference_trajectory(scene.system, scene.contract_colliders(), scene.start, scene.h / 64.0, t);
-  });
-}
-
-std::string truth_name(const SimScene& scene) {
-  if (scene.colliders.empty())
-    if (const std::optional<AnalyticMotion> motion = analytic_motion(scene.system, scene.start))
-      return motion->name + " (closed form)";
-  return "RK4 in double at h / 64";
-}
-
-/// The largest distance between two states' positions (m); infinity when their sizes differ.
-double position_error(const State& a, const State& b) {
-  if (a.x.size() != b.x.size()) return INFINITY;
-  double worst = 0.0;
-  for (std::size_t i = 0; i < a.x.size(); ++i) worst = std::max(worst, glm::length(a.x[i] - b.x[i]));
-  return worst;
 }
 
 class ParticlesModule final : public Module {
@@ -179,105 +148,39 @@ class ParticlesModule final : public Module {
   }
 
   std::vector<PanelSeries> panel_series(const RenderRequest& request) const override {
-    const std::lock_guard<std::mutex> lock(mutex_);
     std::vector<PanelSeries> out;
     for (const bool gl : {false, true}) {
-      const Remembered& r = gl ? last_gl_ : last_cpu_;
-      if (r.key != request_key(request)) continue;
+      const RememberedRuns r = remembered_runs(gl);
+      if (r.key != run_key(request.scene, request.parameters)) continue;
       for (std::size_t i = 0; i < r.runs.size() && i < r.names.size(); ++i)
         out.push_back({std::string("energy, ") + (gl ? "gl " : "cpu ") + r.names[i], "J", r.runs[i]->energy});
     }
     return out;
   }
 
-  /// The scene's state at the request's time by its truth (closed form or RK4 at h / 64), drawn.
-  std::optional<Image> ground_truth(const RenderRequest& request) const override {
-    const SimSetup setup = sim_setup(request.parameters);
-    const std::shared_ptr<const SimScene> scene = sim_scene(request.scene);
-    const double time = std::min(setup.time, scene->end_time);
-    Framebuffer fb(request.width, request.height, true, Color(scene->background, 1.0f));
-    request.log.stage("truth: " + truth_name(*scene) + " at t = " + std::to_string(time) + " s");
-    StageLog quiet;
-    draw_mesh_cpu(*scene, state_mesh(*scene, truth_state(*scene, time)), fb, quiet);
-    return fb.color;
-  }
-
-  /// The largest position error (m) at the request's time against the truth, of the version that
-  /// rendered this request last (the sweep renders and measures each version in turn).
-  Metric truth_error(const RenderRequest& request, const Image& image, const Image& truth) const override {
-    (void)image, (void)truth;
-    const std::shared_ptr<const Trajectory> run = last_run(request);
-    const std::shared_ptr<const SimScene> scene = sim_scene(request.scene);
-    if (!run) return {"position_error", INFINITY, "m"};
-    const double t = static_cast<double>(run->steps) * run->h;
-    return {"position_error", position_error(run->state, truth_state(*scene, t)), "m"};
-  }
-
-  std::vector<Metric> truth_details(const RenderRequest& request, const Image& image, const Image& truth,
-                                    GlSession* gl) const override {
-    (void)image, (void)truth, (void)gl;
-    const std::shared_ptr<const Trajectory> run = last_run(request);
-    if (!run) return {};
-    const std::shared_ptr<const SimScene> scene = sim_scene(request.scene);
-    const double t = static_cast<double>(run->steps) * run->h;
-    const double e_true = energy(scene->system, truth_state(*scene, t));
-    const double e0 = std::abs(energy(scene->system, scene->start));
-    const double steps = static_cast<double>(std::max<long long>(run->steps, 1));
-    return {{"energy_error", std::abs(energy(scene->system, run->state) - e_true) / std::max(e0, 1e-12),
-             "of |E0|"},
-            {"us_per_step", run->step_ms * 1000.0 / steps, "us"},
-            {"steps", static_cast<double>(run->steps), "steps"},
-            {"bounded", run->blow_up ? 0.0 : 1.0, "1 yes, 0 no"},
-            {"blow_up_step", run->blow_up ? static_cast<double>(run->blow_up->step) : -1.0, "step (-1 none)"},
-            {"cg_iterations_max", static_cast<double>(run->cg_iterations), "iterations"}};
-  }
-
   /// CPU against GL: the pictures, and the largest distance between the two runs' particles.
   std::vector<Metric> metrics(const RenderRequest& request, const Image& cpu,
                               const Image& gl) const override {
     std::vector<Metric> out = image_difference_metrics(cpu, gl, "cpu_gl_", 2);
-    const std::lock_guard<std::mutex> lock(mutex_);
-    const std::string key = request_key(request);
-    if (last_cpu_.key == key && last_gl_.key == key && !last_cpu_.runs.empty() && !last_gl_.runs.empty())
-      out.push_back(
-          {"cpu_gl_position_max", position_error(last_cpu_.runs[0]->state, last_gl_.runs[0]->state), "m"});
+    const std::string key = run_key(request.scene, request.parameters);
+    const RememberedRuns c = remembered_runs(false), g = remembered_runs(true);
+    if (c.key == key && g.key == key && !c.runs.empty() && !g.runs.empty())
+      out.push_back({"cpu_gl_position_max", position_error(c.runs[0]->state, g.runs[0]->state), "m"});
     return out;
   }
 
  private:
-  /// The last render's runs of one version, with what they were made for.
-  struct Remembered {
-    std::string key;
-    std::vector<std::shared_ptr<const Trajectory>> runs;
-    std::vector<std::string> names;
-  };
-
-  static std::string request_key(const RenderRequest& request) {
-    return request.scene.file + "\n" + request.scene.simulation->dump() + request.parameters.summary();
-  }
-
-  void remember(const RenderRequest& request, const std::vector<std::shared_ptr<const Trajectory>>& runs,
-                bool gl) {
+  /// Remembers the runs of a render (pipeline.h remember_runs), for the measures that follow it.
+  static void remember(const RenderRequest& request,
+                       const std::vector<std::shared_ptr<const Trajectory>>& runs, bool gl) {
     const SimSetup setup = sim_setup(request.parameters);
     const std::shared_ptr<const SimScene> scene = sim_scene(request.scene);
-    Remembered r{request_key(request), runs, {}};
+    RememberedRuns r{run_key(request.scene, request.parameters), runs, {}};
     for (const Pane& pane : panes_of(*scene, setup, 2)) r.names.push_back(integrator_name(pane.integrator));
-    const std::lock_guard<std::mutex> lock(mutex_);
-    (gl ? last_gl_ : last_cpu_) = std::move(r);
-    last_was_gl_ = gl;
-  }
-
-  std::shared_ptr<const Trajectory> last_run(const RenderRequest& request) const {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    const Remembered& r = last_was_gl_ ? last_gl_ : last_cpu_;
-    if (r.key != request_key(request) || r.runs.empty()) return nullptr;
-    return r.runs.front();
+    remember_runs(gl, std::move(r));
   }
 
   ModuleInfo info_;
-  mutable std::mutex mutex_;
-  Remembered last_cpu_, last_gl_;
-  bool last_was_gl_ = false;
 };
 
 }  // namespace

@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
 #include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
 
 #include "core/timing.h"
 #include "modules/software_pipeline/pipeline.h"
@@ -343,6 +345,55 @@ void draw_mesh_cpu(const SimScene& scene, const DrawMesh& mesh, Framebuffer& fra
   software::DrawStats stats;
   software::draw(vertices, mesh.indices, viewport, settings, shader, framebuffer, &stats);
   log.stage("cpu picture: " + stats.describe());
+}
+
+std::string run_key(const Scene& scene, const ParameterValues& parameters) {
+  return scene.file + "\n" + scene.simulation->dump() + parameters.summary();
+}
+
+namespace {
+
+/// The last render's runs of each version, and which rendered last.
+struct RunMemory {
+  std::mutex mutex;
+  RememberedRuns cpu, gl;
+  bool last_was_gl = false;
+};
+
+RunMemory& run_memory() {
+  static RunMemory memory;
+  return memory;
+}
+
+}  // namespace
+
+void remember_runs(bool gl, RememberedRuns runs) {
+  RunMemory& m = run_memory();
+  const std::lock_guard<std::mutex> lock(m.mutex);
+  (gl ? m.gl : m.cpu) = std::move(runs);
+  m.last_was_gl = gl;
+}
+
+RememberedRuns remembered_runs(bool gl) {
+  RunMemory& m = run_memory();
+  const std::lock_guard<std::mutex> lock(m.mutex);
+  return gl ? m.gl : m.cpu;
+}
+
+std::shared_ptr<const Trajectory> last_run(const std::string& key) {
+  RunMemory& m = run_memory();
+  const std::lock_guard<std::mutex> lock(m.mutex);
+  const RememberedRuns& r = m.last_was_gl ? m.gl : m.cpu;
+  if (r.key != key || r.runs.empty()) return nullptr;
+  return r.runs.front();
+}
+
+/// The largest distance between two states' positions (m); infinity when their sizes differ.
+double position_error(const State& a, const State& b) {
+  if (a.x.size() != b.x.size()) return INFINITY;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.x.size(); ++i) worst = std::max(worst, glm::length(a.x[i] - b.x[i]));
+  return worst;
 }
 
 }  // namespace gfxlab::particles

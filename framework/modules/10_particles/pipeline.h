@@ -18,6 +18,7 @@
 
 #include "core/stage_log.h"
 #include "image/image.h"
+#include "module_api/parameters.h"
 #include "modules/10_particles/scene.h"
 
 namespace gfxlab::particles {
@@ -113,5 +114,25 @@ std::string rounded_text(double v);
 
 /// The step the parameters ask for: the scene's h / 2^halvings.
 double step_of(const SimScene& scene, const SimSetup& setup);
+
+/// The runs of the last render of one version, with what they were made for: the measures that follow
+/// a render (CPU against GL, the truth's errors, the viewer's energy plot) read them.
+struct RememberedRuns {
+  std::string key;                                      ///< run_key of the request
+  std::vector<std::shared_ptr<const Trajectory>> runs;  ///< one a pane
+  std::vector<std::string> names;                       ///< each run's integrator
+};
+
+/// What a render's runs are made for: the scene file, its simulation section and the parameters.
+std::string run_key(const Scene& scene, const ParameterValues& parameters);
+/// Remembers `runs` as the last render of the GL version (`gl`) or of the CPU version.
+void remember_runs(bool gl, RememberedRuns runs);
+/// The last render's runs of one version (empty when none).
+RememberedRuns remembered_runs(bool gl);
+/// The first run of the version that rendered last, when made for `key`; else null.
+std::shared_ptr<const Trajectory> last_run(const std::string& key);
+
+/// The largest distance between two states' positions (m); infinity when their sizes differ.
+double position_error(const State& a, const State& b);
 
 }  // namespace gfxlab::particles

@@ -8,6 +8,8 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "core/errors.h"
+
 namespace gfxlab::particles {
 
 namespace {
@@ -32,21 +34,6 @@ State advanced(const State& y, double s, const State& dy) {
     out.v[i] += s * dy.v[i];
   }
   return out;
-}
-
-State derivative(const System& system, const State& y) {
-  return {y.v, reference_accelerations(system, y)};
-}
-
-void rk4(const System& system, State& y, double h) {
-  const State k1 = derivative(system, y);
-  const State k2 = derivative(system, advanced(y, h / 2, k1));
-  const State k3 = derivative(system, advanced(y, h / 2, k2));
-  const State k4 = derivative(system, advanced(y, h, k3));
-  for (std::size_t i = 0; i < y.x.size(); ++i) {
-    y.x[i] += h / 6 * (k1.x[i] + 2.0 * k2.x[i] + 2.0 * k3.x[i] + k4.x[i]);
-    y.v[i] += h / 6 * (k1.v[i] + 2.0 * k2.v[i] + 2.0 * k3.v[i] + k4.v[i]);
-  }
 }
 
 /// Solves the symmetric positive definite A x = b in place (A is n x n, row major) by Cholesky;
@@ -184,13 +171,15 @@ SpringJacobian reference_spring_jacobian(const Spring& spring, Vec3 xa, Vec3 xb,
   return {-spring.stiffness * (P + transverse * (glm::dmat3(1.0) - P)), -spring.damping * P};
 }
 
-void reference_step(Integrator integrator, const System& system, State& state, double h) {
+void reference_explicit_step(Integrator integrator, const ReferenceAcceleration& acceleration, State& state,
+                             double h) {
+  const auto derivative_of = [&acceleration](const State& y) { return State{y.v, acceleration(y)}; };
   switch (integrator) {
     case Integrator::ExplicitEuler:
-      state = advanced(state, h, derivative(system, state));
+      state = advanced(state, h, derivative_of(state));
       return;
     case Integrator::SymplecticEuler: {
-      const std::vector<Vec3> a = reference_accelerations(system, state);
+      const std::vector<Vec3> a = acceleration(state);
       for (std::size_t i = 0; i < a.size(); ++i) {
         state.v[i] += h * a[i];
         state.x[i] += h * state.v[i];
@@ -198,22 +187,38 @@ void reference_step(Integrator integrator, const System& system, State& state, d
       return;
     }
     case Integrator::VelocityVerlet: {
-      std::vector<Vec3> a = reference_accelerations(system, state);
+      std::vector<Vec3> a = acceleration(state);
       for (std::size_t i = 0; i < a.size(); ++i) {
         state.v[i] += 0.5 * h * a[i];
         state.x[i] += h * state.v[i];
       }
-      a = reference_accelerations(system, state);
+      a = acceleration(state);
       for (std::size_t i = 0; i < a.size(); ++i) state.v[i] += 0.5 * h * a[i];
       return;
     }
-    case Integrator::Rk4:
-      rk4(system, state, h);
+    case Integrator::Rk4: {
+      const State k1 = derivative_of(state);
+      const State k2 = derivative_of(advanced(state, h / 2, k1));
+      const State k3 = derivative_of(advanced(state, h / 2, k2));
+      const State k4 = derivative_of(advanced(state, h, k3));
+      for (std::size_t i = 0; i < state.x.size(); ++i) {
+        state.x[i] += h / 6 * (k1.x[i] + 2.0 * k2.x[i] + 2.0 * k3.x[i] + k4.x[i]);
+        state.v[i] += h / 6 * (k1.v[i] + 2.0 * k2.v[i] + 2.0 * k3.v[i] + k4.v[i]);
+      }
       return;
+    }
     case Integrator::BackwardEuler:
-      dense_backward_euler(system, state, h);
-      return;
+      throw UsageError("reference_explicit_step: backward Euler is not explicit");
   }
+}
+
+void reference_step(Integrator integrator, const System& system, State& state, double h) {
+  if (integrator == Integrator::BackwardEuler) {
+    dense_backward_euler(system, state, h);
+    return;
+  }
+  reference_explicit_step(
+      integrator, [&system](const State& y) { return reference_accelerations(system, y); }, state, h);
 }
 
 std::vector<Vec3> reference_vertex_normals(const std::vector<Vec3>& x, const std::vector<int>& triangles) {
@@ -334,7 +339,7 @@ State reference_trajectory(const System& system, const std::vector<Collider>& co
   const double step = time / static_cast<double>(steps);
   for (long long n = 0; n < steps; ++n) {
     const std::vector<Vec3> previous = state.x;
-    rk4(system, state, step);
+    reference_step(Integrator::Rk4, system, state, step);
     if (!colliders.empty()) reference_collisions(colliders, system, previous, state);
   }
   return state;

@@ -4,6 +4,7 @@
 // a dense backward Euler written again here, and the closed-form motions. (The integrators' table and
 // the energy, which the simulation uses too, are in integrators.h.)
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,14 @@ std::vector<Vec3> reference_accelerations(const System& system, const State& sta
 /// The framework's spring Jacobian (as 10.3 states it).
 SpringJacobian reference_spring_jacobian(const Spring& spring, Vec3 xa, Vec3 xb, Vec3 va = Vec3(0.0),
                                          Vec3 vb = Vec3(0.0));
+
+/// Accelerations of a state, as the framework's explicit integrators take them.
+using ReferenceAcceleration = std::function<std::vector<Vec3>(const State& state)>;
+
+/// One step of an explicit `integrator` by the framework's code on `acceleration` (a check's given
+/// force law); throws UsageError for backward Euler.
+void reference_explicit_step(Integrator integrator, const ReferenceAcceleration& acceleration, State& state,
+                             double h);
 
 /// One step of `integrator` by the framework's code: the explicit ones on reference_accelerations,
 /// backward Euler by a dense Cholesky solve of the 10.3 system (exact, no iteration).

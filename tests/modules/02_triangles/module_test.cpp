@@ -7,6 +7,7 @@
 #include "contracts/triangles.h"
 #include "geometry/clip.h"
 #include "modules/02_triangles/scene.h"
+#include "modules/02_triangles/truth.h"
 #include "support/raster_ascii.h"
 
 namespace gfxlab {

@@ -15,6 +15,7 @@
 #include "module_api/gl_session.h"
 #include "module_api/render.h"
 #include "modules/03_barycentrics/pipeline.h"
+#include "modules/03_barycentrics/truth.h"
 #include "modules/registry.h"
 #include "support/raster_ascii.h"
 

@@ -9,6 +9,7 @@
 #include "core/paths.h"
 #include "module_api/render.h"
 #include "modules/03_barycentrics/pipeline.h"
+#include "modules/03_barycentrics/truth.h"
 #include "modules/registry.h"
 #include "support/raster_ascii.h"
 
@@ -282,9 +283,9 @@ TEST(BarycentricsPipeline, GroundTruthOfTheRgbTriangleIsCloseToTheCpuImage) {
   const RenderOutput cpu = render_cpu(*module, scene, scene.width, scene.height, params);
   StageLog log;
   const RenderRequest request{scene, scene.width, scene.height, params, log};
-  const auto truth = module->ground_truth(request);
+  const auto truth = find_truth("03")->image(request);
   ASSERT_TRUE(truth.has_value());
-  const Metric error = module->truth_error(request, cpu.image, *truth);
+  const Metric error = find_truth("03")->error(request, cpu.image, *truth);
   RecordProperty("rgb_triangle truth error", std::to_string(error.value));
   EXPECT_LT(error.value, 0.5) << error.unit;  // only edge pixels whose centres the 1/256 snap moves
 }
@@ -300,7 +301,7 @@ TEST(BarycentricsPipeline, ScreenSpaceIsFurtherFromTheTruthThanPerspective) {
     const RenderOutput cpu = render_cpu(*module, scene, scene.width, scene.height, params);
     StageLog log;
     const RenderRequest request{scene, scene.width, scene.height, params, log};
-    errors[i++] = module->truth_error(request, cpu.image, *module->ground_truth(request)).value;
+    errors[i++] = find_truth("03")->error(request, cpu.image, *find_truth("03")->image(request)).value;
   }
   RecordProperty("perspective_plane truth error perspective", std::to_string(errors[0]));
   RecordProperty("perspective_plane truth error screen", std::to_string(errors[1]));

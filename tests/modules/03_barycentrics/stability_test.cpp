@@ -242,9 +242,9 @@ TEST(BarycentricsStability, ErrorAgainstTheExactImageOnEveryBundledScene) {
     const RenderOutput cpu = render_cpu(*module, scene, scene.width, scene.height, params);
     StageLog log;
     const RenderRequest request{scene, scene.width, scene.height, params, log};
-    const Image truth = *module->ground_truth(request);
+    const Image truth = *find_truth("03")->image(request);
     EXPECT_TRUE(all_finite(truth)) << path;
-    const Metric error = module->truth_error(request, cpu.image, truth);
+    const Metric error = find_truth("03")->error(request, cpu.image, truth);
     RecordProperty(path + " truth error", std::to_string(error.value));
     std::cout << path << ": mean abs error against the exact image " << error.value << " " << error.unit
               << "\n";

@@ -145,20 +145,20 @@ TEST(ZbufferModule, QualityKnobAndGroundTruthUnit) {
   ParameterValues params(info.parameters);
   StageLog log;
   const RenderRequest request{scene, scene.width, scene.height, params, log};
-  const std::optional<Image> truth = module->ground_truth(request);
+  const std::optional<Image> truth = find_truth("04")->image(request);
   ASSERT_TRUE(truth);
   EXPECT_EQ(module->gl_target(request).depth_format, DepthFormat::Unorm24);
-  const Metric self = module->truth_error(request, *truth, *truth);
+  const Metric self = find_truth("04")->error(request, *truth, *truth);
   EXPECT_EQ(self.value, 0.0);
   EXPECT_EQ(self.unit, "% of pixels");
   // unorm24 cannot order quads 5 apart at distance 5000 with near/far 1e6: most pixels wrong.
-  const Metric wrong = module->truth_error(request, render("coplanar_1e6.json", "zbuffer").image, *truth);
+  const Metric wrong = find_truth("04")->error(request, render("coplanar_1e6.json", "zbuffer").image, *truth);
   EXPECT_GT(wrong.value, 40.0);
   params.set("depth_format", "reversed_float32");
   const RenderRequest reversed{scene, scene.width, scene.height, params, log};
-  EXPECT_EQ(module
-                ->truth_error(reversed, render("coplanar_1e6.json", "zbuffer", "reversed_float32").image,
-                              *module->ground_truth(reversed))
+  EXPECT_EQ(find_truth("04")
+                ->error(reversed, render("coplanar_1e6.json", "zbuffer", "reversed_float32").image,
+                        *find_truth("04")->image(reversed))
                 .value,
             0.0);
 }

@@ -188,10 +188,10 @@ TEST(ShadingCpu, ModesAgreeWithTheExactSphereInOrder) {
   ParameterValues params(module->info().parameters);
   StageLog log;
   const RenderRequest request{scene, scene.width, scene.height, params, log};
-  const std::optional<Image> truth = module->ground_truth(request);
+  const std::optional<Image> truth = find_truth("05")->image(request);
   ASSERT_TRUE(truth.has_value());
   auto error = [&](const std::string& mode, const std::string& t) {
-    return module->truth_error(request, cpu_image("sphere_point", mode, t), *truth).value;
+    return find_truth("05")->error(request, cpu_image("sphere_point", mode, t), *truth).value;
   };
   const double flat = error("flat", "scene"), gouraud = error("gouraud", "scene"),
                phong = error("phong", "scene");

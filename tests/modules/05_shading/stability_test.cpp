@@ -206,12 +206,12 @@ TEST(ShadingStability, PhongShadingStaysWithinTheStatedBoundOfTheExactSphere) {
   params.set("tessellation", "64");
   StageLog log;
   const RenderRequest request{scene, scene.width, scene.height, params, log};
-  const std::optional<Image> truth = module->ground_truth(request);
+  const std::optional<Image> truth = find_truth("05")->image(request);
   ASSERT_TRUE(truth);
   const RenderOutput cpu = render_cpu(*module, scene, scene.width, scene.height, params);
   const RenderOutput gl = render_gl(*module, scene, scene.width, scene.height, params, session());
-  EXPECT_LT(module->truth_error(request, cpu.image, *truth).value, 1.0);
-  EXPECT_LT(module->truth_error(request, gl.image, *truth).value, 1.0);
+  EXPECT_LT(find_truth("05")->error(request, cpu.image, *truth).value, 1.0);
+  EXPECT_LT(find_truth("05")->error(request, gl.image, *truth).value, 1.0);
 }
 
 }  // namespace

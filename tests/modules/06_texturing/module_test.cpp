@@ -183,8 +183,8 @@ TEST(TexturingTruth, TrilinearAndSupersamplingBeatNearest) {
     const RenderOutput out = render_cpu(*module, scene, w, h, p);
     StageLog log;
     const RenderRequest request{scene, w, h, p, log};
-    const std::optional<Image> truth = module->ground_truth(request);
-    return module->truth_error(request, out.image, *truth).value;
+    const std::optional<Image> truth = find_truth("06")->image(request);
+    return find_truth("06")->error(request, out.image, *truth).value;
   };
   const double nearest = error("nearest", "1"), trilinear = error("trilinear", "1");
   const double nearest16 = error("nearest", "16");

@@ -127,7 +127,7 @@ TEST(TexturingStability, ErrorAgainstTruthInsideTheStatedBound) {
   const ParameterValues defaults(module->info().parameters);
   StageLog truth_log;
   const std::optional<Image> truth =
-      module->ground_truth(RenderRequest{scene, scene.width, scene.height, defaults, truth_log});
+      find_truth("06")->image(RenderRequest{scene, scene.width, scene.height, defaults, truth_log});
   ASSERT_TRUE(truth.has_value());
   for (const auto& [filter, bound] : std::vector<std::pair<const char*, double>>{
            {"nearest", 11.0}, {"bilinear", 9.0}, {"trilinear", 6.5}}) {
@@ -136,7 +136,7 @@ TEST(TexturingStability, ErrorAgainstTruthInsideTheStatedBound) {
     const RenderOutput out = render_cpu(*module, scene, scene.width, scene.height, params);
     StageLog log;
     const RenderRequest request{scene, scene.width, scene.height, params, log};
-    const double error = module->truth_error(request, out.image, *truth).value;
+    const double error = find_truth("06")->error(request, out.image, *truth).value;
     EXPECT_LE(error, bound) << filter;
     EXPECT_GT(error, 0.5 * bound) << filter << ": suspiciously close to the truth";
   }

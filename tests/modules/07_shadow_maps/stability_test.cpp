@@ -139,7 +139,7 @@ TEST(ShadowMapsStability, NoShadowCastingLightSetsUpNoShadowPass) {
   params.set("view", "visibility");
   StageLog log;
   EXPECT_FALSE(
-      module->ground_truth(RenderRequest{scene, scene.width, scene.height, params, log}).has_value());
+      find_truth("07")->image(RenderRequest{scene, scene.width, scene.height, params, log}).has_value());
 }
 
 TEST(ShadowMapsStability, NanAndHugeInputsGiveAVisibilityInZeroOne) {

@@ -124,7 +124,8 @@ TEST(RayTracing, TheSweepReportsBuildTraceAndVisitsAndNoPointDiffersFromBruteFor
   options.values = {"1000", "10000"};
   options.runs = 1;
   options.gl = false;
-  const SweepResult result = run_sweep(*module, bundled("torus_knot"), 48, 36, options, nullptr);
+  const SweepResult result =
+      run_sweep(*module, find_truth("09").get(), bundled("torus_knot"), 48, 36, options, nullptr);
   ASSERT_EQ(result.points.size(), 8u) << "two triangle counts for each of four structures";
   std::map<std::string, double> visits_at_10k;
   for (const SweepPoint& p : result.points) {

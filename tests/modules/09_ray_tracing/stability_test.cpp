@@ -212,7 +212,7 @@ TEST(RayTracingStability, ShadowAcneOfEachGuardAgainstTheDoubleTruth) {
     const Scene scene = bundled("whitted_spheres");
     const RenderRequest request{scene, 128, 96, params, log};
     const Image image = render_cpu(*module, scene, 128, 96, params).image;
-    acne[guard] = static_cast<std::size_t>(module->truth_error(request, image, image).value);
+    acne[guard] = static_cast<std::size_t>(find_truth("09")->error(request, image, image).value);
   }
   std::printf(
       "[ rt       ] whitted_spheres 128x96, pixels over 2 steps from the double truth: offset %zu, "

@@ -276,7 +276,8 @@ TEST(Particles, TheSweepsErrorFallsWithTheStepForEveryIntegrator) {
   options.runs = 1;
   options.values = {"0", "1", "2", "3"};
   for (const std::string scene : {"harmonic_oscillator", "damped_oscillator"}) {
-    const SweepResult result = run_sweep(*module, bundled(scene), 32, 24, options, nullptr);
+    const SweepResult result =
+        run_sweep(*module, find_truth("10").get(), bundled(scene), 32, 24, options, nullptr);
     ASSERT_EQ(result.points.size(), 20u);
     for (std::size_t s = 0; s < 5; ++s) {
       const SweepPoint& coarse = result.points[4 * s];
