@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
@@ -99,7 +98,7 @@ Job make_job(const SceneOptions& o) {
   Job job;
   // Usage is checked before any file is read, so a usage error is reported as one (exit 2).
   job.module = find_module(o.module);
-  job.truth = find_entry(module_registry(), o.module).truth();
+  job.truth = find_truth(o.module);
   const ModuleInfo& info = job.module->info();
   job.params = std::make_unique<ParameterValues>(info.parameters);
   for (const std::string& s : o.sets) job.params->set_assignment(s);
@@ -386,12 +385,6 @@ std::string file_part(const std::string& value) {
   return out;
 }
 
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream file(path);
-  file << text;
-  if (!file) throw InputError("cannot write " + path.string());
-}
-
 /// One version's truth details under its sweep row: "      cpu: wrongly_lit 12 pixels, ...".
 void print_details(std::ostream& out, const char* version, const std::vector<Metric>& details) {
   if (details.empty()) return;
@@ -421,12 +414,12 @@ int run_sweep_command(const SweepCliOptions& o, std::ostream& out, std::ostream&
 
   const fs::path dir = o.out_dir;
   fs::create_directories(dir);
-  write_text(dir / "sweep.svg", sweep_svg(r));
+  write_text_file(dir / "sweep.svg", sweep_svg(r));
   const std::optional<std::string> cost = sweep_cost_svg(r);
-  if (cost) write_text(dir / "sweep-cost.svg", *cost);
-  write_text(dir / "sweep.csv", sweep_csv(r));
+  if (cost) write_text_file(dir / "sweep-cost.svg", *cost);
+  write_text_file(dir / "sweep.csv", sweep_csv(r));
   const nlohmann::json j = sweep_json(r, dir);
-  write_text(dir / "sweep.json", j.dump(2) + "\n");
+  write_text_file(dir / "sweep.json", j.dump(2) + "\n");
   if (r.truth) write_png(dir / "truth.png", *r.truth);
   for (const SweepPoint& p : r.points) {
     const std::string name =

@@ -162,6 +162,13 @@ DepthScene depth_scene(const Light& light, int size) {
   return s;
 }
 
+/// The depth pass's matrix as the grader gives it ("light"): the framework's, rounded to float.
+[[maybe_unused]] Artifact depth_pass_matrix(const DepthScene& scene) {
+  Artifact given;
+  give_matrix(given, "light", glm::dmat4(glm::mat4(scene.reference_matrix())));
+  return given;
+}
+
 Check depth_pass_check(double points, const std::string& label, const Light& light, int size) {
   const DepthScene scene = depth_scene(light, size);
   const auto name = [label](int x, int y) {
@@ -170,7 +177,7 @@ Check depth_pass_check(double points, const std::string& label, const Light& lig
   Values expected;
   GFXLAB_EXPECTS({
     const ReferenceDepthMap truth = reference_depth_map(
-        scene.positions, scene.indices, glm::dmat4(glm::mat4(scene.reference_matrix())), size);
+        scene.positions, scene.indices, glm::dmat4(given_matrix(depth_pass_matrix(scene), "light")), size);
     expected.push_back({"render_shadow_map(" + label + ").size", size});
     // Only texels whose 3 x 3 neighbourhood sees one triangle (or nothing): away from every edge, so
     // the rasterized depth must equal the ray-cast one up to float rounding.
@@ -200,12 +207,7 @@ Check depth_pass_check(double points, const std::string& label, const Light& lig
                                                 : kNotFiniteValue});
         return out;
       }),
-      GFXLAB_EXPECTS([scene] {
-        Artifact given;
-        give_matrix(given, "light", glm::dmat4(glm::mat4(scene.reference_matrix())));
-        return given;
-      }),
-      expected);
+      GFXLAB_EXPECTS([scene] { return depth_pass_matrix(scene); }), expected);
 }
 
 // ---- 07.2

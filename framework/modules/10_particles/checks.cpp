@@ -78,7 +78,7 @@ State chain_state() {
 /// (k = 40 per unit of distance, no rest length), damped (c = 0.6 per unit of speed) and falls under
 /// gravity, a = (k sum_j (x_j - x_i) - c v_i) / m_i + g.
 [[maybe_unused]] void chain_field(const State& state, std::vector<Vec3>& a) {
-  const System system = chain_system();
+  static const System system = chain_system();
   const std::size_t n = state.x.size();
   a.assign(n, Vec3(0.0));
   for (std::size_t i = 0; i < n; ++i) {

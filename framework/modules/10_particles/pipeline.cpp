@@ -9,7 +9,6 @@
 #include <stdexcept>
 
 #include <glm/geometric.hpp>
-#include <nlohmann/json.hpp>
 
 #include "core/timing.h"
 #include "modules/software_pipeline/pipeline.h"
@@ -348,7 +347,7 @@ void draw_mesh_cpu(const SimScene& scene, const DrawMesh& mesh, Framebuffer& fra
 }
 
 std::string run_key(const Scene& scene, const ParameterValues& parameters) {
-  return scene.file + "\n" + scene.simulation->dump() + parameters.summary();
+  return sim_scene(scene)->key + "\n" + parameters.summary();
 }
 
 namespace {

@@ -123,7 +123,7 @@ struct RememberedRuns {
   std::vector<std::string> names;                       ///< each run's integrator
 };
 
-/// What a render's runs are made for: the scene file, its simulation section and the parameters.
+/// What a render's runs are made for: the simulated scene (sim_scene's key) and the parameters.
 std::string run_key(const Scene& scene, const ParameterValues& parameters);
 /// Remembers `runs` as the last render of the GL version (`gl`) or of the CPU version.
 void remember_runs(bool gl, RememberedRuns runs);
