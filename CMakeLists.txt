@@ -13,8 +13,14 @@ endif()
 set(GFXLAB_IMPL "${GFXLAB_DEFAULT_IMPL}" CACHE STRING
     "Student code to build: 'solutions', 'assignments', or a path to a directory laid out like them")
 option(GFXLAB_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
-option(GFXLAB_BUILD_TESTS "Build the GoogleTest suites" ON)
-option(GFXLAB_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+# The test suites and the benchmarks are the instructor's (they hold the framework to the references
+# and the solutions): the student handout has neither folder, and there both are off.
+set(GFXLAB_HAS_SUITES OFF)
+if(IS_DIRECTORY "${CMAKE_SOURCE_DIR}/tests" AND IS_DIRECTORY "${CMAKE_SOURCE_DIR}/bench")
+  set(GFXLAB_HAS_SUITES ON)
+endif()
+option(GFXLAB_BUILD_TESTS "Build the GoogleTest suites" ${GFXLAB_HAS_SUITES})
+option(GFXLAB_BUILD_BENCHMARKS "Build the Google Benchmark targets" ${GFXLAB_HAS_SUITES})
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -82,7 +88,7 @@ target_link_libraries(gfxlab PRIVATE gfxlab_cli gfxlab_student)
 add_executable(gfxlab-check)
 target_link_libraries(gfxlab-check PRIVATE gfxlab_check_main gfxlab_student)
 add_executable(gfxlab-grade framework/cli/grade_main.cpp)
-target_link_libraries(gfxlab-grade PRIVATE gfxlab_grade gfxlab_registry_judges CLI11::CLI11)
+target_link_libraries(gfxlab-grade PRIVATE gfxlab_grade gfxlab_expectations gfxlab_registry_judges CLI11::CLI11)
 # The student code is checked for calls it may not make before the two programs that run it link it.
 add_dependencies(gfxlab gfxlab_student_symbols)
 add_dependencies(gfxlab-check gfxlab_student_symbols)

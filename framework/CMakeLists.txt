@@ -172,24 +172,50 @@ add_library(gfxlab_modules STATIC ${MODULE_SOURCES})
 # 04's precision table, and geometry's clipper and double ray-triangle test. The student's tools and the
 # grader link them; the check runner never does (issue 29: no submission finds a reference of its tasks
 # in its own process).
+# The student handout holds none of them (cli/handout.h): there is no gfxlab_truth, the tools show no
+# ground truth, and the grader reads the visible checks' expectations from data/expected/, which the
+# instructor's build wrote (grade/expectations.h). The list of them is written beside the programs,
+# where `gfxlab handout` reads which files to leave out.
 gfxlab_glob_matching(TRUTH_SOURCES "${GFXLAB_TRUTH_REGEX}" modules geometry)
-add_library(gfxlab_truth STATIC ${TRUTH_SOURCES})
-target_link_libraries(gfxlab_truth PUBLIC gfxlab_modules PRIVATE nlohmann_json::nlohmann_json)
-gfxlab_warnings(gfxlab_truth)
+set(truth_list "")
+foreach(file ${TRUTH_SOURCES})
+  file(RELATIVE_PATH relative "${CMAKE_SOURCE_DIR}" "${file}")
+  string(APPEND truth_list "${relative}\n")
+endforeach()
+file(WRITE "${CMAKE_BINARY_DIR}/references.txt" "${truth_list}")
+if(TRUTH_SOURCES)
+  set(GFXLAB_HAS_REFERENCES ON PARENT_SCOPE)
+  set(GFXLAB_HAS_REFERENCES ON)
+  add_library(gfxlab_truth STATIC ${TRUTH_SOURCES})
+  target_link_libraries(gfxlab_truth PUBLIC gfxlab_modules PRIVATE nlohmann_json::nlohmann_json)
+  gfxlab_warnings(gfxlab_truth)
+else()
+  set(GFXLAB_HAS_REFERENCES OFF PARENT_SCOPE)
+  set(GFXLAB_HAS_REFERENCES OFF)
+  message(STATUS "gfxlab: no references here (the student handout): the grader judges the visible checks "
+                 "against data/expected/, and sweep, compare and view show no ground truth")
+endif()
 target_link_libraries(gfxlab_modules PUBLIC gfxlab_module_api PRIVATE nlohmann_json::nlohmann_json)
 gfxlab_warnings(gfxlab_modules)
 
 # Every check is written once and compiled twice (module_api/check.h): GFXLAB_RUNS(...) survives only
 # in the runner's compilation, GFXLAB_EXPECTS(...) only in the grader's. The judges' side links the
 # references; the runner's side does not.
+# In the handout the judges' side is the check kinds alone: its checks come from files.
 file(GLOB CHECK_SOURCES CONFIGURE_DEPENDS "modules/*/checks.cpp")
 list(APPEND CHECK_SOURCES module_api/check_kinds.cpp)
 add_library(gfxlab_check_runs STATIC ${CHECK_SOURCES})
 target_compile_definitions(gfxlab_check_runs PUBLIC GFXLAB_CHECK_RUNNER)
 target_link_libraries(gfxlab_check_runs PUBLIC gfxlab_modules PRIVATE nlohmann_json::nlohmann_json)
 gfxlab_warnings(gfxlab_check_runs)
-add_library(gfxlab_check_judges STATIC ${CHECK_SOURCES})
-target_link_libraries(gfxlab_check_judges PUBLIC gfxlab_truth PRIVATE nlohmann_json::nlohmann_json)
+if(GFXLAB_HAS_REFERENCES)
+  add_library(gfxlab_check_judges STATIC ${CHECK_SOURCES})
+  target_link_libraries(gfxlab_check_judges PUBLIC gfxlab_truth PRIVATE nlohmann_json::nlohmann_json)
+else()
+  add_library(gfxlab_check_judges STATIC module_api/check_kinds.cpp)
+  target_link_libraries(gfxlab_check_judges PUBLIC gfxlab_modules)
+  target_compile_definitions(gfxlab_check_judges PUBLIC GFXLAB_CHECKS_FROM_FILES)
+endif()
 gfxlab_warnings(gfxlab_check_judges)
 
 # The registry is compiled three times: the check runner's (the Module factories, no truth), the
@@ -197,8 +223,11 @@ gfxlab_warnings(gfxlab_check_judges)
 add_library(gfxlab_registry_runner STATIC modules/registry.cpp)
 target_link_libraries(gfxlab_registry_runner PUBLIC gfxlab_check_runs)
 add_library(gfxlab_registry_tools STATIC modules/registry.cpp)
-target_compile_definitions(gfxlab_registry_tools PRIVATE GFXLAB_WITH_TRUTH)
-target_link_libraries(gfxlab_registry_tools PUBLIC gfxlab_check_runs gfxlab_truth)
+target_link_libraries(gfxlab_registry_tools PUBLIC gfxlab_check_runs)
+if(GFXLAB_HAS_REFERENCES)
+  target_compile_definitions(gfxlab_registry_tools PRIVATE GFXLAB_WITH_TRUTH)
+  target_link_libraries(gfxlab_registry_tools PUBLIC gfxlab_truth)
+endif()
 add_library(gfxlab_registry_judges STATIC modules/registry.cpp)
 target_link_libraries(gfxlab_registry_judges PUBLIC gfxlab_check_judges)
 foreach(registry gfxlab_registry_runner gfxlab_registry_tools gfxlab_registry_judges)
@@ -224,6 +253,10 @@ gfxlab_warnings(gfxlab_sandbox)
 add_library(gfxlab_grade STATIC grade/grader.cpp grade/report.cpp)
 target_link_libraries(gfxlab_grade PUBLIC gfxlab_artifacts gfxlab_sandbox PRIVATE nlohmann_json::nlohmann_json)
 gfxlab_warnings(gfxlab_grade)
+# The visible checks' expectations as files (the handout's grader reads them; the instructor's writes them).
+add_library(gfxlab_expectations STATIC grade/expectations.cpp)
+target_link_libraries(gfxlab_expectations PUBLIC gfxlab_artifacts gfxlab_check_judges PRIVATE nlohmann_json::nlohmann_json)
+gfxlab_warnings(gfxlab_expectations)
 
 # Dear ImGui's headers come from the pkg-config target's include directory, which CMake passes as -isystem
 # (imported targets' include directories are system ones), so they are exempt from our warnings.
@@ -246,17 +279,23 @@ find_program(GFXLAB_CXXFILT NAMES c++filt llvm-cxxfilt)
 function(gfxlab_student_symbols student)
   set(module_objects
       "$<FILTER:$<TARGET_OBJECTS:gfxlab_modules>,EXCLUDE,/(software_pipeline/[^/]*|[^/]*/given)\\.cpp\\.o$>")
+  set(truth_objects "")
+  set(truth_target "")
+  if(GFXLAB_HAS_REFERENCES)
+    set(truth_objects ";$<TARGET_OBJECTS:gfxlab_truth>")
+    set(truth_target gfxlab_truth)
+  endif()
   set(lists "${CMAKE_BINARY_DIR}/student_symbols/${student}.cmake")
   file(GENERATE OUTPUT "${lists}"
        CONTENT "set(STUDENT_OBJECTS \"$<TARGET_OBJECTS:${student}>\")
-set(FRAMEWORK_OBJECTS \"${module_objects};$<TARGET_OBJECTS:gfxlab_module_api>;$<TARGET_OBJECTS:gfxlab_check_runs>;$<TARGET_OBJECTS:gfxlab_truth>\")
+set(FRAMEWORK_OBJECTS \"${module_objects};$<TARGET_OBJECTS:gfxlab_module_api>;$<TARGET_OBJECTS:gfxlab_check_runs>${truth_objects}\")
 ")
   set(stamp "${CMAKE_BINARY_DIR}/student_symbols/${student}.ok")
   add_custom_command(
     OUTPUT "${stamp}"
     COMMAND "${CMAKE_COMMAND}" "-DNM=${CMAKE_NM}" "-DCXXFILT=${GFXLAB_CXXFILT}" "-DLISTS=${lists}" "-DSTAMP=${stamp}"
             -P "${CMAKE_SOURCE_DIR}/cmake/StudentSymbols.cmake"
-    DEPENDS ${student} $<TARGET_OBJECTS:${student}> gfxlab_modules gfxlab_module_api gfxlab_check_runs gfxlab_truth
+    DEPENDS ${student} $<TARGET_OBJECTS:${student}> gfxlab_modules gfxlab_module_api gfxlab_check_runs ${truth_target}
             "${lists}"
             "${CMAKE_SOURCE_DIR}/cmake/StudentSymbols.cmake"
     COMMENT "Checking what ${student}'s code calls"
@@ -272,8 +311,12 @@ gfxlab_student_symbols(gfxlab_student)
 if(GFXLAB_SANITIZE)
   set(GFXLAB_FRAMEWORK_PCH <algorithm> <functional> <map> <memory> <optional> <string> <vector> <glm/glm.hpp>
                            <nlohmann/json.hpp>)
-  foreach(lib gfxlab_scene gfxlab_geometry gfxlab_gl gfxlab_module_api gfxlab_modules gfxlab_truth gfxlab_check_runs
-              gfxlab_check_judges gfxlab_grade gfxlab_viewer gfxlab_cli)
+  set(pch_libs gfxlab_scene gfxlab_geometry gfxlab_gl gfxlab_module_api gfxlab_modules gfxlab_check_runs
+               gfxlab_check_judges gfxlab_grade gfxlab_viewer gfxlab_cli)
+  if(GFXLAB_HAS_REFERENCES)
+    list(APPEND pch_libs gfxlab_truth)
+  endif()
+  foreach(lib ${pch_libs})
     target_precompile_headers(${lib} PRIVATE ${GFXLAB_FRAMEWORK_PCH})
   endforeach()
 endif()

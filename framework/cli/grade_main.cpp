@@ -5,6 +5,11 @@
 //
 //   gfxlab-grade [options]            grade (the runner built with the student's code: --runner)
 //   gfxlab-grade build --kit K ...    build a submission's runner in the sandbox (grade/runner_build.h)
+//   gfxlab-grade expectations --out D write the visible checks' expectations (grade/expectations.h)
+//
+// The student handout's grader has no module's judges (GFXLAB_CHECKS_FROM_FILES): it reads its checks
+// from data/expected/, which the instructor's `expectations` wrote; any grader reads them from a
+// folder named with --expectations.
 #include <fstream>
 #include <iostream>
 
@@ -12,6 +17,7 @@
 
 #include "core/errors.h"
 #include "core/paths.h"
+#include "grade/expectations.h"
 #include "grade/grader.h"
 #include "grade/report.h"
 #include "grade/runner_build.h"
@@ -26,6 +32,7 @@ struct Options {
   std::string backend = "both";
   std::string out_dir = "gfxlab-out/grade";
   std::string runner;
+  std::string expectations;  ///< read the checks from this folder (grade/expectations.h)
   std::string student_dir = GFXLAB_DEFAULT_STUDENT_DIR;
   double timeout = 10;
   int jobs = 1;
@@ -55,9 +62,21 @@ gfxlab::GradeOptions to_grade_options(const Options& o) {
   return g;
 }
 
+/// The modules as this grader judges them: their checks built here, or read from the expectations
+/// folder (--expectations, or data/expected/ in the handout's grader, which builds none).
+gfxlab::ModuleList judged_modules(const Options& o) {
+#if defined(GFXLAB_CHECKS_FROM_FILES)
+  const fs::path dir = o.expectations.empty() ? gfxlab::default_expectations_dir() : fs::path(o.expectations);
+#else
+  const fs::path dir = o.expectations;
+#endif
+  if (dir.empty()) return gfxlab::module_registry();
+  return gfxlab::with_expectations_from(gfxlab::module_registry(), dir);
+}
+
 int grade(const Options& o) {
   const gfxlab::GradeOptions options = to_grade_options(o);
-  const std::vector<gfxlab::Check> checks = gfxlab::select_checks(gfxlab::module_registry(), options);
+  const std::vector<gfxlab::Check> checks = gfxlab::select_checks(judged_modules(o), options);
   std::cout << "grading " << checks.size() << " checks (runner " << options.runner.string() << ", backend "
             << o.backend << ", " << o.jobs << " job" << (o.jobs == 1 ? "" : "s") << ", " << o.timeout
             << " s per check)\n";
@@ -91,6 +110,13 @@ int build(const gfxlab::BuildOptions& options, const std::string& log_file) {
   return result.ok ? 0 : 1;
 }
 
+/// `gfxlab-grade expectations --out DIR`.
+int write_expectations(const std::string& dir) {
+  const auto files = gfxlab::write_expectations(gfxlab::module_registry(), dir);
+  std::cout << "wrote " << files.size() << " expectation files into " << dir << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -114,6 +140,10 @@ int main(int argc, char** argv) {
                "where bubblewrap cannot start, grade with plain child processes (recorded in results.json)");
   app.add_flag("--no-sandbox", o.no_sandbox, "plain child processes even where bubblewrap works");
 
+  app.add_option(
+      "--expectations", o.expectations,
+      "judge the checks written in this folder (gfxlab-grade expectations) instead of building them");
+
   gfxlab::BuildOptions b;
   std::string build_log;
   CLI::App* build_app = app.add_subcommand("build", "build a submission's check runner in the sandbox");
@@ -133,6 +163,12 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   build_app->add_option("--log", build_log, "also write the student's diagnostics to this file");
+  std::string expectations_out;
+  CLI::App* expectations_app = app.add_subcommand(
+      "expectations", "write every visible check's expectation as files (the handout's grader)");
+  expectations_app
+      ->add_option("--out", expectations_out, "the folder to write into (data/expected/ of a handout)")
+      ->required();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -144,6 +180,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (build_app->parsed()) return build(b, build_log);
+    if (expectations_app->parsed()) return write_expectations(expectations_out);
     return grade(o);
   } catch (const gfxlab::UsageError& e) {
     std::cerr << "gfxlab-grade: " << e.what() << "\n";

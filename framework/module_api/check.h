@@ -21,6 +21,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "image/image.h"
@@ -74,6 +75,43 @@ struct Verdict {
   std::string error_unit;           ///< e.g. "mean abs (8-bit steps)", "wrong pixels"
 };
 
+/// Named numbers, in the order they are reported.
+using NamedValues = std::vector<std::pair<std::string, double>>;
+
+/// How close an image must be to its golden: a pixel is "over" when some channel differs by more
+/// than `max_channel` 8-bit steps; the check passes when at most `max_fraction_over` of pixels are over.
+struct ImageTolerance {
+  int max_channel = 0;
+  double max_fraction_over = 0.0;
+};
+
+/// How close a value must be to the expected one: |value - expected| <= absolute + relative |expected|.
+/// The default, zero, asks for exact equality.
+struct ValueTolerance {
+  double absolute = 0;
+  double relative = 0;
+};
+
+/// What a check's artifact is judged against, as data: every judge is built from one
+/// (module_api/check_kinds.h `judge_of`). The instructor's grader computes it (with the references
+/// where a value needs one) and writes each visible check's to a file (grade/expectations.h), which
+/// the handout's grader, holding no reference, reads instead.
+struct Expectation {
+  enum class Kind {
+    None,    ///< a hand-made judge (the grader's tests); not written to a file
+    Raster,  ///< exactly the art's pixels drawn
+    Image,   ///< the golden (the check's goldens[0]) within a tolerance
+    Values,  ///< named numbers within a tolerance
+  };
+  Kind kind = Kind::None;
+  std::vector<std::string> art;       ///< Raster: the rows, top row first ('#' drawn, '.' not)
+  std::string scene;                  ///< Image: the scene file rendered (named in the output)
+  std::vector<std::string> settings;  ///< Image: its settings ("name=value")
+  ImageTolerance image_tolerance;     ///< Image
+  NamedValues values;                 ///< Values: the expected numbers, in report order
+  ValueTolerance value_tolerance;     ///< Values
+};
+
 /// Numbers the grader hands a check's child on its command line: the inputs that follow from the
 /// expectation's shape (a raster check's framebuffer size), so the runner need not hold the expectation.
 using CheckInputs = std::map<std::string, double>;
@@ -115,7 +153,8 @@ struct Check {
   double timeout_seconds = 0;                        ///< 0: the grader's default (10 s, or --timeout)
   std::function<Artifact(ProduceContext&)> produce;  ///< the runner's side only
   std::function<Verdict(const Artifact&, const JudgeContext&)> judge;  ///< the grader's side only
-  std::string folder;  ///< its module's folder ("01_dda_lines"; set by ModuleEntry::checks())
+  Expectation expectation;  ///< what judge() compares with (the grader's side only)
+  std::string folder;       ///< its module's folder ("01_dda_lines"; set by ModuleEntry::checks())
   /// Golden images judge() reads, by name in its module's golden folder (golden_path).
   std::vector<std::string> goldens;
   CheckInputs inputs;  ///< set by the grader's side, passed to the child (see CheckInputs)

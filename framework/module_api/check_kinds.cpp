@@ -71,6 +71,115 @@ std::string tolerance_text(const ValueTolerance& t) {
   s << ")";
   return s.str();
 }
+
+/// What a judge keeps of its check.
+struct JudgedCheck {
+  Expectation expectation;
+  double points = 0;
+  std::string backend;
+  std::string golden;  ///< Image: the golden's name
+};
+
+/// Raster: exactly the art's pixels drawn, none outside the framebuffer.
+Verdict judge_raster(const JudgedCheck& check, const Artifact& a) {
+  const std::vector<std::string>& expected = check.expectation.art;
+  const int width = static_cast<int>(expected.at(0).size()), height = static_cast<int>(expected.size());
+  Verdict v;
+  v.error_unit = "fraction of pixels wrong";
+  const Image& actual = artifact_image(a, "actual");
+  if (actual.width() != width || actual.height() != height) throw InputError("the result has the wrong size");
+  const std::vector<std::string> got = raster_rows(actual, Color(0, 0, 0, 1));
+  std::size_t wrong = 0;
+  for (int r = 0; r < height; ++r)
+    for (int c = 0; c < width; ++c) wrong += got[r][c] != expected[r][c] ? 1 : 0;
+  v.error = static_cast<double>(wrong) / (width * height);
+  v.images.push_back({"actual", actual});
+  if (const std::string problem = sanity_problem(a); !problem.empty()) {
+    v.output = "failed: " + problem;
+    v.error = 1;
+  } else if (wrong == 0) {
+    v.score = check.points;
+    v.output = "passed: every pixel as expected\n" + side_by_side(expected, got);
+  } else {
+    v.output = "failed: " + std::to_string(wrong) + " pixel(s) differ ('#' drawn, '.' not; top row first)\n" +
+               side_by_side(expected, got);
+  }
+  return v;
+}
+
+/// Image: the golden within the tolerance, every pixel finite, none written outside the framebuffer.
+Verdict judge_image(const JudgedCheck& check, const Artifact& a, const JudgeContext& context) {
+  const Expectation& e = check.expectation;
+  Verdict v;
+  v.error_unit = "fraction of pixels over tolerance";
+  const Image& actual = artifact_image(a, "actual");
+  const Image& expected = context.golden(check.golden);
+  v.images = {{"expected (golden)", expected}, {"actual", actual}};
+  if (actual.width() != expected.width() || actual.height() != expected.height()) {
+    v.error = 1;
+    v.output = "failed: the image is " + std::to_string(actual.width()) + "x" +
+               std::to_string(actual.height()) + ", the golden " + std::to_string(expected.width()) + "x" +
+               std::to_string(expected.height());
+    return v;
+  }
+  if (const std::string problem = sanity_problem(a); !problem.empty()) {
+    v.error = 1;
+    v.output = "failed: " + problem;
+    return v;
+  }
+  const ImageTolerance& tolerance = e.image_tolerance;
+  const ImageDiff diff = compare_images(actual, expected, tolerance.max_channel);
+  const double fraction = static_cast<double>(diff.differing_pixels) / (actual.width() * actual.height());
+  v.error = fraction;
+  v.images.push_back({"difference", difference_heat_map(actual, expected)});
+  std::ostringstream s;
+  s << e.scene << " (" << check.backend << (e.settings.empty() ? "" : ", ");
+  for (std::size_t i = 0; i < e.settings.size(); ++i) s << (i ? ", " : "") << e.settings[i];
+  s << "): " << diff.differing_pixels << " pixel(s) differ from the golden by more than "
+    << tolerance.max_channel << " step(s) (" << fraction * 100 << "%, allowed "
+    << tolerance.max_fraction_over * 100 << "%); max abs " << diff.max_abs_any() << ", mean abs "
+    << diff.mean_abs_rgb();
+  const bool ok = fraction <= tolerance.max_fraction_over;
+  v.score = ok ? check.points : 0;
+  v.output = (ok ? "passed: " : "failed: ") + s.str();
+  return v;
+}
+
+/// Values: every expected name there and within the tolerance.
+Verdict judge_values(const JudgedCheck& check, const Artifact& a) {
+  const NamedValues& expected = check.expectation.values;
+  const ValueTolerance& tolerance = check.expectation.value_tolerance;
+  Verdict v;
+  v.error_unit = "wrong values";
+  std::ostringstream wrong;
+  wrong.precision(9);
+  std::size_t count = 0;
+  for (const auto& [name, value] : expected) {
+    const auto it = a.values.find(name);
+    if (it != a.values.end() && within(it->second, value, tolerance)) continue;
+    if (++count <= 12) {
+      wrong << "  " << name << " = ";
+      if (it == a.values.end())
+        wrong << "(missing)";
+      else if (it->second == kNotFiniteValue)
+        wrong << "NaN or infinite";
+      else
+        wrong << it->second;
+      wrong << ", expected " << value << "\n";
+    }
+  }
+  v.error = static_cast<double>(count);
+  const std::string limit = tolerance_text(tolerance);
+  if (count == 0) {
+    v.score = check.points;
+    v.output = "passed: all " + std::to_string(expected.size()) + " values as expected" + limit;
+  } else {
+    v.output = "failed: " + std::to_string(count) + " of " + std::to_string(expected.size()) +
+               " values differ" + limit + "\n" + wrong.str();
+  }
+  return v;
+}
+
 #endif
 
 }  // namespace
@@ -94,6 +203,30 @@ Check check_with_header(const CheckHeader& header, const std::string& backend) {
   check.backend = backend;
   return check;
 }
+
+#if !defined(GFXLAB_CHECK_RUNNER)
+std::function<Verdict(const Artifact&, const JudgeContext&)> judge_of(const Check& check) {
+  const JudgedCheck judged{check.expectation, check.points, check.backend,
+                           check.goldens.empty() ? std::string() : check.goldens[0]};
+  if (check.expectation.kind == Expectation::Kind::Image && judged.golden.empty())
+    throw InputError(check.name + ": an image check names no golden");
+  switch (check.expectation.kind) {
+    case Expectation::Kind::Raster:
+      return [judged](const Artifact& a, const JudgeContext&) { return judge_raster(judged, a); };
+    case Expectation::Kind::Image:
+      return [judged](const Artifact& a, const JudgeContext& context) {
+        return judge_image(judged, a, context);
+      };
+    case Expectation::Kind::Values:
+      return [judged](const Artifact& a, const JudgeContext&) { return judge_values(judged, a); };
+    case Expectation::Kind::None:
+      break;
+  }
+  return [](const Artifact&, const JudgeContext&) -> Verdict {
+    throw InputError("the check has no expectation to judge against");
+  };
+}
+#endif
 
 std::vector<std::string> art_rows(const std::string& block) {
   std::vector<std::string> rows;
@@ -153,33 +286,12 @@ Check raster_check(const CheckHeader& header, const std::string& art,
   };
 #else
   (void)draw;
-  const std::vector<std::string> expected = art_rows(art);
-  const int width = static_cast<int>(expected.at(0).size()), height = static_cast<int>(expected.size());
-  check.inputs = {{"width", width}, {"height", height}};
-  check.judge = [=](const Artifact& a, const JudgeContext&) {
-    Verdict v;
-    v.error_unit = "fraction of pixels wrong";
-    const Image& actual = artifact_image(a, "actual");
-    if (actual.width() != width || actual.height() != height)
-      throw InputError("the result has the wrong size");
-    const std::vector<std::string> got = raster_rows(actual, Color(0, 0, 0, 1));
-    std::size_t wrong = 0;
-    for (int r = 0; r < height; ++r)
-      for (int c = 0; c < width; ++c) wrong += got[r][c] != expected[r][c] ? 1 : 0;
-    v.error = static_cast<double>(wrong) / (width * height);
-    v.images.push_back({"actual", actual});
-    if (const std::string problem = sanity_problem(a); !problem.empty()) {
-      v.output = "failed: " + problem;
-      v.error = 1;
-    } else if (wrong == 0) {
-      v.score = header.points;
-      v.output = "passed: every pixel as expected\n" + side_by_side(expected, got);
-    } else {
-      v.output = "failed: " + std::to_string(wrong) +
-                 " pixel(s) differ ('#' drawn, '.' not; top row first)\n" + side_by_side(expected, got);
-    }
-    return v;
-  };
+  check.expectation.kind = Expectation::Kind::Raster;
+  check.expectation.art = art_rows(art);
+  if (check.expectation.art.empty()) throw InputError(header.name + ": the expected art is empty");
+  check.inputs = {{"width", static_cast<double>(check.expectation.art[0].size())},
+                  {"height", static_cast<double>(check.expectation.art.size())}};
+  check.judge = judge_of(check);
 #endif
   return check;
 }
@@ -210,40 +322,11 @@ Check image_check(const CheckHeader& header, const std::string& backend, const s
     return a;
   };
 #else
-  check.judge = [=](const Artifact& a, const JudgeContext& context) {
-    Verdict v;
-    v.error_unit = "fraction of pixels over tolerance";
-    const Image& actual = artifact_image(a, "actual");
-    const Image& expected = context.golden(golden);
-    v.images = {{"expected (golden)", expected}, {"actual", actual}};
-    if (actual.width() != expected.width() || actual.height() != expected.height()) {
-      v.error = 1;
-      v.output = "failed: the image is " + std::to_string(actual.width()) + "x" +
-                 std::to_string(actual.height()) + ", the golden " + std::to_string(expected.width()) + "x" +
-                 std::to_string(expected.height());
-      return v;
-    }
-    if (const std::string problem = sanity_problem(a); !problem.empty()) {
-      v.error = 1;
-      v.output = "failed: " + problem;
-      return v;
-    }
-    const ImageDiff diff = compare_images(actual, expected, tolerance.max_channel);
-    const double fraction = static_cast<double>(diff.differing_pixels) / (actual.width() * actual.height());
-    v.error = fraction;
-    v.images.push_back({"difference", difference_heat_map(actual, expected)});
-    std::ostringstream s;
-    s << scene_path << " (" << backend << (settings.empty() ? "" : ", ");
-    for (std::size_t i = 0; i < settings.size(); ++i) s << (i ? ", " : "") << settings[i];
-    s << "): " << diff.differing_pixels << " pixel(s) differ from the golden by more than "
-      << tolerance.max_channel << " step(s) (" << fraction * 100 << "%, allowed "
-      << tolerance.max_fraction_over * 100 << "%); max abs " << diff.max_abs_any() << ", mean abs "
-      << diff.mean_abs_rgb();
-    const bool ok = fraction <= tolerance.max_fraction_over;
-    v.score = ok ? header.points : 0;
-    v.output = (ok ? "passed: " : "failed: ") + s.str();
-    return v;
-  };
+  check.expectation.kind = Expectation::Kind::Image;
+  check.expectation.scene = scene_path;
+  check.expectation.settings = settings;
+  check.expectation.image_tolerance = tolerance;
+  check.judge = judge_of(check);
 #endif
   return check;
 }
@@ -270,37 +353,10 @@ Check named_values_check(const CheckHeader& h, const std::string& backend,
   };
 #else
   (void)compute;
-  check.judge = [h, expected, tolerance](const Artifact& a, const JudgeContext&) {
-    Verdict v;
-    v.error_unit = "wrong values";
-    std::ostringstream wrong;
-    wrong.precision(9);
-    std::size_t count = 0;
-    for (const auto& [name, value] : expected) {
-      const auto it = a.values.find(name);
-      if (it != a.values.end() && within(it->second, value, tolerance)) continue;
-      if (++count <= 12) {
-        wrong << "  " << name << " = ";
-        if (it == a.values.end())
-          wrong << "(missing)";
-        else if (it->second == kNotFiniteValue)
-          wrong << "NaN or infinite";
-        else
-          wrong << it->second;
-        wrong << ", expected " << value << "\n";
-      }
-    }
-    v.error = static_cast<double>(count);
-    const std::string limit = tolerance_text(tolerance);
-    if (count == 0) {
-      v.score = h.points;
-      v.output = "passed: all " + std::to_string(expected.size()) + " values as expected" + limit;
-    } else {
-      v.output = "failed: " + std::to_string(count) + " of " + std::to_string(expected.size()) +
-                 " values differ" + limit + "\n" + wrong.str();
-    }
-    return v;
-  };
+  check.expectation.kind = Expectation::Kind::Values;
+  check.expectation.values = std::move(expected);
+  check.expectation.value_tolerance = tolerance;
+  check.judge = judge_of(check);
 #endif
   return check;
 }

@@ -40,13 +40,6 @@ Check check_with_header(const CheckHeader& header, const std::string& backend);
 /// the drawn pixels must be exactly the art's '#'s.
 Check raster_check(const CheckHeader& header, const std::string& art, std::function<void(Framebuffer&)> draw);
 
-/// How close an image must be to its golden: a pixel is "over" when some channel differs by more
-/// than `max_channel` 8-bit steps; the check passes when at most `max_fraction_over` of pixels are over.
-struct ImageTolerance {
-  int max_channel = 0;
-  double max_fraction_over = 0.0;
-};
-
 /// An image-level check: renders `scene` (a project path) with its module's `backend` version and
 /// `settings` ("name=value"), compares with the golden <golden_name>.png of the module
 /// (data/golden/<folder>/, module_api/module_list.h).
@@ -101,22 +94,12 @@ std::vector<Check> in_task_order(std::vector<Check> checks);
 /// `to`, with `from`'s checks appended.
 void append(std::vector<Check>& to, std::vector<Check> from);
 
-/// Named numbers, in the order they are reported.
-using NamedValues = std::vector<std::pair<std::string, double>>;
-
 /// How a produced NaN or infinity travels from the child to the grader (JSON has neither); it is
 /// never within any tolerance of an expected value.
 inline constexpr double kNotFiniteValue = 1e300;
 
 /// `value`, or kNotFiniteValue for a NaN or an infinity: a value as it travels to the grader.
 double travelling_value(double value);
-
-/// How close a value must be to the expected one: |value - expected| <= absolute + relative |expected|.
-/// The default, zero, asks for exact equality.
-struct ValueTolerance {
-  double absolute = 0;
-  double relative = 0;
-};
 
 /// A function-level check of numbers: `compute` runs in the child and returns named results (a NaN or
 /// an infinity becomes kNotFiniteValue; the child's run time is added as "ms"); each name of
@@ -130,6 +113,12 @@ Check named_values_check(const CheckHeader& header, std::function<NamedValues()>
 Check named_values_check(const CheckHeader& header, const std::string& backend,
                          std::function<NamedValues(ProduceContext&)> compute, NamedValues expected,
                          ValueTolerance tolerance);
+
+/// The judge of `check`, from its expectation (Check::expectation; its kind's rule, scoring the
+/// check's points): what every builder above sets as judge(), and what the grader sets on a check read
+/// from an expectations file (grade/expectations.h). The grader's side only; a check whose expectation
+/// is of kind None gets a judge that fails saying so.
+std::function<Verdict(const Artifact&, const JudgeContext&)> judge_of(const Check& check);
 
 /// Splits an ASCII-art block into rows (blank lines and indentation ignored).
 std::vector<std::string> art_rows(const std::string& block);

@@ -27,6 +27,10 @@ std::vector<std::string> module_numbers(const ModuleList& modules, const std::st
 }
 
 std::vector<Check> ModuleEntry::checks() const {
+  if (!make_checks)
+    throw UsageError("module " + number +
+                     "'s checks are not built in this program (the handout's grader "
+                     "reads them from data/expected/)");
   std::vector<Check> list = make_checks();
   for (Check& check : list) check.folder = folder;
   return list;

@@ -2,6 +2,7 @@
 // The list of modules as each program is handed it (modules/registry.h builds it): every layer above
 // the module API (grade/, viewer/, cli/) works from a ModuleList and never names a module itself.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,6 +21,16 @@
   {}
 #endif
 
+// GFXLAB_CHECKS(...) keeps a registry line's checks except in the student handout's grader
+// (GFXLAB_CHECKS_FROM_FILES): the handout holds no module's judges, and its grader reads the visible
+// checks from the files the instructor's build wrote (grade/expectations.h).
+#if defined(GFXLAB_CHECKS_FROM_FILES)
+#define GFXLAB_CHECKS(...) \
+  {}
+#else
+#define GFXLAB_CHECKS(...) __VA_ARGS__
+#endif
+
 namespace gfxlab {
 
 /// Makes a module's Module object (its wiring calls student code).
@@ -33,7 +44,9 @@ struct ModuleEntry {
   std::string title;   ///< "DDA lines"
   /// Null in the grader's compilation of the registry, which links no student code (module_api/check.h).
   ModuleFactory make = nullptr;
-  std::vector<Check> (*make_checks)() = nullptr;
+  /// Builds its checks; null in the handout grader's registry, whose checks are read from files
+  /// (grade/expectations.h; GFXLAB_CHECKS above).
+  std::function<std::vector<Check>()> make_checks;
   /// Makes its ground truth, or null: null in the check runner's and the grader's registries, and
   /// for a module without one.
   GroundTruthFactory make_truth = nullptr;

@@ -1,11 +1,8 @@
 // Module 02's graded checks: which task each tests, its points, what it runs (GFXLAB_RUNS: the
 // check runner's side) and what it expects (GFXLAB_EXPECTS: the grader's side); see module_api/check.h.
 #include <cmath>
-#include <sstream>
 
 #include "contracts/triangles.h"
-#include "core/errors.h"
-#include "core/timing.h"
 #include "module_api/check_kinds.h"
 
 namespace gfxlab {
@@ -85,7 +82,8 @@ std::vector<FixedTriangle> fan_around_a_pixel_centre() {
 
 #endif
 
-/// 02.4: resolve of a 4 x 1 buffer with 4 samples per pixel against the averages the grader computes.
+/// 02.4: resolve of a 4 x 1 buffer with 4 samples per pixel against the averages the grader computes
+/// (each channel, alpha too), with no write outside the framebuffer.
 Check resolve_value_check(const CheckHeader& h) {
   // Sample s of pixel x.
   static const Color kSamples[4][4] = {
@@ -94,54 +92,32 @@ Check resolve_value_check(const CheckHeader& h) {
       {{0, 0, 0, 1}, {0, 1, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}},
       {{1, 1, 1, 0}, {1, 1, 1, 1}, {1, 1, 1, 1}, {0.2f, 0.6f, 1, 1}},
   };
-  Check check = check_with_header(h, "cpu");
-  check.produce = GFXLAB_RUNS([](ProduceContext&) {
-    SampleBuffer samples(4, 1, 4);
-    for (int x = 0; x < 4; ++x)
-      for (int s = 0; s < 4; ++s) samples.at(x, 0, s) = kSamples[x][s];
-    Framebuffer fb(4, 1, false);
-    Stopwatch watch;
-    triangles::resolve(samples, fb);
-    Artifact a;
-    a.values["ms"] = watch.elapsed_ms();
-    a.values["out_of_bounds_writes"] = static_cast<double>(fb.out_of_bounds_writes());
-    a.values["first_out_of_bounds_x"] = fb.first_out_of_bounds().value_or(std::pair{0, 0}).first;
-    a.values["first_out_of_bounds_y"] = fb.first_out_of_bounds().value_or(std::pair{0, 0}).second;
-    a.images["actual"] = fb.color;
-    return a;
-  });
-  check.judge = GFXLAB_EXPECTS([points = h.points](const Artifact& a, const JudgeContext&) {
-    Verdict v;
-    v.error_unit = "largest channel error";
-    const auto it = a.images.find("actual");
-    if (it == a.images.end() || it->second.width() != 4 || it->second.height() != 1)
-      throw InputError("the result is not a 4x1 image");
-    const Image& actual = it->second;
-    v.images.push_back({"actual", actual});
-    std::ostringstream out;
-    double worst = 0;
-    for (int x = 0; x < 4; ++x) {
-      Color want(0);
-      for (int s = 0; s < 4; ++s) want += kSamples[x][s];
-      want /= 4.0f;
-      const Color got = actual.at(x, 0);
-      double err = 0;
-      for (int k = 0; k < 4; ++k)
-        err = std::isfinite(got[k]) ? std::max(err, static_cast<double>(std::abs(got[k] - want[k]))) : 1e9;
-      worst = std::max(worst, err);
-      out << "pixel " << x << ": expected (" << want.r << ", " << want.g << ", " << want.b << ", " << want.a
-          << "), got (" << got.r << ", " << got.g << ", " << got.b << ", " << got.a << ")"
-          << (err > 1e-4 ? "   <-" : "") << "\n";
-    }
-    const bool ok =
-        worst <= 1e-4 && a.values.count("out_of_bounds_writes") && a.values.at("out_of_bounds_writes") == 0;
-    v.error = worst;
-    v.score = ok ? points : 0;
-    v.output = std::string(ok ? "passed" : "failed") +
-               ": each pixel must be the average of its 4 samples, every channel (alpha too)\n" + out.str();
-    return v;
-  });
-  return check;
+  static const char* const kChannel = "rgba";
+  const auto name = [](int x, int k) { return "pixel " + std::to_string(x) + "." + kChannel[k]; };
+  return named_values_check(h, GFXLAB_RUNS([name] {
+                              SampleBuffer samples(4, 1, 4);
+                              for (int x = 0; x < 4; ++x)
+                                for (int s = 0; s < 4; ++s) samples.at(x, 0, s) = kSamples[x][s];
+                              Framebuffer fb(4, 1, false);
+                              triangles::resolve(samples, fb);
+                              NamedValues values = {{"writes outside the framebuffer",
+                                                     static_cast<double>(fb.out_of_bounds_writes())}};
+                              for (int x = 0; x < 4; ++x)
+                                for (int k = 0; k < 4; ++k)
+                                  values.emplace_back(name(x, k), fb.color.at(x, 0)[k]);
+                              return values;
+                            }),
+                            GFXLAB_EXPECTS([name] {
+                              NamedValues values = {{"writes outside the framebuffer", 0}};
+                              for (int x = 0; x < 4; ++x) {
+                                Color mean(0);
+                                for (int s = 0; s < 4; ++s) mean += kSamples[x][s];
+                                mean /= 4.0f;
+                                for (int k = 0; k < 4; ++k) values.emplace_back(name(x, k), mean[k]);
+                              }
+                              return values;
+                            }()),
+                            {1e-4, 0});
 }
 
 /// Module 02's image checks: the bundled scenes at 1, 4 and 16 samples per pixel, the CPU pixel for

@@ -22,56 +22,18 @@ namespace {
 
 using Values = std::map<std::string, double>;
 
+/// The values of a map in name order, as a check reports them.
+[[maybe_unused]] NamedValues in_name_order(const Values& values) {
+  return NamedValues(values.begin(), values.end());
+}
+
 /// A check on numbers: `produce` returns the student's values by name; `expected` (framework code,
-/// run by the grader) the expected ones; each must agree within `tolerance` (absolute, or relative
-/// to the expected value's magnitude when that exceeds 1). Names missing from the student's values
-/// are wrong.
+/// run by the grader) the expected ones; each must agree within `tolerance`, absolute plus relative to
+/// the expected value's magnitude. Names missing from the student's values are wrong.
 Check value_check(const CheckHeader& h, [[maybe_unused]] std::function<Values()> produce,
-                  [[maybe_unused]] std::function<Values()> expected, [[maybe_unused]] double tolerance) {
-  Check check = check_with_header(h, "cpu");
-  check.produce = GFXLAB_RUNS([produce](ProduceContext&) {
-    Artifact a;
-    for (const auto& [name, value] : produce()) a.values[name] = travelling_value(value);
-    return a;
-  });
-  check.judge = GFXLAB_EXPECTS([=](const Artifact& a, const JudgeContext&) {
-    Verdict v;
-    v.error_unit = "largest error";
-    std::ostringstream wrong, right;
-    wrong.precision(10);
-    right.precision(10);
-    int mismatches = 0;
-    for (const auto& [name, want] : expected()) {
-      const auto it = a.values.find(name);
-      const double scale = std::max(1.0, std::fabs(want));
-      if (it == a.values.end()) {
-        wrong << "  " << name << ": expected " << want << ", got nothing\n";
-        ++mismatches;
-        v.error = std::numeric_limits<double>::max();
-      } else if (it->second == kNotFiniteValue) {
-        wrong << "  " << name << ": expected " << want << ", got a value that is not a finite number\n";
-        ++mismatches;
-        v.error = std::numeric_limits<double>::max();
-      } else {
-        const double error = std::fabs(it->second - want) / scale;
-        v.error = std::max(v.error, error);
-        (error <= tolerance ? right : wrong)
-            << "  " << name << ": expected " << want << ", got " << it->second << "\n";
-        if (error > tolerance) ++mismatches;
-      }
-    }
-    std::ostringstream limit;
-    limit << tolerance;
-    if (mismatches == 0) {
-      v.score = h.points;
-      v.output = "passed: every value within " + limit.str() + "\n" + right.str();
-    } else {
-      v.output = "failed: " + std::to_string(mismatches) + " value(s) off by more than " + limit.str() +
-                 "\n" + wrong.str() + (right.str().empty() ? "" : "correct:\n" + right.str());
-    }
-    return v;
-  });
-  return check;
+                  [[maybe_unused]] std::function<Values()> expected, double tolerance) {
+  return named_values_check(h, GFXLAB_RUNS([produce] { return in_name_order(produce()); }),
+                            GFXLAB_EXPECTS(in_name_order(expected())), {tolerance, tolerance});
 }
 
 void put(Values& values, const std::string& name, glm::dvec3 v) {
