@@ -441,7 +441,8 @@ int run_sweep_command(const SweepCliOptions& o, std::ostream& out, std::ostream&
     out << "  error: " << r.error_name << " against the ground truth, in " << r.error_unit << " (truth took "
         << fixed(r.truth_ms, 1) << " ms)\n";
   else
-    out << "  error: this module has no ground truth; only CPU vs GL is reported\n";
+    out << "  error: no ground truth here (this module has none, or this is the student handout, which holds "
+           "no references); only CPU vs GL is reported\n";
   auto cell = [](const std::optional<double>& v) { return v ? significant(*v, 4) : std::string("-"); };
   out << "  ";
   if (!r.series.empty()) out << std::left << std::setw(18) << r.series;
@@ -666,7 +667,9 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
 
   std::string handout_dir;
   CLI::App* handout = app.add_subcommand(
-      "handout", "write the student tree: no solutions/, no hidden checks' goldens, no grader tests");
+      "handout",
+      "write the student tree: no solutions/, no references, no hidden check's expectation, no test suites; "
+      "the visible checks' expectations in data/expected/");
   handout->add_option("--out,-o", handout_dir, "directory to create")->required();
 
   try {
@@ -696,7 +699,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
       return run_view(view_opts, out, err);
     }
     if (handout->parsed()) {
-      const auto files = write_handout(handout_dir);
+      const auto files = write_handout(handout_dir, current_executable().parent_path());
       out << "wrote the student tree to " << handout_dir << " (" << files.size() << " files)\n";
       return 0;
     }

@@ -125,6 +125,45 @@ TEST(Grader, ReferenceSolutionsReproduceEveryGoldenAndScoreFullMarks) {
   EXPECT_TRUE(g.results["extra_data"]["sandboxed"].get<bool>() || !sandbox_here());
 }
 
+TEST(Grader, ExpectationFilesJudgeAsTheBuiltJudgesAndABadOneIsNamed) {
+  // Modules 03 (named values), 07 (values on what the grader gives, raster and image checks).
+  const fs::path dir = fs::path(testing::test_tmp()) / "expectations";
+  fs::remove_all(dir);
+  const auto written = run_command({testing::grader_binary(), "expectations", "--out", dir.string()});
+  ASSERT_EQ(written.exit_code, 0) << written.all();
+  const std::vector<std::string> modules = {"--modules", "03,07", "--timeout", "60"};
+  const Graded built = grade_with(testing::runner_binary(), "built-judges", modules);
+  std::vector<std::string> from_files = modules;
+  from_files.insert(from_files.end(), {"--expectations", dir.string()});
+  const Graded read = grade_with(testing::runner_binary(), "file-judges", from_files);
+  ASSERT_EQ(read.command.exit_code, 0) << read.command.all();
+  std::size_t visible = 0;
+  for (const auto& [name, t] : built.by_name) {
+    if ((*t)["visibility"] != "visible") {
+      EXPECT_EQ(read.by_name.count(name), 0u) << name << ": a hidden check is not in the files";
+      continue;
+    }
+    ++visible;
+    ASSERT_EQ(read.by_name.count(name), 1u) << name;
+    EXPECT_EQ((*read.by_name.at(name))["score"], (*t)["score"]) << name;
+    EXPECT_EQ((*read.by_name.at(name))["output"], (*t)["output"]) << name;
+  }
+  EXPECT_EQ(read.by_name.size(), visible);
+  EXPECT_GT(visible, 30u);
+
+  // A broken file: the grade stops, naming it.
+  const fs::path broken = dir / "03_barycentrics.json";
+  std::ofstream(broken) << "{\"format\": \"gfxlab expectations 1\", \"checks\": [{\"name\": 3}]}";
+  const Graded bad = grade_with(testing::runner_binary(), "bad-judges", from_files);
+  EXPECT_NE(bad.command.exit_code, 0);
+  EXPECT_NE(bad.command.err.find(broken.string()), std::string::npos) << bad.command.all();
+  fs::remove(broken);
+  const Graded missing = grade_with(testing::runner_binary(), "missing-judges", from_files);
+  EXPECT_NE(missing.command.exit_code, 0);
+  EXPECT_NE(missing.command.err.find("no expectations for module 03"), std::string::npos)
+      << missing.command.all();
+}
+
 TEST(Grader, TheRunnerHoldsNoExpectationAndTheGraderNoStudentCode) {
   // An expected-art row of 01.3 and a message only a judge writes must not be in the runner's bytes;
   // the student's functions must not be in the grader's symbols.

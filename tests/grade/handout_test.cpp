@@ -9,6 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/handout.h"
+#include "core/errors.h"
+#include "core/paths.h"
+#include "modules/registry.h"
 #include "support/build_paths.h"
 #include "support/run_command.h"
 
@@ -18,23 +21,109 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_command;
 
-TEST(Handout, LeavesOutSolutionsHiddenGoldensAndTheGradersOwnTests) {
+/// The lines of `file`.
+std::vector<std::string> lines_of(const fs::path& file) {
+  std::vector<std::string> lines;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+std::string text_of(const fs::path& file) {
+  std::ifstream in(file);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(Handout, LeavesOutSolutionsReferencesHiddenExpectationsAndTheSuites) {
   const fs::path out = fs::path(testing::test_tmp()) / "handout-files";
+  const fs::path programs = fs::path(testing::gfxlab_binary()).parent_path();
   fs::remove_all(out);
-  const auto files = write_handout(out);
+  const auto files = write_handout(out, programs);
   EXPECT_GT(files.size(), 50u);
-  EXPECT_FALSE(fs::exists(out / "solutions"));
-  EXPECT_FALSE(fs::exists(out / "tests/fixtures"));
-  EXPECT_FALSE(fs::exists(out / "tests/grade"));
+  for (const char* gone : {"solutions", "tests", "bench", "scripts/test.sh", "gradescope"})
+    EXPECT_FALSE(fs::exists(out / gone)) << gone;
   EXPECT_FALSE(fs::exists(out / "data/golden/01_dda_lines/subpixel-gl.png")) << "a hidden check's golden";
   EXPECT_TRUE(fs::exists(out / "data/golden/01_dda_lines/star-gl.png"));
   EXPECT_TRUE(fs::exists(out / "assignments/01_dda_lines/dda.cpp"));
   EXPECT_TRUE(fs::exists(out / "assignments/01_dda_lines/README.md"));
   EXPECT_TRUE(fs::exists(out / "framework/contracts/dda_lines.h"));
-  EXPECT_THROW(write_handout(out), std::exception) << "refuses to write into a non-empty directory";
+
+  // No reference's source: every file the references' library compiles here is absent there.
+  const auto references = lines_of(programs / "references.txt");
+  EXPECT_GE(references.size(), 15u);
+  for (const std::string& file : references) {
+    EXPECT_TRUE(fs::exists(project_root() / file)) << file;
+    EXPECT_FALSE(fs::exists(out / file)) << file;
+  }
+  // The checks' grader side is gone: 06's bilinear reference and 01's expected art are in the
+  // instructor's checks.cpp and not in the handout's.
+  const std::string texturing = "framework/modules/06_texturing/checks.cpp",
+                    lines = "framework/modules/01_dda_lines/checks.cpp";
+  for (const auto& [file, secret] : {std::pair{texturing, std::string("const auto bilinear")},
+                                     std::pair{lines, std::string(".....##.")}}) {
+    EXPECT_NE(text_of(project_root() / file).find(secret), std::string::npos) << file;
+    EXPECT_EQ(text_of(out / file).find(secret), std::string::npos) << file;
+  }
+  for (const auto& entry : fs::directory_iterator(out / "framework/modules")) {
+    const std::string checks = text_of(entry.path() / "checks.cpp");
+    if (checks.empty()) continue;
+    EXPECT_EQ(checks.find("#if !defined(GFXLAB_CHECK_RUNNER)"), std::string::npos) << entry.path();
+    EXPECT_NE(checks.find("GFXLAB_EXPECTS(/* the grader's: data/expected/ */)"), std::string::npos)
+        << entry.path();
+  }
+  // The visible checks' expectations, and no other check's.
+  std::size_t checks = 0;
+  for (const ModuleEntry& module : module_registry()) {
+    const fs::path file = out / "data/expected" / (module.folder + ".json");
+    ASSERT_TRUE(fs::exists(file)) << file;
+    const nlohmann::json j = nlohmann::json::parse(text_of(file));
+    for (const auto& c : j["checks"]) {
+      EXPECT_EQ(c["visibility"], "visible") << c["name"];
+      ++checks;
+    }
+  }
+  EXPECT_GT(checks, 150u);
+  EXPECT_TRUE(fs::exists(out / "data/expected/07_shadow_maps/1.given")) << "07.1's given matrix";
+  EXPECT_THROW(write_handout(out, programs), std::exception) << "refuses to write into a non-empty directory";
 }
 
-TEST(Handout, BuildsFromScratchAndItsGraderFailsEveryStubCheckCleanly) {
+TEST(Handout, KeepsTheRunnersSideOfAChecksSource) {
+  const std::string source = R"src(// GFXLAB_EXPECTS(in a comment)
+#if defined(GFXLAB_CHECK_RUNNER)
+int produce_side;
+#else
+int judge_side;
+#endif
+#if !defined(GFXLAB_CHECK_RUNNER)
+int reference_helper;
+#if defined(SOMETHING)
+int nested;
+#endif
+#endif
+#if defined(SOMETHING_ELSE)
+int kept_as_is;
+#endif
+auto art = GFXLAB_EXPECTS(R"(
+  .#(.
+)");
+auto values = GFXLAB_EXPECTS([] { return f(")", '(', g(1, 2)); }());
+auto runs = GFXLAB_RUNS([] { return 1; });
+)src";
+  const std::string side = runner_side_source(source);
+  EXPECT_NE(side.find("int produce_side;"), std::string::npos) << side;
+  EXPECT_NE(side.find("#if defined(SOMETHING_ELSE)\nint kept_as_is;\n#endif"), std::string::npos) << side;
+  EXPECT_NE(side.find("// GFXLAB_EXPECTS(in a comment)"), std::string::npos) << side;
+  EXPECT_NE(side.find("GFXLAB_RUNS([] { return 1; })"), std::string::npos) << side;
+  for (const char* gone :
+       {"judge_side", "reference_helper", "nested", ".#(.", "g(1, 2)", "GFXLAB_CHECK_RUNNER"})
+    EXPECT_EQ(side.find(gone), std::string::npos) << gone << "\n" << side;
+  EXPECT_THROW(runner_side_source("#if defined(GFXLAB_CHECK_RUNNER)\nint a;\n"), InputError);
+  EXPECT_THROW(runner_side_source("auto a = GFXLAB_EXPECTS((1);\n"), InputError);
+  EXPECT_THROW(runner_side_source("#ifdef GFXLAB_CHECK_RUNNER\n#endif\n"), InputError);
+}
+
+TEST(Handout, BuildsFromScratchItsGraderFailsEveryStubAndPassesTheSolutionsFromItsExpectations) {
   const fs::path tree = fs::path(testing::test_tmp()) / "handout-tree";
   const fs::path build = tree / "build";
   fs::remove_all(tree);
@@ -65,6 +154,26 @@ TEST(Handout, BuildsFromScratchAndItsGraderFailsEveryStubCheckCleanly) {
     EXPECT_EQ(output.find("timed out"), std::string::npos) << t["name"] << ": " << output;
     EXPECT_EQ(output.find("threw"), std::string::npos) << t["name"] << ": " << output;
   }
+
+  // The same tree built with the solutions: its grader, which holds no reference and judges from
+  // data/expected/, gives every visible check full marks.
+  const std::string solutions = (project_root() / "solutions").string();
+  const auto reconfigure = run_command(
+      {testing::cmake_binary(), "-S", tree.string(), "-B", build.string(), "-DGFXLAB_IMPL=" + solutions});
+  ASSERT_EQ(reconfigure.exit_code, 0) << reconfigure.all();
+  const auto recompile =
+      run_command({testing::cmake_binary(), "--build", build.string(), "-j2", "--target", "gfxlab"});
+  ASSERT_EQ(recompile.exit_code, 0) << recompile.all();
+  const fs::path solved = build / "grade-solutions";
+  const auto passed = run_command(
+      {(build / "gfxlab").string(), "grade", "--jobs", "2", "--timeout", "60", "--out", solved.string()});
+  ASSERT_EQ(passed.exit_code, 0) << passed.all();
+  std::ifstream solved_in(solved / "results.json");
+  const nlohmann::json s = nlohmann::json::parse(solved_in);
+  EXPECT_EQ(s["tests"].size(), j["tests"].size());
+  EXPECT_GT(s["score"].get<double>(), 0.0);
+  for (const auto& t : s["tests"])
+    EXPECT_EQ(t["score"], t["max_score"]) << t["name"] << ": " << t["output"].get<std::string>();
 }
 
 }  // namespace

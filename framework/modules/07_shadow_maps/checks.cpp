@@ -89,12 +89,14 @@ Check given_values_check(const CheckHeader& h, std::function<Values(const Artifa
   return check;
 }
 
+#if !defined(GFXLAB_CHECK_RUNNER)
 /// `m` into a given artifact, as the 16 values "<name>[c][r]".
-[[maybe_unused]] void give_matrix(Artifact& given, const std::string& name, const glm::dmat4& m) {
+void give_matrix(Artifact& given, const std::string& name, const glm::dmat4& m) {
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r)
       given.values[name + "[" + std::to_string(c) + "][" + std::to_string(r) + "]"] = m[c][r];
 }
+#endif
 
 /// The matrix give_matrix put under `name`; throws InputError when the grader gave none.
 [[maybe_unused]] glm::mat4 given_matrix(const Artifact& given, const std::string& name) {
@@ -146,9 +148,11 @@ struct DepthScene {
   std::vector<std::uint32_t> indices;
   int size = 24;
   /// The framework's matrix of the light over the scene (the grader's side).
+#if !defined(GFXLAB_CHECK_RUNNER)
   glm::dmat4 reference_matrix() const {
     return reference_light_view_projection(light, shadow_bounds(positions));
   }
+#endif
 };
 
 DepthScene depth_scene(const Light& light, int size) {
@@ -162,12 +166,14 @@ DepthScene depth_scene(const Light& light, int size) {
   return s;
 }
 
+#if !defined(GFXLAB_CHECK_RUNNER)
 /// The depth pass's matrix as the grader gives it ("light"): the framework's, rounded to float.
-[[maybe_unused]] Artifact depth_pass_matrix(const DepthScene& scene) {
+Artifact depth_pass_matrix(const DepthScene& scene) {
   Artifact given;
   give_matrix(given, "light", glm::dmat4(glm::mat4(scene.reference_matrix())));
   return given;
 }
+#endif
 
 Check depth_pass_check(double points, const std::string& label, const Light& light, int size) {
   const DepthScene scene = depth_scene(light, size);
@@ -212,8 +218,9 @@ Check depth_pass_check(double points, const std::string& label, const Light& lig
 
 // ---- 07.2
 
+#if !defined(GFXLAB_CHECK_RUNNER)
 /// The 07.2 cases' lights' matrices, the grader's (the runner holds no 07.1 reference).
-[[maybe_unused]] Artifact light_space_matrices() {
+Artifact light_space_matrices() {
   Artifact given;
   give_matrix(given, "sun",
               glm::dmat4(glm::mat4(reference_light_view_projection(directional({-1, -2, -0.5f}), kBounds))));
@@ -222,6 +229,7 @@ Check depth_pass_check(double points, const std::string& label, const Light& lig
                   spot({1, 3, 0.5f}, {-0.2f, -1, 0.1f}, 30, 0.2f, 20), kBounds))));
   return given;
 }
+#endif
 
 Check light_space_check(double points) {
   const std::vector<std::tuple<std::string, std::string, glm::vec3>> cases = {
@@ -514,9 +522,10 @@ const Light kVisibilitySun = directional({0.3f, -1, 0.2f});
 const Light kVisibilitySpot = spot({0.2f, 2.5f, 0.1f}, {0, -1, 0}, 35, 0.5f, 6);
 constexpr int kVisibilityMap = 64;
 
+#if !defined(GFXLAB_CHECK_RUNNER)
 /// A caster over the depth scene with the framework's own matrix and map (ray-cast, stored as
 /// floats): the grader's side.
-[[maybe_unused]] ShadowCaster reference_caster(const Light& light, int size) {
+ShadowCaster reference_caster(const Light& light, int size) {
   const DepthScene scene = depth_scene(light, size);
   ShadowCaster caster;
   caster.light = light;
@@ -531,7 +540,7 @@ constexpr int kVisibilityMap = 64;
 
 /// The two reference casters as the grader gives them: "<name>" a matrix, "<name>_map" the depths
 /// (in red, texel (x, y) at pixel (x, y)).
-[[maybe_unused]] Artifact visibility_casters() {
+Artifact visibility_casters() {
   Artifact given;
   for (const auto& [name, light] : {std::pair{"sun", kVisibilitySun}, std::pair{"cone", kVisibilitySpot}}) {
     const ShadowCaster c = reference_caster(light, kVisibilityMap);
@@ -544,6 +553,7 @@ constexpr int kVisibilityMap = 64;
   }
   return given;
 }
+#endif
 
 /// The caster `name` of visibility_casters, as the runner reads it from what the grader gave.
 [[maybe_unused]] ShadowCaster given_caster(const Artifact& given, const std::string& name) {

@@ -111,9 +111,10 @@ std::string ray_name(std::size_t i) {
   return "ray " + std::to_string(i);
 }
 
+#if !defined(GFXLAB_CHECK_RUNNER)
 /// The reference's t (or -1) for each ray, and the primitive for the rays aimed at centroids.
-[[maybe_unused]] Values expected_hits(const std::vector<Triangle>& triangles, const std::vector<Ray>& rays,
-                                      const std::string& function, int random_rays) {
+Values expected_hits(const std::vector<Triangle>& triangles, const std::vector<Ray>& rays,
+                     const std::string& function, int random_rays) {
   Values out;
   for (std::size_t i = 0; i < rays.size(); ++i) {
     const Ray& r = rays[i];
@@ -128,6 +129,7 @@ std::string ray_name(std::size_t i) {
   }
   return out;
 }
+#endif
 
 /// What a traversal reported, named as expected_hits names it (only the names `expected` has are graded).
 [[maybe_unused]] Values reported_hits(const std::vector<Ray>& rays, const std::string& function,
@@ -329,8 +331,9 @@ std::vector<TriangleCase> triangle_cases() {
   };
 }
 
+#if !defined(GFXLAB_CHECK_RUNNER)
 /// The reference for a triangle case: t, b1, b2 (or -1 for a miss).
-[[maybe_unused]] void expect_triangle(Values& out, const std::string& name, const TriangleCase& c) {
+void expect_triangle(Values& out, const std::string& name, const TriangleCase& c) {
   const bool valid = glm::dot(c.ray.direction, c.ray.direction) > 0 && std::isfinite(c.ray.direction.y);
   const ReferenceHit h = valid ? reference_nearest_triangle({c.triangle}, glm::dvec3(c.ray.origin),
                                                             glm::dvec3(c.ray.direction), c.ray.t_min, 1e300)
@@ -343,6 +346,7 @@ std::vector<TriangleCase> triangle_cases() {
   out.push_back({name + ".b1", r->b1});
   out.push_back({name + ".b2", r->b2});
 }
+#endif
 
 [[maybe_unused]] void report_triangle(Values& out, const std::string& name, const TriangleHit& h) {
   out.push_back({name + ".t", h.hit ? static_cast<double>(h.t) : -1.0});

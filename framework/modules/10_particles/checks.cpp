@@ -97,14 +97,16 @@ State chain_state() {
   if (state.x.size() > 1) a[1] = Vec3(1.0, 0.0, 0.0) - state.x[1];
 }
 
+#if !defined(GFXLAB_CHECK_RUNNER)
 /// `field` as the framework's explicit integrators take it (the grader's side).
-[[maybe_unused]] ReferenceAcceleration reference_field(void (*field)(const State&, std::vector<Vec3>&)) {
+ReferenceAcceleration reference_field(void (*field)(const State&, std::vector<Vec3>&)) {
   return [field](const State& state) {
     std::vector<Vec3> a;
     field(state, a);
     return a;
   };
 }
+#endif
 
 // ---- 10.1
 
