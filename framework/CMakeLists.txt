@@ -16,12 +16,14 @@
 #                                        check runner never links (module_api/ground_truth.h)
 #                gfxlab_check_runs       each module's checks.cpp and the check kinds compiled with
 #                                        GFXLAB_CHECK_RUNNER (produce() only; module_api/check.h)
-#                gfxlab_check_judges     the same without it (judge() only, no student function referenced)
+#                gfxlab_check_judges     the same without it (judge() only, no student function referenced;
+#                                        in the handout, which has no references, the check kinds alone)
 #                gfxlab_registry_*       the registry: the runner's, the tools' (with the truths), the judges' 
 #   grade        gfxlab_check_runner     grade/ check_runner, artifact_io (the child's side of a check)
 #                gfxlab_sandbox          grade/sandbox, runner_build (a child process in bubblewrap, with
 #                                        limits; a submission's runner built in it)
 #                gfxlab_grade            grade/ grader, report (the grading parent: links no student code)
+#                gfxlab_expectations     grade/ expectations (the visible checks' expectations as files)
 #                                        grade/ uses the module API only: the programs hand it the modules
 #   viewer       gfxlab_viewer           viewer/              the module API (`gfxlab view`, Dear ImGui)
 #   cli          gfxlab_cli              cli/                 everything (the `gfxlab` subcommands, handout)
