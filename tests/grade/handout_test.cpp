@@ -128,9 +128,11 @@ TEST(Handout, BuildsFromScratchItsGraderFailsEveryStubAndPassesTheSolutionsFromI
   const fs::path build = tree / "build";
   fs::remove_all(tree);
   ASSERT_EQ(run_command({testing::gfxlab_binary(), "handout", "--out", tree.string()}).exit_code, 0);
-  const auto configure = run_command({testing::cmake_binary(), "-S", tree.string(), "-B", build.string(),
-                                      "-DGFXLAB_BUILD_TESTS=OFF", "-DGFXLAB_BUILD_BENCHMARKS=OFF"});
+  // Configured as the README tells a student (the handout has no test suites to build).
+  const auto configure = run_command({testing::cmake_binary(), "-S", tree.string(), "-B", build.string()});
   ASSERT_EQ(configure.exit_code, 0) << configure.all();
+  EXPECT_NE(configure.out.find("no references here (the student handout)"), std::string::npos)
+      << configure.out;
   EXPECT_NE(configure.out.find("student code from " + (tree / "assignments").string()), std::string::npos)
       << "without solutions/ the default is the stubs\n"
       << configure.out;
