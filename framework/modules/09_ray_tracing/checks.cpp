@@ -74,6 +74,13 @@ class Numbers {
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
     return static_cast<float>(static_cast<double>(z ^ (z >> 31)) / 18446744073709551616.0);
   }
+  /// Three numbers drawn x, then y, then z. (Never `vec3(next(), next(), next())`: the order a
+  /// compiler evaluates arguments in is its own, and GCC's and clang's differ, so the runner built by
+  /// one and the expectations written by another would see different rays.)
+  glm::vec3 next3() {
+    const float x = next(), y = next();
+    return {x, y, next()};
+  }
 
  private:
   std::uint64_t state_ = 42;
@@ -87,8 +94,8 @@ std::vector<Ray> test_rays(const std::vector<Triangle>& triangles, int count) {
   std::vector<Ray> rays;
   for (int i = 0; i < count; ++i) {
     Ray r;
-    r.origin = glm::vec3(8 * n.next() - 4, 3 * n.next() + 0.5f, 8 * n.next() - 4);
-    const glm::vec3 target(3 * n.next() - 1.5f, 2 * n.next() - 1.2f, 2 * n.next() - 1);
+    r.origin = glm::vec3(8, 3, 8) * n.next3() - glm::vec3(4, -0.5f, 4);
+    const glm::vec3 target = glm::vec3(3, 2, 2) * n.next3() - glm::vec3(1.5f, 1.2f, 1);
     r.direction = glm::normalize(target - r.origin);
     rays.push_back(r);
   }
@@ -539,7 +546,7 @@ Check bvh_guard_check(double points) {
         const Aabb unit{{0, 0, 0}, {1, 1, 1}};
         std::vector<std::vector<Aabb>> inputs = {{}, {unit}, std::vector<Aabb>(1000, unit), {}};
         for (int i = 0; i < 200000; ++i) {
-          const glm::vec3 p = 1e-6f * glm::vec3(n.next(), n.next(), n.next());
+          const glm::vec3 p = 1e-6f * n.next3();
           inputs[3].push_back({p, p + 1e-3f});
         }
         Values out;

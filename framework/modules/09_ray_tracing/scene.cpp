@@ -112,12 +112,16 @@ Mesh triangle_soup(int triangles, float size) {
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
     return static_cast<float>(static_cast<double>(z ^ (z >> 31)) / 18446744073709551616.0);
   };
+  const auto uniform3 = [&uniform] {  // x, then y, then z: argument order is each compiler's own
+    const float x = uniform(), y = uniform();
+    return glm::vec3(x, y, uniform());
+  };
   const float spread = 2.0f * size / std::cbrt(static_cast<float>(triangles));
   Mesh mesh;
   for (int t = 0; t < triangles; ++t) {
-    const glm::vec3 center = size * (glm::vec3(uniform(), uniform(), uniform()) - 0.5f);
+    const glm::vec3 center = size * (uniform3() - 0.5f);
     for (int k = 0; k < 3; ++k) {
-      mesh.positions.push_back(center + spread * (glm::vec3(uniform(), uniform(), uniform()) - 0.5f));
+      mesh.positions.push_back(center + spread * (uniform3() - 0.5f));
       mesh.indices.push_back(static_cast<std::uint32_t>(mesh.indices.size()));
     }
   }
