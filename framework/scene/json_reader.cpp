@@ -104,13 +104,17 @@ glm::vec4 JsonNode::color() const {
 }
 
 void JsonNode::check_keys(std::initializer_list<const char*> allowed) const {
+  check_keys(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void JsonNode::check_keys(const std::vector<std::string>& allowed) const {
   if (!value_.is_object()) fail("expected an object, got " + describe(value_));
   for (const auto& [key, unused] : value_.items()) {
     bool known = false;
-    for (const char* a : allowed) known = known || key == a;
+    for (const std::string& a : allowed) known = known || key == a;
     if (!known) {
       std::string list;
-      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
       JsonNode(unused, file_, path_.empty() ? key : path_ + "." + key)
           .fail("unknown key (expected one of: " + list + ")");
     }

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -49,6 +50,8 @@ class JsonNode {
 
   /// Rejects object members not in `allowed` (catches typos such as "colour"), naming the member.
   void check_keys(std::initializer_list<const char*> allowed) const;
+  /// The same for a list made at run time (a scene's own keys and the modules' sections).
+  void check_keys(const std::vector<std::string>& allowed) const;
 
  private:
   const nlohmann::json& value_;

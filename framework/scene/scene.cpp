@@ -5,6 +5,7 @@
 #include "core/errors.h"
 #include "scene/json_reader.h"
 #include "scene/objects.h"
+#include "scene/sections.h"
 
 namespace gfxlab {
 
@@ -173,8 +174,7 @@ std::string SceneNeeds::describe() const {
   add(lights, "lights");
   add(shadows, "shadows");
   add(animation, "animation");
-  add(rays, "ray tracing primitives");
-  add(simulation, "simulation");
+  for (const std::string& section : sections) add(true, section.c_str());
   return out.empty() ? "nothing" : out;
 }
 
@@ -183,8 +183,12 @@ SceneNeeds Scene::needs() const {
   n.lines = !lines.empty();
   n.triangles = !triangles.empty();
   // 3D objects: the scene's own, or the meshes a glTF animation brings (module 08).
-  n.depth =
-      !objects->empty() || (animation->is_object() && animation->contains("gltf")) || !simulation->is_null();
+  n.depth = !objects->empty() || (animation->is_object() && animation->contains("gltf"));
+  for (const auto& [key, unused] : sections) {
+    const ModuleSection& declared = module_sections().at(key);
+    n.sections.push_back(declared.need);
+    n.depth = n.depth || declared.draws_3d;
+  }
   n.lights = !lights->empty();
   n.normals = n.depth && n.lights;
   for (const auto& light : *lights) {
@@ -195,15 +199,22 @@ SceneNeeds Scene::needs() const {
   n.textures = !textures->empty();
   n.uvs = n.depth && n.textures;
   n.animation = !animation->is_null();
-  n.rays = !ray_tracing->is_null();
-  n.simulation = !simulation->is_null();
   return n;
+}
+
+const JsonSection& Scene::section(const std::string& key) const {
+  static const JsonSection kNone;
+  const auto it = sections.find(key);
+  return it == sections.end() ? kNone : it->second;
 }
 
 Scene parse_scene(const nlohmann::json& document, const std::string& file) {
   const JsonNode root(document, file, "");
-  root.check_keys({"description", "size", "background", "lines", "triangles", "objects", "lights", "textures",
-                   "camera", "animation", "ray_tracing", "simulation", "views"});
+  std::vector<std::string> keys = {"description", "size",      "background", "lines",
+                                   "triangles",   "objects",   "lights",     "textures",
+                                   "camera",      "animation", "views"};
+  for (const auto& [key, unused] : module_sections()) keys.push_back(key);
+  root.check_keys(keys);
   Scene scene;
   scene.file = file;
   scene.name = std::filesystem::path(file).stem().string();
@@ -232,13 +243,10 @@ Scene parse_scene(const nlohmann::json& document, const std::string& file) {
   if (root.has("textures")) scene.textures = root["textures"].value();
   if (root.has("camera")) scene.camera = root["camera"].value();
   if (root.has("animation")) scene.animation = root["animation"].value();
-  if (root.has("ray_tracing")) {
-    if (!root["ray_tracing"].value().is_object()) root["ray_tracing"].fail("expected an object");
-    scene.ray_tracing = root["ray_tracing"].value();
-  }
-  if (root.has("simulation")) {
-    if (!root["simulation"].value().is_object()) root["simulation"].fail("expected an object");
-    scene.simulation = root["simulation"].value();
+  for (const auto& [key, unused] : module_sections()) {  // kept for the module that reads each
+    if (!root.has(key.c_str())) continue;
+    if (!root[key.c_str()].value().is_object()) root[key.c_str()].fail("expected an object");
+    scene.sections[key] = root[key.c_str()].value();
   }
   if (root.has("views")) parse_views(root["views"], scene);
   return scene;

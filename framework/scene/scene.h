@@ -6,6 +6,7 @@
 
 #include <array>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -44,15 +45,16 @@ struct Triangle2D {
 struct SceneNeeds {
   bool lines = false;      ///< 2D line primitives
   bool triangles = false;  ///< 2D triangles (window coordinates)
-  bool depth = false;     ///< 3D objects (a glTF animation's meshes, a simulation's): a depth buffer and test
-  bool normals = false;   ///< lit 3D objects: vertex normals
-  bool uvs = false;       ///< textured objects: texture coordinates
-  bool textures = false;  ///< texture images to decode and upload
-  bool lights = false;    ///< light sources
-  bool shadows = false;   ///< a light with `casts_shadows`: a shadow map per such light (module 07)
-  bool animation = false;   ///< keyframed animation
-  bool rays = false;        ///< the `ray_tracing` section (module 09): analytic primitives, generated meshes
-  bool simulation = false;  ///< the `simulation` section (module 10): particles, springs, colliders
+  bool depth =
+      false;  ///< 3D objects (a glTF animation's meshes, a module section's): a depth buffer and test
+  bool normals = false;    ///< lit 3D objects: vertex normals
+  bool uvs = false;        ///< textured objects: texture coordinates
+  bool textures = false;   ///< texture images to decode and upload
+  bool lights = false;     ///< light sources
+  bool shadows = false;    ///< a light with `casts_shadows`: a shadow map per such light (module 07)
+  bool animation = false;  ///< keyframed animation
+  /// What the module sections present need (scene/sections.h ModuleSection::need), in key order.
+  std::vector<std::string> sections;
 
   /// "lines" / "depth, normals, lights" ..., or "nothing" — for --verbose.
   std::string describe() const;
@@ -104,12 +106,9 @@ struct Scene {
   JsonSection textures = JsonSection::array();
   JsonSection camera;
   JsonSection animation;
-  /// Module 09's section: analytic spheres and planes, a generated mesh, the epsilon (module 09's
-  /// scene.h); null when the file has none.
-  JsonSection ray_tracing;
-  /// Module 10's section: particles, springs, a cloth, colliders, forces, the integrator and its step
-  /// (module 10's scene.h); null when the file has none.
-  JsonSection simulation;
+  /// The module sections the file holds (scene/sections.h: each declared by the module that reads
+  /// it, e.g. 09's `ray_tracing`, 10's `simulation`), by key, each a JSON object.
+  std::map<std::string, JsonSection> sections;
   /// Named cameras beside `camera` (`views`: name -> camera keys that replace the file's), for
   /// `--view NAME` and the viewer's view list; null when the file names none.
   JsonSection views;
@@ -119,6 +118,8 @@ struct Scene {
 
   /// What this scene uses.
   SceneNeeds needs() const;
+  /// The module section `key` (a declared one), or null JSON when the file has none.
+  const JsonSection& section(const std::string& key) const;
 };
 
 /// Loads a scene file. Throws InputError naming the file and the JSON path of the first bad value.

@@ -14,11 +14,17 @@
 #include "scene/json_reader.h"
 #include "scene/lights.h"
 #include "scene/objects.h"
+#include "scene/sections.h"
 #include "scene/shapes.h"
 
 namespace gfxlab::ray_tracing {
 
 namespace {
+
+/// Module 09's section of a scene file: analytic spheres and planes, a generated mesh, the epsilon.
+const char* const kSection = "ray_tracing";
+[[maybe_unused]] const bool kSectionDeclared =
+    declare_module_section({kSection, "ray tracing primitives", false});
 
 constexpr int kMinGenerated = 12, kMaxGenerated = 4000000;
 
@@ -223,8 +229,8 @@ TracedScene build(const Scene& scene, int generated_triangles) {
     m.reflectivity = object.material.reflectivity;
     add_mesh(out, object.mesh, object.model, material_index(out.materials, m));
   }
-  const JsonNode section(scene.ray_tracing, scene.file, "ray_tracing");
-  if (!scene.ray_tracing->is_null()) {
+  const JsonNode section(scene.section(kSection), scene.file, kSection);
+  if (!scene.section(kSection)->is_null()) {
     section.check_keys({"spheres", "planes", "generated", "epsilon"});
     if (section.has("spheres")) add_spheres(out, section["spheres"], scene.file);
     if (section.has("planes")) add_planes(out, section["planes"], scene.file);
@@ -238,7 +244,7 @@ TracedScene build(const Scene& scene, int generated_triangles) {
 
 std::shared_ptr<const TracedScene> traced_scene(const Scene& scene, int generated_triangles) {
   static RecentCache<TracedScene> cache(4);
-  const std::string key = scene.file + "\n" + scene.objects->dump() + scene.ray_tracing->dump() +
+  const std::string key = scene.file + "\n" + scene.objects->dump() + scene.section(kSection)->dump() +
                           scene.lights->dump() + scene.camera->dump() + std::to_string(generated_triangles) +
                           std::to_string(scene.background.r) + std::to_string(scene.background.g) +
                           std::to_string(scene.background.b);

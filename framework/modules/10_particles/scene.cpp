@@ -10,10 +10,16 @@
 #include "core/recent_cache.h"
 #include "scene/json_reader.h"
 #include "scene/objects.h"
+#include "scene/sections.h"
 
 namespace gfxlab::particles {
 
 namespace {
+
+/// Module 10's section of a scene file: particles, springs, a cloth, colliders, forces, the integrator
+/// and its step. Its particles are 3D objects to draw (a depth buffer).
+const char* const kSection = "simulation";
+[[maybe_unused]] const bool kSectionDeclared = declare_module_section({kSection, "simulation", true});
 
 Vec3 dvec3(const JsonNode& node) {
   return Vec3(node.vec3());
@@ -178,8 +184,8 @@ SimScene build(const Scene& scene) {
   SimScene out;
   out.camera = scene_camera(scene);
   out.background = glm::vec3(scene.background);
-  const JsonNode s(scene.simulation, scene.file, "simulation");
-  if (scene.simulation->is_null()) s.fail("module 10 needs a \"simulation\" section");
+  const JsonNode s(scene.section(kSection), scene.file, kSection);
+  if (scene.section(kSection)->is_null()) s.fail("module 10 needs a \"simulation\" section");
   s.check_keys({"particles", "springs", "cloth", "colliders", "gravity", "drag", "integrator", "h",
                 "end_time", "cg", "particle_radius", "color"});
   if (s.has("particles")) add_particles(out, s["particles"]);
@@ -198,7 +204,7 @@ SimScene build(const Scene& scene) {
 
 std::shared_ptr<const SimScene> sim_scene(const Scene& scene) {
   static RecentCache<SimScene> cache(4);
-  const std::string key = scene.file + "\n" + scene.simulation->dump() + scene.camera->dump() +
+  const std::string key = scene.file + "\n" + scene.section(kSection)->dump() + scene.camera->dump() +
                           std::to_string(scene.background.r) + std::to_string(scene.background.g) +
                           std::to_string(scene.background.b);
   return cache.get(key, [&] {
