@@ -83,13 +83,18 @@ step "every test, under the sanitizers (the handout and Gradescope builds reuse 
 (cd build-asan && ctest --output-on-failure -j"$jobs")
 
 step "student stubs (assignments): the module checks must fail cleanly"
+# Every registered module's suites, found through the registry (`gfxlab list`: "01  dda_lines  ..."):
+# a module's tests are named after its slug in CamelCase (DdaLines*, RayTracing*).
+module_suites="$(./build-asan/gfxlab list | awk '/^[0-9]+  [a-z_0-9]+  /{print $2}' |
+  sed -E 's/(^|_)([a-z])/\U\2/g; s/$/*/' | paste -sd: -)"
+echo "module suites: $module_suites"
 set +e
-./build-asan/tests/gfxlab_stub_tests --gtest_filter='DdaLines*:Triangles*:Barycentrics*:Zbuffer*:Shading*:Texturing*:ShadowMaps*:Keyframing*:RayTracing*:Particles*' --gtest_brief=1 >build-asan/stub-checks.log 2>&1
+./build-asan/tests/gfxlab_stub_tests --gtest_filter="$module_suites" --gtest_brief=1 >build-asan/stub-checks.log 2>&1
 status=$?
 set -e
 tail -n 3 build-asan/stub-checks.log
 if [ "$status" -ne 1 ]; then
-  echo "FAIL: the stub build's module checks (01-09) should fail cleanly (exit 1), got exit $status" >&2
+  echo "FAIL: the stub build's module checks should fail cleanly (exit 1), got exit $status" >&2
   exit 1
 fi
 echo "ok: stub checks failed cleanly, as they should before the student's work"

@@ -158,3 +158,10 @@ add_test(NAME Runner.HoldsNoReference
          COMMAND "${CMAKE_COMMAND}" "-DNM=${CMAKE_NM}" "-DLINK_TXT=${CMAKE_BINARY_DIR}/CMakeFiles/gfxlab-check.dir/link.txt"
                  "-DTRUTH=$<TARGET_FILE:gfxlab_truth>" -P "${CMAKE_CURRENT_SOURCE_DIR}/grade/runner_holds_no_reference.cmake"
          WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
+
+# Each module's mutants (framework/modules/NN_x/mutants.json) still match the solutions they edit:
+# every text a mutant finds is there exactly once, and every module has its table. (Whether each is
+# killed takes minutes: scripts/mutation-score.py, on demand.)
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME Mutants.TablesMatchTheSolutions
+         COMMAND Python3::Interpreter "${CMAKE_SOURCE_DIR}/scripts/mutation-score.py" --check)

@@ -30,6 +30,10 @@ const char* const kTopLevel[] = {"CMakeLists.txt", "README.md", ".clang-format",
 /// Paths under the kept folders that are the instructor's alone.
 const char* const kInstructorOnly[] = {"scripts/test.sh", "scripts/mutation-score.py", "data/expected"};
 
+/// Files of the kept folders that are the instructor's alone: each module's mutants (edits of its
+/// solutions, scripts/mutation-score.py).
+const std::regex kInstructorOnlyFiles("framework/modules/[^/]+/mutants\\.json");
+
 /// The files whose grader's side the handout leaves out (runner_side_source).
 const std::regex kChecksSource("framework/modules/[^/]+/checks\\.cpp");
 
@@ -236,7 +240,9 @@ std::vector<fs::path> write_handout(const fs::path& out, const fs::path& program
       const bool instructor_only =
           std::any_of(std::begin(kInstructorOnly), std::end(kInstructorOnly),
                       [&](const char* prefix) { return starts_with(relative, prefix); });
-      if (instructor_only || hidden.count(name) || references.count(name)) continue;
+      if (instructor_only || std::regex_match(name, kInstructorOnlyFiles) || hidden.count(name) ||
+          references.count(name))
+        continue;
       fs::create_directories((out / relative).parent_path());
       if (std::regex_match(name, kChecksSource)) {
         try {

@@ -10,7 +10,8 @@ namespace gfxlab {
 /// Writes the student tree into `out` (which must not exist or be empty), with the instructor's build
 /// whose programs are in `programs` (its gfxlab-grade and references.txt): the framework, the stubs,
 /// shaders, data, docs and scripts, and no solution in disguise. Left out: solutions/, the test suites
-/// and benchmarks (they hold the framework to the references), the grader's own scripts, the
+/// and benchmarks (they hold the framework to the references), the grader's own scripts and each
+/// module's mutants (framework/modules/NN_x/mutants.json: edits of its solutions), the
 /// references' sources (the files `programs`/references.txt lists: each module's truth.cpp and
 /// ground_truth.cpp, ...), hidden checks' goldens, and the grader's side of each module's checks.cpp
 /// (runner_side_source). Added: data/expected/, every visible check's expectation, written by the

@@ -20,14 +20,14 @@ namespace fs = std::filesystem;
 /// A GL session created only when a check's produce() asks for one, and the grader's inputs.
 class RunnerContext final : public ProduceContext {
  public:
-  RunnerContext(CheckInputs inputs, Artifact given, ModuleFactory make)
-      : inputs_(std::move(inputs)), given_(std::move(given)), make_(make) {}
+  RunnerContext(CheckInputs inputs, Artifact given, const ModuleEntry& entry)
+      : inputs_(std::move(inputs)), given_(std::move(given)), entry_(entry) {}
   GlSession& gl() override {
     if (!session_) session_ = std::make_unique<GlSession>();
     return *session_;
   }
   Module& module() override {
-    if (!module_) module_ = make_();
+    if (!module_) module_ = entry_.make();
     return *module_;
   }
   double input(const std::string& name) const override {
@@ -40,7 +40,7 @@ class RunnerContext final : public ProduceContext {
  private:
   CheckInputs inputs_;
   Artifact given_;
-  ModuleFactory make_;
+  const ModuleEntry& entry_;
   std::unique_ptr<GlSession> session_;
   std::unique_ptr<Module> module_;
 };
@@ -69,7 +69,7 @@ int produce_check(const ModuleList& modules, const std::string& name, const Chec
       if (name.rfind(module.number + ".", 0) != 0) continue;  // "01.2 ...": only module 01's list is built
       for (const Check& check : module.checks()) {
         if (check.name != name) continue;
-        RunnerContext context(inputs, given, module.make);
+        RunnerContext context(inputs, given, module);
         write_all(result_fd, encode_artifact(name, check.produce(context)));
         return 0;
       }
@@ -99,7 +99,7 @@ std::vector<fs::path> update_goldens(const ModuleList& all, const std::vector<st
   std::vector<fs::path> written;
   for (const ModuleEntry& module : all) {
     if (!selected(modules, module.number)) continue;
-    RunnerContext context({}, {}, module.make);
+    RunnerContext context({}, {}, module);
     for (const Check& check : module.checks()) {
       if (check.goldens.size() != 1) continue;
       if (backend != "both" && check.backend != backend) continue;

@@ -26,6 +26,14 @@ struct Task {
   std::string description;  ///< one line
 };
 
+/// A module's number, slug and title, as its registry line states them (modules/registry.cpp: the one
+/// place they are written); the registry hands them to the module's factory.
+struct ModuleName {
+  std::string number;  ///< "01"
+  std::string slug;    ///< "dda_lines"
+  std::string title;   ///< "DDA lines"
+};
+
 /// Everything the framework, the CLI, the grader and the viewer need to know about a module.
 struct ModuleInfo {
   std::string number;                 ///< "01"
@@ -46,6 +54,13 @@ struct ModuleInfo {
       scenes;  ///< bundled scenes, relative to the project root; the first is the default
   /// The intermediate buffers it can show (buffer views; `--buffer NAME`), e.g. depth_buffer_view().
   std::vector<BufferView> buffers;
+
+  /// Takes the number, slug and title of `name` (its registry line's).
+  void name_from(const ModuleName& name) {
+    number = name.number;
+    slug = name.slug;
+    title = name.title;
+  }
 
   /// "01_dda_lines", the folder name used under assignments/, solutions/, data/scenes/.
   std::string folder() const { return number + "_" + slug; }

@@ -26,6 +26,12 @@ std::vector<std::string> module_numbers(const ModuleList& modules, const std::st
   return numbers;
 }
 
+std::unique_ptr<Module> ModuleEntry::make() const {
+  if (!factory)
+    throw UsageError("module " + number + " cannot be made here (the grader links no student code)");
+  return factory(name());
+}
+
 std::vector<Check> ModuleEntry::checks() const {
   if (!make_checks)
     throw UsageError("module " + number +

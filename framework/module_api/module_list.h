@@ -33,8 +33,8 @@
 
 namespace gfxlab {
 
-/// Makes a module's Module object (its wiring calls student code).
-using ModuleFactory = std::unique_ptr<Module> (*)();
+/// Makes a module's Module object (its wiring calls student code), named as its registry line says.
+using ModuleFactory = std::unique_ptr<Module> (*)(const ModuleName&);
 
 /// One module: its number, folder and title (the same as its ModuleInfo's; a test holds them equal),
 /// how to make it, the function that builds its checks in task order, and how to make its truth.
@@ -43,13 +43,19 @@ struct ModuleEntry {
   std::string folder;  ///< "01_dda_lines"
   std::string title;   ///< "DDA lines"
   /// Null in the grader's compilation of the registry, which links no student code (module_api/check.h).
-  ModuleFactory make = nullptr;
+  ModuleFactory factory = nullptr;
   /// Builds its checks; null in the handout grader's registry, whose checks are read from files
   /// (grade/expectations.h; GFXLAB_CHECKS above).
   std::function<std::vector<Check>()> make_checks;
   /// Makes its ground truth, or null: null in the check runner's and the grader's registries, and
   /// for a module without one.
   GroundTruthFactory make_truth = nullptr;
+
+  /// Its Module object, named from this line; throws UsageError where this registry has no factories
+  /// (the grader's, which links no student code).
+  std::unique_ptr<Module> make() const;
+  /// Its number, slug and title.
+  ModuleName name() const { return {number, slug(), title}; }
 
   /// Its checks in task order, each knowing its module's folder (Check::folder).
   std::vector<Check> checks() const;

@@ -5,7 +5,8 @@
 namespace gfxlab {
 
 const ModuleList& module_registry() {
-  // A new module adds its line here (and its declarations in registry.h).
+  // A new module adds its line here (and its declarations in registry.h): its number, folder and
+  // title are stated here only (ModuleName, handed to its factory).
   static const ModuleList table = {
       {"01", "01_dda_lines", "DDA lines", GFXLAB_RUNS(make_dda_lines_module),
        GFXLAB_CHECKS(dda_lines_checks)},
@@ -31,23 +32,13 @@ const ModuleList& module_registry() {
   return table;
 }
 
-namespace {
-
-std::unique_ptr<Module> make(const ModuleEntry& entry) {
-  if (!entry.make)
-    throw UsageError("module " + entry.number + " cannot be made here (the grader links no student code)");
-  return entry.make();
-}
-
-}  // namespace
-
 std::unique_ptr<Module> find_module(const std::string& name) {
-  return make(find_entry(module_registry(), name));
+  return find_entry(module_registry(), name).make();
 }
 
 std::vector<std::unique_ptr<Module>> all_modules() {
   std::vector<std::unique_ptr<Module>> modules;
-  for (const ModuleEntry& entry : module_registry()) modules.push_back(make(entry));
+  for (const ModuleEntry& entry : module_registry()) modules.push_back(entry.make());
   return modules;
 }
 

@@ -33,16 +33,16 @@ std::vector<Check> module_checks(const std::string& name);
 
 // What each module folder defines: modules/NN_x/module.cpp its factory, modules/NN_x/checks.cpp its
 // checks, modules/NN_x/ground_truth.cpp its truth (modules 03 on).
-std::unique_ptr<Module> make_dda_lines_module();
-std::unique_ptr<Module> make_triangles_module();
-std::unique_ptr<Module> make_barycentrics_module();
-std::unique_ptr<Module> make_zbuffer_module();
-std::unique_ptr<Module> make_shading_module();
-std::unique_ptr<Module> make_texturing_module();
-std::unique_ptr<Module> make_shadow_maps_module();
-std::unique_ptr<Module> make_keyframing_module();
-std::unique_ptr<Module> make_ray_tracing_module();
-std::unique_ptr<Module> make_particles_module();
+std::unique_ptr<Module> make_dda_lines_module(const ModuleName& name);
+std::unique_ptr<Module> make_triangles_module(const ModuleName& name);
+std::unique_ptr<Module> make_barycentrics_module(const ModuleName& name);
+std::unique_ptr<Module> make_zbuffer_module(const ModuleName& name);
+std::unique_ptr<Module> make_shading_module(const ModuleName& name);
+std::unique_ptr<Module> make_texturing_module(const ModuleName& name);
+std::unique_ptr<Module> make_shadow_maps_module(const ModuleName& name);
+std::unique_ptr<Module> make_keyframing_module(const ModuleName& name);
+std::unique_ptr<Module> make_ray_tracing_module(const ModuleName& name);
+std::unique_ptr<Module> make_particles_module(const ModuleName& name);
 std::vector<Check> dda_lines_checks();
 std::vector<Check> triangles_checks();
 std::vector<Check> barycentrics_checks();

@@ -13,8 +13,9 @@ struct Shortcut {
 };
 
 /// Every shortcut, in the order the help overlay shows them.
-inline constexpr std::array<Shortcut, 17> kShortcuts = {{
-    {"1-9, 0", "choose module 1-9, 0 for 10"},
+inline constexpr std::array<Shortcut, 18> kShortcuts = {{
+    {"1-9, 0", "choose the first ten modules in the list (0: the tenth)"},
+    {"Page Up / Page Down", "previous / next module in the list (any number of them)"},
     {"Tab", "next display mode (CPU, GL, side by side, difference, wipe, buffer)"},
     {"G", "pixel grid on / off"},
     {"R", "reload the shaders"},

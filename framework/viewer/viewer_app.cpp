@@ -240,16 +240,24 @@ void ViewerApp::frame(bool automated, bool benchmark) {
 void ViewerApp::handle_shortcuts() {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantCaptureKeyboard || io.WantTextInput) return;
-  for (int k = 0; k < 10; ++k) {  // keys 1 .. 9 choose modules 01 .. 09, key 0 module 10
+  const std::size_t count = session_.module_count();
+  const auto choose = [this](std::size_t index) {
+    PanelRequests r;
+    r.module = index;
+    handle_requests(r);
+  };
+  for (int k = 0; k < 10; ++k) {  // keys 1 .. 9 choose the list's first nine modules, key 0 the tenth
     if (!ImGui::IsKeyPressed(k < 9 ? GLFW_KEY_1 + k : GLFW_KEY_0, false)) continue;
-    if (static_cast<std::size_t>(k) < session_.module_count()) {
-      PanelRequests r;
-      r.module = static_cast<std::size_t>(k);
-      handle_requests(r);
-    } else {
-      set_status("no module " + std::to_string(k + 1) + " yet", true);
-    }
+    if (static_cast<std::size_t>(k) < count)
+      choose(static_cast<std::size_t>(k));
+    else
+      set_status("the list has " + std::to_string(count) + " modules", true);
   }
+  // Page Up / Page Down walk the whole list, however long, wrapping at its ends.
+  if (count > 0 && ImGui::IsKeyPressed(GLFW_KEY_PAGE_DOWN, false))
+    choose((session_.module_index() + 1) % count);
+  if (count > 0 && ImGui::IsKeyPressed(GLFW_KEY_PAGE_UP, false))
+    choose((session_.module_index() + count - 1) % count);
   if (ImGui::IsKeyPressed(GLFW_KEY_TAB, false)) settings_.mode = next_mode(settings_.mode);
   if (ImGui::IsKeyPressed(GLFW_KEY_G, false)) settings_.grid = !settings_.grid;
   if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) reload_shaders("R pressed");

@@ -41,7 +41,8 @@ TEST(Handout, LeavesOutSolutionsReferencesHiddenExpectationsAndTheSuites) {
   fs::remove_all(out);
   const auto files = write_handout(out, programs);
   EXPECT_GT(files.size(), 50u);
-  for (const char* gone : {"solutions", "tests", "bench", "scripts/test.sh", "gradescope"})
+  for (const char* gone : {"solutions", "tests", "bench", "scripts/test.sh", "scripts/mutation-score.py",
+                           "gradescope", "framework/modules/05_shading/mutants.json"})
     EXPECT_FALSE(fs::exists(out / gone)) << gone;
   EXPECT_FALSE(fs::exists(out / "data/golden/01_dda_lines/subpixel-gl.png")) << "a hidden check's golden";
   EXPECT_TRUE(fs::exists(out / "data/golden/01_dda_lines/star-gl.png"));

@@ -75,10 +75,8 @@ std::pair<double, double> distance_from_ideal(const Image& image, const Color& b
 
 class DdaLinesModule final : public Module {
  public:
-  DdaLinesModule() {
-    info_.number = "01";
-    info_.slug = "dda_lines";
-    info_.title = "DDA lines";
+  explicit DdaLinesModule(const ModuleName& name) {
+    info_.name_from(name);
     info_.tasks = {
         {"01.1", 25, "DDA for lines of any slope and direction, colours interpolated"},
         {"01.2", 25, "Bresenham's integer algorithm, same contract"},
@@ -176,8 +174,8 @@ LineViewport line_viewport(int width, int height, int max_size) {
   return vp;
 }
 
-std::unique_ptr<Module> make_dda_lines_module() {
-  return std::make_unique<DdaLinesModule>();
+std::unique_ptr<Module> make_dda_lines_module(const ModuleName& name) {
+  return std::make_unique<DdaLinesModule>(name);
 }
 
 }  // namespace gfxlab

@@ -30,10 +30,8 @@ bool is_drawn(const Image& image, int x, int y, const Color& background) {
 
 class TrianglesModule final : public Module {
  public:
-  TrianglesModule() {
-    info_.number = "02";
-    info_.slug = "triangles";
-    info_.title = "Triangle rasterization";
+  explicit TrianglesModule(const ModuleName& name) {
+    info_.name_from(name);
     info_.tasks = {
         {"02.1", 20, "edge functions and the inside test, either winding"},
         {"02.2", 25, "bounding-box traversal clipped to the framebuffer, incremental edge values"},
@@ -180,8 +178,8 @@ class TrianglesModule final : public Module {
 
 }  // namespace
 
-std::unique_ptr<Module> make_triangles_module() {
-  return std::make_unique<TrianglesModule>();
+std::unique_ptr<Module> make_triangles_module(const ModuleName& name) {
+  return std::make_unique<TrianglesModule>(name);
 }
 
 }  // namespace gfxlab

@@ -46,10 +46,8 @@ int max_viewport_dims() {
 
 class BarycentricsModule final : public Module {
  public:
-  BarycentricsModule() {
-    info_.number = "03";
-    info_.slug = "barycentrics";
-    info_.title = "Barycentric interpolation";
+  explicit BarycentricsModule(const ModuleName& name) {
+    info_.name_from(name);
     info_.tasks = {
         {"03.1", 20, "barycentric coordinates from the edge functions (area ratios)"},
         {"03.2", 15, "colour interpolation across the triangle, either winding"},
@@ -156,8 +154,8 @@ class BarycentricsModule final : public Module {
 
 }  // namespace
 
-std::unique_ptr<Module> make_barycentrics_module() {
-  return std::make_unique<BarycentricsModule>();
+std::unique_ptr<Module> make_barycentrics_module(const ModuleName& name) {
+  return std::make_unique<BarycentricsModule>(name);
 }
 
 }  // namespace gfxlab

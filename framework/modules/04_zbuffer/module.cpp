@@ -73,10 +73,8 @@ void log_geometry(const RenderRequest& request, const PreparedScene& prepared, s
 
 class ZbufferModule final : public Module {
  public:
-  ZbufferModule() {
-    info_.number = "04";
-    info_.slug = "zbuffer";
-    info_.title = "Z-buffer";
+  explicit ZbufferModule(const ModuleName& name) {
+    info_.name_from(name);
     info_.tasks = {
         {"04.1", 40, "the depth test, and triangles drawn through the z-buffer (early depth test)"},
         {"04.2", 5, "the depth clear: the far value of each format"},
@@ -187,8 +185,8 @@ class ZbufferModule final : public Module {
 
 }  // namespace
 
-std::unique_ptr<Module> make_zbuffer_module() {
-  return std::make_unique<ZbufferModule>();
+std::unique_ptr<Module> make_zbuffer_module(const ModuleName& name) {
+  return std::make_unique<ZbufferModule>(name);
 }
 
 }  // namespace gfxlab

@@ -28,10 +28,8 @@ void set_object_uniforms(const ShaderProgram& program, const PreparedObject& par
 
 class ShadingModule final : public Module {
  public:
-  ShadingModule() {
-    info_.number = "05";
-    info_.slug = "shading";
-    info_.title = "Shading";
+  explicit ShadingModule(const ModuleName& name) {
+    info_.name_from(name);
     info_.tasks = {
         {"05.1", 10, "Lambertian diffuse: kd max(0, N.L) times the light"},
         {"05.2", 10, "Phong specular: max(0, R.V)^shininess"},
@@ -156,8 +154,8 @@ class ShadingModule final : public Module {
 
 }  // namespace
 
-std::unique_ptr<Module> make_shading_module() {
-  return std::make_unique<ShadingModule>();
+std::unique_ptr<Module> make_shading_module(const ModuleName& name) {
+  return std::make_unique<ShadingModule>(name);
 }
 
 }  // namespace gfxlab

@@ -162,10 +162,8 @@ void set_uniforms(ShaderProgram& program, const PreparedObject& object, const Te
 
 class TexturingModule final : public Module {
  public:
-  TexturingModule() {
-    info_.number = "06";
-    info_.slug = "texturing";
-    info_.title = "Texturing";
+  explicit TexturingModule(const ModuleName& name) {
+    info_.name_from(name);
     info_.tasks = {
         {"06.1", 20,
          "uv from position: planar, cylindrical, spherical projections, the atlas; the GLSL lookup"},
@@ -299,8 +297,8 @@ class TexturingModule final : public Module {
 
 }  // namespace
 
-std::unique_ptr<Module> make_texturing_module() {
-  return std::make_unique<TexturingModule>();
+std::unique_ptr<Module> make_texturing_module(const ModuleName& name) {
+  return std::make_unique<TexturingModule>(name);
 }
 
 }  // namespace gfxlab

@@ -78,10 +78,8 @@ void set_object_uniforms(const ShaderProgram& program, const shading::PreparedOb
 
 class ShadowMapsModule final : public Module {
  public:
-  ShadowMapsModule() {
-    info_.number = "07";
-    info_.slug = "shadow_maps";
-    info_.title = "Shadow maps";
+  explicit ShadowMapsModule(const ModuleName& name) {
+    info_.name_from(name);
     info_.tasks = {
         {"07.1", 15, "the light's view-projection (orthographic / perspective) and the depth pass"},
         {"07.2", 15, "world to light space, the texel of a point and the shadow test"},
@@ -223,8 +221,8 @@ class ShadowMapsModule final : public Module {
 
 }  // namespace
 
-std::unique_ptr<Module> make_shadow_maps_module() {
-  return std::make_unique<ShadowMapsModule>();
+std::unique_ptr<Module> make_shadow_maps_module(const ModuleName& name) {
+  return std::make_unique<ShadowMapsModule>(name);
 }
 
 }  // namespace gfxlab

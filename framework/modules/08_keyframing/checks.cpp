@@ -9,6 +9,7 @@
 #include "contracts/keyframing.h"
 #include "core/paths.h"
 #include "module_api/check_kinds.h"
+#include "module_api/module.h"
 #include "modules/08_keyframing/scene.h"
 #include "scene/objects.h"
 #include "scene/scene.h"
@@ -539,7 +540,8 @@ Check gl_pose_check(double points, const std::string& what, const std::vector<Po
     for (const PoseCase& c : cases) {
       const Scene scene = load_scene(resolve_path(kScenes + c.scene + ".json"));
       const PreparedAnimation prepared = prepare_animation(scene, 4);
-      const std::vector<glm::vec4> texels = gl_pose_pass(prepared, c.times, c.method, gl, "08_keyframing");
+      const std::vector<glm::vec4> texels =
+          gl_pose_pass(prepared, c.times, c.method, gl, context.module().info().folder());
       const Animation& animation = prepared.animation.animation;
       const std::size_t nodes = animation.nodes.size();
       Values v;

@@ -37,10 +37,8 @@ void log_source(const PreparedAnimation& prepared, StageLog& log) {
 
 class KeyframingModule final : public Module {
  public:
-  KeyframingModule() {
-    info_.number = "08";
-    info_.slug = "keyframing";
-    info_.title = "Keyframing";
+  explicit KeyframingModule(const ModuleName& name) {
+    info_.name_from(name);
     info_.tasks = {
         {"08.1", 10, "find the key interval of time t by binary search; clamping; exact key times"},
         {"08.2", 10, "step and linear interpolation"},
@@ -121,8 +119,8 @@ class KeyframingModule final : public Module {
 
 }  // namespace
 
-std::unique_ptr<Module> make_keyframing_module() {
-  return std::make_unique<KeyframingModule>();
+std::unique_ptr<Module> make_keyframing_module(const ModuleName& name) {
+  return std::make_unique<KeyframingModule>(name);
 }
 
 }  // namespace gfxlab

@@ -47,10 +47,8 @@ void log_needs(const TracedScene& scene, const RayTracingSetup& setup, StageLog&
 
 class RayTracingModule final : public Module {
  public:
-  RayTracingModule() {
-    info_.number = "09";
-    info_.slug = "ray_tracing";
-    info_.title = "Ray tracing";
+  explicit RayTracingModule(const ModuleName& name) {
+    info_.name_from(name);
     info_.tasks = {
         {"09.1", 10, "camera rays through pixel centres, perspective and orthographic"},
         {"09.2", 20,
@@ -127,8 +125,8 @@ class RayTracingModule final : public Module {
 
 }  // namespace
 
-std::unique_ptr<Module> make_ray_tracing_module() {
-  return std::make_unique<RayTracingModule>();
+std::unique_ptr<Module> make_ray_tracing_module(const ModuleName& name) {
+  return std::make_unique<RayTracingModule>(name);
 }
 
 }  // namespace gfxlab

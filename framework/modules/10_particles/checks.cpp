@@ -16,6 +16,7 @@
 
 #include "contracts/particles.h"
 #include "module_api/check_kinds.h"
+#include "module_api/module.h"
 #include "modules/10_particles/gl.h"
 #include "modules/10_particles/truth.h"
 
@@ -607,8 +608,8 @@ Check gl_run_check(Integrator integrator, double points) {
       check_header("10.6", points, "GL " + name + ": 60 steps by transform feedback, against double"), "gl",
       GFXLAB_RUNS([integrator, name](ProduceContext& context) {
         const SimScene scene = gl_scene();
-        const Trajectory run =
-            run_gl(scene, integrator, scene.h, kSteps, nullptr, context.gl(), "10_particles");
+        const Trajectory run = run_gl(scene, integrator, scene.h, kSteps, nullptr, context.gl(),
+                                      context.module().info().folder());
         return state_values("gl " + name + " after 60 steps", run.state);
       }),
       expected, {2e-4, 0.0});

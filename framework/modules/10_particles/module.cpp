@@ -49,10 +49,8 @@ std::vector<Pane> panes_of(const SimScene& scene, const SimSetup& setup, int wid
 
 class ParticlesModule final : public Module {
  public:
-  ParticlesModule() {
-    info_.number = "10";
-    info_.slug = "particles";
-    info_.title = "Particles and springs";
+  explicit ParticlesModule(const ModuleName& name) {
+    info_.name_from(name);
     info_.tasks = {
         {"10.1", 15,
          "forces: gravity, linear drag, damped springs over a network (coincident ends: no force)"},
@@ -185,8 +183,8 @@ class ParticlesModule final : public Module {
 
 }  // namespace
 
-std::unique_ptr<Module> make_particles_module() {
-  return std::make_unique<ParticlesModule>();
+std::unique_ptr<Module> make_particles_module(const ModuleName& name) {
+  return std::make_unique<ParticlesModule>(name);
 }
 
 }  // namespace gfxlab
