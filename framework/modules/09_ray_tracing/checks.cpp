@@ -485,6 +485,43 @@ struct BvhReport {
   return r;
 }
 
+/// The primitives under `index` (a valid tree: inspect), appended to `out`.
+[[maybe_unused]] void primitives_under(const Bvh& bvh, int index, std::vector<int>& out) {
+  const BvhNode& node = bvh.nodes[static_cast<std::size_t>(index)];
+  if (node.count > 0) {
+    for (int k = node.first; k < node.first + node.count; ++k)
+      out.push_back(bvh.order[static_cast<std::size_t>(k)]);
+    return;
+  }
+  primitives_under(bvh, index + 1, out);
+  primitives_under(bvh, node.first, out);
+}
+
+/// The inner nodes of a valid tree whose split breaks the median rule (build_bvh's contract): the
+/// first child holds the first n / 2 primitives in centroid order along the axis of the node's
+/// largest centroid extent (x before y before z on a tie).
+[[maybe_unused]] int median_rule_breaks(const Bvh& bvh, const std::vector<Aabb>& boxes) {
+  int breaks = 0;
+  for (std::size_t index = 0; index < bvh.nodes.size(); ++index) {
+    const BvhNode& node = bvh.nodes[index];
+    if (node.count > 0) continue;
+    std::vector<int> first, second;
+    primitives_under(bvh, static_cast<int>(index) + 1, first);
+    primitives_under(bvh, node.first, second);
+    Aabb centers;
+    for (const std::vector<int>* side : {&first, &second})
+      for (int p : *side) centers = enclose(centers, centroid(boxes[static_cast<std::size_t>(p)]));
+    const glm::vec3 e = centers.hi - centers.lo;
+    const int axis = e.x >= e.y && e.x >= e.z ? 0 : (e.y >= e.z ? 1 : 2);
+    float first_max = -kInfinity, second_min = kInfinity;
+    for (int p : first) first_max = std::max(first_max, centroid(boxes[static_cast<std::size_t>(p)])[axis]);
+    for (int p : second)
+      second_min = std::min(second_min, centroid(boxes[static_cast<std::size_t>(p)])[axis]);
+    if (first.size() != (first.size() + second.size()) / 2 || first_max > second_min) ++breaks;
+  }
+  return breaks;
+}
+
 Check bvh_build_check(double points, BvhSplit split) {
   const std::vector<Aabb> boxes = boxes_of(test_triangles());
   const std::string label = split == BvhSplit::Median ? "median" : "sah";
@@ -492,9 +529,10 @@ Check bvh_build_check(double points, BvhSplit split) {
   GFXLAB_EXPECTS({
     expected.push_back({"build_bvh(" + label + ").valid", 1});
     expected.push_back({"build_bvh(" + label + ").leaves hold at most max_leaf (4)", 1});
-    if (split == BvhSplit::Median)
+    if (split == BvhSplit::Median) {
       expected.push_back({"build_bvh(median).depth is ceil(log2(n / 4)) at most", 1});
-    else
+      expected.push_back({"build_bvh(median).splits breaking the median rule", 0});
+    } else
       expected.push_back({"build_bvh(sah).cost below 0.9 times the median tree's", 1});
   });
   return values_check(
@@ -503,7 +541,8 @@ Check bvh_build_check(double points, BvhSplit split) {
                        (split == BvhSplit::Sah ? ", cheaper by SAH than a median split" : ", balanced")),
       GFXLAB_RUNS([boxes, split, label] {
         const BvhSettings settings{split, 16, 4, 1.0f};
-        const BvhReport r = inspect(build_bvh(boxes, settings), boxes, 1.0f);
+        const Bvh bvh = build_bvh(boxes, settings);
+        const BvhReport r = inspect(bvh, boxes, 1.0f);
         Values out = {
             {"build_bvh(" + label + ").valid", r.valid ? 1 : 0},
             {"build_bvh(" + label + ").leaves hold at most max_leaf (4)", r.largest_leaf <= 4 ? 1 : 0}};
@@ -512,6 +551,8 @@ Check bvh_build_check(double points, BvhSplit split) {
               static_cast<int>(std::ceil(std::log2(static_cast<double>(boxes.size()) / 4.0)));
           out.push_back(
               {"build_bvh(median).depth is ceil(log2(n / 4)) at most", r.depth <= balanced ? 1 : 0});
+          out.push_back({"build_bvh(median).splits breaking the median rule",
+                         r.valid ? median_rule_breaks(bvh, boxes) : -1});
         } else {
           const BvhReport median = inspect(build_bvh(boxes, {BvhSplit::Median, 16, 4, 1.0f}), boxes, 1.0f);
           out.push_back({"build_bvh(sah).cost below 0.9 times the median tree's",
@@ -664,25 +705,47 @@ struct LyingBvh {
   return out;
 }
 
+/// The same lie with the children the other way round: the claimed far box is the first child, the
+/// near one the second. Near first, the second child is visited first (triangle 0 at t = 5) and the
+/// first pruned; first child first finds triangle 1 (t = 3) and prunes the near box.
+[[maybe_unused]] LyingBvh lying_bvh_near_second() {
+  LyingBvh out = lying_bvh();
+  std::swap(out.bvh.nodes[1], out.bvh.nodes[2]);
+  out.bvh.nodes[1].first = 0;
+  out.bvh.nodes[2].first = 1;
+  out.bvh.order = {1, 0};
+  return out;
+}
+
 Check bvh_pruning_check(double points) {
   const std::string down = "bvh_closest_hit(ray down -z, the far box pruned)";
   const std::string up = "bvh_closest_hit(ray up +z, behind everything)";
+  const std::string second = "bvh_closest_hit(ray down -z, the near box the second child)";
   Values expected;
-  GFXLAB_EXPECTS({ expected = {{down + ".primitive", 0}, {down + ".t", 5}, {up + ".primitive", -1}}; });
+  GFXLAB_EXPECTS({
+    expected = {{down + ".primitive", 0},
+                {down + ".t", 5},
+                {up + ".primitive", -1},
+                {second + ".primitive", 0},
+                {second + ".t", 5}};
+  });
   return values_check(
       check_header(
           "09.4", points,
           "bvh_closest_hit: near child first, a box entered beyond the nearest hit skipped, only the "
           "tree's triangles"),
-      GFXLAB_RUNS([down, up] {
-        const LyingBvh lying = lying_bvh();
-        const Hit d =
-            bvh_closest_hit(lying.bvh, lying.triangles, {{0, 0, 0}, {0, 0, -1}, 0, kInfinity}, true, nullptr);
+      GFXLAB_RUNS([down, up, second] {
+        const LyingBvh lying = lying_bvh(), swapped = lying_bvh_near_second();
+        const Ray ray_down{{0, 0, 0}, {0, 0, -1}, 0, kInfinity};
+        const Hit d = bvh_closest_hit(lying.bvh, lying.triangles, ray_down, true, nullptr);
         const Hit u =
             bvh_closest_hit(lying.bvh, lying.triangles, {{0, 0, 0}, {0, 0, 1}, 0, kInfinity}, true, nullptr);
+        const Hit s = bvh_closest_hit(swapped.bvh, swapped.triangles, ray_down, true, nullptr);
         return Values{{down + ".primitive", d.primitive},
                       {down + ".t", d.found() ? static_cast<double>(d.t) : -1.0},
-                      {up + ".primitive", u.primitive}};
+                      {up + ".primitive", u.primitive},
+                      {second + ".primitive", s.primitive},
+                      {second + ".t", s.found() ? static_cast<double>(s.t) : -1.0}};
       }),
       expected, {1e-6, 0});
 }

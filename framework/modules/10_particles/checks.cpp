@@ -319,6 +319,29 @@ Check cg_check(double points) {
             {std::string("x").append(index_text(i)).append(index_text(static_cast<std::size_t>(k))), x[i]});
     }
     expected.push_back({"converged", 1});
+    // Three steps of the method from x = 0: its iterate is the best in the Krylov space K_3 (the
+    // A-norm of the error least), which no other descent (steepest descent, say) reaches in three.
+    const auto dot = [](const std::vector<Vec3>& u, const std::vector<Vec3>& v) {
+      double sum = 0.0;
+      for (std::size_t i = 0; i < u.size(); ++i) sum += glm::dot(u[i], v[i]);
+      return sum;
+    };
+    std::vector<Vec3> x3(n, Vec3(0.0)), r = b, p = b, Ap;
+    double rr = dot(r, r);
+    for (int step = 0; step < 3; ++step) {
+      spd_apply(p, Ap);
+      const double alpha = rr / dot(p, Ap);
+      for (std::size_t i = 0; i < n; ++i) x3[i] += alpha * p[i], r[i] -= alpha * Ap[i];
+      const double rr_next = dot(r, r);
+      for (std::size_t i = 0; i < n; ++i) p[i] = r[i] + (rr_next / rr) * p[i];
+      rr = rr_next;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k)
+        expected.push_back({std::string("capped at 3: x")
+                                .append(index_text(i))
+                                .append(index_text(static_cast<std::size_t>(k))),
+                            x3[i][k]});
     expected.push_back({"capped at 3: iterations", 3});
     expected.push_back({"capped at 3: converged", 0});
     expected.push_back({"b = 0: iterations", 0});
@@ -339,6 +362,12 @@ Check cg_check(double points) {
         out.push_back({"converged", r.converged ? 1.0 : 0.0});
         std::vector<Vec3> capped;
         const CgResult c = conjugate_gradient(spd_apply, b, capped, {1e-13, 3});
+        for (std::size_t i = 0; i < b.size(); ++i)
+          for (int k = 0; k < 3; ++k)
+            out.push_back({std::string("capped at 3: x")
+                               .append(index_text(i))
+                               .append(index_text(static_cast<std::size_t>(k))),
+                           i < capped.size() ? capped[i][k] : 0.0});
         out.push_back({"capped at 3: iterations", c.iterations});
         out.push_back({"capped at 3: converged", c.converged ? 1.0 : 0.0});
         std::vector<Vec3> zero(b.size(), Vec3(5.0));
