@@ -13,8 +13,8 @@ uniform ivec4 u_node_tracks[MAX_NODES];  // rows of the translation, rotation, s
 uniform float u_time;
 uniform int u_override;  // -1: as authored; else 0 step, 1 linear, 2 Catmull-Rom, 3 centripetal, 4 cubic
 
-const float kMinQuaternionLength2 = 1e-20;
-const float kSlerpDotThreshold = 0.9995;
+const float kMinQuaternionLength2 = MIN_QUATERNION_LENGTH2;  // the contract's (keyframing.h), as a define
+const float kSlerpDotThreshold = SLERP_DOT_THRESHOLD;          // the contract's, as a define
 
 // ---- The key texture (given).
 vec4 key_texel(int row, int column) {

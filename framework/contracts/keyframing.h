@@ -52,10 +52,11 @@
 //               texel (1 + n + k, row)  = value k,
 //               texel (1 + 2n + k, row) = in-tangent k, texel (1 + 3n + k, row) = out-tangent k (zero
 //                                         unless the track is CUBICSPLINE).
-//   defines: MAX_NODES 16; POSE_PASS 0 or 1. With POSE_PASS 1 (the framework's pose-for-pose pass,
-//   given code in the shaders) the vertex shader draws one point per output texel instead, writing the
-//   world matrix and the colour your functions compute; the fragment shader passes them through.
-//   output: layout(location = 0) out vec4 frag_color, alpha 1.
+//   defines: MAX_NODES 16; POSE_PASS 0 or 1; MIN_QUATERNION_LENGTH2 and SLERP_DOT_THRESHOLD (the
+//   constants below, so the shader and the C++ share one definition). With POSE_PASS 1 (the framework's
+//   pose-for-pose pass, given code in the shaders) the vertex shader draws one point per output texel
+//   instead, writing the world matrix and the colour your functions compute; the fragment shader passes them
+//   through. output: layout(location = 0) out vec4 frag_color, alpha 1.
 
 #include <optional>
 #include <string>

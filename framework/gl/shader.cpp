@@ -1,6 +1,7 @@
 #include "gl/shader.h"
 
 #include <cctype>
+#include <iomanip>
 #include <regex>
 #include <sstream>
 #include <utility>
@@ -8,6 +9,12 @@
 #include "core/paths.h"
 
 namespace gfxlab {
+
+std::string glsl_float(double value) {
+  std::ostringstream out;
+  out << std::scientific << std::setprecision(9) << value;
+  return out.str();
+}
 
 namespace {
 

@@ -25,6 +25,10 @@ std::string format_shader_log(const std::string& file, const std::string& info_l
 /// prelude i's (numbered from (i + 1) * 100000 + 1) names files[i + 1] and its own line.
 std::string format_shader_log(const std::vector<std::string>& files, const std::string& info_log);
 
+/// `value` as a GLSL float literal, exact to float precision ("1.000000000e-09"): how a contract's
+/// constant reaches a shader as a define (the C++ definition stays the one place it is written).
+std::string glsl_float(double value);
+
 /// GLSL text and the name it is reported under.
 struct ShaderSource {
   std::string name;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <map>
 
+#include "gl/shader.h"
 #include "gl/vertex_buffer.h"
 #include "module_api/implementation.h"
 #include "modules/08_keyframing/pipeline.h"
@@ -102,7 +103,10 @@ void set_animation_uniforms(const ShaderProgram& program, const Animation& anima
 ShaderProgram& keyframing_program(GlSession& gl, const std::string& folder, bool pose_pass) {
   return gl.program(student_file(folder, "keyframing.vert").string(),
                     student_file(folder, "keyframing.frag").string(),
-                    {{"MAX_NODES", std::to_string(kMaxNodes)}, {"POSE_PASS", pose_pass ? "1" : "0"}});
+                    {{"MAX_NODES", std::to_string(kMaxNodes)},
+                     {"POSE_PASS", pose_pass ? "1" : "0"},
+                     {"MIN_QUATERNION_LENGTH2", glsl_float(kMinQuaternionLength2)},
+                     {"SLERP_DOT_THRESHOLD", glsl_float(kSlerpDotThreshold)}});
 }
 
 /// One object's vertices for keyframing.vert: position 3, normal 3, colour 4.

@@ -9,6 +9,7 @@
 #include "core/errors.h"
 #include "core/timing.h"
 #include "gl/buffer_texture.h"
+#include "gl/shader.h"
 #include "gl/vertex_buffer.h"
 #include "module_api/implementation.h"
 
@@ -160,7 +161,7 @@ Trajectory run_gl(const SimScene& scene, Integrator integrator, double h, long l
   if (run.blow_up || run.steps >= steps) return run;
 
   const std::map<std::string, std::string> defines = {{"MAX_COLLIDERS", std::to_string(kMaxColliders)},
-                                                      {"COINCIDENT", "1e-9"}};
+                                                      {"COINCIDENT", glsl_float(kCoincident)}};
   ShaderProgram& program = gl.program(student_file(module_folder, "particles.vert").string(),
                                       "shaders/10_particles/particles_feedback.frag", defines,
                                       {"shaders/10_particles/particles_given.glsl"}, kFeedback);
