@@ -38,6 +38,33 @@ class EveryModule : public ::testing::TestWithParam<ModuleEntry> {
   const ModuleEntry& entry() const { return GetParam(); }
 };
 
+// The module's README (assignments/NN_x/README.md) states its tasks and points a second time, for the
+// student: its table must say what ModuleInfo says, task by task, and name files that are there.
+TEST_P(EveryModule, ReadmeTaskTableMatchesModuleInfo) {
+  const fs::path folder = project_root() / "assignments" / entry().folder;
+  std::ifstream in(folder / "README.md");
+  ASSERT_TRUE(in) << folder / "README.md";
+  const std::regex row(R"(^\| (\d\d\.\d+) \| (\d+) \| ([^|]*) \|)");
+  std::vector<std::pair<std::string, int>> table;
+  for (std::string line; std::getline(in, line);) {
+    std::smatch m;
+    if (!std::regex_search(line, m, row)) continue;
+    table.emplace_back(m[1].str(), std::stoi(m[2].str()));
+    const std::string files = m[3].str();
+    const std::regex file_name("`([A-Za-z0-9_]+\\.(cpp|glsl|vert|frag))`");
+    for (auto it = std::sregex_iterator(files.begin(), files.end(), file_name); it != std::sregex_iterator();
+         ++it)
+      EXPECT_TRUE(fs::exists(folder / (*it)[1].str()))
+          << m[1] << " names " << (*it)[1] << ", not in " << folder;
+  }
+  const ModuleInfo info = entry().make()->info();
+  ASSERT_EQ(table.size(), info.tasks.size()) << "tasks in the README's table";
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    EXPECT_EQ(table[i].first, info.tasks[i].id);
+    EXPECT_EQ(table[i].second, info.tasks[i].points) << table[i].first;
+  }
+}
+
 TEST_P(EveryModule, InfoMatchesItsRegistryLine) {
   const std::unique_ptr<Module> module = entry().make();
   const ModuleInfo& info = module->info();
