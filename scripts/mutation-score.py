@@ -105,7 +105,7 @@ def check_table(mutants):
                      f"solutions/{m['file']} (must be exactly once):\n{m['find']}")
 
 
-# What every module's table holds at least (issue 30: 15 realistic bugs, C++ and GLSL, each killed).
+# What every module's table holds at least (02 and 03 have 6; 09 and 10, the newest, 24 and 25).
 MIN_MUTANTS = 6
 
 

@@ -11,6 +11,7 @@
 
 #include "core/errors.h"
 #include "core/paths.h"
+#include "grade/expectations.h"
 #include "modules/registry.h"
 
 extern char** environ;
@@ -28,7 +29,7 @@ const char* const kTopLevel[] = {"CMakeLists.txt", "README.md", ".clang-format",
                                  "data",           "scripts",   "docs"};
 
 /// Paths under the kept folders that are the instructor's alone.
-const char* const kInstructorOnly[] = {"scripts/test.sh", "scripts/mutation-score.py", "data/expected"};
+const char* const kInstructorOnly[] = {"scripts/test.sh", "scripts/mutation-score.py", kExpectationsFolder};
 
 /// Files of the kept folders that are the instructor's alone: each module's mutants (edits of its
 /// solutions, scripts/mutation-score.py).
@@ -36,9 +37,6 @@ const std::regex kInstructorOnlyFiles("framework/modules/[^/]+/mutants\\.json");
 
 /// The files whose grader's side the handout leaves out (runner_side_source).
 const std::regex kChecksSource("framework/modules/[^/]+/checks\\.cpp");
-
-/// Where the handout's grader reads the expectations (grade/expectations.h default_expectations_dir).
-const char* const kExpectations = "data/expected";
 
 bool starts_with(const fs::path& path, const std::string& prefix) {
   const std::string p = path.generic_string();
@@ -257,8 +255,8 @@ std::vector<fs::path> write_handout(const fs::path& out, const fs::path& program
     }
   // The expectations, from the instructor's grader (it holds the references).
   run_program(
-      {(programs / "gfxlab-grade").string(), "expectations", "--out", (out / kExpectations).string()});
-  for (const fs::path& file : files_under(out, kExpectations)) written.push_back(file);
+      {(programs / "gfxlab-grade").string(), "expectations", "--out", (out / kExpectationsFolder).string()});
+  for (const fs::path& file : files_under(out, kExpectationsFolder)) written.push_back(file);
   std::sort(written.begin(), written.end());
   return written;
 }

@@ -147,7 +147,7 @@ Check check_from(const json& j, const ModuleEntry& module, const fs::path& dir) 
 }  // namespace
 
 fs::path default_expectations_dir() {
-  return project_root() / "data" / "expected";
+  return project_root() / kExpectationsFolder;
 }
 
 std::vector<fs::path> write_expectations(const ModuleList& modules, const fs::path& dir) {

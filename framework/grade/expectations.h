@@ -17,7 +17,10 @@
 
 namespace gfxlab {
 
-/// The folder the handout's grader reads by default: data/expected under the project root.
+/// Where a handout holds the expectations, relative to its root (`gfxlab handout` writes them there).
+inline constexpr const char* kExpectationsFolder = "data/expected";
+
+/// The folder the handout's grader reads by default: kExpectationsFolder under the project root.
 std::filesystem::path default_expectations_dir();
 
 /// Writes the visible checks of every module in `modules` into `dir` (created); returns the files

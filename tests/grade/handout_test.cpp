@@ -124,6 +124,20 @@ auto runs = GFXLAB_RUNS([] { return 1; });
   EXPECT_THROW(runner_side_source("#ifdef GFXLAB_CHECK_RUNNER\n#endif\n"), InputError);
 }
 
+/// Builds the configured handout in `build` and grades it (`timeout` seconds a check) into `out`:
+/// its results.json, or null JSON (with the failure recorded) when the build or the grade fails.
+nlohmann::json build_and_grade(const fs::path& build, const std::string& timeout, const fs::path& out) {
+  const auto compile =
+      run_command({testing::cmake_binary(), "--build", build.string(), "-j2", "--target", "gfxlab"});
+  EXPECT_EQ(compile.exit_code, 0) << compile.all();
+  if (compile.exit_code != 0) return {};
+  const auto graded = run_command(
+      {(build / "gfxlab").string(), "grade", "--jobs", "2", "--timeout", timeout, "--out", out.string()});
+  EXPECT_EQ(graded.exit_code, 0) << graded.all();
+  std::ifstream in(out / "results.json");
+  return in ? nlohmann::json::parse(in) : nlohmann::json();
+}
+
 TEST(Handout, BuildsFromScratchItsGraderFailsEveryStubAndPassesTheSolutionsFromItsExpectations) {
   const fs::path tree = fs::path(testing::test_tmp()) / "handout-tree";
   const fs::path build = tree / "build";
@@ -137,17 +151,8 @@ TEST(Handout, BuildsFromScratchItsGraderFailsEveryStubAndPassesTheSolutionsFromI
   EXPECT_NE(configure.out.find("student code from " + (tree / "assignments").string()), std::string::npos)
       << "without solutions/ the default is the stubs\n"
       << configure.out;
-  const auto compile =
-      run_command({testing::cmake_binary(), "--build", build.string(), "-j2", "--target", "gfxlab"});
-  ASSERT_EQ(compile.exit_code, 0) << compile.all();
-
-  const fs::path results = build / "grade";
-  const auto graded = run_command(
-      {(build / "gfxlab").string(), "grade", "--jobs", "2", "--timeout", "5", "--out", results.string()});
-  ASSERT_EQ(graded.exit_code, 0) << graded.all();
-  std::ifstream in(results / "results.json");
-  const nlohmann::json j = nlohmann::json::parse(in);
-  EXPECT_EQ(j["score"].get<double>(), 0.0) << graded.out;
+  const nlohmann::json j = build_and_grade(build, "5", build / "grade");
+  EXPECT_EQ(j["score"].get<double>(), 0.0);
   ASSERT_GE(j["tests"].size(), 20u);
   for (const auto& t : j["tests"]) {
     const std::string output = t["output"];
@@ -164,15 +169,7 @@ TEST(Handout, BuildsFromScratchItsGraderFailsEveryStubAndPassesTheSolutionsFromI
   const auto reconfigure = run_command(
       {testing::cmake_binary(), "-S", tree.string(), "-B", build.string(), "-DGFXLAB_IMPL=" + solutions});
   ASSERT_EQ(reconfigure.exit_code, 0) << reconfigure.all();
-  const auto recompile =
-      run_command({testing::cmake_binary(), "--build", build.string(), "-j2", "--target", "gfxlab"});
-  ASSERT_EQ(recompile.exit_code, 0) << recompile.all();
-  const fs::path solved = build / "grade-solutions";
-  const auto passed = run_command(
-      {(build / "gfxlab").string(), "grade", "--jobs", "2", "--timeout", "60", "--out", solved.string()});
-  ASSERT_EQ(passed.exit_code, 0) << passed.all();
-  std::ifstream solved_in(solved / "results.json");
-  const nlohmann::json s = nlohmann::json::parse(solved_in);
+  const nlohmann::json s = build_and_grade(build, "60", build / "grade-solutions");
   EXPECT_EQ(s["tests"].size(), j["tests"].size());
   EXPECT_GT(s["score"].get<double>(), 0.0);
   for (const auto& t : s["tests"])
