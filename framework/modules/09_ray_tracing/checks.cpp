@@ -19,6 +19,12 @@
 #include "module_api/check_kinds.h"
 #include "modules/09_ray_tracing/truth.h"
 #include "scene/shapes.h"
+#if defined(GFXLAB_CHECK_RUNNER)
+#include "gl/render_target.h"
+#include "module_api/gl_session.h"
+#include "module_api/module.h"
+#include "modules/09_ray_tracing/gl.h"
+#endif
 
 namespace gfxlab::ray_tracing {
 
@@ -522,6 +528,15 @@ struct BvhReport {
   return breaks;
 }
 
+/// 09.3's build settings: 16 bins, leaves of at most 4, a box test as dear as a triangle test.
+[[maybe_unused]] const BvhSettings kSahSettings{BvhSplit::Sah, 16, 4, 1.0f};
+/// The same with a box test four times as dear as a triangle test.
+[[maybe_unused]] const BvhSettings kDearBoxSettings{BvhSplit::Sah, 16, 4, 4.0f};
+
+/// How far a built tree's SAH cost may be from the contract's tree's (relative): float rounding in a
+/// tie between two planes may pick the other, no more.
+constexpr double kSahCostTolerance = 1e-3;
+
 Check bvh_build_check(double points, BvhSplit split) {
   const std::vector<Aabb> boxes = boxes_of(test_triangles());
   const std::string label = split == BvhSplit::Median ? "median" : "sah";
@@ -532,8 +547,14 @@ Check bvh_build_check(double points, BvhSplit split) {
     if (split == BvhSplit::Median) {
       expected.push_back({"build_bvh(median).depth is ceil(log2(n / 4)) at most", 1});
       expected.push_back({"build_bvh(median).splits breaking the median rule", 0});
-    } else
+    } else {
       expected.push_back({"build_bvh(sah).cost below 0.9 times the median tree's", 1});
+      expected.push_back(
+          {"build_bvh(sah).SAH cost (the contract's tree's)", reference_bvh_cost(boxes, kSahSettings)});
+      expected.push_back({"build_bvh(sah, traversal_cost 4).valid", 1});
+      expected.push_back({"build_bvh(sah, traversal_cost 4).SAH cost (the contract's tree's)",
+                          reference_bvh_cost(boxes, kDearBoxSettings)});
+    }
   });
   return values_check(
       check_header("09.3", points,
@@ -557,11 +578,18 @@ Check bvh_build_check(double points, BvhSplit split) {
           const BvhReport median = inspect(build_bvh(boxes, {BvhSplit::Median, 16, 4, 1.0f}), boxes, 1.0f);
           out.push_back({"build_bvh(sah).cost below 0.9 times the median tree's",
                          r.sah_cost < 0.9 * median.sah_cost ? 1 : 0});
+          out.push_back({"build_bvh(sah).SAH cost (the contract's tree's)", r.valid ? r.sah_cost : -1});
+          // Box tests four times as dear: the leaf rule (cost not below N) now makes leaves of up to 16.
+          const BvhReport dear =
+              inspect(build_bvh(boxes, kDearBoxSettings), boxes, kDearBoxSettings.traversal_cost);
+          out.push_back({"build_bvh(sah, traversal_cost 4).valid", dear.valid ? 1 : 0});
+          out.push_back({"build_bvh(sah, traversal_cost 4).SAH cost (the contract's tree's)",
+                         dear.valid ? dear.sah_cost : -1});
         }
         if (!r.valid) out.push_back({"problem: " + r.problem, 1});
         return out;
       }),
-      expected, {0, 0});
+      expected, {0, kSahCostTolerance});
 }
 
 /// Zero, one, a thousand identical and 200,000 nearly coincident primitives: valid trees that end.
@@ -693,6 +721,7 @@ Check bvh_any_hit_check(double points) {
 struct LyingBvh {
   Bvh bvh;
   std::vector<Triangle> triangles;
+  std::vector<int> materials;  ///< per triangle, for the GLSL probes (empty: triangle k has k + 1)
 };
 
 [[maybe_unused]] LyingBvh lying_bvh() {
@@ -748,6 +777,171 @@ Check bvh_pruning_check(double points) {
                       {second + ".t", s.found() ? static_cast<double>(s.t) : -1.0}};
       }),
       expected, {1e-6, 0});
+}
+
+// ---- 09.7 (the GLSL traversal on the lying trees)
+
+/// A chain of `depth` interior nodes (for a ray down -z from the origin): each one's first child is
+/// the next (its box entered at t = 1) and its second a leaf claiming a box entered at 10 + 0.1 i
+/// but holding a square at t = 5 + 0.01 i; the chain ends in a leaf holding a square at t = 30. Near
+/// first, the traversal goes down the chain with a far leaf waiting on the stack at each level (the
+/// stack holds `depth` of them), finds t = 30 at the end, then pops the deepest far leaf (entered at
+/// 10 + 0.1 (depth - 1) < 30): its square, t below 10, prunes every other. Its triangle alone has
+/// material 1; a stack that drops far children shows another's (material 2).
+[[maybe_unused]] LyingBvh deep_lying_bvh(int depth) {
+  LyingBvh out;
+  const auto d = static_cast<std::size_t>(depth);
+  const Aabb chain_end{{-1, -1, -30}, {2, 2, -1}};
+  const auto far_box = [](int i) {
+    const float z = -(10.0f + 0.1f * static_cast<float>(i));
+    return Aabb{{-1, -1, z}, {2, 2, z}};
+  };
+  out.bvh.nodes.resize(2 * d + 1);
+  Aabb below = chain_end;  // the box of the chain from level i down
+  for (int i = depth - 1; i >= 0; --i) {
+    below = enclose(below, far_box(i));
+    out.bvh.nodes[static_cast<std::size_t>(i)] = {below, 2 * depth - i, 0, 2};
+  }
+  out.bvh.nodes[d] = {chain_end, 0, 1, 0};
+  out.triangles.push_back(square_at(-30));
+  out.materials.push_back(3);
+  for (int i = depth - 1; i >= 0; --i) {  // far leaf i at index 2 depth - i, after the chain's end
+    const int leaf = 2 * depth - i;
+    out.bvh.nodes[static_cast<std::size_t>(leaf)] = {far_box(i), static_cast<int>(out.triangles.size()), 1,
+                                                     0};
+    out.triangles.push_back(square_at(-(5.0f + 0.01f * static_cast<float>(i))));
+    out.materials.push_back(i == depth - 1 ? 1 : 2);
+  }
+  for (std::size_t k = 0; k < out.triangles.size(); ++k) out.bvh.order.push_back(static_cast<int>(k));
+  return out;
+}
+
+/// The GLSL probes' trees.
+enum class ProbeTree { Lying, NearSecond, Deep };
+
+/// One look through the student's shader at a lying tree: the camera at `eye` looking along
+/// `direction`, each triangle in its material's colour, the triangle test `watertight` or
+/// Moller-Trumbore. The material the centre pixel shows names what the traversal found.
+struct GlProbe {
+  std::string label;
+  ProbeTree tree;
+  glm::vec3 eye, direction;
+  bool watertight;
+  int expected;  ///< the material seen: -1 the background, 0 the veil, else the triangle's
+};
+
+/// The probes: the far box pruned with the near child second (a first-child-first traversal sees
+/// triangle 1, material 2), the same through the watertight test, the squares seen from behind
+/// (their normals face +z: a Moller-Trumbore that culls back faces sees the background), and the
+/// chain 40 deep (a stack that holds fewer far children sees material 2).
+std::vector<GlProbe> gl_probes() {
+  return {{"ray down -z, the near box the second child, moller_trumbore",
+           ProbeTree::NearSecond,
+           {0, 0, 0},
+           {0, 0, -1},
+           false,
+           1},
+          {"ray down -z, the near box the second child, watertight",
+           ProbeTree::NearSecond,
+           {0, 0, 0},
+           {0, 0, -1},
+           true,
+           1},
+          {"ray up +z from below, back faces, moller_trumbore",
+           ProbeTree::Lying,
+           {0, 0, -10},
+           {0, 0, 1},
+           false,
+           1},
+          {"ray up +z from below, back faces, watertight", ProbeTree::Lying, {0, 0, -10}, {0, 0, 1}, true, 1},
+          {"ray down -z, a chain 40 deep, the nearest hit in the deepest far leaf",
+           ProbeTree::Deep,
+           {0, 0, 0},
+           {0, 0, -1},
+           true,
+           1}};
+}
+
+/// The probes' materials' colours: 0 is the veil's (gl.cpp's with_veil: a shader that ignores the
+/// tree sees it), 1, 2, 3 the triangles'.
+[[maybe_unused]] const std::vector<glm::vec3>& probe_colors() {
+  static const std::vector<glm::vec3> colors = {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  return colors;
+}
+
+#if defined(GFXLAB_CHECK_RUNNER)
+/// The material whose colour the image's centre pixel is nearest, or -1 for the black background.
+int material_seen(const Image& image) {
+  const glm::vec3 c(image.at(image.width() / 2, image.height() / 2));
+  int best = -1;
+  float best_distance = glm::dot(c, c);
+  for (std::size_t m = 0; m < probe_colors().size(); ++m) {
+    const glm::vec3 d = c - probe_colors()[m];
+    if (glm::dot(d, d) < best_distance) {
+      best_distance = glm::dot(d, d);
+      best = static_cast<int>(m);
+    }
+  }
+  return best;
+}
+
+/// The probe's scene: the lying tree's triangles in their materials, lit by white ambient light only.
+TracedScene probe_scene(const GlProbe& probe, const LyingBvh& tree) {
+  TracedScene scene;
+  scene.triangles = tree.triangles;
+  for (std::size_t i = 0; i < tree.triangles.size(); ++i) {
+    scene.normals.push_back({glm::vec3(0, 0, 1), glm::vec3(0, 0, 1), glm::vec3(0, 0, 1)});
+    scene.triangle_material.push_back(i < tree.materials.size() ? tree.materials[i]
+                                                                : static_cast<int>(i) + 1);
+  }
+  for (const glm::vec3& kd : probe_colors()) scene.materials.push_back({kd, glm::vec3(0.0f), 32.0f, 0.0f});
+  Light ambient;
+  ambient.type = LightType::Ambient;
+  scene.lights = {ambient};
+  scene.camera.eye = probe.eye;
+  scene.camera.target = probe.eye + probe.direction;
+  scene.camera.fov_y_degrees = 10;
+  return scene;
+}
+
+LyingBvh probe_tree(ProbeTree tree) {
+  if (tree == ProbeTree::Deep) return deep_lying_bvh(40);
+  return tree == ProbeTree::NearSecond ? lying_bvh_near_second() : lying_bvh();
+}
+#endif
+
+Check gl_traversal_check(double points) {
+  const std::vector<GlProbe> probes = gl_probes();
+  Values expected;
+  GFXLAB_EXPECTS({
+    for (const GlProbe& p : probes)
+      expected.push_back({"ray_tracing.frag(" + p.label + ").material seen", p.expected});
+  });
+  return named_values_check(
+      check_header("09.7", points,
+                   "GLSL traversal on lying trees: near child first, a box beyond the nearest hit skipped, "
+                   "back faces hit, a stack 40 deep"),
+      "gl", GFXLAB_RUNS([probes](ProduceContext& context) {
+        GlSession& gl = context.gl();  // first: the context the render targets need
+        Values out;
+        for (const GlProbe& p : probes) {
+          const LyingBvh lying = probe_tree(p.tree);
+          const TracedScene scene = probe_scene(p, lying);
+          GlTraceInput input;
+          input.leaf = lying.bvh;  // no accelerator: the tree as given
+          RayTracingSetup setup;
+          setup.watertight = p.watertight;
+          setup.checked_reads = true;
+          RenderTarget target(RenderTargetSpec{3, 3});
+          target.bind();
+          StageLog quiet;
+          draw_gl(scene, input, setup, 3, 3, false, gl, context.module().info().folder(), quiet);
+          out.push_back(
+              {"ray_tracing.frag(" + p.label + ").material seen", material_seen(target.read_color())});
+        }
+        return out;
+      }),
+      expected, {0, 0});
 }
 
 // ---- 09.5
@@ -866,29 +1060,37 @@ ImageCheckTable image_table() {
           {2, 0.01},
           {
               {"09.6",
-               4,
+               2,
+               "torus knot, 10000 triangles, through your BVH (cpu)",
+               "cpu",
+               "torus_knot",
+               {"triangles=10000"},
+               "torus_knot-cpu-10000"},
+              {"09.6",
+               2,
                "Whitted: spheres, shadows and a mirror (cpu)",
                "cpu",
                "whitted_spheres",
                {},
                "whitted_spheres-cpu"},
               {"09.6",
-               3,
+               2,
                "mirrors facing each other, stopped at max_depth (cpu)",
                "cpu",
                "mirror_corridor",
                {},
                "mirror_corridor-cpu"},
+              {"09.6", 2, "Cornell box through your BVH (cpu)", "cpu", "cornell_box", {}, "cornell_box-cpu"},
               {"09.7",
-               7,
+               6,
                "Whitted: spheres, shadows and a mirror (gl)",
                "gl",
                "whitted_spheres",
                {},
                "whitted_spheres-gl"},
-              {"09.7", 7, "Cornell box through the BVH (gl)", "gl", "cornell_box", {}, "cornell_box-gl"},
+              {"09.7", 6, "Cornell box through the BVH (gl)", "gl", "cornell_box", {}, "cornell_box-gl"},
               {"09.7",
-               6,
+               5,
                "torus knot, 10000 triangles, through the BVH (gl)",
                "gl",
                "torus_knot",
@@ -911,9 +1113,10 @@ std::vector<Check> all_checks() {
       bvh_nearest_check(8),
       bvh_any_hit_check(4),
       bvh_pruning_check(3),
+      gl_traversal_check(3),
       kdtree_check(6),
       kdtree_guard_check(4),
-      secondary_ray_check(3),
+      secondary_ray_check(2),
   };
   append(checks, image_checks(image_table()));
   return in_task_order(std::move(checks));

@@ -2,7 +2,10 @@
 #include "modules/09_ray_tracing/truth.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
+#include <numeric>
 
 #include <glm/geometric.hpp>
 
@@ -172,6 +175,112 @@ Image reference_image(const TracedScene& scene, int width, int height, int max_d
       image.at(x, y) = Color(glm::vec3(reference_trace(scene, o, d, t_min, 0, max_depth)), 1.0f);
     }
   return image;
+}
+
+// ---- The contract's BVH, for 09.3's cost
+
+namespace {
+
+struct BuildItem {
+  int primitive;
+  Aabb box;
+  glm::vec3 center;
+};
+
+int widest_axis(glm::vec3 extent) {
+  if (extent.x >= extent.y && extent.x >= extent.z) return 0;
+  return extent.y >= extent.z ? 1 : 2;
+}
+
+int bin_index(float center, float lo, float extent, int bins) {
+  return std::clamp(static_cast<int>(static_cast<float>(bins) * (center - lo) / extent), 0, bins - 1);
+}
+
+/// The contract's split of `items`: the first child's items (empty: a leaf).
+std::vector<BuildItem> first_child(std::vector<BuildItem>& items, const Aabb& bounds, const Aabb& centers,
+                                   const BvhSettings& settings) {
+  const auto median = [&] {
+    const int axis = widest_axis(centers.hi - centers.lo);
+    std::sort(items.begin(), items.end(), [axis](const BuildItem& a, const BuildItem& b) {
+      return a.center[axis] < b.center[axis] ||
+             (a.center[axis] == b.center[axis] && a.primitive < b.primitive);
+    });
+    return std::vector<BuildItem>(items.begin(),
+                                  items.begin() + static_cast<std::ptrdiff_t>(items.size() / 2));
+  };
+  if (settings.split == BvhSplit::Median) return median();
+  const int bins = std::clamp(settings.bins, 2, 64);
+  float best_cost = std::numeric_limits<float>::infinity();
+  int best_axis = -1, best_plane = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    const float lo = centers.lo[axis], extent = centers.hi[axis] - lo;
+    if (!(extent > 0.0f)) continue;
+    for (int plane = 1; plane < bins; ++plane) {
+      Aabb left, right;
+      int m = 0, k = 0;
+      for (const BuildItem& item : items) {
+        const bool first = bin_index(item.center[axis], lo, extent, bins) < plane;
+        (first ? left : right) = enclose(first ? left : right, item.box);
+        ++(first ? m : k);
+      }
+      if (m == 0 || k == 0) continue;
+      const float cost = settings.traversal_cost + (surface_area(left) * static_cast<float>(m) +
+                                                    surface_area(right) * static_cast<float>(k)) /
+                                                       surface_area(bounds);
+      if (cost < best_cost) {
+        best_cost = cost;
+        best_axis = axis;
+        best_plane = plane;
+      }
+    }
+  }
+  if (best_axis < 0) return median();
+  const std::size_t n = items.size();
+  if (best_cost >= static_cast<float>(n) && n <= 4 * static_cast<std::size_t>(std::max(settings.max_leaf, 1)))
+    return {};
+  std::vector<BuildItem> first;
+  const float lo = centers.lo[best_axis], extent = centers.hi[best_axis] - lo;
+  for (const BuildItem& item : items)
+    if (bin_index(item.center[best_axis], lo, extent, bins) < best_plane) first.push_back(item);
+  return first;
+}
+
+/// The contract's subtree over `items` at `depth`: its cost, in units of the root's area.
+double subtree_cost(std::vector<BuildItem> items, int depth, double root_area, const BvhSettings& settings) {
+  Aabb bounds, centers;
+  for (const BuildItem& item : items) {
+    bounds = enclose(bounds, item.box);
+    centers = enclose(centers, item.center);
+  }
+  const double share = surface_area(bounds) / root_area;
+  const auto leaf_cost = share * static_cast<double>(items.size());
+  if (items.size() <= static_cast<std::size_t>(std::max(settings.max_leaf, 1)) || centers.lo == centers.hi ||
+      depth >= kMaxBvhDepth)
+    return leaf_cost;
+  std::vector<BuildItem> first = first_child(items, bounds, centers, settings);
+  if (first.empty() || first.size() == items.size()) return leaf_cost;
+  std::vector<int> in_first;
+  for (const BuildItem& item : first) in_first.push_back(item.primitive);
+  std::sort(in_first.begin(), in_first.end());
+  std::vector<BuildItem> second;
+  for (const BuildItem& item : items)
+    if (!std::binary_search(in_first.begin(), in_first.end(), item.primitive)) second.push_back(item);
+  return share * settings.traversal_cost + subtree_cost(std::move(first), depth + 1, root_area, settings) +
+         subtree_cost(std::move(second), depth + 1, root_area, settings);
+}
+
+}  // namespace
+
+double reference_bvh_cost(const std::vector<Aabb>& boxes, const BvhSettings& settings) {
+  if (boxes.empty()) return 0;
+  std::vector<BuildItem> items;
+  Aabb root;
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    items.push_back({static_cast<int>(i), boxes[i], centroid(boxes[i])});
+    root = enclose(root, boxes[i]);
+  }
+  const double root_area = std::max(1e-30, static_cast<double>(surface_area(root)));
+  return subtree_cost(std::move(items), 0, root_area, settings);
 }
 
 }  // namespace gfxlab::ray_tracing

@@ -22,6 +22,12 @@ struct ReferenceHit {
 void reference_camera_ray(const RayCamera& camera, int x, int y, int width, int height, glm::dvec3& origin,
                           glm::dvec3& direction, double& t_min);
 
+/// The SAH cost (each interior node's surface-area share times `settings.traversal_cost`, each leaf's
+/// times its count, shares of the root's area) of the tree 09.3's contract makes over `boxes`,
+/// built here from the contract's words (bins over the centroid bounds, the cheapest plane of all
+/// axes, the leaf and median rules), decisions in float as the contract computes them.
+double reference_bvh_cost(const std::vector<Aabb>& boxes, const BvhSettings& settings);
+
 /// The stable quadratic's nearest root in (t_min, t_max) of a sphere, in double; -1 for none.
 double reference_sphere_t(const RtSphere& sphere, const glm::dvec3& origin, const glm::dvec3& direction,
                           double t_min, double t_max);
