@@ -199,7 +199,7 @@ std::vector<Check> read_expectations(const ModuleEntry& module, const fs::path& 
 
 ModuleList with_expectations_from(ModuleList modules, const fs::path& dir) {
   for (ModuleEntry& module : modules)
-    module.make_checks = [entry = module, dir] { return read_expectations(entry, dir); };
+    module.make_checks = [entry = module, dir](const ModuleName&) { return read_expectations(entry, dir); };
   return modules;
 }
 

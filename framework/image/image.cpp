@@ -224,18 +224,4 @@ Image read_png(const std::filesystem::path& path) {
   return image;
 }
 
-const char* depth_format_name(DepthFormat format) {
-  switch (format) {
-    case DepthFormat::Unorm16:
-      return "unorm16";
-    case DepthFormat::Unorm24:
-      return "unorm24";
-    case DepthFormat::Float32:
-      return "float32";
-    case DepthFormat::ReversedFloat32:
-      return "reversed_float32";
-  }
-  return "unknown";
-}
-
 }  // namespace gfxlab

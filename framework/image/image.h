@@ -17,6 +17,8 @@
 
 #include <glm/vec4.hpp>
 
+#include "core/enum_names.h"
+
 namespace gfxlab {
 
 /// A linear RGBA colour; components are nominally in [0, 1].
@@ -76,8 +78,18 @@ enum class DepthFormat {
   ReversedFloat32,  ///< 32-bit float with reversed Z: near at 1, far at 0 (GL_DEPTH_COMPONENT32F)
 };
 
-/// "unorm16", "unorm24", "float32" or "reversed_float32".
-const char* depth_format_name(DepthFormat format);
+/// The depth formats' names, the `depth_format` parameter's choices in order.
+inline constexpr EnumName<DepthFormat> kDepthFormatNames[] = {
+    {DepthFormat::Unorm16, "unorm16"},
+    {DepthFormat::Unorm24, "unorm24"},
+    {DepthFormat::Float32, "float32"},
+    {DepthFormat::ReversedFloat32, "reversed_float32"}};
+static_assert(one_to_one(kDepthFormatNames));
+
+/// "unorm16", "unorm24", "float32" or "reversed_float32" (kDepthFormatNames).
+inline const char* depth_format_name(DepthFormat format) {
+  return name_of(kDepthFormatNames, format);
+}
 
 /// What one recorded write of a CPU render did (the viewer's step-through).
 enum class WriteKind {

@@ -42,8 +42,8 @@ class GroundTruth {
   }
 };
 
-/// Makes a module's ground truth.
-using GroundTruthFactory = std::unique_ptr<GroundTruth> (*)();
+/// Makes a module's ground truth, handed its registry line's name (as its Module's factory is).
+using GroundTruthFactory = std::unique_ptr<GroundTruth> (*)(const ModuleName&);
 
 /// The CPU-against-GL measures of a request: `module`'s own (Module::metrics), then `truth`'s
 /// (GroundTruth::comparison) when there is a truth.

@@ -26,12 +26,33 @@ struct Task {
   std::string description;  ///< one line
 };
 
+/// "01_dda_lines": the folder of module `number` with `slug` under assignments/, solutions/, data/scenes/,
+/// data/golden/ and shaders/ (ModuleName::folder, ModuleInfo::folder).
+inline std::string module_folder(const std::string& number, const std::string& slug) {
+  return number + "_" + slug;
+}
+
+/// "data/scenes/<folder>/": where module `folder`'s bundled scenes are (its ModuleInfo::scenes, the
+/// scenes of its image checks).
+inline std::string scenes_folder(const std::string& folder) {
+  return "data/scenes/" + folder + "/";
+}
+
+/// "shaders/<folder>/<file>": a GLSL file of module `folder` that students do not edit.
+inline std::string shader_file(const std::string& folder, const std::string& file) {
+  return "shaders/" + folder + "/" + file;
+}
+
 /// A module's number, slug and title, as its registry line states them (modules/registry.cpp: the one
-/// place they are written); the registry hands them to the module's factory.
+/// place they are written); the registry hands them to the module's factories (its Module, its
+/// checks, its ground truth).
 struct ModuleName {
   std::string number;  ///< "01"
   std::string slug;    ///< "dda_lines"
   std::string title;   ///< "DDA lines"
+
+  /// "01_dda_lines" (module_folder).
+  std::string folder() const { return module_folder(number, slug); }
 };
 
 /// Everything the framework, the CLI, the grader and the viewer need to know about a module.
@@ -62,8 +83,8 @@ struct ModuleInfo {
     title = name.title;
   }
 
-  /// "01_dda_lines", the folder name used under assignments/, solutions/, data/scenes/.
-  std::string folder() const { return number + "_" + slug; }
+  /// "01_dda_lines", the folder name used under assignments/, solutions/, data/scenes/ (module_folder).
+  std::string folder() const { return module_folder(number, slug); }
 };
 
 /// One extra error measure a module reports beside the image comparison (e.g. distance from the ideal line).

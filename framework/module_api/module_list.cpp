@@ -37,7 +37,7 @@ std::vector<Check> ModuleEntry::checks() const {
     throw UsageError("module " + number +
                      "'s checks are not built in this program (the handout's grader "
                      "reads them from data/expected/)");
-  std::vector<Check> list = make_checks();
+  std::vector<Check> list = make_checks(name());
   for (Check& check : list) check.folder = folder;
   return list;
 }

@@ -36,6 +36,10 @@ namespace gfxlab {
 /// Makes a module's Module object (its wiring calls student code), named as its registry line says.
 using ModuleFactory = std::unique_ptr<Module> (*)(const ModuleName&);
 
+/// Builds a module's checks in task order, handed its registry line's name (so a check names its
+/// module's files, its scenes, without writing the folder again).
+using ChecksFactory = std::function<std::vector<Check>(const ModuleName&)>;
+
 /// One module: its number, folder and title (the same as its ModuleInfo's; a test holds them equal),
 /// how to make it, the function that builds its checks in task order, and how to make its truth.
 struct ModuleEntry {
@@ -46,7 +50,7 @@ struct ModuleEntry {
   ModuleFactory factory = nullptr;
   /// Builds its checks; null in the handout grader's registry, whose checks are read from files
   /// (grade/expectations.h; GFXLAB_CHECKS above).
-  std::function<std::vector<Check>()> make_checks;
+  ChecksFactory make_checks;
   /// Makes its ground truth, or null: null in the check runner's and the grader's registries, and
   /// for a module without one.
   GroundTruthFactory make_truth = nullptr;
@@ -61,7 +65,7 @@ struct ModuleEntry {
   std::vector<Check> checks() const;
 
   /// Its ground truth, or null where this registry has none (see make_truth).
-  std::unique_ptr<GroundTruth> truth() const { return make_truth ? make_truth() : nullptr; }
+  std::unique_ptr<GroundTruth> truth() const { return make_truth ? make_truth(name()) : nullptr; }
   /// "dda_lines": the folder without its number.
   std::string slug() const { return folder.substr(number.size() + 1); }
 };

@@ -6,7 +6,7 @@ namespace gfxlab {
 
 const ModuleList& module_registry() {
   // A new module adds its line here (and its declarations in registry.h): its number, folder and
-  // title are stated here only (ModuleName, handed to its factory).
+  // title are stated here only (ModuleName, handed to its factories: its Module, checks and truth).
   static const ModuleList table = {
       {"01", "01_dda_lines", "DDA lines", GFXLAB_RUNS(make_dda_lines_module),
        GFXLAB_CHECKS(dda_lines_checks)},
@@ -20,7 +20,10 @@ const ModuleList& module_registry() {
        GFXLAB_TRUTH(make_shading_truth)},
       {"06", "06_texturing", "Texturing", GFXLAB_RUNS(make_texturing_module), GFXLAB_CHECKS(texturing_checks),
        GFXLAB_TRUTH(make_texturing_truth)},
-      {"07", "07_shadow_maps", "Shadow maps", GFXLAB_RUNS(make_shadow_maps_module),
+      // 07 lights with the student's 05 (its lighting.glsl): its Module is handed 05's name too.
+      {"07", "07_shadow_maps", "Shadow maps", GFXLAB_RUNS([](const ModuleName& name) {
+         return make_shadow_maps_module(name, find_entry(module_registry(), "05").name());
+       }),
        GFXLAB_CHECKS(shadow_maps_checks), GFXLAB_TRUTH(make_shadow_maps_truth)},
       {"08", "08_keyframing", "Keyframing", GFXLAB_RUNS(make_keyframing_module),
        GFXLAB_CHECKS(keyframing_checks), GFXLAB_TRUTH(make_keyframing_truth)},

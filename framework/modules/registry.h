@@ -32,35 +32,37 @@ std::unique_ptr<GroundTruth> find_truth(const std::string& name);
 std::vector<Check> module_checks(const std::string& name);
 
 // What each module folder defines: modules/NN_x/module.cpp its factory, modules/NN_x/checks.cpp its
-// checks, modules/NN_x/ground_truth.cpp its truth (modules 03 on).
+// checks, modules/NN_x/ground_truth.cpp its truth (modules 02 on), each handed its registry line's
+// name. (09's checks and truth take none yet: its registry line hands them nothing.)
 std::unique_ptr<Module> make_dda_lines_module(const ModuleName& name);
 std::unique_ptr<Module> make_triangles_module(const ModuleName& name);
 std::unique_ptr<Module> make_barycentrics_module(const ModuleName& name);
 std::unique_ptr<Module> make_zbuffer_module(const ModuleName& name);
 std::unique_ptr<Module> make_shading_module(const ModuleName& name);
 std::unique_ptr<Module> make_texturing_module(const ModuleName& name);
-std::unique_ptr<Module> make_shadow_maps_module(const ModuleName& name);
+/// 07 lights with the student's 05 (its lighting.glsl): handed 05's name beside its own.
+std::unique_ptr<Module> make_shadow_maps_module(const ModuleName& name, const ModuleName& shading);
 std::unique_ptr<Module> make_keyframing_module(const ModuleName& name);
 std::unique_ptr<Module> make_ray_tracing_module(const ModuleName& name);
 std::unique_ptr<Module> make_particles_module(const ModuleName& name);
-std::vector<Check> dda_lines_checks();
-std::vector<Check> triangles_checks();
-std::vector<Check> barycentrics_checks();
-std::vector<Check> zbuffer_checks();
-std::vector<Check> shading_checks();
-std::vector<Check> texturing_checks();
-std::vector<Check> shadow_maps_checks();
-std::vector<Check> keyframing_checks();
-std::vector<Check> ray_tracing_checks();
-std::vector<Check> particles_checks();
-std::unique_ptr<GroundTruth> make_triangles_truth();
-std::unique_ptr<GroundTruth> make_barycentrics_truth();
-std::unique_ptr<GroundTruth> make_zbuffer_truth();
-std::unique_ptr<GroundTruth> make_shading_truth();
-std::unique_ptr<GroundTruth> make_texturing_truth();
-std::unique_ptr<GroundTruth> make_shadow_maps_truth();
-std::unique_ptr<GroundTruth> make_keyframing_truth();
-std::unique_ptr<GroundTruth> make_ray_tracing_truth();
-std::unique_ptr<GroundTruth> make_particles_truth();
+std::vector<Check> dda_lines_checks(const ModuleName& name);
+std::vector<Check> triangles_checks(const ModuleName& name);
+std::vector<Check> barycentrics_checks(const ModuleName& name);
+std::vector<Check> zbuffer_checks(const ModuleName& name);
+std::vector<Check> shading_checks(const ModuleName& name);
+std::vector<Check> texturing_checks(const ModuleName& name);
+std::vector<Check> shadow_maps_checks(const ModuleName& name);
+std::vector<Check> keyframing_checks(const ModuleName& name);
+std::vector<Check> ray_tracing_checks(const ModuleName& name);
+std::vector<Check> particles_checks(const ModuleName& name);
+std::unique_ptr<GroundTruth> make_triangles_truth(const ModuleName& name);
+std::unique_ptr<GroundTruth> make_barycentrics_truth(const ModuleName& name);
+std::unique_ptr<GroundTruth> make_zbuffer_truth(const ModuleName& name);
+std::unique_ptr<GroundTruth> make_shading_truth(const ModuleName& name);
+std::unique_ptr<GroundTruth> make_texturing_truth(const ModuleName& name);
+std::unique_ptr<GroundTruth> make_shadow_maps_truth(const ModuleName& name);
+std::unique_ptr<GroundTruth> make_keyframing_truth(const ModuleName& name);
+std::unique_ptr<GroundTruth> make_ray_tracing_truth(const ModuleName& name);
+std::unique_ptr<GroundTruth> make_particles_truth(const ModuleName& name);
 
 }  // namespace gfxlab

@@ -1,13 +1,17 @@
 // What every module must hold, tested once over the registry: its ModuleInfo matches its registry
 // line, its tasks and checks both sum to 100 and agree task by task, its checks are well formed and
-// their files exist, its scenes load, and its student folder has a TODO for every task and no other.
+// their files exist, its scenes load, its student folder has a TODO for every task and no other, and
+// its README's task table and function count say what the module and its stubs do.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -63,6 +67,140 @@ TEST_P(EveryModule, ReadmeTaskTableMatchesModuleInfo) {
     EXPECT_EQ(table[i].first, info.tasks[i].id);
     EXPECT_EQ(table[i].second, info.tasks[i].points) << table[i].first;
   }
+}
+
+/// `text` with its comments and its string and character literals blanked (newlines kept, so offsets
+/// stay those of `text`): what is left is code, whose braces can be counted.
+std::string code_only(const std::string& text) {
+  std::string code = text;
+  std::size_t i = 0;
+  const auto blank = [&](std::size_t from, std::size_t to) {
+    for (std::size_t k = from; k < to && k < code.size(); ++k)
+      if (code[k] != '\n') code[k] = ' ';
+  };
+  while (i < text.size()) {
+    if (text.compare(i, 2, "//") == 0) {
+      const std::size_t end = std::min(text.find('\n', i), text.size());
+      blank(i, end);
+      i = end;
+    } else if (text.compare(i, 2, "/*") == 0) {
+      const std::size_t end = std::min(text.find("*/", i + 2), text.size() - 2) + 2;
+      blank(i, end);
+      i = end;
+    } else if (text[i] == '"' || text[i] == '\'') {
+      std::size_t end = i + 1;
+      while (end < text.size() && text[end] != text[i]) end += text[end] == '\\' ? 2 : 1;
+      blank(i + 1, end);
+      i = end + 1;
+    } else {
+      ++i;
+    }
+  }
+  return code;
+}
+
+/// The student functions a stub file defines: the functions at namespace scope, outside the anonymous
+/// namespace (where helpers go), whose body holds a TODO(NN.k) marker. Each by its name.
+std::vector<std::string> student_functions(const std::string& text) {
+  static const std::regex todo(R"(TODO\(\d\d\.\d+\))");
+  static const std::regex named_namespace(R"(\bnamespace\s+[A-Za-z_:]+\s*$)");
+  static const std::regex anonymous_namespace(R"(^\s*namespace\s*$)");
+  static const std::regex function_head(R"(\)\s*(const\s*|noexcept\s*|override\s*)*$)");
+  static const std::regex function_name(R"(([A-Za-z_][A-Za-z0-9_]*)\s*\()");
+  std::vector<std::size_t> todos;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), todo); it != std::sregex_iterator(); ++it)
+    todos.push_back(static_cast<std::size_t>(it->position()));
+  const std::string code = code_only(text);
+  enum class Block { Namespace, Anonymous, Function, Other };
+  struct Open {
+    Block block;
+    std::size_t at;
+    std::string head;
+  };
+  std::vector<Open> open;
+  std::vector<std::string> functions;
+  std::size_t statement = 0;  // where the text before the next brace begins
+  for (std::size_t i = 0; i < code.size(); ++i) {
+    if (code[i] == ';') statement = i + 1;
+    if (code[i] != '{' && code[i] != '}') continue;
+    if (code[i] == '{') {
+      const std::string head = code.substr(statement, i - statement);
+      const bool at_namespace_scope = std::all_of(open.begin(), open.end(), [](const Open& o) {
+        return o.block == Block::Namespace || o.block == Block::Anonymous;
+      });
+      Block block = Block::Other;
+      if (std::regex_search(head, anonymous_namespace))
+        block = Block::Anonymous;
+      else if (std::regex_search(head, named_namespace))
+        block = Block::Namespace;
+      else if (at_namespace_scope && std::regex_search(head, function_head))
+        block = Block::Function;
+      open.push_back({block, i, head});
+    } else if (!open.empty()) {
+      const Open o = open.back();
+      open.pop_back();
+      const bool in_named_namespaces = std::all_of(
+          open.begin(), open.end(), [](const Open& outer) { return outer.block == Block::Namespace; });
+      const bool has_todo =
+          std::any_of(todos.begin(), todos.end(), [&](std::size_t t) { return t > o.at && t < i; });
+      std::smatch name;
+      if (o.block == Block::Function && in_named_namespaces && has_todo &&
+          std::regex_search(o.head, name, function_name))
+        functions.push_back(name[1].str());
+    }
+    statement = i + 1;
+  }
+  return functions;
+}
+
+/// The number an English word or numeral names ("seven", "12"), or nothing.
+std::optional<int> number_named(const std::string& word) {
+  static const std::vector<std::string> words = {
+      "zero",     "one",     "two",     "three",     "four",     "five",     "six",
+      "seven",    "eight",   "nine",    "ten",       "eleven",   "twelve",   "thirteen",
+      "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen", "twenty"};
+  std::string lower = word;
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const auto it = std::find(words.begin(), words.end(), lower);
+  if (it != words.end()) return static_cast<int>(it - words.begin());
+  if (!word.empty() && std::all_of(word.begin(), word.end(), [](unsigned char c) { return std::isdigit(c); }))
+    return std::stoi(word);
+  return std::nullopt;
+}
+
+// The README's opening (before its task table) says how many functions the student writes ("You write
+// seven functions", "fourteen C++ functions"): it must be the number of student functions the stubs
+// define (C++; the GLSL files are counted apart, by name), stated once.
+TEST_P(EveryModule, ReadmeStatesHowManyFunctionsTheStubsDefine) {
+  const fs::path folder = project_root() / "assignments" / entry().folder;
+  std::vector<std::string> functions;
+  for (const auto& file : fs::directory_iterator(folder)) {
+    if (file.path().extension() != ".cpp") continue;
+    std::ifstream in(file.path());
+    std::stringstream text;
+    text << in.rdbuf();
+    for (const std::string& f : student_functions(text.str()))
+      functions.push_back(file.path().filename().string() + " " + f);
+  }
+  std::ifstream in(folder / "README.md");
+  ASSERT_TRUE(in) << folder / "README.md";
+  std::string opening;
+  for (std::string line; std::getline(in, line) && line.rfind("| task |", 0) != 0;) opening += line + "\n";
+  const std::regex stated(R"(\b([A-Za-z]+|\d+) (C\+\+ )?functions\b)");
+  std::vector<int> counts;
+  for (auto it = std::sregex_iterator(opening.begin(), opening.end(), stated); it != std::sregex_iterator();
+       ++it)
+    if (const std::optional<int> n = number_named((*it)[1].str())) counts.push_back(*n);
+  std::string list;
+  for (const std::string& f : functions) list += "\n  " + f;
+  ASSERT_EQ(counts.size(), 1u) << "assignments/" << entry().folder
+                               << "/README.md states how many functions the student writes, once, before "
+                                  "its task table (\"You write N functions\"); the stubs define "
+                               << functions.size() << ":" << list;
+  EXPECT_EQ(counts.front(), static_cast<int>(functions.size()))
+      << "assignments/" << entry().folder << "/README.md says " << counts.front()
+      << " functions; the stubs' TODOs are in " << functions.size() << ":" << list;
 }
 
 TEST_P(EveryModule, InfoMatchesItsRegistryLine) {

@@ -5,6 +5,7 @@
 
 #include "contracts/dda_lines.h"
 #include "module_api/check_kinds.h"
+#include "module_api/module.h"
 
 namespace gfxlab {
 
@@ -83,10 +84,10 @@ const std::string kExtremesDrawnByDdaAndBresenham = GFXLAB_EXPECTS(R"(
 /// Module 01's image checks: every bundled scene drawn by each algorithm on the CPU (pixel for pixel)
 /// and by GL (against GL's own golden: the same llvmpipe draws the same pixels; colours may round one
 /// step apart).
-ImageCheckTable image_table() {
+ImageCheckTable image_table(const std::string& folder) {
   const ImageTolerance exact{0, 0.0};
   ImageCheckTable table{
-      "data/scenes/01_dda_lines/",
+      scenes_folder(folder),
       exact,
       {1, 0.0},
       {
@@ -140,7 +141,7 @@ ImageCheckTable image_table() {
 
 }  // namespace
 
-std::vector<Check> dda_lines_checks() {
+std::vector<Check> dda_lines_checks(const ModuleName& name) {
   // 01.1 DDA (contracts/dda_lines.h): v = 1, 1.4, 1.8, 2.2, 2.6, 3.0 rounded; steep lines swap x and y.
   std::vector<RasterCheckRow> rows =
       line_rows("01.1", "dda", GFXLAB_RUNS(dda_lines::draw_line_dda), kShallowDrawnByDdaAndBresenham,
@@ -197,7 +198,7 @@ std::vector<Check> dda_lines_checks() {
       ................)"),
                   drawing(diamond, extreme_lines())});
   std::vector<Check> checks = raster_checks(rows);
-  append(checks, image_checks(image_table()));
+  append(checks, image_checks(image_table(name.folder())));
   return in_task_order(std::move(checks));
 }
 

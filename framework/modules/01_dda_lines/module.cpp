@@ -87,7 +87,7 @@ class DdaLinesModule final : public Module {
         choice_parameter("algorithm", {"dda", "bresenham", "diamond"}, "dda",
                          "the CPU line algorithm (the GL version always uses GL's own rule)")};
     info_.quality_knob = "algorithm";
-    const std::string dir = "data/scenes/01_dda_lines/";
+    const std::string dir = scenes_folder(info_.folder());
     info_.scenes = {dir + "octants.json", dir + "solid.json",   dir + "interpolated.json",
                     dir + "star.json",    dir + "clipped.json", dir + "subpixel.json"};
   }
@@ -107,7 +107,8 @@ class DdaLinesModule final : public Module {
 
   void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) override {
     const std::vector<Line> lines = gl_lines(request);
-    ShaderProgram& program = gl.program("shaders/01_dda_lines/lines.vert", "shaders/01_dda_lines/lines.frag");
+    ShaderProgram& program =
+        gl.program(shader_file(info_.folder(), "lines.vert"), shader_file(info_.folder(), "lines.frag"));
     program.use();
     // A viewport in which GL sees exactly the CPU's endpoints (see dda_lines_viewport.h).
     GLint max_dims[2] = {0, 0};

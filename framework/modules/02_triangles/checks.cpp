@@ -4,6 +4,7 @@
 
 #include "contracts/triangles.h"
 #include "module_api/check_kinds.h"
+#include "module_api/module.h"
 
 namespace gfxlab {
 
@@ -123,8 +124,8 @@ Check resolve_value_check(const CheckHeader& h) {
 /// Module 02's image checks: the bundled scenes at 1, 4 and 16 samples per pixel, the CPU pixel for
 /// pixel, GL against its own golden (the same llvmpipe draws the same samples; colours may round one
 /// step apart).
-ImageCheckTable image_table() {
-  return {"data/scenes/02_triangles/",
+ImageCheckTable image_table(const std::string& folder) {
+  return {scenes_folder(folder),
           {0, 0.0},
           {1, 0.0},
           {
@@ -185,7 +186,7 @@ ImageCheckTable image_table() {
 
 }  // namespace
 
-std::vector<Check> triangles_checks() {
+std::vector<Check> triangles_checks(const ModuleName& name) {
   std::vector<Check> checks;
   // 02.1 edge functions and the inside test (pixel centres only, no traversal), 02.2 bounding-box
   // traversal, 02.3 the tie rule (contracts/triangles.h, edge_owns_ties).
@@ -335,7 +336,7 @@ std::vector<Check> triangles_checks() {
       resolve_value_check(check_header("02.4", 3, "resolve: the average of 4 samples, alpha included")));
 
   // 02.5 GL: every bundled scene at one sample, and the supersampled rates, against GL's golden.
-  append(checks, image_checks(image_table()));
+  append(checks, image_checks(image_table(name.folder())));
   return in_task_order(std::move(checks));
 }
 

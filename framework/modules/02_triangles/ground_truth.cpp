@@ -23,7 +23,7 @@ class TrianglesTruth final : public GroundTruth {
 
 }  // namespace
 
-std::unique_ptr<GroundTruth> make_triangles_truth() {
+std::unique_ptr<GroundTruth> make_triangles_truth(const ModuleName&) {
   return std::make_unique<TrianglesTruth>();
 }
 

@@ -48,7 +48,7 @@ class TrianglesModule final : public Module {
                       "1 of N dark blue ... all N yellow. CPU only: GL's coverage masks stay inside its "
                       "multisample buffer",
                       true, false}};
-    const std::string dir = "data/scenes/02_triangles/";
+    const std::string dir = scenes_folder(info_.folder());
     info_.scenes = {dir + "basic.json",        dir + "fan.json",     dir + "grid.json",
                     dir + "axis_aligned.json", dir + "slivers.json", dir + "big.json"};
   }
@@ -110,8 +110,8 @@ class TrianglesModule final : public Module {
 
   void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) override {
     const PreparedTriangles prepared = prepare(request);
-    ShaderProgram& program =
-        gl.program("shaders/02_triangles/triangles.vert", "shaders/02_triangles/triangles.frag");
+    ShaderProgram& program = gl.program(shader_file(info_.folder(), "triangles.vert"),
+                                        shader_file(info_.folder(), "triangles.frag"));
     program.use();
     // The same clip coordinates, mapped by the pipeline viewport of the target's own size: for a
     // target of twice the size, exactly twice the window coordinates.

@@ -13,6 +13,7 @@
 #include "contracts/barycentrics.h"
 #include "contracts/triangles.h"
 #include "module_api/check_kinds.h"
+#include "module_api/module.h"
 #include "modules/03_barycentrics/pipeline.h"
 #include "modules/03_barycentrics/truth.h"
 
@@ -206,8 +207,8 @@ Check clip_check(const CheckHeader& h, const std::string& group) {
 
 /// Module 03's image checks. CPU renders against the reference's: interpolated colours may round one
 /// 8-bit step apart when the arithmetic differs in its last bits; GL against GL's own golden likewise.
-ImageCheckTable image_table() {
-  return {"data/scenes/03_barycentrics/",
+ImageCheckTable image_table(const std::string& folder) {
+  return {scenes_folder(folder),
           {1, 0.0},
           {1, 0.0},
           {
@@ -289,7 +290,7 @@ ImageCheckTable image_table() {
 
 }  // namespace
 
-std::vector<Check> barycentrics_checks() {
+std::vector<Check> barycentrics_checks(const ModuleName& name) {
   std::vector<Check> checks;
 
   // 03.1 — l_i = E_i / (2 area).
@@ -411,7 +412,7 @@ std::vector<Check> barycentrics_checks() {
       clip_check(check_header("03.4", 4, "clip_polygon: crossing w = 0, w = 0, w = 1e-7"), "w = 0"));
 
   // 03.5 — the GL version on the bundled scenes, against GL's golden.
-  append(checks, image_checks(image_table()));
+  append(checks, image_checks(image_table(name.folder())));
   return in_task_order(std::move(checks));
 }
 

@@ -23,7 +23,7 @@ class BarycentricsTruth final : public GroundTruth {
 
 }  // namespace
 
-std::unique_ptr<GroundTruth> make_barycentrics_truth() {
+std::unique_ptr<GroundTruth> make_barycentrics_truth(const ModuleName&) {
   return std::make_unique<BarycentricsTruth>();
 }
 

@@ -56,14 +56,15 @@ class BarycentricsModule final : public Module {
         {"03.5", 20, "GL version: one interleaved vertex buffer of clip-space vertices, glDrawArrays"},
     };
     info_.parameters = {
-        choice_parameter("interpolation", {"perspective", "screen"}, "perspective",
+        choice_parameter("interpolation", names_of(barycentrics::kInterpolationNames),
+                         name_of(barycentrics::kInterpolationNames, Interpolation::Perspective),
                          "how attributes are interpolated: perspective-correct (GLSL smooth) or "
                          "linear in the window (GLSL noperspective)")};
     info_.quality_knob = "interpolation";
     info_.buffers = {{"barycentrics",
                       "each pixel's barycentric weights (l0, l1, l2) as red, green and blue: every "
                       "triangle drawn again with its corners pure red, green and blue"}};
-    const std::string dir = "data/scenes/03_barycentrics/";
+    const std::string dir = scenes_folder(info_.folder());
     info_.scenes = {dir + "rgb_triangle.json", dir + "perspective_plane.json", dir + "near_clip.json",
                     dir + "torus.json", dir + "stability.json"};
   }
@@ -99,8 +100,8 @@ class BarycentricsModule final : public Module {
         barycentrics::clip_scene(request.scene, width, height, request.log, max_viewport_dims());
     const std::string qualifier = mode == Interpolation::Perspective ? "smooth" : "noperspective";
     ShaderProgram& program =
-        gl.program("shaders/03_barycentrics/interpolation.vert", "shaders/03_barycentrics/interpolation.frag",
-                   {{"INTERPOLATION", qualifier}});
+        gl.program(shader_file(info_.folder(), "interpolation.vert"),
+                   shader_file(info_.folder(), "interpolation.frag"), {{"INTERPOLATION", qualifier}});
     program.use();
     // Module 03 draws in scene order, as the CPU version does; the z-buffer is module 04's.
     glDisable(GL_DEPTH_TEST);

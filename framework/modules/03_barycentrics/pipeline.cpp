@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
@@ -81,9 +82,8 @@ void keep_finite(ClipScene& out, const std::vector<ClipVertex>& vertices,
 }  // namespace
 
 Interpolation interpolation_from_name(const std::string& name) {
-  if (name == "perspective") return Interpolation::Perspective;
-  if (name == "screen") return Interpolation::ScreenSpace;
-  throw UsageError("interpolation: \"" + name + "\" is not one of perspective, screen");
+  if (const std::optional<Interpolation> mode = parse_name(kInterpolationNames, name)) return *mode;
+  throw UsageError("interpolation: \"" + name + "\" is not one of " + name_list(kInterpolationNames, ", "));
 }
 
 ClipScene clip_scene(const Scene& scene, int width, int height, StageLog& log, int max_viewport) {

@@ -25,6 +25,7 @@
 #include <glm/vec4.hpp>
 
 #include "contracts/barycentrics.h"
+#include "core/enum_names.h"
 #include "core/stage_log.h"
 #include "geometry/pipeline.h"
 #include "scene/scene.h"
@@ -38,7 +39,13 @@ inline constexpr glm::vec4 kFarPlane{0, 0, -1, 1};
 /// A clipping function of the 03.4 contract (clip_polygon).
 using ClipFunction = ClipPolygon (*)(const ClipPolygon&, glm::vec4);
 
-/// "perspective" or "screen" (the module's `interpolation` parameter); throws UsageError otherwise.
+/// The interpolation modes' names, the `interpolation` parameter's choices in order (03's and 06's).
+inline constexpr EnumName<Interpolation> kInterpolationNames[] = {{Interpolation::Perspective, "perspective"},
+                                                                  {Interpolation::ScreenSpace, "screen"}};
+static_assert(one_to_one(kInterpolationNames));
+
+/// "perspective" or "screen" (kInterpolationNames; the module's `interpolation` parameter); throws
+/// UsageError otherwise.
 Interpolation interpolation_from_name(const std::string& name);
 
 /// The scene's triangles in clip space for the pipeline viewport, unclipped.

@@ -5,8 +5,10 @@
 #include <sstream>
 
 #include "contracts/zbuffer.h"
+#include "core/enum_names.h"
 #include "core/timing.h"
 #include "module_api/check_kinds.h"
+#include "module_api/module.h"
 
 namespace gfxlab {
 
@@ -65,10 +67,19 @@ Check quantize_check(double points, const std::string& what, std::vector<DepthFo
       expected);
 }
 
+/// The comparisons as the depth_test checks name them: the contract's enumerators.
+constexpr EnumName<DepthCompare> kCompareEnumerators[] = {{DepthCompare::Never, "Never"},
+                                                          {DepthCompare::Less, "Less"},
+                                                          {DepthCompare::Equal, "Equal"},
+                                                          {DepthCompare::LessEqual, "LessEqual"},
+                                                          {DepthCompare::Greater, "Greater"},
+                                                          {DepthCompare::NotEqual, "NotEqual"},
+                                                          {DepthCompare::GreaterEqual, "GreaterEqual"},
+                                                          {DepthCompare::Always, "Always"}};
+static_assert(one_to_one(kCompareEnumerators));
+
 const char* compare_name(DepthCompare c) {
-  static const char* const names[] = {"Never",   "Less",     "Equal",        "LessEqual",
-                                      "Greater", "NotEqual", "GreaterEqual", "Always"};
-  return names[static_cast<int>(c)];
+  return name_of(kCompareEnumerators, c);
 }
 
 Check depth_test_check(double points, const std::string& what, std::vector<DepthCompare> compares) {
@@ -210,8 +221,8 @@ Check painter_order_check(double points) {
 
 /// Module 04's image checks: the CPU pixel for pixel, GL against GL's own golden (colours may round one
 /// step apart); 04.5 every depth format on the interpenetrating scene, reversed Z at near/far 1e6.
-ImageCheckTable image_table() {
-  return {"data/scenes/04_zbuffer/",
+ImageCheckTable image_table(const std::string& folder) {
+  return {scenes_folder(folder),
           {0, 0.0},
           {1, 0.0},
           {
@@ -286,7 +297,7 @@ ImageCheckTable image_table() {
 
 }  // namespace
 
-std::vector<Check> zbuffer_checks() {
+std::vector<Check> zbuffer_checks(const ModuleName& name) {
   std::vector<Check> checks;
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
 
@@ -372,7 +383,7 @@ std::vector<Check> zbuffer_checks() {
   checks.push_back(quantize_check(5, "quantize_depth: float32 and reversed_float32",
                                   {DepthFormat::Float32, DepthFormat::ReversedFloat32},
                                   {0.25f, 1e-30f, 0.99999994f, -0.5f, 2.0f, nan, inf, -inf}));
-  append(checks, image_checks(image_table()));
+  append(checks, image_checks(image_table(name.folder())));
   return in_task_order(std::move(checks));
 }
 

@@ -56,7 +56,7 @@ class ZbufferTruth final : public GroundTruth {
 
 }  // namespace
 
-std::unique_ptr<GroundTruth> make_zbuffer_truth() {
+std::unique_ptr<GroundTruth> make_zbuffer_truth(const ModuleName&) {
   return std::make_unique<ZbufferTruth>();
 }
 

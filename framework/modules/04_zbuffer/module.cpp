@@ -59,10 +59,16 @@ void draw_indexed(const std::vector<ClipVertex>& vertices, const std::vector<std
   glDeleteVertexArrays(1, &vao);
 }
 
+/// The `compare` parameter's choices: "nearer" and "nearer_or_equal" (which follow the depth format),
+/// then every comparison by name.
+std::vector<std::string> compare_choices() {
+  std::vector<std::string> out = {"nearer", "nearer_or_equal"};
+  for (const std::string& name : names_of(kDepthCompareNames)) out.push_back(name);
+  return out;
+}
+
 std::string compare_name(DepthCompare compare) {
-  static const char* const names[] = {"never",   "less",      "equal",         "less_equal",
-                                      "greater", "not_equal", "greater_equal", "always"};
-  return names[static_cast<int>(compare)];
+  return name_of(kDepthCompareNames, compare);
 }
 
 void log_geometry(const RenderRequest& request, const PreparedScene& prepared, std::size_t window_triangles) {
@@ -84,21 +90,19 @@ class ZbufferModule final : public Module {
     };
     info_.parameters = {
         choice_parameter(
-            "depth_format", {"unorm16", "unorm24", "float32", "reversed_float32"}, "unorm24",
+            "depth_format", names_of(kDepthFormatNames), depth_format_name(DepthFormat::Unorm24),
             "how the depth buffer stores depth (GL: the depth attachment's format; reversed_float32 also "
             "reverses the projection and uses zero-to-one clip space)"),
         choice_parameter(
             "method", {"zbuffer", "painter"}, "zbuffer",
             "hidden surfaces by the z-buffer, or by the painter's algorithm (back to front, no depth test)"),
-        choice_parameter("compare",
-                         {"nearer", "nearer_or_equal", "less", "less_equal", "greater", "greater_equal",
-                          "equal", "not_equal", "always", "never"},
-                         "nearer", "the depth test (nearer: less, or greater for reversed Z)"),
+        choice_parameter("compare", compare_choices(), "nearer",
+                         "the depth test (nearer: less, or greater for reversed Z)"),
         bool_parameter("depth_write", "true", "store passing fragments' depth (glDepthMask)"),
     };
     info_.quality_knob = "depth_format";
     info_.buffers = {depth_buffer_view()};
-    const std::string dir = "data/scenes/04_zbuffer/";
+    const std::string dir = scenes_folder(info_.folder());
     info_.scenes = {dir + "interpenetrating.json", dir + "cyclic.json",       dir + "coplanar_1e1.json",
                     dir + "coplanar_1e3.json",     dir + "coplanar_1e6.json", dir + "far_range.json"};
   }
@@ -140,7 +144,8 @@ class ZbufferModule final : public Module {
     const PreparedScene prepared =
         prepare_scene(request.scene, width, height, setup,
                       setup.painter ? &barycentrics::clip_polygon : nullptr, request.log);
-    ShaderProgram& program = gl.program("shaders/04_zbuffer/zbuffer.vert", "shaders/04_zbuffer/zbuffer.frag");
+    ShaderProgram& program =
+        gl.program(shader_file(info_.folder(), "zbuffer.vert"), shader_file(info_.folder(), "zbuffer.frag"));
     program.use();
     const PipelineViewport& vp = prepared.viewport;
     glViewport(vp.x, vp.y, vp.width, vp.height);

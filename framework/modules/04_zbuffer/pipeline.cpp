@@ -2,6 +2,7 @@
 #include "modules/04_zbuffer/pipeline.h"
 
 #include <cmath>
+#include <optional>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -28,25 +29,15 @@ bool inside_all(const ClipPolygon& polygon, const std::vector<glm::vec4>& planes
 }  // namespace
 
 DepthFormat depth_format_from_name(const std::string& name) {
-  for (DepthFormat f :
-       {DepthFormat::Unorm16, DepthFormat::Unorm24, DepthFormat::Float32, DepthFormat::ReversedFloat32})
-    if (name == depth_format_name(f)) return f;
-  throw UsageError("depth_format: \"" + name +
-                   "\" is not one of unorm16, unorm24, float32, reversed_float32");
+  if (const std::optional<DepthFormat> format = parse_name(kDepthFormatNames, name)) return *format;
+  throw UsageError("depth_format: \"" + name + "\" is not one of " + name_list(kDepthFormatNames, ", "));
 }
 
 DepthCompare depth_compare_from_name(const std::string& name, DepthFormat format) {
   const bool reversed = format == DepthFormat::ReversedFloat32;
   if (name == "nearer") return reversed ? DepthCompare::Greater : DepthCompare::Less;
   if (name == "nearer_or_equal") return reversed ? DepthCompare::GreaterEqual : DepthCompare::LessEqual;
-  if (name == "less") return DepthCompare::Less;
-  if (name == "less_equal") return DepthCompare::LessEqual;
-  if (name == "greater") return DepthCompare::Greater;
-  if (name == "greater_equal") return DepthCompare::GreaterEqual;
-  if (name == "equal") return DepthCompare::Equal;
-  if (name == "not_equal") return DepthCompare::NotEqual;
-  if (name == "always") return DepthCompare::Always;
-  if (name == "never") return DepthCompare::Never;
+  if (const std::optional<DepthCompare> compare = parse_name(kDepthCompareNames, name)) return *compare;
   throw UsageError("compare: \"" + name + "\" is not a depth comparison");
 }
 

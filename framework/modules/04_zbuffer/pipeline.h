@@ -17,6 +17,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "contracts/zbuffer.h"
+#include "core/enum_names.h"
 #include "core/stage_log.h"
 #include "geometry/pipeline.h"
 #include "geometry/vertex_stage.h"
@@ -39,8 +40,17 @@ struct DepthSetup {
 /// UsageError otherwise.
 DepthFormat depth_format_from_name(const std::string& name);
 
-/// The comparison named `name` ("less", "less_equal", "greater", "greater_equal", "equal", "not_equal",
-/// "always", "never"); "nearer" is Less, or Greater for reversed Z, and "nearer_or_equal" likewise.
+/// The comparisons' names (GL's without the GL_), the `compare` parameter's choices in order after
+/// "nearer" and "nearer_or_equal".
+inline constexpr EnumName<DepthCompare> kDepthCompareNames[] = {
+    {DepthCompare::Less, "less"},       {DepthCompare::LessEqual, "less_equal"},
+    {DepthCompare::Greater, "greater"}, {DepthCompare::GreaterEqual, "greater_equal"},
+    {DepthCompare::Equal, "equal"},     {DepthCompare::NotEqual, "not_equal"},
+    {DepthCompare::Always, "always"},   {DepthCompare::Never, "never"}};
+static_assert(one_to_one(kDepthCompareNames));
+
+/// The comparison named `name` (kDepthCompareNames); "nearer" is Less, or Greater for reversed Z, and
+/// "nearer_or_equal" likewise. Throws UsageError for any other name.
 DepthCompare depth_compare_from_name(const std::string& name, DepthFormat format);
 
 /// The setup for a format and comparison (the clip planes and depth range follow from the format).

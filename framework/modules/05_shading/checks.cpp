@@ -9,6 +9,7 @@
 #include "contracts/shading.h"
 #include "core/timing.h"
 #include "module_api/check_kinds.h"
+#include "module_api/module.h"
 #include "modules/05_shading/truth.h"
 
 namespace gfxlab {
@@ -307,8 +308,8 @@ Check normal_matrix_check(double points) {
 }
 
 /// Module 05's image checks: the three modes and the light types, each version against its golden.
-ImageCheckTable image_table() {
-  return {"data/scenes/05_shading/",
+ImageCheckTable image_table(const std::string& folder) {
+  return {scenes_folder(folder),
           {2, 0.002},
           {2, 0.005},
           {
@@ -398,7 +399,7 @@ ImageCheckTable image_table() {
 
 }  // namespace
 
-std::vector<Check> shading_checks() {
+std::vector<Check> shading_checks(const ModuleName& name) {
   std::vector<Check> checks = {
       term_check("05.1", 10, Term::Diffuse, "diffuse: kd max(0, N.L) radiance, light behind gives 0"),
       term_check("05.2", 10, Term::Phong, "phong_specular: R.V, shininess 0, 1 and 1e4, N.L < 0"),
@@ -409,7 +410,7 @@ std::vector<Check> shading_checks() {
       arrival_check(8, "light_arriving: spot cone, smooth edge, inner == outer", 7, 14),
       normal_matrix_check(8),
   };
-  append(checks, image_checks(image_table()));
+  append(checks, image_checks(image_table(name.folder())));
   return in_task_order(std::move(checks));
 }
 

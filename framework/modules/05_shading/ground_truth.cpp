@@ -35,7 +35,7 @@ class ShadingTruth final : public GroundTruth {
 
 }  // namespace
 
-std::unique_ptr<GroundTruth> make_shading_truth() {
+std::unique_ptr<GroundTruth> make_shading_truth(const ModuleName&) {
   return std::make_unique<ShadingTruth>();
 }
 

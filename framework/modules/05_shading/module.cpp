@@ -40,9 +40,9 @@ class ShadingModule final : public Module {
     };
     info_.parameters = {
         choice_parameter(
-            "shading", {"flat", "gouraud", "phong"}, "phong",
+            "shading", names_of(kShadingModeNames), shading_mode_name(ShadingMode::Phong),
             "where the model is evaluated: per triangle (flat), per vertex (Gouraud), per pixel (Phong)"),
-        choice_parameter("specular", {"phong", "blinn_phong"}, "phong",
+        choice_parameter("specular", names_of(kSpecularModelNames), specular_model_name(SpecularModel::Phong),
                          "the specular term: R.V (Phong) or N.H (Blinn-Phong)"),
         choice_parameter("tessellation", {"scene", "8", "16", "32", "64", "128"}, "scene",
                          "slices of every uv_sphere (stacks = slices / 2); scene: as the scene says"),
@@ -53,7 +53,7 @@ class ShadingModule final : public Module {
                      {"normals",
                       "the unit world normal each pixel is lit with (05.5's normal matrix, "
                       "interpolated) as the colour n / 2 + 1/2: x red, y green, z blue"}};
-    const std::string dir = "data/scenes/05_shading/";
+    const std::string dir = scenes_folder(info_.folder());
     info_.scenes = {dir + "sphere_point.json",        dir + "lights_all_types.json",
                     dir + "non_uniform_scale.json",   dir + "torus_specular.json",
                     dir + "stability_shininess.json", dir + "stability_lights.json"};
@@ -81,9 +81,9 @@ class ShadingModule final : public Module {
         {"SHADING_MODE", std::to_string(static_cast<int>(setup.mode))},
         {"BLINN_PHONG", setup.specular == SpecularModel::BlinnPhong ? "1" : "0"}};
     // The student's lighting model, written once, goes into both stages.
-    ShaderProgram& program =
-        gl.program(student_file(info_.folder(), "shading.vert").string(),
-                   student_file(info_.folder(), "shading.frag").string(), defines, {lighting_model_file()});
+    ShaderProgram& program = gl.program(student_file(info_.folder(), "shading.vert").string(),
+                                        student_file(info_.folder(), "shading.frag").string(), defines,
+                                        {lighting_model_file(info_.folder())});
     program.use();
     const PipelineViewport& vp = prepared.viewport;
     glViewport(vp.x, vp.y, vp.width, vp.height);
@@ -117,7 +117,7 @@ class ShadingModule final : public Module {
 
   /// The normals buffer view, GL version: the framework's normals shaders over the same vertex data,
   /// into a target of its own (the image stays the shaded one), read back. Leaves culling on.
-  static Image normals_picture_gl(GlSession& gl, const PreparedScene& prepared, int width, int height) {
+  Image normals_picture_gl(GlSession& gl, const PreparedScene& prepared, int width, int height) const {
     RenderTarget normals(RenderTargetSpec{width, height, true});
     normals.bind();
     glClearColor(0, 0, 0, 1);
@@ -125,7 +125,8 @@ class ShadingModule final : public Module {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     const PipelineViewport& vp = prepared.viewport;
     glViewport(vp.x, vp.y, vp.width, vp.height);
-    ShaderProgram& program = gl.program("shaders/05_shading/normals.vert", "shaders/05_shading/normals.frag");
+    ShaderProgram& program =
+        gl.program(shader_file(info_.folder(), "normals.vert"), shader_file(info_.folder(), "normals.frag"));
     program.use();
     const std::vector<VertexAttribute> attributes = {{0, 4, 0}, {1, 3, 4}, {2, 3, 7}, {3, 3, 10}, {4, 3, 13}};
     for (const PreparedObject& part : prepared.parts) {

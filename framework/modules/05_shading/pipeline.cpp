@@ -15,30 +15,11 @@
 
 namespace gfxlab::shading {
 
-const char* shading_mode_name(ShadingMode mode) {
-  switch (mode) {
-    case ShadingMode::Flat:
-      return "flat";
-    case ShadingMode::Gouraud:
-      return "gouraud";
-    case ShadingMode::Phong:
-      break;
-  }
-  return "phong";
-}
-
-const char* specular_model_name(SpecularModel model) {
-  return model == SpecularModel::Phong ? "phong" : "blinn_phong";
-}
-
 ShadingSetup shading_setup(const ParameterValues& parameters) {
   ShadingSetup setup;
-  const std::string& mode = parameters.text("shading");
-  setup.mode = mode == "flat"      ? ShadingMode::Flat
-               : mode == "gouraud" ? ShadingMode::Gouraud
-                                   : ShadingMode::Phong;
+  setup.mode = parse_name(kShadingModeNames, parameters.text("shading")).value_or(ShadingMode::Phong);
   setup.specular =
-      parameters.text("specular") == "blinn_phong" ? SpecularModel::BlinnPhong : SpecularModel::Phong;
+      parse_name(kSpecularModelNames, parameters.text("specular")).value_or(SpecularModel::Phong);
   const std::string& t = parameters.text("tessellation");
   setup.tessellation = t == "scene" ? 0 : std::stoi(t);
   return setup;

@@ -18,6 +18,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "contracts/shading.h"
+#include "core/enum_names.h"
 #include "core/stage_log.h"
 #include "geometry/pipeline.h"
 #include "geometry/vertex_stage.h"
@@ -40,16 +41,31 @@ struct ShadingSetup {
   int tessellation = 0;  ///< uv_sphere slices (stacks = slices / 2); 0: as the scene says
 };
 
-/// "flat", "gouraud", "phong".
-/// The student's lighting model (module 05's lighting.glsl): the prelude of every shader stage that
-/// lights, 05's and 07's.
-inline std::string lighting_model_file() {
-  return student_file("05_shading", "lighting.glsl").string();
+/// The student's lighting model, lighting.glsl in module 05's student folder `shading_folder` (05's
+/// ModuleInfo::folder(); 07 is handed it by its registry line): the prelude of every shader stage
+/// that lights, 05's and 07's.
+inline std::string lighting_model_file(const std::string& shading_folder) {
+  return student_file(shading_folder, "lighting.glsl").string();
 }
 
-const char* shading_mode_name(ShadingMode mode);
-/// "phong", "blinn_phong".
-const char* specular_model_name(SpecularModel model);
+/// The shading modes' names, the `shading` parameter's choices in order.
+inline constexpr EnumName<ShadingMode> kShadingModeNames[] = {
+    {ShadingMode::Flat, "flat"}, {ShadingMode::Gouraud, "gouraud"}, {ShadingMode::Phong, "phong"}};
+static_assert(one_to_one(kShadingModeNames));
+
+/// The specular models' names, the `specular` parameter's choices in order.
+inline constexpr EnumName<SpecularModel> kSpecularModelNames[] = {{SpecularModel::Phong, "phong"},
+                                                                  {SpecularModel::BlinnPhong, "blinn_phong"}};
+static_assert(one_to_one(kSpecularModelNames));
+
+/// "flat", "gouraud", "phong" (kShadingModeNames).
+inline const char* shading_mode_name(ShadingMode mode) {
+  return name_of(kShadingModeNames, mode);
+}
+/// "phong", "blinn_phong" (kSpecularModelNames).
+inline const char* specular_model_name(SpecularModel model) {
+  return name_of(kSpecularModelNames, model);
+}
 
 /// The setup from the parameters `shading`, `specular` and `tessellation`.
 ShadingSetup shading_setup(const ParameterValues& parameters);

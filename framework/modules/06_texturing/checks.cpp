@@ -7,6 +7,7 @@
 #include "contracts/texturing.h"
 #include "core/timing.h"
 #include "module_api/check_kinds.h"
+#include "module_api/module.h"
 #include "modules/06_texturing/scene.h"
 
 namespace gfxlab {
@@ -580,8 +581,8 @@ Check sample_cube_check(double points) {
 }
 
 /// Module 06's image checks, each version against its golden.
-ImageCheckTable image_table() {
-  return {"data/scenes/06_texturing/",
+ImageCheckTable image_table(const std::string& folder) {
+  return {scenes_folder(folder),
           {1, 0.001},
           {2, 0.01},
           {
@@ -695,7 +696,7 @@ ImageCheckTable image_table() {
 
 }  // namespace
 
-std::vector<Check> texturing_checks() {
+std::vector<Check> texturing_checks(const ModuleName& name) {
   std::vector<Check> checks;
 
   // 06.1 Projections and the atlas; the GLSL lookup.
@@ -726,7 +727,7 @@ std::vector<Check> texturing_checks() {
   checks.push_back(reflect_check(3));
   checks.push_back(cube_check(5));
   checks.push_back(sample_cube_check(2));
-  append(checks, image_checks(image_table()));
+  append(checks, image_checks(image_table(name.folder())));
   return in_task_order(std::move(checks));
 }
 

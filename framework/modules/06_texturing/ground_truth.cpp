@@ -23,7 +23,7 @@ class TexturingTruth final : public GroundTruth {
 
 }  // namespace
 
-std::unique_ptr<GroundTruth> make_texturing_truth() {
+std::unique_ptr<GroundTruth> make_texturing_truth(const ModuleName&) {
   return std::make_unique<TexturingTruth>();
 }
 

@@ -13,6 +13,7 @@
 #include "module_api/gl_session.h"
 #include "module_api/implementation.h"
 #include "module_api/module.h"
+#include "modules/03_barycentrics/pipeline.h"
 #include "modules/06_texturing/gl.h"
 #include "modules/06_texturing/pipeline.h"
 
@@ -175,12 +176,13 @@ class TexturingModule final : public Module {
     };
     info_.parameters = {
         choice_parameter(
-            "filter", {"nearest", "bilinear", "trilinear"}, "trilinear",
+            "filter", names_of(kFilterNames), filter_name(Filter::Trilinear),
             "GL_NEAREST, GL_LINEAR (base level) or GL_LINEAR_MIPMAP_LINEAR (your pyramid and level of "
             "detail)"),
-        choice_parameter("wrap", {"repeat", "clamp_to_edge", "mirrored_repeat"}, "repeat",
+        choice_parameter("wrap", names_of(kWrapNames), wrap_name(WrapMode::Repeat),
                          "the wrap mode along s and t"),
-        choice_parameter("interpolation", {"perspective", "screen"}, "perspective",
+        choice_parameter("interpolation", names_of(barycentrics::kInterpolationNames),
+                         name_of(barycentrics::kInterpolationNames, barycentrics::Interpolation::Perspective),
                          "uv and object position perspective-correct or linear in the window (06.2)"),
         choice_parameter("supersampling", {"1", "4", "16"}, "1",
                          "samples per pixel: render at 1, 2 or 4 times the size and box-filter down"),
@@ -193,7 +195,7 @@ class TexturingModule final : public Module {
                       "differences), level 0 dark blue to the coarsest yellow; untextured surfaces grey. CPU "
                       "only: the GL version's λ is computed inside your shader",
                       true, false}};
-    const std::string dir = "data/scenes/06_texturing/";
+    const std::string dir = scenes_folder(info_.folder());
     info_.scenes = {dir + "grazing_checker_plane.json", dir + "projections.json",
                     dir + "perspective_quad.json",      dir + "wrap_modes.json",
                     dir + "environment.json",           dir + "stability_tiny_textures.json",

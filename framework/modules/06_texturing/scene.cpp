@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "core/paths.h"
+#include "modules/03_barycentrics/pipeline.h"
 #include "scene/json_reader.h"
 
 namespace gfxlab::texturing {
@@ -205,29 +206,12 @@ SceneTextures scene_textures(const Scene& scene) {
 
 TexturingSetup texturing_setup(const ParameterValues& parameters) {
   TexturingSetup setup;
-  const std::string& filter = parameters.text("filter");
-  setup.filter = filter == "nearest"    ? Filter::Nearest
-                 : filter == "bilinear" ? Filter::Bilinear
-                                        : Filter::Trilinear;
-  const std::string& wrap = parameters.text("wrap");
-  setup.wrap = wrap == "clamp_to_edge"     ? WrapMode::ClampToEdge
-               : wrap == "mirrored_repeat" ? WrapMode::MirroredRepeat
-                                           : WrapMode::Repeat;
-  setup.interpolation = parameters.text("interpolation") == "screen"
-                            ? barycentrics::Interpolation::ScreenSpace
-                            : barycentrics::Interpolation::Perspective;
+  setup.filter = parse_name(kFilterNames, parameters.text("filter")).value_or(Filter::Trilinear);
+  setup.wrap = parse_name(kWrapNames, parameters.text("wrap")).value_or(WrapMode::Repeat);
+  setup.interpolation = parse_name(barycentrics::kInterpolationNames, parameters.text("interpolation"))
+                            .value_or(barycentrics::Interpolation::Perspective);
   setup.supersampling = std::stoi(parameters.text("supersampling"));
   return setup;
-}
-
-const char* filter_name(Filter filter) {
-  static const char* const names[] = {"nearest", "bilinear", "trilinear"};
-  return names[static_cast<int>(filter)];
-}
-
-const char* wrap_name(WrapMode wrap) {
-  static const char* const names[] = {"repeat", "clamp_to_edge", "mirrored_repeat"};
-  return names[static_cast<int>(wrap)];
 }
 
 ChannelAgreement channel_agreement(const Image& a, const Image& b) {

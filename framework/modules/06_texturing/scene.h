@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "contracts/texturing.h"
+#include "core/enum_names.h"
 #include "image/image.h"
 #include "module_api/parameters.h"
 #include "scene/scene.h"
@@ -55,10 +56,25 @@ struct TexturingSetup {
 /// The setup the parameters (filter, wrap, interpolation, supersampling) ask for.
 TexturingSetup texturing_setup(const ParameterValues& parameters);
 
-/// "nearest", "bilinear", "trilinear".
-const char* filter_name(Filter filter);
-/// "repeat", "clamp_to_edge", "mirrored_repeat".
-const char* wrap_name(WrapMode wrap);
+/// The filter modes' names, the `filter` parameter's choices in order.
+inline constexpr EnumName<Filter> kFilterNames[] = {
+    {Filter::Nearest, "nearest"}, {Filter::Bilinear, "bilinear"}, {Filter::Trilinear, "trilinear"}};
+static_assert(one_to_one(kFilterNames));
+
+/// The wrap modes' names, the `wrap` parameter's choices in order.
+inline constexpr EnumName<WrapMode> kWrapNames[] = {{WrapMode::Repeat, "repeat"},
+                                                    {WrapMode::ClampToEdge, "clamp_to_edge"},
+                                                    {WrapMode::MirroredRepeat, "mirrored_repeat"}};
+static_assert(one_to_one(kWrapNames));
+
+/// "nearest", "bilinear", "trilinear" (kFilterNames).
+inline const char* filter_name(Filter filter) {
+  return name_of(kFilterNames, filter);
+}
+/// "repeat", "clamp_to_edge", "mirrored_repeat" (kWrapNames).
+inline const char* wrap_name(WrapMode wrap) {
+  return name_of(kWrapNames, wrap);
+}
 
 /// Each channel rounded to the nearest 8-bit value, q / 255 (as GL_RGBA8 stores it).
 Image quantized(const Image& image);

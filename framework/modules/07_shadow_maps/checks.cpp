@@ -11,6 +11,7 @@
 #include "contracts/shadow_maps.h"
 #include "core/errors.h"
 #include "module_api/check_kinds.h"
+#include "module_api/module.h"
 #include "modules/07_shadow_maps/pipeline.h"
 #include "modules/07_shadow_maps/truth.h"
 
@@ -624,8 +625,8 @@ Check visibility_check(double points) {
 }
 
 /// Module 07's image checks: each version's shadows against its golden.
-ImageCheckTable image_table() {
-  return {"data/scenes/07_shadow_maps/",
+ImageCheckTable image_table(const std::string& folder) {
+  return {scenes_folder(folder),
           {2, 0.002},
           {2, 0.005},
           {
@@ -678,7 +679,7 @@ ImageCheckTable image_table() {
 
 }  // namespace
 
-std::vector<Check> shadow_maps_checks() {
+std::vector<Check> shadow_maps_checks(const ModuleName& name) {
   std::vector<Check> checks = {
       // 07.1 The light's frustum and the depth pass. Lights of their own: 07.4's visibility check hands
       // the child ray-cast depth maps of this scene, which must not be 07.1's expected maps seen from
@@ -696,7 +697,7 @@ std::vector<Check> shadow_maps_checks() {
       border_check(4),
       visibility_check(6),
   };
-  append(checks, image_checks(image_table()));
+  append(checks, image_checks(image_table(name.folder())));
   return in_task_order(std::move(checks));
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gl/vertex_buffer.h"
+#include "module_api/module.h"
 
 namespace gfxlab::shadow_maps {
 
@@ -42,7 +43,7 @@ GlShadowMap::~GlShadowMap() {
   glDeleteTextures(1, &texture_);
 }
 
-void GlShadowMap::render(GlSession& gl, const shading::PreparedScene& prepared,
+void GlShadowMap::render(GlSession& gl, const std::string& folder, const shading::PreparedScene& prepared,
                          const glm::mat4& view_projection) {
   const PipelineViewport viewport = pipeline_viewport(size_, size_);
   std::vector<float> clip;
@@ -61,7 +62,7 @@ void GlShadowMap::render(GlSession& gl, const shading::PreparedScene& prepared,
   glClear(GL_DEPTH_BUFFER_BIT);
   if (!prepared.mesh.indices.empty()) {
     ShaderProgram& program =
-        gl.program("shaders/07_shadow_maps/shadow_depth.vert", "shaders/07_shadow_maps/shadow_depth.frag");
+        gl.program(shader_file(folder, "shadow_depth.vert"), shader_file(folder, "shadow_depth.frag"));
     program.use();
     VertexBuffer buffer(clip, 4, {{0, 4, 0}}, prepared.mesh.indices);
     buffer.draw_triangles();

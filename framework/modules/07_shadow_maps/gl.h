@@ -7,6 +7,7 @@
 
 #include <glad/gl.h>
 
+#include <string>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -26,8 +27,10 @@ class GlShadowMap {
   GlShadowMap& operator=(const GlShadowMap&) = delete;
 
   /// The depth pass: every triangle of `prepared` through `view_projection` (both faces, depth test
-  /// LESS, cleared to 1). Leaves GL_FRAMEBUFFER bound to 0; the caller rebinds its own target.
-  void render(GlSession& gl, const shading::PreparedScene& prepared, const glm::mat4& view_projection);
+  /// LESS, cleared to 1) with the shadow_depth shaders of module `folder` (07's). Leaves
+  /// GL_FRAMEBUFFER bound to 0; the caller rebinds its own target.
+  void render(GlSession& gl, const std::string& folder, const shading::PreparedScene& prepared,
+              const glm::mat4& view_projection);
   /// The depth texture.
   GLuint texture() const { return texture_; }
   /// The depths the pass stored, size * size, bottom row first (for the shadow_map buffer view).

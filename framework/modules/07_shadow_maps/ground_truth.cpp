@@ -40,7 +40,7 @@ class ShadowMapsTruth final : public GroundTruth {
 
 }  // namespace
 
-std::unique_ptr<GroundTruth> make_shadow_maps_truth() {
+std::unique_ptr<GroundTruth> make_shadow_maps_truth(const ModuleName&) {
   return std::make_unique<ShadowMapsTruth>();
 }
 

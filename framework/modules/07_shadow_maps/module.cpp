@@ -78,7 +78,8 @@ void set_object_uniforms(const ShaderProgram& program, const shading::PreparedOb
 
 class ShadowMapsModule final : public Module {
  public:
-  explicit ShadowMapsModule(const ModuleName& name) {
+  /// Module 07 named `name`, lighting with the student's module 05 named `shading`.
+  ShadowMapsModule(const ModuleName& name, const ModuleName& shading) : shading_folder_(shading.folder()) {
     info_.name_from(name);
     info_.tasks = {
         {"07.1", 15, "the light's view-projection (orthographic / perspective) and the depth pass"},
@@ -93,13 +94,13 @@ class ShadowMapsModule final : public Module {
                          "shadow map width and height in texels"),
         number_parameter("pcf_radius", Parameter::Type::Int, 0, 3, "1",
                          "percentage-closer filtering radius r: (2r+1)^2 taps; 0 is the plain test"),
-        choice_parameter("bias", {"none", "constant", "slope_scaled", "normal_offset"}, "slope_scaled",
+        choice_parameter("bias", names_of(kBiasModeNames), bias_mode_name(BiasMode::SlopeScaled),
                          "the cure for shadow acne (07.3)"),
         number_parameter("bias_amount", Parameter::Type::Float, 0, 0.02, "0.002",
                          "depth bias in depth units (constant, slope_scaled)"),
         number_parameter("normal_offset_texels", Parameter::Type::Float, 0, 8, "1.5",
                          "normal offset in shadow-map texels (normal_offset)"),
-        choice_parameter("view", {"shaded", "visibility"}, "shaded",
+        choice_parameter("view", names_of(kViewNames), name_of(kViewNames, View::Shaded),
                          "the shaded scene, or the first shadow-casting light's visibility as grey "
                          "(the sweep's ground truth needs visibility)"),
     };
@@ -110,7 +111,7 @@ class ShadowMapsModule final : public Module {
                      {"shadow_map",
                       "the first shadow-casting light's shadow map, as the depth pass stored it: "
                       "nearest (yellow) to farthest (blue), black where nothing was drawn"}};
-    const std::string dir = "data/scenes/07_shadow_maps/";
+    const std::string dir = scenes_folder(info_.folder());
     info_.scenes = {dir + "box_sphere_sun.json", dir + "spot_columns.json",     dir + "grazing_light.json",
                     dir + "parallel_light.json", dir + "light_inside_box.json", dir + "extreme_near_far.json",
                     dir + "no_shadows.json"};
@@ -138,7 +139,7 @@ class ShadowMapsModule final : public Module {
     std::vector<std::unique_ptr<GlShadowMap>> maps;
     for (const ShadowCaster& caster : casters) {
       maps.push_back(std::make_unique<GlShadowMap>(setup.map_size));
-      maps.back()->render(gl, prepared, caster.view_projection);
+      maps.back()->render(gl, info_.folder(), prepared, caster.view_projection);
       request.log.buffer("gl shadow map texture DEPTH_COMPONENT24 " + std::to_string(setup.map_size) + "x" +
                          std::to_string(setup.map_size) +
                          ", clamp to border (depth 1), nearest, for light '" + caster.light.name + "'");
@@ -157,7 +158,7 @@ class ShadowMapsModule final : public Module {
         {"BLINN_PHONG", "1"}};
     ShaderProgram& program = gl.program(student_file(info_.folder(), "shadow_maps.vert").string(),
                                         student_file(info_.folder(), "shadow_maps.frag").string(), defines,
-                                        {shading::lighting_model_file()});
+                                        {shading::lighting_model_file(shading_folder_)});
     program.use();
     const PipelineViewport& vp = prepared.viewport;
     glViewport(vp.x, vp.y, vp.width, vp.height);
@@ -217,12 +218,13 @@ class ShadowMapsModule final : public Module {
 
  private:
   ModuleInfo info_;
+  std::string shading_folder_;  ///< module 05's folder: its lighting.glsl is the prelude of the shaders
 };
 
 }  // namespace
 
-std::unique_ptr<Module> make_shadow_maps_module(const ModuleName& name) {
-  return std::make_unique<ShadowMapsModule>(name);
+std::unique_ptr<Module> make_shadow_maps_module(const ModuleName& name, const ModuleName& shading) {
+  return std::make_unique<ShadowMapsModule>(name, shading);
 }
 
 }  // namespace gfxlab

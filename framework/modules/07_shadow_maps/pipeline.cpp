@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <glm/geometric.hpp>
 
@@ -11,30 +12,15 @@
 
 namespace gfxlab::shadow_maps {
 
-const char* bias_mode_name(BiasMode mode) {
-  switch (mode) {
-    case BiasMode::None:
-      return "none";
-    case BiasMode::Constant:
-      return "constant";
-    case BiasMode::SlopeScaled:
-      return "slope_scaled";
-    case BiasMode::NormalOffset:
-      break;
-  }
-  return "normal_offset";
-}
-
 ShadowSetup shadow_setup(const ParameterValues& parameters) {
   ShadowSetup setup;
   setup.map_size = parameters.integer("map_size");
   setup.settings.pcf_radius = parameters.integer("pcf_radius");
-  const std::string& bias = parameters.text("bias");
-  for (BiasMode mode : {BiasMode::None, BiasMode::Constant, BiasMode::SlopeScaled, BiasMode::NormalOffset})
-    if (bias == bias_mode_name(mode)) setup.settings.bias = mode;
+  if (const std::optional<BiasMode> bias = parse_name(kBiasModeNames, parameters.text("bias")))
+    setup.settings.bias = *bias;
   setup.settings.bias_amount = static_cast<float>(parameters.number("bias_amount"));
   setup.settings.normal_offset_texels = static_cast<float>(parameters.number("normal_offset_texels"));
-  setup.view = parameters.text("view") == "visibility" ? View::Visibility : View::Shaded;
+  setup.view = parse_name(kViewNames, parameters.text("view")).value_or(View::Shaded);
   return setup;
 }
 

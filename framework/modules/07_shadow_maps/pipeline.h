@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "contracts/shadow_maps.h"
+#include "core/enum_names.h"
 #include "core/stage_log.h"
 #include "image/image.h"
 #include "module_api/parameters.h"
@@ -27,6 +28,17 @@ namespace gfxlab::shadow_maps {
 /// What the image shows: the shaded scene, or the first shadow-casting light's visibility as grey.
 enum class View { Shaded, Visibility };
 
+/// The views' names, the `view` parameter's choices in order.
+inline constexpr EnumName<View> kViewNames[] = {{View::Shaded, "shaded"}, {View::Visibility, "visibility"}};
+static_assert(one_to_one(kViewNames));
+
+/// The bias modes' names, the `bias` parameter's choices in order.
+inline constexpr EnumName<BiasMode> kBiasModeNames[] = {{BiasMode::None, "none"},
+                                                        {BiasMode::Constant, "constant"},
+                                                        {BiasMode::SlopeScaled, "slope_scaled"},
+                                                        {BiasMode::NormalOffset, "normal_offset"}};
+static_assert(one_to_one(kBiasModeNames));
+
 /// What the module's parameters ask for.
 struct ShadowSetup {
   ShadowSettings settings;
@@ -34,8 +46,10 @@ struct ShadowSetup {
   View view = View::Shaded;
 };
 
-/// "none", "constant", "slope_scaled", "normal_offset".
-const char* bias_mode_name(BiasMode mode);
+/// "none", "constant", "slope_scaled", "normal_offset" (kBiasModeNames).
+inline const char* bias_mode_name(BiasMode mode) {
+  return name_of(kBiasModeNames, mode);
+}
 
 /// The setup from the parameters map_size, pcf_radius, bias, bias_amount, normal_offset_texels, view.
 ShadowSetup shadow_setup(const ParameterValues& parameters);

@@ -27,7 +27,6 @@ namespace {
 using namespace keyframing;
 using Values = NamedValues;
 
-const std::string kScenes = "data/scenes/08_keyframing/";
 constexpr double kAbsolute = 1e-5, kRelative = 1e-4;  // float results against the double reference
 constexpr double kGlAbsolute = 1e-4,
                  kGlRelative = 1e-4;  // the GL pose pass (GPU float, approximate sin/acos)
@@ -454,8 +453,10 @@ void put_pose(Values& out, const std::string& label, const Animation& animation,
   }
 }
 
-SceneAnimation load_animation(const std::string& scene_name, int keys_per_second = 4) {
-  const Scene scene = load_scene(resolve_path(kScenes + scene_name + ".json"));
+/// The animation of scene `scene_name` in the folder `scenes` (the module's, scenes_folder).
+SceneAnimation load_animation(const std::string& scenes, const std::string& scene_name,
+                              int keys_per_second = 4) {
+  const Scene scene = load_scene(resolve_path(scenes + scene_name + ".json"));
   return parse_animation(scene, *cached_scene_objects(scene), keys_per_second);
 }
 
@@ -476,14 +477,15 @@ Values reference_pose_values(const std::string& label, const Animation& animatio
 }
 #endif
 
-Check evaluate_pose_check(double points) {
+/// evaluate_pose on robot_arm.json (in the folder `scenes`) at three times, against the reference pose.
+Check evaluate_pose_check(double points, const std::string& scenes) {
   const std::vector<float> times = {0.5f, 1.7f, 3.2f};
   Check check =
       values_check(check_header("08.6", points,
                                 "evaluate_pose: robot_arm.json's hierarchy, instanced fingers, colour track"),
                    // The scene is read in the child, where only check.files can be read.
-                   GFXLAB_RUNS([times] {
-                     const Animation animation = load_animation("robot_arm").animation;
+                   GFXLAB_RUNS([times, scenes] {
+                     const Animation animation = load_animation(scenes, "robot_arm").animation;
                      Values out;
                      for (float t : times) {
                        const Pose pose = evaluate_pose(animation, t);
@@ -497,9 +499,9 @@ Check evaluate_pose_check(double points) {
                      }
                      return out;
                    }),
-                   GFXLAB_EXPECTS(reference_pose_values("robot_arm", load_animation("robot_arm").animation,
-                                                        times, std::nullopt)));
-  check.files = {kScenes + "robot_arm.json"};
+                   GFXLAB_EXPECTS(reference_pose_values(
+                       "robot_arm", load_animation(scenes, "robot_arm").animation, times, std::nullopt)));
+  check.files = {scenes + "robot_arm.json"};
   return check;
 }
 
@@ -515,13 +517,14 @@ std::string pose_label(const PoseCase& c) {
   return c.scene + (c.method ? std::string(" ") + interpolation_name(*c.method) : std::string());
 }
 
-/// The student's GLSL pose pass on `cases`, against the reference pose.
-Check gl_pose_check(double points, const std::string& what, const std::vector<PoseCase>& cases) {
+/// The student's GLSL pose pass on `cases` (scenes in the folder `scenes`), against the reference pose.
+Check gl_pose_check(double points, const std::string& what, const std::string& scenes,
+                    const std::vector<PoseCase>& cases) {
   Values expected;
   GFXLAB_EXPECTS({
     for (const PoseCase& c : cases) {
       const Values v =
-          reference_pose_values(pose_label(c), load_animation(c.scene).animation, c.times, c.method);
+          reference_pose_values(pose_label(c), load_animation(scenes, c.scene).animation, c.times, c.method);
       expected.insert(expected.end(), v.begin(), v.end());
     }
   });
@@ -530,15 +533,15 @@ Check gl_pose_check(double points, const std::string& what, const std::vector<Po
                                    ValueTolerance{kGlAbsolute, kGlRelative});
   check.backend = "gl";
   for (const PoseCase& c : cases) {
-    const std::string file = kScenes + c.scene + ".json";
+    const std::string file = scenes + c.scene + ".json";
     if (std::find(check.files.begin(), check.files.end(), file) == check.files.end())
       check.files.push_back(file);
   }
-  check.produce = GFXLAB_RUNS([cases](ProduceContext& context) {
+  check.produce = GFXLAB_RUNS([cases, scenes](ProduceContext& context) {
     Artifact a;
     GlSession& gl = context.gl();
     for (const PoseCase& c : cases) {
-      const Scene scene = load_scene(resolve_path(kScenes + c.scene + ".json"));
+      const Scene scene = load_scene(resolve_path(scenes + c.scene + ".json"));
       const PreparedAnimation prepared = prepare_animation(scene, 4);
       const std::vector<glm::vec4> texels =
           gl_pose_pass(prepared, c.times, c.method, gl, context.module().info().folder());
@@ -564,9 +567,9 @@ Check gl_pose_check(double points, const std::string& what, const std::vector<Po
 }
 
 /// Module 08's image checks: each version's animated scene at a time, against its golden.
-ImageCheckTable image_table() {
+ImageCheckTable image_table(const std::string& folder) {
   return {
-      kScenes,
+      scenes_folder(folder),
       {2, 0.002},
       {2, 0.005},
       {
@@ -601,7 +604,8 @@ ImageCheckTable image_table() {
 
 }  // namespace
 
-std::vector<Check> keyframing_checks() {
+std::vector<Check> keyframing_checks(const ModuleName& name) {
+  const std::string scenes = scenes_folder(name.folder());
   std::vector<Check> checks = {
       // 08.1 The key interval; 08.2 step and linear; 08.3 cubic Hermite and Catmull-Rom.
       interval_check(6, "find_key_interval: clamping, exact key times, one key, t = +-1e9, NaN",
@@ -619,19 +623,19 @@ std::vector<Check> keyframing_checks() {
       ease_check(5),
       matrices_check(4),
       sample_track_check(4),
-      evaluate_pose_check(3),
+      evaluate_pose_check(3, scenes),
       // 08.7 The GL version: the pose pass.
-      gl_pose_check(8, "GLSL pose pass: robot arm and interpolation test, authored methods",
+      gl_pose_check(8, "GLSL pose pass: robot arm and interpolation test, authored methods", scenes,
                     {{"robot_arm", {0.0f, 0.5f, 1.7f, 3.2f, 4.0f, 6.0f}, std::nullopt},
                      {"interpolation_test", {-1.0f, 0.4f, 1.0f, 2.6f, 3.3f}, std::nullopt}}),
-      gl_pose_check(5, "GLSL pose pass: every method forced, uneven keys and stiff quaternions",
+      gl_pose_check(5, "GLSL pose pass: every method forced, uneven keys and stiff quaternions", scenes,
                     {{"uneven_keys", {0.5f, 1.5f, 2.5f}, Interpolation::CatmullRom},
                      {"uneven_keys", {0.5f, 1.5f, 2.5f}, Interpolation::Centripetal},
                      {"interpolation_test", {0.7f, 2.6f}, Interpolation::CubicSpline},
                      {"interpolation_test", {0.7f, 2.6f}, Interpolation::Step},
                      {"stability_quaternions", {0.3f, 1.0f, 2.9f}, std::nullopt}}),
   };
-  append(checks, image_checks(image_table()));
+  append(checks, image_checks(image_table(name.folder())));
   return in_task_order(std::move(checks));
 }
 

@@ -55,6 +55,10 @@ glm::mat3 reference_normals(const glm::mat4& model) {
 
 class KeyframingTruth final : public GroundTruth {
  public:
+  /// The truth of the module named `name` (its GL pose pass reads the student's keyframing.vert
+  /// from that module's folder).
+  explicit KeyframingTruth(const ModuleName& name) : folder_(name.folder()) {}
+
   /// The analytic motions' exact pose at `time`, drawn by the framework (scenes with `motions` only).
   std::optional<Image> image(const RenderRequest& request) const override {
     const KeyframingSetup setup = keyframing_setup(request.parameters);
@@ -83,7 +87,7 @@ class KeyframingTruth final : public GroundTruth {
     for (int s = 0; s < kSamples; ++s)
       times.push_back(static_cast<float>(static_cast<double>(animation.duration) * s / (kSamples - 1)));
     const auto start = std::chrono::steady_clock::now();
-    const std::vector<Pose> poses = gl ? gl_poses(prepared, times, setup.method, *gl, "08_keyframing")
+    const std::vector<Pose> poses = gl ? gl_poses(prepared, times, setup.method, *gl, folder_)
                                        : cpu_poses(animation, times, setup.method);
     const double us =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
@@ -95,12 +99,15 @@ class KeyframingTruth final : public GroundTruth {
             {"max_rotation_error", e.max_rotation_degrees, "degrees"},
             {"eval_time", us / kSamples, "us per pose"}};
   }
+
+ private:
+  std::string folder_;  ///< its module's folder, where the GL pose pass finds keyframing.vert
 };
 
 }  // namespace
 
-std::unique_ptr<GroundTruth> make_keyframing_truth() {
-  return std::make_unique<KeyframingTruth>();
+std::unique_ptr<GroundTruth> make_keyframing_truth(const ModuleName& name) {
+  return std::make_unique<KeyframingTruth>(name);
 }
 
 }  // namespace gfxlab

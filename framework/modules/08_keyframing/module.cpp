@@ -22,6 +22,13 @@ std::string time_text(float t) {
   return text;
 }
 
+/// The `interpolation` parameter's choices: "as_authored", then one method forced on every track.
+std::vector<std::string> interpolation_choices() {
+  std::vector<std::string> out = {"as_authored"};
+  for (const std::string& name : names_of(kInterpolationParameterNames)) out.push_back(name);
+  return out;
+}
+
 std::string method_text(const KeyframingSetup& setup) {
   return setup.method ? std::string("every track ") + interpolation_name(*setup.method) : "as authored";
 }
@@ -53,16 +60,15 @@ class KeyframingModule final : public Module {
     };
     info_.parameters = {
         number_parameter("time", Parameter::Type::Float, 0, 10, "1.3", "scrub animation time (seconds)"),
-        choice_parameter(
-            "interpolation", {"as_authored", "step", "linear", "catmull_rom", "centripetal", "cubic"},
-            "as_authored", "every track's interpolation: as the scene says, or one method for all"),
+        choice_parameter("interpolation", interpolation_choices(), "as_authored",
+                         "every track's interpolation: as the scene says, or one method for all"),
         number_parameter("keys_per_second", Parameter::Type::Int, 1, 32, "4",
                          "keys a second the sweep scenes' analytic motions are sampled at"),
     };
     info_.quality_knob = "keys_per_second";
     info_.sweep_series = "interpolation";
     info_.buffers = {depth_buffer_view()};
-    const std::string dir = "data/scenes/08_keyframing/";
+    const std::string dir = scenes_folder(info_.folder());
     info_.scenes = {dir + "analytic_motions.json",      dir + "robot_arm.json",
                     dir + "interpolation_test.json",    dir + "uneven_keys.json",
                     dir + "stability_quaternions.json", dir + "stability_scale.json"};

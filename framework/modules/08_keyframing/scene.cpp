@@ -36,38 +36,41 @@ glm::dvec4 multiply(glm::dvec4 a, glm::dvec4 b) {
           a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w, a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z};
 }
 
-Interpolation parse_interpolation(const JsonNode& node) {
+/// A track's paths as the scene names them (glTF's three and the colour).
+constexpr EnumName<Path> kPathNames[] = {{Path::Translation, "translation"},
+                                         {Path::Rotation, "rotation"},
+                                         {Path::Scale, "scale"},
+                                         {Path::Color, "color"}};
+static_assert(one_to_one(kPathNames));
+
+/// A track's easings as the scene names them.
+constexpr EnumName<Easing> kEasingNames[] = {{Easing::None, "none"}, {Easing::EaseInOut, "ease_in_out"}};
+static_assert(one_to_one(kEasingNames));
+
+/// The analytic motions' kinds as the scene names them.
+constexpr EnumName<Motion::Kind> kMotionKindNames[] = {{Motion::Kind::Circle, "circle"},
+                                                       {Motion::Kind::Helix, "helix"},
+                                                       {Motion::Kind::SpinningTop, "spinning_top"}};
+static_assert(one_to_one(kMotionKindNames));
+
+/// The value `table` names `node`'s text; fails naming the `what` and the names otherwise.
+template <typename Enum, std::size_t N>
+Enum parse_named(const EnumName<Enum> (&table)[N], const JsonNode& node, const char* what) {
   const std::string name = node.string();
-  if (name == "STEP") return Interpolation::Step;
-  if (name == "LINEAR") return Interpolation::Linear;
-  if (name == "CUBICSPLINE") return Interpolation::CubicSpline;
-  if (name == "CATMULL_ROM") return Interpolation::CatmullRom;
-  if (name == "CATMULL_ROM_CENTRIPETAL") return Interpolation::Centripetal;
-  node.fail("unknown interpolation \"" + name +
-            "\" (STEP, LINEAR, CUBICSPLINE, CATMULL_ROM or CATMULL_ROM_CENTRIPETAL)");
+  if (const std::optional<Enum> value = parse_name(table, name)) return *value;
+  node.fail("unknown " + std::string(what) + " \"" + name + "\" (" + name_list(table) + ")");
+}
+
+Interpolation parse_interpolation(const JsonNode& node) {
+  return parse_named(kInterpolationNames, node, "interpolation");
 }
 
 Path parse_path(const JsonNode& node) {
-  const std::string name = node.string();
-  if (name == "translation") return Path::Translation;
-  if (name == "rotation") return Path::Rotation;
-  if (name == "scale") return Path::Scale;
-  if (name == "color") return Path::Color;
-  node.fail("unknown path \"" + name + "\" (translation, rotation, scale or color)");
+  return parse_named(kPathNames, node, "path");
 }
 
 const char* path_name(Path path) {
-  switch (path) {
-    case Path::Translation:
-      return "translation";
-    case Path::Rotation:
-      return "rotation";
-    case Path::Scale:
-      return "scale";
-    case Path::Color:
-      break;
-  }
-  return "color";
+  return name_of(kPathNames, path);
 }
 
 glm::vec4 unit_quaternion(const JsonNode& node) {
@@ -182,13 +185,7 @@ Track parse_track(const JsonNode& node, const Animation& animation, const std::m
   track.path = parse_path(node["path"]);
   track.name = animation.nodes[static_cast<std::size_t>(track.node)].name + "." + path_name(track.path);
   if (node.has("interpolation")) track.interpolation = parse_interpolation(node["interpolation"]);
-  if (node.has("easing")) {
-    const std::string easing = node["easing"].string();
-    if (easing == "ease_in_out")
-      track.easing = Easing::EaseInOut;
-    else if (easing != "none")
-      node["easing"].fail("unknown easing \"" + easing + "\" (none or ease_in_out)");
-  }
+  if (node.has("easing")) track.easing = parse_named(kEasingNames, node["easing"], "easing");
   track.times = key_times(node["times"], track.name);
   track.values = key_values(node["values"], track.path, false, track.times.size());
   if (node.has("in_tangents") != node.has("out_tangents"))
@@ -207,15 +204,7 @@ Motion parse_motion(const JsonNode& node, const std::map<std::string, int>& name
                    "precession_period", "interpolation"});
   Motion m;
   m.node = node_index(node["node"], names, "node");
-  const std::string kind = node["kind"].string();
-  if (kind == "circle")
-    m.kind = Motion::Kind::Circle;
-  else if (kind == "helix")
-    m.kind = Motion::Kind::Helix;
-  else if (kind == "spinning_top")
-    m.kind = Motion::Kind::SpinningTop;
-  else
-    node["kind"].fail("unknown motion \"" + kind + "\" (circle, helix or spinning_top)");
+  m.kind = parse_named(kMotionKindNames, node["kind"], "motion");
   const auto positive = [&node](const char* key, double fallback) {
     if (!node.has(key)) return fallback;
     const double v = node[key].number();
@@ -380,13 +369,10 @@ Track gltf_track(const GltfChannel& channel, const std::string& name, const std:
   };
   Track track;
   track.node = channel.node;
-  track.path = channel.path == "rotation" ? Path::Rotation
-               : channel.path == "scale"  ? Path::Scale
-                                          : Path::Translation;
+  track.path = parse_name(kPathNames, channel.path).value_or(Path::Translation);
   track.name = name + "." + path_name(track.path);
-  track.interpolation = channel.interpolation == "STEP"          ? Interpolation::Step
-                        : channel.interpolation == "CUBICSPLINE" ? Interpolation::CubicSpline
-                                                                 : Interpolation::Linear;
+  track.interpolation =
+      parse_name(kInterpolationNames, channel.interpolation).value_or(Interpolation::Linear);
   track.times = checked_key_times(std::vector<double>(channel.times.begin(), channel.times.end()), track.name,
                                   [&](std::size_t, const std::string& message) { fail(message); });
   track.values = channel.values;
@@ -513,32 +499,11 @@ SceneAnimation parse_animation(const Scene& scene, const std::vector<SceneObject
   return out;
 }
 
-const char* interpolation_name(Interpolation interpolation) {
-  switch (interpolation) {
-    case Interpolation::Step:
-      return "STEP";
-    case Interpolation::Linear:
-      return "LINEAR";
-    case Interpolation::CatmullRom:
-      return "CATMULL_ROM";
-    case Interpolation::Centripetal:
-      return "CATMULL_ROM_CENTRIPETAL";
-    case Interpolation::CubicSpline:
-      break;
-  }
-  return "CUBICSPLINE";
-}
-
 KeyframingSetup keyframing_setup(const ParameterValues& parameters) {
   KeyframingSetup setup;
   setup.time = static_cast<float>(parameters.number("time"));
   setup.keys_per_second = parameters.integer("keys_per_second");
-  const std::string& m = parameters.text("interpolation");
-  if (m == "step") setup.method = Interpolation::Step;
-  if (m == "linear") setup.method = Interpolation::Linear;
-  if (m == "catmull_rom") setup.method = Interpolation::CatmullRom;
-  if (m == "centripetal") setup.method = Interpolation::Centripetal;
-  if (m == "cubic") setup.method = Interpolation::CubicSpline;
+  setup.method = parse_name(kInterpolationParameterNames, parameters.text("interpolation"));
   return setup;
 }
 

@@ -21,6 +21,7 @@
 #include <glm/vec4.hpp>
 
 #include "contracts/keyframing.h"
+#include "core/enum_names.h"
 #include "module_api/parameters.h"
 #include "scene/objects.h"
 #include "scene/scene.h"
@@ -69,8 +70,30 @@ struct SceneAnimation {
 SceneAnimation parse_animation(const Scene& scene, const std::vector<SceneObject>& objects,
                                int keys_per_second);
 
-/// "STEP", "LINEAR", "CATMULL_ROM", "CATMULL_ROM_CENTRIPETAL", "CUBICSPLINE".
-const char* interpolation_name(Interpolation interpolation);
+/// The interpolations' names in a scene's tracks and motions (glTF's STEP, LINEAR and CUBICSPLINE,
+/// and the two Catmull-Rom variants), in the order the scene format lists them.
+inline constexpr EnumName<Interpolation> kInterpolationNames[] = {
+    {Interpolation::Step, "STEP"},
+    {Interpolation::Linear, "LINEAR"},
+    {Interpolation::CubicSpline, "CUBICSPLINE"},
+    {Interpolation::CatmullRom, "CATMULL_ROM"},
+    {Interpolation::Centripetal, "CATMULL_ROM_CENTRIPETAL"}};
+static_assert(one_to_one(kInterpolationNames));
+
+/// The interpolations' names as the `interpolation` parameter forces one on every track, in the
+/// order of its choices (after "as_authored").
+inline constexpr EnumName<Interpolation> kInterpolationParameterNames[] = {
+    {Interpolation::Step, "step"},
+    {Interpolation::Linear, "linear"},
+    {Interpolation::CatmullRom, "catmull_rom"},
+    {Interpolation::Centripetal, "centripetal"},
+    {Interpolation::CubicSpline, "cubic"}};
+static_assert(one_to_one(kInterpolationParameterNames));
+
+/// "STEP", "LINEAR", "CUBICSPLINE", "CATMULL_ROM", "CATMULL_ROM_CENTRIPETAL" (kInterpolationNames).
+inline const char* interpolation_name(Interpolation interpolation) {
+  return name_of(kInterpolationNames, interpolation);
+}
 
 /// What the module's parameters ask for.
 struct KeyframingSetup {

@@ -17,12 +17,12 @@
 #include "contracts/ray_tracing.h"
 #include "geometry/ray.h"
 #include "module_api/check_kinds.h"
+#include "module_api/module.h"
 #include "modules/09_ray_tracing/truth.h"
 #include "scene/shapes.h"
 #if defined(GFXLAB_CHECK_RUNNER)
 #include "gl/render_target.h"
 #include "module_api/gl_session.h"
-#include "module_api/module.h"
 #include "modules/09_ray_tracing/gl.h"
 #endif
 
@@ -1054,8 +1054,8 @@ Check secondary_ray_check(double points) {
 }
 
 /// Module 09's image checks: each version against its golden.
-ImageCheckTable image_table() {
-  return {"data/scenes/09_ray_tracing/",
+ImageCheckTable image_table(const std::string& folder) {
+  return {scenes_folder(folder),
           {2, 0.002},
           {2, 0.01},
           {
@@ -1099,8 +1099,8 @@ ImageCheckTable image_table() {
           }};
 }
 
-/// Every check, in task order.
-std::vector<Check> all_checks() {
+/// Every check of module 09 (the module in `folder`), in task order.
+std::vector<Check> all_checks(const std::string& folder) {
   std::vector<Check> checks = {
       camera_check(10),
       plane_sphere_check(6),
@@ -1118,7 +1118,7 @@ std::vector<Check> all_checks() {
       kdtree_guard_check(4),
       secondary_ray_check(2),
   };
-  append(checks, image_checks(image_table()));
+  append(checks, image_checks(image_table(folder)));
   return in_task_order(std::move(checks));
 }
 
@@ -1128,8 +1128,8 @@ std::vector<Check> all_checks() {
 
 namespace gfxlab {
 
-std::vector<Check> ray_tracing_checks() {
-  return ray_tracing::all_checks();
+std::vector<Check> ray_tracing_checks(const ModuleName& name) {
+  return ray_tracing::all_checks(name.folder());
 }
 
 }  // namespace gfxlab

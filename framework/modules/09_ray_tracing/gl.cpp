@@ -12,6 +12,7 @@
 #include "gl/buffer_texture.h"
 #include "gl/render_target.h"
 #include "module_api/implementation.h"
+#include "module_api/module.h"
 #include "modules/05_shading/pipeline.h"
 #include "modules/09_ray_tracing/pipeline.h"
 
@@ -149,9 +150,9 @@ void draw_gl(const TracedScene& scene, const GlTraceInput& input, const RayTraci
       {"MAX_SPHERES", std::to_string(kMaxSpheres)},        {"MAX_PLANES", std::to_string(kMaxPlanes)},
       {"MAX_LIGHTS", std::to_string(shading::kMaxLights)}, {"STACK_SIZE", std::to_string(kStackSize)},
       {"CHECKED_READS", setup.checked_reads ? "1" : "0"},  {"NODES_VIEW", nodes_view ? "1" : "0"}};
-  ShaderProgram& program = gl.program("shaders/09_ray_tracing/ray_tracing.vert",
+  ShaderProgram& program = gl.program(shader_file(module_folder, "ray_tracing.vert"),
                                       student_file(module_folder, "ray_tracing.frag").string(), defines,
-                                      {"shaders/09_ray_tracing/ray_tracing_given.glsl"});
+                                      {shader_file(module_folder, "ray_tracing_given.glsl")});
   program.use();
   const Bvh uploaded = with_veil(input.bvh());
   const GlBuffers buffers = gl_buffers(scene, uploaded);

@@ -72,7 +72,7 @@ class RayTracingTruth final : public GroundTruth {
 
 }  // namespace
 
-std::unique_ptr<GroundTruth> make_ray_tracing_truth() {
+std::unique_ptr<GroundTruth> make_ray_tracing_truth(const ModuleName&) {
   return std::make_unique<RayTracingTruth>();
 }
 

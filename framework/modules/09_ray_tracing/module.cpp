@@ -81,7 +81,7 @@ class RayTracingModule final : public Module {
         {kNodesBuffer,
          "boxes tested for each pixel (its camera ray and the shadow and mirror rays it spawns): black none, "
          "the ramp up to the most in the image (what the acceleration structure costs where)"}};
-    const std::string dir = "data/scenes/09_ray_tracing/";
+    const std::string dir = scenes_folder(info_.folder());
     info_.scenes = {dir + "cornell_box.json",   dir + "whitted_spheres.json", dir + "torus_knot.json",
                     dir + "triangle_soup.json", dir + "mirror_corridor.json", dir + "far_from_origin.json"};
   }

@@ -646,8 +646,8 @@ Check gl_run_check(Integrator integrator, double points) {
 }
 
 /// Module 10's image checks: each version against its golden.
-ImageCheckTable image_table() {
-  return {"data/scenes/10_particles/",
+ImageCheckTable image_table(const std::string& folder) {
+  return {scenes_folder(folder),
           {2, 0.002},
           {2, 0.01},
           {
@@ -682,7 +682,8 @@ ImageCheckTable image_table() {
           }};
 }
 
-std::vector<Check> all_checks() {
+/// Module 10's checks (the module in `folder`) in task order.
+std::vector<Check> all_checks(const std::string& folder) {
   std::vector<Check> checks = {
       spring_force_check(8),
       accumulate_check(7),
@@ -702,7 +703,7 @@ std::vector<Check> all_checks() {
       gl_run_check(Integrator::VelocityVerlet, 3),
       gl_run_check(Integrator::Rk4, 3),
   };
-  append(checks, image_checks(image_table()));
+  append(checks, image_checks(image_table(folder)));
   return in_task_order(std::move(checks));
 }
 
@@ -712,8 +713,8 @@ std::vector<Check> all_checks() {
 
 namespace gfxlab {
 
-std::vector<Check> particles_checks() {
-  return particles::all_checks();
+std::vector<Check> particles_checks(const ModuleName& name) {
+  return particles::all_checks(name.folder());
 }
 
 }  // namespace gfxlab

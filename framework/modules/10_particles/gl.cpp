@@ -12,6 +12,7 @@
 #include "gl/shader.h"
 #include "gl/vertex_buffer.h"
 #include "module_api/implementation.h"
+#include "module_api/module.h"
 
 namespace gfxlab::particles {
 
@@ -163,8 +164,8 @@ Trajectory run_gl(const SimScene& scene, Integrator integrator, double h, long l
   const std::map<std::string, std::string> defines = {{"MAX_COLLIDERS", std::to_string(kMaxColliders)},
                                                       {"COINCIDENT", glsl_float(kCoincident)}};
   ShaderProgram& program = gl.program(student_file(module_folder, "particles.vert").string(),
-                                      "shaders/10_particles/particles_feedback.frag", defines,
-                                      {"shaders/10_particles/particles_given.glsl"}, kFeedback);
+                                      shader_file(module_folder, "particles_feedback.frag"), defines,
+                                      {shader_file(module_folder, "particles_given.glsl")}, kFeedback);
   program.use();
   set_uniforms(program, scene, integrator, h);
   const Topology t = scene.system.springs.empty() ? Topology{} : topology(scene.system);
@@ -254,9 +255,9 @@ std::shared_ptr<const Trajectory> simulate_gl(const SimScene& scene, Integrator 
 }
 
 void draw_mesh_gl(const SimScene& scene, const DrawMesh& mesh, int x, int y, int width, int height,
-                  GlSession& gl) {
-  ShaderProgram& program =
-      gl.program("shaders/10_particles/particles_draw.vert", "shaders/10_particles/particles_draw.frag");
+                  GlSession& gl, const std::string& module_folder) {
+  ShaderProgram& program = gl.program(shader_file(module_folder, "particles_draw.vert"),
+                                      shader_file(module_folder, "particles_draw.frag"));
   program.use();
   const glm::mat4 clip = scene.camera.view_projection(static_cast<float>(width) / static_cast<float>(height));
   glUniformMatrix4fv(program.uniform("u_clip_from_world"), 1, GL_FALSE, &clip[0][0]);

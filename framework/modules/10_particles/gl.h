@@ -27,9 +27,9 @@ std::shared_ptr<const Trajectory> simulate_gl(const SimScene& scene, Integrator 
                                               double time, GlSession& gl, const std::string& module_folder,
                                               StageLog& log, bool reuse = true);
 
-/// Draws `mesh` with the framework's particles_draw shaders into the bound target's viewport
-/// (x, y, width, height) with the depth test.
+/// Draws `mesh` with the framework's particles_draw shaders (module `module_folder`'s) into the bound
+/// target's viewport (x, y, width, height) with the depth test.
 void draw_mesh_gl(const SimScene& scene, const DrawMesh& mesh, int x, int y, int width, int height,
-                  GlSession& gl);
+                  GlSession& gl, const std::string& module_folder);
 
 }  // namespace gfxlab::particles

@@ -92,7 +92,7 @@ class ParticlesTruth final : public GroundTruth {
 
 }  // namespace
 
-std::unique_ptr<GroundTruth> make_particles_truth() {
+std::unique_ptr<GroundTruth> make_particles_truth(const ModuleName&) {
   return std::make_unique<ParticlesTruth>();
 }
 

@@ -1,4 +1,4 @@
-// Module 10's integrators' table and the energy (integrators.h).
+// Module 10's integrators' orders and stages, and the energy (integrators.h).
 #include "modules/10_particles/integrators.h"
 
 #include <array>
@@ -6,23 +6,6 @@
 #include <glm/geometric.hpp>
 
 namespace gfxlab::particles {
-
-namespace {
-
-constexpr std::array<const char*, 5> kIntegratorNames = {"explicit_euler", "symplectic_euler",
-                                                         "velocity_verlet", "rk4", "backward_euler"};
-
-}  // namespace
-
-const char* integrator_name(Integrator integrator) {
-  return kIntegratorNames[static_cast<std::size_t>(integrator)];
-}
-
-std::optional<Integrator> parse_integrator(const std::string& name) {
-  for (std::size_t i = 0; i < kIntegratorNames.size(); ++i)
-    if (name == kIntegratorNames[i]) return static_cast<Integrator>(i);
-  return std::nullopt;
-}
 
 int expected_order(Integrator integrator) {
   constexpr std::array<int, 5> orders = {1, 1, 2, 4, 1};

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "contracts/particles.h"
+#include "core/enum_names.h"
 
 namespace gfxlab::particles {
 
@@ -18,11 +19,23 @@ enum class Integrator {
   BackwardEuler = 4
 };
 
-/// "explicit_euler", "symplectic_euler", "velocity_verlet", "rk4", "backward_euler".
-const char* integrator_name(Integrator integrator);
+/// The integrators' names, in the enum's order (the `integrator` parameter's choices).
+inline constexpr EnumName<Integrator> kIntegratorNames[] = {{Integrator::ExplicitEuler, "explicit_euler"},
+                                                            {Integrator::SymplecticEuler, "symplectic_euler"},
+                                                            {Integrator::VelocityVerlet, "velocity_verlet"},
+                                                            {Integrator::Rk4, "rk4"},
+                                                            {Integrator::BackwardEuler, "backward_euler"}};
+static_assert(one_to_one(kIntegratorNames));
 
-/// The integrator named `name`, or nothing.
-std::optional<Integrator> parse_integrator(const std::string& name);
+/// "explicit_euler", "symplectic_euler", "velocity_verlet", "rk4", "backward_euler" (kIntegratorNames).
+inline const char* integrator_name(Integrator integrator) {
+  return name_of(kIntegratorNames, integrator);
+}
+
+/// The integrator named `name`, or nothing (kIntegratorNames).
+inline std::optional<Integrator> parse_integrator(const std::string& name) {
+  return parse_name(kIntegratorNames, name);
+}
 
 /// The order of accuracy the lecture states: 1, 1, 2, 4, 1.
 int expected_order(Integrator integrator);

@@ -29,8 +29,7 @@ const Color kDivider(0.6f, 0.6f, 0.6f, 1.0f);
 /// The integrators' names with a first choice in front ("scene" or "none").
 std::vector<std::string> integrator_choices(const std::string& first) {
   std::vector<std::string> out = {first};
-  for (int i = 0; i <= static_cast<int>(Integrator::BackwardEuler); ++i)
-    out.push_back(integrator_name(static_cast<Integrator>(i)));
+  for (const std::string& name : names_of(kIntegratorNames)) out.push_back(name);
   return out;
 }
 
@@ -78,7 +77,7 @@ class ParticlesModule final : public Module {
     info_.sweep_series_values = integrator_choices("scene");
     info_.sweep_series_values.erase(info_.sweep_series_values.begin());
     info_.sweep_sets = {"reuse_runs=false"};
-    const std::string dir = "data/scenes/10_particles/";
+    const std::string dir = scenes_folder(info_.folder());
     // The first is the default: the sweep's closed-form scene (a cloth's truth is RK4 at h / 64, seconds).
     info_.scenes = {dir + "damped_oscillator.json",   dir + "cloth_drape.json",
                     dir + "harmonic_oscillator.json", dir + "projectile_drag.json",
@@ -126,7 +125,7 @@ class ParticlesModule final : public Module {
           *scene, pane.integrator, h, setup.time, gl, info_.folder(), request.log, setup.reuse_runs);
       runs.push_back(run);
       target.bind();
-      draw_mesh_gl(*scene, state_mesh(*scene, run->state), pane.x, 0, pane.width, height, gl);
+      draw_mesh_gl(*scene, state_mesh(*scene, run->state), pane.x, 0, pane.width, height, gl, info_.folder());
       if (pane.x > 0) {  // the divider
         glEnable(GL_SCISSOR_TEST);
         glScissor(pane.x, 0, 1, height);

@@ -160,8 +160,7 @@ void add_settings(SimScene& out, const JsonNode& s) {
     const std::string name = s["integrator"].string();
     const std::optional<Integrator> integrator = parse_integrator(name);
     if (!integrator)
-      s["integrator"].fail("unknown integrator \"" + name +
-                           "\" (explicit_euler, symplectic_euler, velocity_verlet, rk4 or backward_euler)");
+      s["integrator"].fail("unknown integrator \"" + name + "\" (" + name_list(kIntegratorNames) + ")");
     out.integrator = *integrator;
   }
   if (s.has("h")) out.h = number_in(s["h"], 1e-7, 1.0, "a step h in (0, 1] s");
