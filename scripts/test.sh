@@ -66,7 +66,16 @@ results = json.load(open(sys.argv[1]))
 got, of = results["score"], sum(t["max_score"] for t in results["tests"])
 if got != of:
     sys.exit(f"FAIL: the reference solutions scored {got} of {of}")
-print(f"ok: the reference solutions score {got:g} of {of:g}")
+# What the sanitizer build's Grader.ReferenceSolutions... test holds for the CPU checks only, for all.
+per_module = {}
+for t in results["tests"]:
+    per_module[t["number"].split(".")[0]] = per_module.get(t["number"].split(".")[0], 0) + t["max_score"]
+    if t["name"].endswith("(cpu)") and t["extra_data"].get("error") != 0:
+        sys.exit(f"FAIL: {t['name']}: the reference's CPU image is not its golden bit for bit")
+off = {m: p for m, p in per_module.items() if p != 100}
+if off:
+    sys.exit(f"FAIL: modules whose checks do not sum to 100 points: {off}")
+print(f"ok: the reference solutions score {got:g} of {of:g}; CPU images bit for bit; 100 points a module")
 PY
 
 step "full-size workloads (Release): the tests the sanitizer build runs smaller"
@@ -81,6 +90,10 @@ cmake --build build-asan -j"$jobs" --target all gfxlab_stub_tests
 
 step "every test, under the sanitizers (the handout and Gradescope builds reuse the Release objects)"
 (cd build-asan && ctest --output-on-failure -j"$jobs")
+
+step "each module's share of CI, against its budget (scripts/ci-budget.py)"
+./build/gfxlab list >build/module-list.txt
+python3 scripts/ci-budget.py build/module-list.txt build-asan/Testing/Temporary/LastTest.log build/grade/results.json
 
 step "student stubs (assignments): the module checks must fail cleanly"
 # Every registered module's suites, found through the registry (`gfxlab list`: "01  dda_lines  ..."):

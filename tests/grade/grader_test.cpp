@@ -107,8 +107,17 @@ TEST(Grader, ReferenceSolutionsReproduceEveryGoldenAndScoreFullMarks) {
   std::string every_module;
   for (const ModuleEntry& entry : module_registry())
     every_module += (every_module.empty() ? "" : ",") + entry.number;
-  const Graded g =
-      grade_with(testing::runner_binary(), "reference-all", {"--modules", every_module, "--timeout", "60"});
+  std::vector<std::string> options = {"--modules", every_module, "--timeout", "60"};
+#if defined(GFXLAB_SANITIZER_BUILD)
+  // Under the sanitizers the CPU checks only: the C++ they watch (a GL check's work is Mesa's, which
+  // they do not instrument). Every check, GL too, is graded once in Release: scripts/test.sh's main
+  // job holds the same (full marks, CPU images bit for bit, 100 points a module).
+  options.insert(options.end(), {"--backend", "cpu"});
+  const bool every_check = false;
+#else
+  const bool every_check = true;
+#endif
+  const Graded g = grade_with(testing::runner_binary(), "reference-all", options);
   ASSERT_EQ(g.command.exit_code, 0) << g.command.err << g.command.out;
   ASSERT_TRUE(g.results.contains("tests")) << g.command.out;
   std::map<std::string, double> per_module;
@@ -121,7 +130,9 @@ TEST(Grader, ReferenceSolutionsReproduceEveryGoldenAndScoreFullMarks) {
     }
   }
   EXPECT_EQ(per_module.size(), module_registry().size());
-  for (const auto& [module, total] : per_module) EXPECT_DOUBLE_EQ(total, 100.0) << "module " << module;
+  if (every_check) {
+    for (const auto& [module, total] : per_module) EXPECT_DOUBLE_EQ(total, 100.0) << "module " << module;
+  }
   EXPECT_TRUE(g.results["extra_data"]["sandboxed"].get<bool>() || !sandbox_here());
 }
 
