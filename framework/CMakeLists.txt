@@ -108,7 +108,7 @@ gfxlab_warnings(gfxlab_core)
 gfxlab_glob(SCENE_SOURCES scene)
 add_library(gfxlab_scene STATIC ${SCENE_SOURCES})
 target_link_libraries(gfxlab_scene PUBLIC gfxlab_core nlohmann_json::nlohmann_json PRIVATE tinyobjloader::tinyobjloader
-                      TinyGLTF::TinyGLTF)
+                      TinyGLTF::TinyGLTF assimp::assimp)
 gfxlab_warnings(gfxlab_scene)
 
 gfxlab_glob(GEOMETRY_SOURCES geometry)

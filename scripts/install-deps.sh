@@ -15,6 +15,7 @@ packages=(
   python3-glad          # glad 2: generates the GL loader at configure time
   libtinyobjloader-dev  # OBJ meshes
   libtinygltf-dev       # glTF 2.0 meshes
+  libassimp-dev         # PLY and STL meshes (the Stanford scans, 3D-printing files)
   nlohmann-json3-dev    # scene files
   libcli11-dev          # command line
   libgtest-dev libgmock-dev  # tests

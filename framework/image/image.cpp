@@ -213,6 +213,18 @@ void write_png(const std::filesystem::path& path, const Image& image) {
   }
 }
 
+Image decode_image(const std::vector<unsigned char>& bytes, const std::string& name) {
+  int width = 0, height = 0, channels = 0;
+  stbi_uc* data =
+      stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width, &height, &channels, 4);
+  if (data == nullptr)
+    throw InputError(name + ": cannot decode the embedded image (" + std::string(stbi_failure_reason()) +
+                     ")");
+  Image image = Image::from_rgba8_top_down(width, height, data);
+  stbi_image_free(data);
+  return image;
+}
+
 Image read_png(const std::filesystem::path& path) {
   int width = 0, height = 0, channels = 0;
   stbi_uc* data = stbi_load(path.string().c_str(), &width, &height, &channels, 4);

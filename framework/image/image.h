@@ -238,6 +238,10 @@ Image box_downsample(const Image& image, int scale);
 /// Writes `image` as an 8-bit RGBA PNG (top row first). Throws InputError naming the file on failure.
 void write_png(const std::filesystem::path& path, const Image& image);
 
+/// Decodes an image file's bytes held in memory (a .glb's embedded PNG or JPEG; any format
+/// read_png reads). Throws InputError naming `name` when they are no image stb_image reads.
+Image decode_image(const std::vector<unsigned char>& bytes, const std::string& name);
+
 /// Reads an image file into a linear float image: a PNG (any channel count), or any other format
 /// stb_image reads (TGA, JPEG, BMP: an OBJ's map_Kd). Throws InputError naming the file.
 Image read_png(const std::filesystem::path& path);

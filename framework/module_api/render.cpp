@@ -21,10 +21,32 @@ void log_needs(const Scene& scene, StageLog& log) {
   if (!scene.staging.empty()) log.state("camera and lights moved: " + scene.staging);
   if (!scene.needs().depth) return;
   for (const SceneObject& object : *cached_scene_objects(scene)) {
+    if (const std::optional<WorldBounds> b = object_bounds(object))
+      log.state("scene " + object.name + ": " + std::to_string(object.mesh.triangle_count()) +
+                " triangles within " + bounds_text(*b) + " (world space)");
     if (!object.file_material.empty())
       log.state("scene " + object.name + ": material " + object.file_material);
     if (!object.normals_computed.empty()) log.stage("scene " + object.name + ": " + object.normals_computed);
+    for (const std::string& note : object.notes) log.warn(note);
   }
+}
+
+/// A warning when a 3D scene's picture is the background everywhere: most often a camera that
+/// misses the objects (where they are, and --view fit, say how to find them).
+void warn_if_nothing_in_view(const Scene& scene, const Image& image, StageLog& log) {
+  if (!scene.needs().depth || image.width() == 0) return;
+  const auto level = [](float c) { return quantize_channel(c); };
+  const Color& bg = scene.background;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const Color& c = image.at(x, y);
+      if (level(c.r) != level(bg.r) || level(c.g) != level(bg.g) || level(c.b) != level(bg.b)) return;
+    }
+  const std::optional<WorldBounds> bounds = objects_bounds(*cached_scene_objects(scene));
+  log.warn(
+      "nothing in view: every pixel is the background" +
+      (bounds ? "; the objects lie within " + bounds_text(*bounds) + " (world space): --view fit frames them"
+              : std::string()));
 }
 
 /// Whether the module stores depth reversed (near 1) for this request: its declared depth format.
@@ -100,6 +122,7 @@ RenderOutput render_cpu(Module& module, const Scene& scene, int width, int heigh
   }
   out.writes = framebuffer.take_writes();
   out.image = std::move(framebuffer.color);
+  warn_if_nothing_in_view(scene, out.image, out.log);
   out.depth = std::move(framebuffer.depth);
   return out;
 }
@@ -151,6 +174,7 @@ RenderOutput render_gl(Module& module, const Scene& scene, int width, int height
   if (read_back == GlReadBack::Image || scale > 1) {
     out.image = scale > 1 ? box_downsample(target.read_color(), scale) : target.read_color();
     if (needs.depth && scale == 1) out.depth = target.read_depth();
+    warn_if_nothing_in_view(scene, out.image, out.log);
   } else if (buffer != nullptr && buffer->wants("depth") && needs.depth) {
     out.depth = target.read_depth();  // the depth buffer view needs it
   }

@@ -7,12 +7,17 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <map>
+#include <memory>
 #include <string>
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
+
+#include <nlohmann/json.hpp>
 
 #include "core/errors.h"
 
@@ -157,13 +162,13 @@ std::optional<MeshFileMaterial> primitive_material(const tinygltf::Model& model,
       reader.fail("textures[" + std::to_string(texture) + "]", "names image " + std::to_string(source));
     const tinygltf::Image& image = model.images[static_cast<std::size_t>(source)];
     const std::string image_name = "images[" + std::to_string(source) + "]";
-    if (image.bufferView >= 0 || image.uri.rfind("data:", 0) == 0)
-      reader.fail(image_name,
-                  "an embedded image (buffer view or data URI) is not supported: refer to a PNG, "
-                  "TGA or JPEG file beside the glTF");
-    out.map_kd = path.parent_path() / image.uri;
-    std::error_code ec;
-    if (!fs::is_regular_file(out.map_kd, ec)) reader.fail(image_name, "no such file " + out.map_kd.string());
+    if (!image.uri.empty()) {  // a file beside the glTF: read (and checked) by the module that draws it
+      out.map_kd = path.parent_path() / image.uri;
+    } else {  // a .glb's buffer view or a data URI: the bytes tinygltf holds, decoded when drawn
+      if (image.image.empty()) reader.fail(image_name, "an embedded image with no bytes");
+      out.map_kd = path.string() + "#" + image_name;
+      out.map_kd_bytes = std::make_shared<const std::vector<unsigned char>>(image.image);
+    }
   }
   return out;
 }
@@ -228,30 +233,117 @@ std::string lower_extension(const fs::path& path) {
   return ext;
 }
 
-/// Reads a .gltf or .glb file with tinygltf (images are not decoded: module 06 reads a base colour
-/// texture from its file when it draws) and rejects files that require extensions.
+/// The JSON of a .gltf file, or of a .glb's first chunk; null when it cannot be read.
+nlohmann::json gltf_json(const fs::path& path, bool binary) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  if (binary) {  // header: magic, version, length; then the JSON chunk: length, type, data
+    std::uint32_t length = 0;
+    if (bytes.size() < 20) return nullptr;
+    std::memcpy(&length, bytes.data() + 12, 4);
+    if (bytes.size() < 20 + static_cast<std::size_t>(length)) return nullptr;
+    bytes = bytes.substr(20, length);
+  }
+  return nlohmann::json::parse(bytes, nullptr, false);
+}
+
+/// What the extensions gfxlab meets in real files do, for the messages that name them.
+std::string extension_meaning(const std::string& extension) {
+  static const std::map<std::string, std::string> meanings = {
+      {"KHR_draco_mesh_compression", "Draco-compressed geometry: export without compression"},
+      {"EXT_meshopt_compression", "meshopt-compressed buffers: export without compression"},
+      {"KHR_mesh_quantization", "quantized vertex attributes: export them as floats"},
+      {"KHR_texture_basisu", "Basis Universal (KTX2) textures: export PNG or JPEG"},
+      {"EXT_texture_webp", "WebP textures: export PNG or JPEG"},
+      {"KHR_materials_pbrSpecularGlossiness", "the specular-glossiness material model"},
+      {"KHR_lights_punctual", "lights: give the scene's own `lights`"},
+      {"KHR_texture_transform", "texture coordinate transforms"},
+      {"KHR_materials_unlit", "unlit materials"},
+      {"KHR_materials_emissive_strength", "emissive strength"}};
+  const auto it = meanings.find(extension);
+  return it == meanings.end() ? extension : extension + " (" + it->second + ")";
+}
+
+/// The refusal of a file that requires extensions: each named, with what it is.
+[[noreturn]] void refuse_required(const std::string& file, const std::vector<std::string>& required) {
+  std::string list;
+  for (const std::string& e : required) list += (list.empty() ? "" : ", ") + extension_meaning(e);
+  throw InputError(file +
+                   ": extensionsRequired: gfxlab reads no glTF extension, and this file cannot be read "
+                   "without: " +
+                   list);
+}
+
+/// What the file holds that gfxlab does not use, one line each (MeshFilePart::notes).
+std::vector<std::string> unused_in(const tinygltf::Model& model, const std::string& file) {
+  std::vector<std::string> notes;
+  for (const std::string& e : model.extensionsUsed)
+    if (std::find(model.extensionsRequired.begin(), model.extensionsRequired.end(), e) ==
+        model.extensionsRequired.end())
+      notes.push_back(file + ": extension " + extension_meaning(e) +
+                      " ignored (optional: the file reads without it)");
+  for (std::size_t s = 0; s < model.skins.size(); ++s)
+    notes.push_back(file + ": skins[" + std::to_string(s) + "] (" +
+                    std::to_string(model.skins[s].joints.size()) +
+                    " joints) ignored: the meshes are drawn in their bind pose");
+  std::size_t morphed = 0;
+  for (const tinygltf::Mesh& mesh : model.meshes)
+    for (const tinygltf::Primitive& p : mesh.primitives) morphed += p.targets.empty() ? 0 : 1;
+  if (morphed > 0)
+    notes.push_back(file + ": morph targets of " + std::to_string(morphed) +
+                    " primitive(s) ignored: the base shapes are drawn");
+  if (!model.cameras.empty())
+    notes.push_back(file + ": " + std::to_string(model.cameras.size()) +
+                    " camera(s) ignored: the scene's own `camera` is used");
+  return notes;
+}
+
+/// Reads a .gltf or .glb file with tinygltf (images kept encoded, as tinygltf read them: module 06
+/// decodes a base colour texture when it draws) and rejects files that require extensions, by name.
 tinygltf::Model read_model(const fs::path& path) {
   const std::string file = path.string();
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw InputError(file + ": glTF file not found");
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader([](tinygltf::Image*, const int, std::string*, std::string*, int, int,
-                           const unsigned char*, int, void*) { return true; },
-                        nullptr);
+  loader.SetImageLoader(
+      [](tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes,
+         int size, void*) {
+        image->image.assign(bytes, bytes + std::max(size, 0));
+        image->as_is = true;
+        return true;
+      },
+      nullptr);
   tinygltf::Model model;
   std::string errors, warnings;
   const bool binary = lower_extension(path) == ".glb";
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &errors, &warnings, file)
                          : loader.LoadASCIIFromFile(&model, &errors, &warnings, file);
   if (!ok || !errors.empty()) {
+    // tinygltf meets a required extension's data before it checks extensionsRequired (a Draco
+    // accessor has no buffer view): name the extension instead of what failed after it.
+    const nlohmann::json json = gltf_json(path, binary);
+    if (json.is_object() && json.contains("extensionsRequired") && json["extensionsRequired"].is_array() &&
+        !json["extensionsRequired"].empty()) {
+      std::vector<std::string> required;
+      for (const auto& e : json["extensionsRequired"])
+        if (e.is_string()) required.push_back(e.get<std::string>());
+      if (!required.empty()) refuse_required(file, required);
+    }
+    // A buffer file that is not there: say where it was looked for.
+    if (json.is_object() && json.contains("buffers") && json["buffers"].is_array())
+      for (std::size_t b = 0; b < json["buffers"].size(); ++b) {
+        const auto& buffer = json["buffers"][b];
+        if (!buffer.is_object() || !buffer.contains("uri") || !buffer["uri"].is_string()) continue;
+        const std::string uri = buffer["uri"].get<std::string>();
+        const fs::path where = path.parent_path() / uri;
+        if (uri.rfind("data:", 0) != 0 && !fs::exists(where, ec))
+          throw InputError(file + ": buffers[" + std::to_string(b) + "]: no such file " + where.string() +
+                           " (the glTF's buffer \"" + uri + "\", beside the glTF)");
+      }
     while (!errors.empty() && (errors.back() == '\n' || errors.back() == ' ')) errors.pop_back();
     throw InputError(file + ": tinygltf: " + (errors.empty() ? "cannot read the file" : errors));
   }
-  if (!model.extensionsRequired.empty()) {
-    std::string list;
-    for (const std::string& e : model.extensionsRequired) list += (list.empty() ? "" : ", ") + e;
-    GltfReader(model, file).fail("extensionsRequired", "not supported: " + list);
-  }
+  if (!model.extensionsRequired.empty()) refuse_required(file, model.extensionsRequired);
   return model;
 }
 
@@ -451,6 +543,7 @@ std::vector<MeshFilePart> load_gltf_parts(const fs::path& path) {
       parts.push_back(std::move(part));
   });
   if (parts.empty()) throw InputError(path.string() + ": no triangles (no node of the scene has a mesh)");
+  parts.front().notes = unused_in(model, path.string());
   return parts;
 }
 
@@ -481,6 +574,7 @@ GltfScene load_gltf_scene(const fs::path& path) {
   });
   for (std::size_t a = 0; a < model.animations.size(); ++a)
     out.animations.push_back(read_animation(model, a, node_of, reader));
+  out.notes = unused_in(model, path.string());
   return out;
 }
 

@@ -65,6 +65,9 @@ struct GltfScene {
   std::vector<std::vector<MeshFilePart>> meshes;  ///< meshes[m]: mesh m's primitives (only those drawn)
   std::vector<std::string> mesh_names;            ///< the file's name of each, or "meshes[i]"
   std::vector<GltfAnimation> animations;
+  /// What the file holds that gfxlab does not use (extensions, skins, morph targets, cameras), one
+  /// line each naming the file.
+  std::vector<std::string> notes;
 };
 
 /// Loads a .gltf or .glb file's default scene as a node tree with its meshes and animations. Throws

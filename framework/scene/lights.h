@@ -11,6 +11,7 @@
 //    smoothly between (smoothstep of the cosines, as the notes).
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,8 @@ struct Material {
   std::string texture;                 ///< a name from the scene's `textures`, or empty for none
   std::filesystem::path texture_file;  ///< a mesh file material's base colour texture (map_Kd) for module 06,
                                        ///< when `texture` is empty
+  /// texture_file's encoded bytes when the mesh file holds the image itself (MeshFileMaterial::map_kd_bytes).
+  std::shared_ptr<const std::vector<unsigned char>> texture_bytes;
   UvProjection uv_projection = UvProjection::Mesh;
   glm::vec2 uv_scale{1, 1};  ///< texture coordinates are multiplied by this (tiling)
   std::string environment;   ///< a cube map name from `textures`, or empty (module 06.6)

@@ -3,8 +3,10 @@
 // (scene/obj.h and scene/gltf.h make them; scene/objects.cpp turns each into a scene object).
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -21,13 +23,19 @@ struct MeshFileMaterial {
   float ns = 32;                        ///< Ns, the specular exponent (default 32, as a scene's material)
   bool has_ks = false, has_ns = false;  ///< the file gave Ks / Ns
   std::filesystem::path map_kd;         ///< map_Kd (glTF: the base colour texture), resolved; empty: none
-  std::string used_at;                  ///< where it is used: "head.obj:12", "robot.gltf: materials[0]"
+  /// An image the file holds itself (a .glb's buffer view, a data URI), still encoded (PNG, JPEG);
+  /// map_kd then names it, "robot.glb#images[0]". Null: map_kd is a file.
+  std::shared_ptr<const std::vector<unsigned char>> map_kd_bytes;
+  std::string used_at;  ///< where it is used: "head.obj:12", "robot.gltf: materials[0]"
 };
 
 /// The faces of a mesh file that use one material (or none: `material` empty), as one triangle mesh.
 struct MeshFilePart {
   Mesh mesh;
   std::optional<MeshFileMaterial> material;
+  /// What the file holds that gfxlab does not use (extensions, skins, morph targets, cameras), one
+  /// line each naming the file; on a file's first part only.
+  std::vector<std::string> notes;
 };
 
 /// A part's name in a scene: "(none)" for faces without a material, else the material's name.

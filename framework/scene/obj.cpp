@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -346,15 +347,72 @@ struct ParsedObj {
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
   MaterialStatements statements;
+  std::vector<std::string> notes;  ///< signs of a file cut short (cut_short_notes)
 };
+
+// The count a comment states for `noun` ("# 34834 vertices", "# Vertices: 34834"), or -1.
+long long stated_count(const std::string& comment, const std::string& noun) {
+  std::string lower = comment;
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::size_t at = lower.find(noun);
+  if (at == std::string::npos) return -1;
+  std::size_t end = at;  // "N noun": the number before
+  while (end > 0 && lower[end - 1] == ' ') --end;
+  std::size_t begin = end;
+  while (begin > 0 && std::isdigit(static_cast<unsigned char>(lower[begin - 1]))) --begin;
+  if (begin < end) return std::stoll(lower.substr(begin, end - begin));
+  std::size_t after = at + noun.size();  // "noun: N": the number after
+  while (after < lower.size() && (lower[after] == ':' || lower[after] == ' ' || lower[after] == '=')) ++after;
+  std::size_t last = after;
+  while (last < lower.size() && std::isdigit(static_cast<unsigned char>(lower[last]))) ++last;
+  return last > after ? std::stoll(lower.substr(after, last - after)) : -1;
+}
+
+// Signs that an OBJ was cut short, which a cut at a line end leaves no other trace of: its last
+// statement without a line end, or fewer vertices or faces than a comment of the exporter says.
+std::vector<std::string> cut_short_notes(const std::string& text, const std::string& file) {
+  std::vector<std::string> notes;
+  long long vertices = 0, faces = 0, stated_vertices = -1, stated_faces = -1;
+  int line_number = 0;
+  std::size_t start = 0;
+  std::string last;
+  while (start < text.size()) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::string line = text.substr(start, end - start);
+    ++line_number;
+    if (line.rfind("v ", 0) == 0) ++vertices;
+    if (line.rfind("f ", 0) == 0) ++faces;
+    if (line.rfind("#", 0) == 0) {
+      for (const char* noun : {"vertices"})
+        if (stated_vertices < 0) stated_vertices = stated_count(line, noun);
+      for (const char* noun : {"faces", "triangles", "polygons"})
+        if (stated_faces < 0) stated_faces = stated_count(line, noun);
+    }
+    if (!line.empty()) last = line;
+    start = end + 1;
+  }
+  if (!text.empty() && text.back() != '\n' && (last.rfind("v", 0) == 0 || last.rfind("f", 0) == 0))
+    notes.push_back(file + ":" + std::to_string(line_number) +
+                    ": the last line has no line end: the file may be cut short");
+  if (stated_vertices > vertices)
+    notes.push_back(file + ": a comment says " + std::to_string(stated_vertices) +
+                    " vertices, the file has " + std::to_string(vertices) + ": cut short?");
+  if (stated_faces > faces)
+    notes.push_back(file + ": a comment says " + std::to_string(stated_faces) + " faces, the file has " +
+                    std::to_string(faces) + ": cut short?");
+  return notes;
+}
 
 ParsedObj parse_obj(const fs::path& path, bool with_materials) {
   const std::string file = path.string();
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(file + ": OBJ file not found");
   if (!fs::is_regular_file(path, ec)) throw InputError(file + ": not a regular file");
-  std::string text = without_comments(read_text_file(path));
+  const std::string raw = read_text_file(path);
+  std::string text = without_comments(raw);
   ParsedObj out;
+  out.notes = cut_short_notes(raw, file);
   if (check_obj_text(text, file, with_materials ? &out.statements : nullptr) == 0)
     throw InputError(file + ": no faces (an OBJ mesh needs f lines)");
 
@@ -402,9 +460,12 @@ MeshFileMaterial file_material(const ParsedObj& obj, int id, const fs::path& pat
   out.ns = m.shininess;
   out.used_at = path.string() + ":" + std::to_string(used_line);
   if (!m.diffuse_texname.empty()) {
+    // Files exported on Windows write `map_Kd .\textures\skin.jpg`: the separators as '/'.
+    std::string texture = m.diffuse_texname;
+    std::replace(texture.begin(), texture.end(), '\\', '/');
     std::vector<std::string> looked;
     for (const auto& [line, mtl] : obj.statements.mtllibs) {
-      const fs::path candidate = (path.parent_path() / mtl).parent_path() / m.diffuse_texname;
+      const fs::path candidate = (path.parent_path() / mtl).parent_path() / texture;
       looked.push_back(candidate.string());
       std::error_code ec;
       if (out.map_kd.empty() && fs::is_regular_file(candidate, ec)) out.map_kd = candidate;
@@ -463,6 +524,7 @@ std::vector<MeshFilePart> load_obj_parts(const std::filesystem::path& path) {
   }
   if (parts.empty()) throw InputError(file + ": no faces left after triangulation (all degenerate)");
   for (const auto& [line, mtl] : obj.statements.mtllibs) mark_given(path.parent_path() / mtl, parts);
+  parts.front().notes = obj.notes;
   return parts;
 }
 

@@ -1,13 +1,21 @@
 #include "scene/objects.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <optional>
+#include <string>
+#include <vector>
 
+#include <glm/common.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/errors.h"
 #include "core/paths.h"
 #include "core/recent_cache.h"
+#include "scene/assimp_mesh.h"
 #include "scene/gltf.h"
 #include "scene/json_reader.h"
 #include "scene/normals.h"
@@ -68,14 +76,47 @@ Mesh shape_mesh(const JsonNode& node) {
                      "\" (known: plane, cube, uv_sphere, icosphere, torus, triangles)");
 }
 
-/// The object's meshes: a shape's one, or a mesh file's faces split by the material they use (an OBJ:
-/// obj.h load_obj_parts, one part when it has no materials; a glTF: gltf.h, one part a primitive).
+/// The mesh file formats, by extension, and their readers.
+struct MeshFormat {
+  const char* extensions;  ///< as the error lists them
+  bool (*reads)(const std::filesystem::path&);
+  std::vector<MeshFilePart> (*load)(const std::filesystem::path&);
+};
+
+bool is_obj_path(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".obj";
+}
+
+const std::vector<MeshFormat>& mesh_formats() {
+  static const std::vector<MeshFormat> formats = {{".obj", is_obj_path, load_obj_parts},
+                                                  {".gltf, .glb", is_gltf_path, load_gltf_parts},
+                                                  {".ply, .stl", is_assimp_path, load_assimp_parts}};
+  return formats;
+}
+
+/// The object's meshes: a shape's one, or a mesh file's parts (an OBJ's faces split by the material
+/// they use, obj.h; a glTF's primitives, gltf.h; a PLY's or an STL's meshes, assimp_mesh.h). The file
+/// is looked for beside the scene, then from the project root; a missing one names both places.
 std::vector<MeshFilePart> object_parts(const JsonNode& node, const Scene& scene) {
-  if (!node.has("mesh")) return {MeshFilePart{shape_mesh(node), std::nullopt}};
-  const std::filesystem::path relative = node["mesh"].string();
-  std::filesystem::path path = std::filesystem::path(scene.file).parent_path() / relative;
-  if (!std::filesystem::exists(path)) path = resolve_path(relative);
-  return is_gltf_path(path) ? load_gltf_parts(path) : load_obj_parts(path);
+  if (!node.has("mesh")) return {MeshFilePart{shape_mesh(node), std::nullopt, {}}};
+  const JsonNode mesh = node["mesh"];
+  const std::filesystem::path relative = mesh.string();
+  const std::filesystem::path beside = std::filesystem::path(scene.file).parent_path() / relative;
+  const std::filesystem::path from_root = relative.is_absolute() ? relative : project_root() / relative;
+  std::error_code ec;
+  const std::filesystem::path path = std::filesystem::exists(beside, ec) ? beside : from_root;
+  if (!std::filesystem::exists(path, ec))
+    mesh.fail("no such file: looked for " + beside.string() + " (beside the scene) and " +
+              from_root.string() + " (from the project root)");
+  std::string known;
+  for (const MeshFormat& format : mesh_formats()) {
+    if (format.reads(path)) return format.load(path);
+    known += (known.empty() ? "" : ", ") + std::string(format.extensions);
+  }
+  mesh.fail("unknown mesh format \"" + path.extension().string() + "\" (gfxlab reads " + known + ")");
 }
 
 /// What a mesh file's material gives a scene material: Ks, Ns and map_Kd where the file has them (Kd is the
@@ -89,6 +130,7 @@ Material material_of(const std::optional<MeshFileMaterial>& file) {
     m.shininess = file->ns;
   }
   m.texture_file = file->map_kd;
+  m.texture_bytes = file->map_kd_bytes;
   return m;
 }
 
@@ -208,6 +250,7 @@ std::vector<SceneObject> scene_objects(const Scene& scene) {
       object.material = parse_material(node.has("material") ? node["material"].value() : nlohmann::json(),
                                        scene.file, node.path() + ".material", material_of(part.material));
       if (part.material) object.file_material = part.material->name + " (" + part.material->used_at + ")";
+      object.notes = std::move(part.notes);
       objects.push_back(std::move(object));
     }
   }
@@ -217,6 +260,37 @@ std::vector<SceneObject> scene_objects(const Scene& scene) {
 std::shared_ptr<const std::vector<SceneObject>> cached_scene_objects(const Scene& scene) {
   static RecentCache<std::vector<SceneObject>> cache(4);
   return cache.get(scene.file + "\n" + scene.objects->dump(), [&scene] { return scene_objects(scene); });
+}
+
+std::optional<WorldBounds> object_bounds(const SceneObject& object) {
+  if (object.mesh.positions.empty()) return std::nullopt;
+  WorldBounds b;
+  b.lo = glm::vec3(std::numeric_limits<float>::infinity());
+  b.hi = -b.lo;
+  for (const glm::vec3& p : object.mesh.positions) {
+    const glm::vec3 w(object.model * glm::vec4(p, 1.0f));
+    b.lo = glm::min(b.lo, w);
+    b.hi = glm::max(b.hi, w);
+  }
+  return b;
+}
+
+std::optional<WorldBounds> objects_bounds(const std::vector<SceneObject>& objects) {
+  std::optional<WorldBounds> all;
+  for (const SceneObject& object : objects)
+    if (const std::optional<WorldBounds> b = object_bounds(object))
+      all = all ? WorldBounds{glm::min(all->lo, b->lo), glm::max(all->hi, b->hi)} : *b;
+  return all;
+}
+
+std::string bounds_text(const WorldBounds& bounds) {
+  const auto point = [](glm::vec3 v) {
+    char text[96];
+    std::snprintf(text, sizeof text, "(%.4g, %.4g, %.4g)", static_cast<double>(v.x), static_cast<double>(v.y),
+                  static_cast<double>(v.z));
+    return std::string(text);
+  };
+  return point(bounds.lo) + " .. " + point(bounds.hi);
 }
 
 Camera scene_camera(const Scene& scene) {

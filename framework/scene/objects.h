@@ -3,6 +3,7 @@
 // `camera`, parsed for the modules that draw them (format: data/scenes/README.md).
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,9 @@ struct SceneObject {
   Material material;             ///< `material` (modules 05-07); defaults when absent
   std::string normals_computed;  ///< empty: the mesh's own normals (or none); else what was computed
   std::string file_material;     ///< the mesh file's material its faces use ("skin (head.obj:12)"), or empty
+  /// What its mesh file holds that gfxlab does not use (MeshFilePart::notes): every render says
+  /// them as warnings.
+  std::vector<std::string> notes;
 };
 
 /// Parses the scene's `objects`. Throws InputError naming the scene file, the JSON path and the bad
@@ -39,6 +43,20 @@ std::vector<SceneObject> scene_objects(const Scene& scene);
 /// `objects` JSON), so renders that repeat (the viewer's frames, benchmarks, sweeps) do not rebuild a
 /// million-triangle mesh each time. Safe to call from several threads.
 std::shared_ptr<const std::vector<SceneObject>> cached_scene_objects(const Scene& scene);
+
+/// An axis-aligned box in world space.
+struct WorldBounds {
+  glm::vec3 lo{0.0f}, hi{0.0f};
+};
+
+/// The world-space box around `object`'s vertices (its model matrix applied), or none for no vertex.
+std::optional<WorldBounds> object_bounds(const SceneObject& object);
+
+/// The box around every object's (object_bounds), or none when there is no vertex.
+std::optional<WorldBounds> objects_bounds(const std::vector<SceneObject>& objects);
+
+/// "(x0, y0, z0) .. (x1, y1, z1)", for messages.
+std::string bounds_text(const WorldBounds& bounds);
 
 /// Parses the scene's `camera` (defaults: Camera{}'s, aimed at the origin); validated with
 /// validate_camera. Throws InputError naming the scene file and the JSON path.

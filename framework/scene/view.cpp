@@ -1,6 +1,12 @@
 #include "scene/view.h"
 
+#include <algorithm>
+#include <cmath>
+#include <optional>
 #include <sstream>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -22,15 +28,49 @@ std::string point_text(glm::vec3 v) {
   return out.str();
 }
 
-/// The named view's camera keys written over the scene's camera.
+/// The `fit` view: the camera moved back along its view direction until the sphere around every
+/// object's vertices (centred on their world-space box) fills the narrower of its two fields of
+/// view (5% to spare), looking at the sphere's centre, its near and far planes just around it.
+void apply_fit_view(Scene& scene) {
+  const auto objects = cached_scene_objects(scene);
+  const std::optional<WorldBounds> bounds = objects_bounds(*objects);
+  if (!bounds) throw UsageError("--view fit: " + scene.file + " has no objects to frame");
+  const Camera camera = scene_camera(scene);
+  const glm::vec3 centre = 0.5f * (bounds->lo + bounds->hi);
+  float reach = 0;
+  for (const SceneObject& object : *objects)
+    for (const glm::vec3& p : object.mesh.positions)
+      reach = std::max(reach, glm::length(glm::vec3(object.model * glm::vec4(p, 1.0f)) - centre));
+  const float radius = std::max(reach, 1e-6f) * 1.05f;
+  const glm::vec3 direction = glm::normalize(camera.target - camera.eye);
+  const float aspect = static_cast<float>(scene.width) / static_cast<float>(std::max(scene.height, 1));
+  const float tan_half_y = std::tan(glm::radians(camera.fov_y_degrees) / 2.0f);
+  const float tan_half = std::min(tan_half_y, tan_half_y * aspect);
+  const bool orthographic = camera.projection == Camera::Projection::Orthographic;
+  // The sphere touches the view's sides at distance r / sin(half angle) = r sqrt(1 + 1 / tan^2).
+  const float distance =
+      orthographic ? 2.0f * radius : radius * std::sqrt(1.0f + 1.0f / (tan_half * tan_half));
+  nlohmann::json& out = *scene.camera;
+  if (out.is_null()) out = nlohmann::json::object();
+  out["eye"] = to_json(centre - distance * direction);
+  out["target"] = to_json(centre);
+  out["near"] = std::max(distance - radius, 1e-4f * distance);
+  out["far"] = distance + radius;
+  if (orthographic) out["ortho_height"] = 2.0f * radius / std::min(1.0f, aspect);
+}
+
+/// The named view's camera keys written over the scene's camera (`fit`, unless the scene names a
+/// view so: apply_fit_view).
 void apply_named_view(Scene& scene, const std::string& name) {
   const nlohmann::json& views = *scene.views;
   const auto found = views.is_object() ? views.find(name) : views.end();
+  if (found == views.end() && name == kFitView) return apply_fit_view(scene);
   if (found == views.end()) {
     std::string known;
     for (const std::string& n : view_names(scene)) known += (known.empty() ? "" : ", ") + n;
     throw UsageError("--view " + name + ": " + scene.file + " has no such view (" +
-                     (known.empty() ? "it names none" : "it names: " + known) + ")");
+                     (known.empty() ? "it names none" : "it names: " + known) + "; and " + kFitView +
+                     " frames every object)");
   }
   if (scene.camera->is_null()) *scene.camera = nlohmann::json::object();
   for (const auto& [key, value] : found->items()) (*scene.camera)[key] = value;

@@ -39,6 +39,10 @@ struct ViewOverride {
   std::string describe() const;
 };
 
+/// The view every 3D scene has without naming it (unless its `views` names one so): the camera
+/// moved back along its view direction to frame every object (--view fit, the viewer's F key).
+inline constexpr const char* kFitView = "fit";
+
 /// The names of the scene's `views`, in file order (empty when it has none).
 std::vector<std::string> view_names(const Scene& scene);
 

@@ -194,8 +194,9 @@ void camera_controls(const ViewerSession& session, ViewSettings& settings, Panel
   if (!scene.needs().depth) return;
   ImGui::Separator();
   ImGui::Text("camera and lights");
-  const std::vector<std::string> views = view_names(session.loaded_scene());
-  if (!views.empty()) {
+  std::vector<std::string> views = view_names(session.loaded_scene());
+  if (std::find(views.begin(), views.end(), kFitView) == views.end()) views.emplace_back(kFitView);
+  {
     const std::string& current = session.view().view;
     if (ImGui::BeginCombo("view", current.empty() ? "the scene's camera" : current.c_str())) {
       if (ImGui::Selectable("the scene's camera", current.empty())) requests.reset_camera = true;

@@ -13,7 +13,7 @@ struct Shortcut {
 };
 
 /// Every shortcut, in the order the help overlay shows them.
-inline constexpr std::array<Shortcut, 18> kShortcuts = {{
+inline constexpr std::array<Shortcut, 19> kShortcuts = {{
     {"1-9, 0", "choose the first ten modules in the list (0: the tenth)"},
     {"Page Up / Page Down", "previous / next module in the list (any number of them)"},
     {"Tab", "next display mode (CPU, GL, side by side, difference, wipe, buffer)"},
@@ -21,6 +21,7 @@ inline constexpr std::array<Shortcut, 18> kShortcuts = {{
     {"R", "reload the shaders"},
     {"Space", "play / pause the animation (animated modules)"},
     {"C", "camera and lights back to the scene file's"},
+    {"F", "3D scenes: frame every object (the view `fit`)"},
     {"H", "hide / show the panel"},
     {"F11", "full screen on / off"},
     {"F12", "screenshot (gfxlab-out/view/)"},

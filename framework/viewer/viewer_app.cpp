@@ -265,6 +265,11 @@ void ViewerApp::handle_shortcuts() {
     settings_.playing = !settings_.playing;  // animated scenes only
   if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) screenshot_requested_ = true;
   if (ImGui::IsKeyPressed(GLFW_KEY_C, false)) reset_camera();
+  if (ImGui::IsKeyPressed(GLFW_KEY_F, false) && session_.scene().needs().depth) {
+    PanelRequests fit;
+    fit.view = kFitView;
+    handle_requests(fit);
+  }
   if (ImGui::IsKeyPressed(GLFW_KEY_H, false)) settings_.panel = !settings_.panel;
   if (ImGui::IsKeyPressed(GLFW_KEY_F11, false)) toggle_full_screen();
   if (ImGui::IsKeyPressed(GLFW_KEY_F10, false) && recording_left_ == 0) {

@@ -131,6 +131,45 @@ TEST(CliRender, VerboseCpuListsStagesAndNoDepthBuffer) {
   EXPECT_FALSE(contains(r.out, "depth buffer F32")) << show(r);
 }
 
+/// How many pixels of `image` differ from black.
+int lit_pixels(const Image& image) {
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) n += quantize_channel(image.at(x, y).r) > 0 ? 1 : 0;
+  return n;
+}
+
+TEST(CliRender, ACameraThatMissesWarnsWithTheBoundsAndViewFitFramesTheObjects) {
+  // Issue 31's framing: the camera looks away from a sphere far from the origin.
+  const fs::path dir = test_dir("framing");
+  std::ofstream(dir / "scene.json") << R"({"size": [48, 32], "background": [0, 0, 0],
+      "lights": [{"type": "ambient", "intensity": 1}],
+      "objects": [{"name": "far", "shape": "uv_sphere", "radius": 2, "translate": [40, 10, -30]}],
+      "camera": {"eye": [0, 0, 5], "target": [0, 0, 0], "fov_y_degrees": 30, "near": 0.1, "far": 20}})";
+  for (const char* backend : {"cpu", "gl"}) {
+    const fs::path png = dir / (std::string(backend) + ".png");
+    const std::string scene = (dir / "scene.json").string();
+    const CommandResult missed =
+        gfxlab({"render", "05", scene, "--backend", backend, "--out", png.string(), "--verbose"});
+    ASSERT_EQ(missed.exit_code, 0) << show(missed);
+    EXPECT_EQ(lit_pixels(read_png(png)), 0) << backend;
+    EXPECT_TRUE(contains(missed.err,
+                         "warning: nothing in view: every pixel is the background; the objects lie "
+                         "within (38, 8, -32) .. (42, 12, -28) (world space): --view fit"))
+        << show(missed);
+    EXPECT_TRUE(contains(missed.out, "scene far: ")) << show(missed);
+    EXPECT_TRUE(contains(missed.out, "triangles within (38, 8, -32) .. (42, 12, -28) (world space)"))
+        << show(missed);
+    const CommandResult fitted =
+        gfxlab({"render", "05", scene, "--backend", backend, "--out", png.string(), "--view", "fit"});
+    ASSERT_EQ(fitted.exit_code, 0) << show(fitted);
+    const int lit = lit_pixels(read_png(png));
+    EXPECT_GT(lit, 48 * 32 / 4) << backend << ": the sphere fills the view";
+    EXPECT_LT(lit, 48 * 32) << backend << ": and all of it is in view";
+    EXPECT_FALSE(contains(fitted.err, "nothing in view")) << show(fitted);
+  }
+}
+
 TEST(CliRender, VerboseGlListsStagesAndNoDepthAttachment) {
   const fs::path png = test_dir("verbose_gl") / "v.png";
   const CommandResult r = gfxlab({"render", "01", kStar, "--backend", "gl", "--out", png.string(), "-v"});

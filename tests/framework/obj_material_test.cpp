@@ -118,6 +118,22 @@ TEST(MeshFileMaterials, AMissingMtlOrTextureOrAnUndefinedMaterialNamesTheObjLine
       HasSubstr("lost_texture.obj:14: usemtl textured: its map_Kd lost.tga is not found (looked for "));
 }
 
+TEST(MeshFileMaterials, AWindowsPathInMapKdIsFound) {
+  // As exported on Windows (the issue's SpiderTex case): `map_Kd .\checker.tga`, and a subfolder.
+  write_fixture();
+  fs::create_directories(folder() / "maps");
+  write("maps/checker.tga", "looked for only");
+  const std::string mtl = kMtl;
+  for (const std::string& written : {std::string(".\\checker.tga"), std::string("maps\\checker.tga")}) {
+    write("windows.mtl", std::string(mtl).replace(mtl.find("checker.tga"), 11, written));
+    write("windows.obj", std::string(kObj).replace(0, 14, "mtllib windows.mtl"));
+    const std::vector<MeshFilePart> parts = load_obj_parts(folder() / "windows.obj");
+    ASSERT_EQ(parts.size(), 2u) << written;
+    EXPECT_TRUE(fs::is_regular_file(parts[1].material->map_kd))
+        << written << ": " << parts[1].material->map_kd;
+  }
+}
+
 Scene scene_with(const std::string& object) {
   return parse_scene(nlohmann::json::parse(R"({"size": [32, 32], "objects": [)" + object + "]}"),
                      (folder() / "scene.json").string());

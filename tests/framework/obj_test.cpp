@@ -101,6 +101,21 @@ TEST(Obj, SharesVerticesAndMergesShapes) {
   EXPECT_FALSE(mesh.has_uvs());
 }
 
+TEST(Obj, AFileCutShortIsNotedByItsMissingLineEndOrItsOwnCounts) {
+  const std::string square = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n";
+  // As MeshLab writes them; a cut at a line end leaves only the counts to tell.
+  const auto cut = write_obj("cut.obj", "# Vertices: 4\n# Faces: 3\n" + square);
+  const std::vector<MeshFilePart> parts = load_obj_parts(cut);
+  ASSERT_EQ(parts[0].notes.size(), 1u);
+  EXPECT_THAT(parts[0].notes[0], HasSubstr("cut.obj: a comment says 3 faces, the file has 2: cut short?"));
+  const auto no_end =
+      write_obj("no_line_end.obj", "# 4 vertices, 2 faces\n" + square.substr(0, square.size() - 1));
+  const std::vector<MeshFilePart> ended = load_obj_parts(no_end);
+  ASSERT_EQ(ended[0].notes.size(), 1u);
+  EXPECT_THAT(ended[0].notes[0], HasSubstr("no_line_end.obj:7: the last line has no line end"));
+  EXPECT_TRUE(load_obj_parts(write_obj("whole.obj", "# 4 vertices, 2 faces\n" + square))[0].notes.empty());
+}
+
 TEST(Obj, MissingFileNamesThePath) {
   const std::filesystem::path path = std::filesystem::path(testing::test_tmp()) / "obj" / "no_such_mesh.obj";
   const std::string message = load_error(path);

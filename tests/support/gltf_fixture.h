@@ -69,11 +69,13 @@ inline fs::path write_gltf(const fs::path& path, json doc) {
   return path;
 }
 
-/// The same document as a binary glTF: header, JSON chunk (padded with spaces), BIN chunk.
-inline fs::path write_glb(const fs::path& path) {
-  std::string text = quad_document().dump();
+/// `doc` as a binary glTF with `bin` as its buffer: header, JSON chunk (padded with spaces), BIN
+/// chunk (padded with zeros).
+inline fs::path write_glb(const fs::path& path, json doc, std::vector<std::uint8_t> bin) {
+  while (bin.size() % 4 != 0) bin.push_back(0);
+  doc["buffers"][0]["byteLength"] = bin.size();
+  std::string text = doc.dump();
   while (text.size() % 4 != 0) text += ' ';
-  std::vector<std::uint8_t> bin = quad_buffer();
   const auto u32 = [](std::vector<std::uint8_t>& out, std::uint32_t v) {
     for (int k = 0; k < 4; ++k) out.push_back(static_cast<std::uint8_t>(v >> (8 * k)));
   };
@@ -90,6 +92,33 @@ inline fs::path write_glb(const fs::path& path) {
   std::ofstream(path, std::ios::binary)
       .write(reinterpret_cast<const char*>(file.data()), static_cast<std::streamsize>(file.size()));
   return path;
+}
+
+/// The quad document as a binary glTF.
+inline fs::path write_glb(const fs::path& path) {
+  return write_glb(path, quad_document(), quad_buffer());
+}
+
+/// The quad document with a white base colour factor and a base colour texture whose image is
+/// `image` (an encoded PNG): in the
+/// buffer after the quad (a .glb's buffer view) when `data_uri` is false, else as a data URI. Its
+/// buffer: quad_buffer() and the image (write it with write_glb).
+inline json textured_quad_document(const std::vector<std::uint8_t>& image, bool data_uri,
+                                   std::vector<std::uint8_t>& buffer) {
+  json doc = quad_document();
+  buffer = quad_buffer();
+  doc["materials"][0]["pbrMetallicRoughness"] = {{"baseColorFactor", {1, 1, 1, 1}},
+                                                 {"baseColorTexture", {{"index", 0}}}};
+  doc["textures"] = json::array({{{"source", 0}}});
+  if (data_uri) {
+    doc["images"] = json::array({{{"uri", "data:image/png;base64," + base64(image)}}});
+  } else {
+    doc["bufferViews"].push_back(
+        {{"buffer", 0}, {"byteOffset", buffer.size()}, {"byteLength", image.size()}});
+    doc["images"] = json::array({{{"bufferView", 2}, {"mimeType", "image/png"}}});
+    buffer.insert(buffer.end(), image.begin(), image.end());
+  }
+  return doc;
 }
 
 /// Builds a glTF document around one buffer: each add_* call appends the values to the buffer as a

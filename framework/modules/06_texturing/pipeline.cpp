@@ -2,6 +2,7 @@
 #include "modules/06_texturing/pipeline.h"
 
 #include <cmath>
+#include <filesystem>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -70,6 +71,10 @@ PreparedObject prepare_object(const SceneObject& object, const glm::mat4& view_p
 }  // namespace
 
 PreparedScene prepare_texturing(const Scene& scene, int width, int height, StageLog& log) {
+  if (scene.needs().lights)  // what the file holds that the module does not use: said, not dropped
+    log.warn(scene.file +
+             ": lights: the scene's light(s) ignored: module 06 draws textures unlit (module 05 "
+             "lights a scene)");
   PreparedScene out;
   out.viewport = pipeline_viewport(width, height);
   const Camera camera = scene_camera(scene);
@@ -86,7 +91,13 @@ PreparedScene prepare_texturing(const Scene& scene, int width, int height, Stage
     if (object.material.texture.empty() && !file.empty() && !out.textures.find(file)) {
       SceneTexture texture;
       texture.name = file;
-      texture.image = read_png(object.material.texture_file);
+      std::error_code ec;
+      if (!object.material.texture_bytes &&
+          !std::filesystem::is_regular_file(object.material.texture_file, ec))
+        throw InputError(file + ": no such file (the base colour texture of material " +
+                         object.file_material + ")");
+      texture.image = object.material.texture_bytes ? decode_image(*object.material.texture_bytes, file)
+                                                    : read_png(object.material.texture_file);
       out.textures.entries.push_back(std::move(texture));
       log.state("texture " + file + ": the base colour texture (map_Kd) of material " + object.file_material);
     }

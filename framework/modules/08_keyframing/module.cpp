@@ -33,9 +33,11 @@ std::string method_text(const KeyframingSetup& setup) {
   return setup.method ? std::string("every track ") + interpolation_name(*setup.method) : "as authored";
 }
 
-/// For --verbose: where the nodes and tracks came from, when not from the scene file itself.
+/// For --verbose: where the nodes and tracks came from, when not from the scene file itself; and,
+/// always, what that file holds that the module does not use.
 void log_source(const PreparedAnimation& prepared, StageLog& log) {
   const SceneAnimation& a = prepared.animation;
+  for (const std::string& note : a.notes) log.warn(note);
   if (a.source.empty()) return;
   log.stage("animation from " + a.source + ": " + std::to_string(a.animation.nodes.size()) + " node(s), " +
             std::to_string(a.animation.tracks.size()) + " track(s), " + std::to_string(a.objects.size()) +

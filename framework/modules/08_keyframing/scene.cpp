@@ -411,6 +411,7 @@ SceneAnimation gltf_scene_animation(const JsonNode& root, const Scene& scene, st
     throw InputError(file + ": " + std::to_string(gltf->nodes.size()) +
                      " nodes in the default scene, module 08 takes at most " + std::to_string(kMaxNodes));
   SceneAnimation out;
+  out.notes = gltf->notes;
   const std::vector<std::string> names = unique_node_names(*gltf);
   for (std::size_t m = 0; m < gltf->meshes.size(); ++m)
     out.objects.push_back(

@@ -58,6 +58,8 @@ struct SceneAnimation {
   /// at or past the scene's object count names objects[mesh - scene object count].
   std::vector<SceneObject> objects;
   std::string source;  ///< where the nodes and tracks come from, for --verbose ("" : the scene file)
+  /// What the animation's file holds that module 08 does not use (GltfScene::notes): said as warnings.
+  std::vector<std::string> notes;
 };
 
 /// Parses `scene.animation` against the scene's objects (a node's `mesh` names one). Motions become
