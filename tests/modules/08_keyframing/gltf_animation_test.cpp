@@ -379,7 +379,9 @@ TEST(GltfAnimation, BadFilesAreClearErrorsNamingTheFileAndTheElement) {
       parse_file(scratch("missing.gltf"));
       ADD_FAILURE() << "a missing buffer";
     } catch (const InputError& e) {
-      EXPECT_THAT(e.what(), HasSubstr("missing.gltf: tinygltf:"));
+      EXPECT_THAT(e.what(),
+                  HasSubstr("missing.gltf: buffers[0]: no such file " + scratch("missing.bin").string() +
+                            " (the glTF's buffer \"missing.bin\", beside the glTF)"));
     }
   }
 }
