@@ -104,9 +104,11 @@ def main():
         total = per_test[number] + per_check.get(number, 0.0)
         mark = "ok"
         if total > args.limit:
-            mark, _ = f"OVER the {args.limit:g} s limit", failed.append(f"{number} {slug}")
+            mark = f"OVER the {args.limit:g} s limit"
+            failed.append(f"{number} {slug}")
         elif total > args.budget:
-            mark, _ = f"over {args.budget:g} s", over.append(f"{number} {slug}")
+            mark = f"over {args.budget:g} s"
+            over.append(f"{number} {slug}")
         lines.append(f"| {number} {slug} | {count[number]} | {per_test[number]:.1f} | "
                      f"{per_check.get(number, 0.0):.1f} | {total:.1f} | {mark} |")
     module_total = sum(per_test.values()) + sum(per_check.values())

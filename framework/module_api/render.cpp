@@ -21,7 +21,7 @@ void log_needs(const Scene& scene, StageLog& log) {
   if (!scene.staging.empty()) log.state("camera and lights moved: " + scene.staging);
   if (!scene.needs().depth) return;
   for (const SceneObject& object : *cached_scene_objects(scene)) {
-    if (const std::optional<WorldBounds> b = object_bounds(object))
+    if (const std::optional<WorldBounds>& b = object.bounds)
       log.state("scene " + object.name + ": " + std::to_string(object.mesh.triangle_count()) +
                 " triangles within " + bounds_text(*b) + " (world space)");
     if (!object.file_material.empty())

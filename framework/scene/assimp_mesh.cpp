@@ -18,13 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string lower_extension(const fs::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
 /// One Assimp mesh as a part (its triangles only); counts what is left out.
 MeshFilePart part_of(const aiMesh& in, std::size_t& other_faces, bool& colours) {
   MeshFilePart part;

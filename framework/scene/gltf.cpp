@@ -36,6 +36,15 @@ class GltfReader {
     throw InputError(file_ + ": " + element + ": " + message);
   }
 
+  /// Image `index`'s encoded bytes (one the file holds), one copy however many materials use it.
+  std::shared_ptr<const std::vector<unsigned char>> embedded_image(int index) const {
+    std::shared_ptr<const std::vector<unsigned char>>& bytes = images_[index];
+    if (!bytes)
+      bytes = std::make_shared<const std::vector<unsigned char>>(
+          model_.images[static_cast<std::size_t>(index)].image);
+    return bytes;
+  }
+
   /// Accessor `index`'s elements as `components` (1 to 4) floats each (FLOAT only), for `what`.
   std::vector<float> floats(int index, int components, const std::string& what) const {
     const tinygltf::Accessor& a = accessor(index, what);
@@ -89,6 +98,8 @@ class GltfReader {
   static std::string name(int accessor) { return "accessors[" + std::to_string(accessor) + "]"; }
 
  private:
+  mutable std::map<int, std::shared_ptr<const std::vector<unsigned char>>> images_;
+
   const tinygltf::Accessor& accessor(int index, const std::string& what) const {
     if (index < 0 || static_cast<std::size_t>(index) >= model_.accessors.size())
       fail(what, "names accessor " + std::to_string(index) + ", the file has " +
@@ -167,7 +178,7 @@ std::optional<MeshFileMaterial> primitive_material(const tinygltf::Model& model,
     } else {  // a .glb's buffer view or a data URI: the bytes tinygltf holds, decoded when drawn
       if (image.image.empty()) reader.fail(image_name, "an embedded image with no bytes");
       out.map_kd = path.string() + "#" + image_name;
-      out.map_kd_bytes = std::make_shared<const std::vector<unsigned char>>(image.image);
+      out.map_kd_bytes = reader.embedded_image(source);
     }
   }
   return out;
@@ -223,14 +234,6 @@ MeshFilePart primitive_part(const tinygltf::Model& model, const tinygltf::Primit
       std::swap(mesh.indices[t + 1], mesh.indices[t + 2]);
   part.material = primitive_material(model, p.material, path, reader, textures);
   return part;
-}
-
-/// ".gltf", ".glb", ...: the path's extension in lower case.
-std::string lower_extension(const fs::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
 }
 
 /// The JSON of a .gltf file, or of a .glb's first chunk; null when it cannot be read.
@@ -308,6 +311,7 @@ tinygltf::Model read_model(const fs::path& path) {
   loader.SetImageLoader(
       [](tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes,
          int size, void*) {
+        if (!image->uri.empty()) return true;  // a file beside the glTF: module 06 reads it by its name
         image->image.assign(bytes, bytes + std::max(size, 0));
         image->as_is = true;
         return true;

@@ -2,6 +2,8 @@
 // A mesh file's parts: the faces that share one material, with what gfxlab reads of that material
 // (scene/obj.h and scene/gltf.h make them; scene/objects.cpp turns each into a scene object).
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -37,6 +39,14 @@ struct MeshFilePart {
   /// line each naming the file; on a file's first part only.
   std::vector<std::string> notes;
 };
+
+/// ".obj", ".glb", ".ply", ...: the path's extension in lower case (the mesh readers' formats).
+inline std::string lower_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
 
 /// A part's name in a scene: "(none)" for faces without a material, else the material's name.
 inline std::string part_name(const MeshFilePart& part) {

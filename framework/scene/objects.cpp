@@ -84,10 +84,7 @@ struct MeshFormat {
 };
 
 bool is_obj_path(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext == ".obj";
+  return lower_extension(path) == ".obj";
 }
 
 const std::vector<MeshFormat>& mesh_formats() {
@@ -215,6 +212,20 @@ glm::mat4 object_model(const JsonNode& node) {
   return model;
 }
 
+/// The world-space box around `object`'s vertices (its model matrix applied), or none for no vertex.
+std::optional<WorldBounds> object_bounds(const SceneObject& object) {
+  if (object.mesh.positions.empty()) return std::nullopt;
+  WorldBounds b;
+  b.lo = glm::vec3(std::numeric_limits<float>::infinity());
+  b.hi = -b.lo;
+  for (const glm::vec3& p : object.mesh.positions) {
+    const glm::vec3 w(object.model * glm::vec4(p, 1.0f));
+    b.lo = glm::min(b.lo, w);
+    b.hi = glm::max(b.hi, w);
+  }
+  return b;
+}
+
 }  // namespace
 
 std::vector<SceneObject> scene_objects(const Scene& scene) {
@@ -251,6 +262,7 @@ std::vector<SceneObject> scene_objects(const Scene& scene) {
                                        scene.file, node.path() + ".material", material_of(part.material));
       if (part.material) object.file_material = part.material->name + " (" + part.material->used_at + ")";
       object.notes = std::move(part.notes);
+      object.bounds = object_bounds(object);
       objects.push_back(std::move(object));
     }
   }
@@ -262,23 +274,10 @@ std::shared_ptr<const std::vector<SceneObject>> cached_scene_objects(const Scene
   return cache.get(scene.file + "\n" + scene.objects->dump(), [&scene] { return scene_objects(scene); });
 }
 
-std::optional<WorldBounds> object_bounds(const SceneObject& object) {
-  if (object.mesh.positions.empty()) return std::nullopt;
-  WorldBounds b;
-  b.lo = glm::vec3(std::numeric_limits<float>::infinity());
-  b.hi = -b.lo;
-  for (const glm::vec3& p : object.mesh.positions) {
-    const glm::vec3 w(object.model * glm::vec4(p, 1.0f));
-    b.lo = glm::min(b.lo, w);
-    b.hi = glm::max(b.hi, w);
-  }
-  return b;
-}
-
 std::optional<WorldBounds> objects_bounds(const std::vector<SceneObject>& objects) {
   std::optional<WorldBounds> all;
   for (const SceneObject& object : objects)
-    if (const std::optional<WorldBounds> b = object_bounds(object))
+    if (const std::optional<WorldBounds>& b = object.bounds)
       all = all ? WorldBounds{glm::min(all->lo, b->lo), glm::max(all->hi, b->hi)} : *b;
   return all;
 }

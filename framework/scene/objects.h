@@ -17,6 +17,11 @@
 
 namespace gfxlab {
 
+/// An axis-aligned box in world space.
+struct WorldBounds {
+  glm::vec3 lo{0.0f}, hi{0.0f};
+};
+
 /// One object of a scene: a mesh in object space, one colour per vertex, and its model matrix. An
 /// OBJ whose faces use several materials (usemtl) gives one object per material, named
 /// "NAME/MATERIAL", each with Kd as its colour and Ks, Ns and map_Kd in its material unless the
@@ -32,6 +37,9 @@ struct SceneObject {
   /// What its mesh file holds that gfxlab does not use (MeshFilePart::notes): every render says
   /// them as warnings.
   std::vector<std::string> notes;
+  /// The world-space box around its vertices (the model matrix applied), made once with the object
+  /// (--verbose, --view fit, the nothing-in-view warning); none for no vertex.
+  std::optional<WorldBounds> bounds;
 };
 
 /// Parses the scene's `objects`. Throws InputError naming the scene file, the JSON path and the bad
@@ -44,15 +52,7 @@ std::vector<SceneObject> scene_objects(const Scene& scene);
 /// million-triangle mesh each time. Safe to call from several threads.
 std::shared_ptr<const std::vector<SceneObject>> cached_scene_objects(const Scene& scene);
 
-/// An axis-aligned box in world space.
-struct WorldBounds {
-  glm::vec3 lo{0.0f}, hi{0.0f};
-};
-
-/// The world-space box around `object`'s vertices (its model matrix applied), or none for no vertex.
-std::optional<WorldBounds> object_bounds(const SceneObject& object);
-
-/// The box around every object's (object_bounds), or none when there is no vertex.
+/// The box around every object's (SceneObject::bounds), or none when there is no vertex.
 std::optional<WorldBounds> objects_bounds(const std::vector<SceneObject>& objects);
 
 /// "(x0, y0, z0) .. (x1, y1, z1)", for messages.

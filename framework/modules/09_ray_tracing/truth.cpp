@@ -196,17 +196,17 @@ int bin_index(float center, float lo, float extent, int bins) {
   return std::clamp(static_cast<int>(static_cast<float>(bins) * (center - lo) / extent), 0, bins - 1);
 }
 
-/// The contract's split of `items`: the first child's items (empty: a leaf).
-std::vector<BuildItem> first_child(std::vector<BuildItem>& items, const Aabb& bounds, const Aabb& centers,
-                                   const BvhSettings& settings) {
+/// The contract's split of `items`: reorders them so that the first child's come first and returns
+/// how many they are (0: a leaf).
+std::size_t split_items(std::vector<BuildItem>& items, const Aabb& bounds, const Aabb& centers,
+                        const BvhSettings& settings) {
   const auto median = [&] {
     const int axis = widest_axis(centers.hi - centers.lo);
     std::sort(items.begin(), items.end(), [axis](const BuildItem& a, const BuildItem& b) {
       return a.center[axis] < b.center[axis] ||
              (a.center[axis] == b.center[axis] && a.primitive < b.primitive);
     });
-    return std::vector<BuildItem>(items.begin(),
-                                  items.begin() + static_cast<std::ptrdiff_t>(items.size() / 2));
+    return items.size() / 2;
   };
   if (settings.split == BvhSplit::Median) return median();
   const int bins = std::clamp(settings.bins, 2, 64);
@@ -237,12 +237,12 @@ std::vector<BuildItem> first_child(std::vector<BuildItem>& items, const Aabb& bo
   if (best_axis < 0) return median();
   const std::size_t n = items.size();
   if (best_cost >= static_cast<float>(n) && n <= 4 * static_cast<std::size_t>(std::max(settings.max_leaf, 1)))
-    return {};
-  std::vector<BuildItem> first;
+    return 0;
   const float lo = centers.lo[best_axis], extent = centers.hi[best_axis] - lo;
-  for (const BuildItem& item : items)
-    if (bin_index(item.center[best_axis], lo, extent, bins) < best_plane) first.push_back(item);
-  return first;
+  const auto second = std::partition(items.begin(), items.end(), [&](const BuildItem& item) {
+    return bin_index(item.center[best_axis], lo, extent, bins) < best_plane;
+  });
+  return static_cast<std::size_t>(second - items.begin());
 }
 
 /// The contract's subtree over `items` at `depth`: its cost, in units of the root's area.
@@ -257,14 +257,10 @@ double subtree_cost(std::vector<BuildItem> items, int depth, double root_area, c
   if (items.size() <= static_cast<std::size_t>(std::max(settings.max_leaf, 1)) || centers.lo == centers.hi ||
       depth >= kMaxBvhDepth)
     return leaf_cost;
-  std::vector<BuildItem> first = first_child(items, bounds, centers, settings);
-  if (first.empty() || first.size() == items.size()) return leaf_cost;
-  std::vector<int> in_first;
-  for (const BuildItem& item : first) in_first.push_back(item.primitive);
-  std::sort(in_first.begin(), in_first.end());
-  std::vector<BuildItem> second;
-  for (const BuildItem& item : items)
-    if (!std::binary_search(in_first.begin(), in_first.end(), item.primitive)) second.push_back(item);
+  const std::size_t split = split_items(items, bounds, centers, settings);
+  if (split == 0 || split == items.size()) return leaf_cost;
+  const auto middle = items.begin() + static_cast<std::ptrdiff_t>(split);
+  std::vector<BuildItem> first(items.begin(), middle), second(middle, items.end());
   return share * settings.traversal_cost + subtree_cost(std::move(first), depth + 1, root_area, settings) +
          subtree_cost(std::move(second), depth + 1, root_area, settings);
 }
