@@ -39,6 +39,9 @@
 //   vertex inputs: layout(location = 0) in vec3 a_position;  object space
 //                  layout(location = 1) in vec3 a_normal;    object space (zero without normals)
 //                  layout(location = 2) in vec4 a_color;     the vertex colour
+//                  layout(location = 3) in vec4 a_joints;    skinned meshes: VertexWeights::joints
+//                                                            (whole numbers, as floats)
+//                  layout(location = 4) in vec4 a_weights;   skinned meshes: VertexWeights::weights
 //   uniforms: mat4 u_clip_from_world (the camera, for the pipeline viewport); mat4 u_model (the
 //             object's own model matrix); int u_node (the node drawing this mesh, -1: a static object
 //             that no node draws: world = identity); float u_time; int u_override (-1: each track's
@@ -52,8 +55,12 @@
 //               texel (1 + n + k, row)  = value k,
 //               texel (1 + 2n + k, row) = in-tangent k, texel (1 + 3n + k, row) = out-tangent k (zero
 //                                         unless the track is CUBICSPLINE).
-//   defines: MAX_NODES 16; POSE_PASS 0 or 1; MIN_QUATERNION_LENGTH2 and SLERP_DOT_THRESHOLD (the
-//   constants below, so the shader and the C++ share one definition). With POSE_PASS 1 (the framework's
+//             Skinned meshes (08.8): int u_skinned (1: a skinned mesh, drawn with
+//             skinning_matrix instead of node u_node's world); int u_joint_count; int
+//             u_joint_nodes[MAX_JOINTS] (Skin::joints); mat4 u_inverse_binds[MAX_JOINTS].
+//   defines: MAX_NODES and MAX_JOINTS 16; POSE_PASS 0 or 1; MIN_QUATERNION_LENGTH2,
+//   SLERP_DOT_THRESHOLD and MIN_WEIGHT_SUM (the constants below, so the shader and the C++ share one
+//   definition). With POSE_PASS 1 (the framework's
 //   pose-for-pose pass, given code in the shaders) the vertex shader draws one point per output texel
 //   instead, writing the world matrix and the colour your functions compute; the fragment shader passes them
 //   through. output: layout(location = 0) out vec4 frag_color, alpha 1.
@@ -85,6 +92,11 @@ inline constexpr float kAmbient = 0.25f;
 inline const glm::vec3 kLightDirection{0.36f, 0.8f, 0.48f};  ///< unit, towards the light
 /// The most nodes a scene graph may have (the GL version's uniform arrays).
 inline constexpr int kMaxNodes = 16;
+/// The most joints a skin may have (the GL version's u_joint_nodes and u_inverse_bind arrays).
+inline constexpr int kMaxJoints = kMaxNodes;
+/// Skin weights summing to this or less (after negative and non-finite ones count as zero) leave the
+/// vertex unskinned: skinning_matrix gives the identity.
+inline constexpr float kMinWeightSum = 1e-6f;
 
 /// Where time t falls among a track's keys: t is in [times[index], times[index + 1]] at parameter
 /// u = (t - times[index]) / (times[index + 1] - times[index]).
@@ -134,6 +146,21 @@ struct NodePose {
 /// Every node evaluated at one time, in the order of Animation::nodes.
 struct Pose {
   std::vector<NodePose> nodes;
+};
+
+/// A skin (glTF's): the nodes that are its joints and, for each, its inverse bind matrix, which takes
+/// the mesh from its own (bind) space into the joint's space at the bind pose.
+struct Skin {
+  std::string name;                      ///< for messages
+  std::vector<int> joints;               ///< indices into Animation::nodes
+  std::vector<glm::mat4> inverse_binds;  ///< one per joint
+};
+
+/// One vertex's influences: up to four joints (indices into Skin::joints) and their weights, as
+/// glTF's JOINTS_0 and WEIGHTS_0. Weights need not sum to one (skinning_matrix renormalises them).
+struct VertexWeights {
+  glm::ivec4 joints{0};
+  glm::vec4 weights{0.0f};
 };
 
 /// 08.1 — The key interval of `times` (strictly increasing, at least one key) for time t, by binary
@@ -206,5 +233,15 @@ glm::mat3 normal_matrix(const glm::mat4& world);
 /// (sample_track with `method`), local_matrix, world = parent's world * local (parents come first),
 /// normal_matrix(world), and the colour track's value (has_color). One NodePose per node.
 Pose evaluate_pose(const Animation& animation, float t, std::optional<Interpolation> method = std::nullopt);
+
+/// 08.8 — The skin's joint matrices at `pose` (evaluate_pose's): for joint j,
+/// pose.nodes[skin.joints[j]].world * skin.inverse_binds[j] (bind space to world space).
+std::vector<glm::mat4> joint_matrices(const Skin& skin, const Pose& pose);
+
+/// 08.8 — Linear blend skinning: the vertex's matrix sum_i w_i J[joints_i] / sum_i w_i over its four
+/// influences, J the joint matrices. A negative or non-finite weight, or one whose joint index is not
+/// in J, counts as zero; when the weights left sum to kMinWeightSum or less, the identity. The
+/// skinned position is M p and the normal normal_matrix(M) n.
+glm::mat4 skinning_matrix(const std::vector<glm::mat4>& joint_matrices, const VertexWeights& vertex);
 
 }  // namespace gfxlab::keyframing

@@ -64,6 +64,56 @@ class GltfReader {
     return out;
   }
 
+  /// Accessor `index`'s VEC4 elements as floats, for `what`: JOINTS_0 (`joints`: unsigned byte or
+  /// short, whole numbers) or WEIGHTS_0 (FLOAT, or normalised unsigned byte or short, read as 0..1).
+  std::vector<glm::vec4> vec4s(int index, bool joints, const std::string& what) const {
+    const tinygltf::Accessor& a = accessor(index, what);
+    const int type = a.componentType;
+    const bool small =
+        type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+    const bool ok =
+        a.type == TINYGLTF_TYPE_VEC4 &&
+        (joints ? small && !a.normalized
+                : (small && a.normalized) || (type == TINYGLTF_COMPONENT_TYPE_FLOAT && !a.normalized));
+    if (!ok)
+      fail(name(index), what + (joints ? " must be VEC4 of unsigned byte or short"
+                                       : " must be VEC4 of FLOAT, or of normalised unsigned byte or short"));
+    const std::size_t size = type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 1
+                             : type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
+                                                                              : 4;
+    const auto [data, stride] = elements(a, index, 4 * size);
+    const float scale = joints || size == 4 ? 1.0f : size == 1 ? 1.0f / 255.0f : 1.0f / 65535.0f;
+    std::vector<glm::vec4> out(a.count);
+    for (std::size_t i = 0; i < a.count; ++i)
+      for (std::size_t k = 0; k < 4; ++k) {
+        const unsigned char* p = data + i * stride + k * size;
+        float v = 0;
+        if (size == 1) v = p[0];
+        if (size == 2) v = static_cast<float>(p[0] | (p[1] << 8));
+        if (size == 4) std::memcpy(&v, p, 4);
+        if (!std::isfinite(v)) fail(name(index), what + " has a value that is not a finite number");
+        out[i][static_cast<int>(k)] = v * scale;
+      }
+    return out;
+  }
+
+  /// Accessor `index`'s MAT4 FLOAT elements (column-major, as glTF), for `what`.
+  std::vector<glm::mat4> mat4s(int index, const std::string& what) const {
+    const tinygltf::Accessor& a = accessor(index, what);
+    if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.type != TINYGLTF_TYPE_MAT4 || a.normalized)
+      fail(name(index), what + " must be MAT4 of FLOAT");
+    const auto [data, stride] = elements(a, index, 64);
+    std::vector<glm::mat4> out(a.count);
+    for (std::size_t i = 0; i < a.count; ++i) {
+      std::memcpy(&out[i][0][0], data + i * stride, 64);
+      for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+          if (!std::isfinite(out[i][c][r]))
+            fail(name(index), what + " has a value that is not a finite number");
+    }
+    return out;
+  }
+
   /// Accessor `index`'s indices (SCALAR, unsigned byte, short or int).
   std::vector<std::uint32_t> indices(int index) const {
     const tinygltf::Accessor& a = accessor(index, "indices");
@@ -219,6 +269,14 @@ MeshFilePart primitive_part(const tinygltf::Model& model, const tinygltf::Primit
     // glTF's uv origin is the image's top left; gfxlab's textures (as GL's) start at the bottom row.
     for (std::size_t i = 0; i < n; ++i) mesh.uvs.emplace_back(uvs[2 * i], 1.0f - uvs[2 * i + 1]);
   }
+  if ((attribute("JOINTS_0") >= 0) != (attribute("WEIGHTS_0") >= 0))
+    reader.fail(element, "has JOINTS_0 or WEIGHTS_0 without the other");
+  if (attribute("JOINTS_0") >= 0) {
+    part.joints = reader.vec4s(attribute("JOINTS_0"), true, element + " JOINTS_0");
+    part.weights = reader.vec4s(attribute("WEIGHTS_0"), false, element + " WEIGHTS_0");
+    if (part.joints.size() != n || part.weights.size() != n)
+      reader.fail(element, "JOINTS_0, WEIGHTS_0 and POSITION counts differ");
+  }
   if (p.indices >= 0) {
     mesh.indices = reader.indices(p.indices);
     for (std::uint32_t index : mesh.indices)
@@ -278,14 +336,14 @@ std::string extension_meaning(const std::string& extension) {
 }
 
 /// What the file holds that gfxlab does not use, one line each (MeshFilePart::notes).
-std::vector<std::string> unused_in(const tinygltf::Model& model, const std::string& file) {
+std::vector<std::string> unused_in(const tinygltf::Model& model, const std::string& file, bool skins_used) {
   std::vector<std::string> notes;
   for (const std::string& e : model.extensionsUsed)
     if (std::find(model.extensionsRequired.begin(), model.extensionsRequired.end(), e) ==
         model.extensionsRequired.end())
       notes.push_back(file + ": extension " + extension_meaning(e) +
                       " ignored (optional: the file reads without it)");
-  for (std::size_t s = 0; s < model.skins.size(); ++s)
+  for (std::size_t s = 0; s < model.skins.size() && !skins_used; ++s)
     notes.push_back(file + ": skins[" + std::to_string(s) + "] (" +
                     std::to_string(model.skins[s].joints.size()) +
                     " joints) ignored: the meshes are drawn in their bind pose");
@@ -547,8 +605,32 @@ std::vector<MeshFilePart> load_gltf_parts(const fs::path& path) {
       parts.push_back(std::move(part));
   });
   if (parts.empty()) throw InputError(path.string() + ": no triangles (no node of the scene has a mesh)");
-  parts.front().notes = unused_in(model, path.string());
+  parts.front().notes = unused_in(model, path.string(), false);
   return parts;
+}
+
+/// Skin `k`: its joints as GltfScene nodes (`node_of`) and its inverse bind matrices.
+GltfSkin read_skin(const tinygltf::Model& model, std::size_t k, const std::vector<int>& node_of,
+                   const GltfReader& reader) {
+  const tinygltf::Skin& skin = model.skins[k];
+  const std::string element = "skins[" + std::to_string(k) + "]";
+  GltfSkin out;
+  out.name = skin.name.empty() ? element : skin.name;
+  for (const int joint : skin.joints) {
+    if (joint < 0 || static_cast<std::size_t>(joint) >= node_of.size() ||
+        node_of[static_cast<std::size_t>(joint)] < 0)
+      reader.fail(element, "joint nodes[" + std::to_string(joint) + "] is not in the default scene");
+    out.joints.push_back(node_of[static_cast<std::size_t>(joint)]);
+  }
+  if (skin.inverseBindMatrices >= 0) {
+    out.inverse_binds = reader.mat4s(skin.inverseBindMatrices, element + " inverseBindMatrices");
+    if (out.inverse_binds.size() != out.joints.size())
+      reader.fail(element, std::to_string(out.inverse_binds.size()) + " inverse bind matrices for " +
+                               std::to_string(out.joints.size()) + " joints");
+  } else {
+    out.inverse_binds.assign(out.joints.size(), glm::mat4(1.0f));
+  }
+  return out;
 }
 
 GltfScene load_gltf_scene(const fs::path& path) {
@@ -578,7 +660,16 @@ GltfScene load_gltf_scene(const fs::path& path) {
   });
   for (std::size_t a = 0; a < model.animations.size(); ++a)
     out.animations.push_back(read_animation(model, a, node_of, reader));
-  out.notes = unused_in(model, path.string());
+  for (std::size_t k = 0; k < model.skins.size(); ++k)
+    out.skins.push_back(read_skin(model, k, node_of, reader));
+  for (GltfNode& n : out.nodes) {
+    const int skin = model.nodes[static_cast<std::size_t>(n.index)].skin;
+    if (skin >= static_cast<int>(model.skins.size()))
+      reader.fail(node_element(n.index), "names skins[" + std::to_string(skin) + "], the file has " +
+                                             std::to_string(model.skins.size()));
+    if (n.mesh >= 0) n.skin = skin;
+  }
+  out.notes = unused_in(model, path.string(), true);
   return out;
 }
 

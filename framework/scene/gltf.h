@@ -39,6 +39,15 @@ struct GltfNode {
   glm::vec4 rotation{0, 0, 0, 1};  ///< unit (x, y, z, w)
   glm::vec3 scale{1.0f};
   int mesh = -1;  ///< into GltfScene::meshes, or -1
+  int skin = -1;  ///< into GltfScene::skins (its mesh is skinned), or -1
+};
+
+/// A skin: its joints (into GltfScene::nodes) and their inverse bind matrices (the identity where the
+/// file gives none, as glTF says).
+struct GltfSkin {
+  std::string name;  ///< the file's name, or "skins[i]"
+  std::vector<int> joints;
+  std::vector<glm::mat4> inverse_binds;
 };
 
 /// One animation channel with its sampler's keys: a node's translation, rotation or scale.
@@ -59,14 +68,16 @@ struct GltfAnimation {
 };
 
 /// A glTF file as a scene graph: its nodes unbaked, each mesh once in its own space (one part per
-/// primitive, with its base colour factor; textures are not read), and its animations.
+/// primitive, with its base colour factor and its JOINTS_0 / WEIGHTS_0; textures are not read), its
+/// animations and its skins.
 struct GltfScene {
   std::vector<GltfNode> nodes;
   std::vector<std::vector<MeshFilePart>> meshes;  ///< meshes[m]: mesh m's primitives (only those drawn)
   std::vector<std::string> mesh_names;            ///< the file's name of each, or "meshes[i]"
   std::vector<GltfAnimation> animations;
-  /// What the file holds that gfxlab does not use (extensions, skins, morph targets, cameras), one
-  /// line each naming the file.
+  std::vector<GltfSkin> skins;
+  /// What the file holds that gfxlab does not use (extensions, morph targets, cameras), one line each
+  /// naming the file.
   std::vector<std::string> notes;
 };
 
@@ -75,8 +86,11 @@ struct GltfScene {
 /// aside), and for: a node matrix that is no translation * rotation * scale, a channel whose node is
 /// not in the default scene or has a matrix, a sampler or node index out of range, morph target
 /// weights, an interpolation other than STEP, LINEAR and CUBICSPLINE, key times that are not SCALAR
-/// FLOAT, values that are not VEC3 (VEC4 for rotations) FLOAT, and value counts that do not fit the
-/// key count (three a key for CUBICSPLINE: in-tangent, value, out-tangent).
+/// FLOAT, values that are not VEC3 (VEC4 for rotations) FLOAT, value counts that do not fit the
+/// key count (three a key for CUBICSPLINE: in-tangent, value, out-tangent), a skin's joint outside the
+/// default scene, inverse bind matrices that are not MAT4 FLOAT or not one a joint, JOINTS_0 that is
+/// not VEC4 of unsigned byte or short, WEIGHTS_0 that is not VEC4 of FLOAT or normalised unsigned byte or
+/// short, and either without the other or with another count than POSITION.
 GltfScene load_gltf_scene(const std::filesystem::path& path);
 
 /// True for a path ending in .gltf or .glb (any case).

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include "scene/mesh.h"
 
@@ -38,6 +39,9 @@ struct MeshFilePart {
   /// What the file holds that gfxlab does not use (extensions, skins, morph targets, cameras), one
   /// line each naming the file; on a file's first part only.
   std::vector<std::string> notes;
+  /// A skinned glTF primitive's JOINTS_0 (whole numbers, as floats) and WEIGHTS_0, one a vertex;
+  /// empty for every other part (module 08 reads them, load_gltf_scene).
+  std::vector<glm::vec4> joints, weights;
 };
 
 /// ".obj", ".glb", ".ply", ...: the path's extension in lower case (the mesh readers' formats).

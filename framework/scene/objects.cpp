@@ -68,12 +68,15 @@ Mesh shape_mesh(const JsonNode& node) {
     if (shape == "torus")
       return make_torus(number_or(node, "major_radius", 1), number_or(node, "minor_radius", 0.35f),
                         integer_or(node, "major_segments", 48), integer_or(node, "minor_segments", 24));
+    if (shape == "tube")
+      return make_tube(number_or(node, "radius", 0.25f), number_or(node, "length", 2),
+                       integer_or(node, "segments", 24), integer_or(node, "rings", 16));
   } catch (const InputError& e) {
     node.fail(e.what());
   }
   if (shape == "triangles") return inline_mesh(node);
   node["shape"].fail("unknown shape \"" + shape +
-                     "\" (known: plane, cube, uv_sphere, icosphere, torus, triangles)");
+                     "\" (known: plane, cube, uv_sphere, icosphere, torus, tube, triangles)");
 }
 
 /// The mesh file formats, by extension, and their readers.
@@ -98,7 +101,7 @@ const std::vector<MeshFormat>& mesh_formats() {
 /// they use, obj.h; a glTF's primitives, gltf.h; a PLY's or an STL's meshes, assimp_mesh.h). The file
 /// is looked for beside the scene, then from the project root; a missing one names both places.
 std::vector<MeshFilePart> object_parts(const JsonNode& node, const Scene& scene) {
-  if (!node.has("mesh")) return {MeshFilePart{shape_mesh(node), std::nullopt, {}}};
+  if (!node.has("mesh")) return {MeshFilePart{shape_mesh(node), std::nullopt, {}, {}, {}}};
   const JsonNode mesh = node["mesh"];
   const std::filesystem::path relative = mesh.string();
   const std::filesystem::path beside = std::filesystem::path(scene.file).parent_path() / relative;
@@ -233,11 +236,12 @@ std::vector<SceneObject> scene_objects(const Scene& scene) {
   const JsonNode list(scene.objects, scene.file, "objects");
   for (std::size_t i = 0; i < list.array_size(); ++i) {
     const JsonNode node = list.at(i);
-    node.check_keys({"name",           "shape",          "mesh",          "size",           "radius",
-                     "slices",         "stacks",         "subdivisions",  "major_radius",   "minor_radius",
-                     "major_segments", "minor_segments", "positions",     "indices",        "color",
-                     "colors",         "color_by",       "translate",     "rotate_degrees", "scale",
-                     "material",       "normals",        "crease_degrees"});
+    node.check_keys({"name",           "shape",          "mesh",           "size",           "radius",
+                     "slices",         "stacks",         "subdivisions",   "major_radius",   "minor_radius",
+                     "major_segments", "minor_segments", "positions",      "indices",        "color",
+                     "colors",         "color_by",       "translate",      "rotate_degrees", "scale",
+                     "material",       "normals",        "crease_degrees", "length",         "segments",
+                     "rings"});
     std::vector<MeshFilePart> parts = object_parts(node, scene);
     const std::string name = node.has("name") ? node["name"].string() : "objects[" + std::to_string(i) + "]";
     const bool scene_colours = node.has("color") || node.has("colors") || node.has("color_by");

@@ -333,4 +333,18 @@ Mesh make_torus(float major_radius, float minor_radius, int major_segments, int 
   });
 }
 
+Mesh make_tube(float radius, float length, int segments, int rings) {
+  require_positive(radius, "tube", "radius");
+  require_positive(length, "tube", "length");
+  require_at_least(segments, 3, "tube", "segments");
+  require_at_least(rings, 1, "tube", "rings");
+  require_vertex_budget((segments + 1LL) * (rings + 1LL), "tube");
+  // Column c goes around y (as longitude), row r up the tube (north): east x north is outward.
+  return make_grid(segments, rings, [&](int c, int r) {
+    const glm::vec3 normal = direction_at(0.0f, kTwoPi * ratio(c % segments, segments));
+    const float y = length * (ratio(r, rings) - 0.5f);
+    return SurfacePoint{radius * normal + glm::vec3(0.0f, y, 0.0f), normal};
+  });
+}
+
 }  // namespace gfxlab

@@ -42,4 +42,10 @@ Mesh make_icosphere(float radius, int subdivisions);
 /// upwards. (major_segments + 1)(minor_segments + 1) vertices, 2 major_segments minor_segments triangles.
 Mesh make_torus(float major_radius, float minor_radius, int major_segments, int minor_segments);
 
+/// An open tube around the y axis (no caps): radius `radius`, from y = -length / 2 to y = length / 2,
+/// with `segments` (>= 3) steps around y and `rings` (>= 1) bands along it, so a skinned tube bends
+/// and twists smoothly (module 08's candy wrapper). u runs around y from +X towards -Z, v along +y.
+/// (segments + 1)(rings + 1) vertices, 2 segments rings triangles.
+Mesh make_tube(float radius, float length, int segments, int rings);
+
 }  // namespace gfxlab

@@ -12,9 +12,14 @@ uniform vec3 u_rest_scale[MAX_NODES];
 uniform ivec4 u_node_tracks[MAX_NODES];  // rows of the translation, rotation, scale, colour track; -1 none
 uniform float u_time;
 uniform int u_override;  // -1: as authored; else 0 step, 1 linear, 2 Catmull-Rom, 3 centripetal, 4 cubic
+uniform int u_skinned;    // 1: a skinned mesh (08.8), drawn with skinning_matrix
+uniform int u_joint_count;
+uniform int u_joint_nodes[MAX_JOINTS];    // the skin's joints (nodes)
+uniform mat4 u_inverse_binds[MAX_JOINTS];  // one a joint
 
 const float kMinQuaternionLength2 = MIN_QUATERNION_LENGTH2;  // the contract's (keyframing.h), as a define
 const float kSlerpDotThreshold = SLERP_DOT_THRESHOLD;          // the contract's, as a define
+const float kMinWeightSum = MIN_WEIGHT_SUM;                    // the contract's, as a define
 
 // ---- The key texture (given).
 vec4 key_texel(int row, int column) {
@@ -190,6 +195,26 @@ bool node_color(int node, float t, out vec4 color) {
   return true;
 }
 
+// 08.8 Joint j's matrix at time t: its node's world matrix times its inverse bind matrix.
+mat4 joint_matrix(int j, float t) {
+  return node_world(u_joint_nodes[j], t) * u_inverse_binds[j];
+}
+
+// 08.8 Linear blend skinning: the joint matrices weighted, the weights renormalised (skinning_matrix).
+mat4 skinning_matrix(vec4 joints, vec4 weights, float t) {
+  mat4 sum = mat4(0.0);
+  float total = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    float w = weights[i];
+    int j = int(joints[i]);
+    if (!(w > 0.0) || isinf(w) || j < 0 || j >= u_joint_count) continue;
+    sum += w * joint_matrix(j, t);
+    total += w;
+  }
+  if (!(total > kMinWeightSum)) return mat4(1.0);
+  return sum * (1.0 / total);
+}
+
 // The inverse transpose of m; zero when m is singular or not finite.
 mat3 normal_matrix(mat3 m) {
   float det = determinant(m);
@@ -219,6 +244,8 @@ void main() {
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_color;
+layout(location = 3) in vec4 a_joints;   // skinned meshes: four joints (whole numbers)
+layout(location = 4) in vec4 a_weights;  // and their weights
 uniform mat4 u_clip_from_world;
 uniform mat4 u_model;
 uniform int u_node;  // -1: a static object (world = identity)
@@ -226,7 +253,8 @@ out vec3 v_normal;
 out vec4 v_color;
 
 void main() {
-  mat4 world = u_node >= 0 ? node_world(u_node, u_time) : mat4(1.0);
+  mat4 world = u_skinned == 1 ? skinning_matrix(a_joints, a_weights, u_time)
+                              : (u_node >= 0 ? node_world(u_node, u_time) : mat4(1.0));
   vec4 color;
   v_color = (u_node >= 0 && node_color(u_node, u_time, color)) ? color : a_color;
   v_normal = normal_matrix(mat3(world)) * normal_matrix(mat3(u_model)) * a_normal;

@@ -138,6 +138,16 @@ class GltfBuilder {
     return add(values, accessor);
   }
 
+  /// Skin joints (JOINTS_0): four unsigned shorts a vertex, VEC4.
+  int add_joints(const std::vector<std::uint16_t>& values) {
+    return add(values, {{"componentType", 5123}, {"count", values.size() / 4}, {"type", "VEC4"}});
+  }
+
+  /// Matrices (inverseBindMatrices): sixteen floats each, column-major, MAT4.
+  int add_mat4s(const std::vector<float>& values) {
+    return add(values, {{"componentType", 5126}, {"count", values.size() / 16}, {"type", "MAT4"}});
+  }
+
   /// Triangle indices as unsigned int.
   int add_indices(const std::vector<std::uint32_t>& values) {
     return add(values, {{"componentType", 5125}, {"count", values.size()}, {"type", "SCALAR"}});

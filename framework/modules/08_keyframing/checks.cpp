@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "contracts/keyframing.h"
 #include "core/paths.h"
 #include "module_api/check_kinds.h"
@@ -51,6 +53,11 @@ std::string text(glm::vec4 v) {
 void put(Values& out, const std::string& name, glm::dvec4 v) {
   static const char* const axis[] = {".x", ".y", ".z", ".w"};
   for (int k = 0; k < 4; ++k) out.push_back({name + axis[k], v[k]});
+}
+
+void put(Values& out, const std::string& name, glm::dvec3 v) {
+  static const char* const axis[] = {".x", ".y", ".z"};
+  for (int k = 0; k < 3; ++k) out.push_back({name + axis[k], v[k]});
 }
 
 void put(Values& out, const std::string& name, const glm::dmat4& m) {
@@ -566,6 +573,148 @@ Check gl_pose_check(double points, const std::string& what, const std::string& s
   return check;
 }
 
+// ---- 08.8 -------------------------------------------------------------------------------------------
+
+/// A rotation by `degrees` about `axis` (any length), as a matrix.
+glm::dmat4 turn(glm::dvec3 axis, double degrees) {
+  return glm::rotate(glm::dmat4(1.0), glm::radians(degrees), glm::normalize(axis));
+}
+
+/// The nodes' world matrices and the skin of the joint_matrices check: three nodes, a skin naming
+/// them out of order, each joint with its own inverse bind matrix.
+std::vector<glm::dmat4> joint_check_worlds() {
+  const glm::dmat4 base = glm::translate(glm::dmat4(1.0), glm::dvec3(1, 2, 3));
+  return {base, turn({1, 1, 0}, 40) * glm::scale(glm::dmat4(1.0), glm::dvec3(2, 0.5, 1)),
+          base * turn({0, 0, 1}, 90)};
+}
+Skin joint_check_skin() {
+  Skin skin;
+  skin.joints = {2, 0, 1};
+  skin.inverse_binds = {glm::mat4(glm::translate(glm::dmat4(1.0), glm::dvec3(-0.5, 0, 0))), glm::mat4(1.0f),
+                        glm::mat4(glm::scale(glm::dmat4(1.0), glm::dvec3(0.5)) * turn({0, 1, 0}, -30))};
+  return skin;
+}
+
+Check joint_matrices_check(double points) {
+  return values_check(
+      check_header("08.8", points, "joint_matrices: world * inverse bind, joints out of node order"),
+      GFXLAB_RUNS([] {
+        Pose pose;
+        for (const glm::dmat4& w : joint_check_worlds())
+          pose.nodes.push_back({glm::mat4(1.0f), glm::mat4(w)});
+        const std::vector<glm::mat4> joints = joint_matrices(joint_check_skin(), pose);
+        Values out;
+        for (std::size_t j = 0; j < 3; ++j)
+          put(out, "joint " + std::to_string(j), j < joints.size() ? glm::dmat4(joints[j]) : glm::dmat4(0.0));
+        return out;
+      }),
+      GFXLAB_EXPECTS([] {
+        const std::vector<glm::dmat4> joints =
+            reference_joint_matrices(joint_check_skin(), joint_check_worlds());
+        Values out;
+        for (std::size_t j = 0; j < 3; ++j) put(out, "joint " + std::to_string(j), joints[j]);
+        return out;
+      }()));
+}
+
+/// The joint matrices and the influences of the skinning_matrix check.
+std::vector<glm::dmat4> skinning_check_joints() {
+  return {turn({0, 0, 1}, 90), glm::translate(glm::dmat4(1.0), glm::dvec3(0, 1, 0)),
+          glm::scale(glm::dmat4(1.0), glm::dvec3(2)) * turn({1, 0, 0}, 30)};
+}
+struct SkinningCase {
+  const char* what;
+  VertexWeights vertex;
+};
+std::vector<SkinningCase> skinning_cases() {
+  const float nan = kNan, inf = std::numeric_limits<float>::infinity();
+  return {{"one joint", {{1, 0, 0, 0}, {1, 0, 0, 0}}},
+          {"two halves", {{0, 1, 0, 0}, {0.5f, 0.5f, 0, 0}}},
+          {"weights summing to 2", {{0, 2, 1, 0}, {1.2f, 0.6f, 0.2f, 0}}},
+          {"weights summing to 0.25", {{2, 0, 0, 0}, {0.15f, 0.1f, 0, 0}}},
+          {"four joints", {{2, 1, 0, 1}, {0.4f, 0.3f, 0.2f, 0.1f}}},
+          {"a negative weight", {{0, 1, 0, 0}, {0.6f, -0.4f, 0, 0}}},
+          {"a NaN and an infinite weight", {{0, 1, 2, 0}, {nan, 0.5f, inf, 0}}},
+          {"a joint past the last", {{7, 1, 0, 0}, {0.5f, 0.5f, 0, 0}}},
+          {"no weight", {{0, 0, 0, 0}, {0, 0, 0, 0}}}};
+}
+
+Check skinning_matrix_check(double points) {
+  return values_check(
+      check_header(
+          "08.8", points,
+          "skinning_matrix: weights renormalised; negative, NaN and infinite weights and unknown joints "
+          "count zero; none: the identity"),
+      GFXLAB_RUNS([] {
+        std::vector<glm::mat4> joints;
+        for (const glm::dmat4& j : skinning_check_joints()) joints.emplace_back(j);
+        Values out;
+        for (const SkinningCase& c : skinning_cases())
+          put(out, c.what, glm::dmat4(skinning_matrix(joints, c.vertex)));
+        return out;
+      }),
+      GFXLAB_EXPECTS([] {
+        Values out;
+        for (const SkinningCase& c : skinning_cases())
+          put(out, c.what, reference_skinning_matrix(skinning_check_joints(), c.vertex));
+        return out;
+      }()));
+}
+
+/// The twist angles of the candy-wrapper check (degrees about the tube's axis).
+const std::vector<double> kTwistDegrees = {90, 180};
+
+/// skinned_twist.json's node worlds at rest, the upper joint (the skin's last) twisted about its y axis.
+std::vector<glm::dmat4> twisted_worlds(const Animation& animation, double degrees) {
+  std::vector<glm::dmat4> worlds;
+  for (const glm::mat4& w : rest_worlds(animation)) worlds.emplace_back(w);
+  worlds.back() = worlds.back() * turn({0, 1, 0}, degrees);
+  return worlds;
+}
+
+/// The student's joint_matrices and skinning_matrix on skinned_twist.json's tube at each twist: every
+/// vertex's position, against the double reference (the candy wrapper: at 180 degrees the evenly
+/// weighted ring collapses onto the axis).
+Check candy_wrapper_check(double points, const std::string& scenes) {
+  Check check = values_check(
+      check_header("08.8", points,
+                   "skinned tube twisted 90 and 180 degrees: every vertex (the candy wrapper)"),
+      GFXLAB_RUNS([scenes] {
+        const Scene scene = load_scene(resolve_path(scenes + "skinned_twist.json"));
+        const PreparedAnimation prepared = prepare_animation(scene, 4);
+        Values out;
+        for (const double degrees : kTwistDegrees) {
+          Pose pose;
+          for (const glm::dmat4& w : twisted_worlds(prepared.animation.animation, degrees))
+            pose.nodes.push_back({glm::mat4(1.0f), glm::mat4(w)});
+          const std::vector<glm::vec3> p = skinned_positions(prepared, prepared.animation.skins.at(0), pose);
+          for (std::size_t v = 0; v < p.size(); ++v)
+            put(out, text(degrees) + " degrees vertex " + std::to_string(v), glm::dvec3(p[v]));
+        }
+        return out;
+      }),
+      GFXLAB_EXPECTS([scenes] {
+        const SceneAnimation a = load_animation(scenes, "skinned_twist");
+        const SkinnedMesh& mesh = a.skins.at(0);
+        const Scene scene = load_scene(resolve_path(scenes + "skinned_twist.json"));
+        const SceneObject& object = cached_scene_objects(scene)->at(mesh.object);
+        Values out;
+        for (const double degrees : kTwistDegrees) {
+          const std::vector<glm::dmat4> joints =
+              reference_joint_matrices(mesh.skin, twisted_worlds(a.animation, degrees));
+          for (std::size_t v = 0; v < object.mesh.positions.size(); ++v) {
+            const glm::dvec4 p = reference_skinning_matrix(joints, mesh.weights[v]) *
+                                 glm::dmat4(object.model) *
+                                 glm::dvec4(glm::dvec3(object.mesh.positions[v]), 1.0);
+            put(out, text(degrees) + " degrees vertex " + std::to_string(v), glm::dvec3(p));
+          }
+        }
+        return out;
+      }()));
+  check.files = {scenes + "skinned_twist.json"};
+  return check;
+}
+
 /// Module 08's image checks: each version's animated scene at a time, against its golden.
 ImageCheckTable image_table(const std::string& folder) {
   return {
@@ -585,20 +734,36 @@ ImageCheckTable image_table(const std::string& folder) {
           // 08.7 The GL version (the student's keyframing.vert / keyframing.frag).
           {"08.7", 4, "GLSL robot arm at t = 1.7 (gl)", "gl", "robot_arm", {"time=1.7"}, "robot_arm-gl-t1.7"},
           {"08.7",
-           4,
+           3,
            "GLSL interpolation test at t = 2.6 (gl)",
            "gl",
            "interpolation_test",
            {"time=2.6"},
            "interpolation_test-gl-t2.6"},
           {"08.7",
-           4,
+           3,
            "GLSL analytic motions, cubic, 4 keys/s, t = 1.3 (gl)",
            "gl",
            "analytic_motions",
            {"time=1.3", "interpolation=cubic", "keys_per_second=4"},
            "analytic_motions-gl-cubic-k4",
            Visibility::Hidden},
+          // 08.8 Skinning, both versions.
+          {"08.8",
+           2,
+           "skinned tube twisting at t = 1.5 (cpu)",
+           "cpu",
+           "skinned_twist",
+           {"time=1.5"},
+           "skinned_twist-cpu-t1.5"},
+          {"08.8",
+           3,
+           "GLSL skinned tube, twisted and bent, at t = 3 (gl)",
+           "gl",
+           "skinned_twist",
+           {"time=3"},
+           "skinned_twist-gl-t3",
+           Visibility::AfterDueDate},
       }};
 }
 
@@ -611,11 +776,11 @@ std::vector<Check> keyframing_checks(const ModuleName& name) {
       interval_check(6, "find_key_interval: clamping, exact key times, one key, t = +-1e9, NaN",
                      small_interval_cases()),
       interval_check(4, "find_key_interval: 1000 unevenly spaced keys, 200 queries", large_interval_cases()),
-      step_check(4),
-      linear_check(6),
-      hermite_check(8),
-      catmull_check(6, 0.0f, "catmull_rom uniform (alpha 0): tangents (p2 - p0) / 2, coincident points"),
-      catmull_check(6, 0.5f, "catmull_rom centripetal (alpha 0.5): uneven spacing, coincident points"),
+      step_check(2),
+      linear_check(3),
+      hermite_check(5),
+      catmull_check(5, 0.0f, "catmull_rom uniform (alpha 0): tangents (p2 - p0) / 2, coincident points"),
+      catmull_check(5, 0.5f, "catmull_rom centripetal (alpha 0.5): uneven spacing, coincident points"),
       // 08.4 Slerp; 08.5 easing; 08.6 the scene graph (cpu).
       slerp_check(7, "slerp: angles up to 170 degrees, unit results", slerp_cases(), false),
       slerp_check(8, "slerp: q and -q, the shortest path, nearly identical keys; normalize_quaternion",
@@ -625,15 +790,19 @@ std::vector<Check> keyframing_checks(const ModuleName& name) {
       sample_track_check(4),
       evaluate_pose_check(3, scenes),
       // 08.7 The GL version: the pose pass.
-      gl_pose_check(8, "GLSL pose pass: robot arm and interpolation test, authored methods", scenes,
+      gl_pose_check(6, "GLSL pose pass: robot arm and interpolation test, authored methods", scenes,
                     {{"robot_arm", {0.0f, 0.5f, 1.7f, 3.2f, 4.0f, 6.0f}, std::nullopt},
                      {"interpolation_test", {-1.0f, 0.4f, 1.0f, 2.6f, 3.3f}, std::nullopt}}),
-      gl_pose_check(5, "GLSL pose pass: every method forced, uneven keys and stiff quaternions", scenes,
+      gl_pose_check(4, "GLSL pose pass: every method forced, uneven keys and stiff quaternions", scenes,
                     {{"uneven_keys", {0.5f, 1.5f, 2.5f}, Interpolation::CatmullRom},
                      {"uneven_keys", {0.5f, 1.5f, 2.5f}, Interpolation::Centripetal},
                      {"interpolation_test", {0.7f, 2.6f}, Interpolation::CubicSpline},
                      {"interpolation_test", {0.7f, 2.6f}, Interpolation::Step},
                      {"stability_quaternions", {0.3f, 1.0f, 2.9f}, std::nullopt}}),
+      // 08.8 Linear blend skinning (cpu; the GL version in the image checks).
+      joint_matrices_check(3),
+      skinning_matrix_check(4),
+      candy_wrapper_check(3, scenes),
   };
   append(checks, image_checks(image_table(name.folder())));
   return in_task_order(std::move(checks));

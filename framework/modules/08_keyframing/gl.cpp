@@ -104,21 +104,41 @@ ShaderProgram& keyframing_program(GlSession& gl, const std::string& folder, bool
   return gl.program(student_file(folder, "keyframing.vert").string(),
                     student_file(folder, "keyframing.frag").string(),
                     {{"MAX_NODES", std::to_string(kMaxNodes)},
+                     {"MAX_JOINTS", std::to_string(kMaxJoints)},
                      {"POSE_PASS", pose_pass ? "1" : "0"},
                      {"MIN_QUATERNION_LENGTH2", glsl_float(kMinQuaternionLength2)},
-                     {"SLERP_DOT_THRESHOLD", glsl_float(kSlerpDotThreshold)}});
+                     {"SLERP_DOT_THRESHOLD", glsl_float(kSlerpDotThreshold)},
+                     {"MIN_WEIGHT_SUM", glsl_float(kMinWeightSum)}});
 }
 
-/// One object's vertices for keyframing.vert: position 3, normal 3, colour 4.
-std::vector<float> vertex_data(const SceneObject& object) {
+/// A skinned mesh's uniforms: its joints' nodes and inverse bind matrices (u_skinned 1); or u_skinned 0.
+void set_skin_uniforms(const ShaderProgram& program, const SkinnedMesh* mesh) {
+  glUniform1i(program.uniform("u_skinned"), mesh ? 1 : 0);
+  glUniform1i(program.uniform("u_joint_count"), mesh ? static_cast<GLint>(mesh->skin.joints.size()) : 0);
+  if (!mesh) return;
+  const auto count = static_cast<GLsizei>(mesh->skin.joints.size());
+  glUniform1iv(program.uniform("u_joint_nodes"), count, mesh->skin.joints.data());
+  glUniformMatrix4fv(program.uniform("u_inverse_binds"), count, GL_FALSE, &mesh->skin.inverse_binds[0][0][0]);
+}
+
+/// The floats a vertex of keyframing.vert takes: position 3, normal 3, colour 4, and for a skinned
+/// mesh joints 4 and weights 4.
+constexpr int kVertexFloats = 10, kSkinnedVertexFloats = 18;
+
+/// One object's vertices for keyframing.vert (with `skin`'s joints and weights when it is skinned).
+std::vector<float> vertex_data(const SceneObject& object, const SkinnedMesh* skin) {
   std::vector<float> data;
   const bool normals = object.mesh.has_normals();
   for (std::size_t v = 0; v < object.mesh.positions.size(); ++v) {
     const glm::vec3 p = object.mesh.positions[v];
     const glm::vec3 n = normals ? object.mesh.normals[v] : glm::vec3(0.0f);
     const Color c = object.colors[v];
-    const float vertex[10] = {p.x, p.y, p.z, n.x, n.y, n.z, c.r, c.g, c.b, c.a};
-    data.insert(data.end(), vertex, vertex + 10);
+    const float vertex[kVertexFloats] = {p.x, p.y, p.z, n.x, n.y, n.z, c.r, c.g, c.b, c.a};
+    data.insert(data.end(), vertex, vertex + kVertexFloats);
+    if (!skin) continue;
+    const VertexWeights& w = skin->weights[v];
+    for (int k = 0; k < 4; ++k) data.push_back(static_cast<float>(w.joints[k]));
+    for (int k = 0; k < 4; ++k) data.push_back(w.weights[k]);
   }
   return data;
 }
@@ -142,19 +162,29 @@ void draw_gl(const PreparedAnimation& prepared, float time, std::optional<Interp
   glUniformMatrix4fv(program.uniform("u_clip_from_world"), 1, GL_FALSE, &to_clip[0][0]);
   glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
   const std::vector<VertexAttribute> attributes = {{0, 3, 0}, {1, 3, 3}, {2, 4, 6}};
+  const std::vector<VertexAttribute> skinned_attributes = {
+      {0, 3, 0}, {1, 3, 3}, {2, 4, 6}, {3, 4, 10}, {4, 4, 14}};
+  std::size_t skinned = 0;
   for (const DrawItem& item : prepared.draws) {
     const SceneObject& object = (*prepared.objects)[item.object];
     if (object.mesh.indices.empty()) continue;
+    const SkinnedMesh* skin =
+        item.skin >= 0 ? &prepared.animation.skins[static_cast<std::size_t>(item.skin)] : nullptr;
     glUniform1i(program.uniform("u_node"), item.node);
     glUniformMatrix4fv(program.uniform("u_model"), 1, GL_FALSE, &object.model[0][0]);
-    const VertexBuffer buffer(vertex_data(object), 10, attributes, object.mesh.indices);
+    set_skin_uniforms(program, skin);
+    const VertexBuffer buffer(vertex_data(object, skin), skin ? kSkinnedVertexFloats : kVertexFloats,
+                              skin ? skinned_attributes : attributes, object.mesh.indices);
     buffer.draw_triangles();
+    skinned += skin ? 1 : 0;
   }
+  if (skinned == 0) log.skip("gl skinning (08.8): no skinned mesh, no joint uniforms or weights uploaded");
   log.stage("gl keyframing: program keyframing.vert + keyframing.frag (" + student_directory().string() +
             "), key texture RGBA32F with " + std::to_string(animation.tracks.size()) + " track row(s), " +
             std::to_string(animation.nodes.size()) + " node(s) as uniforms, " +
-            std::to_string(prepared.draws.size()) +
-            " mesh draw(s), tracks evaluated per vertex at t = " + std::to_string(time));
+            std::to_string(prepared.draws.size()) + " mesh draw(s) (" + std::to_string(skinned) +
+            " skinned: joints and weights as vertex attributes), tracks evaluated per vertex at t = " +
+            std::to_string(time));
   glBindTexture(GL_TEXTURE_2D, 0);
   glUseProgram(0);
   glViewport(0, 0, width, height);

@@ -53,6 +53,18 @@ glm::mat3 reference_normals(const glm::mat4& model) {
   return glm::mat3(reference_normal_matrix(glm::dmat4(model)));
 }
 
+/// The framework's joint matrices and skinning (truth.h's, in double) for the truth's picture.
+std::vector<glm::mat4> reference_joints(const Skin& skin, const Pose& pose) {
+  std::vector<glm::dmat4> worlds;
+  for (const NodePose& node : pose.nodes) worlds.emplace_back(node.world);
+  std::vector<glm::mat4> out;
+  for (const glm::dmat4& j : reference_joint_matrices(skin, worlds)) out.emplace_back(j);
+  return out;
+}
+glm::mat4 reference_skinning(const std::vector<glm::mat4>& joints, const VertexWeights& vertex) {
+  return glm::mat4(reference_skinning_matrix(std::vector<glm::dmat4>(joints.begin(), joints.end()), vertex));
+}
+
 class KeyframingTruth final : public GroundTruth {
  public:
   /// The truth of the module named `name` (its GL pose pass reads the student's keyframing.vert
@@ -67,7 +79,7 @@ class KeyframingTruth final : public GroundTruth {
     Framebuffer framebuffer(request.width, request.height, true, request.scene.background);
     StageLog log;
     draw_pose_cpu(prepared, to_pose(analytic_pose(prepared.animation, setup.time)), framebuffer, log,
-                  reference_normals);
+                  PoseDrawing{reference_normals, reference_joints, reference_skinning});
     return framebuffer.color;
   }
 

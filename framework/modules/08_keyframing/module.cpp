@@ -50,15 +50,19 @@ class KeyframingModule final : public Module {
     info_.name_from(name);
     info_.tasks = {
         {"08.1", 10, "find the key interval of time t by binary search; clamping; exact key times"},
-        {"08.2", 10, "step and linear interpolation"},
-        {"08.3", 20,
+        {"08.2", 5, "step and linear interpolation"},
+        {"08.3", 15,
          "cubic Hermite (glTF CUBICSPLINE, tangents scaled by the interval), Catmull-Rom uniform and "
          "centripetal"},
         {"08.4", 15, "quaternion slerp along the shortest path, nlerp for nearly parallel keys, normalised"},
         {"08.5", 5, "ease-in/out remapping of the interval parameter"},
         {"08.6", 15,
          "sampling tracks and evaluating the scene graph: T R S, world from the root, normal matrix"},
-        {"08.7", 25, "GL version: the tracks and the world matrix in the vertex shader, pose for pose"},
+        {"08.7", 20, "GL version: the tracks and the world matrix in the vertex shader, pose for pose"},
+        {"08.8", 15,
+         "linear blend skinning: joint matrices from the scene graph, weights renormalised, CPU and GLSL; "
+         "the "
+         "candy wrapper"},
     };
     info_.parameters = {
         number_parameter("time", Parameter::Type::Float, 0, 10, "1.3", "scrub animation time (seconds)"),
@@ -73,7 +77,8 @@ class KeyframingModule final : public Module {
     const std::string dir = scenes_folder(info_.folder());
     info_.scenes = {dir + "analytic_motions.json",      dir + "robot_arm.json",
                     dir + "interpolation_test.json",    dir + "uneven_keys.json",
-                    dir + "stability_quaternions.json", dir + "stability_scale.json"};
+                    dir + "stability_quaternions.json", dir + "stability_scale.json",
+                    dir + "skinned_twist.json"};
   }
 
   const ModuleInfo& info() const override { return info_; }

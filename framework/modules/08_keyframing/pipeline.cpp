@@ -21,12 +21,23 @@ PreparedAnimation prepare_animation(const Scene& scene, int keys_per_second) {
     out.objects = std::move(objects);
   }
   std::vector<bool> drawn(out.objects->size(), false);
+  const std::vector<SkinnedMesh>& skins = out.animation.skins;
+  const auto skin_of = [&](int node) {
+    for (std::size_t s = 0; s < skins.size(); ++s)
+      if (skins[s].node == node) return static_cast<int>(s);
+    return -1;
+  };
   for (std::size_t i = 0; i < out.animation.animation.nodes.size(); ++i) {
     const int mesh = out.animation.animation.nodes[i].mesh;
     if (mesh < 0) continue;
-    out.draws.push_back({static_cast<int>(i), static_cast<std::size_t>(mesh)});
+    out.draws.push_back({static_cast<int>(i), static_cast<std::size_t>(mesh), skin_of(static_cast<int>(i))});
     drawn[static_cast<std::size_t>(mesh)] = true;
   }
+  for (std::size_t s = 0; s < skins.size(); ++s)
+    if (skins[s].node < 0) {
+      out.draws.push_back({-1, skins[s].object, static_cast<int>(s)});
+      drawn[skins[s].object] = true;
+    }
   for (std::size_t o = 0; o < drawn.size(); ++o)
     if (!drawn[o]) out.draws.push_back({-1, o});
   return out;
@@ -50,8 +61,21 @@ glm::vec3 fixed_lighting(glm::vec3 kd, glm::vec3 normal) {
   return glm::clamp(kd * (kAmbient + (1.0f - kAmbient) * diffuse), glm::vec3(0.0f), glm::vec3(1.0f));
 }
 
+std::vector<glm::vec3> skinned_positions(const PreparedAnimation& prepared, const SkinnedMesh& mesh,
+                                         const Pose& pose, const PoseDrawing& with) {
+  const SceneObject& object = (*prepared.objects)[mesh.object];
+  const std::vector<glm::mat4> joints = with.joint_matrices(mesh.skin, pose);  // 08.8
+  std::vector<glm::vec3> out;
+  out.reserve(object.mesh.positions.size());
+  for (std::size_t v = 0; v < object.mesh.positions.size(); ++v) {
+    const glm::mat4 m = with.skinning_matrix(joints, mesh.weights[v]);  // 08.8
+    out.emplace_back(m * (object.model * glm::vec4(object.mesh.positions[v], 1.0f)));
+  }
+  return out;
+}
+
 void draw_pose_cpu(const PreparedAnimation& prepared, const Pose& pose, Framebuffer& framebuffer,
-                   StageLog& log, NormalMatrixOf normal_matrix_of) {
+                   StageLog& log, const PoseDrawing& with) {
   const int width = framebuffer.width(), height = framebuffer.height();
   if (!framebuffer.depth) framebuffer.depth.emplace(width, height);
   framebuffer.depth->clear(1.0f);
@@ -63,28 +87,43 @@ void draw_pose_cpu(const PreparedAnimation& prepared, const Pose& pose, Framebuf
     return Color(fixed_lighting(glm::vec3(f.varyings[1]), glm::vec3(f.varyings[0])), 1.0f);
   };
   software::DrawStats stats;
-  std::size_t instances = 0;
+  std::size_t instances = 0, skinned = 0;
   for (const DrawItem& item : prepared.draws) {
     const SceneObject& object = (*prepared.objects)[item.object];
     const bool animated = item.node >= 0 && static_cast<std::size_t>(item.node) < pose.nodes.size();
     const NodePose rest;
     const NodePose& node = animated ? pose.nodes[static_cast<std::size_t>(item.node)] : rest;
-    const glm::mat3 model_normals = normal_matrix_of(object.model);  // 08.6
+    const glm::mat3 model_normals = with.normal_matrix(object.model);  // 08.6
     const glm::mat3 normals = node.normal * model_normals;
     const bool normals_given = object.mesh.has_normals();
     std::vector<software::Vertex> vertices(object.mesh.positions.size());
+    std::vector<glm::mat4> joints;
+    if (item.skin >= 0)
+      joints = with.joint_matrices(prepared.animation.skins[static_cast<std::size_t>(item.skin)].skin,
+                                   pose);  // 08.8
     for (std::size_t v = 0; v < vertices.size(); ++v) {
-      vertices[v].clip = to_clip * (node.world * (object.model * glm::vec4(object.mesh.positions[v], 1.0f)));
+      glm::mat4 world = node.world;
+      glm::mat3 normal = normals;
+      if (item.skin >= 0) {  // 08.8: the vertex's blend of its joints, in place of the node's world
+        world = with.skinning_matrix(
+            joints, prepared.animation.skins[static_cast<std::size_t>(item.skin)].weights[v]);
+        normal = with.normal_matrix(world) * model_normals;
+      }
+      vertices[v].clip = to_clip * (world * (object.model * glm::vec4(object.mesh.positions[v], 1.0f)));
       vertices[v].varyings[0] =
-          glm::vec4(normals_given ? normals * object.mesh.normals[v] : glm::vec3(0.0f), 0);
+          glm::vec4(normals_given ? normal * object.mesh.normals[v] : glm::vec3(0.0f), 0);
       vertices[v].varyings[1] = node.has_color ? node.color : object.colors[v];
     }
     software::draw(vertices, object.mesh.indices, viewport, settings, shader, framebuffer, &stats);
     instances += item.node >= 0 ? 1 : 0;
+    skinned += item.skin >= 0 ? 1 : 0;
   }
   log.stage("cpu keyframing: " + std::to_string(prepared.draws.size()) + " meshes drawn (" +
-            std::to_string(instances) +
-            " by nodes), fixed lighting per pixel, no culling: " + stats.describe());
+            std::to_string(instances) + " by nodes, " + std::to_string(skinned) +
+            " skinned: joint_matrices and skinning_matrix per vertex, 08.8), fixed lighting per pixel, no "
+            "culling: " +
+            stats.describe());
+  if (skinned == 0) log.skip("skinning (08.8): the scene has no skinned mesh");
 }
 
 }  // namespace gfxlab::keyframing

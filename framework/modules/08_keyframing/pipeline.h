@@ -3,9 +3,11 @@
 //
 //   scene --parse_animation (motions sampled at keys_per_second)--> nodes + tracks
 //   CPU: evaluate_pose (08.1-08.6, your C++) --> per drawn mesh: clip = clip_from_world * world * model * p,
-//        normal matrix (08.6) --> software::draw (your 02-04 rasterizer), fixed lighting per pixel
+//        normal matrix (08.6); a skinned mesh: world = skinning_matrix(joint_matrices) per vertex (08.8)
+//        --> software::draw (your 02-04 rasterizer), fixed lighting per pixel
 //   GL:  the key texture and node uniforms --> keyframing.vert evaluates the tracks at u_time and
-//        composes node u_node's world matrix (08.7, your GLSL) --> keyframing.frag, the same lighting
+//        composes node u_node's world matrix (08.7, your GLSL), or a skinned vertex's blend of its
+//        joints' matrices (08.8) --> keyframing.frag, the same lighting
 //   GL pose pass (POSE_PASS 1): one point per (sample time, node, column) into an RGBA32F target,
 //        read back and compared with the CPU's pose.
 
@@ -32,6 +34,7 @@ namespace gfxlab::keyframing {
 struct DrawItem {
   int node = -1;  ///< -1: static
   std::size_t object = 0;
+  int skin = -1;  ///< into SceneAnimation::skins: drawn by that skin (08.8), -1: by the node
 };
 
 /// A scene ready to draw at any time: objects, animation, camera and what to draw.
@@ -51,14 +54,26 @@ glm::mat4 clip_from_world(const Camera& camera, int width, int height, const Pip
 /// The fixed lighting of keyframing.h for kd and a world normal of any length.
 glm::vec3 fixed_lighting(glm::vec3 kd, glm::vec3 normal);
 
-/// A model matrix's normal matrix: the student's 08.6 normal_matrix, or the truth's own.
-using NormalMatrixOf = glm::mat3 (*)(const glm::mat4& model);
+/// The functions the CPU version draws with beside the pose: the student's 08.6 normal_matrix and
+/// 08.8 skinning (the default), or the truth's own.
+struct PoseDrawing {
+  glm::mat3 (*normal_matrix)(const glm::mat4& model) = keyframing::normal_matrix;
+  std::vector<glm::mat4> (*joint_matrices)(const Skin& skin, const Pose& pose) = keyframing::joint_matrices;
+  glm::mat4 (*skinning_matrix)(const std::vector<glm::mat4>& joints,
+                               const VertexWeights& vertex) = keyframing::skinning_matrix;
+};
 
 /// The CPU version: draws `pose` (one NodePose per node) into `framebuffer` (its depth buffer is
-/// cleared here), the objects' model matrices' normals by `normal_matrix_of` (the student's 08.6 unless the
-/// truth passes its own). Logs what ran.
+/// cleared here): a node's mesh with its world matrix, a skinned mesh with each vertex's
+/// skinning_matrix of the skin's joint_matrices, normals by normal_matrix (`with`: the student's unless
+/// the truth passes its own). Logs what ran.
 void draw_pose_cpu(const PreparedAnimation& prepared, const Pose& pose, Framebuffer& framebuffer,
-                   StageLog& log, NormalMatrixOf normal_matrix_of = normal_matrix);
+                   StageLog& log, const PoseDrawing& with = {});
+
+/// A skinned mesh's vertices at `pose`, in world space: skinning_matrix(joint_matrices(skin, pose),
+/// weights[v]) * model * p (`with`: the student's functions unless the truth passes its own).
+std::vector<glm::vec3> skinned_positions(const PreparedAnimation& prepared, const SkinnedMesh& mesh,
+                                         const Pose& pose, const PoseDrawing& with = {});
 
 /// The GL version: draws the scene at `time` with the student's keyframing.vert / .frag into the bound
 /// target of width x height. Logs what ran.

@@ -3,12 +3,16 @@
 
 #include "modules/08_keyframing/bvh.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include "core/errors.h"
 #include "core/paths.h"
@@ -276,6 +280,70 @@ bool motion_rotates(const Motion& motion) {
 
 namespace {
 
+/// The inverse of each joint's rest world matrix (bind pose = rest pose); `fail` names the joint whose
+/// matrix has no inverse.
+std::vector<glm::mat4> rest_inverse_binds(const Animation& animation, const std::vector<int>& joints,
+                                          const std::function<void(const std::string&)>& fail) {
+  const std::vector<glm::mat4> worlds = rest_worlds(animation);
+  std::vector<glm::mat4> out;
+  for (const int joint : joints) {
+    const glm::mat4& world = worlds[static_cast<std::size_t>(joint)];
+    const float det = glm::determinant(glm::mat3(world));
+    if (!(std::abs(det) > 1e-12f) || !std::isfinite(det))
+      fail("joint \"" + animation.nodes[static_cast<std::size_t>(joint)].name +
+           "\": its rest world matrix has no inverse (a zero scale?)");
+    out.push_back(glm::inverse(world));
+  }
+  return out;
+}
+
+/// `"skins": [{"mesh": OBJECT, "joints": [NODE, ...], "weight_sum": S}]`: each object drawn by its
+/// skin, weighted by bone_weights (scaled to sum to S, default 1), bound at the rest pose.
+std::vector<SkinnedMesh> parse_skins(const JsonNode& list, const Animation& animation,
+                                     const std::map<std::string, int>& names,
+                                     const std::vector<SceneObject>& objects) {
+  std::vector<SkinnedMesh> out;
+  std::map<std::size_t, std::string> skinned;  // object -> the skin's path
+  for (std::size_t i = 0; i < list.array_size(); ++i) {
+    const JsonNode node = list.at(i);
+    node.check_keys({"mesh", "joints", "weight_sum"});
+    SkinnedMesh mesh;
+    const std::string object = node["mesh"].string();
+    const auto found =
+        std::find_if(objects.begin(), objects.end(), [&](const SceneObject& o) { return o.name == object; });
+    if (found == objects.end()) node["mesh"].fail("the scene has no object named \"" + object + "\"");
+    mesh.object = static_cast<std::size_t>(found - objects.begin());
+    for (const Node& n : animation.nodes)
+      if (n.mesh == static_cast<int>(mesh.object))
+        node["mesh"].fail("node \"" + n.name + "\" draws \"" + object +
+                          "\" too: a skinned mesh is drawn by its skin alone");
+    if (const auto [it, fresh] = skinned.emplace(mesh.object, node.path()); !fresh)
+      node["mesh"].fail("\"" + object + "\" is skinned already by " + it->second);
+    const JsonNode joints = node["joints"];
+    if (joints.array_size() == 0 || joints.array_size() > static_cast<std::size_t>(kMaxJoints))
+      joints.fail(std::to_string(joints.array_size()) + " joints: a skin has 1 to " +
+                  std::to_string(kMaxJoints));
+    for (std::size_t j = 0; j < joints.array_size(); ++j) {
+      const int joint = node_index(joints.at(j), names, "joint");
+      if (std::find(mesh.skin.joints.begin(), mesh.skin.joints.end(), joint) != mesh.skin.joints.end())
+        joints.at(j).fail("joint \"" + joints.at(j).string() + "\" is named twice");
+      mesh.skin.joints.push_back(joint);
+    }
+    mesh.skin.name = node.path();
+    mesh.skin.inverse_binds = rest_inverse_binds(animation, mesh.skin.joints,
+                                                 [&](const std::string& message) { node.fail(message); });
+    mesh.weights = bone_weights(objects[mesh.object].mesh.positions, objects[mesh.object].model, animation,
+                                mesh.skin.joints);
+    if (node.has("weight_sum")) {  // as exported weights that do not sum to one: skinning renormalises
+      const double sum = node["weight_sum"].number();
+      if (!(sum > 0.01 && sum <= 100)) node["weight_sum"].fail("expected a weight sum in (0.01, 100]");
+      for (VertexWeights& w : mesh.weights) w.weights *= static_cast<float>(sum);
+    }
+    out.push_back(std::move(mesh));
+  }
+  return out;
+}
+
 /// `"animation": {"bvh": FILE or {"generated": "walk", "frames": N}, "mesh": OBJECT, "scale": S}`:
 /// the motion capture's joints as nodes, each drawn with the object named `mesh`, lengths times S.
 Animation bvh_scene_animation(const JsonNode& root, const Scene& scene,
@@ -388,6 +456,35 @@ Track gltf_track(const GltfChannel& channel, const std::string& name, const std:
   return track;
 }
 
+/// Node `i`'s skinned mesh: its skin's joints and inverse bind matrices, and its primitives' JOINTS_0
+/// and WEIGHTS_0 in the order gltf_mesh_object joins them (zero weights, unskinned, for a primitive
+/// without them).
+SkinnedMesh gltf_skinned_mesh(const GltfScene& file, std::size_t i, std::size_t scene_objects,
+                              const std::string& path) {
+  const GltfNode& node = file.nodes[i];
+  const GltfSkin& skin = file.skins[static_cast<std::size_t>(node.skin)];
+  if (skin.joints.empty() || skin.joints.size() > static_cast<std::size_t>(kMaxJoints))
+    throw InputError(path + ": skins[" + std::to_string(node.skin) +
+                     "]: " + std::to_string(skin.joints.size()) + " joints, module 08 takes 1 to " +
+                     std::to_string(kMaxJoints));
+  SkinnedMesh out;
+  out.node = static_cast<int>(i);
+  out.object = scene_objects + static_cast<std::size_t>(node.mesh);
+  out.skin.name = skin.name;
+  out.skin.joints = skin.joints;
+  out.skin.inverse_binds = skin.inverse_binds;
+  for (const MeshFilePart& part : file.meshes[static_cast<std::size_t>(node.mesh)])
+    for (std::size_t v = 0; v < part.mesh.positions.size(); ++v) {
+      VertexWeights w;
+      if (v < part.joints.size()) {
+        w.joints = glm::ivec4(part.joints[v]);
+        w.weights = part.weights[v];
+      }
+      out.weights.push_back(w);
+    }
+  return out;
+}
+
 /// The glTF file `gltf_path` (cached: the viewer asks each frame) as a scene graph.
 std::shared_ptr<const GltfScene> cached_gltf_scene(const std::filesystem::path& gltf_path) {
   static RecentCache<GltfScene> cache(2);
@@ -428,6 +525,9 @@ SceneAnimation gltf_scene_animation(const JsonNode& root, const Scene& scene, st
     node.mesh = drawn ? static_cast<int>(scene_objects) + g.mesh : -1;
     out.animation.nodes.push_back(std::move(node));
   }
+  for (std::size_t i = 0; i < gltf->nodes.size(); ++i)
+    if (gltf->nodes[i].skin >= 0 && out.animation.nodes[i].mesh >= 0)
+      out.skins.push_back(gltf_skinned_mesh(*gltf, i, scene_objects, file));
   out.source = "glTF " + file;
   const GltfAnimation* clip = gltf_clip(*gltf, root);
   if (!clip) return out;
@@ -457,7 +557,7 @@ SceneAnimation parse_animation(const Scene& scene, const std::vector<SceneObject
     return out;
   }
   if (root.has("gltf")) return gltf_scene_animation(root, scene, objects.size());
-  root.check_keys({"duration", "nodes", "tracks", "motions"});
+  root.check_keys({"duration", "nodes", "tracks", "motions", "skins"});
   Animation& animation = out.animation;
   if (root.has("duration")) {
     const double duration = root["duration"].number();
@@ -496,6 +596,66 @@ SceneAnimation parse_animation(const Scene& scene, const std::vector<SceneObject
                            " keys");
       add(motion_track(out.motions.back(), animation, keys_per_second), motions.at(i));
     }
+  }
+  if (root.has("skins")) out.skins = parse_skins(root["skins"], animation, names, objects);
+  return out;
+}
+
+std::vector<glm::mat4> rest_worlds(const Animation& animation) {
+  std::vector<glm::mat4> worlds;
+  for (const Node& node : animation.nodes) {
+    const glm::quat q(node.rotation.w, node.rotation.x, node.rotation.y, node.rotation.z);
+    const glm::mat4 local = glm::translate(glm::mat4(1.0f), node.translation) *
+                            glm::mat4_cast(glm::normalize(q)) * glm::scale(glm::mat4(1.0f), node.scale);
+    worlds.push_back(node.parent < 0 ? local : worlds[static_cast<std::size_t>(node.parent)] * local);
+  }
+  return worlds;
+}
+
+std::vector<VertexWeights> bone_weights(const std::vector<glm::vec3>& positions, const glm::mat4& model,
+                                        const Animation& animation, const std::vector<int>& joints) {
+  const std::vector<glm::mat4> worlds = rest_worlds(animation);
+  const auto origin = [&](int node) { return glm::vec3(worlds[static_cast<std::size_t>(node)][3]); };
+  struct Bone {
+    glm::vec3 head, tail;
+  };
+  std::vector<Bone> bones;
+  for (const int joint : joints) {
+    const glm::vec3 head = origin(joint);
+    Bone bone{head, head};
+    const auto child = std::find_if(joints.begin(), joints.end(), [&](int j) {
+      return animation.nodes[static_cast<std::size_t>(j)].parent == joint;
+    });
+    const int parent = animation.nodes[static_cast<std::size_t>(joint)].parent;
+    if (child != joints.end())
+      bone.tail = origin(*child);
+    else if (parent >= 0 && std::find(joints.begin(), joints.end(), parent) != joints.end())
+      bone.tail = head + (head - origin(parent));
+    bones.push_back(bone);
+  }
+  std::vector<VertexWeights> out;
+  out.reserve(positions.size());
+  for (const glm::vec3& p : positions) {
+    const glm::vec3 q(model * glm::vec4(p, 1.0f));
+    std::vector<std::pair<float, int>> near;  // (weight, joint)
+    for (std::size_t j = 0; j < bones.size(); ++j) {
+      const glm::vec3 along = bones[j].tail - bones[j].head;
+      const float length2 = glm::dot(along, along);
+      const float s =
+          length2 > 0 ? std::clamp(glm::dot(q - bones[j].head, along) / length2, 0.0f, 1.0f) : 0.0f;
+      const float d = std::max(glm::length(q - (bones[j].head + s * along)), 1e-6f);
+      near.emplace_back(1.0f / (d * d * d * d), static_cast<int>(j));
+    }
+    std::sort(near.begin(), near.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    near.resize(std::min<std::size_t>(near.size(), 4));
+    float total = 0;
+    for (const auto& [w, j] : near) total += w;
+    VertexWeights v;
+    for (std::size_t i = 0; i < near.size(); ++i) {
+      v.joints[static_cast<int>(i)] = near[i].second;
+      v.weights[static_cast<int>(i)] = near[i].first / total;
+    }
+    out.push_back(v);
   }
   return out;
 }

@@ -4,6 +4,7 @@
 //
 //   "animation": { "duration": 4,
 //     "nodes":  [ { "name", "parent", "mesh", "translation", "rotation" [x, y, z, w], "scale" } ],
+//     "skins":  [ { "mesh": OBJECT, "joints": [NODE, ...], "weight_sum": 1 } ]  (bone weights, bind = rest)
 //     "tracks": [ { "node", "path", "interpolation", "easing", "times", "values",
 //                   "in_tangents", "out_tangents" } ],
 //     "motions": [ { "node", "kind": "circle" | "helix" | "spinning_top", ... } ] }
@@ -50,6 +51,25 @@ glm::dvec4 motion_rotation(const Motion& motion, double t);
 /// True when the motion animates the rotation (a spinning top), else the translation.
 bool motion_rotates(const Motion& motion);
 
+/// A mesh drawn by a skin (08.8) instead of by one node's world matrix.
+struct SkinnedMesh {
+  int node = -1;           ///< the node that draws it (glTF; its colour track), or -1 (a scene's `skins`)
+  std::size_t object = 0;  ///< the mesh: an index into the scene's objects, then the animation's
+  Skin skin;
+  std::vector<VertexWeights> weights;  ///< one a vertex of the object's mesh
+};
+
+/// Weights from the bones of a skin's joints at their rest pose, for a mesh that brings none: joint
+/// j's bone runs from its rest world origin to its first child joint's (a leaf's continues its parent
+/// bone's direction for the parent bone's length; a lone joint is a point). Each vertex (`model`
+/// applied) takes its four nearest bones, weighted 1 / max(d, 1e-6)^4 by its distance d to each, summing
+/// to one.
+std::vector<VertexWeights> bone_weights(const std::vector<glm::vec3>& positions, const glm::mat4& model,
+                                        const Animation& animation, const std::vector<int>& joints);
+
+/// The rest pose's world matrix of each node (parents first), as evaluate_pose gives it with no track.
+std::vector<glm::mat4> rest_worlds(const Animation& animation);
+
 /// A scene's parsed animation: its nodes and tracks (motions sampled into tracks) and the motions.
 struct SceneAnimation {
   Animation animation;
@@ -57,6 +77,7 @@ struct SceneAnimation {
   /// Objects the animation brings with it (a glTF file's meshes, one object a mesh): a node's `mesh`
   /// at or past the scene's object count names objects[mesh - scene object count].
   std::vector<SceneObject> objects;
+  std::vector<SkinnedMesh> skins;  ///< meshes drawn by skins (08.8)
   std::string source;  ///< where the nodes and tracks come from, for --verbose ("" : the scene file)
   /// What the animation's file holds that module 08 does not use (GltfScene::notes): said as warnings.
   std::vector<std::string> notes;
@@ -68,7 +89,9 @@ struct SceneAnimation {
 /// its line or element): unknown keys, a parent that is not an earlier
 /// node, a mesh the scene has no object for, a track's duplicate or unsorted key times (naming the
 /// track and the key), counts that differ, a zero quaternion, CUBICSPLINE without tangents, more
-/// than kMaxNodes nodes.
+/// than kMaxNodes nodes, a skin's mesh that a node also draws or another skin skins, a skin with no
+/// joints or more than kMaxJoints, a joint named twice, and a joint's rest world matrix that has no
+/// inverse.
 SceneAnimation parse_animation(const Scene& scene, const std::vector<SceneObject>& objects,
                                int keys_per_second);
 

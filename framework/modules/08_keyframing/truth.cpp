@@ -129,6 +129,27 @@ glm::dmat3 reference_normal_matrix(const glm::dmat4& world) {
   return glm::transpose(glm::inverse(upper));
 }
 
+std::vector<glm::dmat4> reference_joint_matrices(const Skin& skin, const std::vector<glm::dmat4>& worlds) {
+  std::vector<glm::dmat4> out;
+  for (std::size_t j = 0; j < skin.joints.size(); ++j)
+    out.push_back(worlds[static_cast<std::size_t>(skin.joints[j])] * glm::dmat4(skin.inverse_binds[j]));
+  return out;
+}
+
+glm::dmat4 reference_skinning_matrix(const std::vector<glm::dmat4>& joints, const VertexWeights& vertex) {
+  glm::dmat4 sum(0.0);
+  double total = 0;
+  for (int i = 0; i < 4; ++i) {
+    const double w = vertex.weights[i];
+    const int joint = vertex.joints[i];
+    if (!(w > 0) || !std::isfinite(w) || joint < 0 || static_cast<std::size_t>(joint) >= joints.size())
+      continue;
+    sum += w * joints[static_cast<std::size_t>(joint)];
+    total += w;
+  }
+  return total > static_cast<double>(kMinWeightSum) ? sum / total : glm::dmat4(1.0);
+}
+
 namespace {
 
 /// The pose from per-node T, R, S (and colours), composed from the roots.

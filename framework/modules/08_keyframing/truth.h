@@ -48,6 +48,11 @@ std::vector<ReferenceNodePose> reference_pose(const Animation& animation, double
 /// motion's analytic value instead.
 std::vector<ReferenceNodePose> analytic_pose(const SceneAnimation& scene, double t);
 
+/// joint_matrices' rule in double: worlds[joints[j]] * inverse_binds[j], for node world matrices `worlds`.
+std::vector<glm::dmat4> reference_joint_matrices(const Skin& skin, const std::vector<glm::dmat4>& worlds);
+/// skinning_matrix's rule in double.
+glm::dmat4 reference_skinning_matrix(const std::vector<glm::dmat4>& joints, const VertexWeights& vertex);
+
 /// A double pose as the float Pose the renderers draw.
 Pose to_pose(const std::vector<ReferenceNodePose>& reference);
 
