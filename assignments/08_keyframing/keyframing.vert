@@ -4,6 +4,7 @@
 // world matrix of node u_node from its chain of ancestors.
 
 uniform sampler2D u_keys;  // RGBA32F, one row a track (layout in keyframing.h)
+uniform int u_key_rows;    // texture rows a track's row wraps over
 uniform int u_node_count;
 uniform int u_parent[MAX_NODES];
 uniform vec3 u_rest_translation[MAX_NODES];
@@ -23,7 +24,7 @@ const float kMinWeightSum = MIN_WEIGHT_SUM;                    // the contract's
 
 // ---- The key texture (given).
 vec4 key_texel(int row, int column) {
-  return texelFetch(u_keys, ivec2(column, row), 0);
+  return texelFetch(u_keys, ivec2(column % KEY_TEXTURE_WIDTH, row * u_key_rows + column / KEY_TEXTURE_WIDTH), 0);
 }
 int key_count(int row) {
   return int(key_texel(row, 0).x);
@@ -139,7 +140,7 @@ mat3 normal_matrix(mat3 m) {
   return transpose(inverse(m));
 }
 
-#if POSE_PASS
+#if POSE_PASS == 1
 // ---- The framework's pose-for-pose pass (given): one point per (time, node, column).
 layout(location = 0) in vec4 a_sample;  // time, node, column (0-3 world, 4 colour), row
 uniform vec2 u_pose_size;
@@ -155,6 +156,20 @@ void main() {
   else
     v_value = node_color(node, t, color) ? color : vec4(-1.0);
   float x = float(node * 5 + column) + 0.5, y = a_sample.w + 0.5;
+  gl_Position = vec4(2.0 * x / u_pose_size.x - 1.0, 2.0 * y / u_pose_size.y - 1.0, 0.0, 1.0);
+}
+#elif POSE_PASS == 2
+// ---- The framework's skinning pass (given): one point per (time, influences, column) of
+// skinning_matrix.
+layout(location = 0) in vec4 a_sample;  // time, influences, column (0-3), row
+layout(location = 3) in vec4 a_joints;
+layout(location = 4) in vec4 a_weights;
+uniform vec2 u_pose_size;
+flat out vec4 v_value;
+
+void main() {
+  v_value = skinning_matrix(a_joints, a_weights, a_sample.x)[int(a_sample.z)];
+  float x = a_sample.y * 4.0 + a_sample.z + 0.5, y = a_sample.w + 0.5;
   gl_Position = vec4(2.0 * x / u_pose_size.x - 1.0, 2.0 * y / u_pose_size.y - 1.0, 0.0, 1.0);
 }
 #else

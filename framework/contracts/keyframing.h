@@ -49,7 +49,10 @@
 //             int u_node_count; int u_parent[MAX_NODES] (-1: root); vec3 u_rest_translation[MAX_NODES];
 //             vec4 u_rest_rotation[MAX_NODES]; vec3 u_rest_scale[MAX_NODES]; ivec4 u_node_tracks[MAX_NODES]
 //             (the key texture's row of the node's translation, rotation, scale and colour track, -1:
-//             none); sampler2D u_keys (RGBA32F, read with texelFetch, one row a track):
+//             none); sampler2D u_keys (RGBA32F, read with texelFetch, one row a track, a row
+//             wrapped over u_key_rows texture rows of KEY_TEXTURE_WIDTH texels: texel (c, row) lies at
+//             (c % KEY_TEXTURE_WIDTH, row * u_key_rows + c / KEY_TEXTURE_WIDTH), so a track of any
+//             length fits; key_texel() in keyframing.vert, given, reads it):
 //               texel (0, row) = (key count n, interpolation, easing, path) as floats (enum values below),
 //               texel (1 + k, row)      = (t_k, 0, 0, 0)      for k < n,
 //               texel (1 + n + k, row)  = value k,
@@ -58,12 +61,12 @@
 //             Skinned meshes (08.8): int u_skinned (1: a skinned mesh, drawn with
 //             skinning_matrix instead of node u_node's world); int u_joint_count; int
 //             u_joint_nodes[MAX_JOINTS] (Skin::joints); mat4 u_inverse_binds[MAX_JOINTS].
-//   defines: MAX_NODES and MAX_JOINTS 16; POSE_PASS 0 or 1; MIN_QUATERNION_LENGTH2,
-//   SLERP_DOT_THRESHOLD and MIN_WEIGHT_SUM (the constants below, so the shader and the C++ share one
-//   definition). With POSE_PASS 1 (the framework's
-//   pose-for-pose pass, given code in the shaders) the vertex shader draws one point per output texel
-//   instead, writing the world matrix and the colour your functions compute; the fragment shader passes them
-//   through. output: layout(location = 0) out vec4 frag_color, alpha 1.
+//   defines: MAX_NODES and MAX_JOINTS 64; KEY_TEXTURE_WIDTH 4096; POSE_PASS 0, 1 or 2;
+//   MIN_QUATERNION_LENGTH2, SLERP_DOT_THRESHOLD and MIN_WEIGHT_SUM (the constants below, so the shader
+//   and the C++ share one definition). With POSE_PASS 1 (the framework's pose-for-pose pass) or 2 (its
+//   skinning pass; given code in the shaders) the vertex shader draws one point per output texel
+//   instead, writing the world matrix and the colour, or the skinning matrix, your functions compute;
+//   the fragment shader passes them through. output: layout(location = 0) out vec4 frag_color, alpha 1.
 
 #include <optional>
 #include <string>
@@ -91,9 +94,11 @@ inline constexpr float kSlerpDotThreshold = 0.9995f;
 inline constexpr float kAmbient = 0.25f;
 inline const glm::vec3 kLightDirection{0.36f, 0.8f, 0.48f};  ///< unit, towards the light
 /// The most nodes a scene graph may have (the GL version's uniform arrays).
-inline constexpr int kMaxNodes = 16;
-/// The most joints a skin may have (the GL version's u_joint_nodes and u_inverse_bind arrays).
+inline constexpr int kMaxNodes = 64;
+/// The most joints a skin may have (the GL version's u_joint_nodes and u_inverse_binds arrays).
 inline constexpr int kMaxJoints = kMaxNodes;
+/// The key texture's width in texels: a track's row wraps onto further texture rows past it.
+inline constexpr int kKeyTextureWidth = 4096;
 /// Skin weights summing to this or less (after negative and non-finite ones count as zero) leave the
 /// vertex unskinned: skinning_matrix gives the identity.
 inline constexpr float kMinWeightSum = 1e-6f;

@@ -37,4 +37,10 @@ void VertexBuffer::draw_triangles() const {
   glBindVertexArray(0);
 }
 
+void VertexBuffer::draw_points() const {
+  glBindVertexArray(vao_);
+  glDrawElements(GL_POINTS, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);
+  glBindVertexArray(0);
+}
+
 }  // namespace gfxlab

@@ -30,6 +30,9 @@ class VertexBuffer {
 
   /// glDrawElements(GL_TRIANGLES) over every index, with this VAO bound; unbinds it afterwards.
   void draw_triangles() const;
+  /// glDrawElements(GL_POINTS) over every index (one point a vertex: a GPU pass writing one texel a
+  /// point), with this VAO bound; unbinds it afterwards.
+  void draw_points() const;
   /// The number of indices.
   std::size_t index_count() const { return index_count_; }
 

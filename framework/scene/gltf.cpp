@@ -346,7 +346,7 @@ std::vector<std::string> unused_in(const tinygltf::Model& model, const std::stri
   for (std::size_t s = 0; s < model.skins.size() && !skins_used; ++s)
     notes.push_back(file + ": skins[" + std::to_string(s) + "] (" +
                     std::to_string(model.skins[s].joints.size()) +
-                    " joints) ignored: the meshes are drawn in their bind pose");
+                    " joints) ignored: the meshes are drawn in their bind pose (module 08 plays skins)");
   std::size_t morphed = 0;
   for (const tinygltf::Mesh& mesh : model.meshes)
     for (const tinygltf::Primitive& p : mesh.primitives) morphed += p.targets.empty() ? 0 : 1;

@@ -182,8 +182,9 @@ SceneNeeds Scene::needs() const {
   SceneNeeds n;
   n.lines = !lines.empty();
   n.triangles = !triangles.empty();
-  // 3D objects: the scene's own, or the meshes a glTF animation brings (module 08).
-  n.depth = !objects->empty() || (animation->is_object() && animation->contains("gltf"));
+  // 3D objects: the scene's own, or the meshes an animation brings (a glTF file's, a capture's body).
+  n.depth = !objects->empty() ||
+            (animation->is_object() && (animation->contains("gltf") || animation->contains("body")));
   for (const auto& [key, unused] : sections) {
     const ModuleSection& declared = module_sections().at(key);
     n.sections.push_back(declared.need);

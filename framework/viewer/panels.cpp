@@ -53,7 +53,11 @@ void parameter_widgets(ViewerSession& session, PanelRequests& requests) {
       }
       case Parameter::Type::Float: {
         float v = static_cast<float>(session.parameters().number(p.name));
-        if (ImGui::SliderFloat(name, &v, static_cast<float>(p.min), static_cast<float>(p.max)))
+        // An animated module's `time` is a timeline over the scene's own span (a clip's length).
+        const bool timeline = p.name == "time" && session.animated();
+        const double end = timeline ? session.time_end() : p.max;
+        if (ImGui::SliderFloat(name, &v, static_cast<float>(p.min), static_cast<float>(end),
+                               timeline ? "%.3f s" : "%.3f"))
           value = number_text(static_cast<double>(v));
         break;
       }

@@ -84,6 +84,9 @@ class ViewerSession {
   /// True when the module has a Float parameter named `time` (an animated module, e.g. 08): the one the
   /// viewer's play button (Space) advances.
   bool animated() const;
+  /// Where `time` wraps (the end of the viewer's timeline): the module's TimeSpan end within the
+  /// parameter's range, or its max.
+  double time_end();
   /// Advances the `time` parameter by `seconds`, wrapping from its max back to its min, and marks both
   /// versions out of date. Returns false, changing nothing, when the module is not animated().
   bool advance_time(double seconds);
@@ -172,9 +175,6 @@ class ViewerSession {
   std::uint64_t difference_generation_ = 0;
   std::vector<Metric> metrics_;
   std::vector<PanelSeries> panel_series_;
-
-  /// Where `time` wraps: the module's TimeSpan end within the parameter's range, or its max.
-  double time_end();
 };
 
 }  // namespace gfxlab::viewer

@@ -123,7 +123,7 @@ void read_joint(Reader& in, int parent, BvhClip& clip) {
     } else if (w == "End") {
       in.expect("Site");
       in.expect("{");
-      offset_of(in);  // an End Site only ends the bone drawn to it: no node
+      clip.joints[static_cast<std::size_t>(self)].end_sites.push_back(offset_of(in));  // no node
       in.expect("}");
     } else {
       in.fail("expected JOINT, End Site or }, found '" + std::string(w) + "'");
@@ -171,9 +171,10 @@ BvhClip parse_bvh(const std::string& text, const std::string& file) {
   read_joint(in, -1, clip);
   in.expect("MOTION");
   in.expect("Frames:");
+  const int frames_line = in.line();
   const double frames = in.number("the frame count");
-  if (frames != std::floor(frames) || frames < 1 || frames > 1e6)
-    in.fail("Frames: expected a count from 1 to 1e6");
+  if (frames != std::floor(frames) || frames < 1 || frames > kMaxBvhFrames)
+    in.fail("Frames: expected a count from 1 to 1e7");
   in.expect("Frame");
   in.expect("Time:");
   clip.frame_time = in.number("the frame time");
@@ -192,9 +193,13 @@ BvhClip parse_bvh(const std::string& text, const std::string& file) {
     }
     clip.frames.push_back(std::move(values));
   }
+  if (clip.frames.empty()) in.fail("no frames after Frame Time:");
+  if (clip.frames.size() > static_cast<std::size_t>(kMaxBvhFrames)) in.fail("more than 1e7 frames");
   if (clip.frames.size() != static_cast<std::size_t>(frames))
-    in.fail("Frames: says " + std::to_string(static_cast<long long>(frames)) + ", the file has " +
-            std::to_string(clip.frames.size()));
+    clip.notes.push_back(file + ":" + std::to_string(frames_line) + ": Frames: says " +
+                         std::to_string(static_cast<long long>(frames)) + ", the file has " +
+                         std::to_string(clip.frames.size()) + ": the " + std::to_string(clip.frames.size()) +
+                         " frames it has are played");
   return clip;
 }
 
@@ -267,6 +272,28 @@ Animation bvh_animation(const BvhClip& clip, int mesh, double scale, const std::
     if (moves) animation.tracks.push_back(std::move(translations));
   }
   return animation;
+}
+
+std::vector<Bone> bvh_bones(const BvhClip& clip, double scale) {
+  std::vector<glm::dmat4> world(clip.joints.size());
+  std::vector<Bone> bones;
+  for (std::size_t j = 0; j < clip.joints.size(); ++j) {
+    const glm::dmat4 local = bvh_local(clip, j, 0);
+    const int parent = clip.joints[j].parent;
+    world[j] = parent < 0 ? local : world[static_cast<std::size_t>(parent)] * local;
+  }
+  const auto at = [&](std::size_t j, glm::dvec3 local) {
+    return glm::vec3(scale * glm::dvec3(world[j] * glm::dvec4(local, 1.0)));
+  };
+  for (std::size_t j = 0; j < clip.joints.size(); ++j) {
+    const glm::vec3 head = at(j, glm::dvec3(0.0));
+    for (std::size_t c = j + 1; c < clip.joints.size(); ++c)
+      if (clip.joints[c].parent == static_cast<int>(j))
+        bones.push_back({static_cast<int>(j), head, at(j, clip.joints[c].offset)});
+    for (const glm::dvec3& end : clip.joints[j].end_sites)
+      bones.push_back({static_cast<int>(j), head, at(j, end)});
+  }
+  return bones;
 }
 
 std::string walk_bvh(int frames) {

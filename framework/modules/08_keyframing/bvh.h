@@ -23,6 +23,7 @@
 #include <glm/vec3.hpp>
 
 #include "contracts/keyframing.h"
+#include "modules/08_keyframing/body.h"
 
 namespace gfxlab::keyframing {
 
@@ -35,6 +36,7 @@ struct BvhJoint {
   int parent = -1;
   glm::dvec3 offset{0.0};
   std::vector<BvhChannel> channels;
+  std::vector<glm::dvec3> end_sites;  ///< its End Sites' offsets (where a bone ends with no joint)
 };
 
 /// A parsed BVH file.
@@ -42,11 +44,18 @@ struct BvhClip {
   std::vector<BvhJoint> joints;
   double frame_time = 0;                    ///< seconds, > 0
   std::vector<std::vector<double>> frames;  ///< each: every joint's channels in order
+  /// What the file says that does not hold but can be read past ("Frames: says 3069, the file has
+  /// 3070"), one line each naming the file and line: said as warnings.
+  std::vector<std::string> notes;
 };
 
+/// The most frames a clip may have (a sanity bound: 1e7 frames of a 31-joint capture take 7 GB).
+inline constexpr double kMaxBvhFrames = 1e7;
+
 /// Parses BVH text (`file` names it in messages). Throws InputError "file:line: ..." for a missing
-/// or unknown keyword, a bad number, an unknown channel, a frame with the wrong count of values, a
-/// frame count that differs from Frames:, no frames, or a frame time that is not > 0 and finite.
+/// or unknown keyword, a bad number, an unknown channel, a frame with the wrong count of values, no
+/// frames, more than kMaxBvhFrames, or a frame time that is not > 0 and finite. A Frames: count that
+/// differs from the frames the file holds is a note, and the frames held are used.
 BvhClip parse_bvh(const std::string& text, const std::string& file);
 
 /// Reads and parses a BVH file. Throws InputError naming it when it is missing.
@@ -64,6 +73,10 @@ std::vector<glm::dvec3> bvh_joint_positions(const BvhClip& clip, std::size_t fra
 /// with position channels, keyed at every frame; lengths scaled by `scale`; duration the last
 /// frame's time. Throws InputError naming `file` when the clip has more than kMaxNodes joints.
 Animation bvh_animation(const BvhClip& clip, int mesh, double scale, const std::string& file);
+
+/// The clip's bones at its first frame (08's rest pose), lengths scaled by `scale`: one from each
+/// joint to each child joint and to each End Site, `Bone::joint` the joint's index (its node).
+std::vector<Bone> bvh_bones(const BvhClip& clip, double scale);
 
 /// A walk-like BVH the project makes itself (no capture data is bundled): 15 joints (hips, spine,
 /// chest, neck, head, and per side shoulder, upper arm, forearm, thigh, shin), the legs swinging

@@ -715,6 +715,51 @@ Check candy_wrapper_check(double points, const std::string& scenes) {
   return check;
 }
 
+/// The student's GLSL skinning_matrix (the skinning pass) on skinned_twist.json's skin at t = 2 and 3,
+/// for the skinning_matrix check's influences, against the double reference.
+Check gl_skinning_check(double points, const std::string& scenes) {
+  const std::vector<float> times = {2.0f, 3.0f};
+  const auto label = [](float t, const SkinningCase& c) { return "t = " + text(t) + " " + c.what; };
+  Values expected;
+  GFXLAB_EXPECTS({
+    const SceneAnimation a = load_animation(scenes, "skinned_twist");
+    for (const float t : times) {
+      std::vector<glm::dmat4> worlds;
+      for (const ReferenceNodePose& p : reference_pose(a.animation, t, std::nullopt))
+        worlds.push_back(p.world);
+      const std::vector<glm::dmat4> joints = reference_joint_matrices(a.skins.at(0).skin, worlds);
+      for (const SkinningCase& c : skinning_cases())
+        put(expected, label(t, c), reference_skinning_matrix(joints, c.vertex));
+    }
+  });
+  Check check = named_values_check(
+      check_header("08.8", points,
+                   "GLSL skinning pass: skinning_matrix on skinned_twist.json's joints at t = 2 and 3, the "
+                   "renormalised and rejected weights"),
+      {}, expected, ValueTolerance{kGlAbsolute, kGlRelative});
+  check.backend = "gl";
+  check.files = {scenes + "skinned_twist.json"};
+  check.produce = GFXLAB_RUNS([times, scenes, label](ProduceContext& context) {
+    const Scene scene = load_scene(resolve_path(scenes + "skinned_twist.json"));
+    const PreparedAnimation prepared = prepare_animation(scene, 4);
+    std::vector<VertexWeights> influences;
+    for (const SkinningCase& c : skinning_cases()) influences.push_back(c.vertex);
+    const std::vector<glm::mat4> m = gl_skin_pass(prepared, prepared.animation.skins.at(0), times, influences,
+                                                  context.gl(), context.module().info().folder());
+    Values v;
+    const std::vector<SkinningCase> cases = skinning_cases();
+    for (std::size_t t = 0; t < times.size(); ++t)
+      for (std::size_t i = 0; i < cases.size(); ++i) {
+        const std::size_t k = t * cases.size() + i;
+        put(v, label(times[t], cases[i]), k < m.size() ? glm::dmat4(m[k]) : glm::dmat4(0.0));
+      }
+    Artifact a;
+    for (const auto& [name, value] : v) a.values[name] = travelling_value(value);
+    return a;
+  });
+  return check;
+}
+
 /// Module 08's image checks: each version's animated scene at a time, against its golden.
 ImageCheckTable image_table(const std::string& folder) {
   return {
@@ -757,7 +802,7 @@ ImageCheckTable image_table(const std::string& folder) {
            {"time=1.5"},
            "skinned_twist-cpu-t1.5"},
           {"08.8",
-           3,
+           2,
            "GLSL skinned tube, twisted and bent, at t = 3 (gl)",
            "gl",
            "skinned_twist",
@@ -801,8 +846,9 @@ std::vector<Check> keyframing_checks(const ModuleName& name) {
                      {"stability_quaternions", {0.3f, 1.0f, 2.9f}, std::nullopt}}),
       // 08.8 Linear blend skinning (cpu; the GL version in the image checks).
       joint_matrices_check(3),
-      skinning_matrix_check(4),
+      skinning_matrix_check(3),
       candy_wrapper_check(3, scenes),
+      gl_skinning_check(2, scenes),
   };
   append(checks, image_checks(image_table(name.folder())));
   return in_task_order(std::move(checks));

@@ -38,14 +38,19 @@ class GlName {
   GLuint id_ = 0;
 };
 
-/// The key texture of keyframing.h: one row a track (at least one row), RGBA32F.
-void upload_keys(const GlName& texture, const Animation& animation) {
-  std::size_t width = 1;
-  for (const Track& track : animation.tracks) width = std::max(width, 1 + 4 * track.times.size());
-  const std::size_t rows = std::max<std::size_t>(1, animation.tracks.size());
+/// The key texture of keyframing.h: one row a track (at least one row), each wrapped over as many
+/// texture rows of at most kKeyTextureWidth texels as the longest track needs, RGBA32F. Returns the
+/// texture rows a track takes (u_key_rows).
+int upload_keys(const GlName& texture, const Animation& animation) {
+  std::size_t columns = 1;
+  for (const Track& track : animation.tracks) columns = std::max(columns, 1 + 4 * track.times.size());
+  const auto full = static_cast<std::size_t>(kKeyTextureWidth);
+  const std::size_t width = std::min(columns, full), wraps = (columns + full - 1) / full;
+  const std::size_t rows = std::max<std::size_t>(1, animation.tracks.size()) * wraps;
   std::vector<float> texels(width * rows * 4, 0.0f);
   const auto put = [&](std::size_t row, std::size_t column, glm::vec4 v) {
-    for (int k = 0; k < 4; ++k) texels[(row * width + column) * 4 + static_cast<std::size_t>(k)] = v[k];
+    const std::size_t at = (row * wraps + column / full) * width + column % full;
+    for (int k = 0; k < 4; ++k) texels[at * 4 + static_cast<std::size_t>(k)] = v[k];
   };
   for (std::size_t r = 0; r < animation.tracks.size(); ++r) {
     const Track& track = animation.tracks[r];
@@ -67,14 +72,16 @@ void upload_keys(const GlName& texture, const Animation& animation) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+  return static_cast<int>(wraps);
 }
 
 /// The node uniforms of keyframing.h, the key texture on unit 0, u_time and u_override.
 void set_animation_uniforms(const ShaderProgram& program, const Animation& animation, float time,
-                            std::optional<Interpolation> method) {
+                            std::optional<Interpolation> method, int key_rows) {
   const auto count = static_cast<GLsizei>(animation.nodes.size());
   glUniform1i(program.uniform("u_node_count"), count);
   glUniform1i(program.uniform("u_keys"), 0);
+  glUniform1i(program.uniform("u_key_rows"), key_rows);
   glUniform1f(program.uniform("u_time"), time);
   glUniform1i(program.uniform("u_override"), method ? static_cast<int>(*method) : -1);
   if (count == 0) return;
@@ -100,12 +107,14 @@ void set_animation_uniforms(const ShaderProgram& program, const Animation& anima
   glUniform4iv(program.uniform("u_node_tracks"), count, tracks.data());
 }
 
-ShaderProgram& keyframing_program(GlSession& gl, const std::string& folder, bool pose_pass) {
+/// The student's program: `pass` 0 draws, 1 is the pose pass, 2 the skinning pass (POSE_PASS).
+ShaderProgram& keyframing_program(GlSession& gl, const std::string& folder, int pass) {
   return gl.program(student_file(folder, "keyframing.vert").string(),
                     student_file(folder, "keyframing.frag").string(),
                     {{"MAX_NODES", std::to_string(kMaxNodes)},
                      {"MAX_JOINTS", std::to_string(kMaxJoints)},
-                     {"POSE_PASS", pose_pass ? "1" : "0"},
+                     {"KEY_TEXTURE_WIDTH", std::to_string(kKeyTextureWidth)},
+                     {"POSE_PASS", std::to_string(pass)},
                      {"MIN_QUATERNION_LENGTH2", glsl_float(kMinQuaternionLength2)},
                      {"SLERP_DOT_THRESHOLD", glsl_float(kSlerpDotThreshold)},
                      {"MIN_WEIGHT_SUM", glsl_float(kMinWeightSum)}});
@@ -148,15 +157,16 @@ std::vector<float> vertex_data(const SceneObject& object, const SkinnedMesh* ski
 void draw_gl(const PreparedAnimation& prepared, float time, std::optional<Interpolation> method, int width,
              int height, GlSession& gl, const std::string& module_folder, StageLog& log) {
   const Animation& animation = prepared.animation.animation;
-  ShaderProgram& program = keyframing_program(gl, module_folder, false);
+  ShaderProgram& program = keyframing_program(gl, module_folder, 0);
   program.use();
   const GlName keys(false);
   glActiveTexture(GL_TEXTURE0);
+  int key_rows = 1;
   if (!animation.tracks.empty())
-    upload_keys(keys, animation);
+    key_rows = upload_keys(keys, animation);
   else
     log.skip("gl key texture: not created (the scene has no tracks)");
-  set_animation_uniforms(program, animation, time, method);
+  set_animation_uniforms(program, animation, time, method, key_rows);
   const PipelineViewport viewport = pipeline_viewport(width, height);
   const glm::mat4 to_clip = clip_from_world(prepared.camera, width, height, viewport);
   glUniformMatrix4fv(program.uniform("u_clip_from_world"), 1, GL_FALSE, &to_clip[0][0]);
@@ -180,9 +190,10 @@ void draw_gl(const PreparedAnimation& prepared, float time, std::optional<Interp
   }
   if (skinned == 0) log.skip("gl skinning (08.8): no skinned mesh, no joint uniforms or weights uploaded");
   log.stage("gl keyframing: program keyframing.vert + keyframing.frag (" + student_directory().string() +
-            "), key texture RGBA32F with " + std::to_string(animation.tracks.size()) + " track row(s), " +
-            std::to_string(animation.nodes.size()) + " node(s) as uniforms, " +
-            std::to_string(prepared.draws.size()) + " mesh draw(s) (" + std::to_string(skinned) +
+            "), key texture RGBA32F with " + std::to_string(animation.tracks.size()) + " track row(s) of " +
+            std::to_string(key_rows) + " texture row(s), " + std::to_string(animation.nodes.size()) +
+            " node(s) as uniforms, " + std::to_string(prepared.draws.size()) + " mesh draw(s) (" +
+            std::to_string(skinned) +
             " skinned: joints and weights as vertex attributes), tracks evaluated per vertex at t = " +
             std::to_string(time));
   glBindTexture(GL_TEXTURE_2D, 0);
@@ -190,20 +201,20 @@ void draw_gl(const PreparedAnimation& prepared, float time, std::optional<Interp
   glViewport(0, 0, width, height);
 }
 
-std::vector<glm::vec4> gl_pose_pass(const PreparedAnimation& prepared, const std::vector<float>& times,
-                                    std::optional<Interpolation> method, GlSession& gl,
-                                    const std::string& module_folder) {
-  const Animation& animation = prepared.animation.animation;
-  const std::size_t nodes = animation.nodes.size();
-  if (nodes == 0 || times.empty()) return {};
-  const auto width = static_cast<GLsizei>(5 * nodes), height = static_cast<GLsizei>(times.size());
+namespace {
+
+/// Draws `samples` (each `floats` floats, laid out by `attributes`) as points into a width x height
+/// RGBA32F target with `program` (already in use, its uniforms set) and reads the texels back. The
+/// caller's framebuffer, viewport and depth test are restored.
+std::vector<glm::vec4> float_pass(GLsizei width, GLsizei height, const std::vector<float>& samples,
+                                  int floats, const std::vector<VertexAttribute>& attributes) {
   GLint previous_fbo = 0, previous_viewport[4] = {0, 0, 0, 0};
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous_fbo);
   glGetIntegerv(GL_VIEWPORT, previous_viewport);
   const GLboolean depth_test = glIsEnabled(GL_DEPTH_TEST);
   glDisable(GL_DEPTH_TEST);
-
-  const GlName target(false), fbo(true), keys(false);
+  const GlName target(false), fbo(true);
+  glActiveTexture(GL_TEXTURE1);  // unit 0 holds the key texture
   glBindTexture(GL_TEXTURE_2D, target.id());
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -213,44 +224,86 @@ std::vector<glm::vec4> gl_pose_pass(const PreparedAnimation& prepared, const std
   glViewport(0, 0, width, height);
   glClearColor(0, 0, 0, 0);
   glClear(GL_COLOR_BUFFER_BIT);
-
-  ShaderProgram& program = keyframing_program(gl, module_folder, true);
-  program.use();
+  glPointSize(1.0f);
+  {
+    std::vector<std::uint32_t> points(samples.size() / static_cast<std::size_t>(floats));
+    for (std::size_t i = 0; i < points.size(); ++i) points[i] = static_cast<std::uint32_t>(i);
+    const VertexBuffer buffer(samples, floats, attributes, points);
+    buffer.draw_points();
+  }
+  std::vector<glm::vec4> out(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, out.data());
+  glBindTexture(GL_TEXTURE_2D, 0);
   glActiveTexture(GL_TEXTURE0);
-  upload_keys(keys, animation);
-  set_animation_uniforms(program, animation, 0.0f, method);
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous_fbo));
+  glViewport(previous_viewport[0], previous_viewport[1], previous_viewport[2], previous_viewport[3]);
+  if (depth_test) glEnable(GL_DEPTH_TEST);
+  return out;
+}
+
+}  // namespace
+
+std::vector<glm::vec4> gl_pose_pass(const PreparedAnimation& prepared, const std::vector<float>& times,
+                                    std::optional<Interpolation> method, GlSession& gl,
+                                    const std::string& module_folder) {
+  const Animation& animation = prepared.animation.animation;
+  const std::size_t nodes = animation.nodes.size();
+  if (nodes == 0 || times.empty()) return {};
+  const auto width = static_cast<GLsizei>(5 * nodes), height = static_cast<GLsizei>(times.size());
+  ShaderProgram& program = keyframing_program(gl, module_folder, 1);
+  program.use();
+  const GlName keys(false);
+  glActiveTexture(GL_TEXTURE0);
+  const int key_rows = upload_keys(keys, animation);
+  set_animation_uniforms(program, animation, 0.0f, method, key_rows);
   glUniform2f(program.uniform("u_pose_size"), static_cast<float>(width), static_cast<float>(height));
   std::vector<float> samples;
   for (std::size_t t = 0; t < times.size(); ++t)
     for (std::size_t n = 0; n < nodes; ++n)
-      for (int c = 0; c < 5; ++c) {
-        const float sample[4] = {times[t], static_cast<float>(n), static_cast<float>(c),
-                                 static_cast<float>(t)};
-        samples.insert(samples.end(), sample, sample + 4);
-      }
-  GLuint vao = 0, vbo = 0;
-  glGenVertexArrays(1, &vao);
-  glBindVertexArray(vao);
-  glGenBuffers(1, &vbo);
-  glBindBuffer(GL_ARRAY_BUFFER, vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(samples.size() * sizeof(float)), samples.data(),
-               GL_STATIC_DRAW);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, 4 * sizeof(float), nullptr);
-  glPointSize(1.0f);
-  glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(samples.size() / 4));
-  glBindVertexArray(0);
-  glDeleteBuffers(1, &vbo);
-  glDeleteVertexArrays(1, &vao);
-
-  std::vector<glm::vec4> out(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
-  glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, out.data());
+      for (int c = 0; c < 5; ++c)
+        samples.insert(samples.end(),
+                       {times[t], static_cast<float>(n), static_cast<float>(c), static_cast<float>(t)});
+  std::vector<glm::vec4> out = float_pass(width, height, samples, 4, {{0, 4, 0}});
   glUseProgram(0);
   glBindTexture(GL_TEXTURE_2D, 0);
-  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous_fbo));
-  glViewport(previous_viewport[0], previous_viewport[1], previous_viewport[2], previous_viewport[3]);
-  if (depth_test) glEnable(GL_DEPTH_TEST);
+  return out;
+}
+
+std::vector<glm::mat4> gl_skin_pass(const PreparedAnimation& prepared, const SkinnedMesh& skin,
+                                    const std::vector<float>& times,
+                                    const std::vector<VertexWeights>& influences, GlSession& gl,
+                                    const std::string& module_folder) {
+  const Animation& animation = prepared.animation.animation;
+  if (times.empty() || influences.empty()) return {};
+  const auto width = static_cast<GLsizei>(4 * influences.size()), height = static_cast<GLsizei>(times.size());
+  ShaderProgram& program = keyframing_program(gl, module_folder, 2);
+  program.use();
+  const GlName keys(false);
+  glActiveTexture(GL_TEXTURE0);
+  int key_rows = 1;
+  if (!animation.tracks.empty()) key_rows = upload_keys(keys, animation);
+  set_animation_uniforms(program, animation, 0.0f, std::nullopt, key_rows);
+  set_skin_uniforms(program, &skin);
+  glUniform2f(program.uniform("u_pose_size"), static_cast<float>(width), static_cast<float>(height));
+  std::vector<float> samples;
+  for (std::size_t t = 0; t < times.size(); ++t)
+    for (std::size_t i = 0; i < influences.size(); ++i)
+      for (int c = 0; c < 4; ++c) {
+        const VertexWeights& w = influences[i];
+        samples.insert(
+            samples.end(),
+            {times[t], static_cast<float>(i), static_cast<float>(c), static_cast<float>(t),
+             static_cast<float>(w.joints.x), static_cast<float>(w.joints.y), static_cast<float>(w.joints.z),
+             static_cast<float>(w.joints.w), w.weights.x, w.weights.y, w.weights.z, w.weights.w});
+      }
+  const std::vector<glm::vec4> columns =
+      float_pass(width, height, samples, 12, {{0, 4, 0}, {3, 4, 4}, {4, 4, 8}});
+  glUseProgram(0);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  std::vector<glm::mat4> out(times.size() * influences.size());
+  for (std::size_t k = 0; k < out.size(); ++k)
+    for (int c = 0; c < 4; ++c) out[k][c] = columns[k * 4 + static_cast<std::size_t>(c)];
   return out;
 }
 

@@ -16,6 +16,10 @@ namespace {
 
 using namespace keyframing;
 
+/// The `time` parameter's end: an hour (a capture's clip may run that long; the viewer's timeline
+/// stops at the clip's own end, time_span).
+constexpr double kMaxTime = 3600;
+
 std::string time_text(float t) {
   char text[32];
   std::snprintf(text, sizeof text, "%g", static_cast<double>(t));
@@ -65,7 +69,8 @@ class KeyframingModule final : public Module {
          "candy wrapper"},
     };
     info_.parameters = {
-        number_parameter("time", Parameter::Type::Float, 0, 10, "1.3", "scrub animation time (seconds)"),
+        number_parameter("time", Parameter::Type::Float, 0, kMaxTime, "1.3",
+                         "scrub animation time (seconds; the viewer's timeline runs to the clip's end)"),
         choice_parameter("interpolation", interpolation_choices(), "as_authored",
                          "every track's interpolation: as the scene says, or one method for all"),
         number_parameter("keys_per_second", Parameter::Type::Int, 1, 32, "4",
@@ -82,6 +87,17 @@ class KeyframingModule final : public Module {
   }
 
   const ModuleInfo& info() const override { return info_; }
+
+  /// The viewer's timeline: the animation's duration, one step a frame of a motion capture (the
+  /// first track's first key interval), else a 60th of a second.
+  std::optional<TimeSpan> time_span(const Scene& scene, const ParameterValues& parameters) const override {
+    const PreparedAnimation prepared = prepare_animation(scene, keyframing_setup(parameters).keys_per_second);
+    const Animation& animation = prepared.animation.animation;
+    double step = 1.0 / 60.0;
+    if (!animation.tracks.empty() && animation.tracks[0].times.size() > 1)
+      step = static_cast<double>(animation.tracks[0].times[1] - animation.tracks[0].times[0]);
+    return TimeSpan{static_cast<double>(animation.duration), step};
+  }
 
   void render_cpu(const RenderRequest& request, Framebuffer& framebuffer) override {
     const KeyframingSetup setup = keyframing_setup(request.parameters);

@@ -87,4 +87,12 @@ std::vector<glm::vec4> gl_pose_pass(const PreparedAnimation& prepared, const std
                                     std::optional<Interpolation> method, GlSession& gl,
                                     const std::string& module_folder);
 
+/// The GL skinning pass: for each time and each of `influences`, the skinning matrix the student's
+/// keyframing.vert computes for `skin`'s joints at that time, read back from an RGBA32F target.
+/// Index: time index * influences + influence.
+std::vector<glm::mat4> gl_skin_pass(const PreparedAnimation& prepared, const SkinnedMesh& skin,
+                                    const std::vector<float>& times,
+                                    const std::vector<VertexWeights>& influences, GlSession& gl,
+                                    const std::string& module_folder);
+
 }  // namespace gfxlab::keyframing

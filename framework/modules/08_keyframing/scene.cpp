@@ -1,6 +1,7 @@
 // Module 08: the `animation` section, the analytic motions and the parameters (see keyframing_scene.h).
 #include "modules/08_keyframing/scene.h"
 
+#include "modules/08_keyframing/body.h"
 #include "modules/08_keyframing/bvh.h"
 
 #include <algorithm>
@@ -26,7 +27,7 @@ namespace gfxlab::keyframing {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr std::size_t kMaxKeys = 4096;
+constexpr std::size_t kMaxKeys = std::size_t{1} << 24;  // a track's keys: 16.7 million (a sanity bound)
 
 /// The quaternion (x, y, z, w) of a rotation by `radians` about unit `axis`.
 glm::dvec4 axis_angle(glm::dvec3 axis, double radians) {
@@ -332,8 +333,8 @@ std::vector<SkinnedMesh> parse_skins(const JsonNode& list, const Animation& anim
     mesh.skin.name = node.path();
     mesh.skin.inverse_binds = rest_inverse_binds(animation, mesh.skin.joints,
                                                  [&](const std::string& message) { node.fail(message); });
-    mesh.weights = bone_weights(objects[mesh.object].mesh.positions, objects[mesh.object].model, animation,
-                                mesh.skin.joints);
+    mesh.weights = bone_weights(objects[mesh.object].mesh.positions, objects[mesh.object].model,
+                                skeleton_bones(animation, mesh.skin.joints));
     if (node.has("weight_sum")) {  // as exported weights that do not sum to one: skinning renormalises
       const double sum = node["weight_sum"].number();
       if (!(sum > 0.01 && sum <= 100)) node["weight_sum"].fail("expected a weight sum in (0.01, 100]");
@@ -344,11 +345,49 @@ std::vector<SkinnedMesh> parse_skins(const JsonNode& list, const Animation& anim
   return out;
 }
 
-/// `"animation": {"bvh": FILE or {"generated": "walk", "frames": N}, "mesh": OBJECT, "scale": S}`:
-/// the motion capture's joints as nodes, each drawn with the object named `mesh`, lengths times S.
-Animation bvh_scene_animation(const JsonNode& root, const Scene& scene,
-                              const std::vector<SceneObject>& objects) {
-  root.check_keys({"bvh", "mesh", "scale"});
+/// The BVH file `path` (cached: the viewer asks each frame, and a long capture takes a while to read).
+std::shared_ptr<const BvhClip> cached_bvh(const std::filesystem::path& path) {
+  static RecentCache<BvhClip> cache(2);
+  std::error_code ec;
+  const auto stamp = std::filesystem::last_write_time(path, ec).time_since_epoch().count();
+  return cache.get(path.string() + "\n" + std::to_string(stamp), [&] { return load_bvh(path.string()); });
+}
+
+/// A body for a motion capture that brings no mesh (`"body": {"radius": R, "color": C}`): a capsule
+/// around each of the clip's bones, skinned on every joint (capsule_body). The radius defaults to a
+/// fifth of the mean bone length.
+SkinnedMesh bvh_body(const JsonNode& node, const BvhClip& clip, const Animation& animation, double scale,
+                     std::size_t scene_objects, std::vector<SceneObject>& objects) {
+  if (node.value().is_object()) node.check_keys({"radius", "color"});
+  if (clip.joints.size() > static_cast<std::size_t>(kMaxJoints))
+    node.fail(std::to_string(clip.joints.size()) + " joints, a skin takes at most " +
+              std::to_string(kMaxJoints));
+  const std::vector<Bone> bones = bvh_bones(clip, scale);
+  double mean = 0;
+  for (const Bone& b : bones) mean += glm::length(b.tail - b.head) / static_cast<double>(bones.size());
+  double radius = mean > 0 ? mean / 5 : 0.05 * scale;
+  glm::vec3 color(0.85f, 0.62f, 0.5f);
+  if (node.value().is_object() && node.has("radius")) {
+    radius = node["radius"].number();
+    if (!(radius > 0) || radius > 1e6) node["radius"].fail("expected a radius > 0");
+  }
+  if (node.value().is_object() && node.has("color")) color = node["color"].vec3();
+  SkinnedMesh body;
+  body.object = scene_objects + objects.size();
+  objects.push_back(capsule_body(bones, static_cast<float>(radius), color, "body", body.weights));
+  for (std::size_t j = 0; j < clip.joints.size(); ++j) body.skin.joints.push_back(static_cast<int>(j));
+  body.skin.name = "the capsule body";
+  body.skin.inverse_binds = rest_inverse_binds(animation, body.skin.joints,
+                                               [&](const std::string& message) { node.fail(message); });
+  return body;
+}
+
+/// `"animation": {"bvh": FILE or {"generated": "walk", "frames": N}, "mesh": OBJECT, "body": {...},
+/// "scale": S}`: the motion capture's joints as nodes, each drawn with the object named `mesh` (if
+/// any), a capsule body skinned on them (if `body`), lengths times S; the file's notes as warnings.
+SceneAnimation bvh_scene_animation(const JsonNode& root, const Scene& scene,
+                                   const std::vector<SceneObject>& objects) {
+  root.check_keys({"bvh", "mesh", "body", "scale"});
   const JsonNode source = root["bvh"];
   BvhClip clip;
   std::string file;
@@ -363,19 +402,29 @@ Animation bvh_scene_animation(const JsonNode& root, const Scene& scene,
     std::filesystem::path path = std::filesystem::path(scene.file).parent_path() / relative;
     if (!std::filesystem::exists(path)) path = resolve_path(relative);
     file = path.string();
-    clip = load_bvh(file);
+    clip = *cached_bvh(path);
   }
   if (clip.frames.size() > static_cast<std::size_t>(kMaxKeys))
     source.fail(std::to_string(clip.frames.size()) + " frames, a track takes at most " +
                 std::to_string(kMaxKeys));
+  if (!root.has("mesh") && !root.has("body")) root.fail("give a `mesh` for the joints, a `body`, or both");
   int mesh = -1;
-  const std::string name = root["mesh"].string();
-  for (std::size_t i = 0; i < objects.size(); ++i)
-    if (objects[i].name == name) mesh = static_cast<int>(i);
-  if (mesh < 0) root["mesh"].fail("the scene has no object named \"" + name + "\"");
+  if (root.has("mesh")) {
+    const std::string name = root["mesh"].string();
+    for (std::size_t i = 0; i < objects.size(); ++i)
+      if (objects[i].name == name) mesh = static_cast<int>(i);
+    if (mesh < 0) root["mesh"].fail("the scene has no object named \"" + name + "\"");
+  }
   const double scale = root.has("scale") ? root["scale"].number() : 1.0;
   if (!(scale > 0) || scale > 1e6) root["scale"].fail("expected a scale > 0");
-  return bvh_animation(clip, mesh, scale, file);
+  SceneAnimation out;
+  out.animation = bvh_animation(clip, mesh, scale, file);
+  out.notes = clip.notes;
+  out.source = "BVH " + file + " (" + std::to_string(clip.joints.size()) + " joints, " +
+               std::to_string(clip.frames.size()) + " frames)";
+  if (root.has("body"))
+    out.skins.push_back(bvh_body(root["body"], clip, out.animation, scale, objects.size(), out.objects));
+  return out;
 }
 
 /// The node names of a glTF file made unique (a repeated name gets "#" and its node index).
@@ -552,10 +601,7 @@ SceneAnimation parse_animation(const Scene& scene, const std::vector<SceneObject
   SceneAnimation out;
   if (scene.animation->is_null()) return out;
   const JsonNode root(scene.animation, scene.file, "animation");
-  if (root.has("bvh")) {
-    out.animation = bvh_scene_animation(root, scene, objects);
-    return out;
-  }
+  if (root.has("bvh")) return bvh_scene_animation(root, scene, objects);
   if (root.has("gltf")) return gltf_scene_animation(root, scene, objects.size());
   root.check_keys({"duration", "nodes", "tracks", "motions", "skins"});
   Animation& animation = out.animation;
@@ -610,54 +656,6 @@ std::vector<glm::mat4> rest_worlds(const Animation& animation) {
     worlds.push_back(node.parent < 0 ? local : worlds[static_cast<std::size_t>(node.parent)] * local);
   }
   return worlds;
-}
-
-std::vector<VertexWeights> bone_weights(const std::vector<glm::vec3>& positions, const glm::mat4& model,
-                                        const Animation& animation, const std::vector<int>& joints) {
-  const std::vector<glm::mat4> worlds = rest_worlds(animation);
-  const auto origin = [&](int node) { return glm::vec3(worlds[static_cast<std::size_t>(node)][3]); };
-  struct Bone {
-    glm::vec3 head, tail;
-  };
-  std::vector<Bone> bones;
-  for (const int joint : joints) {
-    const glm::vec3 head = origin(joint);
-    Bone bone{head, head};
-    const auto child = std::find_if(joints.begin(), joints.end(), [&](int j) {
-      return animation.nodes[static_cast<std::size_t>(j)].parent == joint;
-    });
-    const int parent = animation.nodes[static_cast<std::size_t>(joint)].parent;
-    if (child != joints.end())
-      bone.tail = origin(*child);
-    else if (parent >= 0 && std::find(joints.begin(), joints.end(), parent) != joints.end())
-      bone.tail = head + (head - origin(parent));
-    bones.push_back(bone);
-  }
-  std::vector<VertexWeights> out;
-  out.reserve(positions.size());
-  for (const glm::vec3& p : positions) {
-    const glm::vec3 q(model * glm::vec4(p, 1.0f));
-    std::vector<std::pair<float, int>> near;  // (weight, joint)
-    for (std::size_t j = 0; j < bones.size(); ++j) {
-      const glm::vec3 along = bones[j].tail - bones[j].head;
-      const float length2 = glm::dot(along, along);
-      const float s =
-          length2 > 0 ? std::clamp(glm::dot(q - bones[j].head, along) / length2, 0.0f, 1.0f) : 0.0f;
-      const float d = std::max(glm::length(q - (bones[j].head + s * along)), 1e-6f);
-      near.emplace_back(1.0f / (d * d * d * d), static_cast<int>(j));
-    }
-    std::sort(near.begin(), near.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-    near.resize(std::min<std::size_t>(near.size(), 4));
-    float total = 0;
-    for (const auto& [w, j] : near) total += w;
-    VertexWeights v;
-    for (std::size_t i = 0; i < near.size(); ++i) {
-      v.joints[static_cast<int>(i)] = near[i].second;
-      v.weights[static_cast<int>(i)] = near[i].first / total;
-    }
-    out.push_back(v);
-  }
-  return out;
 }
 
 KeyframingSetup keyframing_setup(const ParameterValues& parameters) {

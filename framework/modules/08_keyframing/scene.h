@@ -59,14 +59,6 @@ struct SkinnedMesh {
   std::vector<VertexWeights> weights;  ///< one a vertex of the object's mesh
 };
 
-/// Weights from the bones of a skin's joints at their rest pose, for a mesh that brings none: joint
-/// j's bone runs from its rest world origin to its first child joint's (a leaf's continues its parent
-/// bone's direction for the parent bone's length; a lone joint is a point). Each vertex (`model`
-/// applied) takes its four nearest bones, weighted 1 / max(d, 1e-6)^4 by its distance d to each, summing
-/// to one.
-std::vector<VertexWeights> bone_weights(const std::vector<glm::vec3>& positions, const glm::mat4& model,
-                                        const Animation& animation, const std::vector<int>& joints);
-
 /// The rest pose's world matrix of each node (parents first), as evaluate_pose gives it with no track.
 std::vector<glm::mat4> rest_worlds(const Animation& animation);
 

@@ -137,7 +137,11 @@ TEST(Bvh, BadFilesAreClearErrorsNamingTheLine) {
   EXPECT_THAT(error_of(with("Frame Time: 0.5", "Frame Time: 0")),
               HasSubstr("bad.bvh:23: Frame Time: must be > 0"));
   EXPECT_THAT(error_of(with("Frame Time: 0.5", "Frame Time: nan")), HasSubstr("is not a finite number"));
-  EXPECT_THAT(error_of(with("Frames: 3", "Frames: 4")), HasSubstr("Frames: says 4, the file has 3"));
+  const BvhClip miscounted = parse_bvh(with("Frames: 3", "Frames: 4"), "miscounted.bvh");
+  EXPECT_EQ(miscounted.frames.size(), 3u) << "a Frames: count that does not hold: the frames held are played";
+  EXPECT_THAT(miscounted.notes,
+              ::testing::ElementsAre(
+                  "miscounted.bvh:22: Frames: says 4, the file has 3: the 3 frames it has are played"));
   EXPECT_THAT(error_of(with("1 2 3 0 0 0 90 0 0 0 0 0", "1 2 3 0 0 0 90")),
               HasSubstr("bad.bvh:24: frame 1 has 7 values, the hierarchy has 12 channels"));
   EXPECT_THAT(error_of(with("Xrotation Yrotation Zrotation", "Xrotation Yrotation Wrotation")),

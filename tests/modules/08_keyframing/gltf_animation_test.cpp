@@ -348,12 +348,12 @@ TEST(GltfAnimation, BadFilesAreClearErrorsNamingTheFileAndTheElement) {
   {
     GltfBuilder b;
     b.doc["nodes"] = json::array();
-    for (int i = 0; i < 17; ++i)
+    for (int i = 0; i <= kMaxNodes; ++i)
       b.doc["nodes"].push_back({{"name", std::string("n").append(std::to_string(i))}});
     b.doc["scenes"] = {{{"nodes", json::array()}}};
-    for (int i = 0; i < 17; ++i) b.doc["scenes"][0]["nodes"].push_back(i);
+    for (int i = 0; i <= kMaxNodes; ++i) b.doc["scenes"][0]["nodes"].push_back(i);
     EXPECT_THAT(error_of(b, "many.gltf"),
-                HasSubstr("many.gltf: 17 nodes in the default scene, module 08 takes at most 16"));
+                HasSubstr("many.gltf: 65 nodes in the default scene, module 08 takes at most 64"));
   }
   {
     GltfBuilder b;
