@@ -41,19 +41,8 @@ endfunction()
 set(GFXLAB_TEST_PCH <gtest/gtest.h> <gmock/gmock.h> <glm/glm.hpp> <nlohmann/json.hpp> <filesystem> <functional>
                     <map> <sstream> <string> <vector>)
 
-# The sanitizer build compiles the test units themselves at -O0: what the tests run is the framework's,
-# the modules' and the student's code, which stays at -O1 (cmake/Sanitizers.cmake), and the test units
-# are a third of that build's compile time. At -O0 a test unit compiles in about 60 % of the time
-# (measured on grader_test.cpp: 15.8 s at -O1, 9.5 s at -O0; scene_test.cpp 10.4 s and 5.6 s).
-function(gfxlab_test_optimisation target)
-  if(GFXLAB_SANITIZE)
-    target_compile_options(${target} PRIVATE -O0)
-  endif()
-endfunction()
-
 gfxlab_test_binary(gfxlab_framework_tests ${FRAMEWORK_TEST_SOURCES})
 target_precompile_headers(gfxlab_framework_tests PRIVATE ${GFXLAB_TEST_PCH})
-gfxlab_test_optimisation(gfxlab_framework_tests)
 target_link_libraries(gfxlab_framework_tests PRIVATE gfxlab_geometry gfxlab_gl glfw GTest::gtest GTest::gmock GTest::gtest_main)
 
 if(MODULE_TEST_SOURCES)
@@ -65,7 +54,6 @@ if(MODULE_TEST_SOURCES)
                                                           GTest::gmock)
   gfxlab_warnings(gfxlab_module_test_objects)
   target_precompile_headers(gfxlab_module_test_objects PRIVATE ${GFXLAB_TEST_PCH})
-  gfxlab_test_optimisation(gfxlab_module_test_objects)
   gfxlab_test_binary(gfxlab_tests $<TARGET_OBJECTS:gfxlab_module_test_objects>)
   target_link_libraries(gfxlab_tests PRIVATE gfxlab_cli gfxlab_student gfxlab_sandbox GTest::gtest GTest::gmock
                                              GTest::gtest_main)

@@ -181,7 +181,20 @@ struct RenderOptions {
   std::string backend = "cpu";
   std::string out;
   std::string buffer;  ///< write this buffer view's picture instead of the image; empty: the image
+  std::string data;    ///< write the module's data (data_out) here, CSV or JSON; empty: none
 };
+
+/// The module's data for the job (Module::data_out, the CPU version's), written to `path`.
+void write_module_data(const Job& job, const std::string& path, std::ostream& out) {
+  StageLog quiet;
+  const RenderRequest request{job.scene, job.width, job.height, *job.params, quiet};
+  const std::optional<DataTable> table = job.module->data_out(request);
+  if (!table)
+    throw UsageError("--data: module " + job.module->info().number +
+                     " writes no data (the animated modules write their pose track or trajectory)");
+  write_data_table(*table, path);
+  out << "wrote " << table->rows.size() << " rows (" << table->what << ") -> " << path << "\n";
+}
 
 int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
   Job job = make_job(o.scene);
@@ -200,6 +213,7 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
   }
   write_png(o.out, buffer ? *buffer->picture() : result.image);
   print_warnings(result.log, err);
+  if (!o.data.empty()) write_module_data(job, o.data, out);
   out << "rendered " << describe_job(job) << " with " << o.backend << " in " << fixed(result.milliseconds, 3)
       << " ms -> " << o.out << (buffer ? " (buffer " + o.buffer + ")" : std::string()) << "\n";
   if (o.scene.verbose) print_log(o.backend + " set-up and stages", result.log, out);
@@ -584,6 +598,9 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   render->add_option(
       "--buffer", render_opts.buffer,
       "write this intermediate buffer's picture instead of the image (gfxlab list names them)");
+  render->add_option(
+      "--data", render_opts.data,
+      "also write the CPU version's numbers (a trajectory, a pose track) to this .csv or .json");
 
   CompareOptions compare_opts;
   CLI::App* compare =

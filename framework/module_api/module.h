@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/data_table.h"
 #include "core/stage_log.h"
 #include "image/image.h"
 #include "module_api/buffers.h"
@@ -75,6 +76,10 @@ struct ModuleInfo {
       scenes;  ///< bundled scenes, relative to the project root; the first is the default
   /// The intermediate buffers it can show (buffer views; `--buffer NAME`), e.g. depth_buffer_view().
   std::vector<BufferView> buffers;
+  /// The module is about the pixels themselves (01-04: lines, triangles, barycentrics, depth): the
+  /// viewer opens it at the scene's size, each pixel a block on the grid. Others open at the window's
+  /// resolution, as a lecture shows a 3D scene.
+  bool pixel_grid = false;
 
   /// Takes the number, slug and title of `name` (its registry line's).
   void name_from(const ModuleName& name) {
@@ -154,6 +159,13 @@ class Module {
   /// parameter's whole range and the viewer's default step (a 60th of a second).
   virtual std::optional<TimeSpan> time_span(const Scene& scene, const ParameterValues& parameters) const {
     (void)scene, (void)parameters;
+    return std::nullopt;
+  }
+  /// The numbers behind a render of `request` by the CPU version, for the student's own tools
+  /// (`gfxlab render --data FILE`): a simulation's trajectory, an animation's pose track. Default:
+  /// none (the module writes no data).
+  virtual std::optional<DataTable> data_out(const RenderRequest& request) const {
+    (void)request;
     return std::nullopt;
   }
   /// Series the viewer plots in its panel for the latest render of `request` (e.g. the energy

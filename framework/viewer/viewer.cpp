@@ -83,7 +83,7 @@ int run_viewer(const ModuleList& modules, const ViewerOptions& options, std::ost
   // Everything the command line names is checked before a window opens, so usage and input errors are
   // reported the same way with or without a display.
   const std::string number = find_entry(modules, options.module).number;
-  const viewer::ViewSettings settings = settings_from(options);
+  viewer::ViewSettings settings = settings_from(options);
   std::vector<std::unique_ptr<Module>> made;
   std::vector<std::unique_ptr<GroundTruth>> truths;
   for (const ModuleEntry& entry : modules) {
@@ -98,6 +98,8 @@ int run_viewer(const ModuleList& modules, const ViewerOptions& options, std::ost
     session.set_parameter(s.substr(0, eq), s.substr(eq + 1));
   }
   if (!options.scene.empty()) session.open_scene(options.scene);
+  // The lecture's default: a 3D module at the window's resolution, 01-04 at the scene's size on the grid.
+  if (options.pixel_scale == 0 && options.width == 0 && !session.info().pixel_grid) settings.pixel_scale = 1;
   if (!options.camera.empty()) session.set_view(options.camera);
   if (!options.buffer.empty()) check_buffer_name(session.info(), options.buffer);
   std::vector<viewer::ScriptedDrag> drags;

@@ -369,6 +369,27 @@ std::optional<PaneLine> pane_line(const std::string& out, int pane) {
   return std::nullopt;
 }
 
+// The lecture's defaults (issue 31): a 3D module opens at the window's resolution (one image pixel a
+// screen pixel), a module about pixels (01-04) at its scene's size on the grid, zoomed up.
+TEST(ViewerWindow, ThreeDModulesOpenAtTheWindowsResolutionAndThePixelModulesOnTheGrid) {
+  SKIP_WITHOUT_DISPLAY();
+  const fs::path dir = test_dir("lecture_defaults");
+  const CommandResult shading =
+      gfxlab({"view", "--module", "05", "--screenshot", (dir / "05.png").string(), "--frames", "2"});
+  ASSERT_EQ(shading.exit_code, 0) << show(shading);
+  const auto lit = pane_line(shading.out, 0);
+  ASSERT_TRUE(lit) << show(shading);
+  EXPECT_EQ(lit->zoom, 1) << shading.out;
+  EXPECT_EQ(lit->render_height, 720) << "the window's height, not the scene's 128";
+  const CommandResult triangles =
+      gfxlab({"view", "--module", "02", "--screenshot", (dir / "02.png").string(), "--frames", "2"});
+  ASSERT_EQ(triangles.exit_code, 0) << show(triangles);
+  const auto grid = pane_line(triangles.out, 0);
+  ASSERT_TRUE(grid) << show(triangles);
+  EXPECT_GT(grid->zoom, 1) << triangles.out;
+  EXPECT_LT(grid->render_height, 720) << "the scene's own size";
+}
+
 TEST(ViewerWindow, ScreenshotShowsBothVersionsAndTheUi) {
   SKIP_WITHOUT_DISPLAY();
   const fs::path out = test_dir("split") / "view.png";

@@ -77,6 +77,7 @@ class DdaLinesModule final : public Module {
  public:
   explicit DdaLinesModule(const ModuleName& name) {
     info_.name_from(name);
+    info_.pixel_grid = true;
     info_.tasks = {
         {"01.1", 25, "DDA for lines of any slope and direction, colours interpolated"},
         {"01.2", 25, "Bresenham's integer algorithm, same contract"},

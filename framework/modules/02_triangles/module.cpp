@@ -32,6 +32,7 @@ class TrianglesModule final : public Module {
  public:
   explicit TrianglesModule(const ModuleName& name) {
     info_.name_from(name);
+    info_.pixel_grid = true;
     info_.tasks = {
         {"02.1", 20, "edge functions and the inside test, either winding"},
         {"02.2", 25, "bounding-box traversal clipped to the framebuffer, incremental edge values"},

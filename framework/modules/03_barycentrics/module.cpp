@@ -48,6 +48,7 @@ class BarycentricsModule final : public Module {
  public:
   explicit BarycentricsModule(const ModuleName& name) {
     info_.name_from(name);
+    info_.pixel_grid = true;
     info_.tasks = {
         {"03.1", 20, "barycentric coordinates from the edge functions (area ratios)"},
         {"03.2", 15, "colour interpolation across the triangle, either winding"},

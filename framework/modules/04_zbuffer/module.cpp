@@ -81,6 +81,7 @@ class ZbufferModule final : public Module {
  public:
   explicit ZbufferModule(const ModuleName& name) {
     info_.name_from(name);
+    info_.pixel_grid = true;
     info_.tasks = {
         {"04.1", 40, "the depth test, and triangles drawn through the z-buffer (early depth test)"},
         {"04.2", 5, "the depth clear: the far value of each format"},

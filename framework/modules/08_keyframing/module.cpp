@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include <glm/gtc/quaternion.hpp>
+
 #include "contracts/keyframing.h"
 #include "gl/render_target.h"
 #include "module_api/gl_session.h"
@@ -88,14 +90,48 @@ class KeyframingModule final : public Module {
 
   const ModuleInfo& info() const override { return info_; }
 
-  /// The viewer's timeline: the animation's duration, one step a frame of a motion capture (the
-  /// first track's first key interval), else a 60th of a second.
+  /// The pose track of the CPU version (evaluate_pose) over the whole clip, at time_span's step (at
+  /// most kDataSamples times): each node's world position, rotation (x, y, z, w) and scale.
+  std::optional<DataTable> data_out(const RenderRequest& request) const override {
+    const KeyframingSetup setup = keyframing_setup(request.parameters);
+    const PreparedAnimation prepared = prepare_animation(request.scene, setup.keys_per_second);
+    const Animation& animation = prepared.animation.animation;
+    const TimeSpan span = *time_span(request.scene, request.parameters);
+    constexpr double kDataSamples = 10000;
+    const double step = std::max(span.step, span.end / kDataSamples);
+    DataTable table;
+    table.what = "pose track of " + request.scene.file + ": " + std::to_string(animation.nodes.size()) +
+                 " node(s), 0 to " + time_text(static_cast<float>(span.end)) + " s every " +
+                 time_text(static_cast<float>(step)) + " s, " + method_text(setup);
+    table.columns = {"t", "node", "x", "y", "z", "qx", "qy", "qz", "qw", "sx", "sy", "sz"};
+    const auto samples = static_cast<long long>(std::floor(span.end / step + 1e-9));
+    for (long long k = 0; k <= samples; ++k) {
+      const double t = static_cast<double>(k) * step;
+      const Pose pose = evaluate_pose(animation, static_cast<float>(t), setup.method);  // 08.6
+      for (std::size_t n = 0; n < pose.nodes.size() && n < animation.nodes.size(); ++n) {
+        const glm::mat4& w = pose.nodes[n].world;
+        const glm::vec3 scale(glm::length(glm::vec3(w[0])), glm::length(glm::vec3(w[1])),
+                              glm::length(glm::vec3(w[2])));
+        glm::mat3 r(1.0f);
+        for (int c = 0; c < 3; ++c)
+          if (scale[c] > 0) r[c] = glm::vec3(w[c]) / scale[c];
+        const glm::quat q = glm::quat_cast(r);
+        table.rows.push_back({t, animation.nodes[n].name, w[3].x, w[3].y, w[3].z, q.x, q.y, q.z, q.w, scale.x,
+                              scale.y, scale.z});
+      }
+    }
+    return table;
+  }
+
+  /// The viewer's timeline: the animation's duration, a step of a 60th of a second or the shortest key
+  /// interval of any track when shorter (a motion capture's frame).
   std::optional<TimeSpan> time_span(const Scene& scene, const ParameterValues& parameters) const override {
     const PreparedAnimation prepared = prepare_animation(scene, keyframing_setup(parameters).keys_per_second);
     const Animation& animation = prepared.animation.animation;
     double step = 1.0 / 60.0;
-    if (!animation.tracks.empty() && animation.tracks[0].times.size() > 1)
-      step = static_cast<double>(animation.tracks[0].times[1] - animation.tracks[0].times[0]);
+    for (const Track& track : animation.tracks)
+      for (std::size_t k = 1; k < track.times.size(); ++k)
+        step = std::min(step, static_cast<double>(track.times[k] - track.times[k - 1]));
     return TimeSpan{static_cast<double>(animation.duration), step};
   }
 

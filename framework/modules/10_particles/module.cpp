@@ -139,6 +139,30 @@ class ParticlesModule final : public Module {
     remember(request, runs, true);
   }
 
+  /// The CPU run's trajectory to `time` (the first pane's integrator): each particle's position and
+  /// velocity and the system's energy, at most kDataSamples times (every step when that fits).
+  std::optional<DataTable> data_out(const RenderRequest& request) const override {
+    const SimSetup setup = sim_setup(request.parameters);
+    const std::shared_ptr<const SimScene> scene = sim_scene(request.scene);
+    const double h = step_of(*scene, setup);
+    const Integrator integrator = panes_of(*scene, setup, request.width).front().integrator;
+    const long long steps = steps_for(*scene, h, setup.time);
+    constexpr long long kDataSamples = 2000;
+    const long long every = std::max<long long>(1, (steps + kDataSamples - 1) / kDataSamples);
+    DataTable table;
+    table.what = "trajectory of " + request.scene.file + ": " + integrator_name(integrator) +
+                 ", h = " + exact_text(h) + " s, " + std::to_string(steps) + " steps, every " +
+                 std::to_string(every) + " step(s)";
+    table.columns = {"t", "step", "particle", "x", "y", "z", "vx", "vy", "vz", "energy"};
+    for (const SampledState& s : run_cpu_samples(*scene, integrator, h, steps, every))
+      for (std::size_t i = 0; i < s.state.x.size(); ++i) {
+        const Vec3 x = s.state.x[i], v = s.state.v[i];
+        table.rows.push_back({static_cast<double>(s.step) * h, static_cast<double>(s.step),
+                              static_cast<double>(i), x.x, x.y, x.z, v.x, v.y, v.z, s.energy});
+      }
+    return table;
+  }
+
   std::optional<TimeSpan> time_span(const Scene& scene, const ParameterValues& parameters) const override {
     const std::shared_ptr<const SimScene> sim = sim_scene(scene);
     return TimeSpan{sim->end_time, step_of(*sim, sim_setup(parameters))};

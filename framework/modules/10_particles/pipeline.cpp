@@ -201,6 +201,21 @@ double step_of(const SimScene& scene, const SimSetup& setup) {
   return std::ldexp(scene.h, -setup.halvings);
 }
 
+std::vector<SampledState> run_cpu_samples(const SimScene& scene, Integrator integrator, double h,
+                                          long long steps, long long every) {
+  Trajectory run;
+  run.state = scene.start;
+  run.h = h;
+  std::vector<SampledState> out;
+  every = std::max<long long>(1, every);
+  while (true) {
+    out.push_back({run.steps, run.state, energy(scene.system, run.state)});
+    if (run.steps >= steps || run.blow_up) break;
+    advance(scene, integrator, run, std::min(steps, run.steps + every));
+  }
+  return out;
+}
+
 Trajectory run_cpu(const SimScene& scene, Integrator integrator, double h, long long steps) {
   Trajectory run;
   run.state = scene.start;

@@ -89,6 +89,18 @@ std::shared_ptr<const Trajectory> simulate_cpu(const SimScene& scene, Integrator
 /// The same without the cache and the log (tests, checks).
 Trajectory run_cpu(const SimScene& scene, Integrator integrator, double h, long long steps);
 
+/// One state of a run: after `step` steps, with its energy (J).
+struct SampledState {
+  long long step = 0;
+  State state;
+  double energy = 0;
+};
+
+/// The CPU run of `integrator` at step h to `steps` steps, its state every `every` steps: the start,
+/// then every `every` steps, then the last (at `steps`, or where it blew up). For `gfxlab render --data`.
+std::vector<SampledState> run_cpu_samples(const SimScene& scene, Integrator integrator, double h,
+                                          long long steps, long long every);
+
 /// The picture of `state`: particles (pinned ones darker), springs, the cloth and the colliders, as
 /// world-space triangles with per-vertex normals and colours.
 struct DrawMesh {

@@ -73,7 +73,7 @@ Scene capture_scene() {
   return load_scene((dir / "long.json").string());
 }
 
-TEST(Capture, FortyJointsAndFortySixHundredFramesPlayToTheEndWithABodyInBothVersions) {
+TEST(KeyframingCapture, FortyJointsAndFortySixHundredFramesPlayToTheEndWithABodyInBothVersions) {
   const Scene scene = capture_scene();
   const PreparedAnimation prepared = prepare_animation(scene, 4);
   const Animation& animation = prepared.animation.animation;

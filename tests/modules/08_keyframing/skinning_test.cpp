@@ -56,7 +56,7 @@ Pose twisted(const Animation& animation, double degrees) {
 // |cos(theta / 2)| of its radius (0.5 (I + R) takes a radial vector r to r cos(theta / 2) turned by
 // theta / 2): nothing at 180 degrees. The student's functions (here the solutions) must give that
 // within float rounding, and the table is the measure the README shows.
-TEST(Skinning, TheCandyWrapperRingShrinksToCosineOfHalfTheTwist) {
+TEST(KeyframingSkinning, TheCandyWrapperRingShrinksToCosineOfHalfTheTwist) {
   const Scene scene = load_scene(resolve_path(kTwistScene));
   const PreparedAnimation prepared = prepare_animation(scene, 4);
   ASSERT_EQ(prepared.animation.skins.size(), 1u);
@@ -140,7 +140,7 @@ Scene scene_with_gltf(const fs::path& gltf, const std::string& name) {
 // weights (unsigned short joints, float weights, one MAT4 a joint), the mesh node's translation is
 // ignored (glTF: a skinned mesh follows its joints alone), and the bend plays in both versions: the
 // frames differ over time, and the CPU and GL pictures agree within two 8-bit steps.
-TEST(Skinning, ASkinnedGltfBendsInBothVersionsAndTheyAgree) {
+TEST(KeyframingSkinning, ASkinnedGltfBendsInBothVersionsAndTheyAgree) {
   const Scene twist = load_scene(resolve_path(kTwistScene));
   const PreparedAnimation authored = prepare_animation(twist, 4);
   const Scene scene =
@@ -199,7 +199,7 @@ std::string gltf_error(json doc, const std::string& name) {
   return "";
 }
 
-TEST(Skinning, BadSkinsAreErrorsNamingTheFileAndTheElement) {
+TEST(KeyframingSkinning, BadSkinsAreErrorsNamingTheFileAndTheElement) {
   const PreparedAnimation authored = prepare_animation(load_scene(resolve_path(kTwistScene)), 4);
   std::ifstream in(write_skinned_gltf(authored, scratch("good.gltf")));
   const json good = json::parse(in);
