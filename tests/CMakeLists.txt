@@ -21,6 +21,13 @@ target_compile_definitions(
           GFXLAB_CMAKE="${CMAKE_COMMAND}")
 gfxlab_warnings(gfxlab_test_paths)
 
+# The suites whose tests share one scratch tree, one at a time (a file lock in the test): the
+# Gradescope cases share the /autograder look-alike that setup.sh prepares, as submissions share
+# Gradescope's image. ctest gets a resource lock for them, so it never starts two at once: the second
+# would hold a job slot while it waits on the first's file lock, and ctest runs two jobs on two cores.
+# They are the longest chain of the run (about 220 s), so they also start first (COST), beside the rest.
+set(GFXLAB_SHARED_TREE_SUITES "Gradescope*")
+
 function(gfxlab_test_binary name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -30,7 +37,10 @@ function(gfxlab_test_binary name)
     set(sanitizer_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0"
                       "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 ENVIRONMENT "${sanitizer_env}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "-${GFXLAB_SHARED_TREE_SUITES}"
+                       PROPERTIES TIMEOUT 600 ENVIRONMENT "${sanitizer_env}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "${GFXLAB_SHARED_TREE_SUITES}"
+                       PROPERTIES TIMEOUT 600 ENVIRONMENT "${sanitizer_env}" RESOURCE_LOCK gradescope_tree COST 1000)
 endfunction()
 
 # GoogleTest, GLM, nlohmann-json and the standard headers every test unit uses, precompiled once per
