@@ -89,7 +89,7 @@ cmake -S . -B build-asan -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -
 cmake --build build-asan -j"$jobs" --target all gfxlab_stub_tests
 
 step "every test, under the sanitizers (the handout and Gradescope builds reuse the Release objects)"
-(cd build-asan && ctest --output-on-failure -j"$jobs")
+(cd build-asan && UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" ctest --output-on-failure -j"$jobs")
 
 step "each module's share of CI, against its budget (scripts/ci-budget.py)"
 ./build/gfxlab list >build/module-list.txt

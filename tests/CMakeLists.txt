@@ -33,14 +33,18 @@ function(gfxlab_test_binary name)
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE gfxlab_test_paths)
   gfxlab_warnings(${name})
+  # One environment setting, last: gtest_discover_tests hands a list to set_tests_properties as
+  # separate words, and a second one was read as a property's name (with the words after it). UBSan
+  # halts on its first report whatever its options (-fno-sanitize-recover); scripts/test.sh also sets
+  # UBSAN_OPTIONS for ctest, for the stack traces.
+  set(sanitizer_env "")
   if(GFXLAB_SANITIZE)
-    set(sanitizer_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0"
-                      "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+    set(sanitizer_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "-${GFXLAB_SHARED_TREE_SUITES}"
                        PROPERTIES TIMEOUT 600 ENVIRONMENT "${sanitizer_env}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "${GFXLAB_SHARED_TREE_SUITES}"
-                       PROPERTIES TIMEOUT 600 ENVIRONMENT "${sanitizer_env}" RESOURCE_LOCK gradescope_tree COST 1000)
+                       PROPERTIES TIMEOUT 600 RESOURCE_LOCK gradescope_tree COST 1000 ENVIRONMENT "${sanitizer_env}")
 endfunction()
 
 # GoogleTest, GLM, nlohmann-json and the standard headers every test unit uses, precompiled once per

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "contracts/keyframing.h"
+#include "core/paths.h"
 #include "module_api/gl_session.h"
 #include "module_api/render.h"
 #include "modules/08_keyframing/pipeline.h"
@@ -125,6 +126,40 @@ TEST(KeyframingCapture, FortyJointsAndFortySixHundredFramesPlayToTheEndWithABody
               drawn, apart);
   EXPECT_GT(drawn, 200u) << "the body is in view";
   EXPECT_LE(apart, drawn / 100) << "at most 1% of the body's pixels";
+}
+
+// The bundled walk_bvh.json: the generated walk with a capsule body, a skinned character walking in
+// both versions. Over a stride the body moves, and CPU and GL agree but for a few silhouette pixels.
+TEST(KeyframingCapture, TheBundledWalkWithItsBodyWalksInBothVersions) {
+  const Scene scene = load_scene(resolve_path("data/scenes/08_keyframing/walk_bvh.json"));
+  std::unique_ptr<Module> module = find_module("08");
+  GlSession gl;
+  Image first;
+  for (const char* time : {"0", "0.35", "0.7"}) {
+    ParameterValues params(module->info().parameters);
+    params.set("time", time);
+    const RenderOutput cpu = render_cpu(*module, scene, 160, 120, params);
+    const RenderOutput on_gl = render_gl(*module, scene, 160, 120, params, gl);
+    std::size_t apart = 0, moved = 0;
+    for (int y = 0; y < 120; ++y)
+      for (int x = 0; x < 160; ++x) {
+        int d = 0;
+        for (int k = 0; k < 3; ++k)
+          d = std::max(d, std::abs(int{quantize_channel(cpu.image.at(x, y)[k])} -
+                                   int{quantize_channel(on_gl.image.at(x, y)[k])}));
+        apart += d > 2 ? 1 : 0;
+        if (first.width() > 0)
+          moved += quantize_channel(first.at(x, y).r) != quantize_channel(cpu.image.at(x, y).r) ? 1 : 0;
+      }
+    std::printf(
+        "[ capture  ] walk at t = %s s: %zu pixels more than 2 steps apart, %zu changed since t = 0\n", time,
+        apart, moved);
+    EXPECT_LE(apart, 30u) << "t = " << time;
+    if (first.width() == 0)
+      first = cpu.image;
+    else
+      EXPECT_GT(moved, 200u) << "the body walks";
+  }
 }
 
 }  // namespace
