@@ -74,6 +74,14 @@ Scene capture_scene() {
   return load_scene((dir / "long.json").string());
 }
 
+/// The largest RGB difference of pixel (x, y) between two pictures, in 8-bit steps.
+int pixel_steps(const Image& a, const Image& b, int x, int y) {
+  int d = 0;
+  for (int k = 0; k < 3; ++k)
+    d = std::max(d, std::abs(int{quantize_channel(a.at(x, y)[k])} - int{quantize_channel(b.at(x, y)[k])}));
+  return d;
+}
+
 TEST(KeyframingCapture, FortyJointsAndFortySixHundredFramesPlayToTheEndWithABodyInBothVersions) {
   const Scene scene = capture_scene();
   const PreparedAnimation prepared = prepare_animation(scene, 4);
@@ -115,12 +123,8 @@ TEST(KeyframingCapture, FortyJointsAndFortySixHundredFramesPlayToTheEndWithABody
   std::size_t drawn = 0, apart = 0;
   for (int y = 0; y < 96; ++y)
     for (int x = 0; x < 96; ++x) {
-      int d = 0;
-      for (int k = 0; k < 3; ++k)
-        d = std::max(d, std::abs(int{quantize_channel(cpu.image.at(x, y)[k])} -
-                                 int{quantize_channel(on_gl.image.at(x, y)[k])}));
       drawn += quantize_channel(cpu.image.at(x, y).r) > 0 ? 1 : 0;
-      apart += d > 2 ? 1 : 0;
+      apart += pixel_steps(cpu.image, on_gl.image, x, y) > 2 ? 1 : 0;
     }
   std::printf("[ capture  ] body at t = 38 s: %zu pixels drawn, %zu more than 2 steps apart (CPU vs GL)\n",
               drawn, apart);
@@ -143,11 +147,7 @@ TEST(KeyframingCapture, TheBundledWalkWithItsBodyWalksInBothVersions) {
     std::size_t apart = 0, moved = 0;
     for (int y = 0; y < 120; ++y)
       for (int x = 0; x < 160; ++x) {
-        int d = 0;
-        for (int k = 0; k < 3; ++k)
-          d = std::max(d, std::abs(int{quantize_channel(cpu.image.at(x, y)[k])} -
-                                   int{quantize_channel(on_gl.image.at(x, y)[k])}));
-        apart += d > 2 ? 1 : 0;
+        apart += pixel_steps(cpu.image, on_gl.image, x, y) > 2 ? 1 : 0;
         if (first.width() > 0)
           moved += quantize_channel(first.at(x, y).r) != quantize_channel(cpu.image.at(x, y).r) ? 1 : 0;
       }
