@@ -126,8 +126,10 @@ class KeyframingModule final : public Module {
   /// The viewer's timeline: the animation's duration, a step of a 60th of a second or the shortest key
   /// interval of any track when shorter (a motion capture's frame).
   std::optional<TimeSpan> time_span(const Scene& scene, const ParameterValues& parameters) const override {
-    const PreparedAnimation prepared = prepare_animation(scene, keyframing_setup(parameters).keys_per_second);
-    const Animation& animation = prepared.animation.animation;
+    // The animation alone (the viewer asks each frame): no copy of the objects, no draw list.
+    const SceneAnimation parsed =
+        parse_animation(scene, *cached_scene_objects(scene), keyframing_setup(parameters).keys_per_second);
+    const Animation& animation = parsed.animation;
     double step = 1.0 / 60.0;
     for (const Track& track : animation.tracks)
       for (std::size_t k = 1; k < track.times.size(); ++k)
