@@ -45,6 +45,7 @@ std::unique_ptr<Module> make_shadow_maps_module(const ModuleName& name, const Mo
 std::unique_ptr<Module> make_keyframing_module(const ModuleName& name);
 std::unique_ptr<Module> make_ray_tracing_module(const ModuleName& name);
 std::unique_ptr<Module> make_particles_module(const ModuleName& name);
+std::unique_ptr<Module> make_meshes_module(const ModuleName& name);
 std::vector<Check> dda_lines_checks(const ModuleName& name);
 std::vector<Check> triangles_checks(const ModuleName& name);
 std::vector<Check> barycentrics_checks(const ModuleName& name);
@@ -55,6 +56,7 @@ std::vector<Check> shadow_maps_checks(const ModuleName& name);
 std::vector<Check> keyframing_checks(const ModuleName& name);
 std::vector<Check> ray_tracing_checks(const ModuleName& name);
 std::vector<Check> particles_checks(const ModuleName& name);
+std::vector<Check> meshes_checks(const ModuleName& name);
 std::unique_ptr<GroundTruth> make_triangles_truth(const ModuleName& name);
 std::unique_ptr<GroundTruth> make_barycentrics_truth(const ModuleName& name);
 std::unique_ptr<GroundTruth> make_zbuffer_truth(const ModuleName& name);

@@ -1,0 +1,201 @@
+#pragma once
+// Module 11 — Polygon meshes. The student's contract: the functions declared here are the ones you
+// write, in assignments/11_meshes/ (C++). Do not change this file.
+//
+// The CPU version draws with your rasterizer of modules 02-04
+// (framework/modules/software_pipeline/pipeline.h); the GL version draws the same mesh on the GL
+// pipeline. Both draw what your functions made of the scene's meshes: your welded vertices, your
+// half-edges (each edge one line of the wireframe, boundaries in red), your vertex normals.
+//
+// The lecture's path: a triangle soup (three corners per triangle, each with its own copy of the
+// position), then an indexed mesh (a vertex list and a face list: the topology apart from the
+// geometry), then the half-edge mesh, where each edge is two half-edges running opposite ways and
+// every question about neighbours is a short walk:
+//   around a face:    h = next(h)        the face's half-edges, counter-clockwise seen from the front
+//   around a vertex:  h = next(pair(h))  the vertex's outgoing half-edges, clockwise seen from the front
+//
+// Conventions (every function below):
+//  - Indices, not pointers: a vertex, edge, face or half-edge is its position in its array; -1 is
+//    "none". Positions are double precision and finite (the framework refuses a soup or a mesh with a
+//    NaN or infinite coordinate before it calls you, naming the file and the vertex).
+//  - A face lists its vertices counter-clockwise seen from its front (GL's glFrontFace(GL_CCW)); for
+//    a closed surface the front is the outside.
+//  - Half-edge h of face f runs from origin(h) to origin(next(h)) along f's loop; pair(h) runs back
+//    along the same edge. Where an edge has one face only (a boundary edge), its other half-edge is a
+//    boundary half-edge: face -1. The boundary half-edges of one hole form a loop by next, as a face's
+//    do (next of a boundary half-edge u->v is the boundary half-edge that starts at v).
+//  - A vertex's halfedge is one of its outgoing half-edges; for a vertex on a boundary it is its
+//    outgoing boundary half-edge (then the walk around it starts at the boundary and ends there). An
+//    isolated vertex (in no face) has halfedge -1.
+//  - The half-edge mesh keeps the indexed mesh's numbering of vertices and faces (vertex i is
+//    positions[i], face f is faces[f]), and face f's halfedge runs from faces[f][0] to faces[f][1].
+//    Half-edges and edges may be numbered in any order.
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace gfxlab::meshes {
+
+using Vec2 = glm::dvec2;
+using Vec3 = glm::dvec3;
+
+// ---- 11.1: soup to indexed mesh -------------------------------------------------------------------
+
+/// One corner of a soup triangle, with its own copy of every attribute.
+struct Corner {
+  Vec3 position{0.0};
+  Vec3 normal{0.0};  ///< (0, 0, 0) when the mesh had none
+  Vec2 uv{0.0};
+  Vec3 color{1.0};
+};
+
+/// A vertex list and a face list. The attribute arrays are parallel to positions (one entry each).
+struct IndexedMesh {
+  std::vector<Vec3> positions;
+  std::vector<Vec3> normals;
+  std::vector<Vec2> uvs;
+  std::vector<Vec3> colors;
+  std::vector<std::vector<int>> faces;  ///< each a loop of at least 3 vertex indices, CCW from the front
+};
+
+/// 11.1: welds a triangle soup (corners 3t, 3t + 1, 3t + 2 make triangle t) into an indexed mesh.
+///  - Corners are taken in soup order. A corner joins the lowest-numbered vertex made so far whose
+///    position is within `tolerance` of the corner's (Euclidean distance <= tolerance; tolerance 0:
+///    coordinates exactly equal, so -0.0 and 0.0 are the same); when there is none it becomes a new
+///    vertex, numbered next. A vertex keeps the position and the attributes of its first corner.
+///  - Triangle t becomes the face {v0, v1, v2} of its corners' vertices, in soup order, except a
+///    triangle two of whose corners joined one vertex: it is left out (a degenerate).
+///  - tolerance is 0 or at least 1e-9 times the soup's largest absolute coordinate (the framework
+///    holds this), and the soup's size is a multiple of 3.
+///  - It must take about linear time: a 300,000-corner soup welds in well under a second (a spatial
+///    hash, or a grid of cells 2 tolerance wide, so that a vertex within the tolerance is in the corner's
+///    cell or a neighbour even after rounding); comparing every corner with every vertex does not.
+IndexedMesh weld(const std::vector<Corner>& soup, double tolerance);
+
+// ---- 11.2: the half-edge mesh ---------------------------------------------------------------------
+
+/// The lecture's half-edge, as indices.
+struct HalfEdge {
+  int pair = -1;    ///< the half-edge running the other way along the same edge
+  int next = -1;    ///< the next half-edge of the same face (or boundary loop)
+  int prev = -1;    ///< the previous one: next(prev(h)) == h
+  int face = -1;    ///< the face it bounds, -1 for a boundary half-edge
+  int origin = -1;  ///< the vertex it starts at
+  int edge = -1;    ///< the edge it is half of
+};
+
+struct Vertex {
+  Vec3 position{0.0};
+  int halfedge = -1;  ///< outgoing; the boundary one on a boundary; -1 when isolated
+};
+
+struct Edge {
+  int halfedge = -1;  ///< either of its two half-edges
+};
+
+struct Face {
+  int halfedge = -1;  ///< the half-edge from faces[f][0] to faces[f][1]
+};
+
+/// A half-edge mesh. Its next, pair and origin walks are the helpers below.
+struct HalfEdgeMesh {
+  std::vector<Vertex> vertices;
+  std::vector<Edge> edges;
+  std::vector<Face> faces;
+  std::vector<HalfEdge> halfedges;
+
+  int next(int h) const { return halfedges[h].next; }
+  int prev(int h) const { return halfedges[h].prev; }
+  int pair(int h) const { return halfedges[h].pair; }
+  int origin(int h) const { return halfedges[h].origin; }
+  /// The vertex h points to: origin(next(h)).
+  int destination(int h) const { return halfedges[halfedges[h].next].origin; }
+  bool is_boundary(int h) const { return halfedges[h].face < 0; }
+};
+
+/// Why a face list has no half-edge mesh (MeshError::defect).
+enum class Defect {
+  FaceTooSmall,         ///< face: fewer than 3 vertices
+  VertexOutOfRange,     ///< face, vertex_a: an index < 0 or >= the number of positions
+  RepeatedVertex,       ///< face, vertex_a: the face names a vertex twice
+  EdgeWithManyFaces,    ///< face, vertex_a -> vertex_b: the third face on one edge
+  OppositeOrientation,  ///< face, vertex_a -> vertex_b: a second face running the same way along it
+  HourglassVertex,      ///< vertex_a: its faces form more than one fan (two cones touching at a tip)
+};
+
+/// What build_half_edge throws for a face list that is not a manifold surface: the defect and the
+/// element it is at. The message (what()) is yours; the grader reads the fields.
+struct MeshError : std::runtime_error {
+  MeshError(Defect what, int at_face, int a, int b, const std::string& message)
+      : std::runtime_error(message), defect(what), face(at_face), vertex_a(a), vertex_b(b) {}
+  Defect defect;
+  int face = -1;      ///< the face where it is found (-1 for an hourglass vertex)
+  int vertex_a = -1;  ///< the vertex (or the edge's first vertex, in the face's direction)
+  int vertex_b = -1;  ///< the edge's second vertex (-1 when the defect is not at an edge)
+};
+
+/// 11.2: the half-edge mesh of `mesh` (its positions and faces; the other attributes are not needed):
+/// pair, next, prev, face, origin and edge of every half-edge, boundary half-edges included, and
+/// every vertex's, edge's and face's halfedge, by the conventions above. Throws MeshError for the
+/// first defect met in this order:
+///  1. each face in turn: FaceTooSmall, then each corner in order VertexOutOfRange, RepeatedVertex;
+///  2. each face in turn, each of its edges vertex_a -> vertex_b in the face's order: the edge
+///     already has two faces (EdgeWithManyFaces), or an earlier face already runs vertex_a -> vertex_b
+///     (OppositeOrientation);
+///  3. each vertex in turn: more than one fan (HourglassVertex).
+/// It must take about linear time (a map from a vertex pair to its half-edge, not a search).
+HalfEdgeMesh build_half_edge(const IndexedMesh& mesh);
+
+/// Given: every invariant of a half-edge mesh that `mesh` breaks, one line each (at most 20), empty
+/// when it is valid: indices in range; pair(pair(h)) == h and pair(h) runs back along h; prev and
+/// next inverse; each face a next cycle of at least 3 half-edges of that face; each boundary loop a
+/// next cycle of boundary half-edges; each edge's two half-edges name it; each vertex's outgoing
+/// half-edges one cycle of the walk around it, with at most one boundary half-edge, which is its
+/// halfedge; no half-edge in no cycle; finite positions.
+std::vector<std::string> validate(const HalfEdgeMesh& mesh);
+
+// ---- 11.3: traversal ------------------------------------------------------------------------------
+
+/// 11.3: the vertices around vertex v: the destination of each outgoing half-edge, starting at
+/// vertices[v].halfedge, by h = next(pair(h)). Empty for an isolated vertex. Its size is v's valence.
+std::vector<int> one_ring(const HalfEdgeMesh& mesh, int v);
+
+/// 11.3: the vertices of face f in its loop's order (h = next(h)), from its halfedge's origin.
+std::vector<int> face_vertices(const HalfEdgeMesh& mesh, int f);
+
+/// 11.3: every boundary loop (hole), each as the origins of its boundary half-edges in next order.
+/// Loops in any order, each from any of its vertices. A closed mesh has none.
+std::vector<std::vector<int>> boundary_loops(const HalfEdgeMesh& mesh);
+
+/// The numbers that describe a surface's topology.
+struct Topology {
+  int vertices = 0;              ///< V: vertices in at least one face (isolated ones are not on the surface)
+  int edges = 0;                 ///< E
+  int faces = 0;                 ///< F
+  int boundary_loops = 0;        ///< B: holes
+  int components = 0;            ///< C: pieces connected through shared edges
+  int euler_characteristic = 0;  ///< chi = V - E + F
+  int genus = 0;                 ///< g = (2 C - chi - B) / 2: handles, summed over the pieces
+  int isolated_vertices = 0;     ///< vertices in no face
+};
+
+/// 11.3: V, E, F, the boundary loops, the connected components (a flood fill over the faces through
+/// their half-edges' pairs), chi and the genus. A sphere has chi 2 and genus 0, a torus 0 and 1, a
+/// two-holed torus -2 and 2, a disk 1 and 0.
+Topology topology(const HalfEdgeMesh& mesh);
+
+/// 11.3: a unit normal per vertex from the faces around it (walk the one-ring; skip boundary
+/// half-edges), as the framework computes a mesh's normals (scene/normals.h): each corner of a face
+/// at v, with neighbours a = destination(h) and b = origin(prev(h)) for h the face's half-edge out of
+/// v, adds the unit vector along cross(a - v, b - v) weighted by the corner's angle,
+/// atan2(|cross(a - v, b - v)|, dot(a - v, b - v)). A corner with a zero cross product adds nothing.
+/// A vertex no corner adds to (isolated, or only degenerate corners) gets (0, 0, 1); one whose sum is
+/// at most 1e-12 long (faces back to back) takes the unit normal of its largest-angle corner (of
+/// equal angles, the corner of the lowest-numbered face).
+std::vector<Vec3> vertex_normals(const HalfEdgeMesh& mesh);
+
+}  // namespace gfxlab::meshes

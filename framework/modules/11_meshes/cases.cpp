@@ -1,0 +1,293 @@
+// Module 11's meshes, soups and the check's own half-edge builder (cases.h).
+#include "modules/11_meshes/cases.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <set>
+#include <tuple>
+#include <utility>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+namespace gfxlab::meshes {
+
+namespace {
+
+/// A whole number below n from the generator (the same on every compiler and library, unlike
+/// std::uniform_int_distribution).
+std::uint32_t below(std::mt19937& rng, std::size_t n) {
+  return static_cast<std::uint32_t>(rng() % n);
+}
+
+/// A Fisher-Yates shuffle of `items` by `rng` (std::shuffle's order is the library's own).
+template <class T>
+void shuffle_by(std::vector<T>& items, std::mt19937& rng) {
+  for (std::size_t i = items.size(); i > 1; --i) std::swap(items[i - 1], items[below(rng, i)]);
+}
+
+/// Vertices by their integer position, numbered in order of first use.
+class LatticeVertices {
+ public:
+  int at(std::array<int, 3> p) {
+    const auto [found, added] = index_.try_emplace(p, static_cast<int>(positions_.size()));
+    if (added) positions_.push_back(Vec3(p[0], p[1], p[2]));
+    return found->second;
+  }
+  std::vector<Vec3> positions() && { return std::move(positions_); }
+
+ private:
+  std::map<std::array<int, 3>, int> index_;
+  std::vector<Vec3> positions_;
+};
+
+}  // namespace
+
+IndexedMesh face_list(std::vector<Vec3> positions, std::vector<std::vector<int>> faces) {
+  IndexedMesh mesh;
+  mesh.positions = std::move(positions);
+  mesh.faces = std::move(faces);
+  return mesh;
+}
+
+IndexedMesh tetrahedron() {
+  return face_list({{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}},
+                   {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}});
+}
+
+IndexedMesh voxel_surface(const std::vector<std::array<int, 3>>& cells) {
+  const std::set<std::array<int, 3>> filled(cells.begin(), cells.end());
+  LatticeVertices vertices;
+  std::vector<std::vector<int>> faces;
+  for (const std::array<int, 3>& c : cells)
+    for (int axis = 0; axis < 3; ++axis)
+      for (const int side : {1, -1}) {
+        std::array<int, 3> beside = c;
+        beside[axis] += side;
+        if (filled.count(beside)) continue;
+        // The face's corners in (u, v), with u x v = +axis: CCW from outside on the + side, reversed on -.
+        const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+        std::vector<int> quad;
+        for (const auto& [du, dv] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}}) {
+          std::array<int, 3> corner = c;
+          corner[axis] += side > 0 ? 1 : 0;
+          corner[u] += du;
+          corner[v] += dv;
+          quad.push_back(vertices.at(corner));
+        }
+        if (side < 0) std::reverse(quad.begin(), quad.end());
+        faces.push_back(quad);
+      }
+  return face_list(std::move(vertices).positions(), std::move(faces));
+}
+
+IndexedMesh holed_slab(int w, int h, const std::vector<std::array<int, 2>>& holes) {
+  std::vector<std::array<int, 3>> cells;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (std::find(holes.begin(), holes.end(), std::array<int, 2>{x, y}) == holes.end())
+        cells.push_back({x, y, 0});
+  return voxel_surface(cells);
+}
+
+IndexedMesh icosphere(int subdivisions) {
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  std::vector<Vec3> p = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                         {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  for (Vec3& q : p) q = glm::normalize(q);
+  std::vector<std::vector<int>> faces = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                         {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                         {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                         {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  for (int level = 0; level < subdivisions; ++level) {
+    std::map<std::pair<int, int>, int> midpoint;
+    const auto middle = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      const auto [found, added] = midpoint.try_emplace(key, static_cast<int>(p.size()));
+      if (added) p.push_back(glm::normalize(p[a] + p[b]));
+      return found->second;
+    };
+    std::vector<std::vector<int>> finer;
+    for (const std::vector<int>& f : faces) {
+      const int ab = middle(f[0], f[1]), bc = middle(f[1], f[2]), ca = middle(f[2], f[0]);
+      finer.insert(finer.end(), {{f[0], ab, ca}, {f[1], bc, ab}, {f[2], ca, bc}, {ab, bc, ca}});
+    }
+    faces = std::move(finer);
+  }
+  return face_list(std::move(p), std::move(faces));
+}
+
+IndexedMesh fan_disk(int spokes) {
+  std::vector<Vec3> p = {{0, 0, 0}};
+  std::vector<std::vector<int>> faces;
+  for (int i = 0; i < spokes; ++i) {
+    const double a = 2.0 * M_PI * i / spokes;
+    p.push_back({std::cos(a), std::sin(a), 0});
+    faces.push_back({0, 1 + i, 1 + (i + 1) % spokes});
+  }
+  return face_list(std::move(p), std::move(faces));
+}
+
+IndexedMesh grid(int w, int h, const std::vector<std::array<int, 2>>& holes, bool quads) {
+  std::vector<Vec3> p;
+  for (int j = 0; j <= h; ++j)
+    for (int i = 0; i <= w; ++i) p.push_back({i, j, 0});
+  std::vector<std::vector<int>> faces;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (std::find(holes.begin(), holes.end(), std::array<int, 2>{x, y}) != holes.end()) continue;
+      const int a = y * (w + 1) + x, b = a + 1, c = a + w + 2, d = a + w + 1;
+      if (quads) {
+        faces.push_back({a, b, c, d});
+      } else {
+        faces.push_back({a, b, c});
+        faces.push_back({a, c, d});
+      }
+    }
+  return face_list(std::move(p), std::move(faces));
+}
+
+IndexedMesh disjoint_union(const IndexedMesh& a, const IndexedMesh& b) {
+  IndexedMesh out = a;
+  const int offset = static_cast<int>(a.positions.size());
+  out.positions.insert(out.positions.end(), b.positions.begin(), b.positions.end());
+  for (std::vector<int> f : b.faces) {
+    for (int& v : f) v += offset;
+    out.faces.push_back(f);
+  }
+  return out;
+}
+
+std::vector<DefectCase> defect_cases() {
+  const std::vector<Vec3> square = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, -1, 0}, {0.5, 0.5, 1}};
+  const std::vector<Vec3> bow_tie = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {-1, 0, 0}, {-1, -1, 0}};
+  IndexedMesh cones = disjoint_union(tetrahedron(), tetrahedron());
+  // The second tetrahedron mirrored through the first's corner 0 (faces reversed to stay outward),
+  // its own corner 0 (vertex 4, left isolated) replaced by that one.
+  for (std::size_t f = 4; f < cones.faces.size(); ++f) {
+    std::reverse(cones.faces[f].begin(), cones.faces[f].end());
+    for (int& v : cones.faces[f])
+      if (v == 4) v = 0;
+  }
+  for (std::size_t v = 4; v < cones.positions.size(); ++v)
+    cones.positions[v] = Vec3(2, 2, 2) - cones.positions[v];
+  IndexedMesh late_hourglass =
+      disjoint_union(grid(2, 1, {}, false), face_list(bow_tie, {{0, 1, 2}, {0, 3, 4}}));
+  return {
+      {"a face of two vertices", face_list(square, {{0, 1, 2}, {0, 2}}), Defect::FaceTooSmall, 1, -1, -1},
+      {"a vertex past the last", face_list(square, {{0, 1, 2}, {0, 2, 9}}), Defect::VertexOutOfRange, 1, 9,
+       -1},
+      {"a negative vertex", face_list(square, {{0, 1, -1}}), Defect::VertexOutOfRange, 0, -1, -1},
+      {"a face naming a vertex twice", face_list(square, {{0, 1, 2}, {2, 3, 0, 3}}), Defect::RepeatedVertex,
+       1, 3, -1},
+      {"three faces on one edge", face_list(square, {{0, 1, 2}, {1, 0, 4}, {0, 1, 5}}),
+       Defect::EdgeWithManyFaces, 2, 0, 1},
+      {"two faces oriented oppositely", face_list(square, {{0, 1, 2}, {0, 2, 3}, {1, 2, 3}}),
+       Defect::OppositeOrientation, 2, 1, 2},
+      {"two fans at a vertex (a bow tie)", face_list(bow_tie, {{0, 1, 2}, {0, 3, 4}}),
+       Defect::HourglassVertex, -1, 0, -1},
+      {"two closed cones touching at a tip", cones, Defect::HourglassVertex, -1, 0, -1},
+      {"a bow tie after a good grid", late_hourglass, Defect::HourglassVertex, -1, 6, -1},
+      {"a repeated vertex after a third face (step 1 first)",
+       face_list(square, {{0, 1, 2}, {1, 0, 4}, {0, 1, 5}, {3, 3, 2}}), Defect::RepeatedVertex, 3, 3, -1},
+      {"oppositely oriented at a bow tie (step 2 first)",
+       face_list(bow_tie, {{0, 1, 2}, {0, 3, 4}, {1, 2, 3}}), Defect::OppositeOrientation, 2, 1, 2},
+  };
+}
+
+std::vector<Corner> soup_of(const IndexedMesh& mesh, std::uint32_t seed) {
+  std::vector<std::array<int, 3>> triangles;
+  for (const std::vector<int>& f : mesh.faces)
+    for (std::size_t k = 1; k + 1 < f.size(); ++k) triangles.push_back({f[0], f[k], f[k + 1]});
+  std::mt19937 rng(seed);
+  if (seed != 0) shuffle_by(triangles, rng);
+  std::vector<Corner> soup;
+  soup.reserve(3 * triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 p = mesh.positions[triangles[t][(k + t) % 3]];
+      soup.push_back({p, glm::length(p) > 0 ? glm::normalize(p) : Vec3(0, 0, 1), Vec2(p.x, p.y),
+                      glm::abs(glm::sin(p * 3.0)) * 0.5 + 0.25});
+    }
+  return soup;
+}
+
+HalfEdgeMesh given_half_edge(const IndexedMesh& mesh, std::uint32_t seed) {
+  // Every directed edge a -> b of a face, sorted, so a pair is found by binary search.
+  std::vector<std::tuple<int, int, int>> directed;  // (a, b, half-edge)
+  HalfEdgeMesh out;
+  for (const Vec3& p : mesh.positions) out.vertices.push_back({p, -1});
+  for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
+    const std::vector<int>& face = mesh.faces[f];
+    const int first = static_cast<int>(out.halfedges.size()), n = static_cast<int>(face.size());
+    for (int k = 0; k < n; ++k) {
+      out.halfedges.push_back({-1, first + (k + 1) % n, first + (k + n - 1) % n, f, face[k], -1});
+      directed.emplace_back(face[k], face[(k + 1) % n], first + k);
+    }
+    out.faces.push_back({first});
+  }
+  std::sort(directed.begin(), directed.end());
+  const auto find_directed = [&](int a, int b) {
+    const auto it = std::lower_bound(directed.begin(), directed.end(), std::make_tuple(a, b, -1));
+    return it != directed.end() && std::get<0>(*it) == a && std::get<1>(*it) == b ? std::get<2>(*it) : -1;
+  };
+  const int interior = static_cast<int>(out.halfedges.size());
+  std::vector<std::pair<int, int>> boundary_by_origin;  // (origin, half-edge)
+  for (const auto& [a, b, h] : directed) {
+    if (out.halfedges[h].pair >= 0) continue;
+    const int back = find_directed(b, a);
+    const int e = static_cast<int>(out.edges.size());
+    out.edges.push_back({h});
+    out.halfedges[h].edge = e;
+    if (back >= 0) {
+      out.halfedges[h].pair = back;
+      out.halfedges[back].pair = h;
+      out.halfedges[back].edge = e;
+      continue;
+    }
+    const int boundary = static_cast<int>(out.halfedges.size());
+    out.halfedges.push_back({h, -1, -1, -1, b, e});
+    out.halfedges[h].pair = boundary;
+    boundary_by_origin.emplace_back(b, boundary);
+  }
+  std::sort(boundary_by_origin.begin(), boundary_by_origin.end());
+  for (int h = interior; h < static_cast<int>(out.halfedges.size()); ++h) {
+    const int to = out.origin(out.halfedges[h].pair);  // a boundary half-edge u -> to
+    const auto it = std::lower_bound(boundary_by_origin.begin(), boundary_by_origin.end(), std::pair{to, -1});
+    out.halfedges[h].next = it->second;
+    out.halfedges[it->second].prev = h;
+  }
+  // Numbered in a shuffled order; interior vertices take a shuffled outgoing half-edge.
+  std::mt19937 rng(seed);
+  std::vector<int> new_index(out.halfedges.size()), edge_index(out.edges.size());
+  for (std::size_t i = 0; i < new_index.size(); ++i) new_index[i] = static_cast<int>(i);
+  for (std::size_t i = 0; i < edge_index.size(); ++i) edge_index[i] = static_cast<int>(i);
+  shuffle_by(new_index, rng);
+  shuffle_by(edge_index, rng);
+  HalfEdgeMesh shuffled = out;
+  for (std::size_t h = 0; h < out.halfedges.size(); ++h) {
+    HalfEdge e = out.halfedges[h];
+    e.pair = new_index[e.pair], e.next = new_index[e.next], e.prev = new_index[e.prev];
+    e.edge = edge_index[e.edge];
+    shuffled.halfedges[new_index[h]] = e;
+  }
+  for (std::size_t e = 0; e < out.edges.size(); ++e)
+    shuffled.edges[edge_index[e]].halfedge = new_index[out.edges[e].halfedge];
+  for (Face& f : shuffled.faces) f.halfedge = new_index[f.halfedge];
+  std::vector<std::vector<int>> outgoing(out.vertices.size());
+  for (int h = 0; h < static_cast<int>(shuffled.halfedges.size()); ++h)
+    outgoing[shuffled.halfedges[h].origin].push_back(h);
+  for (std::size_t v = 0; v < outgoing.size(); ++v) {
+    if (outgoing[v].empty()) continue;
+    const auto boundary = std::find_if(outgoing[v].begin(), outgoing[v].end(),
+                                       [&](int h) { return shuffled.halfedges[h].face < 0; });
+    shuffled.vertices[v].halfedge =
+        boundary != outgoing[v].end() ? *boundary : outgoing[v][below(rng, outgoing[v].size())];
+  }
+  return shuffled;
+}
+
+}  // namespace gfxlab::meshes

@@ -1,0 +1,71 @@
+#pragma once
+// Module 11's meshes and soups made in code: the cases its checks and tests run the student's
+// functions on (closed and open surfaces of known topology, polygons, extreme valences, each kind of
+// defect), and the check's own half-edge builder that the traversal checks (11.3) hand the
+// student's functions, so that a wrong 11.2 does not cost 11.3.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "contracts/meshes.h"
+
+namespace gfxlab::meshes {
+
+/// A face list with positions only (the attribute arrays left empty).
+IndexedMesh face_list(std::vector<Vec3> positions, std::vector<std::vector<int>> faces);
+
+/// A tetrahedron (closed: chi 2, genus 0), faces CCW from outside.
+IndexedMesh tetrahedron();
+
+/// The surface of a union of unit cubes at integer cells (x, y, z): one quad per cube face that
+/// meets empty space, CCW from outside, vertices shared. Cells must not touch along an edge or at a
+/// corner only (the surface would not be a manifold). One cube is a sphere; a 3 x 3 ring a torus;
+/// a 3 x 5 slab with two holes a two-holed torus.
+IndexedMesh voxel_surface(const std::vector<std::array<int, 3>>& cells);
+
+/// A slab of w x h unit cubes, one layer thick, with the cubes at `holes` (x, y) left out: a
+/// surface of genus holes.size() when the holes are apart and off the rim.
+IndexedMesh holed_slab(int w, int h, const std::vector<std::array<int, 2>>& holes);
+
+/// An icosahedron of radius 1, its faces split `subdivisions` times into four, pushed onto the
+/// sphere (closed, genus 0; valence 5 at the 12 first vertices, 6 elsewhere).
+IndexedMesh icosphere(int subdivisions);
+
+/// A disk: a centre vertex (0) and `spokes` rim vertices, one triangle per spoke (valence `spokes`
+/// at the centre; one boundary loop).
+IndexedMesh fan_disk(int spokes);
+
+/// An open grid of (w + 1) x (h + 1) vertices in the z = 0 plane, each cell two triangles (or one
+/// quad when `quads`), with the cells at `holes` (x, y) left out: one boundary loop plus one a hole
+/// (holes apart and off the rim).
+IndexedMesh grid(int w, int h, const std::vector<std::array<int, 2>>& holes, bool quads);
+
+/// `a` and `b` as one mesh (b's vertices numbered after a's).
+IndexedMesh disjoint_union(const IndexedMesh& a, const IndexedMesh& b);
+
+/// A face list that breaks one rule of build_half_edge; `defect` is what it must report, at `face`,
+/// `vertex_a` and `vertex_b`.
+struct DefectCase {
+  std::string name;
+  IndexedMesh mesh;
+  Defect defect;
+  int face = -1, vertex_a = -1, vertex_b = -1;
+};
+
+/// One case of each defect, some of them with a later defect too (the order of the contract's
+/// steps decides which is reported).
+std::vector<DefectCase> defect_cases();
+
+/// `mesh`'s faces as a soup (triangle fans of its faces), with attributes made from the position,
+/// the triangles shuffled by `seed` (0: in order) and each triangle's corners rotated.
+std::vector<Corner> soup_of(const IndexedMesh& mesh, std::uint32_t seed);
+
+/// The check's own half-edge mesh of a face list with no defect, made without the student's 11.2
+/// (sorted edges, not the reference's method), its half-edges and edges numbered in an order shuffled
+/// by `seed`, each interior vertex's halfedge a shuffled one of its outgoing ones: a traversal that
+/// assumes an order (pair = h ^ 1, boundary half-edges last) fails on it.
+HalfEdgeMesh given_half_edge(const IndexedMesh& mesh, std::uint32_t seed);
+
+}  // namespace gfxlab::meshes

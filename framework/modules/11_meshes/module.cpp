@@ -1,0 +1,72 @@
+// Module 11 — Polygon meshes: the wiring between the framework and the student's functions.
+#include <memory>
+#include <string>
+
+#include "contracts/meshes.h"
+#include "gl/render_target.h"
+#include "module_api/gl_session.h"
+#include "module_api/module.h"
+#include "modules/11_meshes/pipeline.h"
+
+namespace gfxlab {
+
+namespace {
+
+using namespace meshes;
+
+class MeshesModule final : public Module {
+ public:
+  explicit MeshesModule(const ModuleName& name) {
+    info_.name_from(name);
+    info_.tasks = {
+        {"11.1", 30,
+         "soup to indexed mesh: exact and tolerance welding, first-corner attributes, linear time"},
+        {"11.2", 40,
+         "the half-edge mesh: pair, next, prev, face, origin, edge, boundary; non-manifold refused"},
+        {"11.3", 30, "traversal: one-rings, face loops, boundary loops, V - E + F and genus, vertex normals"},
+    };
+    info_.parameters = {
+        number_parameter("weld_tolerance", Parameter::Type::Float, 0, 1, "0",
+                         "11.1's tolerance (scene units; 0: positions exactly equal)"),
+        number_parameter("ring_vertex", Parameter::Type::Int, -1, 10000000, "-1",
+                         "the vertex of each object whose one-ring is shown in yellow (-1: none)"),
+        bool_parameter("wireframe", "true", "draw every half-edge's edge (boundary red)"),
+    };
+    const std::string dir = scenes_folder(info_.folder());
+    info_.scenes = {dir + "uv_sphere.json", dir + "open_grid.json", dir + "torus.json",
+                    dir + "tube.json",      dir + "cube.json",      dir + "non_manifold.json"};
+  }
+
+  const ModuleInfo& info() const override { return info_; }
+
+  void render_cpu(const RenderRequest& request, Framebuffer& framebuffer) override {
+    const LabSettings settings = lab_settings(request.parameters);
+    const std::shared_ptr<const Lab> lab = prepare_lab(request.scene, settings, request.log);
+    draw_lab_cpu(*lab, settings, framebuffer, request.log);
+  }
+
+  void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) override {
+    const LabSettings settings = lab_settings(request.parameters);
+    const std::shared_ptr<const Lab> lab = prepare_lab(request.scene, settings, request.log);
+    target.bind();
+    draw_lab_gl(*lab, settings, target.spec().width, target.spec().height, gl, info_.folder(), request.log);
+  }
+
+  /// CPU against GL: the pictures.
+  std::vector<Metric> metrics(const RenderRequest& request, const Image& cpu,
+                              const Image& gl) const override {
+    (void)request;
+    return image_difference_metrics(cpu, gl, "cpu_gl_", 2);
+  }
+
+ private:
+  ModuleInfo info_;
+};
+
+}  // namespace
+
+std::unique_ptr<Module> make_meshes_module(const ModuleName& name) {
+  return std::make_unique<MeshesModule>(name);
+}
+
+}  // namespace gfxlab

@@ -1,0 +1,378 @@
+// Module 11's pipeline: the scene's meshes through the student's functions, and the draw list both
+// versions draw (pipeline.h).
+#include "modules/11_meshes/pipeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+#include <glad/gl.h>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_inverse.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/recent_cache.h"
+#include "gl/shader.h"
+#include "gl/vertex_buffer.h"
+#include "module_api/gl_session.h"
+#include "module_api/module.h"
+#include "modules/software_pipeline/pipeline.h"
+#include "scene/objects.h"
+
+namespace gfxlab::meshes {
+
+LabSettings lab_settings(const ParameterValues& parameters) {
+  LabSettings s;
+  s.weld_tolerance = parameters.number("weld_tolerance");
+  s.ring_vertex = parameters.integer("ring_vertex");
+  s.wireframe = parameters.flag("wireframe");
+  return s;
+}
+
+namespace {
+
+/// A prepared object list and the log lines its preparation wrote (said again on every render).
+struct Prepared {
+  std::vector<LabObject> objects;
+  std::vector<StageEntry> log;
+  LabDraw draw;
+};
+
+/// Log lines kept for the renders that reuse a preparation.
+class PrepareLog {
+ public:
+  void stage(std::string s) { entries.push_back({"stage", std::move(s)}); }
+  void skip(std::string s) { entries.push_back({"skip", std::move(s)}); }
+  void warn(std::string s) { entries.push_back({"warning", std::move(s)}); }
+  std::vector<StageEntry> entries;
+};
+
+/// The object's triangles as a soup in world space: positions, normals (by the normal matrix),
+/// uvs and vertex colours, one corner each.
+std::vector<Corner> soup_of_object(const SceneObject& object) {
+  const glm::dmat4 model(object.model);
+  const glm::dmat3 normal_matrix = glm::inverseTranspose(glm::dmat3(model));
+  std::vector<Corner> soup;
+  soup.reserve(object.mesh.indices.size());
+  for (const std::uint32_t i : object.mesh.indices) {
+    Corner c;
+    c.position = Vec3(model * glm::dvec4(glm::dvec3(object.mesh.positions[i]), 1.0));
+    if (object.mesh.has_normals()) {
+      const Vec3 n = normal_matrix * Vec3(object.mesh.normals[i]);
+      c.normal = glm::length(n) > 0 ? glm::normalize(n) : Vec3(0.0);
+    }
+    if (object.mesh.has_uvs()) c.uv = Vec2(object.mesh.uvs[i]);
+    const Color& color = object.colors[i];
+    c.color = Vec3(color.r, color.g, color.b);
+    soup.push_back(c);
+  }
+  return soup;
+}
+
+/// 11.1's tolerance as the contract allows it: 0, or at least 1e-9 of the soup's largest coordinate.
+double allowed_tolerance(const std::vector<Corner>& soup, double tolerance, PrepareLog& log) {
+  if (tolerance <= 0) return 0;
+  double largest = 0;
+  for (const Corner& c : soup)
+    largest = std::max({largest, std::abs(c.position.x), std::abs(c.position.y), std::abs(c.position.z)});
+  const double floor = 1e-9 * largest;
+  if (tolerance >= floor) return tolerance;
+  log.warn("weld_tolerance " + std::to_string(tolerance) + " raised to " + std::to_string(floor) +
+           " (1e-9 of the largest coordinate, as the contract allows)");
+  return floor;
+}
+
+/// What is wrong with the student's weld result (empty: nothing): sizes, indices, finite values.
+std::string weld_problem(const IndexedMesh& m) {
+  const std::size_t n = m.positions.size();
+  if (m.normals.size() != n || m.uvs.size() != n || m.colors.size() != n)
+    return "its attribute arrays are not one entry a vertex";
+  for (std::size_t v = 0; v < n; ++v)
+    if (!std::isfinite(m.positions[v].x + m.positions[v].y + m.positions[v].z))
+      return "vertex " + std::to_string(v) + "'s position is not finite";
+  for (std::size_t f = 0; f < m.faces.size(); ++f)
+    for (const int v : m.faces[f])
+      if (v < 0 || static_cast<std::size_t>(v) >= n)
+        return "face " + std::to_string(f) + " names vertex " + std::to_string(v) + " of " +
+               std::to_string(n);
+  return "";
+}
+
+std::string count_text(std::size_t n, const std::string& what) {
+  return std::to_string(n) + " " + what;
+}
+
+/// 11.2 and 11.3 on a welded object: the half-edge mesh if the student's builds one that
+/// validates, then the traversals.
+void build_and_traverse(LabObject& o, int ring_vertex, PrepareLog& log) {
+  try {
+    HalfEdgeMesh mesh = build_half_edge(o.welded);
+    const std::vector<std::string> problems = validate(mesh);
+    if (!problems.empty()) {
+      o.refusal = "build_half_edge (11.2) made a mesh validate() rejects: " + problems.front();
+      log.warn(o.name + ": " + o.refusal + " (" + std::to_string(problems.size()) +
+               " problem(s); traversals left out)");
+      return;
+    }
+    std::size_t boundary = 0;
+    for (const HalfEdge& h : mesh.halfedges) boundary += h.face < 0 ? 1 : 0;
+    log.stage("half-edge (11.2): " + o.name + ": " + count_text(mesh.halfedges.size(), "half-edges") + " (" +
+              std::to_string(boundary) + " on the boundary), " + count_text(mesh.edges.size(), "edges") +
+              "; validate(): valid");
+    o.mesh = std::move(mesh);
+  } catch (const MeshError& e) {
+    o.error = e;
+    o.refusal = std::string("build_half_edge (11.2) refused it: ") + e.what();
+    log.warn(o.name + ": not a manifold surface: " + e.what() + " (drawn flat, the element in magenta)");
+    return;
+  } catch (const std::exception& e) {
+    o.refusal = std::string("build_half_edge (11.2) threw: ") + e.what();
+    log.warn(o.name + ": " + o.refusal);
+    return;
+  }
+  const HalfEdgeMesh& mesh = *o.mesh;
+  o.normals = vertex_normals(mesh);
+  if (o.normals.size() != mesh.vertices.size() ||
+      std::any_of(o.normals.begin(), o.normals.end(),
+                  [](const Vec3& n) { return !std::isfinite(n.x + n.y + n.z); })) {
+    log.warn(o.name + ": vertex_normals (11.3) gave " + std::to_string(o.normals.size()) + " normals for " +
+             std::to_string(mesh.vertices.size()) + " vertices or a non-finite one: drawn flat");
+    o.normals.clear();
+  } else {
+    log.stage("vertex normals (11.3): " + o.name + ": from the one-rings (angle-weighted)");
+  }
+  o.boundary = boundary_loops(mesh);
+  o.topology = topology(mesh);
+  const Topology& t = *o.topology;
+  log.stage("topology (11.3): " + o.name + ": V " + std::to_string(t.vertices) + ", E " +
+            std::to_string(t.edges) + ", F " + std::to_string(t.faces) + ", boundary loops " +
+            std::to_string(t.boundary_loops) + ", components " + std::to_string(t.components) + ", chi " +
+            std::to_string(t.euler_characteristic) + ", genus " + std::to_string(t.genus) +
+            (t.isolated_vertices ? ", isolated vertices " + std::to_string(t.isolated_vertices) : ""));
+  if (ring_vertex < 0) {
+    log.skip("one-ring (11.3): left out (ring_vertex -1)");
+  } else if (ring_vertex >= static_cast<int>(mesh.vertices.size())) {
+    log.warn(o.name + ": ring_vertex " + std::to_string(ring_vertex) + " is past its last vertex (" +
+             std::to_string(mesh.vertices.size() - 1) + "): no one-ring shown");
+  } else {
+    o.ring = one_ring(mesh, ring_vertex);
+    log.stage("one-ring (11.3): " + o.name + ": vertex " + std::to_string(ring_vertex) + ", valence " +
+              std::to_string(o.ring.size()));
+  }
+}
+
+/// One object through 11.1, 11.2 and 11.3.
+LabObject prepare_object(const SceneObject& object, const LabSettings& settings, PrepareLog& log) {
+  LabObject o;
+  o.name = object.name;
+  const std::vector<Corner> soup = soup_of_object(object);
+  o.soup_triangles = soup.size() / 3;
+  const double tolerance = allowed_tolerance(soup, settings.weld_tolerance, log);
+  try {
+    o.welded = weld(soup, tolerance);
+  } catch (const std::exception& e) {
+    log.warn(o.name + ": weld (11.1) threw: " + e.what() + " (the object is not drawn)");
+    return o;
+  }
+  if (const std::string problem = weld_problem(o.welded); !problem.empty()) {
+    log.warn(o.name + ": weld (11.1) returned a mesh where " + problem + " (the object is not drawn)");
+    o.welded = {};
+    return o;
+  }
+  const std::size_t dropped = o.soup_triangles - std::min(o.soup_triangles, o.welded.faces.size());
+  log.stage("weld (11.1): " + o.name + ": " + count_text(soup.size(), "corners") + " -> " +
+            count_text(o.welded.positions.size(), "vertices") + ", " +
+            count_text(o.welded.faces.size(), "faces") +
+            (dropped ? " (" + std::to_string(dropped) + " degenerate triangle(s) left out)" : "") +
+            ", tolerance " + std::to_string(tolerance));
+  build_and_traverse(o, settings.ring_vertex, log);
+  return o;
+}
+
+/// The kind of the face edge a -> b of face f: boundary, a spoke of the shown ring, or interior.
+EdgeKind kind_of(const LabObject& o, int f, int a, int b, int ring_vertex) {
+  if (o.error && o.error->face == f && o.error->vertex_a == a && o.error->vertex_b == b)
+    return EdgeKind::Refused;
+  if (o.error && o.error->defect == Defect::HourglassVertex &&
+      (a == o.error->vertex_a || b == o.error->vertex_a))
+    return EdgeKind::Refused;
+  if (!o.ring.empty() && (a == ring_vertex || b == ring_vertex)) return EdgeKind::Spoke;
+  if (!o.mesh) return EdgeKind::Interior;
+  const HalfEdgeMesh& m = *o.mesh;
+  int h = m.faces[f].halfedge;
+  for (std::size_t step = 0; step < m.halfedges.size(); ++step, h = m.next(h))
+    if (m.origin(h) == a && m.destination(h) == b)
+      return m.is_boundary(m.pair(h)) ? EdgeKind::Boundary : EdgeKind::Interior;
+  return EdgeKind::Interior;
+}
+
+/// A face's tint: magenta at a refusal, yellow around the shown ring's vertex, else none (alpha 0).
+glm::vec4 tint_of(const LabObject& o, int f, int ring_vertex) {
+  const std::vector<int>& face = o.welded.faces[f];
+  const auto has = [&](int v) { return std::find(face.begin(), face.end(), v) != face.end(); };
+  if (o.error &&
+      (o.error->face == f || (o.error->defect == Defect::HourglassVertex && has(o.error->vertex_a))))
+    return {1.0f, 0.0f, 1.0f, 0.6f};
+  if (!o.ring.empty() && has(ring_vertex)) return {1.0f, 0.85f, 0.1f, 0.45f};
+  return glm::vec4(0.0f);
+}
+
+/// Appends object o's faces, fanned into triangles, to the draw list.
+void add_to_draw(const LabObject& o, int ring_vertex, LabDraw& draw) {
+  for (int f = 0; f < static_cast<int>(o.welded.faces.size()); ++f) {
+    const std::vector<int>& face = o.welded.faces[f];
+    const int n = static_cast<int>(face.size());
+    if (n < 3) continue;
+    const glm::vec4 tint = tint_of(o, f, ring_vertex);
+    // Without the student's vertex normals, each face is drawn flat with its own.
+    const Vec3 cross = glm::cross(o.welded.positions[face[1]] - o.welded.positions[face[0]],
+                                  o.welded.positions[face[n - 1]] - o.welded.positions[face[0]]);
+    const glm::vec3 flat = glm::length(cross) > 0 ? glm::vec3(glm::normalize(cross)) : glm::vec3(0, 0, 1);
+    for (int k = 1; k + 1 < n; ++k) {
+      const int corner[3] = {face[0], face[k], face[k + 1]};
+      // The edge opposite each corner, and whether it is an edge of the face (not a fan diagonal).
+      const glm::vec3 kinds(
+          static_cast<float>(kind_of(o, f, corner[1], corner[2], ring_vertex)),
+          k + 2 == n ? static_cast<float>(kind_of(o, f, corner[2], corner[0], ring_vertex)) : 0.0f,
+          k == 1 ? static_cast<float>(kind_of(o, f, corner[0], corner[1], ring_vertex)) : 0.0f);
+      for (int c = 0; c < 3; ++c) {
+        const int v = corner[c];
+        draw.positions.push_back(glm::vec3(o.welded.positions[v]));
+        draw.normals.push_back(o.normals.empty() ? flat : glm::vec3(o.normals[v]));
+        const glm::vec3 color(o.welded.colors[v]);
+        draw.colors.push_back(glm::mix(color, glm::vec3(tint), tint.a));
+        draw.barycentrics.push_back(glm::vec3(c == 0, c == 1, c == 2));
+        draw.edge_kinds.push_back(kinds);
+      }
+    }
+  }
+}
+
+Prepared prepare(const Scene& scene, const LabSettings& settings) {
+  Prepared p;
+  PrepareLog log;
+  const std::shared_ptr<const std::vector<SceneObject>> objects = cached_scene_objects(scene);
+  for (const SceneObject& object : *objects) p.objects.push_back(prepare_object(object, settings, log));
+  for (const LabObject& o : p.objects) add_to_draw(o, settings.ring_vertex, p.draw);
+  if (!settings.wireframe) log.skip("wireframe: left out (wireframe=false)");
+  p.log = std::move(log.entries);
+  return p;
+}
+
+}  // namespace
+
+std::shared_ptr<const Lab> prepare_lab(const Scene& scene, const LabSettings& settings, StageLog& log) {
+  static RecentCache<Prepared> cache(4);
+  const std::string key = scene.file + "\n" + scene.objects->dump() + "\n" +
+                          std::to_string(settings.weld_tolerance) + " " +
+                          std::to_string(settings.ring_vertex) + " " + std::to_string(settings.wireframe);
+  const std::shared_ptr<const Prepared> prepared = cache.get(key, [&] { return prepare(scene, settings); });
+  for (const StageEntry& e : prepared->log) {
+    if (e.kind == "warning")
+      log.warn(e.detail);
+    else if (e.kind == "skip")
+      log.skip(e.detail);
+    else
+      log.stage(e.detail);
+  }
+  auto lab = std::make_shared<Lab>();
+  lab->objects = prepared->objects;
+  lab->camera = scene_camera(scene);
+  lab->draw = prepared->draw;
+  return lab;
+}
+
+glm::vec3 edge_color(EdgeKind kind) {
+  switch (kind) {
+    case EdgeKind::Interior:
+      return {0.08f, 0.08f, 0.1f};
+    case EdgeKind::Boundary:
+      return {0.9f, 0.1f, 0.1f};
+    case EdgeKind::Spoke:
+      return {1.0f, 0.75f, 0.0f};
+    case EdgeKind::Refused:
+      return {1.0f, 0.0f, 1.0f};
+    case EdgeKind::None:
+      break;
+  }
+  return glm::vec3(0.0f);
+}
+
+glm::vec3 lab_shade(glm::vec3 color, glm::vec3 normal) {
+  const glm::vec3 light = glm::normalize(glm::vec3(0.4f, 0.8f, 0.5f));
+  const glm::vec3 n = glm::dot(normal, normal) > 0.0f ? glm::normalize(normal) : glm::vec3(0, 0, 1);
+  return color * (0.25f + 0.75f * std::abs(glm::dot(n, light)));
+}
+
+float edge_coverage(float distance) {
+  return std::clamp(1.25f - distance, 0.0f, 1.0f);
+}
+
+void draw_lab_cpu(const Lab& lab, const LabSettings& settings, Framebuffer& framebuffer, StageLog& log) {
+  const int width = framebuffer.width(), height = framebuffer.height();
+  if (!framebuffer.depth) framebuffer.depth.emplace(width, height);
+  framebuffer.depth->clear(1.0f);
+  const PipelineViewport viewport = pipeline_viewport(width, height);
+  const glm::mat4 to_clip =
+      lab.camera.view_projection(static_cast<float>(width) / static_cast<float>(height));
+  const LabDraw& d = lab.draw;
+  std::vector<software::Vertex> vertices(d.positions.size());
+  std::vector<std::uint32_t> indices(d.positions.size());
+  for (std::size_t v = 0; v < vertices.size(); ++v) {
+    vertices[v].clip = to_pipeline_clip(to_clip * glm::vec4(d.positions[v], 1.0f), viewport);
+    vertices[v].varyings = {glm::vec4(d.normals[v], 0.0f), glm::vec4(d.colors[v], 1.0f),
+                            glm::vec4(d.barycentrics[v], 0.0f), glm::vec4(d.edge_kinds[v], 0.0f)};
+    indices[v] = static_cast<std::uint32_t>(v);
+  }
+  software::DrawSettings draw_settings;
+  draw_settings.interpolation = barycentrics::Interpolation::ScreenSpace;
+  const bool wireframe = settings.wireframe;
+  const software::FragmentShader shader = [wireframe](const software::Fragment& f) {
+    glm::vec3 color = lab_shade(glm::vec3(f.varyings[1]), glm::vec3(f.varyings[0]));
+    if (!wireframe) return Color(color, 1.0f);
+    // The distance to each edge line: the barycentric coordinate over its window-space gradient.
+    const software::Varyings right = f.raster->varyings_at(f.x + 1, f.y),
+                             up = f.raster->varyings_at(f.x, f.y + 1);
+    for (int e = 0; e < 3; ++e) {
+      const int kind = static_cast<int>(std::lround(f.varyings[3][e]));
+      if (kind == 0) continue;
+      const glm::vec2 gradient(right[2][e] - f.varyings[2][e], up[2][e] - f.varyings[2][e]);
+      const float length = glm::length(gradient);
+      if (!(length > 0)) continue;
+      color =
+          glm::mix(color, edge_color(static_cast<EdgeKind>(kind)), edge_coverage(f.varyings[2][e] / length));
+    }
+    return Color(color, 1.0f);
+  };
+  software::DrawStats stats;
+  software::draw(vertices, indices, viewport, draw_settings, shader, framebuffer, &stats);
+  log.stage("cpu picture: " + stats.describe());
+}
+
+void draw_lab_gl(const Lab& lab, const LabSettings& settings, int width, int height, GlSession& gl,
+                 const std::string& module_folder, StageLog& log) {
+  ShaderProgram& program =
+      gl.program(shader_file(module_folder, "mesh_draw.vert"), shader_file(module_folder, "mesh_draw.frag"));
+  program.use();
+  const glm::mat4 clip = lab.camera.view_projection(static_cast<float>(width) / static_cast<float>(height));
+  glUniformMatrix4fv(program.uniform("u_clip_from_world"), 1, GL_FALSE, &clip[0][0]);
+  glUniform1i(program.uniform("u_wireframe"), settings.wireframe ? 1 : 0);
+  const LabDraw& d = lab.draw;
+  std::vector<float> floats;
+  floats.reserve(d.positions.size() * 15);
+  std::vector<std::uint32_t> indices(d.positions.size());
+  for (std::size_t i = 0; i < d.positions.size(); ++i) {
+    for (const glm::vec3& v : {d.positions[i], d.normals[i], d.colors[i], d.barycentrics[i], d.edge_kinds[i]})
+      floats.insert(floats.end(), {v.x, v.y, v.z});
+    indices[i] = static_cast<std::uint32_t>(i);
+  }
+  const VertexBuffer buffer(floats, 15, {{0, 3, 0}, {1, 3, 3}, {2, 3, 6}, {3, 3, 9}, {4, 3, 12}}, indices);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  buffer.draw_triangles();
+  glUseProgram(0);
+  log.stage("gl picture: mesh_draw shaders, " + std::to_string(d.positions.size() / 3) + " triangles" +
+            (settings.wireframe ? ", wireframe from the barycentric coordinates' derivatives" : ""));
+}
+
+}  // namespace gfxlab::meshes

@@ -1,0 +1,99 @@
+#pragma once
+// Module 11's pipeline, the same for both versions up to the draw: each scene object's triangles as
+// a soup (world space, double precision) -> the student's weld (11.1) -> build_half_edge (11.2),
+// checked with validate() -> the student's traversals (11.3: vertex normals, boundary loops,
+// topology, the one-ring of `ring_vertex`) -> one draw list of triangles whose corners carry the
+// wireframe's edges (each half-edge's edge a line: interior dark, boundary red, the one-ring's
+// spokes yellow, a refused face's edge magenta). The CPU version draws the list with the software
+// pipeline (the student's 02-04 rasterizer), the GL version with shaders/11_meshes/mesh_draw.*.
+//
+// Both interpolate every varying linearly in the window (GLSL noperspective, the software
+// pipeline's ScreenSpace), so a fragment's distance to each edge of its triangle is its barycentric
+// coordinate over that coordinate's window-space gradient, the same number in both versions.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "contracts/meshes.h"
+#include "core/stage_log.h"
+#include "image/image.h"
+#include "module_api/parameters.h"
+#include "scene/camera.h"
+#include "scene/scene.h"
+
+namespace gfxlab {
+class GlSession;
+}
+
+namespace gfxlab::meshes {
+
+/// The module's parameters, read once.
+struct LabSettings {
+  double weld_tolerance = 0;  ///< 11.1's tolerance (scene units)
+  int ring_vertex = -1;       ///< the vertex whose one-ring is shown, -1: none
+  bool wireframe = true;      ///< draw the edges
+};
+
+/// The settings of `parameters` (ModuleInfo's declarations).
+LabSettings lab_settings(const ParameterValues& parameters);
+
+/// What an edge of a drawn triangle is in the wireframe.
+enum class EdgeKind { None = 0, Interior = 1, Boundary = 2, Spoke = 3, Refused = 4 };
+
+/// One scene object as the student's functions made it.
+struct LabObject {
+  std::string name;
+  std::size_t soup_triangles = 0;
+  IndexedMesh welded;
+  std::optional<HalfEdgeMesh> mesh;  ///< none when build_half_edge refused or validate() failed
+  std::string refusal;               ///< why there is none: the MeshError, or validate()'s first lines
+  std::optional<MeshError> error;    ///< the refusal's element (drawn in magenta)
+  std::vector<Vec3> normals;         ///< the student's vertex normals (11.3); empty: each face drawn flat
+  std::optional<Topology> topology;
+  std::vector<std::vector<int>> boundary;  ///< the student's boundary loops
+  std::vector<int> ring;                   ///< the one-ring of ring_vertex (empty: none shown)
+};
+
+/// The draw list: three corners a triangle, each with its world position, unit normal, colour, its
+/// barycentric corner and the triangle's three edge kinds (EdgeKind of the edge opposite corner 0,
+/// 1 and 2).
+struct LabDraw {
+  std::vector<glm::vec3> positions, normals, colors, barycentrics;
+  std::vector<glm::vec3> edge_kinds;  ///< the same for the triangle's three corners
+};
+
+/// A prepared scene: every object, the camera and the draw list.
+struct Lab {
+  std::vector<LabObject> objects;
+  Camera camera;
+  LabDraw draw;
+};
+
+/// The scene's objects through the student's functions (above), remembered for the last few
+/// scenes and settings (the viewer renders every frame). Logs each stage that ran or was left out
+/// (`--verbose`) and warns for every object refused. Throws InputError naming the scene and the
+/// object for a ring_vertex past the last vertex.
+std::shared_ptr<const Lab> prepare_lab(const Scene& scene, const LabSettings& settings, StageLog& log);
+
+/// The colour of an edge kind in the wireframe.
+glm::vec3 edge_color(EdgeKind kind);
+
+/// The shading of both versions: colour (0.25 + 0.75 |n . L|), L = normalize(0.4, 0.8, 0.5).
+glm::vec3 lab_shade(glm::vec3 color, glm::vec3 normal);
+
+/// How much of the edge colour a fragment at `distance` pixels from an edge line takes:
+/// clamp(1.25 - distance, 0, 1) (lines about two pixels wide, their sides smoothed).
+float edge_coverage(float distance);
+
+/// The CPU version: the draw list through the software pipeline (depth test, no culling).
+void draw_lab_cpu(const Lab& lab, const LabSettings& settings, Framebuffer& framebuffer, StageLog& log);
+
+/// The GL version: the same list with mesh_draw.vert / mesh_draw.frag of `module_folder`'s shaders.
+void draw_lab_gl(const Lab& lab, const LabSettings& settings, int width, int height, GlSession& gl,
+                 const std::string& module_folder, StageLog& log);
+
+}  // namespace gfxlab::meshes

@@ -1,0 +1,295 @@
+// Module 11's references (truth.h): the contract's rules again, from the face list, by sorting, maps
+// and union-find (no hash map, no half-edge mesh).
+#include "modules/11_meshes/truth.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <set>
+#include <utility>
+
+#include <glm/geometric.hpp>
+
+namespace gfxlab::meshes {
+
+namespace {
+
+using DirectedEdge = std::pair<int, int>;  // a -> b, in a face's order
+
+/// A face's corner at a vertex: the vertex after it in the face (next) and the one before (prev).
+struct FaceCorner {
+  int next = -1, prev = -1;
+};
+
+/// Disjoint sets over 0 .. size - 1, by parent links with path halving.
+struct UnionFind {
+  explicit UnionFind(int size) : parent(static_cast<std::size_t>(size)) {
+    std::iota(parent.begin(), parent.end(), 0);
+  }
+  int root(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void join(int a, int b) { parent[root(a)] = root(b); }
+  std::vector<int> parent;
+};
+
+int count(const std::vector<Vec3>& positions) {
+  return static_cast<int>(positions.size());
+}
+
+// ---- weld -------------------------------------------------------------------------------------------
+
+/// A coordinate with -0.0 made 0.0, so that equal coordinates are equal keys.
+double plain(double c) {
+  return c == 0.0 ? 0.0 : c;
+}
+
+std::array<double, 3> exact_key(const Vec3& p) {
+  return {plain(p.x), plain(p.y), plain(p.z)};
+}
+
+/// Appends a vertex with `corner`'s position and attributes; returns its number.
+int add_vertex(IndexedMesh& mesh, const Corner& corner) {
+  mesh.positions.push_back(corner.position);
+  mesh.normals.push_back(corner.normal);
+  mesh.uvs.push_back(corner.uv);
+  mesh.colors.push_back(corner.color);
+  return count(mesh.positions) - 1;
+}
+
+/// Tolerance 0: each corner's vertex, from the corners sorted by position (ties by soup order), the
+/// runs of equal positions numbered in the order of their first corner.
+std::vector<int> exact_vertices(const std::vector<Corner>& soup, IndexedMesh& mesh) {
+  std::vector<int> order(soup.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&soup](int i, int j) {
+    const auto ki = exact_key(soup[i].position), kj = exact_key(soup[j].position);
+    return ki != kj ? ki < kj : i < j;
+  });
+  std::vector<int> run_of(soup.size());
+  int runs = 0;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (k > 0 && exact_key(soup[order[k]].position) != exact_key(soup[order[k - 1]].position)) ++runs;
+    run_of[order[k]] = runs;
+  }
+  std::vector<int> vertex_of_run(order.size(), -1), vertex_of(soup.size());
+  for (std::size_t i = 0; i < soup.size(); ++i) {
+    int& v = vertex_of_run[run_of[i]];
+    if (v < 0) v = add_vertex(mesh, soup[i]);
+    vertex_of[i] = v;
+  }
+  return vertex_of;
+}
+
+/// Tolerance > 0: each corner against every vertex made so far, the lowest within tolerance.
+std::vector<int> near_vertices(const std::vector<Corner>& soup, double tolerance, IndexedMesh& mesh) {
+  std::vector<int> vertex_of(soup.size());
+  for (std::size_t i = 0; i < soup.size(); ++i) {
+    int found = -1;
+    for (int v = 0; v < count(mesh.positions) && found < 0; ++v)
+      if (glm::length(soup[i].position - mesh.positions[v]) <= tolerance) found = v;
+    vertex_of[i] = found >= 0 ? found : add_vertex(mesh, soup[i]);
+  }
+  return vertex_of;
+}
+
+// ---- the faces around a vertex ----------------------------------------------------------------------
+
+/// Every vertex's corners, face by face.
+std::vector<std::vector<FaceCorner>> corners_by_vertex(const IndexedMesh& mesh) {
+  std::vector<std::vector<FaceCorner>> corners(mesh.positions.size());
+  for (const std::vector<int>& face : mesh.faces) {
+    const std::size_t m = face.size();
+    for (std::size_t k = 0; k < m; ++k)
+      corners[face[k]].push_back({face[(k + 1) % m], face[(k + m - 1) % m]});
+  }
+  return corners;
+}
+
+/// v's corners, face by face (one pass over the face list).
+std::vector<FaceCorner> corners_at(const IndexedMesh& mesh, int v) {
+  std::vector<FaceCorner> corners;
+  for (const std::vector<int>& face : mesh.faces) {
+    const std::size_t m = face.size();
+    for (std::size_t k = 0; k < m; ++k)
+      if (face[k] == v) corners.push_back({face[(k + 1) % m], face[(k + m - 1) % m]});
+  }
+  return corners;
+}
+
+/// How many fans the corners make: groups of corners linked through a shared neighbour (two faces at
+/// the vertex that share a neighbour share the edge to it).
+int fan_count(const std::vector<FaceCorner>& corners) {
+  std::vector<int> neighbours;
+  for (const FaceCorner& c : corners) neighbours.insert(neighbours.end(), {c.next, c.prev});
+  std::sort(neighbours.begin(), neighbours.end());
+  neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
+  const auto local = [&neighbours](int x) {
+    return static_cast<int>(std::lower_bound(neighbours.begin(), neighbours.end(), x) - neighbours.begin());
+  };
+  UnionFind groups(static_cast<int>(neighbours.size()));
+  for (const FaceCorner& c : corners) groups.join(local(c.next), local(c.prev));
+  int fans = 0;
+  for (int i = 0; i < static_cast<int>(neighbours.size()); ++i) fans += groups.root(i) == i;
+  return fans;
+}
+
+// ---- defects ------------------------------------------------------------------------------------------
+
+/// Step 1: each face on its own.
+std::optional<ReferenceDefect> face_defect(const IndexedMesh& mesh) {
+  for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
+    const std::vector<int>& face = mesh.faces[f];
+    if (face.size() < 3) return ReferenceDefect{Defect::FaceTooSmall, f};
+    for (auto corner = face.begin(); corner != face.end(); ++corner) {
+      if (*corner < 0 || *corner >= count(mesh.positions))
+        return ReferenceDefect{Defect::VertexOutOfRange, f, *corner};
+      if (std::find(face.begin(), corner, *corner) != corner)
+        return ReferenceDefect{Defect::RepeatedVertex, f, *corner};
+    }
+  }
+  return std::nullopt;
+}
+
+/// Step 2: each face's edges against the faces before it.
+std::optional<ReferenceDefect> edge_defect(const IndexedMesh& mesh) {
+  std::map<DirectedEdge, int> faces_on;  // the undirected edge, smaller vertex first
+  std::set<DirectedEdge> runs;           // the face edges met so far
+  for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
+    const std::vector<int>& face = mesh.faces[f];
+    for (std::size_t k = 0; k < face.size(); ++k) {
+      const int a = face[k], b = face[(k + 1) % face.size()];
+      int& faces = faces_on[{std::min(a, b), std::max(a, b)}];
+      if (faces == 2) return ReferenceDefect{Defect::EdgeWithManyFaces, f, a, b};
+      if (!runs.insert({a, b}).second) return ReferenceDefect{Defect::OppositeOrientation, f, a, b};
+      ++faces;
+    }
+  }
+  return std::nullopt;
+}
+
+/// Step 3: the first vertex whose faces make more than one fan.
+std::optional<ReferenceDefect> vertex_defect(const IndexedMesh& mesh) {
+  const std::vector<std::vector<FaceCorner>> corners = corners_by_vertex(mesh);
+  for (int v = 0; v < count(mesh.positions); ++v)
+    if (fan_count(corners[v]) > 1) return ReferenceDefect{Defect::HourglassVertex, -1, v};
+  return std::nullopt;
+}
+
+// ---- boundaries -----------------------------------------------------------------------------------------
+
+/// Each boundary half-edge as origin -> destination: b -> a for a face edge a -> b no face runs back.
+std::map<int, int> boundary_half_edges(const IndexedMesh& mesh) {
+  std::set<DirectedEdge> runs;
+  for (const std::vector<int>& face : mesh.faces)
+    for (std::size_t k = 0; k < face.size(); ++k) runs.insert({face[k], face[(k + 1) % face.size()]});
+  std::map<int, int> boundary;
+  for (const auto& [a, b] : runs)
+    if (!runs.count({b, a})) boundary[b] = a;
+  return boundary;
+}
+
+}  // namespace
+
+IndexedMesh reference_weld(const std::vector<Corner>& soup, double tolerance) {
+  IndexedMesh mesh;
+  const std::vector<int> vertex_of =
+      tolerance > 0 ? near_vertices(soup, tolerance, mesh) : exact_vertices(soup, mesh);
+  for (std::size_t t = 0; t + 2 < soup.size(); t += 3) {
+    const int a = vertex_of[t], b = vertex_of[t + 1], c = vertex_of[t + 2];
+    if (a != b && b != c && c != a) mesh.faces.push_back({a, b, c});
+  }
+  return mesh;
+}
+
+std::optional<ReferenceDefect> reference_defect(const IndexedMesh& mesh) {
+  if (auto defect = face_defect(mesh)) return defect;
+  if (auto defect = edge_defect(mesh)) return defect;
+  return vertex_defect(mesh);
+}
+
+std::vector<int> reference_one_ring(const IndexedMesh& mesh, int v) {
+  const std::vector<FaceCorner> corners = corners_at(mesh, v);
+  if (corners.empty()) return {};
+  std::map<int, int> after;  // neighbour x -> the n of the corner whose p is x
+  std::set<int> nexts;
+  for (const FaceCorner& c : corners) after[c.prev] = c.next, nexts.insert(c.next);
+  int start = after.begin()->first;  // inside: the smallest neighbour
+  for (const auto& [prev, next] : after)
+    if (!nexts.count(prev)) start = prev;  // on a boundary: the p that is no corner's n
+  std::vector<int> ring{start};
+  for (auto at = after.find(start); at != after.end() && at->second != start; at = after.find(at->second)) {
+    if (ring.size() > corners.size()) break;  // not a fan (a defect): no endless walk
+    ring.push_back(at->second);
+  }
+  return ring;
+}
+
+std::vector<std::vector<int>> reference_boundary_loops(const IndexedMesh& mesh) {
+  const std::map<int, int> boundary = boundary_half_edges(mesh);
+  std::set<int> seen;
+  std::vector<std::vector<int>> loops;
+  for (const auto& [origin, destination] : boundary) {  // ascending, so each loop from its smallest
+    if (seen.count(origin)) continue;
+    std::vector<int> loop;
+    for (int u = origin; seen.insert(u).second; u = boundary.at(u)) loop.push_back(u);
+    loops.push_back(loop);
+  }
+  return loops;
+}
+
+Topology reference_topology(const IndexedMesh& mesh) {
+  Topology t;
+  std::vector<char> in_face(mesh.positions.size(), 0);
+  std::set<DirectedEdge> edges;  // smaller vertex first
+  UnionFind pieces(count(mesh.positions));
+  for (const std::vector<int>& face : mesh.faces)
+    for (std::size_t k = 0; k < face.size(); ++k) {
+      const int a = face[k], b = face[(k + 1) % face.size()];
+      in_face[a] = 1;
+      edges.insert({std::min(a, b), std::max(a, b)});
+      pieces.join(a, b);
+    }
+  for (int v = 0; v < count(mesh.positions); ++v) {
+    (in_face[v] ? t.vertices : t.isolated_vertices) += 1;
+    t.components += in_face[v] && pieces.root(v) == v;
+  }
+  t.edges = static_cast<int>(edges.size());
+  t.faces = static_cast<int>(mesh.faces.size());
+  t.boundary_loops = static_cast<int>(reference_boundary_loops(mesh).size());
+  t.euler_characteristic = t.vertices - t.edges + t.faces;
+  t.genus = (2 * t.components - t.euler_characteristic - t.boundary_loops) / 2;
+  return t;
+}
+
+std::vector<Vec3> reference_vertex_normals(const IndexedMesh& mesh) {
+  const std::size_t n = mesh.positions.size();
+  std::vector<Vec3> sum(n, Vec3(0.0)), widest(n, Vec3(0.0));
+  std::vector<double> widest_angle(n, -1.0);
+  for (const std::vector<int>& face : mesh.faces) {
+    const std::size_t m = face.size();
+    for (std::size_t k = 0; k < m; ++k) {
+      const int v = face[k];
+      const Vec3 p = mesh.positions[v];
+      const Vec3 a = mesh.positions[face[(k + 1) % m]] - p, b = mesh.positions[face[(k + m - 1) % m]] - p;
+      const Vec3 c = glm::cross(a, b);
+      const double length = glm::length(c);
+      if (!(length > 0.0)) continue;
+      const double angle = std::atan2(length, glm::dot(a, b));
+      sum[v] += angle * (c / length);
+      if (angle > widest_angle[v]) widest_angle[v] = angle, widest[v] = c / length;
+    }
+  }
+  std::vector<Vec3> normals(n, Vec3(0.0, 0.0, 1.0));
+  for (std::size_t v = 0; v < n; ++v) {
+    if (widest_angle[v] < 0.0) continue;
+    const double length = glm::length(sum[v]);
+    normals[v] = length > 1e-12 ? sum[v] / length : widest[v];
+  }
+  return normals;
+}
+
+}  // namespace gfxlab::meshes

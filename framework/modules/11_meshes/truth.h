@@ -1,0 +1,64 @@
+#pragma once
+// Module 11's own references, in double precision, for the grader, the sweep and the tests. They use
+// none of the student's code (the grader links none) and none of the solutions' approach: no hash map
+// and no half-edge walk. Each works from the indexed mesh's face list directly, by sorting, std::map
+// and union-find, so that a bug in one way of thinking about the mesh does not hide in both.
+//
+// The words are the lecture's. A face's corner at vertex v has two neighbours in the face: n, the
+// vertex after v (the face runs v -> n), and p, the one before it (the face runs p -> v). The faces
+// around v are its corners; two of them share an edge when one's n is the other's p.
+
+#include <optional>
+#include <vector>
+
+#include "contracts/meshes.h"
+
+namespace gfxlab::meshes {
+
+/// 11.1's weld, by the contract's rule (corners in soup order, each joining the lowest-numbered
+/// vertex within `tolerance`, degenerate triangles left out).
+///  - tolerance 0: the corners sorted by position (-0.0 read as 0.0), equal positions grouped, the
+///    groups numbered in the order of their first corner (the vertex takes that corner's attributes).
+///  - tolerance > 0: each corner compared with every vertex made so far, O(n^2): only for small
+///    soups (up to about 20,000 corners).
+IndexedMesh reference_weld(const std::vector<Corner>& soup, double tolerance);
+
+/// A defect build_half_edge must throw for, with the fields MeshError carries.
+struct ReferenceDefect {
+  Defect defect;
+  int face = -1, vertex_a = -1, vertex_b = -1;
+};
+
+/// The first defect of `mesh` in the contract's order (11.2: each face alone, then each face's edges,
+/// then each vertex's fans), or nothing when it has a half-edge mesh. The edges are counted in a
+/// std::map; a vertex's fans are the groups of its corners linked through shared neighbours.
+std::optional<ReferenceDefect> reference_defect(const IndexedMesh& mesh);
+
+/// 11.3's one-ring of v in a mesh with no defect, in the walk's order h = next(pair(h)) (clockwise
+/// seen from the front): from neighbour x to the n of the corner whose p is x.
+///  - On a boundary: from the destination of v's outgoing boundary half-edge (the p no corner has as
+///    its n) to the n no corner has as its p, as the contract's walk from vertices[v].halfedge goes.
+///  - Inside: from v's smallest neighbour (the contract lets the walk start at any outgoing
+///    half-edge; the caller rotates the other ring to start at its smallest vertex to compare).
+/// Empty for an isolated vertex. One pass over the face list per call.
+std::vector<int> reference_one_ring(const IndexedMesh& mesh, int v);
+
+/// 11.3's boundary loops of a mesh with no defect: the boundary half-edge b -> a of each face edge
+/// a -> b that no face runs back, linked by next (u -> v to the one out of v), each loop as its
+/// origins. Canonical order (the contract allows any): each loop from its smallest vertex, the loops
+/// by that vertex.
+std::vector<std::vector<int>> reference_boundary_loops(const IndexedMesh& mesh);
+
+/// 11.3's topology of a mesh with no defect: V and the isolated vertices from the face list, E the
+/// undirected edges, F, B from reference_boundary_loops, C by union-find over each face's vertices
+/// (the same pieces as through shared edges, since no vertex is an hourglass), chi and the genus.
+Topology reference_topology(const IndexedMesh& mesh);
+
+/// 11.3's vertex normals of a mesh with no defect, face by face: each corner (v, n, p) adds the unit
+/// vector along cross(n - v, p - v) weighted by atan2(|cross|, dot) to v (a zero cross adds nothing).
+/// Then (0, 0, 1) where nothing was added, the largest-angle corner's unit normal where the sum is no
+/// longer than 1e-12 (on a tie, the corner of the lowest-numbered face, as the contract says), else
+/// the normalised sum.
+std::vector<Vec3> reference_vertex_normals(const IndexedMesh& mesh);
+
+}  // namespace gfxlab::meshes
