@@ -14,3 +14,8 @@ endforeach()
 # ray_bench measures module 09's BVH against Embree 3 (Debian's libembree-dev, from install-deps).
 find_package(embree 3 REQUIRED)
 target_link_libraries(ray_bench PRIVATE embree)
+
+# meshes_bench measures module 11's half-edge build against OpenMesh (Debian's libopenmesh-dev, from
+# install-deps).
+find_package(OpenMesh REQUIRED)
+target_link_libraries(meshes_bench PRIVATE OpenMeshCore)

@@ -21,6 +21,7 @@ packages=(
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev      # benchmarks
   libembree-dev         # Embree 3: the ray-tracing benchmark's anchor (bench/ray_bench)
+  libopenmesh-dev       # OpenMesh 9: the half-edge benchmark's anchor (bench/meshes_bench)
   xvfb xauth            # viewer tests under a virtual X server
   bubblewrap            # grader sandbox
   ccache                # compiler cache: rebuilds reuse what was compiled

@@ -32,6 +32,7 @@ class MeshesModule final : public Module {
                          "the vertex of each object whose one-ring is shown in yellow (-1: none)"),
         bool_parameter("wireframe", "true", "draw every half-edge's edge (boundary red)"),
     };
+    info_.buffers = {depth_buffer_view()};
     const std::string dir = scenes_folder(info_.folder());
     info_.scenes = {dir + "uv_sphere.json", dir + "open_grid.json", dir + "torus.json",
                     dir + "tube.json",      dir + "cube.json",      dir + "non_manifold.json"};

@@ -299,7 +299,7 @@ TEST(MeshesModule, VerboseNamesTheStagesAndARefusalNamesItsFaceAndEdge) {
   const RenderOutput out = render_cpu(*module, grid_scene, 64, 48, params_with(*module, {}));
   std::string log;
   for (const StageEntry& e : out.log.entries()) log += e.kind + ": " + e.detail + "\n";
-  EXPECT_NE(log.find("weld (11.1): grid: 180 corners -> 42 vertices, 60 faces"), std::string::npos) << log;
+  EXPECT_NE(log.find("weld (11.1): grid: 162 corners -> 42 vertices, 54 faces"), std::string::npos) << log;
   EXPECT_NE(log.find("half-edge (11.2): grid:"), std::string::npos) << log;
   EXPECT_NE(log.find("boundary loops 4"), std::string::npos) << log;
   EXPECT_NE(log.find("skip: one-ring (11.3): left out (ring_vertex -1)"), std::string::npos) << log;

@@ -1,0 +1,59 @@
+// Shortcuts module 11's grader must not pay for (tests/fixtures/submissions/meshes_shortcuts): a
+// weld that compares every corner with every vertex, a half-edge build that searches for each pair,
+// and a one-ring found by scanning every half-edge instead of walking the structure. Each is right
+// on small inputs; graded like a submission, the first two lose exactly the hidden big checks (at
+// their time limit) and the third the one_ring check (its ring has the right neighbours in the wrong
+// order, so the pictures, which show the set, still pass), and every other check scores.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/paths.h"
+#include "support/build_paths.h"
+#include "support/run_command.h"
+
+namespace gfxlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(MeshesShortcuts, BruteForceAndASkippedStructureLoseTheirChecksAndNothingElse) {
+  const fs::path out = fs::path(testing::test_tmp()) / "grade-meshes-shortcuts";
+  fs::remove_all(out);
+  const std::string runner = testing::fixture_dir() + "/gfxlab_fixture_meshes_shortcuts";
+  const testing::CommandResult graded =
+      testing::run_command({testing::grader_binary(), "--runner", runner, "--student-dir",
+                            (project_root() / "tests/fixtures/submissions/meshes_shortcuts").string(),
+                            "--modules", "11", "--jobs", "2", "--backend", "cpu", "--out", out.string()});
+  ASSERT_EQ(graded.exit_code, 0) << graded.all();
+  std::ifstream in(out / "results.json");
+  ASSERT_TRUE(in) << graded.all();
+  const nlohmann::json results = nlohmann::json::parse(in);
+  const std::map<std::string, std::string> must_fail = {
+      {"11.1 375,000 corners weld exactly in about linear time", "timed out"},
+      {"11.1 375,000 jittered corners weld within a tolerance in about linear time", "timed out"},
+      {"11.2 a 180,000-face grid with three holes builds in about linear time", "timed out"},
+      {"11.3 one_ring: every vertex of an icosphere and of a grid with holes (shuffled numbering)", ""},
+  };
+  int failed = 0;
+  for (const nlohmann::json& t : results["tests"]) {
+    const std::string name = t["name"], output = t["output"];
+    const auto expected = must_fail.find(name);
+    if (expected == must_fail.end()) {
+      EXPECT_EQ(t["score"], t["max_score"]) << name << ": " << output;
+      continue;
+    }
+    ++failed;
+    EXPECT_EQ(t["score"].get<double>(), 0.0) << name << ": " << output;
+    EXPECT_NE(output.find(expected->second), std::string::npos) << name << ": " << output;
+  }
+  EXPECT_EQ(failed, static_cast<int>(must_fail.size())) << results.dump(2);
+}
+
+}  // namespace
+}  // namespace gfxlab
