@@ -1,7 +1,5 @@
 // 11.2 — Building the half-edge mesh from a face list (reference solution).
-#include <cstdint>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "contracts/meshes.h"
@@ -9,11 +7,6 @@
 namespace gfxlab::meshes {
 
 namespace {
-
-/// The key of the directed edge a -> b (or, with a < b, of the undirected edge).
-std::uint64_t edge_key(int a, int b) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-}
 
 std::string edge_text(int a, int b) {
   return std::to_string(a) + " -> " + std::to_string(b);
@@ -41,36 +34,62 @@ void check_faces(const IndexedMesh& mesh) {
   }
 }
 
+/// The half-edges made so far out of each vertex, with the vertex each points to. Every face corner
+/// is one, so counting them first gives each vertex a fixed slice of one array: a lookup scans the
+/// vertex's few half-edges, with no hashing and no allocation per edge.
+class OutgoingHalfEdges {
+ public:
+  explicit OutgoingHalfEdges(const IndexedMesh& mesh) : start_(mesh.positions.size() + 1, 0) {
+    for (const std::vector<int>& face : mesh.faces)
+      for (const int v : face) ++start_[v + 1];
+    for (std::size_t v = 0; v + 1 < start_.size(); ++v) start_[v + 1] += start_[v];
+    filled_.assign(start_.begin(), start_.end() - 1);
+    entries_.resize(start_.back());
+  }
+  /// The half-edge a -> b made so far, or -1.
+  int find(int a, int b) const {
+    for (int i = start_[a]; i < filled_[a]; ++i)
+      if (entries_[i].to == b) return entries_[i].halfedge;
+    return -1;
+  }
+  void add(int a, int b, int halfedge) { entries_[filled_[a]++] = {b, halfedge}; }
+
+ private:
+  struct Entry {
+    int to, halfedge;
+  };
+  std::vector<int> start_, filled_;
+  std::vector<Entry> entries_;
+};
+
 /// Step 2: every face's half-edges, each edge's pair and edge; fails at an edge with a third face
 /// or a second face running the same way along it.
 void add_face_half_edges(const IndexedMesh& mesh, HalfEdgeMesh& out) {
-  std::unordered_map<std::uint64_t, int> directed;  // a -> b: its half-edge
-  std::unordered_map<std::uint64_t, int> faces_on;  // {a, b} with a < b: how many faces
+  OutgoingHalfEdges outgoing(mesh);
   for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
     const std::vector<int>& face = mesh.faces[f];
     const int first = static_cast<int>(out.halfedges.size()), n = static_cast<int>(face.size());
     for (int k = 0; k < n; ++k) {
       const int a = face[k], b = face[(k + 1) % n];
-      int& count = faces_on[a < b ? edge_key(a, b) : edge_key(b, a)];
-      if (count == 2)
+      const int same = outgoing.find(a, b), back = outgoing.find(b, a);
+      if (same >= 0 && back >= 0)
         throw MeshError(Defect::EdgeWithManyFaces, f, a, b,
                         "edge " + edge_text(a, b) + " of face " + std::to_string(f) + " has a third face");
-      if (directed.count(edge_key(a, b)))
+      if (same >= 0)
         throw MeshError(Defect::OppositeOrientation, f, a, b,
                         "face " + std::to_string(f) + " runs " + edge_text(a, b) +
                             " as an earlier face does: the two are oriented oppositely");
-      ++count;
       HalfEdge h;
       h.face = f;
       h.origin = a;
       h.next = first + (k + 1) % n;
       h.prev = first + (k + n - 1) % n;
       const int index = first + k;
-      directed[edge_key(a, b)] = index;
-      if (const auto back = directed.find(edge_key(b, a)); back != directed.end()) {
-        h.pair = back->second;
-        h.edge = out.halfedges[back->second].edge;
-        out.halfedges[back->second].pair = index;
+      outgoing.add(a, b, index);
+      if (back >= 0) {
+        h.pair = back;
+        h.edge = out.halfedges[back].edge;
+        out.halfedges[back].pair = index;
       } else {
         h.edge = static_cast<int>(out.edges.size());
         out.edges.push_back({index});
@@ -140,7 +159,13 @@ void link_vertices(HalfEdgeMesh& out, const std::vector<std::vector<int>>& bound
 HalfEdgeMesh build_half_edge(const IndexedMesh& mesh) {
   check_faces(mesh);
   HalfEdgeMesh out;
+  out.vertices.reserve(mesh.positions.size());
   for (const Vec3& p : mesh.positions) out.vertices.push_back({p, -1});
+  std::size_t corners = 0;
+  for (const std::vector<int>& face : mesh.faces) corners += face.size();
+  out.halfedges.reserve(corners + corners / 8);
+  out.edges.reserve(corners / 2 + corners / 8);
+  out.faces.reserve(mesh.faces.size());
   add_face_half_edges(mesh, out);
   link_vertices(out, add_boundary_half_edges(out));
   return out;
