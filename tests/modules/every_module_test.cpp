@@ -348,5 +348,18 @@ std::string test_name(const ::testing::TestParamInfo<ModuleEntry>& info) {
 
 INSTANTIATE_TEST_SUITE_P(Registry, EveryModule, ::testing::ValuesIn(module_registry()), test_name);
 
+// A submission's loose files (gradescope/run_autograder: a file taken by its name alone) are found
+// only when no two modules' stubs share a name: a new module must name its files apart.
+TEST(EveryModuleTogether, NoTwoModulesStubsShareAFileName) {
+  std::map<std::string, std::string> module_of;
+  for (const ModuleEntry& entry : module_registry())
+    for (const auto& file : fs::directory_iterator(project_root() / "assignments" / entry.folder)) {
+      const std::string name = file.path().filename().string();
+      if (name == "README.md") continue;
+      const auto [it, added] = module_of.emplace(name, entry.folder);
+      EXPECT_TRUE(added) << name << " is a stub of both " << it->second << " and " << entry.folder;
+    }
+}
+
 }  // namespace
 }  // namespace gfxlab

@@ -112,14 +112,18 @@ std::vector<Corner> signed_zero_soup() {
 
 /// Corners 0.5 apart in a row with tolerance 1: each joins the lowest vertex within 1 of it, so
 /// the chain does not all merge into the first (corner 3 is 1.5 from corner 0), and one exactly 1
-/// away joins (the distance is <= tolerance).
+/// away joins (the distance is <= tolerance). Then a corner within 1 of two vertices 1.05 apart, the
+/// higher-numbered of them on its left: it joins the lower-numbered one, wherever a search meets
+/// the other first.
 std::vector<Corner> chain_soup() {
   std::vector<Corner> soup;
+  const auto corner = [](double x, double y) {
+    return Corner{{x, y, 0.0}, {0, 0, 1}, {x, 0}, {0.5, 0.5, 0.5}};
+  };
   for (int t = 0; t < 4; ++t)
-    for (int k = 0; k < 3; ++k) {
-      const double x = 0.5 * (t + k), y = k == 1 ? 5.0 : 0.0;
-      soup.push_back({{x, y, 0.0}, {0, 0, 1}, {x, 0}, {0.5, 0.5, 0.5}});
-    }
+    for (int k = 0; k < 3; ++k) soup.push_back(corner(0.5 * (t + k), k == 1 ? 5.0 : 0.0));
+  for (const Vec2 p : {Vec2(0.95, 20), Vec2(-0.1, 20), Vec2(0, 30), Vec2(0.4, 20), Vec2(0, 40), Vec2(5, 40)})
+    soup.push_back(corner(p.x, p.y));
   return soup;
 }
 
