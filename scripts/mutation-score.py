@@ -110,15 +110,17 @@ MIN_MUTANTS = 6
 
 
 def check_counts():
-    """Every module folder has a table with at least MIN_MUTANTS mutants, and one of GLSL from module 05 on."""
+    """Every module folder has a table with at least MIN_MUTANTS mutants, and one of GLSL where the student
+    writes GLSL (its solutions/ folder holds a .vert, .frag or .glsl file: modules 05-10; 11 has none yet)."""
     problems = []
     for folder in sorted(p.name for p in MODULES.iterdir() if (p / "module.cpp").is_file()):
         rows = [m for m in MUTANTS if m["file"].startswith(folder + "/")]
         if len(rows) < MIN_MUTANTS:
             problems.append(f"{folder}: {len(rows)} mutants (at least {MIN_MUTANTS})")
         glsl = [m for m in rows if not m["file"].endswith(".cpp")]
-        if int(folder[:2]) >= 5 and not glsl:
-            problems.append(f"{folder}: no GLSL mutant")
+        writes_glsl = any(f.suffix in (".vert", ".frag", ".glsl") for f in (SOLUTIONS / folder).glob("*"))
+        if writes_glsl and not glsl:
+            problems.append(f"{folder}: no GLSL mutant (its solutions hold GLSL)")
     for p in problems:
         print("mutation-score: " + p)
     print(f"ok: {len(MUTANTS)} mutants in {len({m['module'] for m in MUTANTS})} modules' tables match solutions/"

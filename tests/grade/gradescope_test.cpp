@@ -1,6 +1,7 @@
 // The Gradescope autograder end to end, in a temporary directory laid out like /autograder, with
-// the instructor zip that gradescope/make-zip.sh writes unpacked in source/: the reference
-// solutions, handed in as loose files, score full marks but where two broken files fail their own checks;
+// the instructor zip that gradescope/make-zip.sh writes unpacked in source/: three modules' reference
+// solutions, handed in as loose files (the other modules left as their stubs), score full marks but
+// where two broken files fail their own checks;
 // a submission that does not compile scores 0 with the compiler's errors. gradescope/setup.sh builds the
 // grader and runner in source/build, laid out like this tree's build/, so with ccache each framework unit
 // is the one a Release build of this tree compiled (CMakeLists.txt). Each case's run_autograder then
@@ -101,19 +102,28 @@ fs::path prepare_autograder_root() {
   return root;
 }
 
-/// The reference solutions' files of every module, copied loose into the submission (as a student
-/// uploads them; file names are unique across modules). Returns the number of modules.
-int submit_reference_solutions(const fs::path& root) {
-  int modules = 0;
+/// The modules whose reference solutions the loose-files case hands in and grades: 01 (raster checks,
+/// and the two broken files), and 02 and 09, whose CPU images must match their goldens bit for bit
+/// and which draw with no other module's student code (05-08, 10 and 11 draw with the student's
+/// 02-04), so that a compile flag of the sandboxed build (the kit's, cmake/CheckKit.cmake) that
+/// differed from the tree's own would show. Grading every module's files there cost some 90 s of CI's
+/// test time, and the main job grades every module at full marks already.
+const std::vector<std::string> kLooseModules = {"01", "02", "09"};
+
+/// The reference solutions' files of module `number`'s folder, copied loose into the submission (as
+/// a student uploads them; file names are unique across modules). Returns the files copied.
+int submit_reference_solutions(const fs::path& root, const std::string& number) {
+  int files = 0;
   for (const auto& module : fs::directory_iterator(project_root() / "solutions")) {
-    if (!module.is_directory()) continue;
-    ++modules;
+    if (!module.is_directory() || module.path().filename().string().rfind(number + "_", 0) != 0) continue;
     for (const auto& entry : fs::directory_iterator(module.path()))
       if (const fs::path ext = entry.path().extension();
-          ext == ".cpp" || ext == ".vert" || ext == ".frag" || ext == ".glsl")
+          ext == ".cpp" || ext == ".vert" || ext == ".frag" || ext == ".glsl") {
         fs::copy_file(entry.path(), root / "submission" / entry.path().filename());
+        ++files;
+      }
   }
-  return modules;
+  return files;
 }
 
 /// Runs run_autograder on what root/submission holds; `environment` adds settings (the modules
@@ -151,8 +161,10 @@ bool skip_reason(std::string& reason) {
   return false;
 }
 
-// The reference solutions as loose files, two of them replaced by broken ones, graded as Gradescope
-// grades them, by a Release build: every check of the others scores full marks, and a NaN colour and a
+// The reference solutions of kLooseModules as loose files, two of them replaced by broken ones, graded
+// as Gradescope grades them, by a Release build, those modules only (GFXLAB_AUTOGRADER_MODULES; the
+// others' stubs are built from the kit's objects and named as not submitted): every check of the
+// others scores full marks, and a NaN colour and a
 // runaway allocation fail only their own task's checks, with the messages a student sees (the sanitizer
 // build's grader tests see the sanitizers' reports for these two instead): the grader's own words in
 // every check, the exception's message only in a visible one. One run for both, as a full grade is the
@@ -161,7 +173,12 @@ TEST(Gradescope, LooseFilesScoreFullMarksAndTwoBrokenFilesFailOnlyTheirTasksChec
   if (std::string reason; skip_reason(reason)) GTEST_SKIP() << reason;
   const FileLock lock(lock_file());
   const fs::path root = prepare_autograder_root();
-  const int modules = submit_reference_solutions(root);
+  std::string graded;
+  for (const std::string& number : kLooseModules) {
+    EXPECT_GT(submit_reference_solutions(root, number), 0) << number;
+    graded += (graded.empty() ? "" : ",") + number;
+  }
+  const int modules = static_cast<int>(kLooseModules.size());
   std::ofstream(root / "submission" / "notes.txt") << "not a source file; ignored\n";
   const fs::path fixtures = project_root() / "tests" / "fixtures" / "submissions";
   const struct {
@@ -176,7 +193,7 @@ TEST(Gradescope, LooseFilesScoreFullMarksAndTwoBrokenFilesFailOnlyTheirTasksChec
     fs::copy_file(fixtures / b.fixture / "01_dda_lines" / b.file, root / "submission" / b.file,
                   fs::copy_options::overwrite_existing);
 
-  const CommandResult run = run_autograder(root);
+  const CommandResult run = run_autograder(root, {{"GFXLAB_AUTOGRADER_MODULES", graded}});
   ASSERT_EQ(run.exit_code, 0) << run.all();
   const nlohmann::json results = read_results(root);
   ASSERT_TRUE(results.is_object()) << run.all();
@@ -207,6 +224,10 @@ TEST(Gradescope, LooseFilesScoreFullMarksAndTwoBrokenFilesFailOnlyTheirTasksChec
   EXPECT_EQ(results.value("score", -1.0), 100.0 * modules - lost) << results.dump(2);
   const std::string output = results.value("output", "");
   EXPECT_NE(output.find("01_dda_lines/dda.cpp (from dda.cpp)"), std::string::npos) << output;
+  EXPECT_NE(output.find("09_ray_tracing/bvh.cpp (from bvh.cpp)"), std::string::npos) << output;
+  EXPECT_NE(output.find("Not in your submission (the unchanged stub was graded):\n  03_barycentrics/"),
+            std::string::npos)
+      << output;
   EXPECT_NE(output.find("Not used (not named like a stub, a link, or another copy was taken):\n  notes.txt"),
             std::string::npos)
       << output;

@@ -11,6 +11,7 @@
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
 #include <glm/trigonometric.hpp>
 
 namespace gfxlab::meshes {
@@ -124,7 +125,7 @@ IndexedMesh fan_disk(int spokes) {
   std::vector<Vec3> p = {{0, 0, 0}};
   std::vector<std::vector<int>> faces;
   for (int i = 0; i < spokes; ++i) {
-    const double a = 2.0 * M_PI * i / spokes;
+    const double a = 2.0 * glm::pi<double>() * i / spokes;
     p.push_back({std::cos(a), std::sin(a), 0});
     faces.push_back({0, 1 + i, 1 + (i + 1) % spokes});
   }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 
 #include <glad/gl.h>
@@ -30,6 +31,20 @@ LabSettings lab_settings(const ParameterValues& parameters) {
 }
 
 namespace {
+
+std::string count_text(std::size_t n, const std::string& what) {
+  return std::to_string(n) + " " + what;
+}
+
+/// `v` for a log ("%g"), or `exact`ly (every double apart: a cache key).
+std::string number_text(double v, bool exact = false) {
+  char text[32];
+  if (exact)
+    std::snprintf(text, sizeof text, "%.17g", v);
+  else
+    std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
 
 /// A prepared object list and the log lines its preparation wrote (said again on every render).
 struct Prepared {
@@ -77,7 +92,7 @@ double allowed_tolerance(const std::vector<Corner>& soup, double tolerance, Prep
     largest = std::max({largest, std::abs(c.position.x), std::abs(c.position.y), std::abs(c.position.z)});
   const double floor = 1e-9 * largest;
   if (tolerance >= floor) return tolerance;
-  log.warn("weld_tolerance " + std::to_string(tolerance) + " raised to " + std::to_string(floor) +
+  log.warn("weld_tolerance " + number_text(tolerance) + " raised to " + number_text(floor) +
            " (1e-9 of the largest coordinate, as the contract allows)");
   return floor;
 }
@@ -98,15 +113,18 @@ std::string weld_problem(const IndexedMesh& m) {
   return "";
 }
 
-std::string count_text(std::size_t n, const std::string& what) {
-  return std::to_string(n) + " " + what;
-}
-
 /// 11.2 and 11.3 on a welded object: the half-edge mesh if the student's builds one that
 /// validates, then the traversals.
 void build_and_traverse(LabObject& o, int ring_vertex, PrepareLog& log) {
   try {
     HalfEdgeMesh mesh = build_half_edge(o.welded);
+    if (mesh.vertices.size() != o.welded.positions.size() || mesh.faces.size() != o.welded.faces.size()) {
+      o.refusal = "build_half_edge (11.2) made " + count_text(mesh.vertices.size(), "vertices") + " and " +
+                  count_text(mesh.faces.size(), "faces") + " of the indexed mesh's " +
+                  std::to_string(o.welded.positions.size()) + " and " + std::to_string(o.welded.faces.size());
+      log.warn(o.name + ": " + o.refusal + " (traversals left out, drawn flat)");
+      return;
+    }
     const std::vector<std::string> problems = validate(mesh);
     if (!problems.empty()) {
       o.refusal = "build_half_edge (11.2) made a mesh validate() rejects: " + problems.front();
@@ -184,7 +202,7 @@ LabObject prepare_object(const SceneObject& object, const LabSettings& settings,
             count_text(o.welded.positions.size(), "vertices") + ", " +
             count_text(o.welded.faces.size(), "faces") +
             (dropped ? " (" + std::to_string(dropped) + " degenerate triangle(s) left out)" : "") +
-            ", tolerance " + std::to_string(tolerance));
+            ", tolerance " + number_text(tolerance));
   build_and_traverse(o, settings.ring_vertex, log);
   return o;
 }
@@ -264,7 +282,7 @@ Prepared prepare(const Scene& scene, const LabSettings& settings) {
 std::shared_ptr<const Lab> prepare_lab(const Scene& scene, const LabSettings& settings, StageLog& log) {
   static RecentCache<Prepared> cache(4);
   const std::string key = scene.file + "\n" + scene.objects->dump() + "\n" +
-                          std::to_string(settings.weld_tolerance) + " " +
+                          number_text(settings.weld_tolerance, true) + " " +
                           std::to_string(settings.ring_vertex) + " " + std::to_string(settings.wireframe);
   const std::shared_ptr<const Prepared> prepared = cache.get(key, [&] { return prepare(scene, settings); });
   for (const StageEntry& e : prepared->log) {

@@ -75,8 +75,8 @@ struct Lab {
 
 /// The scene's objects through the student's functions (above), remembered for the last few
 /// scenes and settings (the viewer renders every frame). Logs each stage that ran or was left out
-/// (`--verbose`) and warns for every object refused. Throws InputError naming the scene and the
-/// object for a ring_vertex past the last vertex.
+/// (`--verbose`) and warns for every object refused, and for a ring_vertex past an object's last
+/// vertex (no ring is shown there).
 std::shared_ptr<const Lab> prepare_lab(const Scene& scene, const LabSettings& settings, StageLog& log);
 
 /// The colour of an edge kind in the wireframe.

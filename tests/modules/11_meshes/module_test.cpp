@@ -77,6 +77,7 @@ TEST(MeshesWeld, ASoupOfAClosedMeshWeldsBackIntoItsVerticesAndFaces) {
 void expect_walks_as_the_face_list_says(const HalfEdgeMesh& m, const IndexedMesh& mesh,
                                         const std::string& name) {
   ASSERT_EQ(m.faces.size(), mesh.faces.size()) << name;
+  ASSERT_EQ(m.vertices.size(), mesh.positions.size()) << name;
   for (std::size_t f = 0; f < mesh.faces.size(); ++f)
     EXPECT_EQ(face_vertices(m, static_cast<int>(f)), mesh.faces[f]) << name;
   for (int v = 0; v < static_cast<int>(mesh.positions.size()); ++v) {

@@ -31,7 +31,9 @@ TEST(MeshesStability, ExtremeValencesOneTriangleAndIsolatedVertices) {
     const Topology t = topology(m);
     EXPECT_EQ(t.euler_characteristic, 1);
     EXPECT_EQ(t.boundary_loops, 1);
-    EXPECT_EQ(boundary_loops(m).front().size(), static_cast<std::size_t>(spokes));
+    const std::vector<std::vector<int>> loops = boundary_loops(m);
+    ASSERT_EQ(loops.size(), 1u) << spokes;
+    EXPECT_EQ(loops.front().size(), static_cast<std::size_t>(spokes));
   }
   IndexedMesh one = face_list({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {5, 5, 5}, {6, 6, 6}}, {{0, 1, 2}});
   const HalfEdgeMesh m = build_half_edge(one);
@@ -43,8 +45,10 @@ TEST(MeshesStability, ExtremeValencesOneTriangleAndIsolatedVertices) {
   EXPECT_EQ(t.isolated_vertices, 2);
   EXPECT_EQ(t.genus, 0);
   EXPECT_TRUE(one_ring(m, 4).empty());
-  for (const Vec3& n : vertex_normals(m)) EXPECT_TRUE(finite(n));
-  EXPECT_EQ(vertex_normals(m)[4], Vec3(0, 0, 1));
+  const std::vector<Vec3> normals = vertex_normals(m);
+  ASSERT_EQ(normals.size(), 5u);
+  for (const Vec3& n : normals) EXPECT_TRUE(finite(n));
+  EXPECT_EQ(normals[4], Vec3(0, 0, 1));
 }
 
 TEST(MeshesStability, ZeroAreaAndNeedleFacesGiveFiniteUnitNormals) {
@@ -55,6 +59,7 @@ TEST(MeshesStability, ZeroAreaAndNeedleFacesGiveFiniteUnitNormals) {
   const HalfEdgeMesh m = build_half_edge(mesh);
   ASSERT_TRUE(validate(m).empty());
   const std::vector<Vec3> normals = vertex_normals(m), reference = reference_vertex_normals(mesh);
+  ASSERT_EQ(normals.size(), mesh.positions.size());
   for (std::size_t v = 0; v < normals.size(); ++v) {
     EXPECT_TRUE(finite(normals[v])) << v;
     EXPECT_NEAR(glm::length(normals[v]), 1.0, 1e-12) << v;
