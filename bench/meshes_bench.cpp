@@ -70,26 +70,26 @@ void weld_bench(benchmark::State& state, int side) {
   for (auto _ : state) benchmark::DoNotOptimize(weld(soup, 0.0));
 }
 
-void build_bench(benchmark::State& state, int side) {
+/// Times `build` on the grid of `side`, and keeps the resident set's growth while its mesh lives
+/// under `name`.
+template <class Build>
+void build_with(benchmark::State& state, int side, const std::string& name, Build build) {
   const IndexedMesh& mesh = grid_of(side);
   double before = resident_mib(), grown = 0;
   for (auto _ : state) {
-    HalfEdgeMesh m = build_half_edge(mesh);
+    auto m = build(mesh);
     grown = std::max(grown, resident_mib() - before);
     benchmark::DoNotOptimize(m);
   }
-  memory_growth()["build/" + faces_text(side)] = grown;
+  memory_growth()[name + "/" + faces_text(side)] = grown;
+}
+
+void build_bench(benchmark::State& state, int side) {
+  build_with(state, side, "build", [](const IndexedMesh& mesh) { return build_half_edge(mesh); });
 }
 
 void openmesh_bench(benchmark::State& state, int side) {
-  const IndexedMesh& mesh = grid_of(side);
-  double before = resident_mib(), grown = 0;
-  for (auto _ : state) {
-    OpenMeshTriangles m = openmesh_of(mesh);
-    grown = std::max(grown, resident_mib() - before);
-    benchmark::DoNotOptimize(m);
-  }
-  memory_growth()["openmesh/" + faces_text(side)] = grown;
+  build_with(state, side, "openmesh", openmesh_of);
 }
 
 void walk_bench(benchmark::State& state, int side) {
