@@ -234,6 +234,29 @@ TEST(Gradescope, LooseFilesScoreFullMarksAndTwoBrokenFilesFailOnlyTheirTasksChec
   EXPECT_TRUE(fs::exists(root / "results" / "report.html"));
 }
 
+// setup.sh builds the stubs' runner in the sandbox and grades every check of every module with it,
+// hidden ones included, before any submission exists: each must fail cleanly (score 0, and no
+// crash, time-out or exception), as a student's untouched handout does. (The handout test grades
+// only its solutions: this grade is where the stubs are held, once.)
+TEST(Gradescope, SetupGradesEveryStubCheckToZeroWithoutACrashATimeOutOrAThrow) {
+  if (std::string reason; skip_reason(reason)) GTEST_SKIP() << reason;
+  const FileLock lock(lock_file());
+  const fs::path root = prepare_autograder_root();
+  std::ifstream in(root / "build" / "setup-check" / "results.json");
+  ASSERT_TRUE(in) << "setup.sh wrote no " << root / "build" / "setup-check" / "results.json";
+  const nlohmann::json results = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  ASSERT_TRUE(results.is_object() && results.contains("tests"));
+  EXPECT_EQ(results.value("score", -1.0), 0.0);
+  EXPECT_GT(results["tests"].size(), 200u);
+  for (const nlohmann::json& t : results["tests"]) {
+    const std::string name = t.value("name", ""), output = t.value("output", "");
+    EXPECT_EQ(t.value("score", -1.0), 0.0) << name;
+    EXPECT_EQ(t["extra_data"].value("outcome", ""), "ok") << name << ": " << output;
+    for (const char* word : {"crashed", "timed out", "threw"})
+      EXPECT_EQ(output.find(word), std::string::npos) << name << ": " << output;
+  }
+}
+
 TEST(Gradescope, SubmissionThatDoesNotCompileScoresZeroWithTheCompilerErrors) {
   if (std::string reason; skip_reason(reason)) GTEST_SKIP() << reason;
   const FileLock lock(lock_file());

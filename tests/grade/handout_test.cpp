@@ -1,7 +1,7 @@
-// The student handout: built from scratch, its grader runs every stub check, each fails cleanly
-// (no crash, no timeout), and the score is 0. The handout is built in tree/build, where this tree
-// is built in build/: with ccache, each unit the two have alike is compiled once (CMakeLists.txt),
-// while the configure, the links and the grading run afresh.
+// The student handout: built from scratch with the solutions, its grader (no reference: it judges
+// from the expectation files) gives every visible check full marks. The handout is built in
+// tree/build, where this tree is built in build/: with ccache, each unit the two have alike is
+// compiled once (CMakeLists.txt), while the configure, the links and the grading run afresh.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -138,12 +138,14 @@ nlohmann::json build_and_grade(const fs::path& build, const std::string& timeout
   return in ? nlohmann::json::parse(in) : nlohmann::json();
 }
 
-TEST(Handout, BuildsFromScratchItsGraderFailsEveryStubAndPassesTheSolutionsFromItsExpectations) {
+TEST(Handout, BuildsFromScratchWithItsSolutionsAndItsGraderPassesEveryVisibleCheckFromItsExpectations) {
   const fs::path tree = fs::path(testing::test_tmp()) / "handout-tree";
   const fs::path build = tree / "build";
   fs::remove_all(tree);
   ASSERT_EQ(run_command({testing::gfxlab_binary(), "handout", "--out", tree.string()}).exit_code, 0);
-  // Configured as the README tells a student (the handout has no test suites to build).
+  // Configured as the README tells a student (the handout has no test suites to build): the stubs
+  // by default. (Every stub check failing cleanly is held once, by the Gradescope setup's grade of
+  // every check of the stubs: gradescope_test.cpp.)
   const auto configure = run_command({testing::cmake_binary(), "-S", tree.string(), "-B", build.string()});
   ASSERT_EQ(configure.exit_code, 0) << configure.all();
   EXPECT_NE(configure.out.find("no references here (the student handout)"), std::string::npos)
@@ -151,29 +153,20 @@ TEST(Handout, BuildsFromScratchItsGraderFailsEveryStubAndPassesTheSolutionsFromI
   EXPECT_NE(configure.out.find("student code from " + (tree / "assignments").string()), std::string::npos)
       << "without solutions/ the default is the stubs\n"
       << configure.out;
-  const nlohmann::json j = build_and_grade(build, "5", build / "grade");
-  EXPECT_EQ(j["score"].get<double>(), 0.0);
-  ASSERT_GE(j["tests"].size(), 20u);
-  for (const auto& t : j["tests"]) {
-    const std::string output = t["output"];
-    EXPECT_EQ(t["score"].get<double>(), 0.0) << t["name"];
-    EXPECT_NE(t["visibility"], "hidden") << "hidden checks are not in the handout";
-    EXPECT_EQ(output.find("crashed"), std::string::npos) << t["name"] << ": " << output;
-    EXPECT_EQ(output.find("timed out"), std::string::npos) << t["name"] << ": " << output;
-    EXPECT_EQ(output.find("threw"), std::string::npos) << t["name"] << ": " << output;
-  }
 
   // The same tree built with the solutions: its grader, which holds no reference and judges from
-  // data/expected/, gives every visible check full marks.
+  // data/expected/, gives every visible check full marks, and lists no hidden check.
   const std::string solutions = (project_root() / "solutions").string();
   const auto reconfigure = run_command(
       {testing::cmake_binary(), "-S", tree.string(), "-B", build.string(), "-DGFXLAB_IMPL=" + solutions});
   ASSERT_EQ(reconfigure.exit_code, 0) << reconfigure.all();
   const nlohmann::json s = build_and_grade(build, "60", build / "grade-solutions");
-  EXPECT_EQ(s["tests"].size(), j["tests"].size());
+  ASSERT_GE(s["tests"].size(), 20u);
   EXPECT_GT(s["score"].get<double>(), 0.0);
-  for (const auto& t : s["tests"])
+  for (const auto& t : s["tests"]) {
     EXPECT_EQ(t["score"], t["max_score"]) << t["name"] << ": " << t["output"].get<std::string>();
+    EXPECT_NE(t["visibility"], "hidden") << "hidden checks are not in the handout";
+  }
 }
 
 }  // namespace
