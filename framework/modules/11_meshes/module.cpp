@@ -7,6 +7,7 @@
 #include "module_api/gl_session.h"
 #include "module_api/module.h"
 #include "modules/11_meshes/pipeline.h"
+#include "scene/objects.h"
 
 namespace gfxlab {
 
@@ -43,14 +44,15 @@ class MeshesModule final : public Module {
   void render_cpu(const RenderRequest& request, Framebuffer& framebuffer) override {
     const LabSettings settings = lab_settings(request.parameters);
     const std::shared_ptr<const Lab> lab = prepare_lab(request.scene, settings, request.log);
-    draw_lab_cpu(*lab, settings, framebuffer, request.log);
+    draw_lab_cpu(*lab, scene_camera(request.scene), settings, framebuffer, request.log);
   }
 
   void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) override {
     const LabSettings settings = lab_settings(request.parameters);
     const std::shared_ptr<const Lab> lab = prepare_lab(request.scene, settings, request.log);
     target.bind();
-    draw_lab_gl(*lab, settings, target.spec().width, target.spec().height, gl, info_.folder(), request.log);
+    draw_lab_gl(*lab, scene_camera(request.scene), settings, target.spec().width, target.spec().height, gl,
+                info_.folder(), request.log);
   }
 
   /// CPU against GL: the pictures.

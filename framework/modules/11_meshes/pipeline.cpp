@@ -46,22 +46,6 @@ std::string number_text(double v, bool exact = false) {
   return text;
 }
 
-/// A prepared object list and the log lines its preparation wrote (said again on every render).
-struct Prepared {
-  std::vector<LabObject> objects;
-  std::vector<StageEntry> log;
-  LabDraw draw;
-};
-
-/// Log lines kept for the renders that reuse a preparation.
-class PrepareLog {
- public:
-  void stage(std::string s) { entries.push_back({"stage", std::move(s)}); }
-  void skip(std::string s) { entries.push_back({"skip", std::move(s)}); }
-  void warn(std::string s) { entries.push_back({"warning", std::move(s)}); }
-  std::vector<StageEntry> entries;
-};
-
 /// The object's triangles as a soup in world space: positions, normals (by the normal matrix),
 /// uvs and vertex colours, one corner each.
 std::vector<Corner> soup_of_object(const SceneObject& object) {
@@ -85,7 +69,7 @@ std::vector<Corner> soup_of_object(const SceneObject& object) {
 }
 
 /// 11.1's tolerance as the contract allows it: 0, or at least 1e-9 of the soup's largest coordinate.
-double allowed_tolerance(const std::vector<Corner>& soup, double tolerance, PrepareLog& log) {
+double allowed_tolerance(const std::vector<Corner>& soup, double tolerance, StageLog& log) {
   if (tolerance <= 0) return 0;
   double largest = 0;
   for (const Corner& c : soup)
@@ -115,7 +99,7 @@ std::string weld_problem(const IndexedMesh& m) {
 
 /// 11.2 and 11.3 on a welded object: the half-edge mesh if the student's builds one that
 /// validates, then the traversals.
-void build_and_traverse(LabObject& o, int ring_vertex, PrepareLog& log) {
+void build_and_traverse(LabObject& o, int ring_vertex, StageLog& log) {
   try {
     HalfEdgeMesh mesh = build_half_edge(o.welded);
     if (mesh.vertices.size() != o.welded.positions.size() || mesh.faces.size() != o.welded.faces.size()) {
@@ -180,7 +164,7 @@ void build_and_traverse(LabObject& o, int ring_vertex, PrepareLog& log) {
 }
 
 /// One object through 11.1, 11.2 and 11.3.
-LabObject prepare_object(const SceneObject& object, const LabSettings& settings, PrepareLog& log) {
+LabObject prepare_object(const SceneObject& object, const LabSettings& settings, StageLog& log) {
   LabObject o;
   o.name = object.name;
   const std::vector<Corner> soup = soup_of_object(object);
@@ -266,26 +250,24 @@ void add_to_draw(const LabObject& o, int ring_vertex, LabDraw& draw) {
   }
 }
 
-Prepared prepare(const Scene& scene, const LabSettings& settings) {
-  Prepared p;
-  PrepareLog log;
+Lab prepare(const Scene& scene, const LabSettings& settings) {
+  Lab lab;
   const std::shared_ptr<const std::vector<SceneObject>> objects = cached_scene_objects(scene);
-  for (const SceneObject& object : *objects) p.objects.push_back(prepare_object(object, settings, log));
-  for (const LabObject& o : p.objects) add_to_draw(o, settings.ring_vertex, p.draw);
-  if (!settings.wireframe) log.skip("wireframe: left out (wireframe=false)");
-  p.log = std::move(log.entries);
-  return p;
+  for (const SceneObject& object : *objects) lab.objects.push_back(prepare_object(object, settings, lab.log));
+  for (const LabObject& o : lab.objects) add_to_draw(o, settings.ring_vertex, lab.draw);
+  if (!settings.wireframe) lab.log.skip("wireframe: left out (wireframe=false)");
+  return lab;
 }
 
 }  // namespace
 
 std::shared_ptr<const Lab> prepare_lab(const Scene& scene, const LabSettings& settings, StageLog& log) {
-  static RecentCache<Prepared> cache(4);
+  static RecentCache<Lab> cache(4);
   const std::string key = scene.file + "\n" + scene.objects->dump() + "\n" +
                           number_text(settings.weld_tolerance, true) + " " +
                           std::to_string(settings.ring_vertex) + " " + std::to_string(settings.wireframe);
-  const std::shared_ptr<const Prepared> prepared = cache.get(key, [&] { return prepare(scene, settings); });
-  for (const StageEntry& e : prepared->log) {
+  std::shared_ptr<const Lab> lab = cache.get(key, [&] { return prepare(scene, settings); });
+  for (const StageEntry& e : lab->log.entries()) {
     if (e.kind == "warning")
       log.warn(e.detail);
     else if (e.kind == "skip")
@@ -293,10 +275,6 @@ std::shared_ptr<const Lab> prepare_lab(const Scene& scene, const LabSettings& se
     else
       log.stage(e.detail);
   }
-  auto lab = std::make_shared<Lab>();
-  lab->objects = prepared->objects;
-  lab->camera = scene_camera(scene);
-  lab->draw = prepared->draw;
   return lab;
 }
 
@@ -326,13 +304,13 @@ float edge_coverage(float distance) {
   return std::clamp(1.25f - distance, 0.0f, 1.0f);
 }
 
-void draw_lab_cpu(const Lab& lab, const LabSettings& settings, Framebuffer& framebuffer, StageLog& log) {
+void draw_lab_cpu(const Lab& lab, const Camera& camera, const LabSettings& settings, Framebuffer& framebuffer,
+                  StageLog& log) {
   const int width = framebuffer.width(), height = framebuffer.height();
   if (!framebuffer.depth) framebuffer.depth.emplace(width, height);
   framebuffer.depth->clear(1.0f);
   const PipelineViewport viewport = pipeline_viewport(width, height);
-  const glm::mat4 to_clip =
-      lab.camera.view_projection(static_cast<float>(width) / static_cast<float>(height));
+  const glm::mat4 to_clip = camera.view_projection(static_cast<float>(width) / static_cast<float>(height));
   const LabDraw& d = lab.draw;
   std::vector<software::Vertex> vertices(d.positions.size());
   std::vector<std::uint32_t> indices(d.positions.size());
@@ -367,12 +345,12 @@ void draw_lab_cpu(const Lab& lab, const LabSettings& settings, Framebuffer& fram
   log.stage("cpu picture: " + stats.describe());
 }
 
-void draw_lab_gl(const Lab& lab, const LabSettings& settings, int width, int height, GlSession& gl,
-                 const std::string& module_folder, StageLog& log) {
+void draw_lab_gl(const Lab& lab, const Camera& camera, const LabSettings& settings, int width, int height,
+                 GlSession& gl, const std::string& module_folder, StageLog& log) {
   ShaderProgram& program =
       gl.program(shader_file(module_folder, "mesh_draw.vert"), shader_file(module_folder, "mesh_draw.frag"));
   program.use();
-  const glm::mat4 clip = lab.camera.view_projection(static_cast<float>(width) / static_cast<float>(height));
+  const glm::mat4 clip = camera.view_projection(static_cast<float>(width) / static_cast<float>(height));
   glUniformMatrix4fv(program.uniform("u_clip_from_world"), 1, GL_FALSE, &clip[0][0]);
   glUniform1i(program.uniform("u_wireframe"), settings.wireframe ? 1 : 0);
   const LabDraw& d = lab.draw;

@@ -66,11 +66,12 @@ struct LabDraw {
   std::vector<glm::vec3> edge_kinds;  ///< the same for the triangle's three corners
 };
 
-/// A prepared scene: every object, the camera and the draw list.
+/// A prepared scene: every object, the draw list, and the log its preparation wrote (said again on
+/// every render that reuses it). The camera is not in it: the same preparation serves every view.
 struct Lab {
   std::vector<LabObject> objects;
-  Camera camera;
   LabDraw draw;
+  StageLog log;
 };
 
 /// The scene's objects through the student's functions (above), remembered for the last few
@@ -89,11 +90,13 @@ glm::vec3 lab_shade(glm::vec3 color, glm::vec3 normal);
 /// clamp(1.25 - distance, 0, 1) (lines about two pixels wide, their sides smoothed).
 float edge_coverage(float distance);
 
-/// The CPU version: the draw list through the software pipeline (depth test, no culling).
-void draw_lab_cpu(const Lab& lab, const LabSettings& settings, Framebuffer& framebuffer, StageLog& log);
+/// The CPU version: the draw list seen by `camera` through the software pipeline (depth test, no
+/// culling).
+void draw_lab_cpu(const Lab& lab, const Camera& camera, const LabSettings& settings, Framebuffer& framebuffer,
+                  StageLog& log);
 
 /// The GL version: the same list with mesh_draw.vert / mesh_draw.frag of `module_folder`'s shaders.
-void draw_lab_gl(const Lab& lab, const LabSettings& settings, int width, int height, GlSession& gl,
-                 const std::string& module_folder, StageLog& log);
+void draw_lab_gl(const Lab& lab, const Camera& camera, const LabSettings& settings, int width, int height,
+                 GlSession& gl, const std::string& module_folder, StageLog& log);
 
 }  // namespace gfxlab::meshes
