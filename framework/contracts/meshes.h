@@ -155,7 +155,9 @@ HalfEdgeMesh build_half_edge(const IndexedMesh& mesh);
 /// next inverse; each face a next cycle of at least 3 half-edges of that face; each boundary loop a
 /// next cycle of boundary half-edges; each edge's two half-edges name it; each vertex's outgoing
 /// half-edges one cycle of the walk around it, with at most one boundary half-edge, which is its
-/// halfedge; no half-edge in no cycle; finite positions.
+/// halfedge; no half-edge in no cycle; finite positions. Removed records (11.4: a half-edge with
+/// every field -1, an edge or a face with halfedge -1) are skipped, and a live record naming one is
+/// a problem.
 std::vector<std::string> validate(const HalfEdgeMesh& mesh);
 
 // ---- 11.3: traversal ------------------------------------------------------------------------------
@@ -197,5 +199,54 @@ Topology topology(const HalfEdgeMesh& mesh);
 /// at most 1e-12 long (faces back to back) takes the unit normal of its largest-angle corner (of
 /// equal angles, the corner of the lowest-numbered face).
 std::vector<Vec3> vertex_normals(const HalfEdgeMesh& mesh);
+
+// ---- 11.4: local operations -----------------------------------------------------------------------
+//
+// Each changes a triangle mesh in place around one edge e. Let h be edges[e].halfedge, or its pair
+// when edges[e].halfedge is a boundary half-edge, so that h bounds a face f0; h runs a -> b and c is
+// f0's third vertex. When e is interior, pair(h) runs b -> a in face f1, whose third vertex is d:
+//
+//            c                    an operation either does all it says and leaves a valid mesh
+//          /   \                  (validate() finds nothing), or refuses (false, or -1) and leaves
+//        / f0    \                the mesh exactly as it was: test first, then change.
+//      a ---h---> b
+//        \ f1    /                It is local: it changes a few records near e (half-edges, edges,
+//          \   /                  faces, vertices), however big the mesh; the checks count the records
+//            d                    that differ afterwards. Rebuilding the mesh is not a local operation.
+//
+// New elements go at the ends of their arrays. Removed elements stay in their arrays, marked: a
+// removed half-edge has every field -1 (HalfEdge{}), a removed edge or face halfedge -1, a removed
+// vertex halfedge -1 (as an isolated vertex). validate() accepts removed records that nothing live
+// names; compact() (given) drops them.
+
+/// 11.4: turns e into the other diagonal of the quad a, d, b, c. Afterwards h runs d -> c in
+/// f0 = (d, c, a) and pair(h) runs c -> d in f1 = (c, d, b): f0 keeps its edge c-a and f1 its edge
+/// d-b. Refuses (false) when e is a boundary edge, when f0 or f1 is not a triangle, or when c and d
+/// are the same vertex or already joined by an edge (the flip would make a loop, or a second edge
+/// c-d: at a vertex of valence 3).
+bool flip_edge(HalfEdgeMesh& mesh, int e);
+
+/// 11.4: puts a new vertex m at the midpoint of e (numbered vertices.size()) and joins it to c (and
+/// to d): f0 becomes (a, m, c) and a new face (m, b, c) is appended; when e is interior, f1 becomes
+/// (b, m, d) and a second new face (m, a, d) follows. e keeps its half a-m. Returns m, or -1 (refused)
+/// when a face on e is not a triangle.
+int split_edge(HalfEdgeMesh& mesh, int e);
+
+/// 11.4: merges b into a, which moves to the midpoint of e. Removed: b, e, f0 and the edge b-c (and
+/// f1 and the edge b-d); the edge a-c (and a-d) takes the removed edge's other half-edge as its pair,
+/// and every half-edge out of b starts at a. Returns a, or -1 (refused) when, in this order:
+///  1. a face on e is not a triangle;
+///  2. a face on e has both its other edges on the boundary (a lone triangle, or a triangle hanging
+///     by one edge: the collapse would leave an edge with no face);
+///  3. a and b are both on a boundary but e is not a boundary edge (a would become an hourglass);
+///  4. the link condition fails: a and b have a common neighbour other than c (and d);
+///  5. e is interior and its faces close a piece too small to collapse (the collapse would leave two
+///     faces back to back, or none): c and d are the same vertex (a pillow of two triangles), or the
+///     faces that run a -> c and c -> b are the triangles (a, c, d) and (c, b, d) (a tetrahedron).
+int collapse_edge(HalfEdgeMesh& mesh, int e);
+
+/// Given: `mesh` without its removed elements (and without vertices in no face), the others
+/// renumbered in order and every index brought along.
+HalfEdgeMesh compact(const HalfEdgeMesh& mesh);
 
 }  // namespace gfxlab::meshes

@@ -42,6 +42,9 @@ IndexedMesh fan_disk(int spokes);
 /// (holes apart and off the rim).
 IndexedMesh grid(int w, int h, const std::vector<std::array<int, 2>>& holes, bool quads);
 
+/// 11.4's three local operations (the checks' and the references' name for them).
+enum class Operation { Flip, Split, Collapse };
+
 /// `a` and `b` as one mesh (b's vertices numbered after a's).
 IndexedMesh disjoint_union(const IndexedMesh& a, const IndexedMesh& b);
 

@@ -188,22 +188,22 @@ Check big_tolerance_weld_check(double points) {
 std::vector<Check> weld_checks() {
   const auto cube = [] { return soup_of(voxel_surface({{0, 0, 0}}), 7); };
   return {
-      weld_check("exact weld: a cube's 12 shuffled triangles into 8 vertices", 5, cube, 0.0, false),
-      weld_check("exact weld: -0.0 is 0.0; a triangle whose corners weld into two is left out", 5,
+      weld_check("exact weld: a cube's 12 shuffled triangles into 8 vertices", 4, cube, 0.0, false),
+      weld_check("exact weld: -0.0 is 0.0; a triangle whose corners weld into two is left out", 3,
                  signed_zero_soup, 0.0, false),
-      weld_check("tolerance: each corner joins the lowest vertex within it (a chain does not merge)", 5,
+      weld_check("tolerance: each corner joins the lowest vertex within it (a chain does not merge)", 3,
                  chain_soup, 1.0, false),
       weld_check(
-          "attributes: each vertex keeps its first corner's normal, uv and colour", 4,
+          "attributes: each vertex keeps its first corner's normal, uv and colour", 3,
           [] {
             return soup_with_own_attributes(grid(4, 3, {{1, 1}}, false), 3);
           },
           0.0, true),
       weld_check(
-          "tolerance: an icosphere's corners moved by 1e-7 weld within 1e-5", 4,
+          "tolerance: an icosphere's corners moved by 1e-7 weld within 1e-5", 3,
           [] { return jittered(soup_of(icosphere(2), 9), 1e-7, 4); }, 1e-5, false),
-      big_weld_check(4),
-      big_tolerance_weld_check(3),
+      big_weld_check(2),
+      big_tolerance_weld_check(2),
   };
 }
 
@@ -387,30 +387,30 @@ Check big_build_check(double points) {
 
 std::vector<Check> build_checks() {
   return {
-      build_check("a tetrahedron: pairs, face loops and one-rings", 4, tetrahedron),
-      build_check("a cube of six quads (faces of four)", 5,
+      build_check("a tetrahedron: pairs, face loops and one-rings", 2, tetrahedron),
+      build_check("a cube of six quads (faces of four)", 3,
                   [] {
                     return voxel_surface({{0, 0, 0}});
                   }),
-      build_check("an icosphere: 80 faces, valences 5 and 6", 5, [] { return icosphere(1); }),
-      build_check("an open grid with two holes: boundary half-edges and their loops", 5,
+      build_check("an icosphere: 80 faces, valences 5 and 6", 3, [] { return icosphere(1); }),
+      build_check("an open grid with two holes: boundary half-edges and their loops", 3,
                   [] {
                     return grid(5, 4, {{1, 1}, {3, 2}}, false);
                   }),
-      build_check("a 100-spoke fan and three isolated vertices", 4,
+      build_check("a 100-spoke fan and three isolated vertices", 3,
                   [] {
                     IndexedMesh m = fan_disk(100);
                     m.positions.insert(m.positions.end(), {{5, 5, 5}, {6, 6, 6}, {7, 7, 7}});
                     return m;
                   }),
-      build_check("two pieces: a torus of quads and a lone triangle", 4,
+      build_check("two pieces: a torus of quads and a lone triangle", 3,
                   [] {
                     return disjoint_union(holed_slab(3, 3, {{1, 1}}),
                                           face_list({{9, 0, 0}, {10, 0, 0}, {9, 1, 0}}, {{0, 1, 2}}));
                   }),
-      defect_check("each defect refused, naming its face, edge or vertex", 5, false),
-      defect_check("the first defect in the contract's order is the one named", 3, true),
-      big_build_check(5),
+      defect_check("each defect refused, naming its face, edge or vertex", 3, false),
+      defect_check("the first defect in the contract's order is the one named", 2, true),
+      big_build_check(3),
   };
 }
 
@@ -529,7 +529,7 @@ std::vector<Check> traversal_checks() {
                                                "fan",  "grid with holes", "two pieces"};
   return {
       traversal_check("one_ring: every vertex of an icosphere and of a grid with holes (shuffled numbering)",
-                      6, {"icosphere", "grid with holes", "fan"}, ring_of_each,
+                      3, {"icosphere", "grid with holes", "fan"}, ring_of_each,
                       GFXLAB_EXPECTS([](const std::string& name, const IndexedMesh& mesh) {
                         Values out;
                         for (int v = 0; v < static_cast<int>(mesh.positions.size()); ++v)
@@ -537,7 +537,7 @@ std::vector<Check> traversal_checks() {
                         return out;
                       })),
       traversal_check(
-          "face_vertices: quads, triangles and a fan (shuffled numbering)", 3, {"cube", "quad grid", "fan"},
+          "face_vertices: quads, triangles and a fan (shuffled numbering)", 2, {"cube", "quad grid", "fan"},
           faces_of_each, GFXLAB_EXPECTS([](const std::string& name, const IndexedMesh& mesh) {
             Values out;
             for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
@@ -547,7 +547,7 @@ std::vector<Check> traversal_checks() {
             }
             return out;
           })),
-      traversal_check("boundary_loops: a grid with three holes, a fan, a closed cube", 5,
+      traversal_check("boundary_loops: a grid with three holes, a fan, a closed cube", 3,
                       {"grid with holes", "fan", "cube", "two pieces"},
                       GFXLAB_RUNS([](const std::string& name, const HalfEdgeMesh& m) {
                         return loop_values(name, boundary_loops(m));
@@ -556,13 +556,13 @@ std::vector<Check> traversal_checks() {
                         return loop_values(name, reference_boundary_loops(mesh));
                       })),
       traversal_check("topology: chi and genus of a sphere, a torus, a two-holed torus, a disk, two pieces",
-                      6, topologies, GFXLAB_RUNS([](const std::string& name, const HalfEdgeMesh& m) {
+                      4, topologies, GFXLAB_RUNS([](const std::string& name, const HalfEdgeMesh& m) {
                         return topology_values(name, topology(m));
                       }),
                       GFXLAB_EXPECTS([](const std::string& name, const IndexedMesh& mesh) {
                         return topology_values(name, reference_topology(mesh));
                       })),
-      traversal_check("vertex_normals: angle-weighted from the one-ring; back-to-back and thin faces", 5,
+      traversal_check("vertex_normals: angle-weighted from the one-ring; back-to-back and thin faces", 3,
                       {"icosphere", "grid with holes", "cube", "pillow", "thin"}, normals_of_each,
                       GFXLAB_EXPECTS([](const std::string& name, const IndexedMesh& mesh) {
                         Values out;
@@ -573,6 +573,483 @@ std::vector<Check> traversal_checks() {
                         return out;
                       }),
                       {1e-9, 0.0}),
+  };
+}
+
+// ---- 11.4: local operations, on the check's own half-edge meshes ---------------------------------
+
+/// The meshes the operation checks run on, by name (the same on both sides).
+IndexedMesh operation_mesh(const std::string& name) {
+  if (name == "icosphere") return icosphere(1);
+  if (name == "grid") return grid(4, 3, {{1, 1}}, false);
+  if (name == "two triangles") return grid(1, 1, {}, false);
+  if (name == "cube of quads") return voxel_surface({{0, 0, 0}});
+  if (name == "tetrahedron") return tetrahedron();
+  if (name == "pillow") return face_list({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 2, 1}});
+  if (name == "triangle") return face_list({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}});
+  if (name == "starred icosahedron") {
+    // An icosahedron whose face 0 is three triangles around a new vertex 12 (valence 3).
+    IndexedMesh m = icosphere(0);
+    const std::vector<int> f = m.faces[0];
+    m.positions.push_back(1.1 * glm::normalize(m.positions[f[0]] + m.positions[f[1]] + m.positions[f[2]]));
+    m.faces[0] = {f[0], f[1], 12};
+    m.faces.push_back({f[1], f[2], 12});
+    m.faces.push_back({f[2], f[0], 12});
+    return m;
+  }
+  return IndexedMesh{};
+}
+
+/// One operation of a check: what, on the edge whose half-edge h runs a -> b.
+struct Step {
+  Operation op;
+  int a, b;
+};
+
+std::string step_name(std::size_t k, const Step& s) {
+  static const char* const kOps[] = {"flip", "split", "collapse"};
+  return "op " + std::to_string(k) + " (" + kOps[static_cast<int>(s.op)] + " " + std::to_string(s.a) +
+         " -> " + std::to_string(s.b) + ")";
+}
+
+/// A face loop rotated to start at its smallest vertex (the student may name any of its half-edges).
+std::vector<int> canonical_loop(std::vector<int> loop) {
+  if (!loop.empty()) std::rotate(loop.begin(), std::min_element(loop.begin(), loop.end()), loop.end());
+  return loop;
+}
+
+/// A surface as values: each face's loop (empty when removed), each vertex in a face and its
+/// position (a vertex in no face has none).
+Values surface_values(const std::string& name, const std::vector<std::vector<int>>& loops,
+                      const std::vector<char>& in_face, const std::vector<Vec3>& positions) {
+  Values out = {{name + ": faces", double(loops.size())}, {name + ": vertices", double(positions.size())}};
+  for (std::size_t f = 0; f < loops.size(); ++f) {
+    const std::vector<int> loop = canonical_loop(loops[f]);
+    out.push_back({name + ": " + at("face", f) + " size", double(loop.size())});
+    for (std::size_t k = 0; k < loop.size(); ++k)
+      out.push_back({name + ": " + at(at("face", f), k), double(loop[k])});
+  }
+  for (std::size_t v = 0; v < positions.size(); ++v) {
+    out.push_back({name + ": " + at("vertex", v) + " in a face", in_face[v] ? 1.0 : 0.0});
+    if (in_face[v]) add_vec(out, name + ": " + at("position", v), positions[v]);
+  }
+  return out;
+}
+
+#if defined(GFXLAB_CHECK_RUNNER)
+/// The face loops of a valid mesh by next (a removed face's empty).
+std::vector<std::vector<int>> walked_loops(const HalfEdgeMesh& m) {
+  std::vector<std::vector<int>> loops(m.faces.size());
+  for (std::size_t f = 0; f < m.faces.size(); ++f) {
+    if (m.faces[f].halfedge < 0) continue;
+    int h = m.faces[f].halfedge;
+    do {
+      loops[f].push_back(m.origin(h));
+      h = m.next(h);
+    } while (h != m.faces[f].halfedge);
+  }
+  return loops;
+}
+
+/// The student's mesh as a surface: validate()'s count, then (when it validates) each face's loop by
+/// next from its halfedge and each vertex's position where its halfedge is not -1.
+Values walked_surface(const std::string& name, const HalfEdgeMesh& m) {
+  const std::vector<std::string> problems = validate(m);
+  Values out = {{name + ": validate() problems", double(problems.size())}};
+  if (!problems.empty()) return out;
+  const std::vector<std::vector<int>> loops = walked_loops(m);
+  std::vector<char> in_face(m.vertices.size());
+  std::vector<Vec3> positions(m.vertices.size());
+  for (std::size_t v = 0; v < m.vertices.size(); ++v) {
+    in_face[v] = m.vertices[v].halfedge >= 0;
+    positions[v] = m.vertices[v].position;
+  }
+  const Values surface = surface_values(name, loops, in_face, positions);
+  out.insert(out.end(), surface.begin(), surface.end());
+  return out;
+}
+
+/// Points edges[e].halfedge of the edge a-b at its half-edge a -> b, so that the operation's h runs
+/// a -> b (or, when that is a boundary half-edge, b -> a); returns e, or -1 when a-b is no edge.
+int aim_edge(HalfEdgeMesh& m, int a, int b) {
+  for (int h = 0; h < static_cast<int>(m.halfedges.size()); ++h)
+    if (m.halfedges[h].origin == a && m.destination(h) == b) {
+      m.edges[m.halfedges[h].edge].halfedge = h;
+      return m.halfedges[h].edge;
+    }
+  return -1;
+}
+
+/// How many of `before`'s records (vertices, edges, faces, half-edges) differ in `after`.
+std::size_t records_changed(const HalfEdgeMesh& before, const HalfEdgeMesh& after) {
+  std::size_t changed = 0;
+  const auto count = [&](const auto& old, const auto& now, auto same) {
+    for (std::size_t i = 0; i < old.size(); ++i) changed += i >= now.size() || !same(old[i], now[i]) ? 1 : 0;
+  };
+  count(before.vertices, after.vertices, [](const Vertex& x, const Vertex& y) {
+    return x.position == y.position && x.halfedge == y.halfedge;
+  });
+  count(before.edges, after.edges, [](const Edge& x, const Edge& y) { return x.halfedge == y.halfedge; });
+  count(before.faces, after.faces, [](const Face& x, const Face& y) { return x.halfedge == y.halfedge; });
+  count(before.halfedges, after.halfedges, [](const HalfEdge& x, const HalfEdge& y) {
+    return x.pair == y.pair && x.next == y.next && x.prev == y.prev && x.face == y.face &&
+           x.origin == y.origin && x.edge == y.edge;
+  });
+  return changed;
+}
+
+/// v's valence on a valid mesh (its walk).
+int valence(const HalfEdgeMesh& m, int v) {
+  const int start = m.vertices[v].halfedge;
+  int n = 0, h = start;
+  if (start >= 0) do {
+      ++n;
+      h = m.next(m.pair(h));
+    } while (h != start);
+  return n;
+}
+
+/// The student's operation on edge e; true when it was done, and its return value in `returned`.
+bool run_operation(HalfEdgeMesh& m, Operation op, int e, double& returned) {
+  if (op == Operation::Flip) {
+    const bool done = flip_edge(m, e);
+    returned = done ? 1 : 0;
+    return done;
+  }
+  const int result = op == Operation::Split ? split_edge(m, e) : collapse_edge(m, e);
+  returned = result;
+  return result >= 0;
+}
+
+/// One step on the student's mesh, as values: done, returned, whether the records it changed are
+/// within a local operation's bound (none when refused; 12 + 2 (valence(a) + valence(b)) when
+/// done), the records it added, and validate()'s count after it. False when the mesh no longer
+/// validates (the walks of later steps would not end).
+bool step_values(HalfEdgeMesh& m, const Step& s, const std::string& name, Values& out) {
+  const int e = aim_edge(m, s.a, s.b);
+  out.push_back({name + ": is an edge", e >= 0 ? 1.0 : 0.0});
+  if (e < 0) return true;
+  const HalfEdgeMesh before = m;
+  const std::size_t bound = 12 + 2 * static_cast<std::size_t>(valence(m, s.a) + valence(m, s.b));
+  double returned = 0;
+  const bool done = run_operation(m, s.op, e, returned);
+  const std::size_t changed = records_changed(before, m);
+  const std::size_t problems = validate(m).size();
+  out.insert(out.end(),
+             {{name + ": done", done ? 1.0 : 0.0},
+              {name + ": returned", returned},
+              {name + ": records changed within a local bound",
+               (done ? changed <= bound : changed == 0) ? 1.0 : 0.0},
+              {name + ": vertices added", double(m.vertices.size()) - double(before.vertices.size())},
+              {name + ": edges added", double(m.edges.size()) - double(before.edges.size())},
+              {name + ": faces added", double(m.faces.size()) - double(before.faces.size())},
+              {name + ": half-edges added", double(m.halfedges.size()) - double(before.halfedges.size())},
+              {name + ": validate() problems", double(problems)}});
+  return problems == 0;
+}
+
+/// The steps on the check's own half-edge mesh of `mesh`, in turn, then the surface (each value
+/// named after `label`).
+Values run_steps(const std::string& label, const std::string& mesh, const std::vector<Step>& steps,
+                 std::uint32_t seed) {
+  HalfEdgeMesh m = given_half_edge(operation_mesh(mesh), seed);
+  Values out;
+  for (std::size_t k = 0; k < steps.size(); ++k)
+    if (!step_values(m, steps[k], label + " " + step_name(k, steps[k]), out)) return out;
+  const Values surface = walked_surface(label, m);
+  out.insert(out.end(), surface.begin(), surface.end());
+  return out;
+}
+#else
+/// The references' surface of a face list (a removed face empty, a vertex in no face removed).
+Values expected_surface(const std::string& name, const IndexedMesh& m) {
+  std::vector<char> in_face(m.positions.size(), 0);
+  for (const std::vector<int>& f : m.faces)
+    for (const int v : f) in_face[v] = 1;
+  Values out = {{name + ": validate() problems", 0.0}};
+  const Values surface = surface_values(name, m.faces, in_face, m.positions);
+  out.insert(out.end(), surface.begin(), surface.end());
+  return out;
+}
+
+/// What one step gives by the references (the student's return value: flip 1 or 0, split the new
+/// vertex, collapse the kept one: the one a -> b starts at, or b -> a when a -> b is a boundary
+/// half-edge).
+void expected_step(IndexedMesh& m, const Step& s, const std::string& name, Values& out) {
+  IndexedMesh before = m;
+  const int refused = reference_operation(m, s.op, s.a, s.b);
+  out.push_back({name + ": is an edge", refused >= 0 ? 1.0 : 0.0});
+  if (refused < 0) return;
+  const bool done = refused == 0;
+  bool a_runs_to_b = false;
+  for (const std::vector<int>& f : before.faces)
+    for (std::size_t k = 0; k < f.size(); ++k) a_runs_to_b |= f[k] == s.a && f[(k + 1) % f.size()] == s.b;
+  double returned = done ? 1 : 0;
+  if (s.op == Operation::Split) returned = done ? double(before.positions.size()) : -1;
+  if (s.op == Operation::Collapse) returned = done ? (a_runs_to_b ? s.a : s.b) : -1;
+  const double faces_added = double(m.faces.size()) - double(before.faces.size());
+  const double edges_added = faces_added > 0 ? faces_added + 1 : 0;
+  out.insert(out.end(),
+             {{name + ": done", done ? 1.0 : 0.0},
+              {name + ": returned", returned},
+              {name + ": records changed within a local bound", 1.0},
+              {name + ": vertices added", double(m.positions.size()) - double(before.positions.size())},
+              {name + ": edges added", edges_added},
+              {name + ": faces added", faces_added},
+              {name + ": half-edges added", 2 * edges_added},
+              {name + ": validate() problems", 0.0}});
+}
+
+Values expected_steps(const std::string& label, const std::string& mesh, const std::vector<Step>& steps) {
+  IndexedMesh m = operation_mesh(mesh);
+  Values out;
+  for (std::size_t k = 0; k < steps.size(); ++k)
+    expected_step(m, steps[k], label + " " + step_name(k, steps[k]), out);
+  const Values surface = expected_surface(label, m);
+  out.insert(out.end(), surface.begin(), surface.end());
+  return out;
+}
+#endif
+
+/// The operations on a mesh: each case's steps in turn on a fresh copy of the check's own
+/// half-edge mesh of it (shuffled numbering), then its surface.
+struct OperationCase {
+  std::string mesh;
+  std::vector<Step> steps;
+};
+
+std::string case_label(std::size_t k, const OperationCase& c) {
+  return "case " + std::to_string(k) + " (" + c.mesh + ")";
+}
+
+Check operation_check(const std::string& what, double points, std::vector<OperationCase> cases,
+                      Visibility visibility = Visibility::Visible) {
+  return named_values_check(check_header("11.4", points, what, visibility), GFXLAB_RUNS([cases] {
+                              Values out;
+                              std::uint32_t seed = 41;
+                              for (std::size_t k = 0; k < cases.size(); ++k) {
+                                const OperationCase& c = cases[k];
+                                const Values v = run_steps(case_label(k, c), c.mesh, c.steps, seed++);
+                                out.insert(out.end(), v.begin(), v.end());
+                              }
+                              return out;
+                            }),
+                            GFXLAB_EXPECTS([cases] {
+                              Values out;
+                              for (std::size_t k = 0; k < cases.size(); ++k) {
+                                const OperationCase& c = cases[k];
+                                const Values v = expected_steps(case_label(k, c), c.mesh, c.steps);
+                                out.insert(out.end(), v.begin(), v.end());
+                              }
+                              return out;
+                            }()),
+                            kPositions);
+}
+
+/// The edges of a surface as sorted pairs (u < v): the same list on both sides when the student's
+/// mesh is right, so that a random choice from it picks the same edge.
+std::vector<std::pair<int, int>> sorted_edges(const std::vector<std::vector<int>>& loops) {
+  std::vector<std::pair<int, int>> edges;
+  for (const std::vector<int>& f : loops)
+    for (std::size_t k = 0; k < f.size(); ++k) edges.push_back(std::minmax(f[k], f[(k + 1) % f.size()]));
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+/// The next random step of a fuzz run: an edge of the list, a direction and an operation.
+Step random_step(std::mt19937& rng, const std::vector<std::pair<int, int>>& edges) {
+  const auto [u, v] = edges[rng() % edges.size()];
+  const bool forward = rng() % 2 == 0;
+  const Operation op = static_cast<Operation>(rng() % 3);
+  return {op, forward ? u : v, forward ? v : u};
+}
+
+/// What a fuzz run adds up besides each operation's return value.
+struct FuzzTally {
+  double beyond_local_bound = 0, vertices_added = 0, edges_added = 0, faces_added = 0, halfedges_added = 0;
+  double first_invalid = -1;  ///< the operation after which the mesh no longer validated
+
+  void add_to(Values& out, const std::string& name) const {
+    out.insert(out.end(), {{name + ": operations beyond a local bound", beyond_local_bound},
+                           {name + ": vertices added", vertices_added},
+                           {name + ": edges added", edges_added},
+                           {name + ": faces added", faces_added},
+                           {name + ": half-edges added", halfedges_added},
+                           {name + ": first operation after which it does not validate", first_invalid}});
+  }
+};
+
+#if defined(GFXLAB_CHECK_RUNNER)
+/// The fuzz run on the student's functions: each operation's return value, the tally, the surface.
+Values student_fuzz(const std::string& mesh, int count, std::uint32_t seed) {
+  HalfEdgeMesh m = given_half_edge(operation_mesh(mesh), seed);
+  std::mt19937 rng(seed);
+  Values out;
+  FuzzTally tally;
+  for (int k = 0; k < count && tally.first_invalid < 0; ++k) {
+    const Step s = random_step(rng, sorted_edges(walked_loops(m)));
+    const int e = aim_edge(m, s.a, s.b);
+    const HalfEdgeMesh before = m;
+    const std::size_t bound = 12 + 2 * static_cast<std::size_t>(valence(m, s.a) + valence(m, s.b));
+    double returned = 0;
+    const bool done = run_operation(m, s.op, e, returned);
+    const std::size_t changed = records_changed(before, m);
+    tally.beyond_local_bound += (done ? changed <= bound : changed == 0) ? 0 : 1;
+    tally.vertices_added += double(m.vertices.size()) - double(before.vertices.size());
+    tally.edges_added += double(m.edges.size()) - double(before.edges.size());
+    tally.faces_added += double(m.faces.size()) - double(before.faces.size());
+    tally.halfedges_added += double(m.halfedges.size()) - double(before.halfedges.size());
+    if (!validate(m).empty()) tally.first_invalid = k;
+    out.push_back({mesh + " " + step_name(k, s) + ": returned", returned});
+  }
+  tally.add_to(out, mesh);
+  if (tally.first_invalid < 0) {
+    const Values surface = walked_surface(mesh, m);
+    out.insert(out.end(), surface.begin(), surface.end());
+  }
+  return out;
+}
+#else
+/// The same run on the references.
+Values reference_fuzz(const std::string& mesh, int count, std::uint32_t seed) {
+  IndexedMesh m = operation_mesh(mesh);
+  std::mt19937 rng(seed);
+  Values out;
+  FuzzTally tally;
+  for (int k = 0; k < count; ++k) {
+    const Step s = random_step(rng, sorted_edges(m.faces));
+    Values step;
+    expected_step(m, s, "", step);
+    for (const auto& [name, value] : step) {
+      if (name == ": returned") out.push_back({mesh + " " + step_name(k, s) + ": returned", value});
+      if (name == ": vertices added") tally.vertices_added += value;
+      if (name == ": edges added") tally.edges_added += value;
+      if (name == ": faces added") tally.faces_added += value;
+      if (name == ": half-edges added") tally.halfedges_added += value;
+    }
+  }
+  tally.add_to(out, mesh);
+  const Values surface = expected_surface(mesh, m);
+  out.insert(out.end(), surface.begin(), surface.end());
+  return out;
+}
+#endif
+
+/// `count` random flips, splits and collapses on `mesh` (each on an edge picked from the sorted
+/// edge list, so the same edge on both sides), each followed by validate(): each one's return
+/// value, the records it changed, what it added, and the surface at the end.
+Check fuzz_check(const std::string& what, double points, const std::string& mesh, int count,
+                 Visibility visibility = Visibility::Visible) {
+  const std::uint32_t seed = 1000 + static_cast<std::uint32_t>(count);
+  return named_values_check(check_header("11.4", points, what, visibility),
+                            GFXLAB_RUNS([mesh, count, seed] { return student_fuzz(mesh, count, seed); }),
+                            GFXLAB_EXPECTS(reference_fuzz(mesh, count, seed)), kPositions);
+}
+
+#if defined(GFXLAB_CHECK_RUNNER)
+/// The number of boundary loops of a valid mesh (each walked once).
+int boundary_loop_count(const HalfEdgeMesh& m) {
+  std::vector<char> seen(m.halfedges.size(), 0);
+  int loops = 0;
+  for (int h = 0; h < static_cast<int>(m.halfedges.size()); ++h) {
+    if (seen[h] || m.halfedges[h].face != -1 || m.halfedges[h].origin < 0) continue;
+    ++loops;
+    for (int x = h; !seen[x]; x = m.next(x)) seen[x] = 1;
+  }
+  return loops;
+}
+#endif
+
+/// 60,000 random operations on the edges of a 405,000-face grid, by edge number: a local
+/// operation takes a few steps each, one that scans the mesh (every half-edge out of b found by a
+/// search) some 10^10 in all.
+Check big_operations_check(double points) {
+  Check check = named_values_check(
+      check_header("11.4", points, "60,000 random operations on a 405,000-face grid, each local",
+                   Visibility::Hidden),
+      GFXLAB_RUNS([] {
+        HalfEdgeMesh m = given_half_edge(grid(450, 450, {}, false), 77);
+        std::mt19937 rng(78);
+        std::array<int, 3> tried{}, done{};
+        for (int k = 0; k < 60000; ++k) {
+          const int e = static_cast<int>(rng() % m.edges.size());
+          const int op = static_cast<int>(rng() % 3);
+          if (m.edges[e].halfedge < 0) continue;
+          double returned = 0;
+          ++tried[op];
+          done[op] += run_operation(m, static_cast<Operation>(op), e, returned) ? 1 : 0;
+        }
+        const std::size_t problems = validate(m).size();
+        Values out = {{"validate() problems", double(problems)}};
+        if (problems > 0) return out;
+        double chi = 0;
+        for (const Vertex& v : m.vertices) chi += v.halfedge >= 0 ? 1 : 0;
+        for (const Edge& e : m.edges) chi -= e.halfedge >= 0 ? 1 : 0;
+        for (const Face& f : m.faces) chi += f.halfedge >= 0 ? 1 : 0;
+        out.insert(out.end(), {{"chi", chi},
+                               {"boundary loops", double(boundary_loop_count(m))},
+                               {"a quarter of the flips done", 4 * done[0] >= tried[0] ? 1.0 : 0.0},
+                               {"a quarter of the splits done", 4 * done[1] >= tried[1] ? 1.0 : 0.0},
+                               {"a quarter of the collapses done", 4 * done[2] >= tried[2] ? 1.0 : 0.0}});
+        return out;
+      }),
+      GFXLAB_EXPECTS(Values{{"validate() problems", 0.0},
+                            {"chi", 1.0},
+                            {"boundary loops", 1.0},
+                            {"a quarter of the flips done", 1.0},
+                            {"a quarter of the splits done", 1.0},
+                            {"a quarter of the collapses done", 1.0}}),
+      kExact);
+  check.timeout_seconds = 10;
+  return check;
+}
+
+std::vector<Check> operation_checks() {
+  constexpr Operation kFlip = Operation::Flip, kSplit = Operation::Split, kCollapse = Operation::Collapse;
+  return {
+      operation_check(
+          "flip: f0 = (d, c, a), f1 = (c, d, b); on an icosphere, a grid, beside a valence-3 vertex", 4,
+          {{"icosphere", {{kFlip, 0, 12}}},
+           {"icosphere", {{kFlip, 14, 0}}},
+           {"grid", {{kFlip, 1, 6}}},
+           {"starred icosahedron", {{kFlip, 5, 1}}}}),
+      operation_check("flip refused, the mesh untouched: a boundary edge, quads, a valence-3 vertex, a "
+                      "pillow (then a flip done)",
+                      3,
+                      {{"grid", {{kFlip, 0, 1}, {kFlip, 1, 6}}},
+                       {"cube of quads", {{kFlip, 0, 1}}},
+                       {"starred icosahedron", {{kFlip, 11, 12}, {kFlip, 5, 1}}},
+                       {"pillow", {{kFlip, 0, 1}}}}),
+      operation_check("flip twice gives back the faces (f0 and f1 swapped)", 2,
+                      {{"icosphere", {{kFlip, 0, 12}, {kFlip, 20, 14}}}}),
+      operation_check("split: an interior edge and a boundary edge (the midpoint, four or two faces)", 5,
+                      {{"icosphere", {{kSplit, 0, 12}}},
+                       {"grid", {{kSplit, 0, 1}}},
+                       {"grid", {{kSplit, 6, 0}}},
+                       {"cube of quads", {{kSplit, 0, 1}}}}),
+      operation_check("collapse: an interior edge, a boundary edge, a valence-3 vertex merged", 5,
+                      {{"icosphere", {{kCollapse, 0, 12}}},
+                       {"grid", {{kCollapse, 5, 0}}},
+                       {"starred icosahedron", {{kCollapse, 11, 12}}}}),
+      operation_check("collapse refused, the mesh untouched: quads, a hanging triangle, a pinch, the link "
+                      "condition, a tetrahedron (then a collapse done)",
+                      5,
+                      {{"cube of quads", {{kCollapse, 0, 1}}},
+                       {"grid", {{kCollapse, 9, 3}, {kCollapse, 1, 6}, {kCollapse, 5, 0}}},
+                       {"triangle", {{kCollapse, 0, 1}}},
+                       {"two triangles", {{kCollapse, 0, 3}}},
+                       {"starred icosahedron", {{kCollapse, 0, 11}, {kCollapse, 11, 12}}},
+                       {"tetrahedron", {{kCollapse, 0, 1}}},
+                       {"pillow", {{kCollapse, 0, 1}}}}),
+      operation_check("split then collapse of the new edge gives back the counts", 2,
+                      {{"icosphere", {{kSplit, 0, 12}, {kCollapse, 42, 12}}},
+                       {"grid", {{kSplit, 0, 1}, {kCollapse, 20, 1}}}}),
+      fuzz_check("300 random operations on an icosphere, valid after each", 3, "icosphere", 300),
+      fuzz_check("300 random operations on a grid with a hole, valid after each", 3, "grid", 300),
+      fuzz_check("1,000 random operations on an icosphere, valid after each", 2, "icosphere", 1000,
+                 Visibility::Hidden),
+      big_operations_check(1),
   };
 }
 
@@ -614,6 +1091,7 @@ std::vector<Check> all_checks(const std::string& folder) {
   std::vector<Check> checks = weld_checks();
   append(checks, build_checks());
   append(checks, traversal_checks());
+  append(checks, operation_checks());
   append(checks, image_checks(image_table(folder)));
   return in_task_order(std::move(checks));
 }

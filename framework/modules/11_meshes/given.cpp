@@ -1,6 +1,7 @@
-// What contracts/meshes.h gives the student, defined by the framework: validate(). Student code may
-// call what this file defines; it may call nothing else of the module's (cmake/StudentSymbols.cmake).
+// What contracts/meshes.h gives the student, defined by the framework: validate() and compact(). Student code
+// may call what this file defines; it may call nothing else of the module's (cmake/StudentSymbols.cmake).
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,8 +33,14 @@ bool in_range(int index, std::size_t size) {
   return index >= 0 && static_cast<std::size_t>(index) < size;
 }
 
-/// Every index of every element points into its array (a face may be -1); false when one does not
-/// (then the walks below would read outside the arrays, and are not made).
+/// A removed half-edge (11.4): every field -1.
+bool is_removed(const HalfEdge& e) {
+  return e.pair == -1 && e.next == -1 && e.prev == -1 && e.face == -1 && e.origin == -1 && e.edge == -1;
+}
+
+/// Every index of every live element points into its array and at a live element (a half-edge's
+/// face may be -1, the boundary); false when one does not (then the walks below would read outside
+/// the arrays or into removed records, and are not made).
 bool check_indices(const HalfEdgeMesh& m, Problems& p) {
   bool ok = true;
   const auto bad = [&](const std::string& line) {
@@ -41,25 +48,40 @@ bool check_indices(const HalfEdgeMesh& m, Problems& p) {
     p.add(line);
   };
   const std::size_t H = m.halfedges.size();
+  const auto live_halfedge = [&](int h) { return in_range(h, H) && !is_removed(m.halfedges[h]); };
+  const auto link = [&](const std::string& what, const std::string& field, int h) {
+    if (!in_range(h, H))
+      bad(what + ": " + field + " " + std::to_string(h) + " out of range");
+    else if (is_removed(m.halfedges[h]))
+      bad(what + ": " + field + " names removed " + he(h));
+  };
   for (std::size_t h = 0; h < H; ++h) {
     const HalfEdge& e = m.halfedges[h];
-    const int id = static_cast<int>(h);
-    if (!in_range(e.pair, H)) bad(he(id) + ": pair " + std::to_string(e.pair) + " out of range");
-    if (!in_range(e.next, H)) bad(he(id) + ": next " + std::to_string(e.next) + " out of range");
-    if (!in_range(e.prev, H)) bad(he(id) + ": prev " + std::to_string(e.prev) + " out of range");
+    if (is_removed(e)) continue;
+    const std::string what = he(static_cast<int>(h));
+    link(what, "pair", e.pair);
+    link(what, "next", e.next);
+    link(what, "prev", e.prev);
     if (!in_range(e.origin, m.vertices.size()))
-      bad(he(id) + ": origin " + std::to_string(e.origin) + " out of range");
-    if (!in_range(e.edge, m.edges.size())) bad(he(id) + ": edge " + std::to_string(e.edge) + " out of range");
+      bad(what + ": origin " + std::to_string(e.origin) + " out of range");
+    if (!in_range(e.edge, m.edges.size()))
+      bad(what + ": edge " + std::to_string(e.edge) + " out of range");
+    else if (m.edges[e.edge].halfedge == -1)
+      bad(what + ": edge " + std::to_string(e.edge) + " is removed");
     if (e.face != -1 && !in_range(e.face, m.faces.size()))
-      bad(he(id) + ": face " + std::to_string(e.face) + " out of range (-1 is the boundary)");
+      bad(what + ": face " + std::to_string(e.face) + " out of range (-1 is the boundary)");
+    else if (e.face != -1 && m.faces[e.face].halfedge == -1)
+      bad(what + ": face " + std::to_string(e.face) + " is removed");
   }
   for (std::size_t v = 0; v < m.vertices.size(); ++v)
-    if (m.vertices[v].halfedge != -1 && !in_range(m.vertices[v].halfedge, H))
-      bad("vertex " + std::to_string(v) + ": halfedge out of range");
+    if (m.vertices[v].halfedge != -1 && !live_halfedge(m.vertices[v].halfedge))
+      bad("vertex " + std::to_string(v) + ": halfedge out of range or removed");
   for (std::size_t e = 0; e < m.edges.size(); ++e)
-    if (!in_range(m.edges[e].halfedge, H)) bad("edge " + std::to_string(e) + ": halfedge out of range");
+    if (m.edges[e].halfedge != -1 && !live_halfedge(m.edges[e].halfedge))
+      bad("edge " + std::to_string(e) + ": halfedge out of range or removed");
   for (std::size_t f = 0; f < m.faces.size(); ++f)
-    if (!in_range(m.faces[f].halfedge, H)) bad("face " + std::to_string(f) + ": halfedge out of range");
+    if (m.faces[f].halfedge != -1 && !live_halfedge(m.faces[f].halfedge))
+      bad("face " + std::to_string(f) + ": halfedge out of range or removed");
   return ok;
 }
 
@@ -67,6 +89,7 @@ bool check_indices(const HalfEdgeMesh& m, Problems& p) {
 void check_links(const HalfEdgeMesh& m, Problems& p) {
   for (int h = 0; h < static_cast<int>(m.halfedges.size()) && !p.full(); ++h) {
     const HalfEdge& e = m.halfedges[h];
+    if (is_removed(e)) continue;
     if (e.pair == h) p.add(he(h) + " is its own pair");
     if (m.pair(e.pair) != h) p.add(he(h) + ": pair(pair(h)) is not h");
     if (m.origin(e.pair) != m.destination(h)) p.add(he(h) + ": its pair does not run back along it");
@@ -75,6 +98,11 @@ void check_links(const HalfEdgeMesh& m, Problems& p) {
     if (named != h && named != e.pair) p.add(he(h) + ": its edge's halfedge is neither it nor its pair");
     if (m.prev(e.next) != h) p.add(he(h) + ": prev(next(h)) is not h");
     if (m.halfedges[e.next].face != e.face) p.add(he(h) + ": next(h) bounds another face");
+  }
+  for (std::size_t e = 0; e < m.edges.size() && !p.full(); ++e) {
+    const int h = m.edges[e].halfedge;
+    if (h != -1 && m.halfedges[h].edge != static_cast<int>(e))
+      p.add("edge " + std::to_string(e) + ": its halfedge names another edge");
   }
 }
 
@@ -98,13 +126,13 @@ void check_cycles(const HalfEdgeMesh& m, Problems& p) {
     if (length < 3) p.add(what + ": a cycle of " + std::to_string(length) + " half-edges");
   };
   for (int f = 0; f < static_cast<int>(m.faces.size()) && !p.full(); ++f)
-    walk(m.faces[f].halfedge, f, f, "face " + std::to_string(f));
+    if (m.faces[f].halfedge != -1) walk(m.faces[f].halfedge, f, f, "face " + std::to_string(f));
   int loops = 0;
   for (int h = 0; h < H && !p.full(); ++h)
-    if (cycle_of[h] < 0 && m.halfedges[h].face == -1)
+    if (cycle_of[h] < 0 && m.halfedges[h].face == -1 && !is_removed(m.halfedges[h]))
       walk(h, -1, static_cast<int>(m.faces.size()) + loops++, "boundary loop at " + he(h));
   for (int h = 0; h < H && !p.full(); ++h)
-    if (cycle_of[h] < 0) p.add(he(h) + " is on no face's cycle (an orphan)");
+    if (cycle_of[h] < 0 && !is_removed(m.halfedges[h])) p.add(he(h) + " is on no face's cycle (an orphan)");
 }
 
 /// Each vertex's outgoing half-edges are one cycle of h = next(pair(h)) from its halfedge, with at
@@ -112,6 +140,7 @@ void check_cycles(const HalfEdgeMesh& m, Problems& p) {
 void check_vertex_stars(const HalfEdgeMesh& m, Problems& p) {
   std::vector<int> outgoing(m.vertices.size(), 0), boundary(m.vertices.size(), 0);
   for (const HalfEdge& e : m.halfedges) {
+    if (is_removed(e)) continue;
     ++outgoing[e.origin];
     if (e.face == -1) ++boundary[e.origin];
   }
@@ -147,7 +176,47 @@ void check_positions(const HalfEdgeMesh& m, Problems& p) {
   }
 }
 
+/// New numbers for the kept records (-1 for the dropped ones), in order.
+std::vector<int> renumbering(std::size_t count, const std::function<bool(std::size_t)>& kept) {
+  std::vector<int> number(count, -1);
+  int next = 0;
+  for (std::size_t i = 0; i < count; ++i)
+    if (kept(i)) number[i] = next++;
+  return number;
+}
+
+int renumbered(const std::vector<int>& number, int i) {
+  return i < 0 ? -1 : number[i];
+}
+
 }  // namespace
+
+HalfEdgeMesh compact(const HalfEdgeMesh& mesh) {
+  const std::vector<int> vertex =
+      renumbering(mesh.vertices.size(), [&](std::size_t v) { return mesh.vertices[v].halfedge != -1; });
+  const std::vector<int> edge =
+      renumbering(mesh.edges.size(), [&](std::size_t e) { return mesh.edges[e].halfedge != -1; });
+  const std::vector<int> face =
+      renumbering(mesh.faces.size(), [&](std::size_t f) { return mesh.faces[f].halfedge != -1; });
+  const std::vector<int> halfedge =
+      renumbering(mesh.halfedges.size(), [&](std::size_t h) { return !is_removed(mesh.halfedges[h]); });
+  HalfEdgeMesh out;
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+    if (vertex[v] >= 0)
+      out.vertices.push_back({mesh.vertices[v].position, renumbered(halfedge, mesh.vertices[v].halfedge)});
+  for (std::size_t e = 0; e < mesh.edges.size(); ++e)
+    if (edge[e] >= 0) out.edges.push_back({renumbered(halfedge, mesh.edges[e].halfedge)});
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+    if (face[f] >= 0) out.faces.push_back({renumbered(halfedge, mesh.faces[f].halfedge)});
+  for (std::size_t h = 0; h < mesh.halfedges.size(); ++h) {
+    if (halfedge[h] < 0) continue;
+    const HalfEdge& e = mesh.halfedges[h];
+    out.halfedges.push_back({renumbered(halfedge, e.pair), renumbered(halfedge, e.next),
+                             renumbered(halfedge, e.prev), renumbered(face, e.face),
+                             renumbered(vertex, e.origin), renumbered(edge, e.edge)});
+  }
+  return out;
+}
 
 std::vector<std::string> validate(const HalfEdgeMesh& mesh) {
   Problems problems;

@@ -20,11 +20,14 @@ class MeshesModule final : public Module {
   explicit MeshesModule(const ModuleName& name) {
     info_.name_from(name);
     info_.tasks = {
-        {"11.1", 30,
+        {"11.1", 20,
          "soup to indexed mesh: exact and tolerance welding, first-corner attributes, linear time"},
-        {"11.2", 40,
+        {"11.2", 25,
          "the half-edge mesh: pair, next, prev, face, origin, edge, boundary; non-manifold refused"},
-        {"11.3", 30, "traversal: one-rings, face loops, boundary loops, V - E + F and genus, vertex normals"},
+        {"11.3", 20, "traversal: one-rings, face loops, boundary loops, V - E + F and genus, vertex normals"},
+        {"11.4", 35,
+         "local operations: edge flip, split and collapse (the link condition), each local, refusals "
+         "untouched"},
     };
     info_.parameters = {
         number_parameter("weld_tolerance", Parameter::Type::Float, 0, 1, "0",

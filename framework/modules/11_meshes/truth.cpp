@@ -292,4 +292,110 @@ std::vector<Vec3> reference_vertex_normals(const IndexedMesh& mesh) {
   return normals;
 }
 
+// ---- local operations -------------------------------------------------------------------------------
+
+namespace {
+
+/// The face list's directed edges, each with its face, and each vertex's neighbours.
+struct FaceListEdges {
+  explicit FaceListEdges(const IndexedMesh& mesh) : neighbours(mesh.positions.size()) {
+    for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
+      const std::vector<int>& face = mesh.faces[f];
+      for (std::size_t k = 0; k < face.size(); ++k) {
+        const int u = face[k], v = face[(k + 1) % face.size()];
+        face_of[{u, v}] = f;
+        neighbours[u].insert(v);
+        neighbours[v].insert(u);
+      }
+    }
+  }
+  int face(int u, int v) const {
+    const auto it = face_of.find({u, v});
+    return it == face_of.end() ? -1 : it->second;
+  }
+  bool boundary_edge(int u, int v) const { return (face(u, v) < 0) != (face(v, u) < 0); }
+  bool on_boundary(int v) const {
+    for (const int x : neighbours[v])
+      if (boundary_edge(v, x)) return true;
+    return false;
+  }
+  std::map<DirectedEdge, int> face_of;
+  std::vector<std::set<int>> neighbours;
+};
+
+/// The vertex of triangle `face` that is neither u nor v.
+int third_vertex(const std::vector<int>& face, int u, int v) {
+  for (const int x : face)
+    if (x != u && x != v) return x;
+  return -1;
+}
+
+int reference_flip(IndexedMesh& mesh, const FaceListEdges& edges, int a, int b) {
+  const int f0 = edges.face(a, b), f1 = edges.face(b, a);
+  if (f1 < 0) return 1;
+  if (mesh.faces[f0].size() != 3 || mesh.faces[f1].size() != 3) return 2;
+  const int c = third_vertex(mesh.faces[f0], a, b), d = third_vertex(mesh.faces[f1], a, b);
+  if (c == d || edges.neighbours[c].count(d)) return 3;
+  mesh.faces[f0] = {d, c, a};
+  mesh.faces[f1] = {c, d, b};
+  return 0;
+}
+
+int reference_split(IndexedMesh& mesh, const FaceListEdges& edges, int a, int b) {
+  const int f0 = edges.face(a, b), f1 = edges.face(b, a);
+  if (mesh.faces[f0].size() != 3 || (f1 >= 0 && mesh.faces[f1].size() != 3)) return 1;
+  const int m = count(mesh.positions);
+  mesh.positions.push_back(0.5 * (mesh.positions[a] + mesh.positions[b]));
+  const int c = third_vertex(mesh.faces[f0], a, b);
+  mesh.faces[f0] = {a, m, c};
+  mesh.faces.push_back({m, b, c});
+  if (f1 >= 0) {
+    const int d = third_vertex(mesh.faces[f1], a, b);
+    mesh.faces[f1] = {b, m, d};
+    mesh.faces.push_back({m, a, d});
+  }
+  return 0;
+}
+
+int reference_collapse(IndexedMesh& mesh, const FaceListEdges& edges, int a, int b) {
+  const int f0 = edges.face(a, b), f1 = edges.face(b, a);
+  if (mesh.faces[f0].size() != 3 || (f1 >= 0 && mesh.faces[f1].size() != 3)) return 1;
+  const int c = third_vertex(mesh.faces[f0], a, b), d = f1 >= 0 ? third_vertex(mesh.faces[f1], a, b) : -1;
+  const auto hangs = [&](int x) { return edges.boundary_edge(a, x) && edges.boundary_edge(b, x); };
+  if (hangs(c) || (f1 >= 0 && hangs(d))) return 2;
+  if (f1 >= 0 && edges.on_boundary(a) && edges.on_boundary(b)) return 3;
+  for (const int x : edges.neighbours[a])
+    if (x != b && x != c && x != d && edges.neighbours[b].count(x)) return 4;
+  if (f1 >= 0) {
+    const int across_ac = edges.face(a, c), across_cb = edges.face(c, b);
+    const auto has_d = [&](int f) {  // f is the triangle of the edge and d
+      return f >= 0 && mesh.faces[f].size() == 3 &&
+             std::find(mesh.faces[f].begin(), mesh.faces[f].end(), d) != mesh.faces[f].end();
+    };
+    if (c == d || (has_d(across_ac) && has_d(across_cb))) return 5;
+  }
+  mesh.positions[a] = 0.5 * (mesh.positions[a] + mesh.positions[b]);
+  mesh.faces[f0].clear();
+  if (f1 >= 0) mesh.faces[f1].clear();
+  for (std::vector<int>& face : mesh.faces) std::replace(face.begin(), face.end(), b, a);
+  return 0;
+}
+
+}  // namespace
+
+int reference_operation(IndexedMesh& mesh, Operation op, int a, int b) {
+  const FaceListEdges edges(mesh);
+  if (edges.face(a, b) < 0) std::swap(a, b);
+  if (edges.face(a, b) < 0) return -1;
+  switch (op) {
+    case Operation::Flip:
+      return reference_flip(mesh, edges, a, b);
+    case Operation::Split:
+      return reference_split(mesh, edges, a, b);
+    case Operation::Collapse:
+      return reference_collapse(mesh, edges, a, b);
+  }
+  return -1;
+}
+
 }  // namespace gfxlab::meshes

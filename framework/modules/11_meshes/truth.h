@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "contracts/meshes.h"
+#include "modules/11_meshes/cases.h"
 
 namespace gfxlab::meshes {
 
@@ -60,5 +61,15 @@ Topology reference_topology(const IndexedMesh& mesh);
 /// longer than 1e-12 (on a tie, the corner of the lowest-numbered face, as the contract says), else
 /// the normalised sum.
 std::vector<Vec3> reference_vertex_normals(const IndexedMesh& mesh);
+
+/// 11.4's operation `op` on the edge whose half-edge h runs a -> b (or b -> a, when no face runs
+/// a -> b: the contract takes the pair of a boundary half-edge), by the contract's rules, on the
+/// face list itself: f0 is the face with a -> b, f1 the one with b -> a; a removed face becomes
+/// empty and a removed vertex is one in no face (its position stays). Neighbours, boundary edges
+/// and faces are found by scanning the face list (a std::map of its directed edges, made afresh).
+/// Returns 0 when it was done, else the number of the contract's test that refused it: flip 1 (a
+/// boundary edge), 2 (not triangles), 3 (c and d the same or joined); split 1 (not triangles);
+/// collapse 1-5 in the contract's order. An edge that is not in the mesh is refused with -1.
+int reference_operation(IndexedMesh& mesh, Operation op, int a, int b);
 
 }  // namespace gfxlab::meshes

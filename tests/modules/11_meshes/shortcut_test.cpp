@@ -1,9 +1,12 @@
 // Shortcuts module 11's grader must not pay for (tests/fixtures/submissions/meshes_shortcuts): a
 // weld that compares every corner with every vertex, a half-edge build that searches for each pair,
-// and a one-ring found by scanning every half-edge instead of walking the structure. Each is right
-// on small inputs; graded like a submission, the first two lose exactly the hidden big checks (at
-// their time limit) and the third the one_ring check (its ring has the right neighbours in the wrong
-// order, so the pictures, which show the set, still pass), and every other check scores.
+// a one-ring found by scanning every half-edge instead of walking the structure, a split that edits
+// the face list and rebuilds the whole half-edge mesh, and a collapse that finds b's half-edges by
+// scanning the mesh. Each is right on small inputs; graded like a submission, the brute-force ones
+// lose exactly the hidden big checks (at their time limit), the scanning one-ring the one_ring check
+// (its ring has the right neighbours in the wrong order, so the pictures, which show the set, still
+// pass), the rebuilding split every check that counts the records a split changes (and the fuzz
+// runs, whose later faces it renumbers), and every other check scores.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -22,7 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(MeshesShortcuts, BruteForceAndASkippedStructureLoseTheirChecksAndNothingElse) {
+TEST(MeshesShortcuts, BruteForceASkippedStructureAndARebuildLoseTheirChecksAndNothingElse) {
   const fs::path out = fs::path(testing::test_tmp()) / "grade-meshes-shortcuts";
   fs::remove_all(out);
   const std::string runner = testing::fixture_dir() + "/gfxlab_fixture_meshes_shortcuts";
@@ -39,6 +42,14 @@ TEST(MeshesShortcuts, BruteForceAndASkippedStructureLoseTheirChecksAndNothingEls
       {"11.1 375,000 jittered corners weld within a tolerance in about linear time", "timed out"},
       {"11.2 a 180,000-face grid with three holes builds in about linear time", "timed out"},
       {"11.3 one_ring: every vertex of an icosphere and of a grid with holes (shuffled numbering)", ""},
+      {"11.4 split: an interior edge and a boundary edge (the midpoint, four or two faces)",
+       "records changed within a local bound = 0, expected 1"},
+      {"11.4 split then collapse of the new edge gives back the counts",
+       "records changed within a local bound = 0, expected 1"},
+      {"11.4 300 random operations on an icosphere, valid after each", ""},
+      {"11.4 300 random operations on a grid with a hole, valid after each", ""},
+      {"11.4 1,000 random operations on an icosphere, valid after each", ""},
+      {"11.4 60,000 random operations on a 405,000-face grid, each local", "timed out"},
   };
   int failed = 0;
   for (const nlohmann::json& t : results["tests"]) {
