@@ -249,4 +249,52 @@ int collapse_edge(HalfEdgeMesh& mesh, int e);
 /// renumbered in order and every index brought along.
 HalfEdgeMesh compact(const HalfEdgeMesh& mesh);
 
+// ---- 11.5: Loop subdivision -----------------------------------------------------------------------
+//
+// One step of Loop's scheme splits every triangle into four: each edge gets a new ("odd") vertex and
+// each old ("even") vertex moves, both to weighted averages of their neighbours. An edge is sharp
+// when it is a boundary edge or a crease the caller names; along sharp edges the rules are those of
+// a cubic B-spline curve, so boundaries and creases stay sharp while the rest grows smooth.
+//
+//   odd vertex of edge a-b, with c and d the third       even vertex v with neighbours r_1 .. r_n:
+//   vertices of its two faces:                          - at most one sharp edge (smooth, or a dart):
+//   - smooth edge: 3/8 (a + b) + 1/8 (c + d)              (1 - n beta) v + beta (r_1 + ... + r_n)
+//   - sharp edge:  1/2 (a + b)                          - exactly two (a crease, or the boundary):
+//                                                         3/4 v + 1/8 (s_1 + s_2), s_1 and s_2 the
+//          c                                              other ends of its two sharp edges
+//        /   \                                        - more than two (a corner): v
+//      a --o-- b      o: the odd vertex of a-b       An isolated vertex stays where it is.
+//        \   /
+//          d
+
+/// The weight of a smooth vertex's neighbours in its new position.
+enum class LoopWeights {
+  Loop,    ///< beta = (5/8 - (3/8 + cos(2 pi / n) / 4)^2) / n: Loop's own (n = 6: beta = 1/16)
+  Warren,  ///< beta = 3/16 when n = 3, else 3 / (8 n): Warren's simpler choice
+};
+
+/// What loop_subdivide and loop_limit_positions take besides the mesh.
+struct LoopOptions {
+  LoopWeights weights = LoopWeights::Loop;
+  std::vector<char> creases;  ///< per edge of the mesh, nonzero for a crease (empty: no creases)
+};
+
+/// 11.5: one step of Loop subdivision of a triangle mesh (every face a triangle, no removed records:
+/// the framework holds both), by the rules above, as an indexed mesh (positions and faces only):
+///  - vertex v keeps its number (at its even position); the odd vertex of edge e is number V + e;
+///  - face f, whose loop from its halfedge is (v0, v1, v2), becomes the four faces 4f .. 4f + 3:
+///    (v0, m01, m20), (v1, m12, m01), (v2, m20, m12), (m01, m12, m20), mij the odd vertex of vi-vj.
+/// So V' = V + E, F' = 4 F and E' = 2 E + 3 F. It must take about linear time: each vertex's ring is
+/// one walk, each edge's c and d two steps (a search per edge is too slow at 200,000 faces).
+IndexedMesh loop_subdivide(const HalfEdgeMesh& mesh, const LoopOptions& options);
+
+/// 11.5: where repeated subdivision takes each vertex, its limit position (the left eigenvector of
+/// the subdivision matrix for eigenvalue 1, in closed form):
+///  - at most one sharp edge: (1 - n chi) v + chi (r_1 + ... + r_n), chi = 1 / (3 / (8 beta) + n);
+///  - exactly two: 2/3 v + 1/6 (s_1 + s_2);
+///  - more than two, or isolated: v.
+/// (For a dart, a vertex with one sharp edge, the smooth formula is not the exact limit; the checks
+/// ask only for vertices with no sharp edge or with two or more.)
+std::vector<Vec3> loop_limit_positions(const HalfEdgeMesh& mesh, const LoopOptions& options);
+
 }  // namespace gfxlab::meshes

@@ -1009,32 +1009,32 @@ std::vector<Check> operation_checks() {
   constexpr Operation kFlip = Operation::Flip, kSplit = Operation::Split, kCollapse = Operation::Collapse;
   return {
       operation_check(
-          "flip: f0 = (d, c, a), f1 = (c, d, b); on an icosphere, a grid, beside a valence-3 vertex", 4,
+          "flip: f0 = (d, c, a), f1 = (c, d, b); on an icosphere, a grid, beside a valence-3 vertex", 2,
           {{"icosphere", {{kFlip, 0, 12}}},
            {"icosphere", {{kFlip, 14, 0}}},
            {"grid", {{kFlip, 1, 6}}},
            {"starred icosahedron", {{kFlip, 5, 1}}}}),
       operation_check("flip refused, the mesh untouched: a boundary edge, quads, a valence-3 vertex, a "
                       "pillow (then a flip done)",
-                      3,
+                      2,
                       {{"grid", {{kFlip, 0, 1}, {kFlip, 1, 6}}},
                        {"cube of quads", {{kFlip, 0, 1}}},
                        {"starred icosahedron", {{kFlip, 11, 12}, {kFlip, 5, 1}}},
                        {"pillow", {{kFlip, 0, 1}}}}),
-      operation_check("flip twice gives back the faces (f0 and f1 swapped)", 2,
+      operation_check("flip twice gives back the faces (f0 and f1 swapped)", 1,
                       {{"icosphere", {{kFlip, 0, 12}, {kFlip, 20, 14}}}}),
-      operation_check("split: an interior edge and a boundary edge (the midpoint, four or two faces)", 5,
+      operation_check("split: an interior edge and a boundary edge (the midpoint, four or two faces)", 3,
                       {{"icosphere", {{kSplit, 0, 12}}},
                        {"grid", {{kSplit, 0, 1}}},
                        {"grid", {{kSplit, 6, 0}}},
                        {"cube of quads", {{kSplit, 0, 1}}}}),
-      operation_check("collapse: an interior edge, a boundary edge, a valence-3 vertex merged", 5,
+      operation_check("collapse: an interior edge, a boundary edge, a valence-3 vertex merged", 3,
                       {{"icosphere", {{kCollapse, 0, 12}}},
                        {"grid", {{kCollapse, 5, 0}}},
                        {"starred icosahedron", {{kCollapse, 11, 12}}}}),
       operation_check("collapse refused, the mesh untouched: quads, a hanging triangle, a pinch, the link "
                       "condition, a tetrahedron (then a collapse done)",
-                      5,
+                      3,
                       {{"cube of quads", {{kCollapse, 0, 1}}},
                        {"grid", {{kCollapse, 9, 3}, {kCollapse, 1, 6}, {kCollapse, 5, 0}}},
                        {"triangle", {{kCollapse, 0, 1}}},
@@ -1042,14 +1042,194 @@ std::vector<Check> operation_checks() {
                        {"starred icosahedron", {{kCollapse, 0, 11}, {kCollapse, 11, 12}}},
                        {"tetrahedron", {{kCollapse, 0, 1}}},
                        {"pillow", {{kCollapse, 0, 1}}}}),
-      operation_check("split then collapse of the new edge gives back the counts", 2,
+      operation_check("split then collapse of the new edge gives back the counts", 1,
                       {{"icosphere", {{kSplit, 0, 12}, {kCollapse, 42, 12}}},
                        {"grid", {{kSplit, 0, 1}, {kCollapse, 20, 1}}}}),
-      fuzz_check("300 random operations on an icosphere, valid after each", 3, "icosphere", 300),
-      fuzz_check("300 random operations on a grid with a hole, valid after each", 3, "grid", 300),
-      fuzz_check("1,000 random operations on an icosphere, valid after each", 2, "icosphere", 1000,
+      fuzz_check("300 random operations on an icosphere, valid after each", 2, "icosphere", 300),
+      fuzz_check("300 random operations on a grid with a hole, valid after each", 1, "grid", 300),
+      fuzz_check("1,000 random operations on an icosphere, valid after each", 1, "icosphere", 1000,
                  Visibility::Hidden),
       big_operations_check(1),
+  };
+}
+
+// ---- 11.5: Loop subdivision, on the check's own half-edge meshes ---------------------------------
+
+/// Each quad of `mesh` as two triangles (triangles kept).
+IndexedMesh triangulated(const IndexedMesh& mesh) {
+  IndexedMesh out = face_list(mesh.positions, {});
+  for (const std::vector<int>& f : mesh.faces)
+    for (std::size_t k = 1; k + 1 < f.size(); ++k) out.faces.push_back({f[0], f[k], f[k + 1]});
+  return out;
+}
+
+/// The meshes the subdivision checks run on, by name (the same on both sides).
+IndexedMesh subdivision_mesh(const std::string& name) {
+  if (name == "icosahedron") return icosphere(0);
+  if (name == "icosphere") return icosphere(1);
+  if (name == "grid with a hole") return grid(4, 3, {{1, 1}}, false);
+  if (name == "fan") return fan_disk(7);
+  if (name == "torus") return triangulated(holed_slab(3, 3, {{1, 1}}));
+  if (name == "creased cube") return triangulated(voxel_surface({{0, 0, 0}}));
+  if (name == "creased grid") return grid(6, 6, {}, false);
+  if (name == "double cone") {
+    // A fan of 10 around vertex 0 lifted into a cone and closed by a second apex (11): valence 10 at
+    // the apexes, 4 on the rim.
+    IndexedMesh m = fan_disk(10);
+    m.positions[0] = {0, 0, 1};
+    m.positions.push_back({0, 0, -1});
+    for (int i = 0; i < 10; ++i) m.faces.push_back({11, 1 + (i + 1) % 10, 1 + i});
+    return m;
+  }
+  return IndexedMesh{};
+}
+
+/// The creases a subdivision case names, by edge number of its half-edge mesh: the cube's twelve
+/// edges (where its faces' normals differ) and the grid's middle row.
+std::vector<char> case_creases(const std::string& name, const HalfEdgeMesh& m) {
+  std::vector<char> creases;
+  if (name != "creased cube" && name != "creased grid") return creases;
+  const auto normal = [&](int h) {
+    const Vec3 a = m.vertices[m.origin(h)].position, b = m.vertices[m.destination(h)].position;
+    const Vec3 c = m.vertices[m.origin(m.prev(h))].position;
+    return glm::normalize(glm::cross(b - a, c - a));
+  };
+  for (const Edge& e : m.edges) {
+    const int h = e.halfedge, g = m.pair(h);
+    if (name == "creased cube") {
+      creases.push_back(glm::dot(normal(h), normal(g)) < 0.5 ? 1 : 0);
+    } else {
+      const Vec3 a = m.vertices[m.origin(h)].position, b = m.vertices[m.origin(g)].position;
+      creases.push_back(a.y == 3.0 && b.y == 3.0 ? 1 : 0);
+    }
+  }
+  return creases;
+}
+
+#if !defined(GFXLAB_CHECK_RUNNER)
+/// Each edge's two vertices in the half-edge mesh's edge order (what the references number odd
+/// vertices by).
+std::vector<std::pair<int, int>> edge_vertices(const HalfEdgeMesh& m) {
+  std::vector<std::pair<int, int>> out;
+  for (const Edge& e : m.edges) out.emplace_back(m.origin(e.halfedge), m.destination(e.halfedge));
+  return out;
+}
+#endif
+
+/// A subdivided mesh as values: counts, every face, every position.
+Values subdivided_values(const std::string& name, const IndexedMesh& m) {
+  Values out = {{name + ": vertices", double(m.positions.size())},
+                {name + ": faces", double(m.faces.size())}};
+  for (std::size_t f = 0; f < m.faces.size(); ++f)
+    for (std::size_t k = 0; k < m.faces[f].size(); ++k)
+      out.push_back({name + ": " + at(at("face", f), k), double(m.faces[f][k])});
+  for (std::size_t v = 0; v < m.positions.size(); ++v)
+    add_vec(out, name + ": " + at("position", v), m.positions[v]);
+  return out;
+}
+
+/// How many sharp edges (boundary or crease) each vertex has.
+std::vector<int> sharp_counts(const HalfEdgeMesh& m, const std::vector<char>& creases) {
+  std::vector<int> count(m.vertices.size(), 0);
+  for (std::size_t e = 0; e < m.edges.size(); ++e) {
+    const int h = m.edges[e].halfedge;
+    if (m.is_boundary(h) || m.is_boundary(m.pair(h)) || (e < creases.size() && creases[e]))
+      ++count[m.origin(h)], ++count[m.destination(h)];
+  }
+  return count;
+}
+
+/// Limit positions as values, darts (one sharp edge) left out as the contract says.
+Values limit_values(const std::string& name, const std::vector<Vec3>& limit, const std::vector<int>& sharp) {
+  Values out = {{name + ": limit positions", double(limit.size())}};
+  for (std::size_t v = 0; v < limit.size() && v < sharp.size(); ++v)
+    if (sharp[v] != 1) add_vec(out, name + ": " + at("limit", v), limit[v]);
+  return out;
+}
+
+/// A check of loop_subdivide (or, with `limits`, loop_limit_positions) on the check's own half-edge
+/// meshes of `meshes`, with `weights`.
+Check subdivision_check(const std::string& what, double points, std::vector<std::string> meshes,
+                        LoopWeights weights, bool limits, Visibility visibility = Visibility::Visible) {
+  return named_values_check(
+      check_header("11.5", points, what, visibility), GFXLAB_RUNS([meshes, weights, limits] {
+        Values out;
+        std::uint32_t seed = 51;
+        for (const std::string& name : meshes) {
+          const HalfEdgeMesh m = given_half_edge(subdivision_mesh(name), seed++);
+          const LoopOptions options{weights, case_creases(name, m)};
+          const Values v =
+              limits ? limit_values(name, loop_limit_positions(m, options), sharp_counts(m, options.creases))
+                     : subdivided_values(name, loop_subdivide(m, options));
+          out.insert(out.end(), v.begin(), v.end());
+        }
+        return out;
+      }),
+      GFXLAB_EXPECTS([meshes, weights, limits] {
+        Values out;
+        std::uint32_t seed = 51;
+        for (const std::string& name : meshes) {
+          const IndexedMesh mesh = subdivision_mesh(name);
+          const HalfEdgeMesh m = given_half_edge(mesh, seed++);
+          const LoopOptions options{weights, case_creases(name, m)};
+          const Values v =
+              limits ? limit_values(name, reference_limit_positions(mesh, edge_vertices(m), options),
+                                    sharp_counts(m, options.creases))
+                     : subdivided_values(name, reference_loop_subdivide(mesh, edge_vertices(m), options));
+          out.insert(out.end(), v.begin(), v.end());
+        }
+        return out;
+      }()),
+      kPositions);
+}
+
+/// A subdivided big mesh's counts and sums: the positions' sum, and each face's corners' positions
+/// weighted by their place (which needs the faces' vertices right, not their numbers).
+Values subdivided_summary(const IndexedMesh& m) {
+  Vec3 sum(0.0), weighted(0.0);
+  for (const Vec3& p : m.positions) sum += p;
+  for (const std::vector<int>& f : m.faces)
+    for (std::size_t k = 0; k < f.size(); ++k) weighted += double(k + 1) * m.positions[f[k]];
+  Values out = {{"vertices", double(m.positions.size())}, {"faces", double(m.faces.size())}};
+  add_vec(out, "sum of positions", sum);
+  add_vec(out, "sum of face corners (weighted)", weighted);
+  return out;
+}
+
+Check big_subdivision_check(double points) {
+  Check check = named_values_check(
+      check_header("11.5", points, "one step on a 100,352-face grid in about linear time",
+                   Visibility::Hidden),
+      GFXLAB_RUNS([] {
+        return subdivided_summary(
+            loop_subdivide(given_half_edge(grid(224, 224, {}, false), 59), LoopOptions{}));
+      }),
+      GFXLAB_EXPECTS([] {
+        const IndexedMesh mesh = grid(224, 224, {}, false);
+        const HalfEdgeMesh m = given_half_edge(mesh, 59);
+        return subdivided_summary(reference_loop_subdivide(mesh, edge_vertices(m), LoopOptions{}));
+      }()),
+      {1e-9, 1e-12});
+  check.timeout_seconds = 10;
+  return check;
+}
+
+std::vector<Check> subdivision_checks() {
+  return {
+      subdivision_check("one step: V + E vertices, 4F faces in the contract's order (icosphere, torus)", 3,
+                        {"icosphere", "torus"}, LoopWeights::Loop, false),
+      subdivision_check(
+          "smooth vertices with Loop's beta: an icosahedron (valence 5), a double cone (4 and 10)", 3,
+          {"icosahedron", "double cone"}, LoopWeights::Loop, false),
+      subdivision_check("Warren's beta", 2, {"icosahedron", "double cone"}, LoopWeights::Warren, false),
+      subdivision_check("the boundary rule: a grid with a hole and a fan", 2, {"grid with a hole", "fan"},
+                        LoopWeights::Loop, false),
+      subdivision_check("creases and corners: a cube's twelve edges, a grid's middle row", 2,
+                        {"creased cube", "creased grid"}, LoopWeights::Loop, false),
+      subdivision_check("limit positions: smooth, boundary, crease and corner vertices", 2,
+                        {"icosahedron", "double cone", "fan", "creased cube", "creased grid"},
+                        LoopWeights::Loop, true),
+      big_subdivision_check(1),
   };
 }
 
@@ -1092,6 +1272,7 @@ std::vector<Check> all_checks(const std::string& folder) {
   append(checks, build_checks());
   append(checks, traversal_checks());
   append(checks, operation_checks());
+  append(checks, subdivision_checks());
   append(checks, image_checks(image_table(folder)));
   return in_task_order(std::move(checks));
 }

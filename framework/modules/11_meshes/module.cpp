@@ -25,9 +25,11 @@ class MeshesModule final : public Module {
         {"11.2", 25,
          "the half-edge mesh: pair, next, prev, face, origin, edge, boundary; non-manifold refused"},
         {"11.3", 20, "traversal: one-rings, face loops, boundary loops, V - E + F and genus, vertex normals"},
-        {"11.4", 35,
+        {"11.4", 20,
          "local operations: edge flip, split and collapse (the link condition), each local, refusals "
          "untouched"},
+        {"11.5", 15,
+         "Loop subdivision: Loop's and Warren's beta, boundary, crease and corner rules, limit positions"},
     };
     info_.parameters = {
         number_parameter("weld_tolerance", Parameter::Type::Float, 0, 1, "0",

@@ -398,4 +398,138 @@ int reference_operation(IndexedMesh& mesh, Operation op, int a, int b) {
   return -1;
 }
 
+// ---- Loop subdivision ------------------------------------------------------------------------------
+
+namespace {
+
+/// Each vertex's neighbours, and among them the other ends of its sharp edges.
+struct SharpRings {
+  std::vector<std::set<int>> neighbours, sharp;
+};
+
+SharpRings sharp_rings(const IndexedMesh& mesh, const std::vector<std::pair<int, int>>& edges,
+                       const LoopOptions& options) {
+  const FaceListEdges directed(mesh);
+  SharpRings rings{std::vector<std::set<int>>(mesh.positions.size()),
+                   std::vector<std::set<int>>(mesh.positions.size())};
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    const auto [a, b] = edges[e];
+    rings.neighbours[a].insert(b);
+    rings.neighbours[b].insert(a);
+    const bool crease = e < options.creases.size() && options.creases[e];
+    if (crease || directed.boundary_edge(a, b)) {
+      rings.sharp[a].insert(b);
+      rings.sharp[b].insert(a);
+    }
+  }
+  return rings;
+}
+
+double loop_beta(LoopWeights weights, int n) {
+  if (weights == LoopWeights::Warren) return n == 3 ? 3.0 / 16.0 : 3.0 / (8.0 * n);
+  const double w = 3.0 / 8.0 + std::cos(2.0 * 3.14159265358979323846 / n) / 4.0;
+  return (5.0 / 8.0 - w * w) / n;
+}
+
+Vec3 sum_of(const IndexedMesh& mesh, const std::set<int>& vertices) {
+  Vec3 sum(0.0);
+  for (const int v : vertices) sum += mesh.positions[v];
+  return sum;
+}
+
+/// The left eigenvector for eigenvalue 1 of a row-stochastic matrix whose other eigenvalues are
+/// smaller in size, by power iteration (x <- x S) from the first unit vector.
+std::vector<double> left_fixed_vector(const std::vector<std::vector<double>>& S) {
+  std::vector<double> x(S.size(), 0.0);
+  x[0] = 1.0;
+  for (int step = 0; step < 2000; ++step) {
+    std::vector<double> y(S.size(), 0.0);
+    for (std::size_t i = 0; i < S.size(); ++i)
+      for (std::size_t j = 0; j < S.size(); ++j) y[j] += x[i] * S[i][j];
+    x = y;
+  }
+  return x;
+}
+
+/// The subdivision matrix of a smooth vertex of valence n on (v, r_1 .. r_n): row 0 its even rule,
+/// row i the odd rule of the edge v-r_i (3/8 v + 3/8 r_i + 1/8 r_(i-1) + 1/8 r_(i+1)).
+std::vector<std::vector<double>> smooth_matrix(int n, double beta) {
+  std::vector<std::vector<double>> S(n + 1, std::vector<double>(n + 1, 0.0));
+  S[0][0] = 1.0 - n * beta;
+  for (int i = 1; i <= n; ++i) {
+    S[0][i] = beta;
+    S[i][0] = 3.0 / 8.0;
+    S[i][i] += 3.0 / 8.0;
+    S[i][1 + (i % n)] += 1.0 / 8.0;
+    S[i][1 + ((i + n - 2) % n)] += 1.0 / 8.0;
+  }
+  return S;
+}
+
+}  // namespace
+
+IndexedMesh reference_loop_subdivide(const IndexedMesh& mesh, const std::vector<std::pair<int, int>>& edges,
+                                     const LoopOptions& options) {
+  const SharpRings rings = sharp_rings(mesh, edges, options);
+  const FaceListEdges directed(mesh);
+  const int V = count(mesh.positions);
+  IndexedMesh out;
+  for (int v = 0; v < V; ++v) {
+    const int n = static_cast<int>(rings.neighbours[v].size()),
+              sharp = static_cast<int>(rings.sharp[v].size());
+    const Vec3 p = mesh.positions[v];
+    if (n == 0 || sharp > 2) {
+      out.positions.push_back(p);
+    } else if (sharp == 2) {
+      out.positions.push_back(0.75 * p + 0.125 * sum_of(mesh, rings.sharp[v]));
+    } else {
+      const double b = loop_beta(options.weights, n);
+      out.positions.push_back((1.0 - n * b) * p + b * sum_of(mesh, rings.neighbours[v]));
+    }
+  }
+  std::map<DirectedEdge, int> odd;
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    const auto [a, b] = edges[e];
+    odd[{a, b}] = odd[{b, a}] = V + static_cast<int>(e);
+    const Vec3 pa = mesh.positions[a], pb = mesh.positions[b];
+    if (rings.sharp[a].count(b)) {
+      out.positions.push_back(0.5 * (pa + pb));
+      continue;
+    }
+    const int c = third_vertex(mesh.faces[directed.face(a, b)], a, b);
+    const int d = third_vertex(mesh.faces[directed.face(b, a)], a, b);
+    out.positions.push_back(0.375 * (pa + pb) + 0.125 * (mesh.positions[c] + mesh.positions[d]));
+  }
+  for (const std::vector<int>& f : mesh.faces) {
+    const int m01 = odd.at({f[0], f[1]}), m12 = odd.at({f[1], f[2]}), m20 = odd.at({f[2], f[0]});
+    out.faces.insert(out.faces.end(),
+                     {{f[0], m01, m20}, {f[1], m12, m01}, {f[2], m20, m12}, {m01, m12, m20}});
+  }
+  return out;
+}
+
+std::vector<Vec3> reference_limit_positions(const IndexedMesh& mesh,
+                                            const std::vector<std::pair<int, int>>& edges,
+                                            const LoopOptions& options) {
+  const SharpRings rings = sharp_rings(mesh, edges, options);
+  // The B-spline rules on (v, s_1, s_2): v' = 3/4 v + 1/8 (s_1 + s_2), s_i' = 1/2 (v + s_i).
+  const std::vector<double> crease =
+      left_fixed_vector({{0.75, 0.125, 0.125}, {0.5, 0.5, 0.0}, {0.5, 0.0, 0.5}});
+  std::vector<Vec3> limit;
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    const int n = static_cast<int>(rings.neighbours[v].size()),
+              sharp = static_cast<int>(rings.sharp[v].size());
+    const Vec3 p = mesh.positions[v];
+    if (n == 0 || sharp > 2) {
+      limit.push_back(p);
+    } else if (sharp == 2) {
+      limit.push_back(crease[0] * p + crease[1] * sum_of(mesh, rings.sharp[v]));
+    } else {
+      const std::vector<double> l = left_fixed_vector(smooth_matrix(n, loop_beta(options.weights, n)));
+      limit.push_back(l[0] * p + l[1] * sum_of(mesh, rings.neighbours[v]));
+    }
+  }
+  return limit;
+}
+
 }  // namespace gfxlab::meshes

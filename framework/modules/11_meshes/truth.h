@@ -9,6 +9,7 @@
 // around v are its corners; two of them share an edge when one's n is the other's p.
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "contracts/meshes.h"
@@ -71,5 +72,21 @@ std::vector<Vec3> reference_vertex_normals(const IndexedMesh& mesh);
 /// boundary edge), 2 (not triangles), 3 (c and d the same or joined); split 1 (not triangles);
 /// collapse 1-5 in the contract's order. An edge that is not in the mesh is refused with -1.
 int reference_operation(IndexedMesh& mesh, Operation op, int a, int b);
+
+/// 11.5's one step of Loop subdivision of a triangle mesh, from the face list: `edges` names each
+/// edge's two vertices in the half-edge mesh's edge order (the odd vertex of edges[e] is number
+/// V + e), `options.creases` is by that order; face f's loop is mesh.faces[f] as listed. Neighbours,
+/// the third vertices and the boundary come from a std::map of the directed edges.
+IndexedMesh reference_loop_subdivide(const IndexedMesh& mesh, const std::vector<std::pair<int, int>>& edges,
+                                     const LoopOptions& options);
+
+/// 11.5's limit positions, each from the left eigenvector for eigenvalue 1 of its vertex's own
+/// subdivision matrix, found numerically (power iteration, not the closed form): for a smooth vertex
+/// of valence n the (n + 1) x (n + 1) matrix of its even rule and its ring's odd rules; along a
+/// crease or the boundary the 3 x 3 matrix of the B-spline rules; a corner and an isolated vertex
+/// stay. A dart (one sharp edge) is given the smooth matrix's answer, as the contract's formula.
+std::vector<Vec3> reference_limit_positions(const IndexedMesh& mesh,
+                                            const std::vector<std::pair<int, int>>& edges,
+                                            const LoopOptions& options);
 
 }  // namespace gfxlab::meshes

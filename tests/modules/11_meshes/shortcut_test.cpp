@@ -1,10 +1,11 @@
 // Shortcuts module 11's grader must not pay for (tests/fixtures/submissions/meshes_shortcuts): a
 // weld that compares every corner with every vertex, a half-edge build that searches for each pair,
 // a one-ring found by scanning every half-edge instead of walking the structure, a split that edits
-// the face list and rebuilds the whole half-edge mesh, and a collapse that finds b's half-edges by
-// scanning the mesh. Each is right on small inputs; graded like a submission, the brute-force ones
-// lose exactly the hidden big checks (at their time limit), the scanning one-ring the one_ring check
-// (its ring has the right neighbours in the wrong order, so the pictures, which show the set, still
+// the face list and rebuilds the whole half-edge mesh, a collapse that finds b's half-edges by
+// scanning the mesh, and a Loop step that searches every face for each edge's opposite vertices.
+// Each is right on small inputs. Graded like a submission, the brute-force and scanning ones lose
+// exactly the hidden big checks (at their time limit), the scanning one-ring the one_ring check (its
+// ring has the right neighbours in the wrong order, so the pictures, which show the set, still
 // pass), the rebuilding split every check that counts the records a split changes (and the fuzz
 // runs, whose later faces it renumbers), and every other check scores.
 #include <gtest/gtest.h>
@@ -32,7 +33,7 @@ TEST(MeshesShortcuts, BruteForceASkippedStructureAndARebuildLoseTheirChecksAndNo
   const testing::CommandResult graded =
       testing::run_command({testing::grader_binary(), "--runner", runner, "--student-dir",
                             (project_root() / "tests/fixtures/submissions/meshes_shortcuts").string(),
-                            "--modules", "11", "--jobs", "2", "--backend", "cpu", "--out", out.string()});
+                            "--modules", "11", "--jobs", "4", "--backend", "cpu", "--out", out.string()});
   ASSERT_EQ(graded.exit_code, 0) << graded.all();
   std::ifstream in(out / "results.json");
   ASSERT_TRUE(in) << graded.all();
@@ -50,6 +51,7 @@ TEST(MeshesShortcuts, BruteForceASkippedStructureAndARebuildLoseTheirChecksAndNo
       {"11.4 300 random operations on a grid with a hole, valid after each", ""},
       {"11.4 1,000 random operations on an icosphere, valid after each", ""},
       {"11.4 60,000 random operations on a 405,000-face grid, each local", "timed out"},
+      {"11.5 one step on a 100,352-face grid in about linear time", "timed out"},
   };
   int failed = 0;
   for (const nlohmann::json& t : results["tests"]) {
