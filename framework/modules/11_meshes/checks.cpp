@@ -19,6 +19,7 @@
 #include "module_api/check_kinds.h"
 #include "module_api/module.h"
 #include "modules/11_meshes/cases.h"
+#include "modules/11_meshes/loop_gl.h"
 #if !defined(GFXLAB_CHECK_RUNNER)
 #include "modules/11_meshes/truth.h"
 #endif
@@ -31,6 +32,9 @@ using Values = NamedValues;
 
 constexpr ValueTolerance kExact{0.0, 0.0};
 constexpr ValueTolerance kPositions{1e-12, 1e-12};
+/// The GL Loop step computes in float: 2e-6 plus 2e-6 of the value (the measured error is under a
+/// quarter of that: README).
+constexpr ValueTolerance kGlPositions{2e-6, 2e-6};
 
 std::string at(const std::string& name, std::size_t i) {
   return name + "[" + std::to_string(i) + "]";
@@ -188,19 +192,19 @@ Check big_tolerance_weld_check(double points) {
 std::vector<Check> weld_checks() {
   const auto cube = [] { return soup_of(voxel_surface({{0, 0, 0}}), 7); };
   return {
-      weld_check("exact weld: a cube's 12 shuffled triangles into 8 vertices", 4, cube, 0.0, false),
-      weld_check("exact weld: -0.0 is 0.0; a triangle whose corners weld into two is left out", 3,
+      weld_check("exact weld: a cube's 12 shuffled triangles into 8 vertices", 3, cube, 0.0, false),
+      weld_check("exact weld: -0.0 is 0.0; a triangle whose corners weld into two is left out", 2,
                  signed_zero_soup, 0.0, false),
-      weld_check("tolerance: each corner joins the lowest vertex within it (a chain does not merge)", 3,
+      weld_check("tolerance: each corner joins the lowest vertex within it (a chain does not merge)", 2,
                  chain_soup, 1.0, false),
       weld_check(
-          "attributes: each vertex keeps its first corner's normal, uv and colour", 3,
+          "attributes: each vertex keeps its first corner's normal, uv and colour", 2,
           [] {
             return soup_with_own_attributes(grid(4, 3, {{1, 1}}, false), 3);
           },
           0.0, true),
       weld_check(
-          "tolerance: an icosphere's corners moved by 1e-7 weld within 1e-5", 3,
+          "tolerance: an icosphere's corners moved by 1e-7 weld within 1e-5", 2,
           [] { return jittered(soup_of(icosphere(2), 9), 1e-7, 4); }, 1e-5, false),
       big_weld_check(2),
       big_tolerance_weld_check(2),
@@ -388,22 +392,22 @@ Check big_build_check(double points) {
 std::vector<Check> build_checks() {
   return {
       build_check("a tetrahedron: pairs, face loops and one-rings", 2, tetrahedron),
-      build_check("a cube of six quads (faces of four)", 3,
+      build_check("a cube of six quads (faces of four)", 2,
                   [] {
                     return voxel_surface({{0, 0, 0}});
                   }),
-      build_check("an icosphere: 80 faces, valences 5 and 6", 3, [] { return icosphere(1); }),
-      build_check("an open grid with two holes: boundary half-edges and their loops", 3,
+      build_check("an icosphere: 80 faces, valences 5 and 6", 2, [] { return icosphere(1); }),
+      build_check("an open grid with two holes: boundary half-edges and their loops", 2,
                   [] {
                     return grid(5, 4, {{1, 1}, {3, 2}}, false);
                   }),
-      build_check("a 100-spoke fan and three isolated vertices", 3,
+      build_check("a 100-spoke fan and three isolated vertices", 2,
                   [] {
                     IndexedMesh m = fan_disk(100);
                     m.positions.insert(m.positions.end(), {{5, 5, 5}, {6, 6, 6}, {7, 7, 7}});
                     return m;
                   }),
-      build_check("two pieces: a torus of quads and a lone triangle", 3,
+      build_check("two pieces: a torus of quads and a lone triangle", 2,
                   [] {
                     return disjoint_union(holed_slab(3, 3, {{1, 1}}),
                                           face_list({{9, 0, 0}, {10, 0, 0}, {9, 1, 0}}, {{0, 1, 2}}));
@@ -1071,6 +1075,7 @@ IndexedMesh subdivision_mesh(const std::string& name) {
   if (name == "fan") return fan_disk(7);
   if (name == "torus") return triangulated(holed_slab(3, 3, {{1, 1}}));
   if (name == "creased cube") return triangulated(voxel_surface({{0, 0, 0}}));
+  if (name == "starred icosahedron") return operation_mesh(name);
   if (name == "creased grid") return grid(6, 6, {}, false);
   if (name == "double cone") {
     // A fan of 10 around vertex 0 lifted into a cone and closed by a second apex (11): valence 10 at
@@ -1221,7 +1226,8 @@ std::vector<Check> subdivision_checks() {
       subdivision_check(
           "smooth vertices with Loop's beta: an icosahedron (valence 5), a double cone (4 and 10)", 3,
           {"icosahedron", "double cone"}, LoopWeights::Loop, false),
-      subdivision_check("Warren's beta", 2, {"icosahedron", "double cone"}, LoopWeights::Warren, false),
+      subdivision_check("Warren's beta, valence 3 among them", 2,
+                        {"icosahedron", "double cone", "starred icosahedron"}, LoopWeights::Warren, false),
       subdivision_check("the boundary rule: a grid with a hole and a fan", 2, {"grid with a hole", "fan"},
                         LoopWeights::Loop, false),
       subdivision_check("creases and corners: a cube's twelve edges, a grid's middle row", 2,
@@ -1230,6 +1236,60 @@ std::vector<Check> subdivision_checks() {
                         {"icosahedron", "double cone", "fan", "creased cube", "creased grid"},
                         LoopWeights::Loop, true),
       big_subdivision_check(1),
+  };
+}
+
+// ---- 11.7: the GL Loop step, by transform feedback ------------------------------------------------
+
+/// The GL Loop step's positions on the check's own half-edge meshes of `meshes`, against the
+/// references' double-precision step (the GPU computes in float).
+Check gl_loop_check(const std::string& what, double points, std::vector<std::string> meshes,
+                    LoopWeights weights, Visibility visibility = Visibility::Visible) {
+  const auto values = [](const std::string& name, const std::vector<Vec3>& positions) {
+    Values out = {{name + ": positions", double(positions.size())}};
+    for (std::size_t v = 0; v < positions.size(); ++v)
+      add_vec(out, name + ": " + at("position", v), positions[v]);
+    return out;
+  };
+  (void)values;
+  return named_values_check(
+      check_header("11.7", points, what, visibility), "gl",
+      GFXLAB_RUNS([meshes, weights, values](ProduceContext& context) {
+        Values out;
+        std::uint32_t seed = 71;
+        for (const std::string& name : meshes) {
+          const HalfEdgeMesh m = given_half_edge(subdivision_mesh(name), seed++);
+          const LoopOptions options{weights, case_creases(name, m)};
+          const Values v =
+              values(name, loop_step_gl(m, options, context.gl(), context.module().info().folder()));
+          out.insert(out.end(), v.begin(), v.end());
+        }
+        return out;
+      }),
+      GFXLAB_EXPECTS([meshes, weights, values] {
+        Values out;
+        std::uint32_t seed = 71;
+        for (const std::string& name : meshes) {
+          const IndexedMesh mesh = subdivision_mesh(name);
+          const HalfEdgeMesh m = given_half_edge(mesh, seed++);
+          const LoopOptions options{weights, case_creases(name, m)};
+          const Values v = values(name, reference_loop_subdivide(mesh, edge_vertices(m), options).positions);
+          out.insert(out.end(), v.begin(), v.end());
+        }
+        return out;
+      }()),
+      kGlPositions);
+}
+
+std::vector<Check> gl_loop_checks() {
+  return {
+      gl_loop_check("GL Loop step: smooth vertices with Loop's beta (an icosahedron, a double cone, a torus)",
+                    4, {"icosahedron", "double cone", "torus"}, LoopWeights::Loop),
+      gl_loop_check("GL Loop step: the boundary, creases and corners; Warren's beta", 4,
+                    {"grid with a hole", "fan", "creased cube", "creased grid", "starred icosahedron"},
+                    LoopWeights::Warren),
+      gl_loop_check("GL Loop step on a 320-face icosphere and a creased cube with Loop's beta", 2,
+                    {"icosphere", "creased cube"}, LoopWeights::Loop, Visibility::Hidden),
   };
 }
 
@@ -1273,6 +1333,7 @@ std::vector<Check> all_checks(const std::string& folder) {
   append(checks, traversal_checks());
   append(checks, operation_checks());
   append(checks, subdivision_checks());
+  append(checks, gl_loop_checks());
   append(checks, image_checks(image_table(folder)));
   return in_task_order(std::move(checks));
 }

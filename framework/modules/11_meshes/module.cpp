@@ -20,9 +20,9 @@ class MeshesModule final : public Module {
   explicit MeshesModule(const ModuleName& name) {
     info_.name_from(name);
     info_.tasks = {
-        {"11.1", 20,
+        {"11.1", 15,
          "soup to indexed mesh: exact and tolerance welding, first-corner attributes, linear time"},
-        {"11.2", 25,
+        {"11.2", 20,
          "the half-edge mesh: pair, next, prev, face, origin, edge, boundary; non-manifold refused"},
         {"11.3", 20, "traversal: one-rings, face loops, boundary loops, V - E + F and genus, vertex normals"},
         {"11.4", 20,
@@ -30,6 +30,8 @@ class MeshesModule final : public Module {
          "untouched"},
         {"11.5", 15,
          "Loop subdivision: Loop's and Warren's beta, boundary, crease and corner rules, limit positions"},
+        {"11.7", 10,
+         "GL version: one Loop step in a vertex shader over the stencil table, by transform feedback"},
     };
     info_.parameters = {
         number_parameter("weld_tolerance", Parameter::Type::Float, 0, 1, "0",
