@@ -1221,7 +1221,7 @@ Check big_subdivision_check(double points) {
 
 std::vector<Check> subdivision_checks() {
   return {
-      subdivision_check("one step: V + E vertices, 4F faces in the contract's order (icosphere, torus)", 3,
+      subdivision_check("one step: V + E vertices, 4F faces in the contract's order (icosphere, torus)", 2,
                         {"icosphere", "torus"}, LoopWeights::Loop, false),
       subdivision_check(
           "smooth vertices with Loop's beta: an icosahedron (valence 5), a double cone (4 and 10)", 3,
@@ -1284,7 +1284,7 @@ Check gl_loop_check(const std::string& what, double points, std::vector<std::str
 std::vector<Check> gl_loop_checks() {
   return {
       gl_loop_check("GL Loop step: smooth vertices with Loop's beta (an icosahedron, a double cone, a torus)",
-                    4, {"icosahedron", "double cone", "torus"}, LoopWeights::Loop),
+                    3, {"icosahedron", "double cone", "torus"}, LoopWeights::Loop),
       gl_loop_check("GL Loop step: the boundary, creases and corners; Warren's beta", 4,
                     {"grid with a hole", "fan", "creased cube", "creased grid", "starred icosahedron"},
                     LoopWeights::Warren),
@@ -1316,6 +1316,20 @@ ImageCheckTable image_table(const std::string& folder) {
                "open_grid-cpu"},
               {"11.3", 1, "a uv sphere welded shut (gl)", "gl", "uv_sphere", {}, "uv_sphere-gl"},
               {"11.3", 1, "a tube's two boundary loops (gl)", "gl", "tube", {}, "tube-gl"},
+              {"11.5",
+               1,
+               "a torus subdivided twice by your loop_subdivide (cpu)",
+               "cpu",
+               "torus",
+               {"subdivision_levels=2"},
+               "torus_subdivided-cpu"},
+              {"11.7",
+               1,
+               "a cube subdivided three times by your loop_step.vert (gl)",
+               "gl",
+               "cube",
+               {"subdivision_levels=3"},
+               "cube_subdivided-gl"},
               {"11.3",
                1,
                "a torus welded at both seams (cpu)",

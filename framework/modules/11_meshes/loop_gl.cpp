@@ -67,6 +67,20 @@ LoopStencils loop_stencils(const HalfEdgeMesh& mesh, const LoopOptions& options)
   return table;
 }
 
+std::vector<std::vector<int>> loop_faces(const HalfEdgeMesh& mesh) {
+  const int V = static_cast<int>(mesh.vertices.size());
+  std::vector<std::vector<int>> faces;
+  faces.reserve(4 * mesh.faces.size());
+  for (const Face& f : mesh.faces) {
+    const int h0 = f.halfedge, h1 = mesh.next(h0), h2 = mesh.next(h1);
+    const int v0 = mesh.origin(h0), v1 = mesh.origin(h1), v2 = mesh.origin(h2);
+    const int m01 = V + mesh.halfedges[h0].edge, m12 = V + mesh.halfedges[h1].edge,
+              m20 = V + mesh.halfedges[h2].edge;
+    faces.insert(faces.end(), {{v0, m01, m20}, {v1, m12, m01}, {v2, m20, m12}, {m01, m12, m20}});
+  }
+  return faces;
+}
+
 std::vector<Vec3> loop_step_gl(const HalfEdgeMesh& mesh, const LoopOptions& options, GlSession& gl,
                                const std::string& module_folder, double* gpu_ms) {
   const LoopStencils table = loop_stencils(mesh, options);

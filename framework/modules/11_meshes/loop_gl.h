@@ -33,6 +33,10 @@ struct LoopStencils {
 /// around each vertex and two steps per edge.
 LoopStencils loop_stencils(const HalfEdgeMesh& mesh, const LoopOptions& options);
 
+/// The faces of one Loop step of `mesh` by the contract's numbering (11.5: face f's four children
+/// 4f .. 4f + 3, edge e's odd vertex V + e): what the GL version draws with its positions.
+std::vector<std::vector<int>> loop_faces(const HalfEdgeMesh& mesh);
+
 /// One Loop step's positions (V + E of them, numbered as loop_subdivide's) by the student's
 /// loop_step.vert of `module_folder` over `mesh`'s stencils, by transform feedback. `gpu_ms`, when
 /// given, receives the time from the upload to the read-back.

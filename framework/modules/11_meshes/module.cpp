@@ -39,7 +39,17 @@ class MeshesModule final : public Module {
         number_parameter("ring_vertex", Parameter::Type::Int, -1, 10000000, "-1",
                          "the vertex of each object whose one-ring is shown in yellow (-1: none)"),
         bool_parameter("wireframe", "true", "draw every half-edge's edge (boundary red)"),
+        number_parameter("subdivision_levels", Parameter::Type::Int, 0, 4, "0",
+                         "Loop subdivision steps after the build (11.5 on the CPU, 11.7 on the GL version)"),
+        choice_parameter("loop_weights", {"loop", "warren"}, "loop",
+                         "the smooth vertices' beta: Loop's or Warren's"),
+        bool_parameter(
+            "reuse_preparation", "true",
+            "remember the last scenes' welds, builds and subdivisions (off: every render runs every "
+            "stage, as the sweep times it)"),
     };
+    info_.quality_knob = "subdivision_levels";
+    info_.sweep_sets = {"reuse_preparation=false"};
     info_.buffers = {depth_buffer_view()};
     const std::string dir = scenes_folder(info_.folder());
     info_.scenes = {dir + "uv_sphere.json", dir + "open_grid.json", dir + "torus.json",
@@ -50,13 +60,17 @@ class MeshesModule final : public Module {
 
   void render_cpu(const RenderRequest& request, Framebuffer& framebuffer) override {
     const LabSettings settings = lab_settings(request.parameters);
-    const std::shared_ptr<const Lab> lab = prepare_lab(request.scene, settings, request.log);
+    const std::shared_ptr<const Lab> lab =
+        subdivide_lab(prepare_lab(request.scene, settings, request.log), request.scene, settings, nullptr,
+                      info_.folder(), request.log);
     draw_lab_cpu(*lab, scene_camera(request.scene), settings, framebuffer, request.log);
   }
 
   void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) override {
     const LabSettings settings = lab_settings(request.parameters);
-    const std::shared_ptr<const Lab> lab = prepare_lab(request.scene, settings, request.log);
+    const std::shared_ptr<const Lab> lab =
+        subdivide_lab(prepare_lab(request.scene, settings, request.log), request.scene, settings, &gl,
+                      info_.folder(), request.log);
     target.bind();
     draw_lab_gl(*lab, scene_camera(request.scene), settings, target.spec().width, target.spec().height, gl,
                 info_.folder(), request.log);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 
 #include <glad/gl.h>
 #include <glm/geometric.hpp>
@@ -13,10 +14,13 @@
 #include <nlohmann/json.hpp>
 
 #include "core/recent_cache.h"
+#include "core/timing.h"
 #include "gl/shader.h"
 #include "gl/vertex_buffer.h"
 #include "module_api/gl_session.h"
+#include "module_api/implementation.h"
 #include "module_api/module.h"
+#include "modules/11_meshes/loop_gl.h"
 #include "modules/software_pipeline/pipeline.h"
 #include "scene/objects.h"
 
@@ -27,6 +31,9 @@ LabSettings lab_settings(const ParameterValues& parameters) {
   s.weld_tolerance = parameters.number("weld_tolerance");
   s.ring_vertex = parameters.integer("ring_vertex");
   s.wireframe = parameters.flag("wireframe");
+  s.subdivision_levels = parameters.integer("subdivision_levels");
+  s.weights = parameters.text("loop_weights") == "warren" ? LoopWeights::Warren : LoopWeights::Loop;
+  s.reuse = parameters.flag("reuse_preparation");
   return s;
 }
 
@@ -98,8 +105,8 @@ std::string weld_problem(const IndexedMesh& m) {
 }
 
 /// 11.2 and 11.3 on a welded object: the half-edge mesh if the student's builds one that
-/// validates, then the traversals.
-void build_and_traverse(LabObject& o, int ring_vertex, StageLog& log) {
+/// validates, then (with `traverse`) the traversals.
+void build_and_traverse(LabObject& o, int ring_vertex, bool traverse, StageLog& log) {
   try {
     HalfEdgeMesh mesh = build_half_edge(o.welded);
     if (mesh.vertices.size() != o.welded.positions.size() || mesh.faces.size() != o.welded.faces.size()) {
@@ -132,6 +139,7 @@ void build_and_traverse(LabObject& o, int ring_vertex, StageLog& log) {
     log.warn(o.name + ": " + o.refusal);
     return;
   }
+  if (!traverse) return;
   const HalfEdgeMesh& mesh = *o.mesh;
   o.normals = vertex_normals(mesh);
   if (o.normals.size() != mesh.vertices.size() ||
@@ -187,7 +195,7 @@ LabObject prepare_object(const SceneObject& object, const LabSettings& settings,
             count_text(o.welded.faces.size(), "faces") +
             (dropped ? " (" + std::to_string(dropped) + " degenerate triangle(s) left out)" : "") +
             ", tolerance " + number_text(tolerance));
-  build_and_traverse(o, settings.ring_vertex, log);
+  build_and_traverse(o, settings.ring_vertex, true, log);
   return o;
 }
 
@@ -250,6 +258,106 @@ void add_to_draw(const LabObject& o, int ring_vertex, LabDraw& draw) {
   }
 }
 
+/// What prepare() made a Lab from: the scene and the settings 11.1-11.3 read.
+std::string prepare_key(const Scene& scene, const LabSettings& settings) {
+  return scene.file + "\n" + scene.objects->dump() + "\n" + number_text(settings.weld_tolerance, true) + " " +
+         std::to_string(settings.ring_vertex) + " " + std::to_string(settings.wireframe);
+}
+
+/// Replays a prepared log into `log`.
+void replay(const StageLog& from, StageLog& log) {
+  for (const StageEntry& e : from.entries()) {
+    if (e.kind == "warning")
+      log.warn(e.detail);
+    else if (e.kind == "skip")
+      log.skip(e.detail);
+    else
+      log.stage(e.detail);
+  }
+}
+
+/// What is wrong with one Loop level of the student's (empty: nothing): its sizes, its faces'
+/// indices, a non-finite position.
+std::string level_problem(const IndexedMesh& finer, const HalfEdgeMesh& coarser) {
+  const std::size_t V = coarser.vertices.size() + coarser.edges.size();
+  if (finer.positions.size() != V || finer.faces.size() != 4 * coarser.faces.size())
+    return count_text(finer.positions.size(), "vertices") + " and " +
+           count_text(finer.faces.size(), "faces") + ", not V + E = " + std::to_string(V) +
+           " and 4F = " + std::to_string(4 * coarser.faces.size());
+  return weld_problem(finer);
+}
+
+/// A finer level's attribute arrays: an even vertex keeps its own, an odd one its edge's mean
+/// (normals left zero: the traversal computes them).
+void carry_attributes(IndexedMesh& finer, const IndexedMesh& coarser, const HalfEdgeMesh& m) {
+  const std::size_t V = coarser.positions.size(), n = finer.positions.size();
+  finer.normals.assign(n, Vec3(0.0));
+  finer.colors.assign(n, Vec3(1.0));
+  finer.uvs.assign(n, Vec2(0.0));
+  for (std::size_t v = 0; v < V && v < n; ++v)
+    finer.colors[v] = coarser.colors[v], finer.uvs[v] = coarser.uvs[v];
+  for (std::size_t e = 0; e < m.edges.size() && V + e < n; ++e) {
+    const int h = m.edges[e].halfedge, a = m.origin(h), b = m.destination(h);
+    finer.colors[V + e] = 0.5 * (coarser.colors[a] + coarser.colors[b]);
+    finer.uvs[V + e] = 0.5 * (coarser.uvs[a] + coarser.uvs[b]);
+  }
+}
+
+/// One object through `levels` Loop steps (subdivide_lab, pipeline.h).
+LabObject subdivide_object(const LabObject& base, const LabSettings& settings, GlSession* gl,
+                           const std::string& module_folder, StageLog& log) {
+  if (!base.mesh) {
+    log.skip("loop subdivision: " + base.name + ": left out (no valid half-edge mesh)");
+    return base;
+  }
+  if (std::any_of(base.welded.faces.begin(), base.welded.faces.end(),
+                  [](const std::vector<int>& f) { return f.size() != 3; })) {
+    log.skip("loop subdivision: " + base.name + ": left out (a face that is not a triangle)");
+    return base;
+  }
+  const LoopOptions options{settings.weights, {}};
+  const std::string how = gl ? "(11.7, loop_step.vert by transform feedback)" : "(11.5, loop_subdivide)";
+  LabObject current = base;
+  for (int level = 1; level <= settings.subdivision_levels; ++level) {
+    const HalfEdgeMesh& mesh = *current.mesh;
+    Stopwatch watch;
+    IndexedMesh finer;
+    try {
+      if (gl) {
+        finer.positions = loop_step_gl(mesh, options, *gl, module_folder);
+        finer.faces = loop_faces(mesh);
+      } else {
+        finer = loop_subdivide(mesh, options);
+      }
+    } catch (const std::exception& e) {
+      log.warn(base.name + ": loop subdivision " + how + " threw at level " + std::to_string(level) + ": " +
+               e.what() + " (shown at level " + std::to_string(level - 1) + ")");
+      break;
+    }
+    const double ms = watch.elapsed_ms();
+    finer.normals.assign(finer.positions.size(), Vec3(0.0));
+    finer.colors = finer.normals;
+    finer.uvs.assign(finer.positions.size(), Vec2(0.0));
+    if (const std::string problem = level_problem(finer, mesh); !problem.empty()) {
+      log.warn(base.name + ": loop subdivision " + how + " at level " + std::to_string(level) + " made " +
+               problem + " (shown at level " + std::to_string(level - 1) + ")");
+      break;
+    }
+    carry_attributes(finer, current.welded, mesh);
+    log.stage("loop subdivision " + how + ": " + base.name + ": level " + std::to_string(level) + ": " +
+              count_text(mesh.faces.size(), "faces") + " -> " + count_text(finer.faces.size(), "faces") +
+              ", " + count_text(finer.positions.size(), "vertices") + " in " + number_text(ms) + " ms");
+    LabObject next;
+    next.name = base.name;
+    next.soup_triangles = base.soup_triangles;
+    next.welded = std::move(finer);
+    build_and_traverse(next, settings.ring_vertex, level == settings.subdivision_levels, log);
+    current = std::move(next);
+    if (!current.mesh) break;  // drawn flat, as build_and_traverse said
+  }
+  return current;
+}
+
 Lab prepare(const Scene& scene, const LabSettings& settings) {
   Lab lab;
   const std::shared_ptr<const std::vector<SceneObject>> objects = cached_scene_objects(scene);
@@ -263,19 +371,39 @@ Lab prepare(const Scene& scene, const LabSettings& settings) {
 
 std::shared_ptr<const Lab> prepare_lab(const Scene& scene, const LabSettings& settings, StageLog& log) {
   static RecentCache<Lab> cache(4);
-  const std::string key = scene.file + "\n" + scene.objects->dump() + "\n" +
-                          number_text(settings.weld_tolerance, true) + " " +
-                          std::to_string(settings.ring_vertex) + " " + std::to_string(settings.wireframe);
-  std::shared_ptr<const Lab> lab = cache.get(key, [&] { return prepare(scene, settings); });
-  for (const StageEntry& e : lab->log.entries()) {
-    if (e.kind == "warning")
-      log.warn(e.detail);
-    else if (e.kind == "skip")
-      log.skip(e.detail);
-    else
-      log.stage(e.detail);
-  }
+  const auto make = [&] { return prepare(scene, settings); };
+  std::shared_ptr<const Lab> lab =
+      settings.reuse ? cache.get(prepare_key(scene, settings), make) : std::make_shared<const Lab>(make());
+  replay(lab->log, log);
+  if (settings.subdivision_levels == 0)
+    log.skip("loop subdivision (11.5, 11.7): left out (subdivision_levels 0)");
   return lab;
+}
+
+std::shared_ptr<const Lab> subdivide_lab(const std::shared_ptr<const Lab>& lab, const Scene& scene,
+                                         const LabSettings& settings, GlSession* gl,
+                                         const std::string& module_folder, StageLog& log) {
+  if (settings.subdivision_levels <= 0) return lab;
+  static RecentCache<Lab> cache(4);
+  std::string key = prepare_key(scene, settings) + "\nlevels " + std::to_string(settings.subdivision_levels) +
+                    (settings.weights == LoopWeights::Warren ? " warren" : " loop");
+  if (gl) {
+    std::error_code error;
+    const auto written =
+        std::filesystem::last_write_time(student_file(module_folder, "loop_step.vert"), error);
+    key += " gl " + std::to_string(error ? 0 : written.time_since_epoch().count());
+  }
+  const auto make = [&] {
+    Lab out;
+    for (const LabObject& o : lab->objects)
+      out.objects.push_back(subdivide_object(o, settings, gl, module_folder, out.log));
+    for (const LabObject& o : out.objects) add_to_draw(o, settings.ring_vertex, out.draw);
+    return out;
+  };
+  std::shared_ptr<const Lab> finer =
+      settings.reuse ? cache.get(key, make) : std::make_shared<const Lab>(make());
+  replay(finer->log, log);
+  return finer;
 }
 
 glm::vec3 edge_color(EdgeKind kind) {

@@ -33,9 +33,13 @@ namespace gfxlab::meshes {
 
 /// The module's parameters, read once.
 struct LabSettings {
-  double weld_tolerance = 0;  ///< 11.1's tolerance (scene units)
-  int ring_vertex = -1;       ///< the vertex whose one-ring is shown, -1: none
-  bool wireframe = true;      ///< draw the edges
+  double weld_tolerance = 0;   ///< 11.1's tolerance (scene units)
+  int ring_vertex = -1;        ///< the vertex whose one-ring is shown, -1: none
+  bool wireframe = true;       ///< draw the edges
+  int subdivision_levels = 0;  ///< Loop steps after the build (11.5 on the CPU, 11.7 on the GL version)
+  LoopWeights weights = LoopWeights::Loop;  ///< the smooth vertices' beta
+  bool reuse =
+      true;  ///< remember prepared scenes (off: every render runs every stage, as the sweep times it)
 };
 
 /// The settings of `parameters` (ModuleInfo's declarations).
@@ -79,6 +83,19 @@ struct Lab {
 /// (`--verbose`) and warns for every object refused, and for a ring_vertex past an object's last
 /// vertex (no ring is shown there).
 std::shared_ptr<const Lab> prepare_lab(const Scene& scene, const LabSettings& settings, StageLog& log);
+
+/// `lab` with each object that has a valid triangle half-edge mesh subdivided
+/// settings.subdivision_levels times: by the student's loop_subdivide (11.5) when `gl` is null, else
+/// by the student's loop_step.vert of `module_folder` (11.7) for the positions and the contract's
+/// numbering for the faces; each level's mesh rebuilt with the student's build_half_edge and, at the
+/// last level, traversed as prepare_lab does (normals, topology, the one-ring of ring_vertex, which
+/// keeps its number). An even vertex keeps its colour, an odd one takes its edge's mean. A level the
+/// student's function gets wrong (sizes, indices, a non-finite position, a throw) is a warning and
+/// the object stays at the level before. `lab` itself at 0 levels; remembered per scene, settings and
+/// version (the GL version's key holds loop_step.vert's time, for hot reload). Logs each level.
+std::shared_ptr<const Lab> subdivide_lab(const std::shared_ptr<const Lab>& lab, const Scene& scene,
+                                         const LabSettings& settings, GlSession* gl,
+                                         const std::string& module_folder, StageLog& log);
 
 /// The colour of an edge kind in the wireframe.
 glm::vec3 edge_color(EdgeKind kind);
