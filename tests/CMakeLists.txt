@@ -93,7 +93,9 @@ endif()
 # The tests whose full workload is too slow under the sanitizers, which run a smaller one (marked
 # GFXLAB_SANITIZER_BUILD in the source), at full size: scripts/test.sh runs this binary in its Release
 # tree, where the other tests are not built. Not in ctest, not built by default.
-set(FULL_SIZE_TEST_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/modules/02_triangles/gl_match_test.cpp")
+set(FULL_SIZE_TEST_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/modules/02_triangles/gl_match_test.cpp"
+                           "${CMAKE_CURRENT_SOURCE_DIR}/modules/11_meshes/operations_test.cpp"
+                           "${CMAKE_CURRENT_SOURCE_DIR}/modules/11_meshes/stability_test.cpp")
 add_executable(gfxlab_full_size_tests EXCLUDE_FROM_ALL ${FULL_SIZE_TEST_SOURCES})
 target_include_directories(gfxlab_full_size_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(gfxlab_full_size_tests PRIVATE gfxlab_cli gfxlab_student gfxlab_test_paths GTest::gtest

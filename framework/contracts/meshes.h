@@ -297,4 +297,27 @@ IndexedMesh loop_subdivide(const HalfEdgeMesh& mesh, const LoopOptions& options)
 /// ask only for vertices with no sharp edge or with two or more.)
 std::vector<Vec3> loop_limit_positions(const HalfEdgeMesh& mesh, const LoopOptions& options);
 
+// ---- 11.6: simplification by quadric error --------------------------------------------------------
+//
+// Garland and Heckbert's simplification: every vertex carries a quadric Q, a 4 x 4 symmetric matrix
+// with x^T Q x the sum of the squared distances from x = (x, y, z, 1) to a set of planes, and the
+// cheapest edge is collapsed, again and again, to the point its two quadrics' sum places best.
+
+/// 11.6: `mesh` (a triangle mesh, no removed records) simplified to at most `target_faces` faces:
+///  - Q of a plane n . x + d = 0 (n a unit vector) is p p^T, p = (n, d). A vertex's Q is the sum over
+///    its faces of their planes' Q, plus, for each boundary edge at it, the Q of the plane through the
+///    edge perpendicular to its face (so that the boundary keeps its shape), each with weight 1.
+///  - An edge a-b's cost is x^T (Q_a + Q_b) x at its best point x: with Q = [[A, b], [b^T, c]], the
+///    solution of A x = -b when |det A| > 1e-12 (trace A / 3)^3; otherwise (A singular, as where all
+///    the planes are one plane) the best of a, b and their midpoint.
+///  - Repeatedly the cheapest edge is collapsed, its kept vertex moved to the edge's x and given
+///    Q_a + Q_b, and the costs of the edges around it made again, until the mesh has at most
+///    target_faces faces or no edge can be collapsed. An edge is skipped when collapse_edge (11.4)
+///    refuses it, or when the collapse would flip a face: a face around a or b that stays (not e's)
+///    and had a nonzero normal must keep a normal whose dot with the old one is positive, with the
+///    kept vertex at x (a fold-over, which a flat region's ties of cost 0 would otherwise allow).
+/// Returns the simplified mesh (removed records may stay, compact() drops them). It must take about
+/// n log n time: a priority queue of the edges, not a search of every edge for each collapse.
+HalfEdgeMesh simplify(const HalfEdgeMesh& mesh, int target_faces);
+
 }  // namespace gfxlab::meshes

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -289,6 +290,83 @@ HalfEdgeMesh given_half_edge(const IndexedMesh& mesh, std::uint32_t seed) {
         boundary != outgoing[v].end() ? *boundary : outgoing[v][below(rng, outgoing[v].size())];
   }
   return shuffled;
+}
+
+IndexedMesh bumpy_grid(int n) {
+  IndexedMesh m = grid(n, n, {}, false);
+  for (Vec3& p : m.positions) {
+    p.x /= n, p.y /= n;
+    p.z = 0.15 * std::sin(2.0 * glm::pi<double>() * p.x) * std::cos(2.0 * glm::pi<double>() * p.y);
+  }
+  return m;
+}
+
+IndexedMesh live_face_list(const HalfEdgeMesh& mesh) {
+  IndexedMesh out;
+  for (const Vertex& v : mesh.vertices) out.positions.push_back(v.position);
+  for (const Face& f : mesh.faces) {
+    if (f.halfedge < 0) continue;
+    out.faces.emplace_back();
+    int h = f.halfedge;
+    do {
+      out.faces.back().push_back(mesh.origin(h));
+      h = mesh.next(h);
+    } while (h != f.halfedge && out.faces.back().size() <= mesh.halfedges.size());
+  }
+  return out;
+}
+
+namespace {
+
+/// The distance from p to triangle (a, b, c): the closest point by its Voronoi region (Ericson,
+/// Real-Time Collision Detection, 5.1.5).
+double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return glm::length(p - a);
+  const Vec3 bp = p - b;
+  const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return glm::length(p - b);
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return glm::length(p - (a + ab * (d1 / (d1 - d3))));
+  const Vec3 cp = p - c;
+  const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return glm::length(p - c);
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return glm::length(p - (a + ac * (d2 / (d2 - d6))));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return glm::length(p - (b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)))));
+  const double denom = 1.0 / (va + vb + vc);
+  return glm::length(p - (a + ab * (vb * denom) + ac * (vc * denom)));
+}
+
+/// The largest distance from a's sample points to b's surface.
+double one_sided(const IndexedMesh& a, const IndexedMesh& b, int samples) {
+  double worst = 0;
+  for (const std::vector<int>& f : a.faces)
+    for (std::size_t k = 1; k + 1 < f.size(); ++k) {
+      const Vec3 p0 = a.positions[f[0]], p1 = a.positions[f[k]], p2 = a.positions[f[k + 1]];
+      for (int i = 0; i <= samples; ++i)
+        for (int j = 0; i + j <= samples; ++j) {
+          const Vec3 p = p0 + (p1 - p0) * (double(i) / samples) + (p2 - p0) * (double(j) / samples);
+          double nearest = std::numeric_limits<double>::infinity();
+          for (const std::vector<int>& g : b.faces)
+            for (std::size_t m = 1; m + 1 < g.size() && nearest > 0; ++m)
+              nearest = std::min(nearest, point_triangle_distance(p, b.positions[g[0]], b.positions[g[m]],
+                                                                  b.positions[g[m + 1]]));
+          worst = std::max(worst, nearest);
+        }
+    }
+  return worst;
+}
+
+}  // namespace
+
+double hausdorff_distance(const IndexedMesh& a, const IndexedMesh& b, int samples) {
+  if (a.faces.empty() && b.faces.empty()) return 0;
+  if (a.faces.empty() || b.faces.empty()) return std::numeric_limits<double>::infinity();
+  return std::max(one_sided(a, b, samples), one_sided(b, a, samples));
 }
 
 }  // namespace gfxlab::meshes

@@ -71,4 +71,18 @@ std::vector<Corner> soup_of(const IndexedMesh& mesh, std::uint32_t seed);
 /// assumes an order (pair = h ^ 1, boundary half-edges last) fails on it.
 HalfEdgeMesh given_half_edge(const IndexedMesh& mesh, std::uint32_t seed);
 
+/// An open grid of n x n cells (two triangles each) over [0, 1]^2, lifted into the bump
+/// z = 0.15 sin(2 pi x) cos(2 pi y): a curved surface with a boundary, for the simplification checks.
+IndexedMesh bumpy_grid(int n);
+
+/// The live faces of a half-edge mesh as a face list (each face's loop by next; removed faces and
+/// records left out, the positions as they are, vertices in no face included).
+IndexedMesh live_face_list(const HalfEdgeMesh& mesh);
+
+/// The symmetric Hausdorff distance between two triangle meshes, sampled both ways: the points of
+/// a barycentric grid of `samples` steps a side on every triangle of each (its corners included), each
+/// point's distance to the nearest triangle of the other (exact point-triangle distances), the
+/// largest of them all. 0 when both are empty; infinity when only one is.
+double hausdorff_distance(const IndexedMesh& a, const IndexedMesh& b, int samples);
+
 }  // namespace gfxlab::meshes

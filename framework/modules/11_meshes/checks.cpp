@@ -391,7 +391,7 @@ Check big_build_check(double points) {
 
 std::vector<Check> build_checks() {
   return {
-      build_check("a tetrahedron: pairs, face loops and one-rings", 2, tetrahedron),
+      build_check("a tetrahedron: pairs, face loops and one-rings", 1, tetrahedron),
       build_check("a cube of six quads (faces of four)", 2,
                   [] {
                     return voxel_surface({{0, 0, 0}});
@@ -401,20 +401,20 @@ std::vector<Check> build_checks() {
                   [] {
                     return grid(5, 4, {{1, 1}, {3, 2}}, false);
                   }),
-      build_check("a 100-spoke fan and three isolated vertices", 2,
+      build_check("a 100-spoke fan and three isolated vertices", 1,
                   [] {
                     IndexedMesh m = fan_disk(100);
                     m.positions.insert(m.positions.end(), {{5, 5, 5}, {6, 6, 6}, {7, 7, 7}});
                     return m;
                   }),
-      build_check("two pieces: a torus of quads and a lone triangle", 2,
+      build_check("two pieces: a torus of quads and a lone triangle", 1,
                   [] {
                     return disjoint_union(holed_slab(3, 3, {{1, 1}}),
                                           face_list({{9, 0, 0}, {10, 0, 0}, {9, 1, 0}}, {{0, 1, 2}}));
                   }),
-      defect_check("each defect refused, naming its face, edge or vertex", 3, false),
+      defect_check("each defect refused, naming its face, edge or vertex", 2, false),
       defect_check("the first defect in the contract's order is the one named", 2, true),
-      big_build_check(3),
+      big_build_check(2),
   };
 }
 
@@ -533,7 +533,7 @@ std::vector<Check> traversal_checks() {
                                                "fan",  "grid with holes", "two pieces"};
   return {
       traversal_check("one_ring: every vertex of an icosphere and of a grid with holes (shuffled numbering)",
-                      3, {"icosphere", "grid with holes", "fan"}, ring_of_each,
+                      2, {"icosphere", "grid with holes", "fan"}, ring_of_each,
                       GFXLAB_EXPECTS([](const std::string& name, const IndexedMesh& mesh) {
                         Values out;
                         for (int v = 0; v < static_cast<int>(mesh.positions.size()); ++v)
@@ -541,7 +541,7 @@ std::vector<Check> traversal_checks() {
                         return out;
                       })),
       traversal_check(
-          "face_vertices: quads, triangles and a fan (shuffled numbering)", 2, {"cube", "quad grid", "fan"},
+          "face_vertices: quads, triangles and a fan (shuffled numbering)", 1, {"cube", "quad grid", "fan"},
           faces_of_each, GFXLAB_EXPECTS([](const std::string& name, const IndexedMesh& mesh) {
             Values out;
             for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
@@ -551,7 +551,7 @@ std::vector<Check> traversal_checks() {
             }
             return out;
           })),
-      traversal_check("boundary_loops: a grid with three holes, a fan, a closed cube", 3,
+      traversal_check("boundary_loops: a grid with three holes, a fan, a closed cube", 2,
                       {"grid with holes", "fan", "cube", "two pieces"},
                       GFXLAB_RUNS([](const std::string& name, const HalfEdgeMesh& m) {
                         return loop_values(name, boundary_loops(m));
@@ -560,13 +560,13 @@ std::vector<Check> traversal_checks() {
                         return loop_values(name, reference_boundary_loops(mesh));
                       })),
       traversal_check("topology: chi and genus of a sphere, a torus, a two-holed torus, a disk, two pieces",
-                      4, topologies, GFXLAB_RUNS([](const std::string& name, const HalfEdgeMesh& m) {
+                      3, topologies, GFXLAB_RUNS([](const std::string& name, const HalfEdgeMesh& m) {
                         return topology_values(name, topology(m));
                       }),
                       GFXLAB_EXPECTS([](const std::string& name, const IndexedMesh& mesh) {
                         return topology_values(name, reference_topology(mesh));
                       })),
-      traversal_check("vertex_normals: angle-weighted from the one-ring; back-to-back and thin faces", 3,
+      traversal_check("vertex_normals: angle-weighted from the one-ring; back-to-back and thin faces", 2,
                       {"icosphere", "grid with holes", "cube", "pillow", "thin"}, normals_of_each,
                       GFXLAB_EXPECTS([](const std::string& name, const IndexedMesh& mesh) {
                         Values out;
@@ -1293,6 +1293,96 @@ std::vector<Check> gl_loop_checks() {
   };
 }
 
+// ---- 11.6: simplification by quadric error, on the check's own half-edge meshes -----------------
+
+/// The meshes the simplification checks run on, by name, with their targets.
+IndexedMesh simplification_mesh(const std::string& name) {
+  if (name == "icosphere") return icosphere(3);
+  if (name == "bumpy grid") return bumpy_grid(24);
+  if (name == "flat grid with holes") return grid(16, 12, {{4, 4}, {10, 7}}, false);
+  return IndexedMesh{};
+}
+
+/// A simplified mesh as values: validate()'s count, whether its live faces are at most the target
+/// and within 2 of it (a collapse removes one or two), and its Hausdorff distance to the original
+/// (4 sample steps a triangle side).
+Values simplified_values(const std::string& name, const IndexedMesh& original, const IndexedMesh& simplified,
+                         double problems, int target) {
+  const int faces = static_cast<int>(simplified.faces.size());
+  return {{name + ": validate() problems", problems},
+          {name + ": faces at most the target, within 2 of it",
+           faces <= target && faces >= target - 2 ? 1.0 : 0.0},
+          {name + ": Hausdorff distance to the original", hausdorff_distance(original, simplified, 4)}};
+}
+
+/// A check of simplify on the check's own half-edge meshes: its validity, its face count and its
+/// Hausdorff error against the reference's (within half of it either way: the order of equal
+/// costs, the sums' rounding and the kept vertex may differ, the error hardly).
+Check simplification_check(const std::string& what, double points,
+                           std::vector<std::pair<std::string, int>> cases) {
+  return named_values_check(
+      check_header("11.6", points, what), GFXLAB_RUNS([cases] {
+        Values out;
+        std::uint32_t seed = 61;
+        for (const auto& [name, target] : cases) {
+          const IndexedMesh original = simplification_mesh(name);
+          const HalfEdgeMesh result = simplify(given_half_edge(original, seed++), target);
+          const double problems = double(validate(result).size());
+          const Values v = simplified_values(
+              name, original, problems == 0 ? live_face_list(result) : IndexedMesh{}, problems, target);
+          out.insert(out.end(), v.begin(), v.end());
+        }
+        return out;
+      }),
+      GFXLAB_EXPECTS([cases] {
+        Values out;
+        for (const auto& [name, target] : cases) {
+          const IndexedMesh original = simplification_mesh(name);
+          IndexedMesh result = reference_simplify(original, target);
+          result.faces.erase(std::remove_if(result.faces.begin(), result.faces.end(),
+                                            [](const auto& f) { return f.empty(); }),
+                             result.faces.end());
+          const Values v = simplified_values(name, original, result, 0.0, target);
+          out.insert(out.end(), v.begin(), v.end());
+        }
+        return out;
+      }()),
+      {1e-9, 0.5});
+}
+
+/// 100,352 faces to 5,000 in 10 s: a queue of the edges does it in well under a second, a search
+/// of every edge for each of the some 47,000 collapses (about 7 10^9 cost evaluations) does not.
+Check big_simplification_check(double points) {
+  Check check = named_values_check(
+      check_header("11.6", points, "100,352 faces to 5,000 in about n log n time", Visibility::Hidden),
+      GFXLAB_RUNS([] {
+        const HalfEdgeMesh result = simplify(given_half_edge(bumpy_grid(224), 67), 5000);
+        const double problems = double(validate(result).size());
+        int faces = 0;
+        for (const Face& f : result.faces) faces += f.halfedge >= 0 ? 1 : 0;
+        return Values{
+            {"validate() problems", problems},
+            {"faces at most the target, within 2 of it", faces <= 5000 && faces >= 4998 ? 1.0 : 0.0}};
+      }),
+      GFXLAB_EXPECTS(Values{{"validate() problems", 0.0}, {"faces at most the target, within 2 of it", 1.0}}),
+      kExact);
+  check.timeout_seconds = 10;
+  return check;
+}
+
+std::vector<Check> simplification_checks() {
+  return {
+      simplification_check(
+          "a 1,280-face icosphere to 200 faces: valid, and its Hausdorff error near the reference's", 4,
+          {{"icosphere", 200}}),
+      simplification_check("a bumpy open grid to 150 faces: its boundary kept by the boundary planes", 3,
+                           {{"bumpy grid", 150}}),
+      simplification_check("the planar case: a flat grid with two holes to 60 faces stays in its plane", 2,
+                           {{"flat grid with holes", 60}}),
+      big_simplification_check(1),
+  };
+}
+
 /// Module 11's image checks: the whole pipeline (11.1-11.3, and the CPU version's 02-04 rasterizer)
 /// against each version's golden.
 ImageCheckTable image_table(const std::string& folder) {
@@ -1347,6 +1437,7 @@ std::vector<Check> all_checks(const std::string& folder) {
   append(checks, traversal_checks());
   append(checks, operation_checks());
   append(checks, subdivision_checks());
+  append(checks, simplification_checks());
   append(checks, gl_loop_checks());
   append(checks, image_checks(image_table(folder)));
   return in_task_order(std::move(checks));

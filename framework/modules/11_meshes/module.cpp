@@ -22,14 +22,16 @@ class MeshesModule final : public Module {
     info_.tasks = {
         {"11.1", 15,
          "soup to indexed mesh: exact and tolerance welding, first-corner attributes, linear time"},
-        {"11.2", 20,
+        {"11.2", 15,
          "the half-edge mesh: pair, next, prev, face, origin, edge, boundary; non-manifold refused"},
-        {"11.3", 20, "traversal: one-rings, face loops, boundary loops, V - E + F and genus, vertex normals"},
+        {"11.3", 15, "traversal: one-rings, face loops, boundary loops, V - E + F and genus, vertex normals"},
         {"11.4", 20,
          "local operations: edge flip, split and collapse (the link condition), each local, refusals "
          "untouched"},
         {"11.5", 15,
          "Loop subdivision: Loop's and Warren's beta, boundary, crease and corner rules, limit positions"},
+        {"11.6", 10,
+         "simplification by quadric error: plane and boundary quadrics, the singular case, a priority queue"},
         {"11.7", 10,
          "GL version: one Loop step in a vertex shader over the stencil table, by transform feedback"},
     };

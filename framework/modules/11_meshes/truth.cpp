@@ -8,6 +8,7 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <tuple>
 #include <utility>
 
 #include <glm/geometric.hpp>
@@ -530,6 +531,140 @@ std::vector<Vec3> reference_limit_positions(const IndexedMesh& mesh,
     }
   }
   return limit;
+}
+
+// ---- simplification ---------------------------------------------------------------------------------
+
+namespace {
+
+using Quadric4 = std::array<std::array<double, 4>, 4>;
+
+void add_plane(Quadric4& q, const Vec3& n, const Vec3& on_plane) {
+  const double p[4] = {n.x, n.y, n.z, -glm::dot(n, on_plane)};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) q[i][j] += p[i] * p[j];
+}
+
+Quadric4 sum_of(const Quadric4& a, const Quadric4& b) {
+  Quadric4 s{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) s[i][j] = a[i][j] + b[i][j];
+  return s;
+}
+
+double quadric_error(const Quadric4& q, const Vec3& x) {
+  const double p[4] = {x.x, x.y, x.z, 1.0};
+  double e = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) e += p[i] * q[i][j] * p[j];
+  return e;
+}
+
+/// The minimiser of x^T Q x by Cramer's rule on A x = -b, or the best of a, b and their midpoint
+/// when |det A| is at most 1e-12 (trace A / 3)^3; with its error.
+std::pair<double, Vec3> reference_best_point(const Quadric4& q, const Vec3& a, const Vec3& b) {
+  const auto det3 = [](const double m[3][3]) {
+    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+           m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  };
+  double A[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) A[i][j] = q[i][j];
+  const double det = det3(A), scale = (A[0][0] + A[1][1] + A[2][2]) / 3.0;
+  if (std::abs(det) > 1e-12 * scale * scale * scale) {
+    double x[3];
+    for (int k = 0; k < 3; ++k) {
+      double M[3][3];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) M[i][j] = j == k ? -q[i][3] : A[i][j];
+      x[k] = det3(M) / det;
+    }
+    const Vec3 p(x[0], x[1], x[2]);
+    return {quadric_error(q, p), p};
+  }
+  std::pair<double, Vec3> best{quadric_error(q, a), a};
+  for (const Vec3& p : {b, 0.5 * (a + b)})
+    if (const double e = quadric_error(q, p); e < best.first) best = {e, p};
+  return best;
+}
+
+std::vector<Quadric4> reference_quadrics(const IndexedMesh& mesh) {
+  std::vector<Quadric4> q(mesh.positions.size(), Quadric4{});
+  const FaceListEdges edges(mesh);
+  for (const std::vector<int>& f : mesh.faces) {
+    if (f.size() != 3) continue;
+    const Vec3 a = mesh.positions[f[0]], b = mesh.positions[f[1]], c = mesh.positions[f[2]];
+    const Vec3 n = glm::cross(b - a, c - a);
+    if (glm::length(n) == 0) continue;
+    for (const int v : f) add_plane(q[v], glm::normalize(n), a);
+    for (int k = 0; k < 3; ++k) {
+      const int u = f[k], w = f[(k + 1) % 3];
+      if (edges.face(w, u) >= 0) continue;  // interior edge
+      const Vec3 side = glm::cross(mesh.positions[w] - mesh.positions[u], glm::normalize(n));
+      if (glm::length(side) == 0) continue;
+      add_plane(q[u], glm::normalize(side), mesh.positions[u]);
+      add_plane(q[w], glm::normalize(side), mesh.positions[u]);
+    }
+  }
+  return q;
+}
+
+/// Whether moving u and v to x turns a face that stays (one with u or v but not both) to face the
+/// other way or to no way (its normal's dot with the old one at most 0); faces of zero area before
+/// are not tested.
+bool folds_over(const IndexedMesh& m, int u, int v, const Vec3& x) {
+  for (const std::vector<int>& f : m.faces) {
+    if (f.size() != 3) continue;
+    const bool has_u = std::count(f.begin(), f.end(), u) > 0, has_v = std::count(f.begin(), f.end(), v) > 0;
+    if (has_u == has_v) continue;  // untouched, or one of the edge's own faces
+    const Vec3 a = m.positions[f[0]], b = m.positions[f[1]], c = m.positions[f[2]];
+    const Vec3 before = glm::cross(b - a, c - a);
+    if (glm::length(before) == 0) continue;
+    const auto moved = [&](int w) { return w == u || w == v ? x : m.positions[w]; };
+    const Vec3 after = glm::cross(moved(f[1]) - moved(f[0]), moved(f[2]) - moved(f[0]));
+    if (!(glm::dot(before, after) > 0)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+IndexedMesh reference_simplify(const IndexedMesh& mesh, int target_faces) {
+  IndexedMesh m = mesh;
+  std::vector<Quadric4> q = reference_quadrics(m);
+  const auto live_faces = [&] {
+    return static_cast<int>(
+        std::count_if(m.faces.begin(), m.faces.end(), [](const auto& f) { return !f.empty(); }));
+  };
+  while (live_faces() > target_faces) {
+    std::set<DirectedEdge> undirected;
+    for (const std::vector<int>& f : m.faces)
+      for (std::size_t k = 0; k < f.size(); ++k) undirected.insert(std::minmax(f[k], f[(k + 1) % f.size()]));
+    std::vector<std::tuple<double, DirectedEdge, Vec3>> candidates;
+    for (const DirectedEdge& e : undirected) {
+      const auto [cost, x] =
+          reference_best_point(sum_of(q[e.first], q[e.second]), m.positions[e.first], m.positions[e.second]);
+      candidates.emplace_back(cost, e, x);
+    }
+    std::sort(candidates.begin(), candidates.end(), [](const auto& l, const auto& r) {
+      return std::tie(std::get<0>(l), std::get<1>(l)) < std::tie(std::get<0>(r), std::get<1>(r));
+    });
+    bool collapsed = false;
+    for (const auto& [cost, e, x] : candidates) {
+      if (folds_over(m, e.first, e.second, x)) continue;
+      const FaceListEdges edges(m);
+      const int kept = edges.face(e.first, e.second) >= 0 ? e.first : e.second;
+      const int other = kept == e.first ? e.second : e.first;
+      if (reference_operation(m, Operation::Collapse, e.first, e.second) != 0) continue;
+      m.positions[kept] = x;
+      q[kept] = sum_of(q[kept], q[other]);
+      collapsed = true;
+      break;
+    }
+    if (!collapsed) break;
+  }
+  return m;
 }
 
 }  // namespace gfxlab::meshes

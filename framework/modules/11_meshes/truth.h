@@ -89,4 +89,12 @@ std::vector<Vec3> reference_limit_positions(const IndexedMesh& mesh,
                                             const std::vector<std::pair<int, int>>& edges,
                                             const LoopOptions& options);
 
+/// 11.6's simplification by the contract's rule, on the face list: each vertex's quadric summed from
+/// its faces' planes and its boundary edges' perpendicular planes (as 4 x 4 sums of p p^T); then
+/// round after round every edge's best point and cost computed afresh (no queue), the edges tried
+/// cheapest first (ties by their vertex pair) with reference_operation's collapse until one is done,
+/// the kept vertex moved to that edge's point and given the two quadrics' sum; until at most
+/// `target_faces` faces are left or none can be collapsed. O(F^2 log F): for the checks' small meshes.
+IndexedMesh reference_simplify(const IndexedMesh& mesh, int target_faces);
+
 }  // namespace gfxlab::meshes

@@ -151,9 +151,15 @@ TEST(MeshesOperations, FlipFourTimesIsTheIdentityAndTwiceGivesBackTheFaceSet) {
   EXPECT_TRUE(validate(m).empty());
 }
 
-/// 10,000 random operations over four meshes (2,500 each), as the fuzz checks pick them (an edge of
-/// the sorted edge list, a direction, an operation), on the solutions and on the references.
+/// 10,000 random operations over four meshes (2,500 each; 600 each under the sanitizers, which run
+/// several times slower: the full run is gfxlab_full_size_tests'), as the fuzz checks pick them (an
+/// edge of the sorted edge list, a direction, an operation), on the solutions and on the references.
 TEST(MeshesOperations, TenThousandRandomOperationsStayValidAndAgreeWithTheReferences) {
+#if defined(GFXLAB_SANITIZER_BUILD)
+  const int per_mesh = 600;
+#else
+  const int per_mesh = 2500;
+#endif
   const std::vector<std::pair<std::string, IndexedMesh>> meshes = {
       {"icosphere", icosphere(1)},
       {"grid with holes", grid(6, 5, {{1, 1}, {4, 3}}, false)},
@@ -174,7 +180,7 @@ TEST(MeshesOperations, TenThousandRandomOperationsStayValidAndAgreeWithTheRefere
     }
     HalfEdgeMesh m = given_half_edge(reference, 17);
     std::mt19937 rng(29);
-    for (int k = 0; k < 2500; ++k) {
+    for (int k = 0; k < per_mesh; ++k) {
       std::vector<std::pair<int, int>> edges;
       for (const std::vector<int>& f : reference.faces)
         for (std::size_t i = 0; i < f.size(); ++i) edges.push_back(std::minmax(f[i], f[(i + 1) % f.size()]));
@@ -206,9 +212,9 @@ TEST(MeshesOperations, TenThousandRandomOperationsStayValidAndAgreeWithTheRefere
   }
   // Every operation is done often, and flips and collapses refused often (a split refuses only
   // at a face that is not a triangle), so both sides of each are exercised.
-  for (int op = 0; op < 3; ++op) EXPECT_GT(done[op], 500) << op;
-  EXPECT_GT(refused[0], 100);
-  EXPECT_GT(refused[2], 100);
+  for (int op = 0; op < 3; ++op) EXPECT_GT(done[op], per_mesh / 5) << op;
+  EXPECT_GT(refused[0], per_mesh / 25);
+  EXPECT_GT(refused[2], per_mesh / 25);
   std::cout << "done (flip, split, collapse): " << done[0] << ", " << done[1] << ", " << done[2]
             << "; refused: " << refused[0] << ", " << refused[1] << ", " << refused[2] << "\n";
 }

@@ -7,7 +7,8 @@
 // exactly the hidden big checks (at their time limit), the scanning one-ring the one_ring check (its
 // ring has the right neighbours in the wrong order, so the pictures, which show the set, still
 // pass), the rebuilding split every check that counts the records a split changes (and the fuzz
-// runs, whose later faces it renumbers), and every other check scores.
+// runs, whose later faces it renumbers), the big simplification (the reference's, collapsing with
+// the scanning collapse) its time limit too, and every other check scores.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -33,7 +34,7 @@ TEST(MeshesShortcuts, BruteForceASkippedStructureAndARebuildLoseTheirChecksAndNo
   const testing::CommandResult graded =
       testing::run_command({testing::grader_binary(), "--runner", runner, "--student-dir",
                             (project_root() / "tests/fixtures/submissions/meshes_shortcuts").string(),
-                            "--modules", "11", "--jobs", "4", "--backend", "cpu", "--out", out.string()});
+                            "--modules", "11", "--jobs", "6", "--backend", "cpu", "--out", out.string()});
   ASSERT_EQ(graded.exit_code, 0) << graded.all();
   std::ifstream in(out / "results.json");
   ASSERT_TRUE(in) << graded.all();
@@ -52,6 +53,8 @@ TEST(MeshesShortcuts, BruteForceASkippedStructureAndARebuildLoseTheirChecksAndNo
       {"11.4 1,000 random operations on an icosphere, valid after each", ""},
       {"11.4 60,000 random operations on a 405,000-face grid, each local", "timed out"},
       {"11.5 one step on a 100,352-face grid in about linear time", "timed out"},
+      // The reference simplify, collapsing with the scanning collapse_edge: 47,000 scans of the mesh.
+      {"11.6 100,352 faces to 5,000 in about n log n time", "timed out"},
   };
   int failed = 0;
   for (const nlohmann::json& t : results["tests"]) {
