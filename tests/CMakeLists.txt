@@ -95,7 +95,8 @@ endif()
 # tree, where the other tests are not built. Not in ctest, not built by default.
 set(FULL_SIZE_TEST_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/modules/02_triangles/gl_match_test.cpp"
                            "${CMAKE_CURRENT_SOURCE_DIR}/modules/11_meshes/operations_test.cpp"
-                           "${CMAKE_CURRENT_SOURCE_DIR}/modules/11_meshes/stability_test.cpp")
+                           "${CMAKE_CURRENT_SOURCE_DIR}/modules/11_meshes/stability_test.cpp"
+                           "${CMAKE_CURRENT_SOURCE_DIR}/modules/11_meshes/shortcut_test.cpp")
 add_executable(gfxlab_full_size_tests EXCLUDE_FROM_ALL ${FULL_SIZE_TEST_SOURCES})
 target_include_directories(gfxlab_full_size_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(gfxlab_full_size_tests PRIVATE gfxlab_cli gfxlab_student gfxlab_test_paths GTest::gtest
@@ -140,6 +141,9 @@ if(SOLUTION_SOURCES AND FIXTURES)
     add_dependencies(gfxlab_tests ${FIXTURE_BINARIES})
     target_compile_definitions(gfxlab_test_paths PRIVATE GFXLAB_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   endif()
+  # Module 11's shortcut test grades its fixture at full speed in the Release tree (its sanitizer
+  # build's runner would take most of a minute over six 10 s time-outs).
+  add_dependencies(gfxlab_full_size_tests gfxlab_fixture_meshes_shortcuts gfxlab-grade gfxlab-check)
 endif()
 
 # The check of what student code calls (cmake/StudentSymbols.cmake), on files that call the framework's

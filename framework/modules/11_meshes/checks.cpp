@@ -1373,7 +1373,7 @@ Check big_simplification_check(double points) {
 std::vector<Check> simplification_checks() {
   return {
       simplification_check(
-          "a 1,280-face icosphere to 200 faces: valid, and its Hausdorff error near the reference's", 4,
+          "a 1,280-face icosphere to 200 faces: valid, and its Hausdorff error near the reference's", 3,
           {{"icosphere", 200}}),
       simplification_check("a bumpy open grid to 150 faces: its boundary kept by the boundary planes", 3,
                            {{"bumpy grid", 150}}),
@@ -1420,6 +1420,13 @@ ImageCheckTable image_table(const std::string& folder) {
                "cube",
                {"subdivision_levels=3"},
                "cube_subdivided-gl"},
+              {"11.6",
+               1,
+               "a uv sphere simplified by your simplify to a quarter of its faces (cpu)",
+               "cpu",
+               "uv_sphere",
+               {"keep_faces=0.25"},
+               "uv_sphere_simplified-cpu"},
               {"11.3",
                1,
                "a torus welded at both seams (cpu)",

@@ -41,6 +41,9 @@ class MeshesModule final : public Module {
         number_parameter("ring_vertex", Parameter::Type::Int, -1, 10000000, "-1",
                          "the vertex of each object whose one-ring is shown in yellow (-1: none)"),
         bool_parameter("wireframe", "true", "draw every half-edge's edge (boundary red)"),
+        number_parameter(
+            "keep_faces", Parameter::Type::Float, 0.01, 1, "1",
+            "11.6: simplify each object to this fraction of its faces first (1: not simplified)"),
         number_parameter("subdivision_levels", Parameter::Type::Int, 0, 4, "0",
                          "Loop subdivision steps after the build (11.5 on the CPU, 11.7 on the GL version)"),
         choice_parameter("loop_weights", {"loop", "warren"}, "loop",

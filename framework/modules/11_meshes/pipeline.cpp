@@ -20,6 +20,7 @@
 #include "module_api/gl_session.h"
 #include "module_api/implementation.h"
 #include "module_api/module.h"
+#include "modules/11_meshes/cases.h"
 #include "modules/11_meshes/loop_gl.h"
 #include "modules/software_pipeline/pipeline.h"
 #include "scene/objects.h"
@@ -31,6 +32,7 @@ LabSettings lab_settings(const ParameterValues& parameters) {
   s.weld_tolerance = parameters.number("weld_tolerance");
   s.ring_vertex = parameters.integer("ring_vertex");
   s.wireframe = parameters.flag("wireframe");
+  s.keep_faces = parameters.number("keep_faces");
   s.subdivision_levels = parameters.integer("subdivision_levels");
   s.weights = parameters.text("loop_weights") == "warren" ? LoopWeights::Warren : LoopWeights::Loop;
   s.reuse = parameters.flag("reuse_preparation");
@@ -303,6 +305,49 @@ void carry_attributes(IndexedMesh& finer, const IndexedMesh& coarser, const Half
   }
 }
 
+/// The object simplified by the student's simplify to settings.keep_faces of its faces (11.6), or
+/// itself when the result is wrong (a warning) or none is asked.
+LabObject simplify_object(const LabObject& base, const LabSettings& settings, StageLog& log) {
+  if (settings.keep_faces >= 1) return base;
+  const int target = std::max(
+      1, static_cast<int>(std::lround(settings.keep_faces * static_cast<double>(base.welded.faces.size()))));
+  Stopwatch watch;
+  HalfEdgeMesh simplified;
+  try {
+    simplified = simplify(*base.mesh, target);
+  } catch (const std::exception& e) {
+    log.warn(base.name + ": simplify (11.6) threw: " + e.what() + " (shown unsimplified)");
+    return base;
+  }
+  const double ms = watch.elapsed_ms();
+  const std::vector<std::string> problems = validate(simplified);
+  if (!problems.empty()) {
+    log.warn(base.name + ": simplify (11.6) made a mesh validate() rejects: " + problems.front() +
+             " (shown unsimplified)");
+    return base;
+  }
+  LabObject next;
+  next.name = base.name;
+  next.soup_triangles = base.soup_triangles;
+  const HalfEdgeMesh kept = compact(simplified);
+  next.welded = live_face_list(kept);
+  const std::size_t n = next.welded.positions.size();
+  next.welded.normals.assign(n, Vec3(0.0));
+  next.welded.uvs.assign(n, Vec2(0.0));
+  next.welded.colors.clear();
+  for (std::size_t v = 0; v < simplified.vertices.size() && v < base.welded.colors.size(); ++v)
+    if (simplified.vertices[v].halfedge >= 0) next.welded.colors.push_back(base.welded.colors[v]);
+  next.welded.colors.resize(n, Vec3(1.0));
+  log.stage("simplify (11.6): " + base.name + ": " + count_text(base.welded.faces.size(), "faces") + " -> " +
+            count_text(next.welded.faces.size(), "faces") + " (target " + std::to_string(target) + ") in " +
+            number_text(ms) + " ms");
+  if (static_cast<int>(next.welded.faces.size()) > target)
+    log.warn(base.name + ": simplify (11.6) left " + count_text(next.welded.faces.size(), "faces") +
+             ", more than its target " + std::to_string(target));
+  build_and_traverse(next, settings.ring_vertex, settings.subdivision_levels == 0, log);
+  return next.mesh ? next : base;
+}
+
 /// One object through `levels` Loop steps (subdivide_lab, pipeline.h).
 LabObject subdivide_object(const LabObject& base, const LabSettings& settings, GlSession* gl,
                            const std::string& module_folder, StageLog& log) {
@@ -317,7 +362,7 @@ LabObject subdivide_object(const LabObject& base, const LabSettings& settings, G
   }
   const LoopOptions options{settings.weights, {}};
   const std::string how = gl ? "(11.7, loop_step.vert by transform feedback)" : "(11.5, loop_subdivide)";
-  LabObject current = base;
+  LabObject current = simplify_object(base, settings, log);
   for (int level = 1; level <= settings.subdivision_levels; ++level) {
     const HalfEdgeMesh& mesh = *current.mesh;
     Stopwatch watch;
@@ -375,6 +420,7 @@ std::shared_ptr<const Lab> prepare_lab(const Scene& scene, const LabSettings& se
   std::shared_ptr<const Lab> lab =
       settings.reuse ? cache.get(prepare_key(scene, settings), make) : std::make_shared<const Lab>(make());
   replay(lab->log, log);
+  if (settings.keep_faces >= 1) log.skip("simplify (11.6): left out (keep_faces 1)");
   if (settings.subdivision_levels == 0)
     log.skip("loop subdivision (11.5, 11.7): left out (subdivision_levels 0)");
   return lab;
@@ -383,9 +429,10 @@ std::shared_ptr<const Lab> prepare_lab(const Scene& scene, const LabSettings& se
 std::shared_ptr<const Lab> subdivide_lab(const std::shared_ptr<const Lab>& lab, const Scene& scene,
                                          const LabSettings& settings, GlSession* gl,
                                          const std::string& module_folder, StageLog& log) {
-  if (settings.subdivision_levels <= 0) return lab;
+  if (settings.subdivision_levels <= 0 && settings.keep_faces >= 1) return lab;
   static RecentCache<Lab> cache(4);
-  std::string key = prepare_key(scene, settings) + "\nlevels " + std::to_string(settings.subdivision_levels) +
+  std::string key = prepare_key(scene, settings) + "\nkeep " + number_text(settings.keep_faces, true) +
+                    " levels " + std::to_string(settings.subdivision_levels) +
                     (settings.weights == LoopWeights::Warren ? " warren" : " loop");
   if (gl) {
     std::error_code error;

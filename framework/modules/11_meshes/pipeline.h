@@ -36,6 +36,7 @@ struct LabSettings {
   double weld_tolerance = 0;   ///< 11.1's tolerance (scene units)
   int ring_vertex = -1;        ///< the vertex whose one-ring is shown, -1: none
   bool wireframe = true;       ///< draw the edges
+  double keep_faces = 1;       ///< 11.6: simplify each object to this fraction of its faces first (1: not)
   int subdivision_levels = 0;  ///< Loop steps after the build (11.5 on the CPU, 11.7 on the GL version)
   LoopWeights weights = LoopWeights::Loop;  ///< the smooth vertices' beta
   bool reuse =
@@ -84,14 +85,17 @@ struct Lab {
 /// vertex (no ring is shown there).
 std::shared_ptr<const Lab> prepare_lab(const Scene& scene, const LabSettings& settings, StageLog& log);
 
-/// `lab` with each object that has a valid triangle half-edge mesh subdivided
+/// `lab` with each object that has a valid triangle half-edge mesh first simplified by the student's
+/// simplify (11.6, both versions) to settings.keep_faces of its faces when that is under 1 (compacted,
+/// rebuilt with the student's build_half_edge; the kept vertices keep their colours), then subdivided
 /// settings.subdivision_levels times: by the student's loop_subdivide (11.5) when `gl` is null, else
 /// by the student's loop_step.vert of `module_folder` (11.7) for the positions and the contract's
 /// numbering for the faces; each level's mesh rebuilt with the student's build_half_edge and, at the
 /// last level, traversed as prepare_lab does (normals, topology, the one-ring of ring_vertex, which
 /// keeps its number). An even vertex keeps its colour, an odd one takes its edge's mean. A level the
 /// student's function gets wrong (sizes, indices, a non-finite position, a throw) is a warning and
-/// the object stays at the level before. `lab` itself at 0 levels; remembered per scene, settings and
+/// the object stays at the level before (a wrong simplification: unsimplified). `lab` itself with
+/// neither; remembered per scene, settings and
 /// version (the GL version's key holds loop_step.vert's time, for hot reload). Logs each level.
 std::shared_ptr<const Lab> subdivide_lab(const std::shared_ptr<const Lab>& lab, const Scene& scene,
                                          const LabSettings& settings, GlSession* gl,

@@ -28,6 +28,10 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(MeshesShortcuts, BruteForceASkippedStructureAndARebuildLoseTheirChecksAndNothingElse) {
+#if defined(GFXLAB_SANITIZER_BUILD)
+  GTEST_SKIP() << "graded at full speed by gfxlab_full_size_tests (Release): under the sanitizers the "
+                  "fixture's runner takes most of a minute";
+#endif
   const fs::path out = fs::path(testing::test_tmp()) / "grade-meshes-shortcuts";
   fs::remove_all(out);
   const std::string runner = testing::fixture_dir() + "/gfxlab_fixture_meshes_shortcuts";
