@@ -301,18 +301,41 @@ IndexedMesh bumpy_grid(int n) {
   return m;
 }
 
+std::vector<std::vector<int>> face_loops(const HalfEdgeMesh& mesh) {
+  std::vector<std::vector<int>> loops(mesh.faces.size());
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+    if (mesh.faces[f].halfedge < 0) continue;
+    int h = mesh.faces[f].halfedge;
+    do {
+      loops[f].push_back(mesh.origin(h));
+      h = mesh.next(h);
+    } while (h != mesh.faces[f].halfedge);
+  }
+  return loops;
+}
+
+IndexedMesh triangulated(const IndexedMesh& mesh) {
+  IndexedMesh out = face_list(mesh.positions, {});
+  for (const std::vector<int>& f : mesh.faces)
+    for (std::size_t k = 1; k + 1 < f.size(); ++k) out.faces.push_back({f[0], f[k], f[k + 1]});
+  return out;
+}
+
+IndexedMesh starred_icosahedron() {
+  IndexedMesh m = icosphere(0);
+  const std::vector<int> f = m.faces[0];
+  m.positions.push_back(1.1 * glm::normalize(m.positions[f[0]] + m.positions[f[1]] + m.positions[f[2]]));
+  m.faces[0] = {f[0], f[1], 12};
+  m.faces.push_back({f[1], f[2], 12});
+  m.faces.push_back({f[2], f[0], 12});
+  return m;
+}
+
 IndexedMesh live_face_list(const HalfEdgeMesh& mesh) {
   IndexedMesh out;
   for (const Vertex& v : mesh.vertices) out.positions.push_back(v.position);
-  for (const Face& f : mesh.faces) {
-    if (f.halfedge < 0) continue;
-    out.faces.emplace_back();
-    int h = f.halfedge;
-    do {
-      out.faces.back().push_back(mesh.origin(h));
-      h = mesh.next(h);
-    } while (h != f.halfedge && out.faces.back().size() <= mesh.halfedges.size());
-  }
+  for (std::vector<int>& loop : face_loops(mesh))
+    if (!loop.empty()) out.faces.push_back(std::move(loop));
   return out;
 }
 

@@ -75,6 +75,16 @@ HalfEdgeMesh given_half_edge(const IndexedMesh& mesh, std::uint32_t seed);
 /// z = 0.15 sin(2 pi x) cos(2 pi y): a curved surface with a boundary, for the simplification checks.
 IndexedMesh bumpy_grid(int n);
 
+/// Each face's loop by next from its halfedge, by face number (a removed face's empty); the mesh
+/// must validate (the walks end).
+std::vector<std::vector<int>> face_loops(const HalfEdgeMesh& mesh);
+
+/// Each face of `mesh` fanned into triangles from its first vertex (triangles kept as they are).
+IndexedMesh triangulated(const IndexedMesh& mesh);
+
+/// An icosahedron whose face 0 is three triangles around a new vertex 12 (valence 3).
+IndexedMesh starred_icosahedron();
+
 /// The live faces of a half-edge mesh as a face list (each face's loop by next; removed faces and
 /// records left out, the positions as they are, vertices in no face included).
 IndexedMesh live_face_list(const HalfEdgeMesh& mesh);

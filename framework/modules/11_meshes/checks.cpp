@@ -591,16 +591,7 @@ IndexedMesh operation_mesh(const std::string& name) {
   if (name == "tetrahedron") return tetrahedron();
   if (name == "pillow") return face_list({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 2, 1}});
   if (name == "triangle") return face_list({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}});
-  if (name == "starred icosahedron") {
-    // An icosahedron whose face 0 is three triangles around a new vertex 12 (valence 3).
-    IndexedMesh m = icosphere(0);
-    const std::vector<int> f = m.faces[0];
-    m.positions.push_back(1.1 * glm::normalize(m.positions[f[0]] + m.positions[f[1]] + m.positions[f[2]]));
-    m.faces[0] = {f[0], f[1], 12};
-    m.faces.push_back({f[1], f[2], 12});
-    m.faces.push_back({f[2], f[0], 12});
-    return m;
-  }
+  if (name == "starred icosahedron") return starred_icosahedron();
   return IndexedMesh{};
 }
 
@@ -640,28 +631,39 @@ Values surface_values(const std::string& name, const std::vector<std::vector<int
   return out;
 }
 
-#if defined(GFXLAB_CHECK_RUNNER)
-/// The face loops of a valid mesh by next (a removed face's empty).
-std::vector<std::vector<int>> walked_loops(const HalfEdgeMesh& m) {
-  std::vector<std::vector<int>> loops(m.faces.size());
-  for (std::size_t f = 0; f < m.faces.size(); ++f) {
-    if (m.faces[f].halfedge < 0) continue;
-    int h = m.faces[f].halfedge;
-    do {
-      loops[f].push_back(m.origin(h));
-      h = m.next(h);
-    } while (h != m.faces[f].halfedge);
-  }
-  return loops;
+/// What one operation did, on either side.
+struct StepOutcome {
+  bool edge = false;  ///< the step's a-b is an edge of the mesh
+  bool done = false;
+  double returned = 0;
+  bool local = true;  ///< the records it changed are within a local operation's bound
+  double vertices_added = 0, edges_added = 0, faces_added = 0, halfedges_added = 0;
+  double problems = 0;  ///< validate()'s count after it
+};
+
+/// A step's outcome as values (only whether it is an edge when it is not).
+Values outcome_values(const std::string& name, const StepOutcome& o) {
+  Values out = {{name + ": is an edge", o.edge ? 1.0 : 0.0}};
+  if (!o.edge) return out;
+  out.insert(out.end(), {{name + ": done", o.done ? 1.0 : 0.0},
+                         {name + ": returned", o.returned},
+                         {name + ": records changed within a local bound", o.local ? 1.0 : 0.0},
+                         {name + ": vertices added", o.vertices_added},
+                         {name + ": edges added", o.edges_added},
+                         {name + ": faces added", o.faces_added},
+                         {name + ": half-edges added", o.halfedges_added},
+                         {name + ": validate() problems", o.problems}});
+  return out;
 }
 
+#if defined(GFXLAB_CHECK_RUNNER)
 /// The student's mesh as a surface: validate()'s count, then (when it validates) each face's loop by
 /// next from its halfedge and each vertex's position where its halfedge is not -1.
 Values walked_surface(const std::string& name, const HalfEdgeMesh& m) {
   const std::vector<std::string> problems = validate(m);
   Values out = {{name + ": validate() problems", double(problems.size())}};
   if (!problems.empty()) return out;
-  const std::vector<std::vector<int>> loops = walked_loops(m);
+  const std::vector<std::vector<int>> loops = face_loops(m);
   std::vector<char> in_face(m.vertices.size());
   std::vector<Vec3> positions(m.vertices.size());
   for (std::size_t v = 0; v < m.vertices.size(); ++v) {
@@ -725,31 +727,33 @@ bool run_operation(HalfEdgeMesh& m, Operation op, int e, double& returned) {
   return result >= 0;
 }
 
-/// One step on the student's mesh, as values: done, returned, whether the records it changed are
-/// within a local operation's bound (none when refused; 12 + 2 (valence(a) + valence(b)) when
-/// done), the records it added, and validate()'s count after it. False when the mesh no longer
-/// validates (the walks of later steps would not end).
-bool step_values(HalfEdgeMesh& m, const Step& s, const std::string& name, Values& out) {
+/// One step on the student's mesh: done, returned, whether the records it changed are within a
+/// local operation's bound (none when refused; 12 + 2 (valence(a) + valence(b)) when done), the
+/// records it added, and validate()'s count after it.
+StepOutcome student_step(HalfEdgeMesh& m, const Step& s) {
+  StepOutcome o;
   const int e = aim_edge(m, s.a, s.b);
-  out.push_back({name + ": is an edge", e >= 0 ? 1.0 : 0.0});
-  if (e < 0) return true;
+  o.edge = e >= 0;
+  if (!o.edge) return o;
   const HalfEdgeMesh before = m;
   const std::size_t bound = 12 + 2 * static_cast<std::size_t>(valence(m, s.a) + valence(m, s.b));
-  double returned = 0;
-  const bool done = run_operation(m, s.op, e, returned);
+  o.done = run_operation(m, s.op, e, o.returned);
   const std::size_t changed = records_changed(before, m);
-  const std::size_t problems = validate(m).size();
-  out.insert(out.end(),
-             {{name + ": done", done ? 1.0 : 0.0},
-              {name + ": returned", returned},
-              {name + ": records changed within a local bound",
-               (done ? changed <= bound : changed == 0) ? 1.0 : 0.0},
-              {name + ": vertices added", double(m.vertices.size()) - double(before.vertices.size())},
-              {name + ": edges added", double(m.edges.size()) - double(before.edges.size())},
-              {name + ": faces added", double(m.faces.size()) - double(before.faces.size())},
-              {name + ": half-edges added", double(m.halfedges.size()) - double(before.halfedges.size())},
-              {name + ": validate() problems", double(problems)}});
-  return problems == 0;
+  o.local = o.done ? changed <= bound : changed == 0;
+  o.vertices_added = double(m.vertices.size()) - double(before.vertices.size());
+  o.edges_added = double(m.edges.size()) - double(before.edges.size());
+  o.faces_added = double(m.faces.size()) - double(before.faces.size());
+  o.halfedges_added = double(m.halfedges.size()) - double(before.halfedges.size());
+  o.problems = double(validate(m).size());
+  return o;
+}
+
+/// One step's values; false when the mesh no longer validates (the walks of later steps would not end).
+bool step_values(HalfEdgeMesh& m, const Step& s, const std::string& name, Values& out) {
+  const StepOutcome o = student_step(m, s);
+  const Values v = outcome_values(name, o);
+  out.insert(out.end(), v.begin(), v.end());
+  return o.problems == 0;
 }
 
 /// The steps on the check's own half-edge mesh of `mesh`, in turn, then the surface (each value
@@ -778,30 +782,30 @@ Values expected_surface(const std::string& name, const IndexedMesh& m) {
 
 /// What one step gives by the references (the student's return value: flip 1 or 0, split the new
 /// vertex, collapse the kept one: the one a -> b starts at, or b -> a when a -> b is a boundary
-/// half-edge).
-void expected_step(IndexedMesh& m, const Step& s, const std::string& name, Values& out) {
-  IndexedMesh before = m;
+/// half-edge; a split adds one edge more than faces, and two half-edges an edge).
+StepOutcome reference_step(IndexedMesh& m, const Step& s) {
+  StepOutcome o;
+  const IndexedMesh before = m;
   const int refused = reference_operation(m, s.op, s.a, s.b);
-  out.push_back({name + ": is an edge", refused >= 0 ? 1.0 : 0.0});
-  if (refused < 0) return;
-  const bool done = refused == 0;
+  o.edge = refused >= 0;
+  if (!o.edge) return o;
+  o.done = refused == 0;
   bool a_runs_to_b = false;
   for (const std::vector<int>& f : before.faces)
     for (std::size_t k = 0; k < f.size(); ++k) a_runs_to_b |= f[k] == s.a && f[(k + 1) % f.size()] == s.b;
-  double returned = done ? 1 : 0;
-  if (s.op == Operation::Split) returned = done ? double(before.positions.size()) : -1;
-  if (s.op == Operation::Collapse) returned = done ? (a_runs_to_b ? s.a : s.b) : -1;
-  const double faces_added = double(m.faces.size()) - double(before.faces.size());
-  const double edges_added = faces_added > 0 ? faces_added + 1 : 0;
-  out.insert(out.end(),
-             {{name + ": done", done ? 1.0 : 0.0},
-              {name + ": returned", returned},
-              {name + ": records changed within a local bound", 1.0},
-              {name + ": vertices added", double(m.positions.size()) - double(before.positions.size())},
-              {name + ": edges added", edges_added},
-              {name + ": faces added", faces_added},
-              {name + ": half-edges added", 2 * edges_added},
-              {name + ": validate() problems", 0.0}});
+  o.returned = o.done ? 1 : 0;
+  if (s.op == Operation::Split) o.returned = o.done ? double(before.positions.size()) : -1;
+  if (s.op == Operation::Collapse) o.returned = o.done ? (a_runs_to_b ? s.a : s.b) : -1;
+  o.vertices_added = double(m.positions.size()) - double(before.positions.size());
+  o.faces_added = double(m.faces.size()) - double(before.faces.size());
+  o.edges_added = o.faces_added > 0 ? o.faces_added + 1 : 0;
+  o.halfedges_added = 2 * o.edges_added;
+  return o;
+}
+
+void expected_step(IndexedMesh& m, const Step& s, const std::string& name, Values& out) {
+  const Values v = outcome_values(name, reference_step(m, s));
+  out.insert(out.end(), v.begin(), v.end());
 }
 
 Values expected_steps(const std::string& label, const std::string& mesh, const std::vector<Step>& steps) {
@@ -874,6 +878,14 @@ struct FuzzTally {
   double beyond_local_bound = 0, vertices_added = 0, edges_added = 0, faces_added = 0, halfedges_added = 0;
   double first_invalid = -1;  ///< the operation after which the mesh no longer validated
 
+  void add(const StepOutcome& o) {
+    beyond_local_bound += o.local ? 0 : 1;
+    vertices_added += o.vertices_added;
+    edges_added += o.edges_added;
+    faces_added += o.faces_added;
+    halfedges_added += o.halfedges_added;
+  }
+
   void add_to(Values& out, const std::string& name) const {
     out.insert(out.end(), {{name + ": operations beyond a local bound", beyond_local_bound},
                            {name + ": vertices added", vertices_added},
@@ -892,20 +904,11 @@ Values student_fuzz(const std::string& mesh, int count, std::uint32_t seed) {
   Values out;
   FuzzTally tally;
   for (int k = 0; k < count && tally.first_invalid < 0; ++k) {
-    const Step s = random_step(rng, sorted_edges(walked_loops(m)));
-    const int e = aim_edge(m, s.a, s.b);
-    const HalfEdgeMesh before = m;
-    const std::size_t bound = 12 + 2 * static_cast<std::size_t>(valence(m, s.a) + valence(m, s.b));
-    double returned = 0;
-    const bool done = run_operation(m, s.op, e, returned);
-    const std::size_t changed = records_changed(before, m);
-    tally.beyond_local_bound += (done ? changed <= bound : changed == 0) ? 0 : 1;
-    tally.vertices_added += double(m.vertices.size()) - double(before.vertices.size());
-    tally.edges_added += double(m.edges.size()) - double(before.edges.size());
-    tally.faces_added += double(m.faces.size()) - double(before.faces.size());
-    tally.halfedges_added += double(m.halfedges.size()) - double(before.halfedges.size());
-    if (!validate(m).empty()) tally.first_invalid = k;
-    out.push_back({mesh + " " + step_name(k, s) + ": returned", returned});
+    const Step s = random_step(rng, sorted_edges(face_loops(m)));
+    const StepOutcome o = student_step(m, s);
+    tally.add(o);
+    if (o.problems > 0) tally.first_invalid = k;
+    out.push_back({mesh + " " + step_name(k, s) + ": returned", o.returned});
   }
   tally.add_to(out, mesh);
   if (tally.first_invalid < 0) {
@@ -923,15 +926,9 @@ Values reference_fuzz(const std::string& mesh, int count, std::uint32_t seed) {
   FuzzTally tally;
   for (int k = 0; k < count; ++k) {
     const Step s = random_step(rng, sorted_edges(m.faces));
-    Values step;
-    expected_step(m, s, "", step);
-    for (const auto& [name, value] : step) {
-      if (name == ": returned") out.push_back({mesh + " " + step_name(k, s) + ": returned", value});
-      if (name == ": vertices added") tally.vertices_added += value;
-      if (name == ": edges added") tally.edges_added += value;
-      if (name == ": faces added") tally.faces_added += value;
-      if (name == ": half-edges added") tally.halfedges_added += value;
-    }
+    const StepOutcome o = reference_step(m, s);
+    tally.add(o);
+    out.push_back({mesh + " " + step_name(k, s) + ": returned", o.returned});
   }
   tally.add_to(out, mesh);
   const Values surface = expected_surface(mesh, m);
@@ -1059,14 +1056,6 @@ std::vector<Check> operation_checks() {
 
 // ---- 11.5: Loop subdivision, on the check's own half-edge meshes ---------------------------------
 
-/// Each quad of `mesh` as two triangles (triangles kept).
-IndexedMesh triangulated(const IndexedMesh& mesh) {
-  IndexedMesh out = face_list(mesh.positions, {});
-  for (const std::vector<int>& f : mesh.faces)
-    for (std::size_t k = 1; k + 1 < f.size(); ++k) out.faces.push_back({f[0], f[k], f[k + 1]});
-  return out;
-}
-
 /// The meshes the subdivision checks run on, by name (the same on both sides).
 IndexedMesh subdivision_mesh(const std::string& name) {
   if (name == "icosahedron") return icosphere(0);
@@ -1075,7 +1064,7 @@ IndexedMesh subdivision_mesh(const std::string& name) {
   if (name == "fan") return fan_disk(7);
   if (name == "torus") return triangulated(holed_slab(3, 3, {{1, 1}}));
   if (name == "creased cube") return triangulated(voxel_surface({{0, 0, 0}}));
-  if (name == "starred icosahedron") return operation_mesh(name);
+  if (name == "starred icosahedron") return starred_icosahedron();
   if (name == "creased grid") return grid(6, 6, {}, false);
   if (name == "double cone") {
     // A fan of 10 around vertex 0 lifted into a cone and closed by a second apex (11): valence 10 at
@@ -1251,7 +1240,6 @@ Check gl_loop_check(const std::string& what, double points, std::vector<std::str
       add_vec(out, name + ": " + at("position", v), positions[v]);
     return out;
   };
-  (void)values;
   return named_values_check(
       check_header("11.7", points, what, visibility), "gl",
       GFXLAB_RUNS([meshes, weights, values](ProduceContext& context) {

@@ -380,15 +380,12 @@ LabObject subdivide_object(const LabObject& base, const LabSettings& settings, G
       break;
     }
     const double ms = watch.elapsed_ms();
-    finer.normals.assign(finer.positions.size(), Vec3(0.0));
-    finer.colors = finer.normals;
-    finer.uvs.assign(finer.positions.size(), Vec2(0.0));
+    carry_attributes(finer, current.welded, mesh);
     if (const std::string problem = level_problem(finer, mesh); !problem.empty()) {
       log.warn(base.name + ": loop subdivision " + how + " at level " + std::to_string(level) + " made " +
                problem + " (shown at level " + std::to_string(level - 1) + ")");
       break;
     }
-    carry_attributes(finer, current.welded, mesh);
     log.stage("loop subdivision " + how + ": " + base.name + ": level " + std::to_string(level) + ": " +
               count_text(mesh.faces.size(), "faces") + " -> " + count_text(finer.faces.size(), "faces") +
               ", " + count_text(finer.positions.size(), "vertices") + " in " + number_text(ms) + " ms");
@@ -420,15 +417,15 @@ std::shared_ptr<const Lab> prepare_lab(const Scene& scene, const LabSettings& se
   std::shared_ptr<const Lab> lab =
       settings.reuse ? cache.get(prepare_key(scene, settings), make) : std::make_shared<const Lab>(make());
   replay(lab->log, log);
-  if (settings.keep_faces >= 1) log.skip("simplify (11.6): left out (keep_faces 1)");
-  if (settings.subdivision_levels == 0)
-    log.skip("loop subdivision (11.5, 11.7): left out (subdivision_levels 0)");
   return lab;
 }
 
 std::shared_ptr<const Lab> subdivide_lab(const std::shared_ptr<const Lab>& lab, const Scene& scene,
                                          const LabSettings& settings, GlSession* gl,
                                          const std::string& module_folder, StageLog& log) {
+  if (settings.keep_faces >= 1) log.skip("simplify (11.6): left out (keep_faces 1)");
+  if (settings.subdivision_levels == 0)
+    log.skip("loop subdivision (11.5, 11.7): left out (subdivision_levels 0)");
   if (settings.subdivision_levels <= 0 && settings.keep_faces >= 1) return lab;
   static RecentCache<Lab> cache(4);
   std::string key = prepare_key(scene, settings) + "\nkeep " + number_text(settings.keep_faces, true) +

@@ -37,26 +37,19 @@ bool operate(HalfEdgeMesh& m, Operation op, int e) {
   return false;
 }
 
-/// Each live face's loop rotated to its smallest vertex (a removed face empty).
-std::vector<std::vector<int>> loops_of(const HalfEdgeMesh& m) {
-  std::vector<std::vector<int>> loops(m.faces.size());
-  for (std::size_t f = 0; f < m.faces.size(); ++f) {
-    if (m.faces[f].halfedge < 0) continue;
-    int h = m.faces[f].halfedge;
-    do {
-      loops[f].push_back(m.origin(h));
-      h = m.next(h);
-    } while (h != m.faces[f].halfedge);
-    std::rotate(loops[f].begin(), std::min_element(loops[f].begin(), loops[f].end()), loops[f].end());
-  }
-  return loops;
-}
-
-std::vector<std::vector<int>> loops_of(const IndexedMesh& m) {
-  std::vector<std::vector<int>> loops = m.faces;
+/// Each face's loop rotated to its smallest vertex (a removed face empty).
+std::vector<std::vector<int>> loops_of(std::vector<std::vector<int>> loops) {
   for (std::vector<int>& l : loops)
     if (!l.empty()) std::rotate(l.begin(), std::min_element(l.begin(), l.end()), l.end());
   return loops;
+}
+
+std::vector<std::vector<int>> loops_of(const HalfEdgeMesh& m) {
+  return loops_of(face_loops(m));
+}
+
+std::vector<std::vector<int>> loops_of(const IndexedMesh& m) {
+  return loops_of(m.faces);
 }
 
 bool same_records(const HalfEdgeMesh& x, const HalfEdgeMesh& y) {
@@ -77,16 +70,6 @@ bool same_records(const HalfEdgeMesh& x, const HalfEdgeMesh& y) {
       return false;
   }
   return true;
-}
-
-IndexedMesh starred_icosahedron() {
-  IndexedMesh m = icosphere(0);
-  const std::vector<int> f = m.faces[0];
-  m.positions.push_back(1.1 * (m.positions[f[0]] + m.positions[f[1]] + m.positions[f[2]]) / 3.0);
-  m.faces[0] = {f[0], f[1], 12};
-  m.faces.push_back({f[1], f[2], 12});
-  m.faces.push_back({f[2], f[0], 12});
-  return m;
 }
 
 struct RefusalCase {
@@ -168,16 +151,8 @@ TEST(MeshesOperations, TenThousandRandomOperationsStayValidAndAgreeWithTheRefere
   };
   int done[3] = {0, 0, 0}, refused[3] = {0, 0, 0};
   for (const auto& [name, start] : meshes) {
-    IndexedMesh reference = start;
-    // The torus's quads: triangulate them first, so that every operation can run.
-    if (name == "torus") {
-      IndexedMesh triangles = face_list(start.positions, {});
-      for (const std::vector<int>& f : start.faces) {
-        triangles.faces.push_back({f[0], f[1], f[2]});
-        triangles.faces.push_back({f[0], f[2], f[3]});
-      }
-      reference = triangles;
-    }
+    // The torus's quads triangulated, so that every operation can run.
+    IndexedMesh reference = triangulated(start);
     HalfEdgeMesh m = given_half_edge(reference, 17);
     std::mt19937 rng(29);
     for (int k = 0; k < per_mesh; ++k) {
