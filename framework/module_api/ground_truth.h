@@ -7,6 +7,7 @@
 // does, so no submission finds a reference of its tasks in its own process.
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "module_api/module.h"
@@ -33,6 +34,10 @@ class GroundTruth {
     (void)request, (void)image, (void)truth, (void)gl;
     return {};
   }
+  /// The name of one of details()'s measures that `gfxlab sweep` reports and plots as each version's
+  /// error instead of error()'s, for a module whose truth is a shape rather than a picture (module
+  /// 11: its vertices' distance to the limit surface). Empty (the default): error().
+  virtual std::string sweep_error() const { return {}; }
   /// Measures of the CPU image against the GL image that need the truth (e.g. the pixels each
   /// version shows a surface other than the true one), reported after Module::metrics. Default: none.
   virtual std::vector<Metric> comparison(const RenderRequest& request, const Image& cpu,

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/errors.h"
 #include "core/paths.h"
@@ -92,6 +93,21 @@ std::vector<std::string> knob_values(const Parameter& parameter) {
   return {};
 }
 
+namespace {
+
+/// One version's error for the sweep: the detail the truth names (GroundTruth::sweep_error), else
+/// the truth's error() of its image.
+Metric version_error(const GroundTruth& truth, const RenderRequest& request, const Image& image,
+                     const Image& truth_image, const std::vector<Metric>& details) {
+  const std::string name = truth.sweep_error();
+  if (name.empty()) return truth.error(request, image, truth_image);
+  for (const Metric& m : details)
+    if (m.name == name) return m;
+  throw std::logic_error("the ground truth's sweep error \"" + name + "\" is not among its details");
+}
+
+}  // namespace
+
 SweepResult run_sweep(Module& module, const GroundTruth* truth, const Scene& scene, int width, int height,
                       const SweepOptions& options, GlSession* gl) {
   const ModuleInfo& info = module.info();
@@ -140,9 +156,9 @@ SweepResult run_sweep(Module& module, const GroundTruth* truth, const Scene& sce
       StageLog quiet;
       const RenderRequest request{scene, width, height, params, quiet};
       if (result.truth) {
-        const Metric m = truth->error(request, cpu.image, *result.truth);
-        point.cpu_error = m.value;
         point.cpu_details = truth->details(request, cpu.image, *result.truth, nullptr);
+        const Metric m = version_error(*truth, request, cpu.image, *result.truth, point.cpu_details);
+        point.cpu_error = m.value;
         result.error_name = m.name;
         result.error_unit = m.unit;
       }
@@ -158,8 +174,8 @@ SweepResult run_sweep(Module& module, const GroundTruth* truth, const Scene& sce
         point.gl_ms = glr.milliseconds;
         point.gl_image = glr.image;
         if (result.truth) {
-          point.gl_error = truth->error(request, glr.image, *result.truth).value;
           point.gl_details = truth->details(request, glr.image, *result.truth, gl);
+          point.gl_error = version_error(*truth, request, glr.image, *result.truth, point.gl_details).value;
         }
         const ImageDiff diff = compare_images(cpu.image, glr.image, 1);
         point.cpu_vs_gl_mean_abs = diff.mean_abs_rgb();

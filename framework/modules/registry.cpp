@@ -31,7 +31,8 @@ const ModuleList& module_registry() {
        GFXLAB_CHECKS(ray_tracing_checks), GFXLAB_TRUTH(make_ray_tracing_truth)},
       {"10", "10_particles", "Particles and springs", GFXLAB_RUNS(make_particles_module),
        GFXLAB_CHECKS(particles_checks), GFXLAB_TRUTH(make_particles_truth)},
-      {"11", "11_meshes", "Polygon meshes", GFXLAB_RUNS(make_meshes_module), GFXLAB_CHECKS(meshes_checks)},
+      {"11", "11_meshes", "Polygon meshes", GFXLAB_RUNS(make_meshes_module), GFXLAB_CHECKS(meshes_checks),
+       GFXLAB_TRUTH(make_meshes_truth)},
   };
   return table;
 }

@@ -66,5 +66,6 @@ std::unique_ptr<GroundTruth> make_shadow_maps_truth(const ModuleName& name);
 std::unique_ptr<GroundTruth> make_keyframing_truth(const ModuleName& name);
 std::unique_ptr<GroundTruth> make_ray_tracing_truth(const ModuleName& name);
 std::unique_ptr<GroundTruth> make_particles_truth(const ModuleName& name);
+std::unique_ptr<GroundTruth> make_meshes_truth(const ModuleName& name);
 
 }  // namespace gfxlab

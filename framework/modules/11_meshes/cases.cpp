@@ -366,6 +366,7 @@ double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, cons
 
 /// The largest distance from a's sample points to b's surface.
 double one_sided(const IndexedMesh& a, const IndexedMesh& b, int samples) {
+  const NearestTriangle surface(b);
   double worst = 0;
   for (const std::vector<int>& f : a.faces)
     for (std::size_t k = 1; k + 1 < f.size(); ++k) {
@@ -373,18 +374,87 @@ double one_sided(const IndexedMesh& a, const IndexedMesh& b, int samples) {
       for (int i = 0; i <= samples; ++i)
         for (int j = 0; i + j <= samples; ++j) {
           const Vec3 p = p0 + (p1 - p0) * (double(i) / samples) + (p2 - p0) * (double(j) / samples);
-          double nearest = std::numeric_limits<double>::infinity();
-          for (const std::vector<int>& g : b.faces)
-            for (std::size_t m = 1; m + 1 < g.size() && nearest > 0; ++m)
-              nearest = std::min(nearest, point_triangle_distance(p, b.positions[g[0]], b.positions[g[m]],
-                                                                  b.positions[g[m + 1]]));
-          worst = std::max(worst, nearest);
+          worst = std::max(worst, surface.nearest(p).distance);
         }
     }
   return worst;
 }
 
 }  // namespace
+
+NearestTriangle::NearestTriangle(const IndexedMesh& mesh) {
+  for (const std::vector<int>& f : mesh.faces)
+    for (std::size_t k = 1; k + 1 < f.size(); ++k)
+      triangles_.push_back({mesh.positions[f[0]], mesh.positions[f[k]], mesh.positions[f[k + 1]]});
+  if (triangles_.empty()) return;
+  Vec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+  for (const auto& t : triangles_)
+    for (const Vec3& p : t) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  const Vec3 extent = hi - lo;
+  const double longest = std::max({extent.x, extent.y, extent.z});
+  const int along = std::clamp(static_cast<int>(std::ceil(std::cbrt(double(triangles_.size())))), 1, 128);
+  cell_ = longest > 0 && std::isfinite(longest) ? longest / along : 1.0;
+  origin_ = lo;
+  for (int i = 0; i < 3; ++i) dims_[i] = std::clamp(static_cast<int>(std::ceil(extent[i] / cell_)), 1, 128);
+  // Each triangle in every cell its bounding box meets (counted, then placed: one array).
+  const auto cells_of = [&](const std::array<Vec3, 3>& t, auto visit) {
+    const std::array<int, 3> a = cell_of(glm::min(glm::min(t[0], t[1]), t[2]));
+    const std::array<int, 3> b = cell_of(glm::max(glm::max(t[0], t[1]), t[2]));
+    for (int z = a[2]; z <= b[2]; ++z)
+      for (int y = a[1]; y <= b[1]; ++y)
+        for (int x = a[0]; x <= b[0]; ++x) visit((z * dims_[1] + y) * dims_[0] + x);
+  };
+  first_.assign(static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2] + 1, 0);
+  for (const auto& t : triangles_) cells_of(t, [&](int c) { ++first_[c + 1]; });
+  for (std::size_t c = 1; c < first_.size(); ++c) first_[c] += first_[c - 1];
+  members_.resize(first_.back());
+  std::vector<std::uint32_t> filled(first_.begin(), first_.end() - 1);
+  for (std::size_t t = 0; t < triangles_.size(); ++t)
+    cells_of(triangles_[t], [&](int c) { members_[filled[c]++] = static_cast<std::uint32_t>(t); });
+}
+
+std::array<int, 3> NearestTriangle::cell_of(const Vec3& p) const {
+  std::array<int, 3> c{};
+  for (int i = 0; i < 3; ++i) {
+    const double at = std::floor((p[i] - origin_[i]) / cell_);
+    c[i] = std::isfinite(at) ? static_cast<int>(std::clamp(at, 0.0, double(dims_[i] - 1))) : 0;
+  }
+  return c;
+}
+
+NearestTriangle::Hit NearestTriangle::nearest(const Vec3& p) const {
+  Hit best{std::numeric_limits<double>::infinity(), -1};
+  if (triangles_.empty()) return best;
+  const std::array<int, 3> c = cell_of(p);
+  const int widest = std::max({dims_[0], dims_[1], dims_[2]});
+  for (int r = 0; r <= widest; ++r) {
+    // The cells at Chebyshev distance r from c (inside the grid).
+    std::array<int, 3> lo{}, hi{};
+    for (int i = 0; i < 3; ++i) lo[i] = std::max(c[i] - r, 0), hi[i] = std::min(c[i] + r, dims_[i] - 1);
+    for (int z = lo[2]; z <= hi[2]; ++z)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        for (int x = lo[0]; x <= hi[0]; ++x) {
+          if (std::max({std::abs(x - c[0]), std::abs(y - c[1]), std::abs(z - c[2])}) != r) continue;
+          const int cell = (z * dims_[1] + y) * dims_[0] + x;
+          for (std::uint32_t m = first_[cell]; m < first_[cell + 1]; ++m) {
+            const std::array<Vec3, 3>& t = triangles_[members_[m]];
+            const double d = point_triangle_distance(p, t[0], t[1], t[2]);
+            if (d < best.distance || (d == best.distance && members_[m] < best.triangle))
+              best = {d, static_cast<long>(members_[m])};
+          }
+        }
+    // Every cell not yet searched lies outside the box of cells c - r .. c + r, so no nearer than
+    // p's distance to that box's sides (when p is inside it; 0 otherwise).
+    double bound = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 3; ++i) {
+      const double below = p[i] - (origin_[i] + (c[i] - r) * cell_);
+      const double above = origin_[i] + (c[i] + r + 1) * cell_ - p[i];
+      bound = std::min({bound, below, above});
+    }
+    if (best.distance <= std::max(bound, 0.0)) break;
+  }
+  return best;
+}
 
 double hausdorff_distance(const IndexedMesh& a, const IndexedMesh& b, int samples) {
   if (a.faces.empty() && b.faces.empty()) return 0;

@@ -89,10 +89,37 @@ IndexedMesh starred_icosahedron();
 /// records left out, the positions as they are, vertices in no face included).
 IndexedMesh live_face_list(const HalfEdgeMesh& mesh);
 
+/// The triangles of a mesh (each face fanned from its first vertex) in a uniform grid, for the
+/// nearest one to a point: exact point-triangle distances, the grid only skipping the cells that
+/// cannot hold a nearer one. About cbrt(T) cells along the longest side; a query searches shells
+/// of cells around the point's until the nearest found is closer than any cell left.
+class NearestTriangle {
+ public:
+  /// The grid of `mesh`'s triangles (a face of n vertices is n - 2 triangles; a point as a face
+  /// {v, v, v} is a triangle too, whose distance is the point's).
+  explicit NearestTriangle(const IndexedMesh& mesh);
+
+  /// The nearest triangle to `p`: its distance, and its number in fan order (faces in order,
+  /// triangles (f0, fk, fk+1) within each). Distance infinity and number -1 for a mesh of no faces.
+  struct Hit {
+    double distance;
+    long triangle;
+  };
+  Hit nearest(const Vec3& p) const;
+
+ private:
+  std::vector<std::array<Vec3, 3>> triangles_;
+  Vec3 origin_{0.0};
+  double cell_ = 1;
+  std::array<int, 3> dims_{1, 1, 1};
+  std::vector<std::uint32_t> first_, members_;  ///< cell c's triangles: members_[first_[c] .. first_[c + 1])
+  std::array<int, 3> cell_of(const Vec3& p) const;
+};
+
 /// The symmetric Hausdorff distance between two triangle meshes, sampled both ways: the points of
 /// a barycentric grid of `samples` steps a side on every triangle of each (its corners included), each
-/// point's distance to the nearest triangle of the other (exact point-triangle distances), the
-/// largest of them all. 0 when both are empty; infinity when only one is.
+/// point's distance to the nearest triangle of the other (exact point-triangle distances, found
+/// through NearestTriangle), the largest of them all. 0 when both are empty; infinity when only one is.
 double hausdorff_distance(const IndexedMesh& a, const IndexedMesh& b, int samples);
 
 }  // namespace gfxlab::meshes

@@ -41,6 +41,14 @@ class MeshesModule final : public Module {
         number_parameter("ring_vertex", Parameter::Type::Int, -1, 10000000, "-1",
                          "the vertex of each object whose one-ring is shown in yellow (-1: none)"),
         bool_parameter("wireframe", "true", "draw every half-edge's edge (boundary red)"),
+        bool_parameter(
+            "halfedge_arrows", "false",
+            "draw every half-edge as an arrow inside its face (a boundary half-edge outside, red)"),
+        number_parameter("walk_face", Parameter::Type::Int, -1, 10000000, "-1",
+                         "the face of each object whose loop (face_vertices) is walked in arrows (-1: none)"),
+        number_parameter("walk_steps", Parameter::Type::Int, -1, 1000, "0",
+                         "the steps of the one-ring's and the face loop's walks drawn as arrows, the last "
+                         "cyan (0: none, -1: all)"),
         number_parameter(
             "keep_faces", Parameter::Type::Float, 0.01, 1, "1",
             "11.6: simplify each object to this fraction of its faces first (1: not simplified)"),
@@ -54,11 +62,14 @@ class MeshesModule final : public Module {
             "stage, as the sweep times it)"),
     };
     info_.quality_knob = "subdivision_levels";
-    info_.sweep_sets = {"reuse_preparation=false"};
+    info_.sweep_series = "keep_faces";
+    info_.sweep_series_values = {"1", "0.5", "0.25", "0.1"};
+    info_.sweep_sets = {"reuse_preparation=false", "wireframe=false"};
     info_.buffers = {depth_buffer_view()};
     const std::string dir = scenes_folder(info_.folder());
-    info_.scenes = {dir + "uv_sphere.json", dir + "open_grid.json", dir + "torus.json",
-                    dir + "tube.json",      dir + "cube.json",      dir + "non_manifold.json"};
+    info_.scenes = {dir + "uv_sphere.json",  dir + "open_grid.json", dir + "torus.json",
+                    dir + "tube.json",       dir + "cube.json",      dir + "non_manifold.json",
+                    dir + "icosahedron.json"};
   }
 
   const ModuleInfo& info() const override { return info_; }

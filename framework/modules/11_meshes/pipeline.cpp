@@ -3,10 +3,12 @@
 #include "modules/11_meshes/pipeline.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <utility>
 
 #include <glad/gl.h>
 #include <glm/geometric.hpp>
@@ -32,6 +34,9 @@ LabSettings lab_settings(const ParameterValues& parameters) {
   s.weld_tolerance = parameters.number("weld_tolerance");
   s.ring_vertex = parameters.integer("ring_vertex");
   s.wireframe = parameters.flag("wireframe");
+  s.arrows = parameters.flag("halfedge_arrows");
+  s.walk_face = parameters.integer("walk_face");
+  s.walk_steps = parameters.integer("walk_steps");
   s.keep_faces = parameters.number("keep_faces");
   s.subdivision_levels = parameters.integer("subdivision_levels");
   s.weights = parameters.text("loop_weights") == "warren" ? LoopWeights::Warren : LoopWeights::Loop;
@@ -55,9 +60,9 @@ std::string number_text(double v, bool exact = false) {
   return text;
 }
 
-/// The object's triangles as a soup in world space: positions, normals (by the normal matrix),
-/// uvs and vertex colours, one corner each.
-std::vector<Corner> soup_of_object(const SceneObject& object) {
+}  // namespace
+
+std::vector<Corner> object_soup(const SceneObject& object) {
   const glm::dmat4 model(object.model);
   const glm::dmat3 normal_matrix = glm::inverseTranspose(glm::dmat3(model));
   std::vector<Corner> soup;
@@ -77,7 +82,6 @@ std::vector<Corner> soup_of_object(const SceneObject& object) {
   return soup;
 }
 
-/// 11.1's tolerance as the contract allows it: 0, or at least 1e-9 of the soup's largest coordinate.
 double allowed_tolerance(const std::vector<Corner>& soup, double tolerance, StageLog& log) {
   if (tolerance <= 0) return 0;
   double largest = 0;
@@ -89,6 +93,8 @@ double allowed_tolerance(const std::vector<Corner>& soup, double tolerance, Stag
            " (1e-9 of the largest coordinate, as the contract allows)");
   return floor;
 }
+
+namespace {
 
 /// What is wrong with the student's weld result (empty: nothing): sizes, indices, finite values.
 std::string weld_problem(const IndexedMesh& m) {
@@ -108,7 +114,8 @@ std::string weld_problem(const IndexedMesh& m) {
 
 /// 11.2 and 11.3 on a welded object: the half-edge mesh if the student's builds one that
 /// validates, then (with `traverse`) the traversals.
-void build_and_traverse(LabObject& o, int ring_vertex, bool traverse, StageLog& log) {
+void build_and_traverse(LabObject& o, const LabSettings& settings, bool traverse, StageLog& log) {
+  const int ring_vertex = settings.ring_vertex;
   try {
     HalfEdgeMesh mesh = build_half_edge(o.welded);
     if (mesh.vertices.size() != o.welded.positions.size() || mesh.faces.size() != o.welded.faces.size()) {
@@ -171,13 +178,23 @@ void build_and_traverse(LabObject& o, int ring_vertex, bool traverse, StageLog& 
     log.stage("one-ring (11.3): " + o.name + ": vertex " + std::to_string(ring_vertex) + ", valence " +
               std::to_string(o.ring.size()));
   }
+  if (settings.walk_face < 0) {
+    log.skip("face loop (11.3): left out (walk_face -1)");
+  } else if (settings.walk_face >= static_cast<int>(mesh.faces.size())) {
+    log.warn(o.name + ": walk_face " + std::to_string(settings.walk_face) + " is past its last face (" +
+             std::to_string(mesh.faces.size() - 1) + "): no face loop shown");
+  } else {
+    o.face_walk = face_vertices(mesh, settings.walk_face);
+    log.stage("face loop (11.3): " + o.name + ": face " + std::to_string(settings.walk_face) + ", " +
+              count_text(o.face_walk.size(), "vertices"));
+  }
 }
 
 /// One object through 11.1, 11.2 and 11.3.
 LabObject prepare_object(const SceneObject& object, const LabSettings& settings, StageLog& log) {
   LabObject o;
   o.name = object.name;
-  const std::vector<Corner> soup = soup_of_object(object);
+  const std::vector<Corner> soup = object_soup(object);
   o.soup_triangles = soup.size() / 3;
   const double tolerance = allowed_tolerance(soup, settings.weld_tolerance, log);
   try {
@@ -197,7 +214,7 @@ LabObject prepare_object(const SceneObject& object, const LabSettings& settings,
             count_text(o.welded.faces.size(), "faces") +
             (dropped ? " (" + std::to_string(dropped) + " degenerate triangle(s) left out)" : "") +
             ", tolerance " + number_text(tolerance));
-  build_and_traverse(o, settings.ring_vertex, true, log);
+  build_and_traverse(o, settings, true, log);
   return o;
 }
 
@@ -260,10 +277,155 @@ void add_to_draw(const LabObject& o, int ring_vertex, LabDraw& draw) {
   }
 }
 
+/// The most half-edges an object's arrows are drawn for (more would be a grey blur).
+constexpr std::size_t kMostArrows = 20000;
+
+/// One arrow's colours: the half-edges', a boundary half-edge's, a walk's steps and its last step.
+const glm::vec3 kArrowColor(0.15f, 0.3f, 0.9f), kBoundaryArrowColor(0.9f, 0.1f, 0.1f),
+    kStepColor(1.0f, 0.55f, 0.0f), kLastStepColor(0.1f, 0.95f, 0.95f);
+
+/// Appends a triangle with no edges (an arrow's piece) to the draw list.
+void add_plain_triangle(const std::array<Vec3, 3>& corners, const Vec3& normal, glm::vec3 color,
+                        LabDraw& draw) {
+  for (int c = 0; c < 3; ++c) {
+    draw.positions.push_back(glm::vec3(corners[c]));
+    draw.normals.push_back(glm::vec3(normal));
+    draw.colors.push_back(color);
+    draw.barycentrics.push_back(glm::vec3(c == 0, c == 1, c == 2));
+    draw.edge_kinds.push_back(glm::vec3(0.0f));
+  }
+}
+
+/// Appends the arrow of the edge a -> b on the side of `inside` (a point of the face it belongs to;
+/// a boundary half-edge's is mirrored to lie outside): a shaft from 20% to 70% of the way along,
+/// set in from the edge by a fifth of the way to `inside`, and a head to 85%, `scale` times the
+/// usual width. `normal` is the face's (its front), which the arrow is lifted towards: by 1/500 of
+/// the edge, a walk's step (scale over 1) by 1/100, so that it covers the half-edge's own arrow.
+void add_edge_arrow(const Vec3& a, const Vec3& b, const Vec3& inside, const Vec3& normal, bool outside,
+                    double scale, glm::vec3 color, LabDraw& draw) {
+  const Vec3 along = b - a;
+  const double length = glm::length(along);
+  if (!(length > 0) || !std::isfinite(length)) return;
+  const Vec3 dir = along / length;
+  Vec3 in = inside - 0.5 * (a + b);
+  in -= dir * glm::dot(in, dir);
+  if (outside) in = -in;
+  const double in_length = glm::length(in);
+  const Vec3 across = glm::cross(normal, dir);
+  const double across_length = glm::length(across);
+  if (!(in_length > 0) && !(across_length > 0)) return;  // no side to set the arrow on
+  const Vec3 side = in_length > 0 ? in / in_length : across / across_length;
+  const double lift = length / (scale > 1 ? 100.0 : 500.0);
+  const Vec3 offset = side * std::min(0.2 * in_length, 0.15 * length) + normal * lift;
+  const double half = 0.03 * length * scale, head = 0.08 * length * scale;
+  const Vec3 s0 = a + along * 0.2 + offset, s1 = a + along * 0.7 + offset, tip = a + along * 0.85 + offset;
+  add_plain_triangle({s0 - side * half, s1 - side * half, s1 + side * half}, normal, color, draw);
+  add_plain_triangle({s0 - side * half, s1 + side * half, s0 + side * half}, normal, color, draw);
+  add_plain_triangle({s1 - side * head, tip, s1 + side * head}, normal, color, draw);
+}
+
+/// The centroid and unit normal (Newell's) of a loop of vertices.
+std::pair<Vec3, Vec3> loop_frame(const std::vector<Vec3>& positions, const std::vector<int>& loop) {
+  Vec3 centroid(0.0), normal(0.0);
+  for (std::size_t k = 0; k < loop.size(); ++k) {
+    const Vec3 &p = positions[loop[k]], &q = positions[loop[(k + 1) % loop.size()]];
+    centroid += p;
+    normal += glm::cross(p, q);
+  }
+  const double n = glm::length(normal);
+  return {centroid / static_cast<double>(std::max<std::size_t>(loop.size(), 1)),
+          n > 0 ? normal / n : Vec3(0, 0, 1)};
+}
+
+/// Appends half-edge h's arrow of mesh m (inside its face, or outside its pair's on the boundary).
+void add_halfedge_arrow(const HalfEdgeMesh& m, int h, double scale, glm::vec3 color, LabDraw& draw) {
+  const bool boundary = m.is_boundary(h);
+  const int f = boundary ? m.halfedges[m.pair(h)].face : m.halfedges[h].face;
+  if (f < 0) return;
+  std::vector<int> loop;
+  std::vector<Vec3> positions;
+  int g = m.faces[f].halfedge;
+  for (std::size_t step = 0; step < m.halfedges.size(); ++step) {
+    loop.push_back(static_cast<int>(positions.size()));
+    positions.push_back(m.vertices[m.origin(g)].position);
+    g = m.next(g);
+    if (g == m.faces[f].halfedge) break;
+  }
+  const auto [centroid, normal] = loop_frame(positions, loop);
+  add_edge_arrow(m.vertices[m.origin(h)].position, m.vertices[m.destination(h)].position, centroid, normal,
+                 boundary, scale, boundary ? kBoundaryArrowColor : color, draw);
+}
+
+/// The half-edge v -> w of mesh m, found by the walk around v (-1: none).
+int halfedge_between(const HalfEdgeMesh& m, int v, int w) {
+  const int first = m.vertices[v].halfedge;
+  int h = first;
+  for (std::size_t step = 0; first >= 0 && step < m.halfedges.size(); ++step) {
+    if (m.destination(h) == w) return h;
+    h = m.next(m.pair(h));
+    if (h == first) break;
+  }
+  return -1;
+}
+
+/// The colour and width of step i of a walk shown to step `shown` (walk_steps).
+std::pair<glm::vec3, double> step_style(std::size_t i, std::size_t shown) {
+  return i + 1 == shown ? std::pair(kLastStepColor, 1.6) : std::pair(kStepColor, 1.2);
+}
+
+/// Appends object o's arrows (draw_list, pipeline.h).
+void add_arrows(const LabObject& o, const LabSettings& settings, LabDraw& draw, StageLog& log) {
+  if (!o.mesh) return;
+  const HalfEdgeMesh& m = *o.mesh;
+  if (settings.arrows && m.halfedges.size() > kMostArrows) {
+    log.warn(o.name + ": half-edge arrows left out (" + count_text(m.halfedges.size(), "half-edges") +
+             ", more than " + std::to_string(kMostArrows) + ")");
+  } else if (settings.arrows) {
+    for (int h = 0; h < static_cast<int>(m.halfedges.size()); ++h)
+      if (m.halfedges[h].origin >= 0) add_halfedge_arrow(m, h, 1.0, kArrowColor, draw);
+    log.stage("half-edge arrows: " + o.name + ": " + count_text(m.halfedges.size(), "arrows"));
+  }
+  const auto shown = [&](std::size_t steps) {
+    return settings.walk_steps < 0 ? steps : std::min(steps, static_cast<std::size_t>(settings.walk_steps));
+  };
+  // The one-ring's walk: the half-edges v -> ring[i] (found around v; a step the mesh does not
+  // have, from a wrong one_ring, is drawn straight from v in the magenta of a refusal).
+  const std::size_t ring_steps = shown(o.ring.size());
+  for (std::size_t i = 0; i < ring_steps; ++i) {
+    const auto [color, scale] = step_style(i, ring_steps);
+    const int h = halfedge_between(m, settings.ring_vertex, o.ring[i]);
+    if (h >= 0)
+      add_halfedge_arrow(m, h, scale, color, draw);
+    else if (o.ring[i] >= 0 && o.ring[i] < static_cast<int>(m.vertices.size()))
+      add_edge_arrow(m.vertices[settings.ring_vertex].position, m.vertices[o.ring[i]].position,
+                     m.vertices[settings.ring_vertex].position, Vec3(0, 0, 1), false, scale,
+                     edge_color(EdgeKind::Refused), draw);
+  }
+  // The face loop's walk: face_walk[i] -> face_walk[i + 1], inside the face.
+  const std::size_t face_steps = shown(o.face_walk.size());
+  bool in_range = true;
+  for (const int v : o.face_walk) in_range = in_range && v >= 0 && v < static_cast<int>(m.vertices.size());
+  if (!in_range || o.face_walk.size() < 3) return;
+  std::vector<Vec3> positions;
+  for (const Vertex& v : m.vertices) positions.push_back(v.position);
+  const auto [centroid, normal] = loop_frame(positions, o.face_walk);
+  for (std::size_t i = 0; i < face_steps; ++i) {
+    const auto [color, scale] = step_style(i, face_steps);
+    add_edge_arrow(positions[o.face_walk[i]], positions[o.face_walk[(i + 1) % o.face_walk.size()]], centroid,
+                   normal, false, scale, color, draw);
+  }
+  if (ring_steps || face_steps)
+    log.stage("walk arrows: " + o.name + ": " + std::to_string(ring_steps) + " of the one-ring's " +
+              std::to_string(o.ring.size()) + " steps, " + std::to_string(face_steps) +
+              " of the face loop's " + std::to_string(o.face_walk.size()));
+}
+
 /// What prepare() made a Lab from: the scene and the settings 11.1-11.3 read.
 std::string prepare_key(const Scene& scene, const LabSettings& settings) {
   return scene.file + "\n" + scene.objects->dump() + "\n" + number_text(settings.weld_tolerance, true) + " " +
-         std::to_string(settings.ring_vertex) + " " + std::to_string(settings.wireframe);
+         std::to_string(settings.ring_vertex) + " " + std::to_string(settings.wireframe) + " " +
+         std::to_string(settings.arrows) + " " + std::to_string(settings.walk_face) + " " +
+         std::to_string(settings.walk_steps);
 }
 
 /// Replays a prepared log into `log`.
@@ -344,7 +506,7 @@ LabObject simplify_object(const LabObject& base, const LabSettings& settings, St
   if (static_cast<int>(next.welded.faces.size()) > target)
     log.warn(base.name + ": simplify (11.6) left " + count_text(next.welded.faces.size(), "faces") +
              ", more than its target " + std::to_string(target));
-  build_and_traverse(next, settings.ring_vertex, settings.subdivision_levels == 0, log);
+  build_and_traverse(next, settings, settings.subdivision_levels == 0, log);
   return next.mesh ? next : base;
 }
 
@@ -393,7 +555,7 @@ LabObject subdivide_object(const LabObject& base, const LabSettings& settings, G
     next.name = base.name;
     next.soup_triangles = base.soup_triangles;
     next.welded = std::move(finer);
-    build_and_traverse(next, settings.ring_vertex, level == settings.subdivision_levels, log);
+    build_and_traverse(next, settings, level == settings.subdivision_levels, log);
     current = std::move(next);
     if (!current.mesh) break;  // drawn flat, as build_and_traverse said
   }
@@ -404,12 +566,19 @@ Lab prepare(const Scene& scene, const LabSettings& settings) {
   Lab lab;
   const std::shared_ptr<const std::vector<SceneObject>> objects = cached_scene_objects(scene);
   for (const SceneObject& object : *objects) lab.objects.push_back(prepare_object(object, settings, lab.log));
-  for (const LabObject& o : lab.objects) add_to_draw(o, settings.ring_vertex, lab.draw);
+  lab.draw = draw_list(lab.objects, settings, lab.log);
   if (!settings.wireframe) lab.log.skip("wireframe: left out (wireframe=false)");
   return lab;
 }
 
 }  // namespace
+
+LabDraw draw_list(const std::vector<LabObject>& objects, const LabSettings& settings, StageLog& log) {
+  LabDraw draw;
+  for (const LabObject& o : objects) add_to_draw(o, settings.ring_vertex, draw);
+  for (const LabObject& o : objects) add_arrows(o, settings, draw, log);
+  return draw;
+}
 
 std::shared_ptr<const Lab> prepare_lab(const Scene& scene, const LabSettings& settings, StageLog& log) {
   static RecentCache<Lab> cache(4);
@@ -441,7 +610,7 @@ std::shared_ptr<const Lab> subdivide_lab(const std::shared_ptr<const Lab>& lab, 
     Lab out;
     for (const LabObject& o : lab->objects)
       out.objects.push_back(subdivide_object(o, settings, gl, module_folder, out.log));
-    for (const LabObject& o : out.objects) add_to_draw(o, settings.ring_vertex, out.draw);
+    out.draw = draw_list(out.objects, settings, out.log);
     return out;
   };
   std::shared_ptr<const Lab> finer =

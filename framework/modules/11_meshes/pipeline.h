@@ -23,6 +23,7 @@
 #include "image/image.h"
 #include "module_api/parameters.h"
 #include "scene/camera.h"
+#include "scene/objects.h"
 #include "scene/scene.h"
 
 namespace gfxlab {
@@ -36,6 +37,9 @@ struct LabSettings {
   double weld_tolerance = 0;   ///< 11.1's tolerance (scene units)
   int ring_vertex = -1;        ///< the vertex whose one-ring is shown, -1: none
   bool wireframe = true;       ///< draw the edges
+  bool arrows = false;         ///< draw every half-edge as an arrow inside its face (boundary: outside)
+  int walk_face = -1;          ///< the face whose loop (11.3 face_vertices) is walked in arrows, -1: none
+  int walk_steps = 0;          ///< the walks' steps drawn (one-ring and face loop): 0 none, -1 all
   double keep_faces = 1;       ///< 11.6: simplify each object to this fraction of its faces first (1: not)
   int subdivision_levels = 0;  ///< Loop steps after the build (11.5 on the CPU, 11.7 on the GL version)
   LoopWeights weights = LoopWeights::Loop;  ///< the smooth vertices' beta
@@ -61,6 +65,7 @@ struct LabObject {
   std::optional<Topology> topology;
   std::vector<std::vector<int>> boundary;  ///< the student's boundary loops
   std::vector<int> ring;                   ///< the one-ring of ring_vertex (empty: none shown)
+  std::vector<int> face_walk;              ///< face_vertices of walk_face (empty: none shown)
 };
 
 /// The draw list: three corners a triangle, each with its world position, unit normal, colour, its
@@ -78,6 +83,29 @@ struct Lab {
   LabDraw draw;
   StageLog log;
 };
+
+/// The object's triangles as a soup in world space: positions, normals (by the normal matrix), uvs
+/// and vertex colours, one corner each (what 11.1's weld is handed).
+std::vector<Corner> object_soup(const SceneObject& object);
+
+/// 11.1's tolerance as the contract allows it: 0, or at least 1e-9 of the soup's largest
+/// coordinate (a raised tolerance is a warning in `log`).
+double allowed_tolerance(const std::vector<Corner>& soup, double tolerance, StageLog& log);
+
+/// The draw list of `objects`: each face fanned into triangles, its corners with the object's
+/// positions, its normals (the face's own where it has none), colours tinted at a refusal and
+/// around the one-ring of settings.ring_vertex, and each edge's kind; then the arrows, which have
+/// no edges:
+///  - with settings.arrows, every half-edge of an object with a half-edge mesh (up to 20,000 of
+///    them, else a warning in `log`): inside its face, from near its origin to near its
+///    destination, dark blue; a boundary half-edge outside the mesh, red;
+///  - the walks, their first settings.walk_steps steps (0: none, -1: all): the one-ring of ring_vertex as
+///    the student's one_ring lists it (the half-edges v -> ring[i]) and the loop of walk_face as
+///    face_vertices lists it (ring[i] -> ring[i + 1]), the steps before the last orange, the last
+///    one cyan and wider.
+/// Each arrow lies in its face's plane, lifted off it towards the front by 1/500 of its edge (a
+/// walk's step by 1/100, over the half-edge's arrow).
+LabDraw draw_list(const std::vector<LabObject>& objects, const LabSettings& settings, StageLog& log);
 
 /// The scene's objects through the student's functions (above), remembered for the last few
 /// scenes and settings (the viewer renders every frame). Logs each stage that ran or was left out

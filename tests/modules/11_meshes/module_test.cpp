@@ -315,5 +315,59 @@ TEST(MeshesModule, VerboseNamesTheStagesAndARefusalNamesItsFaceAndEdge) {
       << warnings;
 }
 
+/// The render's log, one "kind: detail" line an entry.
+std::string log_of(const RenderOutput& out) {
+  std::string log;
+  for (const StageEntry& e : out.log.entries()) log += e.kind + ": " + e.detail + "\n";
+  return log;
+}
+
+/// The lecturer's tools: every half-edge as an arrow (a boundary one outside, red), the one-ring and
+/// face-loop walks step by step (the last step cyan), the same in both versions; off, nothing of them
+/// is drawn or logged; too many half-edges are left out with a warning.
+TEST(MeshesModule, HalfEdgeArrowsAndTheWalksStepByStepInBothVersions) {
+  const auto module = find_module("11");
+  const Scene scene = load_scene(resolve_path(kDir + "open_grid.json"));
+  GlSession gl;
+  const std::vector<std::string> sets = {"halfedge_arrows=true", "ring_vertex=17", "walk_face=5",
+                                         "walk_steps=2"};
+  const RenderOutput plain = render_cpu(*module, scene, 160, 120, params_with(*module, {"ring_vertex=17"}));
+  const RenderOutput cpu = render_cpu(*module, scene, 160, 120, params_with(*module, sets));
+  const RenderOutput glr = render_gl(*module, scene, 160, 120, params_with(*module, sets), gl);
+  const std::string log = log_of(cpu);
+  EXPECT_NE(log.find("half-edge arrows: grid: 196 arrows"), std::string::npos) << log;
+  EXPECT_NE(log.find("face loop (11.3): grid: face 5, 3 vertices"), std::string::npos) << log;
+  EXPECT_NE(log.find("walk arrows: grid: 2 of the one-ring's 5 steps, 2 of the face loop's 3"),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(log_of(plain).find("arrows"), std::string::npos) << log_of(plain);
+  EXPECT_NE(log_of(plain).find("skip: face loop (11.3): left out (walk_face -1)"), std::string::npos);
+  const ImageDiff drawn = compare_images(plain.image, cpu.image, 2);
+  EXPECT_GT(drawn.differing_pixels, 2000u) << "the arrows change the picture";
+  const ImageDiff versions = compare_images(cpu.image, glr.image, 2);
+  EXPECT_LT(versions.differing_pixels, 60u) << "CPU and GL draw the same arrows";
+  // The last step is cyan (shaded), red arrows run outside the boundary beside its red edges.
+  const auto counts = [](const Image& image) {
+    std::size_t cyan = 0, red = 0;
+    for (const Color& c : image.pixels()) {
+      cyan += c.g > 0.25f && c.b > 0.25f && c.g > 3 * c.r && c.b > 3 * c.r ? 1 : 0;
+      red += c.r > 0.25f && c.r > 3 * (c.g + c.b) ? 1 : 0;
+    }
+    return std::pair(cyan, red);
+  };
+  const auto [cyan, red] = counts(cpu.image);
+  const auto [plain_cyan, plain_red] = counts(plain.image);
+  EXPECT_EQ(plain_cyan, 0u);
+  EXPECT_GT(cyan, 5u);
+  EXPECT_GT(red, plain_red + 100) << plain_red;
+
+  const Scene sphere = load_scene(resolve_path(kDir + "uv_sphere.json"));
+  const RenderOutput many = render_cpu(
+      *module, sphere, 64, 48, params_with(*module, {"halfedge_arrows=true", "subdivision_levels=3"}));
+  EXPECT_NE(log_of(many).find("warning: ball: half-edge arrows left out (43008 half-edges, more than 20000)"),
+            std::string::npos)
+      << log_of(many);
+}
+
 }  // namespace
 }  // namespace gfxlab::meshes
