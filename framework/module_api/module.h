@@ -64,6 +64,8 @@ struct ModuleInfo {
   std::vector<Task> tasks;            ///< the student tasks, in order
   std::vector<Parameter> parameters;  ///< the module's knobs
   std::string quality_knob;           ///< the parameter `gfxlab sweep` turns
+  /// The knob values `gfxlab sweep` turns by default (empty: knob_values, every choice or a range).
+  std::vector<std::string> sweep_values;
   /// A second parameter `gfxlab sweep` also turns (empty: none): each of its values is one series of
   /// the sweep (one line per version in the plot), e.g. the tessellation beside the shading mode.
   std::string sweep_series;

@@ -125,7 +125,9 @@ SweepResult run_sweep(Module& module, const GroundTruth* truth, const Scene& sce
   ParameterValues base(info.parameters);
   for (const std::string& s : info.sweep_sets) base.set_assignment(s);
   for (const std::string& s : options.sets) base.set_assignment(s);
-  const std::vector<std::string> values = options.values.empty() ? knob_values(knob) : options.values;
+  const std::vector<std::string> values = !options.values.empty()      ? options.values
+                                          : !info.sweep_values.empty() ? info.sweep_values
+                                                                       : knob_values(knob);
   const std::vector<std::string> series = series_of(info, options);
   if (series.size() > 1 || !series.front().empty()) result.series = info.sweep_series;
   for (const std::string& v : values)

@@ -382,6 +382,33 @@ double one_sided(const IndexedMesh& a, const IndexedMesh& b, int samples) {
 
 }  // namespace
 
+std::vector<char> creases_by_angle(const IndexedMesh& mesh, const std::vector<std::pair<int, int>>& edges,
+                                   double degrees) {
+  std::vector<char> creases(edges.size(), 0);
+  if (!(degrees > 0)) return creases;
+  // Each undirected edge's faces' unit normals (Newell's), by its vertex pair.
+  std::map<std::pair<int, int>, std::vector<Vec3>> normals;
+  for (const std::vector<int>& f : mesh.faces) {
+    Vec3 n(0.0);
+    for (std::size_t k = 0; k < f.size(); ++k)
+      n += glm::cross(mesh.positions[f[k]], mesh.positions[f[(k + 1) % f.size()]]);
+    const double length = glm::length(n);
+    if (length > 0) n /= length;
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      const int a = f[k], b = f[(k + 1) % f.size()];
+      normals[{std::min(a, b), std::max(a, b)}].push_back(n);
+    }
+  }
+  const double cos_limit = std::cos(glm::radians(degrees));
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    const auto [a, b] = edges[e];
+    const auto found = normals.find({std::min(a, b), std::max(a, b)});
+    if (found == normals.end() || found->second.size() != 2) continue;
+    creases[e] = glm::dot(found->second[0], found->second[1]) < cos_limit ? 1 : 0;
+  }
+  return creases;
+}
+
 NearestTriangle::NearestTriangle(const IndexedMesh& mesh) {
   for (const std::vector<int>& f : mesh.faces)
     for (std::size_t k = 1; k + 1 < f.size(); ++k)

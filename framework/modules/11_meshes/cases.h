@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "contracts/meshes.h"
@@ -88,6 +89,13 @@ IndexedMesh starred_icosahedron();
 /// The live faces of a half-edge mesh as a face list (each face's loop by next; removed faces and
 /// records left out, the positions as they are, vertices in no face included).
 IndexedMesh live_face_list(const HalfEdgeMesh& mesh);
+
+/// The creases of a mesh by its dihedral angles: for each of `edges` (vertex pairs, in the order
+/// LoopOptions::creases takes), 1 when exactly two faces meet there and their unit normals (Newell's)
+/// are more than `degrees` apart, else 0 (a boundary edge is sharp anyway). All 0 for degrees 0 or
+/// less.
+std::vector<char> creases_by_angle(const IndexedMesh& mesh, const std::vector<std::pair<int, int>>& edges,
+                                   double degrees);
 
 /// The triangles of a mesh (each face fanned from its first vertex) in a uniform grid, for the
 /// nearest one to a point: exact point-triangle distances, the grid only skipping the cells that

@@ -29,7 +29,7 @@ namespace {
 using namespace meshes;
 
 /// The truth image's subdivision stops at this many faces an object (or at level 4): enough for a picture.
-constexpr std::size_t kTruthImageFaces = 40000;
+constexpr std::size_t kTruthImageFaces = 10000;
 
 /// A mesh's edges as vertex pairs (the smaller first), sorted: the truth's own edge order (its
 /// vertices are matched to the student's by position, so any order serves).
@@ -45,12 +45,19 @@ std::vector<std::pair<int, int>> sorted_edges(const IndexedMesh& mesh) {
   return edges;
 }
 
+/// One Loop step's options for `mesh` with `edges` (its edge order): the settings' weights and
+/// the creases by their angle, as the pipeline marks them (cases.h creases_by_angle).
+LoopOptions options_for(const IndexedMesh& mesh, const std::vector<std::pair<int, int>>& edges,
+                        const LabSettings& settings) {
+  return {settings.weights, creases_by_angle(mesh, edges, settings.crease_angle)};
+}
+
 /// `levels` Loop steps of `mesh` by the reference, colours carried as the pipeline carries them
 /// (an even vertex its own, an odd one its edge's mean) when `mesh` has them.
-IndexedMesh refined(IndexedMesh mesh, int levels, LoopWeights weights) {
+IndexedMesh refined(IndexedMesh mesh, int levels, const LabSettings& settings) {
   for (int level = 0; level < levels; ++level) {
     const std::vector<std::pair<int, int>> edges = sorted_edges(mesh);
-    IndexedMesh finer = reference_loop_subdivide(mesh, edges, {weights, {}});
+    IndexedMesh finer = reference_loop_subdivide(mesh, edges, options_for(mesh, edges, settings));
     if (mesh.colors.size() == mesh.positions.size()) {
       finer.colors = mesh.colors;
       for (const auto& [a, b] : edges) finer.colors.push_back(0.5 * (mesh.colors[a] + mesh.colors[b]));
@@ -61,8 +68,9 @@ IndexedMesh refined(IndexedMesh mesh, int levels, LoopWeights weights) {
 }
 
 /// Each vertex's limit position (points on the limit surface), by the reference.
-std::vector<Vec3> limit_points(const IndexedMesh& mesh, LoopWeights weights) {
-  return reference_limit_positions(mesh, sorted_edges(mesh), {weights, {}});
+std::vector<Vec3> limit_points(const IndexedMesh& mesh, const LabSettings& settings) {
+  const std::vector<std::pair<int, int>> edges = sorted_edges(mesh);
+  return reference_limit_positions(mesh, edges, options_for(mesh, edges, settings));
 }
 
 /// A key for a mesh's numbers (FNV-1a over its positions' bits and its faces).
@@ -147,7 +155,7 @@ class MeshesTruth final : public GroundTruth {
   explicit MeshesTruth(const ModuleName& name) : folder_(name.folder()) {}
 
   /// The scene's limit surfaces, drawn without the wireframe (the truth's level of subdivision
-  /// before the limit step: 4, or fewer so as to stay within 40,000 faces an object), or nothing
+  /// before the limit step: 4, or fewer so as to stay within 10,000 faces an object), or nothing
   /// when no object has one (every object refused, or not all triangles).
   std::optional<Image> image(const RenderRequest& request) const override {
     LabSettings settings = lab_settings(request.parameters);
@@ -160,8 +168,8 @@ class MeshesTruth final : public GroundTruth {
       while (levels < 4 && (input->faces.size() << (2 * (levels + 1))) <= kTruthImageFaces) ++levels;
       LabObject o;
       o.name = object.name;
-      o.welded = refined(std::move(*input), levels, settings.weights);
-      o.welded.positions = limit_points(o.welded, settings.weights);
+      o.welded = refined(std::move(*input), levels, settings);
+      o.welded.positions = limit_points(o.welded, settings);
       o.normals = reference_vertex_normals(o.welded);
       drawn.push_back(std::move(o));
     }
@@ -242,11 +250,12 @@ class MeshesTruth final : public GroundTruth {
   /// The Reference of `base`, remembered (both versions and every run of a sweep point ask for it).
   std::shared_ptr<const Reference> reference_of(const LabSettings& settings, const IndexedMesh& base) const {
     const std::string key = mesh_key(base) + " " + std::to_string(settings.subdivision_levels) + " " +
-                            std::to_string(static_cast<int>(settings.weights));
+                            std::to_string(static_cast<int>(settings.weights)) + " " +
+                            std::to_string(settings.crease_angle);
     return cache_.get(key, [&] {
       Reference r;
-      r.level = refined(base, settings.subdivision_levels, settings.weights);
-      r.limit = limit_points(r.level, settings.weights);
+      r.level = refined(base, settings.subdivision_levels, settings);
+      r.limit = limit_points(r.level, settings);
       return r;
     });
   }

@@ -56,12 +56,16 @@ class MeshesModule final : public Module {
                          "Loop subdivision steps after the build (11.5 on the CPU, 11.7 on the GL version)"),
         choice_parameter("loop_weights", {"loop", "warren"}, "loop",
                          "the smooth vertices' beta: Loop's or Warren's"),
+        number_parameter("crease_angle", Parameter::Type::Float, 0, 180, "0",
+                         "edges whose two faces turn by more than this many degrees are creases, kept sharp "
+                         "(0: none)"),
         bool_parameter(
             "reuse_preparation", "true",
             "remember the last scenes' welds, builds and subdivisions (off: every render runs every "
             "stage, as the sweep times it)"),
     };
     info_.quality_knob = "subdivision_levels";
+    info_.sweep_values = {"0", "1", "2", "3"};  // level 4 on request (--values): 256 times the faces
     info_.sweep_series = "keep_faces";
     info_.sweep_series_values = {"1", "0.5", "0.25", "0.1"};
     info_.sweep_sets = {"reuse_preparation=false", "wireframe=false"};

@@ -40,6 +40,7 @@ LabSettings lab_settings(const ParameterValues& parameters) {
   s.keep_faces = parameters.number("keep_faces");
   s.subdivision_levels = parameters.integer("subdivision_levels");
   s.weights = parameters.text("loop_weights") == "warren" ? LoopWeights::Warren : LoopWeights::Loop;
+  s.crease_angle = parameters.number("crease_angle");
   s.reuse = parameters.flag("reuse_preparation");
   return s;
 }
@@ -510,6 +511,17 @@ LabObject simplify_object(const LabObject& base, const LabSettings& settings, St
   return next.mesh ? next : base;
 }
 
+/// One Loop step's options for `mesh` (the half-edge mesh of `faces`): the settings' weights, and
+/// the creases by settings.crease_angle in the mesh's edge order.
+LoopOptions level_options(const IndexedMesh& faces, const HalfEdgeMesh& mesh, const LabSettings& settings) {
+  LoopOptions options{settings.weights, {}};
+  if (settings.crease_angle <= 0) return options;
+  std::vector<std::pair<int, int>> edges;
+  for (const Edge& e : mesh.edges) edges.emplace_back(mesh.origin(e.halfedge), mesh.destination(e.halfedge));
+  options.creases = creases_by_angle(faces, edges, settings.crease_angle);
+  return options;
+}
+
 /// One object through `levels` Loop steps (subdivide_lab, pipeline.h).
 LabObject subdivide_object(const LabObject& base, const LabSettings& settings, GlSession* gl,
                            const std::string& module_folder, StageLog& log) {
@@ -522,11 +534,11 @@ LabObject subdivide_object(const LabObject& base, const LabSettings& settings, G
     log.skip("loop subdivision: " + base.name + ": left out (a face that is not a triangle)");
     return base;
   }
-  const LoopOptions options{settings.weights, {}};
   const std::string how = gl ? "(11.7, loop_step.vert by transform feedback)" : "(11.5, loop_subdivide)";
   LabObject current = simplify_object(base, settings, log);
   for (int level = 1; level <= settings.subdivision_levels; ++level) {
     const HalfEdgeMesh& mesh = *current.mesh;
+    const LoopOptions options = level_options(current.welded, mesh, settings);
     Stopwatch watch;
     IndexedMesh finer;
     try {
@@ -548,9 +560,13 @@ LabObject subdivide_object(const LabObject& base, const LabSettings& settings, G
                problem + " (shown at level " + std::to_string(level - 1) + ")");
       break;
     }
+    const std::size_t creases =
+        static_cast<std::size_t>(std::count(options.creases.begin(), options.creases.end(), 1));
     log.stage("loop subdivision " + how + ": " + base.name + ": level " + std::to_string(level) + ": " +
               count_text(mesh.faces.size(), "faces") + " -> " + count_text(finer.faces.size(), "faces") +
-              ", " + count_text(finer.positions.size(), "vertices") + " in " + number_text(ms) + " ms");
+              ", " + count_text(finer.positions.size(), "vertices") +
+              (settings.crease_angle > 0 ? ", " + count_text(creases, "crease edges") : "") + " in " +
+              number_text(ms) + " ms");
     LabObject next;
     next.name = base.name;
     next.soup_triangles = base.soup_triangles;
@@ -598,7 +614,8 @@ std::shared_ptr<const Lab> subdivide_lab(const std::shared_ptr<const Lab>& lab, 
   if (settings.subdivision_levels <= 0 && settings.keep_faces >= 1) return lab;
   static RecentCache<Lab> cache(4);
   std::string key = prepare_key(scene, settings) + "\nkeep " + number_text(settings.keep_faces, true) +
-                    " levels " + std::to_string(settings.subdivision_levels) +
+                    " levels " + std::to_string(settings.subdivision_levels) + " crease " +
+                    number_text(settings.crease_angle, true) +
                     (settings.weights == LoopWeights::Warren ? " warren" : " loop");
   if (gl) {
     std::error_code error;

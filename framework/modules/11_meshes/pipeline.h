@@ -43,6 +43,7 @@ struct LabSettings {
   double keep_faces = 1;       ///< 11.6: simplify each object to this fraction of its faces first (1: not)
   int subdivision_levels = 0;  ///< Loop steps after the build (11.5 on the CPU, 11.7 on the GL version)
   LoopWeights weights = LoopWeights::Loop;  ///< the smooth vertices' beta
+  double crease_angle = 0;  ///< edges whose faces' normals are further apart (degrees) are creases, 0: none
   bool reuse =
       true;  ///< remember prepared scenes (off: every render runs every stage, as the sweep times it)
 };
@@ -118,10 +119,11 @@ std::shared_ptr<const Lab> prepare_lab(const Scene& scene, const LabSettings& se
 /// rebuilt with the student's build_half_edge; the kept vertices keep their colours), then subdivided
 /// settings.subdivision_levels times: by the student's loop_subdivide (11.5) when `gl` is null, else
 /// by the student's loop_step.vert of `module_folder` (11.7) for the positions and the contract's
-/// numbering for the faces; each level's mesh rebuilt with the student's build_half_edge and, at the
-/// last level, traversed as prepare_lab does (normals, topology, the one-ring of ring_vertex, which
-/// keeps its number). An even vertex keeps its colour, an odd one takes its edge's mean. A level the
-/// student's function gets wrong (sizes, indices, a non-finite position, a throw) is a warning and
+/// numbering for the faces, each level's creases by settings.crease_angle (cases.h
+/// creases_by_angle, in the student's edge order); each level's mesh rebuilt with the student's
+/// build_half_edge and, at the last level, traversed as prepare_lab does (normals, topology, the one-ring of
+/// ring_vertex, which keeps its number). An even vertex keeps its colour, an odd one takes its edge's mean. A
+/// level the student's function gets wrong (sizes, indices, a non-finite position, a throw) is a warning and
 /// the object stays at the level before (a wrong simplification: unsimplified). `lab` itself with
 /// neither; remembered per scene, settings and
 /// version (the GL version's key holds loop_step.vert's time, for hot reload). Logs each level.

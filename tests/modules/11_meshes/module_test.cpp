@@ -16,6 +16,7 @@
 #include "image/compare.h"
 #include "module_api/render.h"
 #include "modules/11_meshes/cases.h"
+#include "modules/11_meshes/pipeline.h"
 #include "modules/11_meshes/truth.h"
 #include "modules/registry.h"
 #include "scene/normals.h"
@@ -367,6 +368,44 @@ TEST(MeshesModule, HalfEdgeArrowsAndTheWalksStepByStepInBothVersions) {
   EXPECT_NE(log_of(many).find("warning: ball: half-edge arrows left out (43008 half-edges, more than 20000)"),
             std::string::npos)
       << log_of(many);
+}
+
+/// crease_angle keeps a cube a cube: its edges turn by 90 degrees, so at 45 every edge is a crease,
+/// every corner (three sharp edges) stays, and every new vertex stays on the cube's faces (edges
+/// by the B-spline rule, faces by the smooth rule in their plane). At 0 the cube rounds off.
+TEST(MeshesModule, ACreaseAngleKeepsTheCubesEdgesAndCornersSharp) {
+  const auto module = find_module("11");
+  const Scene scene = load_scene(resolve_path(kDir + "cube.json"));
+  for (const double angle : {45.0, 0.0}) {
+    LabSettings settings = lab_settings(params_with(*module, {"subdivision_levels=2"}));
+    settings.crease_angle = angle;
+    StageLog log;
+    const auto lab = subdivide_lab(prepare_lab(scene, settings, log), scene, settings, nullptr, "", log);
+    const IndexedMesh& m = lab->objects.at(0).welded;
+    ASSERT_EQ(m.faces.size(), 12u * 16u);
+    const double half = static_cast<double>(0.6f);  // the scene's size 1.2, a float
+    double off_surface = 0, corner_moved = 0;
+    for (std::size_t v = 0; v < m.positions.size(); ++v) {
+      const Vec3 p = m.positions[v];
+      const double largest = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+      off_surface = std::max(off_surface, std::abs(largest - half));
+      if (v < 8)
+        corner_moved =
+            std::max(corner_moved, std::abs(std::abs(p.x) - half) + std::abs(std::abs(p.y) - half) +
+                                       std::abs(std::abs(p.z) - half));
+    }
+    if (angle > 0) {
+      EXPECT_LT(off_surface, 1e-12);
+      EXPECT_LT(corner_moved, 1e-12);
+      std::string text;
+      for (const StageEntry& e : log.entries()) text += e.detail + "\n";
+      EXPECT_NE(text.find("level 1: 12 faces -> 48 faces, 26 vertices, 12 crease edges"), std::string::npos)
+          << text;
+    } else {
+      EXPECT_GT(off_surface, 0.05);
+      EXPECT_GT(corner_moved, 0.1);
+    }
+  }
 }
 
 }  // namespace

@@ -115,20 +115,19 @@ TEST(MeshesTruth, SimplifyingReportsTheHausdorffDistanceToTheInputAndItGrowsAsTh
   const auto module = find_module("11");
   const auto truth = find_truth("11");
   const Scene scene = load_scene(resolve_path(kDir + "torus.json"));
-  SweepOptions options;
-  options.runs = 1;
-  options.gl = false;
-  options.values = {"0"};
-  options.series_values = {"0.5", "0.1"};
-  const SweepResult r = run_sweep(*module, truth.get(), scene, 64, 48, options, nullptr);
-  ASSERT_EQ(r.points.size(), 2u);
-  const double half = detail(r.points[0].cpu_details, "hausdorff_to_input");
-  const double tenth = detail(r.points[1].cpu_details, "hausdorff_to_input");
-  std::cout << "torus 576 faces: Hausdorff to the input at 288 faces " << half << ", at 58 faces " << tenth
-            << "\n";
-  EXPECT_GT(half, 0.0);
-  EXPECT_GT(tenth, 2 * half);
-  EXPECT_EQ(detail(r.points[0].cpu_details, "faces"), 288.0);
+  const auto details_at = [&](const std::string& keep) {
+    ParameterValues p(module->info().parameters);
+    p.set("keep_faces", keep);
+    StageLog quiet;
+    return truth->details(RenderRequest{scene, 64, 48, p, quiet}, Image(), Image(), nullptr);
+  };
+  const std::vector<Metric> half = details_at("0.5"), tenth = details_at("0.1");
+  const double h = detail(half, "hausdorff_to_input"), t = detail(tenth, "hausdorff_to_input");
+  std::cout << "torus 576 faces: Hausdorff to the input at 288 faces " << h << ", at 58 faces " << t << "\n";
+  EXPECT_GT(h, 0.0);
+  EXPECT_GT(t, 2 * h);
+  EXPECT_EQ(detail(half, "faces"), 288.0);
+  EXPECT_GT(detail(tenth, "limit_point_distance_max"), detail(half, "limit_point_distance_max"));
 }
 
 TEST(MeshesTruth, ASceneWithNoManifoldObjectHasNoTruth) {
