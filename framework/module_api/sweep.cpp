@@ -272,7 +272,7 @@ std::optional<std::string> sweep_cost_svg(const SweepResult& result) {
   for (const SweepPoint& p : result.points) {
     char* end = nullptr;
     const double v = std::strtod(p.value.c_str(), &end);
-    if (p.value.empty() || *end != '\0' || !(v > 0)) return std::nullopt;
+    if (p.value.empty() || *end != '\0' || !(v >= 0)) return std::nullopt;
     knob.push_back(v);
     times.push_back(std::max(p.cpu_ms, 1e-3));
     if (result.gl && p.gl_refused.empty()) times.push_back(std::max(p.gl_ms, 1e-3));

@@ -74,10 +74,12 @@ SweepResult run_sweep(Module& module, const GroundTruth* truth, const Scene& sce
 /// one polyline for the CPU and one for GL in each series, each point labelled with its knob value.
 std::string sweep_svg(const SweepResult& result);
 
-/// For a knob whose values are numbers (a triangle count, a map size): the cost-against-knob plot as
-/// an SVG document, x = the knob's value, y = run time (ms), both on log scales when they span more
-/// than a factor of 20, one polyline per version and series. How the cost grows with the knob (09:
-/// brute force linear in the triangles, the trees nearly flat). Nothing when a value is not a number.
+/// For a knob whose values are numbers (a triangle count, a map size, a subdivision level): the
+/// cost-against-knob plot as an SVG document, x = the knob's value, y = run time (ms), each on a log
+/// scale when its values are positive and span more than a factor of 20, one polyline per version
+/// and series. How the cost grows with the knob (09: brute force linear in the triangles, the trees
+/// nearly flat; 11: a straight line on the log time axis, four times the faces a level). Nothing
+/// when a value is not a non-negative number.
 std::optional<std::string> sweep_cost_svg(const SweepResult& result);
 
 }  // namespace gfxlab

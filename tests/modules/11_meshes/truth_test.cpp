@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <random>
 
 #include <glm/geometric.hpp>
@@ -85,6 +86,9 @@ TEST(MeshesTruth, TheIcosahedronsLimitDistanceIsLoopsClosedFormAndFallsByFourALe
   ASSERT_TRUE(r.truth);
   ASSERT_EQ(r.points.size(), 4u);
   EXPECT_EQ(r.error_name, "limit_point_distance_max");
+  const std::optional<std::string> cost = sweep_cost_svg(r);
+  ASSERT_TRUE(cost) << "level 0 is a knob value of the cost plot too";
+  EXPECT_NE(cost->find("<polyline"), std::string::npos);
   // Level 0: every vertex of valence 5, its limit point nu v + (1 - nu) times its neighbours'
   // centroid, nu = 1 - n lambda, lambda = 1 / (n + 3 / (8 beta)); the centroid is cos(theta) v, with
   // cos(theta) = 1 / sqrt(5) between an icosahedron's neighbours. So |v - limit| = n lambda (1 - cos).
