@@ -38,6 +38,7 @@ struct Options {
   int jobs = 1;
   bool allow_unsandboxed = false;
   bool no_sandbox = false;
+  bool skip_timed = false;
 };
 
 gfxlab::GradeOptions to_grade_options(const Options& o) {
@@ -46,6 +47,7 @@ gfxlab::GradeOptions to_grade_options(const Options& o) {
       gfxlab::module_numbers(gfxlab::module_registry(), o.modules);  // "1" -> "01"; unknown: UsageError
   g.backend = o.backend;
   g.timeout_seconds = o.timeout;
+  g.skip_timed = o.skip_timed;
   g.jobs = o.jobs;
   g.sandbox = o.no_sandbox          ? gfxlab::SandboxMode::Off
               : o.allow_unsandboxed ? gfxlab::SandboxMode::Allowed
@@ -139,6 +141,9 @@ int main(int argc, char** argv) {
   app.add_flag("--allow-unsandboxed", o.allow_unsandboxed,
                "where bubblewrap cannot start, grade with plain child processes (recorded in results.json)");
   app.add_flag("--no-sandbox", o.no_sandbox, "plain child processes even where bubblewrap works");
+  app.add_flag("--skip-timed", o.skip_timed,
+               "leave out the checks that set their own time limit (their workload is sized for a Release "
+               "build: a sanitizer build's grade)");
 
   app.add_option(
       "--expectations", o.expectations,

@@ -253,6 +253,7 @@ std::vector<Check> select_checks(const ModuleList& modules, const GradeOptions& 
       continue;
     for (Check& check : module.checks()) {
       if (options.backend != "both" && check.backend != options.backend) continue;
+      if (options.skip_timed && check.timeout_seconds > 0) continue;
       const bool goldens_present = std::all_of(
           check.goldens.begin(), check.goldens.end(),
           [&](const std::string& g) { return fs::exists(project_root() / golden_path(module.folder, g)); });

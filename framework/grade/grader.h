@@ -27,6 +27,9 @@ struct GradeOptions {
   std::vector<std::string> modules;  ///< module numbers; empty: all
   std::string backend = "both";      ///< "cpu", "gl" or "both"
   double timeout_seconds = 10;       ///< default per-check limit (a check may set its own)
+  /// Leave out the checks that set their own time limit: the scaling checks, whose workload is sized
+  /// for that limit at a Release build's speed (a sanitizer build's grade; they are graded in Release).
+  bool skip_timed = false;
   std::size_t address_space_bytes = std::size_t{2} << 30;
   int jobs = 1;
   SandboxMode sandbox = SandboxMode::Required;

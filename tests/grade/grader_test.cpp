@@ -111,8 +111,10 @@ TEST(Grader, ReferenceSolutionsReproduceEveryGoldenAndScoreFullMarks) {
 #if defined(GFXLAB_SANITIZER_BUILD)
   // Under the sanitizers the CPU checks only: the C++ they watch (a GL check's work is Mesa's, which
   // they do not instrument). Every check, GL too, is graded once in Release: scripts/test.sh's main
-  // job holds the same (full marks, CPU images bit for bit, 100 points a module).
-  options.insert(options.end(), {"--backend", "cpu"});
+  // job holds the same (full marks, CPU images bit for bit, 100 points a module). Nor the checks with
+  // their own time limit: their workload is sized for it in Release (module 11's 60,000 operations
+  // took 4.5 s of their 10 here alone, and ran out of them beside two other tests in CI).
+  options.insert(options.end(), {"--backend", "cpu", "--skip-timed"});
   const bool every_check = false;
 #else
   const bool every_check = true;
