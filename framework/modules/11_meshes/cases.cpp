@@ -382,6 +382,13 @@ double one_sided(const IndexedMesh& a, const IndexedMesh& b, int samples) {
 
 }  // namespace
 
+Vec3 newell_normal(const std::vector<Vec3>& positions, const std::vector<int>& loop) {
+  Vec3 n(0.0);
+  for (std::size_t k = 0; k < loop.size(); ++k)
+    n += glm::cross(positions[loop[k]], positions[loop[(k + 1) % loop.size()]]);
+  return n;
+}
+
 std::vector<char> creases_by_angle(const IndexedMesh& mesh, const std::vector<std::pair<int, int>>& edges,
                                    double degrees) {
   std::vector<char> creases(edges.size(), 0);
@@ -389,9 +396,7 @@ std::vector<char> creases_by_angle(const IndexedMesh& mesh, const std::vector<st
   // Each undirected edge's faces' unit normals (Newell's), by its vertex pair.
   std::map<std::pair<int, int>, std::vector<Vec3>> normals;
   for (const std::vector<int>& f : mesh.faces) {
-    Vec3 n(0.0);
-    for (std::size_t k = 0; k < f.size(); ++k)
-      n += glm::cross(mesh.positions[f[k]], mesh.positions[f[(k + 1) % f.size()]]);
+    Vec3 n = newell_normal(mesh.positions, f);
     const double length = glm::length(n);
     if (length > 0) n /= length;
     for (std::size_t k = 0; k < f.size(); ++k) {

@@ -90,6 +90,10 @@ IndexedMesh starred_icosahedron();
 /// records left out, the positions as they are, vertices in no face included).
 IndexedMesh live_face_list(const HalfEdgeMesh& mesh);
 
+/// Newell's normal of the loop of `positions` named by `loop`: the sum of cross(p_k, p_k+1), twice
+/// the loop's vector area (zero for a degenerate loop; the caller normalises it).
+Vec3 newell_normal(const std::vector<Vec3>& positions, const std::vector<int>& loop);
+
 /// The creases of a mesh by its dihedral angles: for each of `edges` (vertex pairs, in the order
 /// LoopOptions::creases takes), 1 when exactly two faces meet there and their unit normals (Newell's)
 /// are more than `degrees` apart, else 0 (a boundary edge is sharp anyway). All 0 for degrees 0 or

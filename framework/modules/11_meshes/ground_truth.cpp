@@ -175,10 +175,7 @@ class MeshesTruth final : public GroundTruth {
     }
     if (drawn.empty()) return std::nullopt;
     Lab lab;
-    StageLog quiet;
-    LabSettings plain;
-    plain.wireframe = false;
-    lab.draw = draw_list(drawn, plain, quiet);
+    lab.draw = draw_list(drawn, settings, lab.log);  // no half-edge meshes here: no arrows
     Framebuffer framebuffer(request.width, request.height, true, request.scene.background);
     draw_lab_cpu(lab, scene_camera(request.scene), settings, framebuffer, lab.log);
     return framebuffer.color;

@@ -325,14 +325,11 @@ void add_edge_arrow(const Vec3& a, const Vec3& b, const Vec3& inside, const Vec3
   add_plain_triangle({s1 - side * head, tip, s1 + side * head}, normal, color, draw);
 }
 
-/// The centroid and unit normal (Newell's) of a loop of vertices.
+/// The centroid and unit normal (Newell's, cases.h) of a loop of vertices.
 std::pair<Vec3, Vec3> loop_frame(const std::vector<Vec3>& positions, const std::vector<int>& loop) {
-  Vec3 centroid(0.0), normal(0.0);
-  for (std::size_t k = 0; k < loop.size(); ++k) {
-    const Vec3 &p = positions[loop[k]], &q = positions[loop[(k + 1) % loop.size()]];
-    centroid += p;
-    normal += glm::cross(p, q);
-  }
+  Vec3 centroid(0.0);
+  for (const int v : loop) centroid += positions[v];
+  const Vec3 normal = newell_normal(positions, loop);
   const double n = glm::length(normal);
   return {centroid / static_cast<double>(std::max<std::size_t>(loop.size(), 1)),
           n > 0 ? normal / n : Vec3(0, 0, 1)};
