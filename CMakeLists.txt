@@ -29,15 +29,15 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # ccache, where installed (scripts/install-deps.sh installs it): a rebuild reuses what was compiled.
 # Its base_dir is this tree, so paths inside it are hashed relative to the compiler's working
-# directory: another copy of the tree built at the same place inside it (the handout's and the
-# Gradescope tests' trees, tree/build) reuses what this one compiled, file for file.
+# directory: another copy of the tree built at the same place inside it (a clean clone, the handout's
+# and the Gradescope tests' trees, tree/build) reuses what this one compiled, file for file. The
+# launcher (cmake/compiler-launcher.sh) also makes the sanitizer build's precompiled headers
+# cacheable: each is made beside a checksum of what it was made from, which ccache hashes instead.
 find_program(GFXLAB_CCACHE ccache)
-find_program(GFXLAB_ENV env)
-if(GFXLAB_CCACHE AND GFXLAB_ENV AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  # (pch_defines, time_macros: what ccache needs to cache the units that use the tests' precompiled
-  # header, tests/CMakeLists.txt.)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${GFXLAB_ENV}" "CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}"
-                                  "CCACHE_SLOPPINESS=pch_defines,time_macros" "${GFXLAB_CCACHE}")
+find_program(GFXLAB_BASH bash)
+if(GFXLAB_CCACHE AND GFXLAB_BASH AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${GFXLAB_BASH}" "${CMAKE_SOURCE_DIR}/cmake/compiler-launcher.sh"
+                                  "${CMAKE_SOURCE_DIR}" "${GFXLAB_CCACHE}")
   set(CMAKE_C_COMPILER_LAUNCHER ${CMAKE_CXX_COMPILER_LAUNCHER})
 endif()
 

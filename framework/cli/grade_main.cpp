@@ -12,6 +12,7 @@
 // folder named with --expectations.
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 
@@ -29,6 +30,7 @@ namespace fs = std::filesystem;
 
 struct Options {
   std::string modules;
+  std::string tasks;
   std::string backend = "both";
   std::string out_dir = "gfxlab-out/grade";
   std::string runner;
@@ -45,6 +47,9 @@ gfxlab::GradeOptions to_grade_options(const Options& o) {
   gfxlab::GradeOptions g;
   g.modules =
       gfxlab::module_numbers(gfxlab::module_registry(), o.modules);  // "1" -> "01"; unknown: UsageError
+  std::stringstream tasks(o.tasks);
+  for (std::string task; std::getline(tasks, task, ',');)
+    if (!task.empty()) g.tasks.push_back(task);
   g.backend = o.backend;
   g.timeout_seconds = o.timeout;
   g.skip_timed = o.skip_timed;
@@ -125,6 +130,8 @@ int main(int argc, char** argv) {
   CLI::App app{"gfxlab-grade: the autograder (every check in its own sandboxed child process)"};
   Options o;
   app.add_option("--modules", o.modules, "comma-separated modules (default: all)");
+  app.add_option("--tasks", o.tasks,
+                 "comma-separated tasks, as their TODOs name them (default: all): 01.1,01.3");
   app.add_option("--backend", o.backend, "cpu, gl or both")
       ->check(CLI::IsMember({"cpu", "gl", "both"}))
       ->capture_default_str();

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iomanip>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -246,12 +247,16 @@ bool CheckResult::near_limit() const {
 }
 
 std::vector<Check> select_checks(const ModuleList& modules, const GradeOptions& options) {
+  const auto listed = [](const std::vector<std::string>& list, const std::string& item) {
+    return list.empty() || std::find(list.begin(), list.end(), item) != list.end();
+  };
   std::vector<Check> selected;
+  std::set<std::string> tasks_found;
   for (const ModuleEntry& module : modules) {
-    if (!options.modules.empty() &&
-        std::find(options.modules.begin(), options.modules.end(), module.number) == options.modules.end())
-      continue;
+    if (!listed(options.modules, module.number)) continue;
     for (Check& check : module.checks()) {
+      if (!listed(options.tasks, check.task)) continue;
+      tasks_found.insert(check.task);
       if (options.backend != "both" && check.backend != options.backend) continue;
       if (options.skip_timed && check.timeout_seconds > 0) continue;
       const bool goldens_present = std::all_of(
@@ -261,6 +266,10 @@ std::vector<Check> select_checks(const ModuleList& modules, const GradeOptions& 
       selected.push_back(std::move(check));
     }
   }
+  for (const std::string& task : options.tasks)
+    if (!tasks_found.count(task))
+      throw UsageError("no task " + task +
+                       " among the modules graded (a task is named as its TODO is: 01.2)");
   return selected;
 }
 

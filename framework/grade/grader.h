@@ -25,8 +25,11 @@ enum class SandboxMode {
 /// `gfxlab grade` options.
 struct GradeOptions {
   std::vector<std::string> modules;  ///< module numbers; empty: all
-  std::string backend = "both";      ///< "cpu", "gl" or "both"
-  double timeout_seconds = 10;       ///< default per-check limit (a check may set its own)
+  /// Task ids ("01.2"), of any module; empty: every task of the modules. A test of the grader that
+  /// needs one task's checks grades those, not its whole module.
+  std::vector<std::string> tasks;
+  std::string backend = "both";  ///< "cpu", "gl" or "both"
+  double timeout_seconds = 10;   ///< default per-check limit (a check may set its own)
   /// Leave out the checks that set their own time limit: the scaling checks, whose workload is sized
   /// for that limit at a Release build's speed (a sanitizer build's grade; they are graded in Release).
   bool skip_timed = false;
@@ -58,7 +61,8 @@ struct GradeRun {
   double max_score() const;
 };
 
-/// The checks of the selected `modules` and backend, in module and task order; hidden checks whose
+/// The checks of the selected `modules`, `tasks` and backend, in module and task order (UsageError for a
+/// task that no module has); hidden checks whose
 /// goldens are absent (the student handout) are left out.
 std::vector<Check> select_checks(const ModuleList& modules, const GradeOptions& options);
 

@@ -94,6 +94,13 @@ Graded grade_with(const std::string& runner, const std::string& name, std::vecto
   return g;
 }
 
+/// Sum of the tests' maximum scores.
+double max_score_of(const Graded& g) {
+  double total = 0;
+  for (const auto& t : g.results["tests"]) total += t["max_score"].get<double>();
+  return total;
+}
+
 /// Sum of the tests' scores, and of those of `task`.
 double score_of(const Graded& g, const std::string& task = "") {
   double total = 0;
@@ -235,16 +242,23 @@ struct Broken {
 class BrokenSubmission : public ::testing::TestWithParam<Broken> {};
 
 TEST_P(BrokenSubmission, FailsOnlyItsOwnChecksWithAMessageSayingWhatHappened) {
+  // Graded on the broken task and one other, which its runner also runs: the other's checks keep
+  // full marks (the whole module's checks are graded broken by the Exploits and Gradescope tests).
   const Broken& b = GetParam();
+  const std::string other_task = std::string(b.task) == "01.1" ? "01.2" : "01.1";
   const auto goldens_before = golden_bytes();
-  const Graded g = grade_with(fixture(b.fixture), b.fixture, {"--timeout", std::to_string(kBrokenTimeout)});
+  const Graded g =
+      grade_with(fixture(b.fixture), b.fixture,
+                 {"--timeout", std::to_string(kBrokenTimeout), "--tasks", b.task + ("," + other_task)});
   ASSERT_EQ(g.command.exit_code, 0) << g.command.err << g.command.out;
   ASSERT_TRUE(g.results.contains("tests")) << g.command.out;
   double limits = 0;
-  int broken_checks = 0;
+  int broken_checks = 0, other_checks = 0;
   for (const auto& t : g.results["tests"]) {
     limits += kBrokenTimeout;
     const std::string output = t["output"];
+    EXPECT_TRUE(t["number"] == b.task || t["number"] == other_task) << t["name"] << ": not a task asked for";
+    other_checks += t["number"] == other_task ? 1 : 0;
     if (t["number"] == b.task) {
       ++broken_checks;
       EXPECT_EQ(t["score"], 0.0) << t["name"];
@@ -254,6 +268,7 @@ TEST_P(BrokenSubmission, FailsOnlyItsOwnChecksWithAMessageSayingWhatHappened) {
     }
   }
   EXPECT_GE(broken_checks, 6);
+  EXPECT_GE(other_checks, 6);
   EXPECT_LT(g.seconds, limits) << "the whole run must end within the sum of the time limits";
   EXPECT_EQ(golden_bytes(), goldens_before) << "a golden changed";
 }
@@ -417,12 +432,13 @@ TEST(Grader, ACheaterWithoutTheSandboxStillCannotChangeAGoldenOrTheResults) {
   const std::string before(std::istreambuf_iterator<char>(before_in), {});
   testing::CommandOptions options;
   options.env = {{"GFXLAB_ROOT", root.string()}};
-  const Graded g = grade_with(fixture("cheater"), "cheater-plain", {"--no-sandbox"}, options);
+  const Graded g =
+      grade_with(fixture("cheater"), "cheater-plain", {"--no-sandbox", "--tasks", "01.1"}, options);
   ASSERT_EQ(g.command.exit_code, 0) << g.command.err;
   std::ifstream after_in(golden, std::ios::binary);
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(after_in), {}), before) << "the golden changed";
   EXPECT_EQ(golden_bytes(), real_goldens);
-  EXPECT_LT(g.results["score"].get<double>(), 100.0);
+  EXPECT_LT(g.results["score"].get<double>(), max_score_of(g));
   EXPECT_FALSE(g.results["extra_data"]["sandboxed"].get<bool>());
   EXPECT_NE(g.command.out.find("UNSANDBOXED"), std::string::npos);
 }
@@ -437,9 +453,11 @@ TEST(Grader, RefusesToGradeUnsandboxedUnlessAllowed) {
       << refused.command.err;
   EXPECT_NE(refused.command.err.find("--allow-unsandboxed"), std::string::npos);
   EXPECT_TRUE(refused.results.is_null()) << "no results.json when grading was refused";
-  const Graded allowed = grade_with(testing::runner_binary(), "allowed", {"--allow-unsandboxed"}, options);
+  const Graded allowed =
+      grade_with(testing::runner_binary(), "allowed", {"--allow-unsandboxed", "--tasks", "01.1"}, options);
   ASSERT_EQ(allowed.command.exit_code, 0) << allowed.command.err;
-  EXPECT_DOUBLE_EQ(allowed.results["score"].get<double>(), 100.0);
+  EXPECT_GT(max_score_of(allowed), 0.0);
+  EXPECT_DOUBLE_EQ(allowed.results["score"].get<double>(), max_score_of(allowed));
   EXPECT_FALSE(allowed.results["extra_data"]["sandboxed"].get<bool>());
   EXPECT_NE(allowed.results["output"].get<std::string>().find("UNSANDBOXED"), std::string::npos);
   EXPECT_NE(allowed.command.out.find("WARNING: UNSANDBOXED"), std::string::npos);
@@ -474,10 +492,22 @@ TEST(Grader, GfxlabGradeHandsOverToTheGraderWithThisBuildsRunner) {
   const fs::path out = fs::path(testing::test_tmp()) / "grade-handed-over";
   fs::remove_all(out);
   const CommandResult r = run_command(
-      {testing::gfxlab_binary(), "grade", "--modules", "1", "--jobs", "2", "--out", out.string()});
+      {testing::gfxlab_binary(), "grade", "--tasks", "01.3", "--jobs", "2", "--out", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   EXPECT_NE(r.out.find("runner " + fs::path(testing::runner_binary()).string()), std::string::npos) << r.out;
-  EXPECT_TRUE(fs::exists(out / "results.json"));
+  std::ifstream in(out / "results.json");
+  ASSERT_TRUE(in) << "no results.json";
+  const nlohmann::json results = nlohmann::json::parse(in);
+  ASSERT_FALSE(results["tests"].empty());
+  for (const auto& t : results["tests"])
+    EXPECT_EQ(t["number"], "01.3") << t["name"] << ": --tasks went unheard";
+}
+
+TEST(Grader, AnUnknownTaskIsNamedAndNothingIsGraded) {
+  const Graded g = grade_with(testing::runner_binary(), "unknown-task", {"--tasks", "01.2,01.9"});
+  EXPECT_NE(g.command.exit_code, 0);
+  EXPECT_NE(g.command.err.find("no task 01.9"), std::string::npos) << g.command.all();
+  EXPECT_TRUE(g.results.is_null()) << "no results.json for a task that does not exist";
 }
 
 TEST(Grader, UpdatingGoldensIsRefusedOutsideTheReferenceBuild) {

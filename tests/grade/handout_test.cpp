@@ -155,10 +155,13 @@ TEST(Handout, BuildsFromScratchWithItsSolutionsAndItsGraderPassesEveryVisibleChe
       << configure.out;
 
   // The same tree built with the solutions: its grader, which holds no reference and judges from
-  // data/expected/, gives every visible check full marks, and lists no hidden check.
-  const std::string solutions = (project_root() / "solutions").string();
-  const auto reconfigure = run_command(
-      {testing::cmake_binary(), "-S", tree.string(), "-B", build.string(), "-DGFXLAB_IMPL=" + solutions});
+  // data/expected/, gives every visible check full marks, and lists no hidden check. The solutions
+  // are copied into the tree, at the place they have in this one, so that ccache reuses build/'s
+  // objects of them: outside the tree (base_dir) their paths were hashed whole, and each compiled again.
+  const fs::path solutions = tree / "solutions";
+  fs::copy(project_root() / "solutions", solutions, fs::copy_options::recursive);
+  const auto reconfigure = run_command({testing::cmake_binary(), "-S", tree.string(), "-B", build.string(),
+                                        "-DGFXLAB_IMPL=" + solutions.string()});
   ASSERT_EQ(reconfigure.exit_code, 0) << reconfigure.all();
   const nlohmann::json s = build_and_grade(build, "60", build / "grade-solutions");
   ASSERT_GE(s["tests"].size(), 20u);
