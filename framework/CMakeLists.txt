@@ -156,12 +156,16 @@ endif()
 
 # gfxlab_add_student(<name> <implementation name> <directory> <sources>...): an object library of
 # student code, which also records the implementation's name and the directory its GLSL files are
-# read from at run time (module_api/implementation.h).
+# read from at run time (module_api/implementation.h). The two are defined in one generated unit
+# (student/implementation_name.cpp with its definitions in front), not on the library: every other
+# unit then compiles the same in any tree for any implementation, so ccache shares them (build/'s
+# solutions with the handout test's tree, the stubs between the Gradescope setups of two clones).
 function(gfxlab_add_student name implementation directory)
-  add_library(${name} OBJECT ${ARGN} "${CMAKE_SOURCE_DIR}/framework/student/implementation_name.cpp")
+  set(name_unit "${CMAKE_CURRENT_BINARY_DIR}/${name}_name/implementation_name.cpp")
+  file(GENERATE OUTPUT "${name_unit}"
+       CONTENT "#define GFXLAB_STUDENT_IMPL \"${implementation}\"\n#define GFXLAB_STUDENT_DIR \"${directory}\"\n#include \"student/implementation_name.cpp\"\n")
+  add_library(${name} OBJECT ${ARGN} "${name_unit}")
   target_link_libraries(${name} PUBLIC gfxlab_geometry gfxlab_gl)
-  target_compile_definitions(${name} PRIVATE GFXLAB_STUDENT_IMPL="${implementation}"
-                                             GFXLAB_STUDENT_DIR="${directory}")
   gfxlab_warnings(${name})
 endfunction()
 gfxlab_add_student(gfxlab_student "${GFXLAB_IMPL}" "${GFXLAB_IMPL_DIR}" ${STUDENT_SOURCES})

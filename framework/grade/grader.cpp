@@ -250,10 +250,17 @@ std::vector<Check> select_checks(const ModuleList& modules, const GradeOptions& 
   const auto listed = [](const std::vector<std::string>& list, const std::string& item) {
     return list.empty() || std::find(list.begin(), list.end(), item) != list.end();
   };
+  // A task's id begins with its module's number ("01.2"): a module none of whose tasks is asked for
+  // makes no checks at all.
+  const auto has_a_task_asked_for = [&](const ModuleEntry& module) {
+    return options.tasks.empty() ||
+           std::any_of(options.tasks.begin(), options.tasks.end(),
+                       [&](const std::string& t) { return t.rfind(module.number + ".", 0) == 0; });
+  };
   std::vector<Check> selected;
   std::set<std::string> tasks_found;
   for (const ModuleEntry& module : modules) {
-    if (!listed(options.modules, module.number)) continue;
+    if (!listed(options.modules, module.number) || !has_a_task_asked_for(module)) continue;
     for (Check& check : module.checks()) {
       if (!listed(options.tasks, check.task)) continue;
       tasks_found.insert(check.task);
