@@ -5,11 +5,13 @@
 //
 //   gfxlab-grade [options]            grade (the runner built with the student's code: --runner)
 //   gfxlab-grade build --kit K ...    build a submission's runner in the sandbox (grade/runner_build.h)
-//   gfxlab-grade expectations --out D write the visible checks' expectations (grade/expectations.h)
+//   gfxlab-grade expectations --out D [--modules ..]
+//                                     write the visible checks' expectations (grade/expectations.h)
 //
 // The student handout's grader has no module's judges (GFXLAB_CHECKS_FROM_FILES): it reads its checks
 // from data/expected/, which the instructor's `expectations` wrote; any grader reads them from a
 // folder named with --expectations.
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -117,9 +119,14 @@ int build(const gfxlab::BuildOptions& options, const std::string& log_file) {
   return result.ok ? 0 : 1;
 }
 
-/// `gfxlab-grade expectations --out DIR`.
-int write_expectations(const std::string& dir) {
-  const auto files = gfxlab::write_expectations(gfxlab::module_registry(), dir);
+/// `gfxlab-grade expectations --out DIR [--modules 03,07]`.
+int write_expectations(const std::string& dir, const std::string& module_list) {
+  const std::vector<std::string> numbers = gfxlab::module_numbers(gfxlab::module_registry(), module_list);
+  gfxlab::ModuleList modules;
+  for (const gfxlab::ModuleEntry& entry : gfxlab::module_registry())
+    if (numbers.empty() || std::find(numbers.begin(), numbers.end(), entry.number) != numbers.end())
+      modules.push_back(entry);
+  const auto files = gfxlab::write_expectations(modules, dir);
   std::cout << "wrote " << files.size() << " expectation files into " << dir << "\n";
   return 0;
 }
@@ -181,6 +188,8 @@ int main(int argc, char** argv) {
   expectations_app
       ->add_option("--out", expectations_out, "the folder to write into (data/expected/ of a handout)")
       ->required();
+  std::string expectations_modules;
+  expectations_app->add_option("--modules", expectations_modules, "comma-separated modules (default: all)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -192,7 +201,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (build_app->parsed()) return build(b, build_log);
-    if (expectations_app->parsed()) return write_expectations(expectations_out);
+    if (expectations_app->parsed()) return write_expectations(expectations_out, expectations_modules);
     return grade(o);
   } catch (const gfxlab::UsageError& e) {
     std::cerr << "gfxlab-grade: " << e.what() << "\n";

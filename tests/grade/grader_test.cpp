@@ -149,7 +149,8 @@ TEST(Grader, ExpectationFilesJudgeAsTheBuiltJudgesAndABadOneIsNamed) {
   // Modules 03 (named values), 07 (values on what the grader gives, raster and image checks).
   const fs::path dir = fs::path(testing::test_tmp()) / "expectations";
   fs::remove_all(dir);
-  const auto written = run_command({testing::grader_binary(), "expectations", "--out", dir.string()});
+  const auto written =
+      run_command({testing::grader_binary(), "expectations", "--out", dir.string(), "--modules", "03,07"});
   ASSERT_EQ(written.exit_code, 0) << written.all();
   const std::vector<std::string> modules = {"--modules", "03,07", "--timeout", "60"};
   const Graded built = grade_with(testing::runner_binary(), "built-judges", modules);
