@@ -61,9 +61,9 @@ struct GradeRun {
   double max_score() const;
 };
 
-/// The checks of the selected `modules`, `tasks` and backend, in module and task order (UsageError for a
-/// task that no module has); hidden checks whose
-/// goldens are absent (the student handout) are left out.
+/// The checks of the selected `modules`, `tasks` and backend, in module and task order; hidden checks
+/// whose goldens are absent (the student handout) are left out. Throws UsageError for a task that no
+/// selected module has.
 std::vector<Check> select_checks(const ModuleList& modules, const GradeOptions& options);
 
 /// Thrown when the sandbox cannot start and options.sandbox is Required; the message says why and
