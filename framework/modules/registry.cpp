@@ -33,6 +33,11 @@ const ModuleList& module_registry() {
        GFXLAB_CHECKS(particles_checks), GFXLAB_TRUTH(make_particles_truth)},
       {"11", "11_meshes", "Polygon meshes", GFXLAB_RUNS(make_meshes_module), GFXLAB_CHECKS(meshes_checks),
        GFXLAB_TRUTH(make_meshes_truth)},
+      // 12 lights its patches with the student's 05 (its lighting.glsl and shade_point), as 07 does.
+      {"12", "12_bezier", "Bezier curves and patches", GFXLAB_RUNS([](const ModuleName& name) {
+         return make_bezier_module(name, find_entry(module_registry(), "05").name());
+       }),
+       GFXLAB_CHECKS(bezier_checks), GFXLAB_TRUTH(make_bezier_truth)},
   };
   return table;
 }

@@ -46,6 +46,8 @@ std::unique_ptr<Module> make_keyframing_module(const ModuleName& name);
 std::unique_ptr<Module> make_ray_tracing_module(const ModuleName& name);
 std::unique_ptr<Module> make_particles_module(const ModuleName& name);
 std::unique_ptr<Module> make_meshes_module(const ModuleName& name);
+/// 12 lights with the student's 05 (its lighting.glsl and shade_point): handed 05's name beside its own.
+std::unique_ptr<Module> make_bezier_module(const ModuleName& name, const ModuleName& shading);
 std::vector<Check> dda_lines_checks(const ModuleName& name);
 std::vector<Check> triangles_checks(const ModuleName& name);
 std::vector<Check> barycentrics_checks(const ModuleName& name);
@@ -57,6 +59,7 @@ std::vector<Check> keyframing_checks(const ModuleName& name);
 std::vector<Check> ray_tracing_checks(const ModuleName& name);
 std::vector<Check> particles_checks(const ModuleName& name);
 std::vector<Check> meshes_checks(const ModuleName& name);
+std::vector<Check> bezier_checks(const ModuleName& name);
 std::unique_ptr<GroundTruth> make_triangles_truth(const ModuleName& name);
 std::unique_ptr<GroundTruth> make_barycentrics_truth(const ModuleName& name);
 std::unique_ptr<GroundTruth> make_zbuffer_truth(const ModuleName& name);
@@ -67,5 +70,6 @@ std::unique_ptr<GroundTruth> make_keyframing_truth(const ModuleName& name);
 std::unique_ptr<GroundTruth> make_ray_tracing_truth(const ModuleName& name);
 std::unique_ptr<GroundTruth> make_particles_truth(const ModuleName& name);
 std::unique_ptr<GroundTruth> make_meshes_truth(const ModuleName& name);
+std::unique_ptr<GroundTruth> make_bezier_truth(const ModuleName& name);
 
 }  // namespace gfxlab
