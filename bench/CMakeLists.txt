@@ -19,3 +19,12 @@ target_link_libraries(ray_bench PRIVATE embree)
 # install-deps).
 find_package(OpenMesh REQUIRED)
 target_link_libraries(meshes_bench PRIVATE OpenMeshCore)
+
+# bezier_bench measures module 12's tessellations against GLU's NURBS tessellator (Debian's
+# libglu1-mesa-dev; scripts/install-deps.sh does not list it yet). GLU's few GL calls go to GLVND's
+# libOpenGL, not to gfxlab's OSMesa (loaded apart at run time): it needs no context.
+find_package(OpenGL REQUIRED COMPONENTS OpenGL)
+if(NOT TARGET OpenGL::GLU)
+  message(FATAL_ERROR "bezier_bench needs GLU (Debian's libglu1-mesa-dev)")
+endif()
+target_link_libraries(bezier_bench PRIVATE OpenGL::GLU)

@@ -96,7 +96,8 @@ endif()
 set(FULL_SIZE_TEST_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/modules/02_triangles/gl_match_test.cpp"
                            "${CMAKE_CURRENT_SOURCE_DIR}/modules/11_meshes/operations_test.cpp"
                            "${CMAKE_CURRENT_SOURCE_DIR}/modules/11_meshes/stability_test.cpp"
-                           "${CMAKE_CURRENT_SOURCE_DIR}/modules/11_meshes/shortcut_test.cpp")
+                           "${CMAKE_CURRENT_SOURCE_DIR}/modules/11_meshes/shortcut_test.cpp"
+                           "${CMAKE_CURRENT_SOURCE_DIR}/modules/12_bezier/shortcut_test.cpp")
 add_executable(gfxlab_full_size_tests EXCLUDE_FROM_ALL ${FULL_SIZE_TEST_SOURCES})
 target_include_directories(gfxlab_full_size_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(gfxlab_full_size_tests PRIVATE gfxlab_cli gfxlab_student gfxlab_test_paths GTest::gtest
@@ -143,7 +144,8 @@ if(SOLUTION_SOURCES AND FIXTURES)
   endif()
   # Module 11's shortcut test grades its fixture at full speed in the Release tree (its sanitizer
   # build's runner would take most of a minute over six 10 s time-outs).
-  add_dependencies(gfxlab_full_size_tests gfxlab_fixture_meshes_shortcuts gfxlab-grade gfxlab-check)
+  add_dependencies(gfxlab_full_size_tests gfxlab_fixture_meshes_shortcuts gfxlab_fixture_bezier_shortcuts
+                   gfxlab-grade gfxlab-check)
 endif()
 
 # The check of what student code calls (cmake/StudentSymbols.cmake), on files that call the framework's

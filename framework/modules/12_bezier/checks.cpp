@@ -104,7 +104,9 @@ Values degrees_values(std::uint32_t seed, bool reference) {
   return out;
 }
 
-/// The end points, exactly: t = 0 and t = 1 are convex combinations with weight 1.
+/// The end points, exactly: t = 0 and t = 1 are convex combinations with weight 1. The polygon's
+/// coordinates use every bit of their significands (divided by 3), so that P + t (Q - P) at t = 1
+/// and the power basis at t = 1 round away from P_n.
 Values end_values(const ControlPolygon& c, bool expected) {
   Values out;
   Vec3 a = c.front(), b = c.back(), one = Vec3(0.0), none = Vec3(0.0);
@@ -168,8 +170,8 @@ std::vector<Check> curve_checks() {
                          GFXLAB_EXPECTS(degrees_values(100, true)), kClose));
   checks.push_back(named_values_check(
       check_header("12.1", 1, "t exactly 0 and 1 give the end points exactly; degree 0 and empty polygons"),
-      GFXLAB_RUNS([] { return end_values(random_polygon(9, 21, 1e3), false); }),
-      GFXLAB_EXPECTS(end_values(random_polygon(9, 21, 1e3), true)), kExact));
+      GFXLAB_RUNS([] { return end_values(normalised(random_polygon(9, 21, 1e3), 3.0), false); }),
+      GFXLAB_EXPECTS(end_values(normalised(random_polygon(9, 21, 1e3), 3.0), true)), kExact));
   for (const auto& [what, polygon] : std::vector<std::pair<std::string, ControlPolygon>>{
            {"the hodograph: a cubic", loop_cubic()},
            {"the hodograph: degree 12", random_polygon(12, 5)},
@@ -343,7 +345,8 @@ Values saddle_values(bool expected) {
 }
 
 /// At the vase's collapsed edges (its bottom's and top's centres) and on the point patch: the
-/// fallback's normal; beside it, the normal just inside, which the fallback must be the limit of.
+/// fallback's normal (that it is the limit of the normals just inside is a test's:
+/// BezierPatches.TheFallbackIsTheLimitOfTheNormalsInside).
 Values degenerate_values(bool reference) {
   const std::vector<Patch> vase = vase_patches();
   const struct {
@@ -452,10 +455,25 @@ Values rate_values(bool reference) {
   return out;
 }
 
-/// The triangles' corners in canonical order: (u, v) and position each.
+/// The triangles' corners in canonical order: (u, v) and position each (up to 200 triangles; beyond,
+/// their count and weighted sums, so that a tessellation far too fine still reads as a count).
 Values adaptive_values(const std::vector<Corners>& triangles, std::size_t repeated) {
   Values out = {{"triangles", static_cast<double>(triangles.size())},
                 {"vertices repeated", double(repeated)}};
+  if (triangles.size() > 200) {
+    Vec2 uv(0.0);
+    Vec3 position(0.0);
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+      for (std::size_t k = 0; k < 3; ++k) {
+        const double w = static_cast<double>((t % 97 + 1) * (k + 1));
+        uv += w * triangles[t][k].uv;
+        position += w * triangles[t][k].position;
+      }
+    out.push_back({"sum of corners' u (weighted)", uv.x});
+    out.push_back({"sum of corners' v (weighted)", uv.y});
+    add_vec(out, "sum of corners' positions (weighted)", position);
+    return out;
+  }
   for (std::size_t t = 0; t < triangles.size(); ++t)
     for (std::size_t k = 0; k < 3; ++k) {
       const std::string name = at(at("triangle", t), k);
@@ -604,13 +622,13 @@ Check arc_check(const std::string& what, double points, ControlPolygon c, int co
 }
 
 std::vector<Check> point_cloud_checks() {
-  return {
-      arc_check("arc length: 12 points on an S curve, equally spaced along it", 3, s_cubic(), 12),
-      arc_check("arc length: 20 points on a degree-9 curve in 3D", 3, random_polygon(9, 70), 20),
-      arc_check("arc length: a cusp (speed zero at t = 1/2)", 2, cusp_cubic(), 9),
-      arc_check("arc length: a curve of zero length, and count 1", 1, ControlPolygon(4, Vec3(1, 2, 3)), 5),
-      arc_check("arc length: count 1 gives {0}", 0.5, loop_cubic(), 1),
-      arc_check("arc length: a loop, 33 points", 0.5, loop_cubic(), 33, Visibility::Hidden)};
+  return {arc_check("arc length: 12 points on an S curve, equally spaced along it", 3, s_cubic(), 12),
+          arc_check("arc length: 20 points on a degree-9 curve in 3D", 3, random_polygon(9, 70), 20),
+          arc_check("arc length: a cusp (speed zero at t = 1/2)", 2, cusp_cubic(), 9),
+          arc_check("arc length: a curve of zero length gives the uniform parameters", 1,
+                    ControlPolygon(4, Vec3(1, 2, 3)), 5),
+          arc_check("arc length: count 1 gives {0}", 0.5, loop_cubic(), 1),
+          arc_check("arc length: a loop, 33 points", 0.5, loop_cubic(), 33, Visibility::Hidden)};
 }
 
 // ---- images -------------------------------------------------------------------------------------

@@ -4,7 +4,8 @@
 //  - curves: the largest distance from each exact curve to the version's polyline (pixels), and its
 //    segments;
 //  - patches: the tessellation's largest distance from the exact surface, at each triangle's centre
-//    (its corners' mean against S at the mean of their (u, v)), the largest angle between a vertex's
+//    (its corners' mean, against the nearest point of the patch: truth.h distance_to_patch, so a
+//    collapsed edge's parameters do not count), the largest angle between a vertex's
 //    normal and the exact one, and its triangles; for the GL version also what its
 //    bezier_patch.vert computed at each vertex against the exact point and normal there.
 // The sweep's error is the geometric one ("geometric_error_max"), not a picture's.
@@ -45,8 +46,7 @@ PatchErrors mesh_errors(const Patch& patch, const PatchMesh& mesh) {
   for (const std::array<int, 3>& t : mesh.triangles) {
     const Vec3 centre = (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
     const Vec2 uv = (mesh.uvs[t[0]] + mesh.uvs[t[1]] + mesh.uvs[t[2]]) / 3.0;
-    e.position =
-        std::max(e.position, glm::length(centre - reference_patch_frame(patch, uv.x, uv.y).position));
+    e.position = std::max(e.position, distance_to_patch(patch, centre, uv));
   }
   for (std::size_t v = 0; v < mesh.uvs.size(); ++v)
     e.normal = std::max(

@@ -46,6 +46,7 @@ class BezierModule final : public Module {
                          "a point cloud on each curve: uniform in parameter, or by arc length (12.6)"),
         number_parameter("point_count", Parameter::Type::Int, 2, 10000, "24", "the point cloud's points"),
     };
+    info_.buffers = {depth_buffer_view()};
     info_.quality_knob = "tolerance";
     info_.sweep_values = {"1", "0.25", "0.0625", "0.015625", "0.00390625"};
     info_.sweep_series = "method";

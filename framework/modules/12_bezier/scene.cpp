@@ -89,8 +89,18 @@ void transform(std::vector<Patch>& patches, const JsonNode& node) {
     for (Vec3& q : p.control) q = scale * q + translate;
 }
 
+/// `p` with u and v swapped: P_ij becomes P_ji, so du x dv turns round.
+Patch transposed(const Patch& p) {
+  Patch t;
+  t.m = p.n;
+  t.n = p.m;
+  for (int i = 0; i <= t.m; ++i)
+    for (int j = 0; j <= t.n; ++j) t.control.push_back(p.at(j, i));
+  return t;
+}
+
 void add_patches(BezierScene& out, const JsonNode& section, const Scene& scene) {
-  section.check_keys({"list", "revolve", "file", "transform", "color", "ks", "shininess"});
+  section.check_keys({"list", "revolve", "file", "transpose", "transform", "color", "ks", "shininess"});
   std::vector<Patch> patches;
   if (section.has("list"))
     for (std::size_t i = 0; i < section["list"].array_size(); ++i)
@@ -110,6 +120,8 @@ void add_patches(BezierScene& out, const JsonNode& section, const Scene& scene) 
     std::vector<Patch> more = read_patch_file(path.string());
     patches.insert(patches.end(), more.begin(), more.end());
   }
+  if (section.has("transpose") && section["transpose"].boolean())
+    for (Patch& p : patches) p = transposed(p);
   if (section.has("transform")) transform(patches, section["transform"]);
   for (const Patch& p : patches)
     for (const Vec3& q : p.control)

@@ -10,6 +10,9 @@
 //                profile's 3k + 1 points are k cubic pieces, each swept by `segments` (4) cubic arcs
 //     "file":    "teapot.bpt",      Bézier patches in the common text format (below), relative to
 //                                   the scene file (or the working directory)
+//     "transpose": true,            swap every patch's u and v (P_ij -> P_ji): du x dv turns round.
+//                                   Newell's teapot as distributed runs u down the body and v
+//                                   clockwise seen from above, so its normals point inwards without it
 //     "transform": { "scale": s, "translate": [x, y, z] },   applied to every patch's points
 //     "color":   [r, g, b], "ks": [r, g, b], "shininess": s }
 //

@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include <glm/common.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <glm/geometric.hpp>
@@ -237,6 +238,31 @@ PatchFrame reference_patch_frame(const Patch& patch, double u, double v) {
   return f;
 }
 
+double distance_to_patch(const Patch& patch, const Vec3& point, Vec2 start) {
+  Vec2 uv = glm::clamp(start, Vec2(0.0), Vec2(1.0));
+  PatchFrame f = reference_patch_frame(patch, uv.x, uv.y);
+  double best = glm::length(f.position - point), damping = 1e-3;
+  for (int step = 0; step < 40 && best > 0; ++step) {
+    const Vec3 r = f.position - point;
+    const double a = glm::dot(f.du, f.du), b = glm::dot(f.du, f.dv), c = glm::dot(f.dv, f.dv);
+    const double gu = glm::dot(r, f.du), gv = glm::dot(r, f.dv);
+    const double scale = std::max(a + c, 1e-300);
+    const double a1 = a + damping * scale, c1 = c + damping * scale, det = a1 * c1 - b * b;
+    if (!(det > 0)) break;
+    const Vec2 next =
+        glm::clamp(uv - Vec2((c1 * gu - b * gv) / det, (a1 * gv - b * gu) / det), Vec2(0.0), Vec2(1.0));
+    const PatchFrame g = reference_patch_frame(patch, next.x, next.y);
+    const double d = glm::length(g.position - point);
+    if (d < best) {
+      best = d, uv = next, f = g, damping = std::max(damping / 4, 1e-12);
+    } else {
+      damping *= 8;
+      if (damping > 1e8) break;
+    }
+  }
+  return best;
+}
+
 int reference_edge_rate(const ControlPolygon& edge, double tolerance) {
   const int n = static_cast<int>(edge.size()) - 1;
   if (n < 2) return 1;
@@ -300,66 +326,87 @@ std::vector<Corners> reference_adaptive_triangles(const Patch& patch, double tol
   return canonical_triangles(with_frames(patch, std::move(mesh)));
 }
 
-double reference_arc_length(const ControlPolygon& control, double a, double b) {
-  if (!(b > a)) return 0;
-  const LPolygon derivative = difference(widen(control));
-  // |C'| has a kink where C' = 0 (a cusp), and Gauss's estimates near a kink can agree while both
-  // are wrong (a kink just past a piece's last node is missed alike at every level). So the pieces
-  // end at each such place: the local minima of |C'| on 4,096 samples, refined by golden section,
-  // where |C'| is under 1e-6 of its largest value.
-  std::vector<long double> ends = {a};
-  const int samples = 4096;
-  std::vector<long double> speed(samples + 1);
-  long double fastest = 0;
-  for (int k = 0; k <= samples; ++k)
-    fastest = std::max(fastest, speed[k] = norm(point_at(derivative, static_cast<long double>(k) / samples)));
-  for (int k = 1; k < samples; ++k) {
-    if (!(speed[k] <= speed[k - 1] && speed[k] <= speed[k + 1])) continue;
-    long double lo = static_cast<long double>(k - 1) / samples,
-                hi = static_cast<long double>(k + 1) / samples;
-    const long double golden = 0.6180339887498948482L;
-    for (int step = 0; step < 90; ++step) {
-      const long double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
-      if (norm(point_at(derivative, x1)) < norm(point_at(derivative, x2)))
-        hi = x2;
-      else
-        lo = x1;
+namespace {
+
+/// A curve's speed |C'| ready for integration: its derivative's control points, and the places
+/// where |C'| has a kink (C' = 0, a cusp). Gauss's estimates near a kink can agree while both are
+/// wrong (a kink just past a piece's last node is missed alike at every level), so pieces end at
+/// each: the local minima of |C'| on 4,096 samples, refined by golden section, where |C'| is under
+/// 1e-6 of its largest value.
+struct Speed {
+  LPolygon derivative;
+  std::vector<long double> kinks;
+
+  explicit Speed(const ControlPolygon& control) : derivative(difference(widen(control))) {
+    const int samples = 4096;
+    std::vector<long double> speed(samples + 1);
+    long double fastest = 0;
+    for (int k = 0; k <= samples; ++k)
+      fastest =
+          std::max(fastest, speed[k] = norm(point_at(derivative, static_cast<long double>(k) / samples)));
+    for (int k = 1; k < samples; ++k) {
+      if (!(speed[k] <= speed[k - 1] && speed[k] <= speed[k + 1])) continue;
+      long double lo = static_cast<long double>(k - 1) / samples,
+                  hi = static_cast<long double>(k + 1) / samples;
+      const long double golden = 0.6180339887498948482L;
+      for (int step = 0; step < 90; ++step) {
+        const long double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
+        if (norm(point_at(derivative, x1)) < norm(point_at(derivative, x2)))
+          hi = x2;
+        else
+          lo = x1;
+      }
+      const long double t = (lo + hi) / 2;
+      if (norm(point_at(derivative, t)) <= 1e-6L * fastest) kinks.push_back(t);
     }
-    const long double t = (lo + hi) / 2;
-    if (norm(point_at(derivative, t)) <= 1e-6L * fastest && t > a && t < b) ends.push_back(t);
   }
-  ends.push_back(b);
-  std::sort(ends.begin(), ends.end());
-  long double sum = 0;
-  for (std::size_t e = 0; e + 1 < ends.size(); ++e)
-    for (int k = 0; k < 16; ++k) {
-      const long double x0 = ends[e] + (ends[e + 1] - ends[e]) * k / 16,
-                        x1 = ends[e] + (ends[e + 1] - ends[e]) * (k + 1) / 16;
-      sum += adaptive_length(derivative, x0, x1, speed_integral(derivative, x0, x1), 0);
-    }
-  return static_cast<double>(sum);
+
+  /// The length on [a, b]: 16 pieces between consecutive kinks, each by adaptive Gauss-Legendre.
+  long double length(long double a, long double b) const {
+    if (!(b > a)) return 0;
+    std::vector<long double> ends = {a};
+    for (const long double k : kinks)
+      if (k > a && k < b) ends.push_back(k);
+    ends.push_back(b);
+    long double sum = 0;
+    for (std::size_t e = 0; e + 1 < ends.size(); ++e)
+      for (int k = 0; k < 16; ++k) {
+        const long double x0 = ends[e] + (ends[e + 1] - ends[e]) * k / 16,
+                          x1 = ends[e] + (ends[e + 1] - ends[e]) * (k + 1) / 16;
+        sum += adaptive_length(derivative, x0, x1, speed_integral(derivative, x0, x1), 0);
+      }
+    return sum;
+  }
+};
+
+}  // namespace
+
+double reference_arc_length(const ControlPolygon& control, double a, double b) {
+  return static_cast<double>(Speed(control).length(a, b));
 }
 
 std::vector<double> reference_arc_length_parameters(const ControlPolygon& control, int count) {
   if (count < 2) return {0.0};
-  const double total = reference_arc_length(control, 0, 1);
+  const Speed speed(control);
+  const long double total = speed.length(0, 1);
   std::vector<double> t(static_cast<std::size_t>(count));
-  double previous = 0, length_so_far = 0;  // t_(k-1) and s(t_(k-1))
+  long double previous = 0, length_so_far = 0;  // t_(k-1) and s(t_(k-1))
   for (int k = 0; k < count; ++k) {
     const double uniform = static_cast<double>(k) / (count - 1);
     if (!(total > 0) || k == 0 || k == count - 1) {
       t[static_cast<std::size_t>(k)] = uniform;
       continue;
     }
-    const double target = uniform * total;
-    double lo = previous, hi = 1.0;
+    // Bisection on s(t) = s(t_(k-1)) + the length from t_(k-1) to t.
+    const long double target = uniform * total;
+    double lo = static_cast<double>(previous), hi = 1.0;
     while (hi - lo > 1e-15) {
       const double mid = 0.5 * (lo + hi);
       if (mid <= lo || mid >= hi) break;
-      (length_so_far + reference_arc_length(control, previous, mid) < target ? lo : hi) = mid;
+      (length_so_far + speed.length(previous, mid) < target ? lo : hi) = mid;
     }
     t[static_cast<std::size_t>(k)] = 0.5 * (lo + hi);
-    length_so_far += reference_arc_length(control, previous, t[static_cast<std::size_t>(k)]);
+    length_so_far += speed.length(previous, t[static_cast<std::size_t>(k)]);
     previous = t[static_cast<std::size_t>(k)];
   }
   return t;

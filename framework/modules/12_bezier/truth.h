@@ -34,6 +34,11 @@ ReferenceFlattening reference_flatten_adaptive(const ControlPolygon& control, do
 /// S(u, v), du, dv and the normal by the contract's rule (with its fallback), in long double.
 PatchFrame reference_patch_frame(const Patch& patch, double u, double v);
 
+/// The distance from `point` to the patch: the nearest surface point found from (u, v) = `start` by
+/// damped Gauss-Newton steps (Levenberg-Marquardt, the domain clamped to [0, 1]^2), so that a
+/// collapsed edge, where (u, v) stops meaning a place, does not matter.
+double distance_to_patch(const Patch& patch, const Vec3& point, Vec2 start);
+
 /// edge_rate by its formula, M in long double.
 int reference_edge_rate(const ControlPolygon& edge, double tolerance);
 

@@ -121,6 +121,33 @@ TEST(BezierPatches, SaddleNormalsMatchTheAnalyticOnesAndTheTessellationErrorFall
   }
 }
 
+/// The fallback at a collapsed edge is the limit of the normals just inside it: the vase's bottom
+/// centre (v = 0 collapsed), its top centre (v = 1), and the same patches transposed (u = 0, u = 1).
+TEST(BezierPatches, TheFallbackIsTheLimitOfTheNormalsInside) {
+  const std::vector<Patch> vase = vase_patches();
+  const auto transposed = [](const Patch& p) {
+    Patch t;
+    t.m = p.n;
+    t.n = p.m;
+    for (int i = 0; i <= t.m; ++i)
+      for (int j = 0; j <= t.n; ++j) t.control.push_back(p.at(j, i));
+    return t;
+  };
+  for (const double u : {0.0, 0.3, 0.77, 1.0}) {
+    const PatchFrame bottom = patch_frame(vase.front(), u, 0.0), top = patch_frame(vase.back(), u, 1.0);
+    EXPECT_NEAR(glm::length(bottom.normal - patch_frame(vase.front(), u, 1e-7).normal), 0.0, 1e-5) << u;
+    EXPECT_NEAR(glm::length(top.normal - patch_frame(vase.back(), u, 1.0 - 1e-7).normal), 0.0, 1e-5) << u;
+    EXPECT_NEAR(bottom.normal.z, -1.0, 1e-12) << "the bottom faces down";
+    EXPECT_NEAR(top.normal.z, 1.0, 1e-12) << "the top faces up";
+    const Patch b = transposed(vase.front()), t = transposed(vase.back());
+    EXPECT_NEAR(glm::length(patch_frame(b, 0.0, u).normal - patch_frame(b, 1e-7, u).normal), 0.0, 1e-5) << u;
+    EXPECT_NEAR(glm::length(patch_frame(t, 1.0, u).normal - patch_frame(t, 1.0 - 1e-7, u).normal), 0.0, 1e-5)
+        << u;
+  }
+  // No tangent plane at all: (0, 0, 0), not a NaN.
+  EXPECT_EQ(patch_frame(point_patch(), 0.5, 0.5).normal, Vec3(0.0));
+}
+
 TEST(BezierModule, EveryBundledSceneDrawsInBothVersionsAndTheyAgree) {
   const auto module = find_module("12");
   GlSession gl;
