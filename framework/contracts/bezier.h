@@ -14,7 +14,9 @@
 // Its normal is du x dv (normalised), du = dS/du and dv = dS/dv.
 //
 // Every function takes and returns points in double precision. Curves are 3D; a 2D scene's curves
-// lie in z = 0 and are in window coordinates (pixels, origin bottom-left).
+// lie in z = 0 and are in window coordinates (pixels, origin bottom-left). Coordinates are finite;
+// evaluation and subdivision (convex combinations) hold from 1e-300 to 1e300, the distances of
+// flattening and tessellation (which square them) from 1e-150 to 1e150.
 
 #include <array>
 #include <vector>

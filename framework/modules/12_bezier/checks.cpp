@@ -104,9 +104,14 @@ Values degrees_values(std::uint32_t seed, bool reference) {
   return out;
 }
 
-/// The end points, exactly: t = 0 and t = 1 are convex combinations with weight 1. The polygon's
-/// coordinates use every bit of their significands (divided by 3), so that P + t (Q - P) at t = 1
-/// and the power basis at t = 1 round away from P_n.
+/// Coordinates of twelve orders of magnitude, of both signs: P + t (Q - P) at t = 1 rounds away
+/// from Q on them (Q - P is not exact), as the power basis does.
+ControlPolygon mixed_magnitudes() {
+  return {Vec3(0.1, -3.7e5, 2.2e-7), Vec3(41.3, -0.004, 7.5e3), Vec3(-2.5e-6, 0.33, -91.0),
+          Vec3(6.1e4, 1.7e-3, 0.2),  Vec3(-0.004, 12.5, -3e-5), Vec3(3.3e-3, -7.7e4, 0.9)};
+}
+
+/// The end points, exactly: t = 0 and t = 1 are convex combinations with weight 1.
 Values end_values(const ControlPolygon& c, bool expected) {
   Values out;
   Vec3 a = c.front(), b = c.back(), one = Vec3(0.0), none = Vec3(0.0);
@@ -170,8 +175,8 @@ std::vector<Check> curve_checks() {
                          GFXLAB_EXPECTS(degrees_values(100, true)), kClose));
   checks.push_back(named_values_check(
       check_header("12.1", 1, "t exactly 0 and 1 give the end points exactly; degree 0 and empty polygons"),
-      GFXLAB_RUNS([] { return end_values(normalised(random_polygon(9, 21, 1e3), 3.0), false); }),
-      GFXLAB_EXPECTS(end_values(normalised(random_polygon(9, 21, 1e3), 3.0), true)), kExact));
+      GFXLAB_RUNS([] { return end_values(mixed_magnitudes(), false); }),
+      GFXLAB_EXPECTS(end_values(mixed_magnitudes(), true)), kExact));
   for (const auto& [what, polygon] : std::vector<std::pair<std::string, ControlPolygon>>{
            {"the hodograph: a cubic", loop_cubic()},
            {"the hodograph: degree 12", random_polygon(12, 5)},

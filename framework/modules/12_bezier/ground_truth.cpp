@@ -61,7 +61,8 @@ class BezierTruth final : public GroundTruth {
 
   /// The CPU picture of the references' geometry: curves flattened to 1/1000 pixel, patches at rate 64.
   std::optional<Image> image(const RenderRequest& request) const override {
-    const std::shared_ptr<const BezierScene> scene = bezier_scene(request.scene);
+    const std::shared_ptr<const BezierScene> scene = std::make_shared<const BezierScene>(
+        with_point_moved(*bezier_scene(request.scene), bezier_settings(request.parameters)));
     Framebuffer framebuffer(request.width, request.height, !scene->patches.empty(), request.scene.background);
     BezierSettings settings = bezier_settings(request.parameters);
     if (!scene->patches.empty()) {
@@ -72,8 +73,11 @@ class BezierTruth final : public GroundTruth {
     }
     if (!scene->curves.empty()) {
       CurveDrawing drawing;
+      const CurvePlacement placement = curve_placement(request.scene, request.width, request.height);
       for (const SceneCurve& c : scene->curves) {
-        const std::vector<Vec3> line = reference_flatten_adaptive(c.control, 1e-3).points;
+        ControlPolygon placed = c.control;
+        for (Vec3& q : placed) q = placement.scale * q + placement.offset;
+        const std::vector<Vec3> line = reference_flatten_adaptive(placed, 1e-3).points;
         for (std::size_t i = 0; i + 1 < line.size(); ++i)
           drawing.segments.push_back({glm::vec2(line[i]), glm::vec2(line[i + 1]), c.color});
       }
@@ -87,14 +91,18 @@ class BezierTruth final : public GroundTruth {
                               GlSession* gl) const override {
     (void)image, (void)truth;
     const BezierSettings settings = bezier_settings(request.parameters);
-    const std::shared_ptr<const BezierScene> scene = bezier_scene(request.scene);
+    const std::shared_ptr<const BezierScene> scene = std::make_shared<const BezierScene>(
+        with_point_moved(*bezier_scene(request.scene), bezier_settings(request.parameters)));
     std::vector<Metric> out;
     if (!scene->curves.empty()) {
       double worst = 0;
       std::size_t segments = 0;
+      const CurvePlacement placement = curve_placement(request.scene, request.width, request.height);
       for (const SceneCurve& c : scene->curves) {
-        const std::vector<Vec3> line = flatten(c.control, settings);
-        worst = std::max(worst, curve_to_polyline_distance(c.control, line));
+        ControlPolygon placed = c.control;
+        for (Vec3& q : placed) q = placement.scale * q + placement.offset;
+        const std::vector<Vec3> line = flatten(placed, settings);
+        worst = std::max(worst, curve_to_polyline_distance(placed, line));
         segments += line.empty() ? 0 : line.size() - 1;
       }
       out.push_back({"geometric_error_max", worst, "px (curve to polyline)"});

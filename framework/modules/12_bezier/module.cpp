@@ -45,6 +45,13 @@ class BezierModule final : public Module {
         choice_parameter("points", {"none", "parameter", "arc_length"}, "none",
                          "a point cloud on each curve: uniform in parameter, or by arc length (12.6)"),
         number_parameter("point_count", Parameter::Type::Int, 2, 10000, "24", "the point cloud's points"),
+        number_parameter("move_point", Parameter::Type::Int, -1, 100000, "-1",
+                         "the control point the sliders below move (the curves' in order, then the patches'; "
+                         "-1: none)"),
+        number_parameter("move_x", Parameter::Type::Float, -500, 500, "0",
+                         "move it by x (pixels or scene units)"),
+        number_parameter("move_y", Parameter::Type::Float, -500, 500, "0", "move it by y"),
+        number_parameter("move_z", Parameter::Type::Float, -500, 500, "0", "move it by z (patches)"),
     };
     info_.buffers = {depth_buffer_view()};
     info_.quality_knob = "tolerance";
@@ -61,19 +68,23 @@ class BezierModule final : public Module {
 
   void render_cpu(const RenderRequest& request, Framebuffer& framebuffer) override {
     const BezierSettings settings = bezier_settings(request.parameters);
-    const std::shared_ptr<const BezierScene> scene = bezier_scene(request.scene);
+    const std::shared_ptr<const BezierScene> scene = scene_of(request, settings);
     if (!scene->patches.empty())
       draw_patches_cpu(request.scene, *scene, tessellate_patches(*scene, settings, request.log), framebuffer,
                        request.log);
     else
       request.log.skip("patches: none in the scene (no tessellation, no lighting, no depth buffer)");
-    if (!scene->curves.empty()) draw_curves_cpu(draw_curves(*scene, settings, request.log), framebuffer);
+    if (!scene->curves.empty())
+      draw_curves_cpu(
+          draw_curves(*scene, settings,
+                      curve_placement(request.scene, framebuffer.width(), framebuffer.height()), request.log),
+          framebuffer);
     log_notes(*scene, request.log);
   }
 
   void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) override {
     const BezierSettings settings = bezier_settings(request.parameters);
-    const std::shared_ptr<const BezierScene> scene = bezier_scene(request.scene);
+    const std::shared_ptr<const BezierScene> scene = scene_of(request, settings);
     target.bind();
     const int width = target.spec().width, height = target.spec().height;
     if (!scene->patches.empty()) {
@@ -86,8 +97,9 @@ class BezierModule final : public Module {
       request.log.skip("patches: none in the scene (no bezier_patch.vert, no lighting, no depth test)");
     }
     if (!scene->curves.empty())
-      draw_curves_gl(draw_curves(*scene, settings, request.log), width, height, gl, info_.folder(),
-                     request.log);
+      draw_curves_gl(
+          draw_curves(*scene, settings, curve_placement(request.scene, width, height), request.log), width,
+          height, gl, info_.folder(), request.log);
     log_notes(*scene, request.log);
   }
 
@@ -99,6 +111,17 @@ class BezierModule final : public Module {
   }
 
  private:
+  /// The scene's sections, with a control point moved when the settings say so.
+  static std::shared_ptr<const BezierScene> scene_of(const RenderRequest& request,
+                                                     const BezierSettings& settings) {
+    const std::shared_ptr<const BezierScene> scene = bezier_scene(request.scene);
+    if (settings.move_point < 0) return scene;
+    request.log.stage("control point " + std::to_string(settings.move_point) + " moved by (" +
+                      std::to_string(settings.move_by.x) + ", " + std::to_string(settings.move_by.y) + ", " +
+                      std::to_string(settings.move_by.z) + ")");
+    return std::make_shared<const BezierScene>(with_point_moved(*scene, settings));
+  }
+
   static void log_notes(const BezierScene& scene, StageLog& log) {
     for (const std::string& note : scene.notes) log.stage(note);
   }

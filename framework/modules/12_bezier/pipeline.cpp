@@ -118,7 +118,30 @@ BezierSettings bezier_settings(const ParameterValues& parameters) {
              : points == "arc_length" ? PointCloud::ArcLength
                                       : PointCloud::None;
   s.point_count = parameters.integer("point_count");
+  s.move_point = parameters.integer("move_point");
+  s.move_by = Vec3(parameters.number("move_x"), parameters.number("move_y"), parameters.number("move_z"));
   return s;
+}
+
+BezierScene with_point_moved(const BezierScene& scene, const BezierSettings& settings) {
+  BezierScene moved = scene;
+  std::size_t k = static_cast<std::size_t>(std::max(settings.move_point, 0));
+  if (settings.move_point < 0) return moved;
+  for (SceneCurve& c : moved.curves) {
+    if (k < c.control.size()) {
+      c.control[k] += settings.move_by;
+      return moved;
+    }
+    k -= c.control.size();
+  }
+  for (Patch& p : moved.patches) {
+    if (k < p.control.size()) {
+      p.control[k] += settings.move_by;
+      return moved;
+    }
+    k -= p.control.size();
+  }
+  return moved;
 }
 
 int uniform_segments(const ControlPolygon& control, const BezierSettings& settings) {
@@ -130,10 +153,28 @@ std::vector<Vec3> flatten(const ControlPolygon& control, const BezierSettings& s
                                             : flatten_adaptive(control, settings.tolerance);
 }
 
-CurveDrawing draw_curves(const BezierScene& scene, const BezierSettings& settings, StageLog& log) {
+CurvePlacement curve_placement(const Scene& scene, int width, int height) {
+  CurvePlacement p;
+  if (scene.width <= 0 || scene.height <= 0) return p;
+  p.scale = std::min(static_cast<double>(width) / scene.width, static_cast<double>(height) / scene.height);
+  p.offset = Vec3(0.5 * (width - p.scale * scene.width), 0.5 * (height - p.scale * scene.height), 0.0);
+  return p;
+}
+
+CurveDrawing draw_curves(const BezierScene& scene, const BezierSettings& settings,
+                         const CurvePlacement& placement, StageLog& log) {
   CurveDrawing out;
-  std::size_t segments = 0;
-  for (const SceneCurve& curve : scene.curves) {
+  std::size_t segments = 0, first_point = 0;
+  for (SceneCurve curve : scene.curves) {
+    for (Vec3& q : curve.control) q = placement.scale * q + placement.offset;
+    // The control point the sliders move, marked in cyan.
+    const std::size_t moved = static_cast<std::size_t>(settings.move_point) - first_point;
+    if (settings.move_point >= 0 && static_cast<std::size_t>(settings.move_point) >= first_point &&
+        moved < curve.control.size()) {
+      out.points.push_back(window(curve.control[moved]));
+      out.point_colors.push_back(glm::vec3(0.2f, 0.95f, 1.0f));
+    }
+    first_point += curve.control.size();
     if (settings.control_polygon) add_polyline(out.segments, curve.control, kControlColor);
     if (settings.tree) {
       int leaf = 0;
@@ -148,7 +189,8 @@ CurveDrawing draw_curves(const BezierScene& scene, const BezierSettings& setting
   }
   log.stage(std::string("12.2 ") + (settings.method == Method::Uniform ? "uniform" : "adaptive") +
             " flattening: " + std::to_string(scene.curves.size()) + " curves, " + std::to_string(segments) +
-            " segments (tolerance " + std::to_string(settings.tolerance) + " px)");
+            " segments (tolerance " + std::to_string(settings.tolerance) + " px" +
+            (placement.scale != 1 ? ", the scene scaled by " + std::to_string(placement.scale) : "") + ")");
   if (settings.control_polygon)
     log.stage("control polygons drawn");
   else

@@ -48,6 +48,8 @@ struct BezierSettings {
   bool tree = false;           ///< the adaptive subdivision's leaves drawn
   PointCloud points = PointCloud::None;
   int point_count = 24;
+  int move_point = -1;  ///< the control point moved (the curves' in order, then the patches'), -1: none
+  Vec3 move_by{0.0};    ///< by how much (pixels for a curve's, scene units for a patch's)
 };
 
 /// The settings of `parameters` (ModuleInfo's declarations).
@@ -73,8 +75,24 @@ int uniform_segments(const ControlPolygon& control, const BezierSettings& settin
 /// The student's flattening of `control` by the settings' method (12.2).
 std::vector<Vec3> flatten(const ControlPolygon& control, const BezierSettings& settings);
 
-/// Every curve of `scene` as drawn (above); logs each stage.
-CurveDrawing draw_curves(const BezierScene& scene, const BezierSettings& settings, StageLog& log);
+/// `scene` with settings.move_point moved by settings.move_by (the lecture's "drag a control
+/// point", from the panel's sliders); `scene` itself when none is, or the number is past the last.
+BezierScene with_point_moved(const BezierScene& scene, const BezierSettings& settings);
+
+/// Where a 2D scene's window coordinates (its file's `size`) land in a framebuffer of another size:
+/// scaled by the smaller of the two ratios and centred, so that a curve keeps its shape.
+struct CurvePlacement {
+  double scale = 1;
+  Vec3 offset{0.0};
+};
+
+/// The placement of `scene`'s curves in a width x height framebuffer.
+CurvePlacement curve_placement(const Scene& scene, int width, int height);
+
+/// Every curve of `scene` as drawn (above), its control points placed first (the tolerance is in
+/// the framebuffer's pixels); logs each stage.
+CurveDrawing draw_curves(const BezierScene& scene, const BezierSettings& settings,
+                         const CurvePlacement& placement, StageLog& log);
 
 /// The uniform rate of `patch` for `settings` (settings.rate, or the largest edge_rate of its rows
 /// and columns for the tolerance: the rate the adaptive tessellation gives its inner grid).
