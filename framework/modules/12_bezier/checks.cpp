@@ -107,8 +107,12 @@ Values degrees_values(std::uint32_t seed, bool reference) {
 /// Coordinates of twelve orders of magnitude, of both signs: P + t (Q - P) at t = 1 rounds away
 /// from Q on them (Q - P is not exact), as the power basis does.
 ControlPolygon mixed_magnitudes() {
-  return {Vec3(0.1, -3.7e5, 2.2e-7), Vec3(41.3, -0.004, 7.5e3), Vec3(-2.5e-6, 0.33, -91.0),
-          Vec3(6.1e4, 1.7e-3, 0.2),  Vec3(-0.004, 12.5, -3e-5), Vec3(3.3e-3, -7.7e4, 0.9)};
+  return {Vec3(221000.0, -255000.0, 796000.0),
+          Vec3(274.0, -84.8, 0.00497),
+          Vec3(0.000268, -69.6, 6.63),
+          Vec3(790.0, -451000.0, -0.051),
+          Vec3(-5720000.0, -1990000.0, 0.000535),
+          Vec3(21.2, -6.72e-06, 8.5e-06)};
 }
 
 /// The end points, exactly: t = 0 and t = 1 are convex combinations with weight 1.
