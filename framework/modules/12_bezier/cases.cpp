@@ -32,7 +32,9 @@ ControlPolygon random_polygon(int degree, std::uint32_t seed, double scale, bool
   Numbers numbers{seed * 2654435761u + 12345u};
   ControlPolygon p;
   for (int i = 0; i <= degree; ++i) {
-    const double x = numbers.signed_next(), y = numbers.signed_next(), z = numbers.signed_next();
+    const double x = numbers.signed_next();
+    const double y = numbers.signed_next();
+    const double z = numbers.signed_next();
     p.push_back(scale * Vec3(x, y, planar ? 0.0 : z));
   }
   return p;
@@ -58,8 +60,12 @@ Patch random_patch(int m, int n, std::uint32_t seed) {
   for (int i = 0; i <= m; ++i)
     for (int j = 0; j <= n; ++j) {
       const double x = m ? 2.0 * i / m - 1.0 : 0.0, y = n ? 2.0 * j / n - 1.0 : 0.0;
-      p.control.push_back(Vec3(x + 0.2 * numbers.signed_next(), y + 0.2 * numbers.signed_next(),
-                               0.6 * numbers.signed_next()));
+      // One draw a statement: a function's arguments are evaluated in an order each compiler picks
+      // (GCC's and Clang's differ), and the grader's expectations must be the runner's numbers.
+      const double dx = numbers.signed_next();
+      const double dy = numbers.signed_next();
+      const double dz = numbers.signed_next();
+      p.control.push_back(Vec3(x + 0.2 * dx, y + 0.2 * dy, 0.6 * dz));
     }
   return p;
 }

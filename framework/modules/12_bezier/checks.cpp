@@ -419,28 +419,6 @@ Values uniform_mesh_values(const PatchMesh& mesh) {
   return out;
 }
 
-#if !defined(GFXLAB_CHECK_RUNNER)
-PatchMesh reference_uniform(const Patch& patch, int rate) {
-  rate = std::clamp(rate, 1, kMaxRate);
-  PatchMesh mesh;
-  for (int i = 0; i <= rate; ++i)
-    for (int j = 0; j <= rate; ++j) {
-      const Vec2 uv(double(i) / rate, double(j) / rate);
-      const PatchFrame f = reference_patch_frame(patch, uv.x, uv.y);
-      mesh.uvs.push_back(uv);
-      mesh.positions.push_back(f.position);
-      mesh.normals.push_back(f.normal);
-    }
-  for (int i = 0; i < rate; ++i)
-    for (int j = 0; j < rate; ++j) {
-      const int a = i * (rate + 1) + j, b = a + 1, c = a + rate + 1, d = c + 1;
-      mesh.triangles.push_back({a, c, d});
-      mesh.triangles.push_back({a, d, b});
-    }
-  return mesh;
-}
-#endif
-
 Values rate_values(bool reference) {
   const std::vector<std::pair<ControlPolygon, double>> cases = {
       {loop_cubic(), 0.3},

@@ -67,7 +67,7 @@ class BezierTruth final : public GroundTruth {
     BezierSettings settings = bezier_settings(request.parameters);
     if (!scene->patches.empty()) {
       std::vector<PatchMesh> meshes;
-      for (const Patch& p : scene->patches) meshes.push_back(reference_mesh(p, 64));
+      for (const Patch& p : scene->patches) meshes.push_back(reference_uniform(p, 64));
       StageLog log;
       draw_patches_cpu(request.scene, *scene, meshes, framebuffer, log);
     }
@@ -147,25 +147,6 @@ class BezierTruth final : public GroundTruth {
   std::string sweep_error() const override { return "geometric_error_max"; }
 
  private:
-  static PatchMesh reference_mesh(const Patch& patch, int rate) {
-    PatchMesh mesh;
-    for (int i = 0; i <= rate; ++i)
-      for (int j = 0; j <= rate; ++j) {
-        const Vec2 uv(static_cast<double>(i) / rate, static_cast<double>(j) / rate);
-        const PatchFrame f = reference_patch_frame(patch, uv.x, uv.y);
-        mesh.uvs.push_back(uv);
-        mesh.positions.push_back(f.position);
-        mesh.normals.push_back(f.normal);
-      }
-    for (int i = 0; i < rate; ++i)
-      for (int j = 0; j < rate; ++j) {
-        const int a = i * (rate + 1) + j, b = a + 1, c = a + rate + 1, d = c + 1;
-        mesh.triangles.push_back({a, c, d});
-        mesh.triangles.push_back({a, d, b});
-      }
-    return mesh;
-  }
-
   std::string folder_;
 };
 

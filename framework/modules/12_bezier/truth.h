@@ -39,6 +39,10 @@ PatchFrame reference_patch_frame(const Patch& patch, double u, double v);
 /// collapsed edge, where (u, v) stops meaning a place, does not matter.
 double distance_to_patch(const Patch& patch, const Vec3& point, Vec2 start);
 
+/// The uniform tessellation by the contract's rule (numbering and diagonals), each vertex by
+/// reference_patch_frame: what 12.4's uniform checks expect, and the ground truth's picture.
+PatchMesh reference_uniform(const Patch& patch, int rate);
+
 /// edge_rate by its formula, M in long double.
 int reference_edge_rate(const ControlPolygon& edge, double tolerance);
 
