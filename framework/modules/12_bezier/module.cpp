@@ -41,6 +41,8 @@ class BezierModule final : public Module {
         bool_parameter("control_polygon", "true", "draw each curve's control polygon"),
         number_parameter("construction_t", Parameter::Type::Float, -1, 1, "-1",
                          "draw de Casteljau's construction at this t (-1: not drawn)"),
+        number_parameter("construction_rounds", Parameter::Type::Int, -1, kMaxDegree, "-1",
+                         "step through it: its first this many rounds (-1: every round, and C(t))"),
         bool_parameter("tree", "false", "draw the adaptive subdivision's leaves (their control polygons)"),
         choice_parameter("points", {"none", "parameter", "arc_length"}, "none",
                          "a point cloud on each curve: uniform in parameter, or by arc length (12.6)"),

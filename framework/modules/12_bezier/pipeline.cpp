@@ -38,9 +38,12 @@ void add_polyline(std::vector<Segment>& out, const std::vector<Vec3>& points, gl
 }
 
 /// de Casteljau's triangle at t, round by round from dark to the curve's colour: round r's points
-/// P_i^r are the student's de_casteljau (12.1) of the sub-polygons P_i .. P_(i+r), and C(t) a red point.
-void add_construction(CurveDrawing& out, const ControlPolygon& control, double t, glm::vec3 color) {
-  for (std::size_t r = 1; r + 1 < control.size(); ++r) {
+/// P_i^r are the student's de_casteljau (12.1) of the sub-polygons P_i .. P_(i+r), and C(t) a red point
+/// once the last round is drawn. `rounds` < 0: every round; else the first `rounds` (a step-through).
+void add_construction(CurveDrawing& out, const ControlPolygon& control, double t, int rounds,
+                      glm::vec3 color) {
+  const std::size_t last = rounds < 0 ? control.size() : static_cast<std::size_t>(rounds) + 1;
+  for (std::size_t r = 1; r + 1 < control.size() && r < last; ++r) {
     std::vector<Vec3> round;
     for (std::size_t i = 0; i + r < control.size(); ++i)
       round.push_back(de_casteljau(ControlPolygon(control.begin() + static_cast<std::ptrdiff_t>(i),
@@ -49,6 +52,7 @@ void add_construction(CurveDrawing& out, const ControlPolygon& control, double t
     const float shade = static_cast<float>(r) / static_cast<float>(control.size());
     add_polyline(out.segments, round, glm::mix(glm::vec3(0.35f), color, shade));
   }
+  if (rounds >= 0 && static_cast<std::size_t>(rounds) + 1 < control.size()) return;
   out.points.push_back(window(de_casteljau(control, t)));
   out.point_colors.push_back(glm::vec3(1.0f, 0.3f, 0.2f));
 }
@@ -112,6 +116,7 @@ BezierSettings bezier_settings(const ParameterValues& parameters) {
   s.rate = parameters.integer("rate");
   s.control_polygon = parameters.flag("control_polygon");
   s.construction_t = parameters.number("construction_t");
+  s.construction_rounds = parameters.integer("construction_rounds");
   s.tree = parameters.flag("tree");
   const std::string points = parameters.text("points");
   s.points = points == "parameter"    ? PointCloud::Parameter
@@ -184,7 +189,8 @@ CurveDrawing draw_curves(const BezierScene& scene, const BezierSettings& setting
     segments += out.polylines.back().size() - std::min<std::size_t>(out.polylines.back().size(), 1);
     add_polyline(out.segments, out.polylines.back(), curve.color);
     if (settings.construction_t >= 0)
-      add_construction(out, curve.control, settings.construction_t, curve.color);
+      add_construction(out, curve.control, settings.construction_t, settings.construction_rounds,
+                       curve.color);
     if (settings.points != PointCloud::None) add_points(out, curve.control, settings);
   }
   log.stage(std::string("12.2 ") + (settings.method == Method::Uniform ? "uniform" : "adaptive") +
@@ -197,7 +203,10 @@ CurveDrawing draw_curves(const BezierScene& scene, const BezierSettings& setting
     log.skip("control polygons (control_polygon=false)");
   if (settings.tree) log.stage("12.1/12.2 the adaptive subdivision's leaves drawn (their control polygons)");
   if (settings.construction_t >= 0)
-    log.stage("12.1 de Casteljau's construction at t = " + std::to_string(settings.construction_t));
+    log.stage("12.1 de Casteljau's construction at t = " + std::to_string(settings.construction_t) +
+              (settings.construction_rounds < 0
+                   ? std::string(", every round")
+                   : ", its first " + std::to_string(settings.construction_rounds) + " rounds"));
   if (settings.points != PointCloud::None)
     log.stage(
         std::string(settings.points == PointCloud::ArcLength ? "12.6 arc-length" : "uniform-parameter") +

@@ -44,8 +44,9 @@ struct BezierSettings {
   int segments = 0;         ///< uniform flattening's segments, 0: edge_rate(curve, tolerance)
   int rate = 0;             ///< uniform tessellation's rate, 0: each patch's largest edge_rate for tolerance
   bool control_polygon = true;
-  double construction_t = -1;  ///< de Casteljau's construction drawn at this t (< 0: not drawn)
-  bool tree = false;           ///< the adaptive subdivision's leaves drawn
+  double construction_t = -1;    ///< de Casteljau's construction drawn at this t (< 0: not drawn)
+  int construction_rounds = -1;  ///< its first this many rounds (-1: every round, and C(t))
+  bool tree = false;             ///< the adaptive subdivision's leaves drawn
   PointCloud points = PointCloud::None;
   int point_count = 24;
   int move_point = -1;  ///< the control point moved (the curves' in order, then the patches'), -1: none

@@ -180,6 +180,23 @@ TEST(BezierModule, VerboseNamesTheStagesThatRanAndThoseLeftOut) {
   EXPECT_NE(log.find("skip: patches: none in the scene"), std::string::npos) << log;
   EXPECT_NE(log.find("skip: control polygons"), std::string::npos) << log;
   EXPECT_FALSE(out.depth.has_value()) << "a 2D scene has no depth buffer";
+  const RenderOutput stepped = render_cpu(
+      *module, curves, 64, 64, params_with(*module, {"construction_t=0.3", "construction_rounds=2"}));
+  EXPECT_NE(
+      log_of(stepped).find("stage: 12.1 de Casteljau's construction at t = 0.300000, its first 2 rounds"),
+      std::string::npos)
+      << log_of(stepped);
+  // Round by round the picture grows: the first round's segments, then the second's, then every round.
+  std::size_t drawn[3] = {0, 0, 0};
+  for (int k = 0; k < 3; ++k) {
+    const std::string rounds = "construction_rounds=" + std::to_string(k == 2 ? -1 : k + 1);
+    const RenderOutput r =
+        render_cpu(*module, curves, 128, 128,
+                   params_with(*module, {"construction_t=0.3", "control_polygon=false", rounds}));
+    for (const Color& c : r.image.pixels()) drawn[k] += c.r + c.g + c.b > 0.4f ? 1 : 0;
+  }
+  EXPECT_LT(drawn[0], drawn[1]);
+  EXPECT_LT(drawn[1], drawn[2]);
   const Scene vase = load_scene(resolve_path(kDir + "vase.json"));
   const RenderOutput lit =
       render_cpu(*module, vase, 64, 64, params_with(*module, {"method=uniform", "rate=4"}));
