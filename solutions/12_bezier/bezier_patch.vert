@@ -4,7 +4,7 @@
 // One vertex a (u, v) of a grid (a_vertex.xy), its patch in a_vertex.z; the same rules as
 // the CPU's patch_frame (framework/contracts/bezier.h, 12.3), in float.
 
-in vec3 a_vertex;  // u, v, and the patch (its slot in u_patches)
+layout(location = 0) in vec3 a_vertex;  // u, v, and the patch (its slot in u_patches)
 
 out vec3 tf_position;  // S(u, v), world space (captured by transform feedback, or shaded)
 out vec3 tf_normal;    // the unit normal, or (0, 0, 0)

@@ -28,6 +28,18 @@ struct Numbers {
 
 }  // namespace
 
+ControlPolygon row_of(const Patch& patch, int i) {
+  ControlPolygon c;
+  for (int j = 0; j <= patch.n; ++j) c.push_back(patch.at(i, j));
+  return c;
+}
+
+ControlPolygon column_of(const Patch& patch, int j) {
+  ControlPolygon c;
+  for (int i = 0; i <= patch.m; ++i) c.push_back(patch.at(i, j));
+  return c;
+}
+
 ControlPolygon random_polygon(int degree, std::uint32_t seed, double scale, bool planar) {
   Numbers numbers{seed * 2654435761u + 12345u};
   ControlPolygon p;

@@ -11,6 +11,10 @@
 
 namespace gfxlab::bezier {
 
+/// Row i of a patch, P_i0 .. P_in (a curve in v), and column j, P_0j .. P_mj (a curve in u).
+ControlPolygon row_of(const Patch& patch, int i);
+ControlPolygon column_of(const Patch& patch, int j);
+
 /// `degree` + 1 points with coordinates in [-scale, scale] from a fixed generator (xorshift: the same
 /// numbers in every build).
 ControlPolygon random_polygon(int degree, std::uint32_t seed, double scale = 1.0, bool planar = false);

@@ -4,13 +4,16 @@
 #include <glad/gl.h>
 
 #include <algorithm>
+#include <numeric>
 
 #include "core/timing.h"
 #include "gl/buffer_texture.h"
 #include "gl/shader.h"
+#include "gl/vertex_buffer.h"
 #include "module_api/gl_session.h"
 #include "module_api/implementation.h"
 #include "module_api/module.h"
+#include "modules/12_bezier/cases.h"
 
 namespace gfxlab::bezier {
 
@@ -34,38 +37,10 @@ ControlPolygon to_cubic(ControlPolygon p) {
   return p;
 }
 
-/// Uploads `grid`'s vertices to a new VAO (attribute a_vertex of `program`, three floats) and its
-/// indices; the names are returned for deletion.
-struct GridBuffers {
-  GLuint vao = 0, vertices = 0, indices = 0;
-  GridBuffers(const GpuGrid& grid, GLint attribute) {
-    glGenVertexArrays(1, &vao);
-    glBindVertexArray(vao);
-    glGenBuffers(1, &vertices);
-    glBindBuffer(GL_ARRAY_BUFFER, vertices);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(grid.vertices.size() * sizeof(float)),
-                 grid.vertices.data(), GL_STATIC_DRAW);
-    if (attribute >= 0) {
-      glEnableVertexAttribArray(static_cast<GLuint>(attribute));
-      glVertexAttribPointer(static_cast<GLuint>(attribute), 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float),
-                            nullptr);
-    }
-    glGenBuffers(1, &indices);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                 static_cast<GLsizeiptr>(grid.indices.size() * sizeof(std::uint32_t)), grid.indices.data(),
-                 GL_STATIC_DRAW);
-  }
-  ~GridBuffers() {
-    glBindVertexArray(0);
-    glBindBuffer(GL_ARRAY_BUFFER, 0);
-    glDeleteBuffers(1, &vertices);
-    glDeleteBuffers(1, &indices);
-    glDeleteVertexArrays(1, &vao);
-  }
-  GridBuffers(const GridBuffers&) = delete;
-  GridBuffers& operator=(const GridBuffers&) = delete;
-};
+/// `grid`'s vertices in a VertexBuffer (a_vertex at location 0), with `indices`.
+VertexBuffer grid_buffer(const GpuGrid& grid, const std::vector<std::uint32_t>& indices) {
+  return VertexBuffer(grid.vertices, 3, {{0, 3, 0}}, indices);
+}
 
 }  // namespace
 
@@ -73,11 +48,7 @@ Patch elevated_to_bicubic(const Patch& patch) {
   if (patch.m == 3 && patch.n == 3) return patch;
   // Rows (along v) first, then the columns (along u) of the result.
   std::vector<ControlPolygon> rows;
-  for (int i = 0; i <= patch.m; ++i) {
-    ControlPolygon row;
-    for (int j = 0; j <= patch.n; ++j) row.push_back(patch.at(i, j));
-    rows.push_back(to_cubic(row));
-  }
+  for (int i = 0; i <= patch.m; ++i) rows.push_back(to_cubic(row_of(patch, i)));
   Patch out;
   out.control.assign(16, Vec3(0.0));
   for (int j = 0; j < 4; ++j) {
@@ -153,7 +124,10 @@ GpuFrames evaluate_patches_gl(const GpuPatches& gpu, const GpuGrid& grid, GlSess
   const auto count = static_cast<GLsizei>(grid.vertices.size() / 3);
   GpuFrames out;
   {
-    const GridBuffers buffers(grid, program.attribute("a_vertex"));
+    // One point a vertex, in the grid's vertex order.
+    std::vector<std::uint32_t> every_vertex(static_cast<std::size_t>(count));
+    std::iota(every_vertex.begin(), every_vertex.end(), 0u);
+    const VertexBuffer buffer = grid_buffer(grid, every_vertex);
     GLuint feedback = 0;
     glGenBuffers(1, &feedback);
     glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, feedback);
@@ -162,7 +136,7 @@ GpuFrames evaluate_patches_gl(const GpuPatches& gpu, const GpuGrid& grid, GlSess
     glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, feedback);
     glEnable(GL_RASTERIZER_DISCARD);
     glBeginTransformFeedback(GL_POINTS);
-    glDrawArrays(GL_POINTS, 0, count);
+    buffer.draw_points();
     glEndTransformFeedback();
     glDisable(GL_RASTERIZER_DISCARD);
     std::vector<float> captured(static_cast<std::size_t>(count) * 6);
@@ -186,10 +160,7 @@ GpuFrames evaluate_patches_gl(const GpuPatches& gpu, const GpuGrid& grid, GlSess
 void draw_grid_gl(const GpuPatches& gpu, const GpuGrid& grid, const ShaderProgram& program) {
   const BufferTexture patches(gpu.texels);
   patches.bind(program, "u_patches", 0);
-  {
-    const GridBuffers buffers(grid, program.attribute("a_vertex"));
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(grid.indices.size()), GL_UNSIGNED_INT, nullptr);
-  }
+  grid_buffer(grid, grid.indices).draw_triangles();
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_BUFFER, 0);
 }

@@ -16,6 +16,7 @@
 #include "module_api/implementation.h"
 #include "module_api/module.h"
 #include "modules/05_shading/pipeline.h"
+#include "modules/12_bezier/cases.h"
 #include "modules/12_bezier/gl.h"
 #include "modules/software_pipeline/pipeline.h"
 #include "scene/camera.h"
@@ -93,17 +94,6 @@ bool finite_mesh(const PatchMesh& mesh) {
     for (const int i : t)
       if (i < 0 || static_cast<std::size_t>(i) >= mesh.positions.size()) return false;
   return true;
-}
-
-ControlPolygon row(const Patch& p, int i) {
-  ControlPolygon c;
-  for (int j = 0; j <= p.n; ++j) c.push_back(p.at(i, j));
-  return c;
-}
-ControlPolygon column(const Patch& p, int j) {
-  ControlPolygon c;
-  for (int i = 0; i <= p.m; ++i) c.push_back(p.at(i, j));
-  return c;
 }
 
 }  // namespace
@@ -217,8 +207,8 @@ CurveDrawing draw_curves(const BezierScene& scene, const BezierSettings& setting
 int uniform_rate(const Patch& patch, const BezierSettings& settings) {
   if (settings.rate > 0) return std::min(settings.rate, kMaxRate);
   int r = 1;
-  for (int i = 0; i <= patch.m; ++i) r = std::max(r, edge_rate(row(patch, i), settings.tolerance));
-  for (int j = 0; j <= patch.n; ++j) r = std::max(r, edge_rate(column(patch, j), settings.tolerance));
+  for (int i = 0; i <= patch.m; ++i) r = std::max(r, edge_rate(row_of(patch, i), settings.tolerance));
+  for (int j = 0; j <= patch.n; ++j) r = std::max(r, edge_rate(column_of(patch, j), settings.tolerance));
   return r;
 }
 

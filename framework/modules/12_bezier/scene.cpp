@@ -89,16 +89,6 @@ void transform(std::vector<Patch>& patches, const JsonNode& node) {
     for (Vec3& q : p.control) q = scale * q + translate;
 }
 
-/// `p` with u and v swapped: P_ij becomes P_ji, so du x dv turns round.
-Patch transposed(const Patch& p) {
-  Patch t;
-  t.m = p.n;
-  t.n = p.m;
-  for (int i = 0; i <= t.m; ++i)
-    for (int j = 0; j <= t.n; ++j) t.control.push_back(p.at(j, i));
-  return t;
-}
-
 void add_patches(BezierScene& out, const JsonNode& section, const Scene& scene) {
   section.check_keys({"list", "revolve", "file", "transpose", "transform", "color", "ks", "shininess"});
   std::vector<Patch> patches;
@@ -172,6 +162,15 @@ std::vector<double> numbers_line(std::istream& in, const std::string& path, int&
 }
 
 }  // namespace
+
+Patch transposed(const Patch& p) {
+  Patch t;
+  t.m = p.n;
+  t.n = p.m;
+  for (int i = 0; i <= t.m; ++i)
+    for (int j = 0; j <= t.n; ++j) t.control.push_back(p.at(j, i));
+  return t;
+}
 
 std::vector<Patch> read_patch_file(const std::string& path) {
   std::ifstream in(path);

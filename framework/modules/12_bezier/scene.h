@@ -52,6 +52,9 @@ struct BezierScene {
 /// the scene file and the JSON path (or the patch file and its line) of a bad value.
 std::shared_ptr<const BezierScene> bezier_scene(const Scene& scene);
 
+/// `p` with u and v swapped: P_ij becomes P_ji, so du x dv turns round (the section's `transpose`).
+Patch transposed(const Patch& p);
+
 /// The patches of a text file in the format above (every one checked: finite, sizes, degrees).
 std::vector<Patch> read_patch_file(const std::string& path);
 

@@ -123,17 +123,6 @@ void columns_at(const Patch& patch, long double u, LPolygon& q, LPolygon& d) {
   }
 }
 
-ControlPolygon row_of(const Patch& p, int i) {
-  ControlPolygon c;
-  for (int j = 0; j <= p.n; ++j) c.push_back(p.at(i, j));
-  return c;
-}
-ControlPolygon column_of(const Patch& p, int j) {
-  ControlPolygon c;
-  for (int i = 0; i <= p.m; ++i) c.push_back(p.at(i, j));
-  return c;
-}
-
 /// 7-point Gauss-Legendre quadrature of |C'| on [a, b].
 long double speed_integral(const LPolygon& derivative, long double a, long double b) {
   static const long double x7[4] = {0.0L, 0.405845151377397166906606412076961L,

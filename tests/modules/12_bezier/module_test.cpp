@@ -83,9 +83,7 @@ TEST(BezierTessellation, EveryBundledPatchSceneIsCrackFreeAtEveryTolerance) {
       std::size_t border = 0;
       if (std::string(name) == "patch_grid") {
         const auto edge = [&](const Patch& q, bool row, int at) {
-          ControlPolygon c;
-          for (int k = 0; k <= (row ? q.n : q.m); ++k) c.push_back(row ? q.at(at, k) : q.at(k, at));
-          return static_cast<std::size_t>(edge_rate(c, tolerance));
+          return static_cast<std::size_t>(edge_rate(row ? row_of(q, at) : column_of(q, at), tolerance));
         };
         border = edge(patches[0], true, 0) + edge(patches[0], false, 0) +
                  edge(patches[1], true, patches[1].m) + edge(patches[1], false, 0) +
@@ -125,14 +123,6 @@ TEST(BezierPatches, SaddleNormalsMatchTheAnalyticOnesAndTheTessellationErrorFall
 /// centre (v = 0 collapsed), its top centre (v = 1), and the same patches transposed (u = 0, u = 1).
 TEST(BezierPatches, TheFallbackIsTheLimitOfTheNormalsInside) {
   const std::vector<Patch> vase = vase_patches();
-  const auto transposed = [](const Patch& p) {
-    Patch t;
-    t.m = p.n;
-    t.n = p.m;
-    for (int i = 0; i <= t.m; ++i)
-      for (int j = 0; j <= t.n; ++j) t.control.push_back(p.at(j, i));
-    return t;
-  };
   for (const double u : {0.0, 0.3, 0.77, 1.0}) {
     const PatchFrame bottom = patch_frame(vase.front(), u, 0.0), top = patch_frame(vase.back(), u, 1.0);
     EXPECT_NEAR(glm::length(bottom.normal - patch_frame(vase.front(), u, 1e-7).normal), 0.0, 1e-5) << u;
