@@ -38,6 +38,11 @@ const ModuleList& module_registry() {
          return make_bezier_module(name, find_entry(module_registry(), "05").name());
        }),
        GFXLAB_CHECKS(bezier_checks), GFXLAB_TRUTH(make_bezier_truth)},
+      // 13 lights its surfaces with the student's 05 (its lighting.glsl and shade_point), as 07 does.
+      {"13", "13_implicit", "Implicit surfaces", GFXLAB_RUNS([](const ModuleName& name) {
+         return make_implicit_module(name, find_entry(module_registry(), "05").name());
+       }),
+       GFXLAB_CHECKS(implicit_checks), GFXLAB_TRUTH(make_implicit_truth)},
   };
   return table;
 }

@@ -48,6 +48,8 @@ std::unique_ptr<Module> make_particles_module(const ModuleName& name);
 std::unique_ptr<Module> make_meshes_module(const ModuleName& name);
 /// 12 lights with the student's 05 (its lighting.glsl and shade_point): handed 05's name beside its own.
 std::unique_ptr<Module> make_bezier_module(const ModuleName& name, const ModuleName& shading);
+/// 13 lights with the student's 05 (its lighting.glsl and shade_point): handed 05's name beside its own.
+std::unique_ptr<Module> make_implicit_module(const ModuleName& name, const ModuleName& shading);
 std::vector<Check> dda_lines_checks(const ModuleName& name);
 std::vector<Check> triangles_checks(const ModuleName& name);
 std::vector<Check> barycentrics_checks(const ModuleName& name);
@@ -60,6 +62,7 @@ std::vector<Check> ray_tracing_checks(const ModuleName& name);
 std::vector<Check> particles_checks(const ModuleName& name);
 std::vector<Check> meshes_checks(const ModuleName& name);
 std::vector<Check> bezier_checks(const ModuleName& name);
+std::vector<Check> implicit_checks(const ModuleName& name);
 std::unique_ptr<GroundTruth> make_triangles_truth(const ModuleName& name);
 std::unique_ptr<GroundTruth> make_barycentrics_truth(const ModuleName& name);
 std::unique_ptr<GroundTruth> make_zbuffer_truth(const ModuleName& name);
@@ -71,5 +74,6 @@ std::unique_ptr<GroundTruth> make_ray_tracing_truth(const ModuleName& name);
 std::unique_ptr<GroundTruth> make_particles_truth(const ModuleName& name);
 std::unique_ptr<GroundTruth> make_meshes_truth(const ModuleName& name);
 std::unique_ptr<GroundTruth> make_bezier_truth(const ModuleName& name);
+std::unique_ptr<GroundTruth> make_implicit_truth(const ModuleName& name);
 
 }  // namespace gfxlab
