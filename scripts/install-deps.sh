@@ -23,6 +23,7 @@ packages=(
   libembree-dev         # Embree 3: the ray-tracing benchmark's anchor (bench/ray_bench)
   libopenmesh-dev       # OpenMesh 9: the half-edge benchmark's anchor (bench/meshes_bench)
   libglu1-mesa-dev      # GLU's NURBS tessellator: the Bezier benchmark's anchor (bench/bezier_bench)
+  python3-skimage       # scikit-image's marching cubes (Lewiner): the implicit-surface anchor (bench/implicit_bench)
   xvfb xauth            # viewer tests under a virtual X server
   bubblewrap            # grader sandbox
   ccache                # compiler cache: rebuilds reuse what was compiled

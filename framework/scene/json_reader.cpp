@@ -25,7 +25,9 @@ nlohmann::json JsonNode::parse_file(const std::filesystem::path& file) {
   if (!in) throw InputError(file.string() + ": cannot open file");
   try {
     return nlohmann::json::parse(in, nullptr, true, /*ignore_comments=*/true);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // A syntax error (parse_error, with its line and column) or a number past double's range
+    // (out_of_range: "1e999"), which the parser would otherwise let escape unnamed.
     throw InputError(file.string() + ": invalid JSON: " + e.what());
   }
 }

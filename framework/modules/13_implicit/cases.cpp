@@ -1,12 +1,23 @@
 // Module 13's cases and mesh measures (see cases.h).
 #include "modules/13_implicit/cases.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <random>
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
 
 #include <glm/geometric.hpp>
+
+#include "core/paths.h"
 
 namespace gfxlab::implicit {
 
@@ -173,6 +184,78 @@ MeshMeasures measure_mesh(const TriangleMesh& mesh) {
   }
   m.euler = static_cast<long>(m.vertices) - static_cast<long>(m.edges) + static_cast<long>(m.triangles);
   return m;
+}
+
+}  // namespace gfxlab::implicit
+
+namespace gfxlab::implicit {
+
+AnchorMesh lewiner_anchor(const Grid& grid, double iso, int runs) {
+  const std::filesystem::path raw =
+      std::filesystem::temp_directory_path() / ("gfxlab-anchor-" + std::to_string(::getpid()) + ".raw");
+  {
+    std::ofstream out(raw, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(grid.values.data()),
+              static_cast<std::streamsize>(grid.values.size() * sizeof(double)));
+    if (!out) throw std::runtime_error("cannot write " + raw.string());
+  }
+  char spacing[160];
+  std::snprintf(spacing, sizeof spacing, "%.17g %.17g %.17g %.17g", grid.spacing.x, grid.spacing.y,
+                grid.spacing.z, iso);
+  // Debian's own python3 (its python3-skimage is installed for it), not another one first on PATH.
+  const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string command = python + " " + (project_root() / "bench/marching_cubes_anchor.py").string() +
+                              " " + raw.string() + " " + std::to_string(grid.nx) + " " +
+                              std::to_string(grid.ny) + " " + std::to_string(grid.nz) + " " + spacing + " " +
+                              std::to_string(runs) + " 2>&1";
+  std::string text;
+  if (FILE* pipe = popen(command.c_str(), "r")) {
+    char buffer[512];
+    while (std::fgets(buffer, sizeof buffer, pipe)) text += buffer;
+    const int status = pclose(pipe);
+    std::filesystem::remove(raw);
+    if (status != 0)
+      throw std::runtime_error("the anchor (python3 with scikit-image, Debian's python3-skimage) failed: " +
+                               text);
+  } else {
+    std::filesystem::remove(raw);
+    throw std::runtime_error("cannot run " + command);
+  }
+  const nlohmann::json j = nlohmann::json::parse(text);
+  AnchorMesh out;
+  out.ms = j["ms"];
+  out.vertices = j["vertices"];
+  out.triangles = j["triangles"];
+  out.edge_vertices = j["edge_vertices"];
+  out.cube_vertices = j["cube_vertices"];
+  out.area = j["area"];
+  return out;
+}
+
+std::size_t crossed_edges(const Grid& g, double iso) {
+  std::size_t count = 0;
+  for (int z = 0; z < g.nz; ++z)
+    for (int y = 0; y < g.ny; ++y)
+      for (int x = 0; x < g.nx; ++x) {
+        const bool in = g.at(x, y, z) < iso;
+        if (x + 1 < g.nx && in != (g.at(x + 1, y, z) < iso)) ++count;
+        if (y + 1 < g.ny && in != (g.at(x, y + 1, z) < iso)) ++count;
+        if (z + 1 < g.nz && in != (g.at(x, y, z + 1) < iso)) ++count;
+      }
+  return count;
+}
+
+std::pair<std::size_t, std::size_t> edge_and_cube_vertices(const TriangleMesh& mesh, const Grid& grid) {
+  std::size_t on_edge = 0;
+  for (const Vec3& v : mesh.vertices) {
+    int on_lines = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double u = (v[k] - grid.origin[k]) / grid.spacing[k];
+      if (std::abs(u - std::round(u)) < 1e-9) ++on_lines;
+    }
+    if (on_lines >= 2) ++on_edge;
+  }
+  return {on_edge, mesh.vertices.size() - on_edge};
 }
 
 }  // namespace gfxlab::implicit

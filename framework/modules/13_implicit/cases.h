@@ -3,7 +3,9 @@
 // these: the framework's code, not the student's): the trees, the rays, the grids of every cube
 // configuration, and the measures of a mesh (closed or not, Euler characteristic, area, volume).
 
+#include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "contracts/implicit.h"
@@ -53,5 +55,29 @@ struct MeshMeasures {
   std::size_t non_finite = 0;         ///< vertices with a NaN or infinite coordinate
 };
 MeshMeasures measure_mesh(const TriangleMesh& mesh);
+
+}  // namespace gfxlab::implicit
+
+namespace gfxlab::implicit {
+
+/// What scikit-image's marching cubes (Lewiner's, the outside anchor) made of a grid.
+struct AnchorMesh {
+  double ms = 0;  ///< the median of its runs
+  std::size_t vertices = 0, triangles = 0;
+  std::size_t edge_vertices = 0;  ///< vertices on grid edges (one per crossed edge)
+  std::size_t cube_vertices = 0;  ///< vertices inside a cube (Lewiner's extra points)
+  double area = 0;
+};
+
+/// Runs bench/marching_cubes_anchor.py (Debian's /usr/bin/python3 with its python3-skimage) on `grid` at
+/// `iso`, `runs` timed runs; throws std::runtime_error naming what failed (no python3, no skimage).
+AnchorMesh lewiner_anchor(const Grid& grid, double iso, int runs);
+
+/// The grid edges the surface crosses (one corner < iso, the other not): every method's vertices
+/// on grid edges.
+std::size_t crossed_edges(const Grid& grid, double iso);
+
+/// A mesh's vertices on grid edges (two coordinates on the grid's lines) and inside cubes.
+std::pair<std::size_t, std::size_t> edge_and_cube_vertices(const TriangleMesh& mesh, const Grid& grid);
 
 }  // namespace gfxlab::implicit

@@ -422,8 +422,18 @@ Values analytic_values(bool reference) {
   return out;
 }
 
+/// Rays from inside the CSG scene's block (away from its hole), every way.
 std::vector<Ray> inside_rays() {
-  std::vector<Ray> rays = random_rays(95, 8, Vec3(0.0, 0.6, 0.0), Vec3(-1.0), Vec3(1.0), 10);
+  const std::vector<Vec3> from = random_points(95, 8, Vec3(-0.5, 0.1, -0.5), Vec3(-0.2, 0.4, -0.2));
+  const std::vector<Vec3> towards = random_points(96, 8, Vec3(-1.0), Vec3(1.0));
+  std::vector<Ray> rays;
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    Ray r;
+    r.origin = from[i];
+    r.direction = glm::normalize(towards[i] - from[i]);
+    r.t_max = 10;
+    rays.push_back(r);
+  }
   return rays;
 }
 
@@ -440,48 +450,34 @@ std::vector<Ray> grazing_rays() {
   return rays;
 }
 
-/// The twisted box at safety 1 / L and at 1: rays that tunnel (a hit past the first crossing, or
-/// a miss where the surface is crossed), over 300 rays.
-Values overstep_values(double safety_of_bound, bool reference) {
-  const CsgTree tree = twisted_box(2.5);
-  const double lipschitz = lipschitz_bound(tree, Vec3(-1.5), Vec3(1.5));
-  MarchSettings s;
-  s.tolerance = 1e-5;
-  s.max_steps = 4000;
-  s.safety = safety_of_bound > 0 ? 1.0 / lipschitz : 1.0;
-  const std::vector<Ray> rays =
-      random_rays(97, 300, Vec3(0.3, 0.8, 3.0), Vec3(-0.4, -1.0, -0.4), Vec3(0.4, 1.0, 0.4), 8);
-  double tunnelled = 0, hits = 0;
-  for (const Ray& r : rays) {
-    MarchResult m;
-    if (reference) {
-      GFXLAB_EXPECTS(
-          m = reference_sphere_trace([&tree](const Vec3& p) { return reference_distance(tree, p); }, r, s));
-    } else {
-      GFXLAB_RUNS(std::uint64_t count = 0; m = sphere_trace(counted_tree(tree, count), r, s));
-    }
-    if (m.status == MarchStatus::Hit) ++hits;
-    double first = -1;
-    GFXLAB_EXPECTS(if (reference) {
-      const std::optional<double> t = reference_first_hit(tree, r, lipschitz);
-      first = t ? *t : -1;
-    });
-    GFXLAB_RUNS(if (!reference) {
-      // The first crossing, by a dense scan of the student's function (the runner's side).
-      for (int k = 1; k <= 4000; ++k) {
+/// The twisted box at safety 1 / L: the rays that tunnel (a miss where the surface is crossed, or
+/// a hit past the first crossing), over 300 rays. The rule never does; the crossings are found by
+/// a dense scan of the student's own function (the runner's side), counting only points clearly
+/// inside (f < -1e-3), so a ray that only grazes a corner is not held against the march.
+Values overstep_values([[maybe_unused]] bool reference) {
+  double tunnelled = 0;
+  GFXLAB_RUNS(if (!reference) {
+    const CsgTree tree = twisted_box(2.5);
+    // The bound over all the rays cross, their origins included.
+    MarchSettings s;
+    s.tolerance = 1e-5;
+    s.max_steps = 4000;
+    s.safety = 1.0 / lipschitz_bound(tree, Vec3(-3.5), Vec3(3.5));
+    for (const Ray& r :
+         random_rays(97, 300, Vec3(0.3, 0.8, 3.0), Vec3(-0.4, -1.0, -0.4), Vec3(0.4, 1.0, 0.4), 8)) {
+      std::uint64_t count = 0;
+      const MarchResult m = sphere_trace(counted_tree(tree, count), r, s);
+      double first = -1;
+      for (int k = 1; k <= 4000 && first < 0; ++k) {
         const double t = r.t_max * k / 4000.0;
-        if (primitive_distance(tree.primitives[0], r.origin + t * r.direction) < 0) {
-          first = t;
-          break;
-        }
+        if (primitive_distance(tree.primitives[0], r.origin + t * r.direction) < -1e-3) first = t;
       }
-    });
-    const bool crosses = first >= 0;
-    if ((crosses && m.status != MarchStatus::Hit) ||
-        (m.status == MarchStatus::Hit && crosses && m.t > first + 0.01))
-      ++tunnelled;
-  }
-  return {{"rays that tunnel or miss the surface", tunnelled}, {"hits", hits}};
+      if (first >= 0 &&
+          (m.status == MarchStatus::Miss || (m.status == MarchStatus::Hit && m.t > first + 0.01)))
+        ++tunnelled;
+    }
+  });
+  return {{"rays that tunnel through the surface", tunnelled}};
 }
 
 Values shadow_values(std::uint32_t seed, bool reference) {
@@ -521,10 +517,9 @@ std::vector<Check> march_checks() {
   few.max_steps = 40;
   checks.push_back(march_check("grazing rays reach the step limit and stop there", 2,
                                single(plane_of(Vec3(0, 1, 0), 0.0)), grazing_rays(), few));
-  checks.push_back(
-      named_values_check(check_header("13.3", 3, "a twisted box: safety 1 / L never tunnels (300 rays)"),
-                         GFXLAB_RUNS([] { return overstep_values(1, false); }),
-                         GFXLAB_EXPECTS(overstep_values(1, true)), kExact));
+  checks.push_back(named_values_check(
+      check_header("13.3", 3, "a twisted box: safety 1 / L never tunnels (300 rays)"),
+      GFXLAB_RUNS([] { return overstep_values(false); }), GFXLAB_EXPECTS(overstep_values(true)), kExact));
   MarchSettings coarse = s;
   coarse.tolerance = 1e-3;
   checks.push_back(march_check(

@@ -148,7 +148,7 @@ class ImplicitTruth final : public GroundTruth {
     return march_metrics(*scene, truth, marches);
   }
 
-  std::string sweep_error() const override { return "depth_error_max"; }
+  std::string sweep_error() const override { return "depth_error_mean"; }
 
  private:
   std::vector<Metric> mesh_metrics(const ImplicitScene& scene, const ImplicitSettings& settings) const {

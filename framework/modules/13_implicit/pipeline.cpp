@@ -8,6 +8,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "contracts/shading.h"
+#include "core/errors.h"
 #include "core/timing.h"
 #include "geometry/pipeline.h"
 #include "module_api/buffers.h"
@@ -228,6 +229,11 @@ ExtractedMesh extract_mesh(const ImplicitScene& scene, const ImplicitSettings& s
   Stopwatch watch;
   const Grid grid = sample_grid(f, scene.lo, scene.hi, settings.resolution);  // 13.4
   out.sample_ms = watch.elapsed_ms();
+  for (std::size_t i = 0; i < grid.values.size(); ++i)
+    if (!std::isfinite(grid.values[i]))
+      throw InputError("module 13: the scene's function is not finite at grid sample " + std::to_string(i) +
+                       " (13.2's tree_distance or 13.1's functions gave " + std::to_string(grid.values[i]) +
+                       ")");
   watch.restart();
   out.mesh = marching_cubes(grid, 0.0);  // 13.4
   out.extract_ms = watch.elapsed_ms();
