@@ -84,8 +84,9 @@ Values shape_values(const Primitive& p, std::uint32_t seed, bool reference) {
   return out;
 }
 
-Check shape_check(const std::string& what, const Primitive& p, std::uint32_t seed) {
-  return named_values_check(check_header("13.1", 1.5, what),
+Check shape_check(const std::string& what, const Primitive& p, std::uint32_t seed, double points = 1.25,
+                  Visibility visibility = Visibility::Visible) {
+  return named_values_check(check_header("13.1", points, what, visibility),
                             GFXLAB_RUNS([p, seed] { return shape_values(p, seed, false); }),
                             GFXLAB_EXPECTS(shape_values(p, seed, true)), kClose);
 }
@@ -190,6 +191,18 @@ std::vector<Check> distance_checks() {
   checks.push_back(shape_check("the plane's distance", plane_of(Vec3(0.2, 1, 0.1), -0.3), 14));
   checks.push_back(shape_check("the capsule's distance, both caps and the side",
                                capsule_at(Vec3(0.0), Vec3(-0.8, -0.2, 0), Vec3(0.6, 0.7, -0.3), 0.4), 15));
+  checks.push_back(shape_check("the five shapes at other points: a box",
+                               box_at(Vec3(0.3, -0.2, 0.1), Vec3(0.2, 1.4, 0.7)), 16, 0.25,
+                               Visibility::Hidden));
+  checks.push_back(shape_check("the five shapes at other points: a torus",
+                               torus_at(Vec3(-0.2, 0.3, 0.0), 0.7, 0.5), 17, 0.25, Visibility::Hidden));
+  checks.push_back(shape_check("the five shapes at other points: a capsule",
+                               capsule_at(Vec3(0.1), Vec3(0.0), Vec3(0.0, 0.0, 1.3), 0.15), 18, 0.25,
+                               Visibility::Hidden));
+  checks.push_back(shape_check("the five shapes at other points: a sphere",
+                               sphere_at(Vec3(-0.7, 0.4, 0.9), 0.35), 19, 0.25, Visibility::Hidden));
+  checks.push_back(shape_check("the five shapes at other points: a plane", plane_of(Vec3(-1, 0.2, 0.4), 0.6),
+                               20, 0.25, Visibility::Hidden));
   checks.push_back(named_values_check(check_header("13.1", 2.5, "placed, twisted and displaced primitives"),
                                       GFXLAB_RUNS([] { return placed_values(false); }),
                                       GFXLAB_EXPECTS(placed_values(true)), kClose));
@@ -632,12 +645,12 @@ Values contour_values(bool reference) {
 
 /// Every configuration of one cube (n = 2) or of two cubes sharing a face (long_x), meshed: the
 /// totals of the measures over all of them.
-Values configuration_values(bool pairs, bool reference) {
+Values configuration_values(bool pairs, std::uint32_t seed, bool reference) {
   Values out;
   double vertices = 0, triangles = 0, open = 0, overfull = 0, misoriented = 0, euler_off = 0;
   const std::uint32_t count = pairs ? 4096u : 256u;
   for (std::uint32_t bits = 0; bits < count; ++bits) {
-    const Grid g = configuration_grid(bits, 2, 130 + bits, pairs);
+    const Grid g = configuration_grid(bits, 2, seed + bits, pairs);
     TriangleMesh mesh;
     if (reference) {
       GFXLAB_EXPECTS(mesh = reference_marching_cubes(g, 0.0));
@@ -715,13 +728,17 @@ std::vector<Check> marching_checks() {
       check_header("13.4", 4, "face_contour: all 16 sign patterns, the ambiguous ones both ways"),
       GFXLAB_RUNS([] { return contour_values(false); }), GFXLAB_EXPECTS(contour_values(true)), kExact));
   checks.push_back(named_values_check(
-      check_header("13.4", 5, "every cube configuration (256): closed, consistently wound"),
-      GFXLAB_RUNS([] { return configuration_values(false, false); }),
-      GFXLAB_EXPECTS(configuration_values(false, true)), kExact));
+      check_header("13.4", 4.5, "every cube configuration (256): closed, consistently wound"),
+      GFXLAB_RUNS([] { return configuration_values(false, 130, false); }),
+      GFXLAB_EXPECTS(configuration_values(false, 130, true)), kExact));
   checks.push_back(
-      named_values_check(check_header("13.4", 5, "every pair of cubes sharing a face (4096): no crack"),
-                         GFXLAB_RUNS([] { return configuration_values(true, false); }),
-                         GFXLAB_EXPECTS(configuration_values(true, true)), kExact));
+      named_values_check(check_header("13.4", 4.5, "every pair of cubes sharing a face (4096): no crack"),
+                         GFXLAB_RUNS([] { return configuration_values(true, 130, false); }),
+                         GFXLAB_EXPECTS(configuration_values(true, 130, true)), kExact));
+  checks.push_back(named_values_check(
+      check_header("13.4", 1, "every pair of cubes sharing a face, other magnitudes", Visibility::Hidden),
+      GFXLAB_RUNS([] { return configuration_values(true, 9001, false); }),
+      GFXLAB_EXPECTS(configuration_values(true, 9001, true)), kExact));
   checks.push_back(surface_check("a sphere at 24^3: the stated vertices and triangles, Euler 2, closed", 3,
                                  single(sphere_at(Vec3(0.05, -0.03, 0.02), 1.0)), Vec3(-1.3), Vec3(1.3), 24));
   checks.push_back(surface_check("a torus at 32^3: Euler 0, closed", 2, single(torus_at(Vec3(0.0), 1.0, 0.4)),
@@ -738,9 +755,9 @@ std::vector<Check> marching_checks() {
 
 // ---- 13.5: the GL version ----------------------------------------------------------------------
 
-std::vector<Probe> gl_probes() {
+std::vector<Probe> gl_probes(std::uint32_t seed = 140) {
   std::vector<Probe> probes;
-  const std::vector<Vec3> points = random_points(140, 120, Vec3(-1.6, -0.3, -1.6), Vec3(1.6, 1.6, 1.6));
+  const std::vector<Vec3> points = random_points(seed, 120, Vec3(-1.6, -0.3, -1.6), Vec3(1.6, 1.6, 1.6));
   const std::vector<Ray> rays =
       random_rays(141, 120, Vec3(1.5, 2.0, 3.5), Vec3(-1.0, 0.0, -1.0), Vec3(1.0, 1.2, 1.0), 12);
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -763,12 +780,12 @@ std::vector<Probe> gl_march_probes() {
   return probes;
 }
 
-enum class GlPart { Distances, Marches, Counts, GradientsAndShadows };
+enum class GlPart { Distances, OtherDistances, Marches, Counts, GradientsAndShadows };
 
 Values gl_values(GlPart part, const std::vector<double>& d, const std::vector<Vec3>& g,
                  const std::vector<double>& shadow, const std::vector<MarchResult>& m) {
   Values out;
-  if (part == GlPart::Distances)
+  if (part == GlPart::Distances || part == GlPart::OtherDistances)
     for (std::size_t i = 0; i < d.size(); ++i) out.push_back({at("f", i), d[i]});
   if (part == GlPart::GradientsAndShadows) {
     for (std::size_t i = 0; i < g.size(); ++i) add_vec(out, at("gradient", i), g[i]);
@@ -798,8 +815,9 @@ Check gl_check(const std::string& what, double points, GlPart part,
                [[maybe_unused]] const std::string& module_folder, ValueTolerance tolerance) {
   return named_values_check(
       check_header("13.5", points, what), "gl", GFXLAB_RUNS([part, module_folder](ProduceContext& context) {
-        const std::vector<Probe> probes =
-            part == GlPart::Marches || part == GlPart::Counts ? gl_march_probes() : gl_probes();
+        const std::vector<Probe> probes = part == GlPart::Marches || part == GlPart::Counts
+                                              ? gl_march_probes()
+                                              : gl_probes(part == GlPart::OtherDistances ? 150 : 140);
         const std::vector<ProbeResult> r =
             probe_gl(csg_scene(), gl_settings(), probes, context.gl(), module_folder);
         std::vector<double> d, shadow;
@@ -818,8 +836,9 @@ Check gl_check(const std::string& what, double points, GlPart part,
         const CsgTree tree = csg_scene();
         const ImplicitSettings s = gl_settings();
         const auto f = [&tree](const Vec3& p) { return reference_distance(tree, p); };
-        const std::vector<Probe> probes =
-            part == GlPart::Marches || part == GlPart::Counts ? gl_march_probes() : gl_probes();
+        const std::vector<Probe> probes = part == GlPart::Marches || part == GlPart::Counts
+                                              ? gl_march_probes()
+                                              : gl_probes(part == GlPart::OtherDistances ? 150 : 140);
         std::vector<double> d, shadow;
         std::vector<Vec3> g;
         std::vector<MarchResult> m;

@@ -100,8 +100,9 @@ class ImplicitTruth final : public GroundTruth {
   explicit ImplicitTruth(const ModuleName& name) : folder_(name.folder()) {}
 
   std::optional<Image> image(const RenderRequest& request) const override {
-    const std::shared_ptr<const ImplicitScene> scene = implicit_scene(request.scene);
-    const ImplicitSettings settings = implicit_settings(request.parameters, *scene);
+    const StagedScene staged = staged_scene(request.scene, request.parameters);
+    const std::shared_ptr<const ImplicitScene>& scene = staged.scene;
+    const ImplicitSettings& settings = staged.settings;
     if (settings.method == Method::MarchingCubes) return std::nullopt;
     const std::vector<double> truth =
         true_hits(*scene, scene_camera(request.scene), request.width, request.height);
@@ -119,8 +120,9 @@ class ImplicitTruth final : public GroundTruth {
   std::vector<Metric> details(const RenderRequest& request, const Image& image, const Image& truth_image,
                               GlSession* gl) const override {
     (void)image, (void)truth_image;
-    const std::shared_ptr<const ImplicitScene> scene = implicit_scene(request.scene);
-    const ImplicitSettings settings = implicit_settings(request.parameters, *scene);
+    const StagedScene staged = staged_scene(request.scene, request.parameters);
+    const std::shared_ptr<const ImplicitScene>& scene = staged.scene;
+    const ImplicitSettings& settings = staged.settings;
     if (settings.method == Method::MarchingCubes) return mesh_metrics(*scene, settings);
     const Camera camera = scene_camera(request.scene);
     const std::vector<double> truth = true_hits(*scene, camera, request.width, request.height);

@@ -44,6 +44,11 @@ class ImplicitModule final : public Module {
         number_parameter("resolution", Parameter::Type::Int, 4, 512, "48", "marching cubes' samples an axis"),
         number_parameter("slice", Parameter::Type::Float, 0, 1, "0.5",
                          "the slice view's plane: this fraction of the bounds along z"),
+        choice_parameter("operation", operation_choices(), "scene",
+                         "the tree's root operation: as the scene says, or union, intersection, difference, "
+                         "smooth_union"),
+        number_parameter("smoothness", Parameter::Type::Float, 0, 2, "0",
+                         "every smooth union's k (0: as the scene says)"),
     };
     info_.buffers = {{"steps",
                       "the march's evaluations a pixel (counted), dark few to bright max_steps; "
@@ -66,8 +71,10 @@ class ImplicitModule final : public Module {
   const ModuleInfo& info() const override { return info_; }
 
   void render_cpu(const RenderRequest& request, Framebuffer& framebuffer) override {
-    const std::shared_ptr<const ImplicitScene> scene = implicit_scene(request.scene);
-    const ImplicitSettings settings = implicit_settings(request.parameters, *scene);
+    const StagedScene staged = staged_scene(request.scene, request.parameters);
+    const std::shared_ptr<const ImplicitScene>& scene = staged.scene;
+    const ImplicitSettings& settings = staged.settings;
+    if (!staged.edit.empty()) request.log.stage("tree edited: " + staged.edit);
     log_setup(*scene, settings, request.log);
     if (request.buffer && request.buffer->wants("slice")) {
       request.buffer->keep(slice_picture(*scene, settings, framebuffer.width(), framebuffer.height()));
@@ -91,8 +98,10 @@ class ImplicitModule final : public Module {
   }
 
   void render_gl(const RenderRequest& request, GlSession& gl, RenderTarget& target) override {
-    const std::shared_ptr<const ImplicitScene> scene = implicit_scene(request.scene);
-    const ImplicitSettings settings = implicit_settings(request.parameters, *scene);
+    const StagedScene staged = staged_scene(request.scene, request.parameters);
+    const std::shared_ptr<const ImplicitScene>& scene = staged.scene;
+    const ImplicitSettings& settings = staged.settings;
+    if (!staged.edit.empty()) request.log.stage("tree edited: " + staged.edit);
     log_setup(*scene, settings, request.log);
     const int width = target.spec().width, height = target.spec().height;
     const GlFolders folders{info_.folder(), shading_folder_};

@@ -57,6 +57,46 @@ ImplicitSettings implicit_settings(const ParameterValues& parameters, const Impl
   return s;
 }
 
+const std::vector<std::string>& operation_choices() {
+  static const std::vector<std::string> names = {"scene", "union", "intersection", "difference",
+                                                 "smooth_union"};
+  return names;
+}
+
+StagedScene staged_scene(const Scene& scene, const ParameterValues& parameters) {
+  StagedScene out;
+  out.scene = implicit_scene(scene);
+  const std::string operation = parameters.text("operation");
+  const double smoothness = parameters.number("smoothness");
+  if (operation == "scene" && !(smoothness > 0)) {
+    out.settings = implicit_settings(parameters, *out.scene);
+    return out;
+  }
+  ImplicitScene edited = *out.scene;
+  CsgTree& tree = edited.tree;
+  if (smoothness > 0) {
+    for (CsgNode& n : tree.nodes)
+      if (n.op == Operation::SmoothUnion) n.smoothness = smoothness;
+    out.edit = "every smooth union's k set to " + std::to_string(smoothness);
+  }
+  if (operation != "scene") {
+    CsgNode* root = tree.root >= 0 ? &tree.nodes[static_cast<std::size_t>(tree.root)] : nullptr;
+    if (!root || root->op == Operation::Primitive) {
+      out.edit += std::string(out.edit.empty() ? "" : "; ") +
+                  "the root is a primitive: no operation to make " + operation;
+    } else {
+      const auto at = std::find(operation_choices().begin(), operation_choices().end(), operation);
+      root->op = static_cast<Operation>(at - operation_choices().begin());
+      if (root->op == Operation::SmoothUnion && !(root->smoothness > 0))
+        root->smoothness = smoothness > 0 ? smoothness : 0.2;
+      out.edit += std::string(out.edit.empty() ? "" : "; ") + "the root's operation made " + operation;
+    }
+  }
+  out.scene = std::make_shared<const ImplicitScene>(std::move(edited));
+  out.settings = implicit_settings(parameters, *out.scene);
+  return out;
+}
+
 CameraFrame camera_frame(const Camera& camera) {
   CameraFrame c;
   c.eye = Vec3(camera.eye);

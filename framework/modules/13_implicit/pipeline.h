@@ -14,6 +14,7 @@
 // Buffer views: the march's steps a pixel (both versions) and a slice of the field (CPU).
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,20 @@ struct ImplicitSettings {
 
 /// The settings of `parameters` for `scene` (whose Lipschitz bound a safety of 0 takes).
 ImplicitSettings implicit_settings(const ParameterValues& parameters, const ImplicitScene& scene);
+
+/// The operations' names of the `operation` parameter: "scene" (as the file says), then the four.
+const std::vector<std::string>& operation_choices();
+
+/// A request's scene with the panel's edits of its tree, and its settings: `operation` (not
+/// "scene") replaces the root's operation when the root is one; `smoothness` (> 0) sets every
+/// smooth union's k (and a root made smooth_union takes it, or 0.2). Both versions and the ground
+/// truth render this one scene. `edit` says what was changed (empty: nothing).
+struct StagedScene {
+  std::shared_ptr<const ImplicitScene> scene;
+  ImplicitSettings settings;
+  std::string edit;
+};
+StagedScene staged_scene(const Scene& scene, const ParameterValues& parameters);
 
 /// The camera as rays see it (module 09's RayCamera, in double).
 struct CameraFrame {

@@ -111,6 +111,32 @@ TEST(ImplicitModule, TheStepsAndSliceViewsShowTheMarchAndTheField) {
   EXPECT_GT(outside, 100u);
 }
 
+TEST(ImplicitModule, ThePanelEditsTheTreesRootOperationAndItsSmoothness) {
+  const auto module = find_module("13");
+  const Scene csg = load_scene(resolve_path(kDir + "csg.json"));
+  const RenderOutput plain = render_cpu(*module, csg, 48, 36, params_with(*module, {"shadows=false"}));
+  const RenderOutput cut =
+      render_cpu(*module, csg, 48, 36, params_with(*module, {"shadows=false", "operation=difference"}));
+  EXPECT_NE(log_of(cut).find("stage: tree edited: the root's operation made difference"), std::string::npos)
+      << log_of(cut);
+  EXPECT_GT(compare_images(plain.image, cut.image, 8).differing_pixels, 500u) << "the floor is cut away";
+  const RenderOutput smooth =
+      render_cpu(*module, csg, 48, 36, params_with(*module, {"shadows=false", "smoothness=0.8"}));
+  EXPECT_NE(log_of(smooth).find("every smooth union's k set to 0.8"), std::string::npos) << log_of(smooth);
+  EXPECT_GT(compare_images(plain.image, smooth.image, 8).differing_pixels, 20u) << "a wider blend";
+  // Both versions render the edited tree.
+  GlSession gl;
+  const ParameterValues p =
+      params_with(*module, {"shadows=false", "operation=smooth_union", "smoothness=0.5"});
+  const ImageDiff diff = compare_images(render_cpu(*module, csg, 48, 36, p).image,
+                                        render_gl(*module, csg, 48, 36, p, gl).image, 3);
+  EXPECT_LT(diff.differing_pixels, 20u);
+  const Scene torus = load_scene(resolve_path(kDir + "torus.json"));
+  const std::string leaf =
+      log_of(render_cpu(*module, torus, 16, 12, params_with(*module, {"operation=union"})));
+  EXPECT_NE(leaf.find("the root is a primitive: no operation to make union"), std::string::npos) << leaf;
+}
+
 /// A scene file with `body` in the test's own directory (never the source tree).
 fs::path scene_file(const std::string& name, const std::string& body) {
   const fs::path dir = fs::path(testing::test_tmp()) / "implicit-scenes";

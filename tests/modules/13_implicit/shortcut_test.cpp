@@ -45,6 +45,7 @@ TEST(ImplicitShortcuts, AFixedStepSearchAndTheClassicTableLoseTheirChecksAndNoth
       {"13.4 every cube configuration (256): closed, consistently wound",
        "edges in one triangle only (cracks) = "},
       {"13.4 every pair of cubes sharing a face (4096): no crack", "edges in one triangle only (cracks) = "},
+      {"13.4 every pair of cubes sharing a face, other magnitudes", "edges in one triangle only (cracks) = "},
   };
   int failed = 0;
   for (const nlohmann::json& t : results["tests"]) {
