@@ -10,6 +10,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "contracts/meshes.h"
 #include "modules/13_implicit/cases.h"
 #include "modules/13_implicit/pipeline.h"
 #include "modules/13_implicit/scene.h"
@@ -175,6 +176,34 @@ TEST(ImplicitTruth, SphereAndTorusMeshesAreClosedWithTheirEulerCharacteristicAnd
         measure_mesh(marching_cubes(sample_grid(of_tree(torus), Vec3(-1.6), Vec3(1.6), n), 0.0));
     EXPECT_EQ(t.open_edges, 0u);
     EXPECT_EQ(t.euler, 0) << n;
+  }
+}
+
+TEST(ImplicitTruth, Module11sHalfEdgeBuildAndValidatorAcceptTheMeshesWithTheirGenus) {
+  // Module 11 (polygon meshes, its solutions here) takes the mesh as a closed 2-manifold: its
+  // half-edge build throws on an edge of three faces or one run twice the same way, its given
+  // validate() checks every invariant, and its topology gives one piece of genus 0 or 1.
+  struct Case {
+    CsgTree tree;
+    int genus;
+  };
+  const Case cases[] = {{single(sphere_at(Vec3(0.02, 0.01, -0.03), 1.0)), 0},
+                        {single(torus_at(Vec3(0.0), 1.0, 0.4)), 1},
+                        {twisted_box(1.5), 0}};
+  for (const Case& c : cases) {
+    const TriangleMesh mesh = marching_cubes(sample_grid(of_tree(c.tree), Vec3(-1.6), Vec3(1.6), 40), 0.0);
+    meshes::IndexedMesh indexed;
+    indexed.positions = mesh.vertices;
+    indexed.normals.assign(mesh.vertices.size(), Vec3(0.0));
+    indexed.uvs.assign(mesh.vertices.size(), glm::dvec2(0.0));
+    indexed.colors.assign(mesh.vertices.size(), Vec3(1.0));
+    for (const std::array<int, 3>& t : mesh.triangles) indexed.faces.push_back({t[0], t[1], t[2]});
+    const meshes::HalfEdgeMesh half_edges = meshes::build_half_edge(indexed);
+    EXPECT_TRUE(meshes::validate(half_edges).empty());
+    const meshes::Topology topology = meshes::topology(half_edges);
+    EXPECT_EQ(topology.boundary_loops, 0);
+    EXPECT_EQ(topology.components, 1);
+    EXPECT_EQ(topology.genus, c.genus);
   }
 }
 
