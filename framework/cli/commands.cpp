@@ -314,6 +314,7 @@ int run_compare(const CompareOptions& o, std::ostream& out, std::ostream& err) {
 struct SweepCliOptions {
   SceneOptions scene;
   std::string out_dir = "gfxlab-out/sweep";
+  std::string knob;           ///< the parameter to turn; empty: the module's quality knob
   std::string values;         ///< comma-separated; empty: every value of the knob
   std::string series_values;  ///< comma-separated values of the module's series parameter
   int runs = 3;
@@ -413,6 +414,7 @@ int run_sweep_command(const SweepCliOptions& o, std::ostream& out, std::ostream&
   Job job = make_job(o.scene);
   SweepOptions options;
   options.sets = o.scene.sets;
+  options.knob = o.knob;
   options.runs = o.runs;
   options.gl = !o.cpu_only;
   std::stringstream list(o.values);
@@ -624,6 +626,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
       ->add_option("--out,-o", sweep_opts.out_dir,
                    "directory for sweep.svg, sweep.csv, sweep.json and images")
       ->capture_default_str();
+  sweep->add_option("--knob", sweep_opts.knob,
+                    "the parameter to turn (default: the module's quality knob; gfxlab list names them)");
   sweep->add_option("--values", sweep_opts.values, "comma-separated knob values (default: all)");
   sweep->add_option("--series-values", sweep_opts.series_values,
                     "comma-separated values of the module's second knob, one series each (default: all; "

@@ -31,10 +31,17 @@ std::vector<std::string> series_of(const ModuleInfo& info, const SweepOptions& o
   throw UsageError("module " + info.number + ": sweep_series names no parameter: " + info.sweep_series);
 }
 
-const Parameter& knob_of(const ModuleInfo& info) {
+/// The parameter `name` names (empty: the module's quality knob).
+const Parameter& knob_of(const ModuleInfo& info, const std::string& name) {
+  const std::string wanted = name.empty() ? info.quality_knob : name;
   for (const Parameter& p : info.parameters)
-    if (p.name == info.quality_knob) return p;
-  throw UsageError("module " + info.number + " (" + info.slug + ") declares no quality knob to sweep");
+    if (p.name == wanted) return p;
+  if (name.empty())
+    throw UsageError("module " + info.number + " (" + info.slug + ") declares no quality knob to sweep");
+  std::string names;
+  for (const Parameter& p : info.parameters) names += (names.empty() ? "" : ", ") + p.name;
+  throw UsageError("module " + info.number + " (" + info.slug + ") has no parameter \"" + name +
+                   "\" to sweep (" + names + ")");
 }
 
 std::string number_text(double v) {
@@ -111,7 +118,7 @@ Metric version_error(const GroundTruth& truth, const RenderRequest& request, con
 SweepResult run_sweep(Module& module, const GroundTruth* truth, const Scene& scene, int width, int height,
                       const SweepOptions& options, GlSession* gl) {
   const ModuleInfo& info = module.info();
-  const Parameter& knob = knob_of(info);
+  const Parameter& knob = knob_of(info, options.knob);
   SweepResult result;
   result.module = info.number;
   result.slug = info.slug;
@@ -125,9 +132,10 @@ SweepResult run_sweep(Module& module, const GroundTruth* truth, const Scene& sce
   ParameterValues base(info.parameters);
   for (const std::string& s : info.sweep_sets) base.set_assignment(s);
   for (const std::string& s : options.sets) base.set_assignment(s);
-  const std::vector<std::string> values = !options.values.empty()      ? options.values
-                                          : !info.sweep_values.empty() ? info.sweep_values
-                                                                       : knob_values(knob);
+  const bool own_knob = knob.name == info.quality_knob;
+  const std::vector<std::string> values = !options.values.empty()                  ? options.values
+                                          : own_knob && !info.sweep_values.empty() ? info.sweep_values
+                                                                                   : knob_values(knob);
   const std::vector<std::string> series = series_of(info, options);
   if (series.size() > 1 || !series.front().empty()) result.series = info.sweep_series;
   for (const std::string& v : values)

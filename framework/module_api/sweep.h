@@ -15,6 +15,10 @@ namespace gfxlab {
 
 /// What to sweep.
 struct SweepOptions {
+  /// The parameter to turn; empty: the module's quality knob (ModuleInfo::quality_knob). Another
+  /// one (module 13's marching-cubes `resolution` beside its tolerance) takes `values`, or every
+  /// value knob_values gives it, not the module's sweep_values.
+  std::string knob;
   std::vector<std::string> values;  ///< knob values to try; empty: every choice / a range (knob_values)
   std::vector<std::string> sets;    ///< other parameters, "name=value"
   /// Values of the module's sweep_series parameter, one series each; empty: every value (knob_values).

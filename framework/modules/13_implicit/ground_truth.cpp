@@ -9,7 +9,8 @@
 //    (|f| / L: a distance for exact SDFs), area and volume against the analytic values for a single
 //    sphere or torus, else against the reference's mesh at twice the resolution, and whether it
 //    is closed.
-// The truth picture is the reference's hits shaded by the same lighting (the CPU path).
+// The truth picture is the reference's hits shaded by the same lighting (the CPU path), for both
+// methods: the mesh approximates the same surface.
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -73,7 +74,8 @@ std::vector<Metric> march_metrics(const ImplicitScene& scene, const std::vector<
     ++both;
   }
   const double n = static_cast<double>(std::max<std::size_t>(truth.size(), 1));
-  return {{"depth_error_max", worst, "scene units (t against the true first hit)"},
+  return {{"geometric_error", both ? sum / static_cast<double>(both) : 0.0, "scene units (mean depth error)"},
+          {"depth_error_max", worst, "scene units (t against the true first hit)"},
           {"depth_error_mean", both ? sum / static_cast<double>(both) : 0.0, "scene units"},
           {"missed_pixels", static_cast<double>(missed), "pixels (a surface the march did not find)"},
           {"tunnelled_pixels", static_cast<double>(tunnelled), "pixels (a hit past the first surface)"},
@@ -103,7 +105,7 @@ class ImplicitTruth final : public GroundTruth {
     const StagedScene staged = staged_scene(request.scene, request.parameters);
     const std::shared_ptr<const ImplicitScene>& scene = staged.scene;
     const ImplicitSettings& settings = staged.settings;
-    if (settings.method == Method::MarchingCubes) return std::nullopt;
+    // The true surface, whichever method draws it: the mesh is an approximation of this picture too.
     const std::vector<double> truth =
         true_hits(*scene, scene_camera(request.scene), request.width, request.height);
     PixelMarches marches;
@@ -150,7 +152,9 @@ class ImplicitTruth final : public GroundTruth {
     return march_metrics(*scene, truth, marches);
   }
 
-  std::string sweep_error() const override { return "depth_error_mean"; }
+  /// Sphere tracing: the mean depth error; marching cubes (`--knob resolution`): the mesh's largest
+  /// distance from the surface at its vertices and triangle centres.
+  std::string sweep_error() const override { return "geometric_error"; }
 
  private:
   std::vector<Metric> mesh_metrics(const ImplicitScene& scene, const ImplicitSettings& settings) const {
@@ -175,7 +179,9 @@ class ImplicitTruth final : public GroundTruth {
       exact = std::make_pair(fine.area, fine.volume);
       against = "the reference mesh at twice the resolution";
     }
-    return {{"vertex_distance_max", vertex / scene.lipschitz, "scene units (|f| / L at the vertices)"},
+    return {{"geometric_error", std::max(vertex, centre) / scene.lipschitz,
+             "scene units (largest distance from the surface)"},
+            {"vertex_distance_max", vertex / scene.lipschitz, "scene units (|f| / L at the vertices)"},
             {"centre_distance_max", centre / scene.lipschitz, "scene units (at the triangles' centres)"},
             {"area_error_relative", std::abs(m.area - exact->first) / exact->first,
              "of the area (" + against + ")"},

@@ -13,6 +13,7 @@
 #include "image/compare.h"
 #include "module_api/gl_session.h"
 #include "module_api/render.h"
+#include "module_api/sweep.h"
 #include "modules/13_implicit/pipeline.h"
 #include "modules/13_implicit/scene.h"
 #include "modules/registry.h"
@@ -135,6 +136,40 @@ TEST(ImplicitModule, ThePanelEditsTheTreesRootOperationAndItsSmoothness) {
   const std::string leaf =
       log_of(render_cpu(*module, torus, 16, 12, params_with(*module, {"operation=union"})));
   EXPECT_NE(leaf.find("the root is a primitive: no operation to make union"), std::string::npos) << leaf;
+}
+
+TEST(ImplicitModule, TheSweepTurnsTheToleranceOrTheGridResolutionAgainstTheTruth) {
+  const auto module = find_module("13");
+  const auto truth = find_truth("13");
+  ASSERT_TRUE(truth);
+  const Scene csg = load_scene(resolve_path(kDir + "csg.json"));
+  SweepOptions traced;
+  traced.values = {"0.01", "0.0001"};
+  traced.series_values = {"256"};
+  traced.runs = 1;
+  traced.gl = false;
+  const SweepResult t = run_sweep(*module, truth.get(), csg, 64, 48, traced, nullptr);
+  ASSERT_EQ(t.points.size(), 2u);
+  ASSERT_TRUE(t.points[0].cpu_error && t.points[1].cpu_error);
+  EXPECT_LT(*t.points[1].cpu_error, *t.points[0].cpu_error / 10)
+      << "the mean depth error falls with the tolerance";
+  const Scene marching = load_scene(resolve_path(kDir + "marching.json"));
+  SweepOptions meshed;
+  meshed.knob = "resolution";
+  meshed.values = {"12", "24", "48"};
+  meshed.sets = {"method=marching_cubes", "max_steps=256"};
+  meshed.runs = 1;
+  meshed.gl = false;
+  const SweepResult m = run_sweep(*module, truth.get(), marching, 64, 48, meshed, nullptr);
+  EXPECT_EQ(m.knob, "resolution");
+  ASSERT_EQ(m.points.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) ASSERT_TRUE(m.points[i].cpu_error) << i;
+  // Second order: the mesh's distance from the surface falls by about 4 each doubling.
+  EXPECT_LT(*m.points[1].cpu_error, *m.points[0].cpu_error / 2.5);
+  EXPECT_LT(*m.points[2].cpu_error, *m.points[1].cpu_error / 2.5);
+  SweepOptions wrong = meshed;
+  wrong.knob = "no_such_knob";
+  EXPECT_THROW((void)run_sweep(*module, truth.get(), marching, 16, 12, wrong, nullptr), UsageError);
 }
 
 /// A scene file with `body` in the test's own directory (never the source tree).
