@@ -1,8 +1,8 @@
 #version 330 core
 // Module 13's GL version (not a student file): the camera ray through each pixel centre (module
 // 09's camera_ray rule, cut to the scene's bounds), marched by the student's sphere_trace (13.5),
-// shaded by module 05's lighting.glsl with the student's scene_gradient for the normal and
-// soft_shadow for each light's visibility. STEPS_VIEW 1 shows the evaluations counted instead.
+// shaded by module 05's lighting.glsl (its given shade_point_visible) with the student's
+// scene_gradient for the normal and soft_shadow for each light's visibility. STEPS_VIEW 1 shows the evaluations counted instead.
 uniform vec3 u_camera_eye;
 uniform vec3 u_forward;
 uniform vec3 u_right;
@@ -70,11 +70,13 @@ void main() {
   if (u_shadows)
     for (int i = 0; i < u_light_count; ++i) {
       if (u_light_type[i] == 0) continue;
-      vec3 to_light, radiance;
-      light_arriving(i, p, to_light, radiance);
-      if (to_light == vec3(0.0)) continue;
-      float reach = u_light_type[i] == 1 ? u_reach : length(u_light_position[i] - p);
-      visible[i] = soft_shadow(p, to_light, reach);
+      // The shadow ray from the light's own uniforms (directional: against its direction; point and
+      // spot: towards its position), as the CPU version computes it.
+      bool directional = u_light_type[i] == 1;
+      vec3 towards = directional ? -u_light_direction[i] : u_light_position[i] - p;
+      float reach = directional ? u_reach : length(towards);
+      if (!(reach > 0.0)) continue;
+      visible[i] = soft_shadow(p, normalize(towards), reach);
     }
   frag_color = vec4(shade_point_visible(p, n, u_kd, visible), 1.0);
 #endif

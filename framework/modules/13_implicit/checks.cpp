@@ -463,34 +463,42 @@ std::vector<Ray> grazing_rays() {
   return rays;
 }
 
-/// The twisted box at safety 1 / L: the rays that tunnel (a miss where the surface is crossed, or
-/// a hit past the first crossing), over 300 rays. The rule never does; the crossings are found by
-/// a dense scan of the student's own function (the runner's side), counting only points clearly
-/// inside (f < -1e-3), so a ray that only grazes a corner is not held against the march.
-Values overstep_values([[maybe_unused]] bool reference) {
-  double tunnelled = 0;
-  GFXLAB_RUNS(if (!reference) {
-    const CsgTree tree = twisted_box(2.5);
-    // The bound over all the rays cross, their origins included.
-    MarchSettings s;
-    s.tolerance = 1e-5;
-    s.max_steps = 4000;
-    s.safety = 1.0 / lipschitz_bound(tree, Vec3(-3.5), Vec3(3.5));
-    for (const Ray& r :
-         random_rays(97, 300, Vec3(0.3, 0.8, 3.0), Vec3(-0.4, -1.0, -0.4), Vec3(0.4, 1.0, 0.4), 8)) {
+/// The twisted box at safety 1 / L over 300 rays: the rays that cross the surface (found by a dense
+/// scan of the function, counting only points clearly inside, f < -1e-3, so a ray that only grazes a
+/// corner is not held against the march) and those of them that tunnel (a miss, or a hit past the
+/// first crossing). The rule never tunnels. The runner's side scans the student's own function, the
+/// grader's the reference's.
+Values overstep_values(bool reference) {
+  const CsgTree tree = twisted_box(2.5);
+  MarchSettings s;
+  s.tolerance = 1e-5;
+  s.max_steps = 4000;
+  // The bound over all the rays cross, their origins included.
+  s.safety = 1.0 / lipschitz_bound(tree, Vec3(-3.5), Vec3(3.5));
+  double crossing = 0, tunnelled = 0;
+  for (const Ray& r :
+       random_rays(97, 300, Vec3(0.3, 0.8, 3.0), Vec3(-0.4, -1.0, -0.4), Vec3(0.4, 1.0, 0.4), 8)) {
+    double first = -1;
+    for (int k = 1; k <= 4000 && first < 0; ++k) {
+      const double t = r.t_max * k / 4000.0;
+      const Vec3 p = r.origin + t * r.direction;
+      double f = 0;
+      if (reference) {
+        GFXLAB_EXPECTS(f = reference_primitive(tree.primitives[0], p));
+      } else {
+        GFXLAB_RUNS(f = primitive_distance(tree.primitives[0], p));
+      }
+      if (f < -1e-3) first = t;
+    }
+    if (first < 0) continue;
+    ++crossing;
+    GFXLAB_RUNS(if (!reference) {
       std::uint64_t count = 0;
       const MarchResult m = sphere_trace(counted_tree(tree, count), r, s);
-      double first = -1;
-      for (int k = 1; k <= 4000 && first < 0; ++k) {
-        const double t = r.t_max * k / 4000.0;
-        if (primitive_distance(tree.primitives[0], r.origin + t * r.direction) < -1e-3) first = t;
-      }
-      if (first >= 0 &&
-          (m.status == MarchStatus::Miss || (m.status == MarchStatus::Hit && m.t > first + 0.01)))
-        ++tunnelled;
-    }
-  });
-  return {{"rays that tunnel through the surface", tunnelled}};
+      if (m.status == MarchStatus::Miss || (m.status == MarchStatus::Hit && m.t > first + 0.01)) ++tunnelled;
+    });
+  }
+  return {{"rays that cross the surface", crossing}, {"of them, rays that tunnel through it", tunnelled}};
 }
 
 Values shadow_values(std::uint32_t seed, bool reference) {

@@ -194,14 +194,15 @@ void shade_marches_cpu(const Scene& scene, const ImplicitScene& implicit, const 
       if (settings.shadows)
         for (Light& light : seen) {
           if (light.type == LightType::Ambient) continue;
-          const shading::LightArrival arrival = shading::light_arriving(light, glm::vec3(p));
-          const Vec3 to_light(arrival.to_light);
-          if (glm::length(to_light) == 0) continue;
-          const double reach =
-              light.type == LightType::Directional ? far : glm::length(Vec3(light.position) - p);
+          // The shadow ray's direction and length: the framework's, from the light's own fields (as
+          // trace.frag computes them), so module 05's 05.4 is not a second place for them.
+          const bool directional = light.type == LightType::Directional;
+          const Vec3 towards = directional ? -Vec3(light.direction) : Vec3(light.position) - p;
+          const double reach = directional ? far : glm::length(towards);
+          if (!(reach > 0)) continue;
           light.intensity *=
-              static_cast<float>(soft_shadow(f, p, to_light, settings.shadow_t_min, reach, settings.shadow_k,
-                                             settings.shadow_steps));  // 13.3
+              static_cast<float>(soft_shadow(f, p, glm::normalize(towards), settings.shadow_t_min, reach,
+                                             settings.shadow_k, settings.shadow_steps));  // 13.3
         }
       shading::SurfacePoint s;
       s.position = glm::vec3(p);
