@@ -97,7 +97,8 @@ set(FULL_SIZE_TEST_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/modules/02_triangles/gl_
                            "${CMAKE_CURRENT_SOURCE_DIR}/modules/11_meshes/operations_test.cpp"
                            "${CMAKE_CURRENT_SOURCE_DIR}/modules/11_meshes/stability_test.cpp"
                            "${CMAKE_CURRENT_SOURCE_DIR}/modules/11_meshes/shortcut_test.cpp"
-                           "${CMAKE_CURRENT_SOURCE_DIR}/modules/12_bezier/shortcut_test.cpp")
+                           "${CMAKE_CURRENT_SOURCE_DIR}/modules/12_bezier/shortcut_test.cpp"
+                           "${CMAKE_CURRENT_SOURCE_DIR}/modules/13_implicit/truth_test.cpp")
 add_executable(gfxlab_full_size_tests EXCLUDE_FROM_ALL ${FULL_SIZE_TEST_SOURCES})
 target_include_directories(gfxlab_full_size_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(gfxlab_full_size_tests PRIVATE gfxlab_cli gfxlab_student gfxlab_test_paths GTest::gtest

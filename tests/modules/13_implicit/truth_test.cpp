@@ -19,6 +19,14 @@
 namespace gfxlab::implicit {
 namespace {
 
+// The sanitizer build runs the heavy workloads smaller; gfxlab_full_size_tests runs them at full size
+// in the Release tree (tests/CMakeLists.txt).
+#if defined(GFXLAB_SANITIZER_BUILD)
+constexpr bool kFullSize = false;
+#else
+constexpr bool kFullSize = true;
+#endif
+
 Sdf of_tree(const CsgTree& tree) {
   return [tree](const Vec3& p) { return tree_distance(tree, tree.root, p); };
 }
@@ -109,8 +117,9 @@ TEST(ImplicitTruth, MarchingByTheFullDistanceOverstepsATwistedBoxAndTheSafetyFac
   // The bound over the whole region the rays cross, their origins included (a twist's stretch grows
   // with the distance from its axis).
   const double lipschitz = lipschitz_bound(tree, Vec3(-3.5), Vec3(3.5));
+  const int count = kFullSize ? 2000 : 400;
   const std::vector<Ray> rays =
-      random_rays(11, 2000, Vec3(0.3, 0.8, 3.0), Vec3(-0.4, -1.0, -0.4), Vec3(0.4, 1.0, 0.4), 8);
+      random_rays(11, count, Vec3(0.3, 0.8, 3.0), Vec3(-0.4, -1.0, -0.4), Vec3(0.4, 1.0, 0.4), 8);
   int tunnelled[2] = {0, 0}, evaluations[2] = {0, 0};
   for (int k = 0; k < 2; ++k) {
     MarchSettings s;
@@ -127,15 +136,15 @@ TEST(ImplicitTruth, MarchingByTheFullDistanceOverstepsATwistedBoxAndTheSafetyFac
         ++tunnelled[k];
     }
   }
-  std::cout << "twisted box, 2000 rays: safety 1 tunnels " << tunnelled[0] << " (" << evaluations[0]
-            << " evaluations), safety 1/L = " << 1 / lipschitz << " tunnels " << tunnelled[1] << " ("
-            << evaluations[1] << " evaluations)\n";
-  EXPECT_GT(tunnelled[0], 10) << "the full step oversteps the twisted box";
+  std::cout << "twisted box, " << count << " rays: safety 1 tunnels " << tunnelled[0] << " ("
+            << evaluations[0] << " evaluations), safety 1/L = " << 1 / lipschitz << " tunnels "
+            << tunnelled[1] << " (" << evaluations[1] << " evaluations)\n";
+  EXPECT_GT(tunnelled[0], count / 200) << "the full step oversteps the twisted box";
   EXPECT_EQ(tunnelled[1], 0);
 }
 
 TEST(ImplicitTruth, EveryCubeConfigurationMeshesClosedForSeveralSeeds) {
-  for (std::uint32_t seed = 0; seed < 6; ++seed)
+  for (std::uint32_t seed = 0; seed < (kFullSize ? 6u : 1u); ++seed)
     for (const bool pairs : {false, true})
       for (std::uint32_t bits = 0; bits < (pairs ? 4096u : 256u); ++bits) {
         const TriangleMesh mesh = marching_cubes(configuration_grid(bits, 2, 1000 * seed + bits, pairs), 0.0);
@@ -151,6 +160,7 @@ TEST(ImplicitTruth, SphereAndTorusMeshesAreClosedWithTheirEulerCharacteristicAnd
   const CsgTree torus = single(torus_at(Vec3(0.0), 1.0, 0.4));
   double previous_area = 1, previous_volume = 1;
   for (const int n : {16, 32, 64, 128}) {
+    if (!kFullSize && n > 64) break;
     const TriangleMesh s = marching_cubes(sample_grid(of_tree(sphere), Vec3(-1.3), Vec3(1.3), n), 0.0);
     const MeshMeasures m = measure_mesh(s);
     EXPECT_EQ(m.open_edges, 0u);
