@@ -820,9 +820,11 @@ ImplicitSettings gl_settings() {
 }
 
 Check gl_check(const std::string& what, double points, GlPart part,
-               [[maybe_unused]] const std::string& module_folder, ValueTolerance tolerance) {
+               [[maybe_unused]] const std::string& module_folder, ValueTolerance tolerance,
+               Visibility visibility = Visibility::Visible) {
   return named_values_check(
-      check_header("13.5", points, what), "gl", GFXLAB_RUNS([part, module_folder](ProduceContext& context) {
+      check_header("13.5", points, what, visibility), "gl",
+      GFXLAB_RUNS([part, module_folder](ProduceContext& context) {
         const std::vector<Probe> probes = part == GlPart::Marches || part == GlPart::Counts
                                               ? gl_march_probes()
                                               : gl_probes(part == GlPart::OtherDistances ? 150 : 140);
@@ -869,8 +871,10 @@ Check gl_check(const std::string& what, double points, GlPart part,
 }
 
 std::vector<Check> gl_checks(const std::string& folder) {
-  return {gl_check("GL version: the CSG scene's values at 120 points within 2e-5", 3, GlPart::Distances,
+  return {gl_check("GL version: the CSG scene's values at 120 points within 2e-5", 2.5, GlPart::Distances,
                    folder, ValueTolerance{2e-5, 0}),
+          gl_check("GL version: the CSG scene's values at other points", 0.5, GlPart::OtherDistances, folder,
+                   ValueTolerance{2e-5, 0}, Visibility::Hidden),
           gl_check("GL version: 64 marches, hit or miss, t within 2e-3", 3, GlPart::Marches, folder,
                    ValueTolerance{2e-3, 0}),
           gl_check("GL version: the evaluations counted, a sphere tracer's (to 10%)", 1, GlPart::Counts,
