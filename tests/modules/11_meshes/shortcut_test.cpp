@@ -11,38 +11,22 @@
 // the scanning collapse) its time limit too, and every other check scores.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
-#include "core/paths.h"
-#include "support/build_paths.h"
-#include "support/run_command.h"
+#include "support/fixture_grading.h"
 
 namespace gfxlab {
 namespace {
-
-namespace fs = std::filesystem;
 
 TEST(MeshesShortcuts, BruteForceASkippedStructureAndARebuildLoseTheirChecksAndNothingElse) {
 #if defined(GFXLAB_SANITIZER_BUILD)
   GTEST_SKIP() << "graded at full speed by gfxlab_full_size_tests (Release): under the sanitizers the "
                   "fixture's runner takes most of a minute";
 #endif
-  const fs::path out = fs::path(testing::test_tmp()) / "grade-meshes-shortcuts";
-  fs::remove_all(out);
-  const std::string runner = testing::fixture_dir() + "/gfxlab_fixture_meshes_shortcuts";
-  const testing::CommandResult graded =
-      testing::run_command({testing::grader_binary(), "--runner", runner, "--student-dir",
-                            (project_root() / "tests/fixtures/submissions/meshes_shortcuts").string(),
-                            "--modules", "11", "--jobs", "6", "--backend", "cpu", "--out", out.string()});
-  ASSERT_EQ(graded.exit_code, 0) << graded.all();
-  std::ifstream in(out / "results.json");
-  ASSERT_TRUE(in) << graded.all();
-  const nlohmann::json results = nlohmann::json::parse(in);
+  const nlohmann::json results = testing::grade_fixture("meshes_shortcuts", "11", 6);
   const std::map<std::string, std::string> must_fail = {
       {"11.1 375,000 corners weld exactly in about linear time", "timed out"},
       {"11.1 375,000 jittered corners weld within a tolerance in about linear time", "timed out"},
@@ -60,19 +44,7 @@ TEST(MeshesShortcuts, BruteForceASkippedStructureAndARebuildLoseTheirChecksAndNo
       // The reference simplify, collapsing with the scanning collapse_edge: 47,000 scans of the mesh.
       {"11.6 100,352 faces to 5,000 in about n log n time", "timed out"},
   };
-  int failed = 0;
-  for (const nlohmann::json& t : results["tests"]) {
-    const std::string name = t["name"], output = t["output"];
-    const auto expected = must_fail.find(name);
-    if (expected == must_fail.end()) {
-      EXPECT_EQ(t["score"], t["max_score"]) << name << ": " << output;
-      continue;
-    }
-    ++failed;
-    EXPECT_EQ(t["score"].get<double>(), 0.0) << name << ": " << output;
-    EXPECT_NE(output.find(expected->second), std::string::npos) << name << ": " << output;
-  }
-  EXPECT_EQ(failed, static_cast<int>(must_fail.size())) << results.dump(2);
+  testing::expect_only_these_fail(results, must_fail);
 }
 
 }  // namespace

@@ -14,21 +14,15 @@
 // arc-length check but the zero-length and count-1 ones. Every other check scores.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
-#include "core/paths.h"
-#include "support/build_paths.h"
-#include "support/run_command.h"
+#include "support/fixture_grading.h"
 
 namespace gfxlab {
 namespace {
-
-namespace fs = std::filesystem;
 
 TEST(BezierShortcuts, PowerBasisSamplingFiniteDifferencesAFineGridAndChordsLoseTheirChecksAndNothingElse) {
 #if defined(GFXLAB_SANITIZER_BUILD)
@@ -36,18 +30,7 @@ TEST(BezierShortcuts, PowerBasisSamplingFiniteDifferencesAFineGridAndChordsLoseT
                   "tessellations take 1.5 to 2.5 s a check there, which the sanitizers would take past "
                   "the 10 s per check";
 #endif
-  const fs::path out = fs::path(testing::test_tmp()) / "grade-bezier-shortcuts";
-  fs::remove_all(out);
-  const std::string runner = testing::fixture_dir() + "/gfxlab_fixture_bezier_shortcuts";
-  // Two jobs on the two cores: the kMaxRate checks take 1.5 to 2.5 s each, well inside the 10 s limit.
-  const testing::CommandResult graded =
-      testing::run_command({testing::grader_binary(), "--runner", runner, "--student-dir",
-                            (project_root() / "tests/fixtures/submissions/bezier_shortcuts").string(),
-                            "--modules", "12", "--jobs", "2", "--backend", "cpu", "--out", out.string()});
-  ASSERT_EQ(graded.exit_code, 0) << graded.all();
-  std::ifstream in(out / "results.json");
-  ASSERT_TRUE(in) << graded.all();
-  const nlohmann::json results = nlohmann::json::parse(in);
+  const nlohmann::json results = testing::grade_fixture("bezier_shortcuts", "12", 2);
   // The first value a failure lists names what is off: a derivative, a normal, a parameter.
   const std::string close = "(tolerance 1e-12 + 1e-12 |expected|)\n  ";
   // kMaxRate's grid: 2 x 128^2 triangles, where the rule gives a few dozen to a few hundred.
@@ -83,19 +66,7 @@ TEST(BezierShortcuts, PowerBasisSamplingFiniteDifferencesAFineGridAndChordsLoseT
       {"12.6 arc length: a cusp (speed zero at t = 1/2)", "(tolerance 1e-07)\n  t[1] = "},
       {"12.6 arc length: a loop, 33 points", "(tolerance 1e-07)\n  t[1] = "},
   };
-  int failed = 0;
-  for (const nlohmann::json& t : results["tests"]) {
-    const std::string name = t["name"], output = t["output"];
-    const auto expected = must_fail.find(name);
-    if (expected == must_fail.end()) {
-      EXPECT_EQ(t["score"], t["max_score"]) << name << ": " << output;
-      continue;
-    }
-    ++failed;
-    EXPECT_EQ(t["score"].get<double>(), 0.0) << name << ": " << output;
-    EXPECT_NE(output.find(expected->second), std::string::npos) << name << ": " << output;
-  }
-  EXPECT_EQ(failed, static_cast<int>(must_fail.size())) << results.dump(2);
+  testing::expect_only_these_fail(results, must_fail);
 }
 
 }  // namespace
