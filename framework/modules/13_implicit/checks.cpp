@@ -763,29 +763,24 @@ std::vector<Check> marching_checks() {
 
 // ---- 13.5: the GL version ----------------------------------------------------------------------
 
-std::vector<Probe> gl_probes(std::uint32_t seed = 140) {
-  std::vector<Probe> probes;
+std::vector<Ray> gl_probes(std::uint32_t seed = 140) {
+  std::vector<Ray> probes;
   const std::vector<Vec3> points = random_points(seed, 120, Vec3(-1.6, -0.3, -1.6), Vec3(1.6, 1.6, 1.6));
   const std::vector<Ray> rays =
       random_rays(141, 120, Vec3(1.5, 2.0, 3.5), Vec3(-1.0, 0.0, -1.0), Vec3(1.0, 1.2, 1.0), 12);
   for (std::size_t i = 0; i < points.size(); ++i) {
-    Probe p;
-    p.ray = rays[i];
-    p.ray.origin = points[i];
-    p.ray.direction = i % 2 ? rays[i].direction : glm::normalize(Vec3(-0.4, 1.0, 0.3));
-    p.ray.t_min = 0.02;
-    p.ray.t_max = 6;
+    Ray p = rays[i];
+    p.origin = points[i];
+    p.direction = i % 2 ? rays[i].direction : glm::normalize(Vec3(-0.4, 1.0, 0.3));
+    p.t_min = 0.02;
+    p.t_max = 6;
     probes.push_back(p);
   }
   return probes;
 }
 
-std::vector<Probe> gl_march_probes() {
-  std::vector<Probe> probes;
-  for (const Ray& r :
-       random_rays(142, 64, Vec3(1.5, 2.0, 3.5), Vec3(-0.8, 0.0, -0.8), Vec3(0.8, 1.0, 0.8), 12))
-    probes.push_back({r});
-  return probes;
+std::vector<Ray> gl_march_probes() {
+  return random_rays(142, 64, Vec3(1.5, 2.0, 3.5), Vec3(-0.8, 0.0, -0.8), Vec3(0.8, 1.0, 0.8), 12);
 }
 
 enum class GlPart { Distances, OtherDistances, Marches, Counts, GradientsAndShadows };
@@ -825,9 +820,9 @@ Check gl_check(const std::string& what, double points, GlPart part,
   return named_values_check(
       check_header("13.5", points, what, visibility), "gl",
       GFXLAB_RUNS([part, module_folder](ProduceContext& context) {
-        const std::vector<Probe> probes = part == GlPart::Marches || part == GlPart::Counts
-                                              ? gl_march_probes()
-                                              : gl_probes(part == GlPart::OtherDistances ? 150 : 140);
+        const std::vector<Ray> probes = part == GlPart::Marches || part == GlPart::Counts
+                                            ? gl_march_probes()
+                                            : gl_probes(part == GlPart::OtherDistances ? 150 : 140);
         const std::vector<ProbeResult> r =
             probe_gl(csg_scene(), gl_settings(), probes, context.gl(), module_folder);
         std::vector<double> d, shadow;
@@ -846,24 +841,24 @@ Check gl_check(const std::string& what, double points, GlPart part,
         const CsgTree tree = csg_scene();
         const ImplicitSettings s = gl_settings();
         const auto f = [&tree](const Vec3& p) { return reference_distance(tree, p); };
-        const std::vector<Probe> probes = part == GlPart::Marches || part == GlPart::Counts
-                                              ? gl_march_probes()
-                                              : gl_probes(part == GlPart::OtherDistances ? 150 : 140);
+        const std::vector<Ray> probes = part == GlPart::Marches || part == GlPart::Counts
+                                            ? gl_march_probes()
+                                            : gl_probes(part == GlPart::OtherDistances ? 150 : 140);
         std::vector<double> d, shadow;
         std::vector<Vec3> g;
         std::vector<MarchResult> m;
-        for (const Probe& p : probes) {
-          d.push_back(f(p.ray.origin));
-          shadow.push_back(reference_soft_shadow(f, p.ray.origin, p.ray.direction, s.shadow_t_min,
-                                                 p.ray.t_max, s.shadow_k, s.shadow_steps));
+        for (const Ray& p : probes) {
+          d.push_back(f(p.origin));
+          shadow.push_back(reference_soft_shadow(f, p.origin, p.direction, s.shadow_t_min, p.t_max,
+                                                 s.shadow_k, s.shadow_steps));
           Vec3 grad(0.0);
           for (int k = 0; k < 3; ++k) {
             Vec3 step(0.0);
             step[k] = s.gradient_h;
-            grad[k] = (f(p.ray.origin + step) - f(p.ray.origin - step)) / (2 * s.gradient_h);
+            grad[k] = (f(p.origin + step) - f(p.origin - step)) / (2 * s.gradient_h);
           }
           g.push_back(grad);
-          m.push_back(reference_sphere_trace(f, p.ray, s.march));
+          m.push_back(reference_sphere_trace(f, p, s.march));
         }
         return gl_values(part, d, g, shadow, m);
       }()),

@@ -172,7 +172,7 @@ void draw_mesh_gl(const Scene& scene, const ImplicitScene& implicit, const Extra
 }
 
 std::vector<ProbeResult> probe_gl(const CsgTree& tree, const ImplicitSettings& settings,
-                                  const std::vector<Probe>& probes, GlSession& gl,
+                                  const std::vector<Ray>& probes, GlSession& gl,
                                   const std::string& module_folder) {
   ShaderProgram& program = gl.program(shader_file(module_folder, "probe.vert"),
                                       shader_file(module_folder, "probe.frag"), defines(false),
@@ -183,10 +183,10 @@ std::vector<ProbeResult> probe_gl(const CsgTree& tree, const ImplicitSettings& s
   set_tree_uniforms(program, tree);
   set_march_uniforms(program, settings);
   std::vector<float> floats;
-  for (const Probe& p : probes) {
-    const glm::vec3 o(p.ray.origin), d(p.ray.direction);
-    floats.insert(floats.end(), {o.x, o.y, o.z, d.x, d.y, d.z, static_cast<float>(p.ray.t_min),
-                                 static_cast<float>(p.ray.t_max)});
+  for (const Ray& p : probes) {
+    const glm::vec3 o(p.origin), d(p.direction);
+    floats.insert(floats.end(),
+                  {o.x, o.y, o.z, d.x, d.y, d.z, static_cast<float>(p.t_min), static_cast<float>(p.t_max)});
   }
   const auto count = static_cast<GLsizei>(probes.size());
   std::vector<std::uint32_t> every(probes.size());

@@ -38,11 +38,6 @@ void draw_traced_gl(const Scene& scene, const ImplicitScene& implicit, const Imp
 void draw_mesh_gl(const Scene& scene, const ImplicitScene& implicit, const ExtractedMesh& mesh, int width,
                   int height, GlSession& gl, const GlFolders& folders, StageLog& log);
 
-/// One probe: a point (and the ray from it).
-struct Probe {
-  Ray ray;  ///< the march's ray; its origin is also where the value, gradient and shadow are taken
-};
-
 /// What the student's implicit.glsl gave for each probe, in float.
 struct ProbeResult {
   glm::vec4 march{0.0f};     ///< t, the steps reported, status, the evaluations counted
@@ -51,10 +46,11 @@ struct ProbeResult {
   glm::vec3 gradient{0.0f};  ///< scene_gradient(origin, gradient_h)
 };
 
-/// Runs the probes through probe.vert with `tree` and `settings` (march, shadow and gradient
+/// Runs the probes through probe.vert (each a ray: the march along it; its origin, where the value,
+/// the gradient and the shadow are taken) with `tree` and `settings` (march, shadow and gradient
 /// knobs): the student's implicit.glsl of `module_folder` after implicit_given.glsl (no lighting).
 std::vector<ProbeResult> probe_gl(const CsgTree& tree, const ImplicitSettings& settings,
-                                  const std::vector<Probe>& probes, GlSession& gl,
+                                  const std::vector<Ray>& probes, GlSession& gl,
                                   const std::string& module_folder);
 
 }  // namespace gfxlab::implicit

@@ -19,7 +19,9 @@
 #include <vector>
 
 #include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
 
+#include "core/recent_cache.h"
 #include "module_api/ground_truth.h"
 #include "module_api/module.h"
 #include "modules/13_implicit/cases.h"
@@ -36,7 +38,7 @@ namespace {
 using namespace implicit;
 
 /// Every pixel's true first hit (-1: none).
-std::vector<double> true_hits(const ImplicitScene& scene, const Camera& camera, int width, int height) {
+std::vector<double> march_true_hits(const ImplicitScene& scene, const Camera& camera, int width, int height) {
   const CameraFrame frame = camera_frame(camera);
   std::vector<double> out;
   for (int y = 0; y < height; ++y)
@@ -47,6 +49,20 @@ std::vector<double> true_hits(const ImplicitScene& scene, const Camera& camera, 
       out.push_back(t ? *t : -1.0);
     }
   return out;
+}
+
+/// march_true_hits for `request`'s (staged) scene, remembered for the last few: a sweep asks for the same
+/// scene, camera and size at every knob value and for both versions, and the truth does not change
+/// with the knob.
+std::shared_ptr<const std::vector<double>> true_hits(const RenderRequest& request,
+                                                     const StagedScene& staged) {
+  static RecentCache<std::vector<double>> cache(4);
+  const std::string key = request.scene.file + "\n" + request.scene.section("implicit")->dump() + "\n" +
+                          request.scene.camera->dump() + "\n" + staged.edit + "\n" +
+                          std::to_string(request.width) + "x" + std::to_string(request.height);
+  return cache.get(key, [&] {
+    return march_true_hits(*staged.scene, scene_camera(request.scene), request.width, request.height);
+  });
 }
 
 std::vector<Metric> march_metrics(const ImplicitScene& scene, const std::vector<double>& truth,
@@ -106,8 +122,8 @@ class ImplicitTruth final : public GroundTruth {
     const std::shared_ptr<const ImplicitScene>& scene = staged.scene;
     const ImplicitSettings& settings = staged.settings;
     // The true surface, whichever method draws it: the mesh is an approximation of this picture too.
-    const std::vector<double> truth =
-        true_hits(*scene, scene_camera(request.scene), request.width, request.height);
+    const std::shared_ptr<const std::vector<double>> hits = true_hits(request, staged);
+    const std::vector<double>& truth = *hits;
     PixelMarches marches;
     marches.width = request.width;
     marches.height = request.height;
@@ -127,21 +143,22 @@ class ImplicitTruth final : public GroundTruth {
     const ImplicitSettings& settings = staged.settings;
     if (settings.method == Method::MarchingCubes) return mesh_metrics(*scene, settings);
     const Camera camera = scene_camera(request.scene);
-    const std::vector<double> truth = true_hits(*scene, camera, request.width, request.height);
+    const std::shared_ptr<const std::vector<double>> hits = true_hits(request, staged);
+    const std::vector<double>& truth = *hits;
     if (!gl) {
       const PixelMarches marches = march_pixels(*scene, settings, camera, request.width, request.height);
       return march_metrics(*scene, truth, marches.results);
     }
     const CameraFrame frame = camera_frame(camera);
-    std::vector<Probe> probes;
+    std::vector<Ray> probes;
     for (int y = 0; y < request.height; ++y)
       for (int x = 0; x < request.width; ++x)
         probes.push_back(
-            {camera_ray(frame, x + 0.5, y + 0.5, request.width, request.height, scene->lo, scene->hi)});
+            camera_ray(frame, x + 0.5, y + 0.5, request.width, request.height, scene->lo, scene->hi));
     const std::vector<ProbeResult> results = probe_gl(scene->tree, settings, probes, *gl, folder_);
     std::vector<MarchResult> marches;
     for (std::size_t i = 0; i < results.size(); ++i) {
-      if (probes[i].ray.t_max < probes[i].ray.t_min) {
+      if (probes[i].t_max < probes[i].t_min) {
         marches.push_back({MarchStatus::Miss, 0, 0});
         continue;
       }

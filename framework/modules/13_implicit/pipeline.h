@@ -47,7 +47,8 @@ struct ImplicitSettings {
 /// The settings of `parameters` for `scene` (whose Lipschitz bound a safety of 0 takes).
 ImplicitSettings implicit_settings(const ParameterValues& parameters, const ImplicitScene& scene);
 
-/// The operations' names of the `operation` parameter: "scene" (as the file says), then the four.
+/// The `operation` parameter's choices: "scene" (as the file says), then operation_names()' four,
+/// each at its Operation's index.
 const std::vector<std::string>& operation_choices();
 
 /// A request's scene with the panel's edits of its tree, and its settings: `operation` (not

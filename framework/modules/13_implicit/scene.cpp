@@ -8,7 +8,6 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
-#include "core/enum_names.h"
 #include "core/errors.h"
 #include "core/recent_cache.h"
 #include "scene/json_reader.h"
@@ -24,9 +23,6 @@ const char* const kSection = "implicit";
 
 /// The shapes' names in the file, in Shape's order.
 const std::vector<std::string> kShapeNames = {"sphere", "box", "torus", "plane", "capsule"};
-/// The operations' names, in Operation's order (Primitive is a leaf, never named).
-const std::vector<std::string> kOperationNames = {"primitive", "union", "intersection", "difference",
-                                                  "smooth_union"};
 
 Vec3 vec_of(const JsonNode& node) {
   return Vec3(node.vec3());
@@ -96,12 +92,12 @@ int add_node(CsgTree& tree, const std::map<std::string, int>& names, std::vector
   }
   node.check_keys({"op", "of", "k"});
   const std::string op = node["op"].string();
-  const auto at = std::find(kOperationNames.begin() + 1, kOperationNames.end(), op);
-  if (at == kOperationNames.end())
+  const auto at = std::find(operation_names().begin() + 1, operation_names().end(), op);
+  if (at == operation_names().end())
     node["op"].fail("unknown operation \"" + op + "\" (union, intersection, difference or smooth_union)");
   if (node["of"].array_size() != 2) node["of"].fail("an operation takes two operands");
   CsgNode n;
-  n.op = static_cast<Operation>(at - kOperationNames.begin());
+  n.op = static_cast<Operation>(at - operation_names().begin());
   if (n.op == Operation::SmoothUnion)
     n.smoothness = positive(node["k"]);
   else if (node.has("k"))
@@ -185,6 +181,12 @@ void append_postfix(const CsgTree& tree, int node, PostfixProgram& out, int& dep
 }
 
 }  // namespace
+
+const std::vector<std::string>& operation_names() {
+  static const std::vector<std::string> names = {"primitive", "union", "intersection", "difference",
+                                                 "smooth_union"};
+  return names;
+}
 
 PostfixProgram postfix_program(const CsgTree& tree) {
   PostfixProgram out;

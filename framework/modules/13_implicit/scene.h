@@ -53,6 +53,9 @@ struct ImplicitScene {
 /// the file and the JSON path of a bad value.
 std::shared_ptr<const ImplicitScene> implicit_scene(const Scene& scene);
 
+/// The operations' names in the file, in Operation's order ("primitive" is a leaf's, never written).
+const std::vector<std::string>& operation_names();
+
 /// The tree in postfix order for the GL version: each entry op + 8 * primitive (OP_PRIMITIVE's
 /// entries) or the operation's code, with smooth union's k beside it.
 struct PostfixProgram {
